@@ -1,0 +1,28 @@
+cmake_minimum_required(VERSION 3.16)
+project(emocosim LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+# Bit-exactness rests on every binary32 operation being a separately rounded IEEE-754 operation:
+# no fused multiply-add contraction and no fast-math anywhere in the project.
+add_compile_options(-ffp-contract=off -fno-fast-math)
+
+find_package(verilator 5 REQUIRED HINTS /usr/share/verilator)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+find_package(Threads REQUIRED)
+find_library(MPFR_LIBRARY mpfr REQUIRED)
+find_library(GMP_LIBRARY gmp REQUIRED)
+
+enable_testing()
+
+add_subdirectory(golden)
+add_subdirectory(hdl)
+add_subdirectory(tb)
+add_subdirectory(tests)
+add_subdirectory(bench)

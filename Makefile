@@ -1,0 +1,53 @@
+# emocosim: the two commands are `make run` and `make test`; both set up what they need.
+#
+#   make deps    install the missing Debian packages with apt-get (nothing when all are there)
+#   make build   configure and build everything under build/
+#   make test    build, then run the whole suite (CTest; ends with its summary line)
+#   make run     build, then run the main job on the default scenario
+#   make bench   build, then print the benchmark figures
+#   make clean   remove build/
+
+BUILD_DIR ?= build
+JOBS      ?= $(shell nproc)
+CMAKE_BUILD_TYPE ?= Release
+
+DEBIAN_PACKAGES := build-essential cmake pkg-config verilator libsystemc-dev libeigen3-dev \
+                   libboost-program-options-dev libgtest-dev libbenchmark-dev gtkwave \
+                   libmpfr-dev libgmp-dev zlib1g-dev
+
+SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
+
+.PHONY: all deps build test run bench clean
+
+all: build
+
+deps:
+	@missing=""; \
+	for p in $(DEBIAN_PACKAGES); do \
+	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
+	done; \
+	if [ -n "$$missing" ]; then \
+	  echo "deps: installing$$missing"; \
+	  $(SUDO) apt-get update -q && \
+	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -q --no-install-recommends $$missing; \
+	else \
+	  echo "deps: all Debian packages present"; \
+	fi
+
+$(BUILD_DIR)/CMakeCache.txt: | deps
+	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=$(CMAKE_BUILD_TYPE)
+
+build: deps $(BUILD_DIR)/CMakeCache.txt
+	cmake --build $(BUILD_DIR) -j $(JOBS)
+
+test: build
+	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
+
+run: build
+	@echo "run: nothing to run yet: the co-simulation (cosim/) has not landed; make test exercises the units."
+
+bench: build
+	$(BUILD_DIR)/bench/bench_fp_units
+
+clean:
+	rm -rf $(BUILD_DIR)

@@ -1,0 +1,13 @@
+# Bit-exact models of the RTL (emo_golden) and the correctly rounded MPFR reference beside them.
+add_library(emo_golden STATIC fp_exp.cpp)
+target_include_directories(emo_golden PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(emo_golden PRIVATE -Wall -Wextra)
+
+add_library(emo_reference STATIC fp_reference.cpp exp_exhaustive.cpp)
+target_include_directories(emo_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(emo_reference PUBLIC emo_golden ${MPFR_LIBRARY} ${GMP_LIBRARY} Threads::Threads)
+target_compile_options(emo_reference PRIVATE -Wall -Wextra)
+
+add_executable(gen_exp_tables tools/gen_exp_tables.cpp)
+target_include_directories(gen_exp_tables PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gen_exp_tables PRIVATE ${MPFR_LIBRARY} ${GMP_LIBRARY})

@@ -1,0 +1,97 @@
+// Pipelined binary32 multiplier: res_o = a_i * b_i.
+//
+// Stage 1 unpacks and forms the exact 48-bit product of the significands. Stage 2 normalizes it
+// (subnormal operands may leave leading zeros) and rounds; fp_round_pack denormalizes results below
+// the normal range. The remaining stages balance the unit to fp_pkg::MulLatency.
+module fp_mul
+  import fp_pkg::*;
+(
+  input  logic        clk_i,
+  input  logic        rst_ni,
+  input  logic        en_i,
+  input  logic        valid_i,
+  input  logic [31:0] a_i,
+  input  logic [31:0] b_i,
+  output logic        valid_o,
+  output logic [31:0] res_o
+);
+
+  localparam int unsigned ProdWidth = 2 * (ManWidth + 1);
+
+  typedef struct packed {
+    logic                 special;
+    logic [31:0]          special_res;
+    logic                 sign;
+    wide_exp_t            exp;        // biased exponent of product bit ProdWidth-2
+    logic [ProdWidth-1:0] prod;
+  } product_t;
+
+  product_t prod_d, prod_q;
+  logic     valid_q;
+
+  always_comb begin
+    fp_unpacked_t a, b;
+    a = fp_unpack(a_i);
+    b = fp_unpack(b_i);
+
+    prod_d.sign        = a.sign ^ b.sign;
+    prod_d.special     = 1'b1;
+    if (a.is_nan || b.is_nan || (a.is_inf && b.is_zero) || (a.is_zero && b.is_inf)) begin
+      prod_d.special_res = CanonicalNan;
+    end else if (a.is_inf || b.is_inf) begin
+      prod_d.special_res = {prod_d.sign, ExpAllOnes, {ManWidth{1'b0}}};
+    end else if (a.is_zero || b.is_zero) begin
+      prod_d.special_res = {prod_d.sign, 31'b0};
+    end else begin
+      prod_d.special     = 1'b0;
+      prod_d.special_res = PosZero;
+    end
+    prod_d.exp  = wide_exp_t'(a.exp) + wide_exp_t'(b.exp) - wide_exp_t'(Bias);
+    prod_d.prod = ProdWidth'(a.sig) * ProdWidth'(b.sig);
+  end
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      valid_q <= 1'b0;
+    end else if (en_i) begin
+      valid_q <= valid_i;
+    end
+  end
+
+  always_ff @(posedge clk_i) begin
+    if (en_i) prod_q <= prod_d;
+  end
+
+  logic [31:0] mul_res;
+
+  always_comb begin
+    logic [ProdWidth-1:0] norm;
+    logic [6:0]           lz;
+    wide_exp_t            exp;
+    lz   = fp_lzc64({prod_q.prod, {(64-ProdWidth){1'b0}}});
+    norm = prod_q.prod << lz;
+    // Bit ProdWidth-2 of the raw product has the weight 2^(exp - Bias); after the shift the
+    // leading one sits at ProdWidth-1.
+    exp  = prod_q.exp + 1 - wide_exp_t'(lz);
+    if (prod_q.special) begin
+      mul_res = prod_q.special_res;
+    end else begin
+      mul_res = fp_round_pack(prod_q.sign, exp, norm[ProdWidth-1 -: RoundSigWidth],
+                              |norm[ProdWidth-RoundSigWidth-1:0]);
+    end
+  end
+
+  fp_pipe #(
+    .Width(32),
+    .Depth(MulLatency - 1)
+  ) u_balance (
+    .clk_i,
+    .rst_ni,
+    .en_i,
+    .valid_i(valid_q),
+    .data_i (mul_res),
+    .valid_o,
+    .data_o (res_o)
+  );
+
+endmodule

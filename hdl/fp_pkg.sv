@@ -1,0 +1,108 @@
+// Shared constants, types and the final rounding step of the binary32 operator library.
+//
+// Latencies are those of the paper's Table 5 (Stratix III megafunctions). Every unit places its
+// logic in a few stages and balances the rest with registers (fp_pipe), as retiming would in
+// synthesis, so that the number of register stages is exactly the named latency.
+package fp_pkg;
+
+  localparam int unsigned AddSubLatency = 14;
+  localparam int unsigned MulLatency    = 11;
+  localparam int unsigned DivLatency    = 14;
+  localparam int unsigned ExpLatency    = 17;
+
+  localparam int unsigned ExpWidth = 8;
+  localparam int unsigned ManWidth = 23;
+  localparam int unsigned Bias     = 127;
+  localparam logic [ExpWidth-1:0] ExpAllOnes = '1;
+
+  localparam logic [31:0] CanonicalNan = 32'h7FC0_0000;
+  localparam logic [31:0] PosInf       = 32'h7F80_0000;
+  localparam logic [31:0] PosOne       = 32'h3F80_0000;
+  localparam logic [31:0] PosZero      = 32'h0000_0000;
+
+  // Exponents of intermediate results before rounding are carried signed and wide enough for the
+  // product or quotient of two subnormals (down to about -300) and of two large normals (~ +400).
+  localparam int unsigned WideExpWidth = 12;
+  typedef logic signed [WideExpWidth-1:0] wide_exp_t;
+
+  // Significand handed to the rounding step: {integer bit, 23 fraction bits, guard bit}.
+  localparam int unsigned RoundSigWidth = ManWidth + 2;
+  typedef logic [RoundSigWidth-1:0] round_sig_t;
+
+  typedef struct packed {
+    logic                sign;
+    logic [ExpWidth-1:0] exponent;
+    logic [ManWidth-1:0] mantissa;
+  } fp32_t;
+
+  // Classification of one operand, with subnormals given exponent 1 and no hidden bit, so that
+  // value = sig * 2^(exp - Bias - ManWidth) holds for every finite operand.
+  typedef struct packed {
+    logic                is_nan;
+    logic                is_inf;
+    logic                is_zero;
+    logic                sign;
+    logic [ExpWidth-1:0] exp;
+    logic [ManWidth:0]   sig;
+  } fp_unpacked_t;
+
+  function automatic fp_unpacked_t fp_unpack(input logic [31:0] bits);
+    fp32_t        x;
+    fp_unpacked_t u;
+    x         = fp32_t'(bits);
+    u.sign    = x.sign;
+    u.is_nan  = (x.exponent == ExpAllOnes) && (x.mantissa != '0);
+    u.is_inf  = (x.exponent == ExpAllOnes) && (x.mantissa == '0);
+    u.is_zero = (x.exponent == '0) && (x.mantissa == '0);
+    u.exp     = (x.exponent == '0) ? ExpWidth'(1) : x.exponent;
+    u.sig     = {x.exponent != '0, x.mantissa};
+    return u;
+  endfunction
+
+  // Round to nearest, ties to even, and pack. The value is
+  //   (-1)^sign * 2^(exp - Bias) * (sig / 2^(RoundSigWidth-2) + sticky epsilon)
+  // i.e. sig[RoundSigWidth-1] has weight 2^(exp - Bias), sig[0] is the guard bit and `sticky`
+  // tells whether anything nonzero lies below it. An exponent below 1 denormalizes (shifting into
+  // the sticky bit) before rounding; a result that rounds past the largest finite is +-inf.
+  // Callers hand in a normalized sig (integer bit set) or exp == 1 for a subnormal.
+  function automatic logic [31:0] fp_round_pack(input logic sign, input wide_exp_t exp,
+                                                input round_sig_t sig, input logic sticky);
+    round_sig_t          s;
+    logic                st;
+    wide_exp_t           e;
+    int unsigned         shift;
+    logic                round_up;
+    logic [ManWidth+1:0] rounded;  // {carry, integer bit, fraction}
+    s  = sig;
+    st = sticky;
+    e  = exp;
+    if (e < 1) begin
+      shift = (1 - int'(e) > int'(RoundSigWidth)) ? RoundSigWidth : int'(1 - int'(e));
+      st    = st | (|(s & ~({RoundSigWidth{1'b1}} << shift)));
+      s     = s >> shift;
+      e     = 1;
+    end
+    round_up = s[0] & (st | s[1]);
+    rounded  = {1'b0, s[RoundSigWidth-1:1]} + (ManWidth+2)'(round_up);
+    if (rounded[ManWidth+1]) begin
+      rounded = rounded >> 1;
+      e       = e + 1;
+    end
+    if (e >= wide_exp_t'(ExpAllOnes)) begin
+      return {sign, ExpAllOnes, {ManWidth{1'b0}}};
+    end
+    return {sign, rounded[ManWidth] ? e[ExpWidth-1:0] : {ExpWidth{1'b0}}, rounded[ManWidth-1:0]};
+  endfunction
+
+  // Number of leading zeros of a 64-bit vector (64 for zero); narrower vectors are left-aligned
+  // by the caller.
+  function automatic logic [6:0] fp_lzc64(input logic [63:0] v);
+    logic [6:0] n;
+    n = 7'd64;
+    for (int i = 0; i < 64; i++) begin
+      if (v[i]) n = 7'(63 - i);
+    end
+    return n;
+  endfunction
+
+endpackage

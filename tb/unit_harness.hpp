@@ -1,0 +1,131 @@
+// Drives one Verilated binary32 unit (fp_addsub, fp_mul, fp_div, fp_exp) cycle by cycle.
+//
+// Inputs change while the clock is low; a rising edge samples them. Results are taken only
+// after an edge at which en_i was high, since a stalled edge holds the output register and
+// leaves the previous result on res_o.
+#pragma once
+
+#include <verilated.h>
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "Vfp_addsub.h"
+#include "Vfp_div.h"
+#include "Vfp_exp.h"
+#include "Vfp_mul.h"
+#include "fp_ops.hpp"
+
+namespace emo::tb {
+
+// One operation presented to a unit; b and sub are ignored by units that lack them.
+struct FpOperands {
+  std::uint32_t a = 0;
+  std::uint32_t b = 0;
+  bool sub = false;
+};
+
+// How each unit's ports take operands, its latency from the paper's Table 5, and its golden model.
+struct AddSubUnit {
+  using Model = Vfp_addsub;
+  static constexpr const char* Name = "fp_addsub";
+  static constexpr int PaperLatency = 14;
+  static void drive(Model& m, const FpOperands& op) {
+    m.a_i = op.a;
+    m.b_i = op.b;
+    m.sub_i = op.sub;
+  }
+  static std::uint32_t golden(const FpOperands& op) {
+    return op.sub ? fp_sub(op.a, op.b) : fp_add(op.a, op.b);
+  }
+};
+
+struct MulUnit {
+  using Model = Vfp_mul;
+  static constexpr const char* Name = "fp_mul";
+  static constexpr int PaperLatency = 11;
+  static void drive(Model& m, const FpOperands& op) {
+    m.a_i = op.a;
+    m.b_i = op.b;
+  }
+  static std::uint32_t golden(const FpOperands& op) { return fp_mul(op.a, op.b); }
+};
+
+struct DivUnit {
+  using Model = Vfp_div;
+  static constexpr const char* Name = "fp_div";
+  static constexpr int PaperLatency = 14;
+  static void drive(Model& m, const FpOperands& op) {
+    m.a_i = op.a;
+    m.b_i = op.b;
+  }
+  static std::uint32_t golden(const FpOperands& op) { return fp_div(op.a, op.b); }
+};
+
+struct ExpUnit {
+  using Model = Vfp_exp;
+  static constexpr const char* Name = "fp_exp";
+  static constexpr int PaperLatency = 17;
+  static void drive(Model& m, const FpOperands& op) { m.a_i = op.a; }
+  static std::uint32_t golden(const FpOperands& op) { return fp_exp(op.a); }
+};
+
+template <class Unit>
+class UnitHarness {
+ public:
+  using Model = typename Unit::Model;
+
+  UnitHarness() : context_(std::make_unique<VerilatedContext>()),
+                  model_(std::make_unique<Model>(context_.get(), Unit::Name)) {
+    model_->clk_i = 0;
+    model_->en_i = 1;
+    model_->valid_i = 0;
+    model_->rst_ni = 0;
+    model_->eval();
+    model_->rst_ni = 1;
+    model_->eval();
+  }
+
+  Model& model() { return *model_; }
+
+  // One clock period: a rising edge, then the clock low again ready for new inputs.
+  void tick() {
+    model_->clk_i = 1;
+    model_->eval();
+    model_->clk_i = 0;
+    model_->eval();
+    ++edges_;
+  }
+
+  std::uint64_t edges() const { return edges_; }
+
+  // Feeds `ops` one per enabled cycle and returns the results in order; `enable()` gives each
+  // cycle's en_i.
+  template <class EnableSource>
+  std::vector<std::uint32_t> stream(const std::vector<FpOperands>& ops, EnableSource&& enable) {
+    std::vector<std::uint32_t> results;
+    results.reserve(ops.size());
+    std::size_t next = 0;
+    while (results.size() < ops.size()) {
+      const bool en = enable();
+      model_->en_i = en;
+      model_->valid_i = next < ops.size();
+      if (next < ops.size()) Unit::drive(*model_, ops[next]);
+      tick();
+      if (!en) continue;
+      if (next < ops.size()) ++next;
+      if (model_->valid_o) results.push_back(model_->res_o);
+    }
+    model_->valid_i = 0;
+    model_->en_i = 1;
+    return results;
+  }
+
+ private:
+  std::unique_ptr<VerilatedContext> context_;
+  std::unique_ptr<Model> model_;
+  std::uint64_t edges_ = 0;
+};
+
+}  // namespace emo::tb

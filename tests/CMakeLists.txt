@@ -1,0 +1,18 @@
+include(GoogleTest)
+
+add_executable(test_fp_golden test_fp_golden.cpp)
+target_link_libraries(test_fp_golden PRIVATE emo_reference emo_tb GTest::gtest_main)
+gtest_discover_tests(test_fp_golden DISCOVERY_TIMEOUT 60)
+
+add_executable(test_exp_exhaustive test_exp_exhaustive.cpp)
+target_link_libraries(test_exp_exhaustive PRIVATE emo_reference GTest::gtest_main)
+gtest_discover_tests(test_exp_exhaustive DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1800)
+
+add_executable(test_fp_units_rtl test_fp_units_rtl.cpp)
+target_link_libraries(test_fp_units_rtl PRIVATE emo_tb GTest::gtest_main)
+gtest_discover_tests(test_fp_units_rtl DISCOVERY_TIMEOUT 60)
+
+# The committed exp tables (RTL package and C++ include) are what the generator makes now.
+add_test(NAME exp_tables_up_to_date
+  COMMAND sh -c "$<TARGET_FILE:gen_exp_tables> fp_exp_tables_pkg.sv fp_exp_tables.inc && cmp fp_exp_tables_pkg.sv ${PROJECT_SOURCE_DIR}/hdl/fp_exp_tables_pkg.sv && cmp fp_exp_tables.inc ${PROJECT_SOURCE_DIR}/golden/fp_exp_tables.inc"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

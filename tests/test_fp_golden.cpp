@@ -1,0 +1,76 @@
+// The golden unit models against the correctly rounded MPFR reference, and against IEEE-754's
+// directed cases.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <random>
+
+#include "fp_directed_cases.hpp"
+#include "fp_ops.hpp"
+#include "fp_reference.hpp"
+#include "operand_classes.hpp"
+#include "test_seed.hpp"
+
+namespace emo {
+namespace {
+
+constexpr int OperandsPerUnit = 1'000'000;
+
+std::string hex(std::uint32_t v) {
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "0x%08X", v);
+  return buf;
+}
+
+std::uint32_t golden(test::Op op, std::uint32_t a, std::uint32_t b) {
+  switch (op) {
+    case test::Op::Add: return fp_add(a, b);
+    case test::Op::Sub: return fp_sub(a, b);
+    case test::Op::Mul: return fp_mul(a, b);
+    case test::Op::Div: return fp_div(a, b);
+    case test::Op::Exp: return fp_exp(a);
+  }
+  return 0;
+}
+
+std::uint32_t reference(Binary32Reference& ref, test::Op op, std::uint32_t a, std::uint32_t b) {
+  switch (op) {
+    case test::Op::Add: return ref.add(a, b);
+    case test::Op::Sub: return ref.sub(a, b);
+    case test::Op::Mul: return ref.mul(a, b);
+    case test::Op::Div: return ref.div(a, b);
+    case test::Op::Exp: return ref.exp(a);
+  }
+  return 0;
+}
+
+TEST(FpGolden, DirectedCasesMatchIeee) {
+  Binary32Reference ref;
+  for (const auto& c : test::directed_cases()) {
+    EXPECT_EQ(hex(golden(c.op, c.a, c.b)), hex(c.expected)) << "golden: " << c.what;
+    EXPECT_EQ(hex(reference(ref, c.op, c.a, c.b)), hex(c.expected)) << "MPFR: " << c.what;
+  }
+}
+
+void expect_golden_equals_mpfr(test::Op op, tb::UnitKind kind, const char* name) {
+  Binary32Reference ref;
+  std::mt19937_64 rng(test::test_seed(name));
+  int mismatches = 0;
+  for (int i = 0; i < OperandsPerUnit; ++i) {
+    const auto [a, b] = tb::random_operand_pair(kind, rng);
+    const std::uint32_t g = golden(op, a, b), r = reference(ref, op, a, b);
+    if (g != r && ++mismatches <= 10) {
+      ADD_FAILURE() << name << "(" << hex(a) << ", " << hex(b) << "): golden " << hex(g)
+                    << ", MPFR " << hex(r);
+    }
+  }
+  EXPECT_EQ(mismatches, 0) << "of " << OperandsPerUnit << " operand pairs";
+}
+
+TEST(FpGolden, AddEqualsMpfr) { expect_golden_equals_mpfr(test::Op::Add, tb::UnitKind::AddSub, "add"); }
+TEST(FpGolden, SubEqualsMpfr) { expect_golden_equals_mpfr(test::Op::Sub, tb::UnitKind::AddSub, "sub"); }
+TEST(FpGolden, MulEqualsMpfr) { expect_golden_equals_mpfr(test::Op::Mul, tb::UnitKind::Mul, "mul"); }
+TEST(FpGolden, DivEqualsMpfr) { expect_golden_equals_mpfr(test::Op::Div, tb::UnitKind::Div, "div"); }
+
+}  // namespace
+}  // namespace emo

@@ -1,0 +1,180 @@
+// The Verilated units: latency counted in clock edges, one result per cycle, stalls that change
+// nothing, and bit-exact agreement with the golden models on a million operands each.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "fp_directed_cases.hpp"
+#include "operand_classes.hpp"
+#include "stall_pattern.hpp"
+#include "test_seed.hpp"
+#include "unit_harness.hpp"
+
+namespace emo::tb {
+namespace {
+
+constexpr int OperandsPerUnit = 1'000'000;
+
+std::string hex(std::uint32_t v) {
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "0x%08X", v);
+  return buf;
+}
+
+template <class Unit>
+std::vector<FpOperands> random_operands(std::size_t n, std::uint64_t seed);
+
+template <>
+std::vector<FpOperands> random_operands<AddSubUnit>(std::size_t n, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::vector<FpOperands> ops(n);
+  for (auto& op : ops) {
+    std::tie(op.a, op.b) = random_operand_pair(UnitKind::AddSub, rng);
+    op.sub = rng() & 1u;
+  }
+  return ops;
+}
+
+template <>
+std::vector<FpOperands> random_operands<MulUnit>(std::size_t n, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::vector<FpOperands> ops(n);
+  for (auto& op : ops) std::tie(op.a, op.b) = random_operand_pair(UnitKind::Mul, rng);
+  return ops;
+}
+
+template <>
+std::vector<FpOperands> random_operands<DivUnit>(std::size_t n, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::vector<FpOperands> ops(n);
+  for (auto& op : ops) std::tie(op.a, op.b) = random_operand_pair(UnitKind::Div, rng);
+  return ops;
+}
+
+template <>
+std::vector<FpOperands> random_operands<ExpUnit>(std::size_t n, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::vector<FpOperands> ops(n);
+  // A sweep over every exponent field first, then random inputs of every class.
+  std::size_t i = 0;
+  for (std::uint32_t e = 0; e < 256 && i < n; ++e) {
+    for (std::uint32_t sign = 0; sign < 2 && i < n; ++sign) {
+      ops[i++].a = sign << 31 | e << 23 | (static_cast<std::uint32_t>(rng()) & 0x7FFFFFu);
+    }
+  }
+  for (; i < n; ++i) ops[i].a = random_exp_input(rng);
+  return ops;
+}
+
+template <class Unit>
+std::vector<FpOperands> directed_operands() {
+  std::vector<FpOperands> ops;
+  for (const auto& c : emo::test::directed_cases()) {
+    const bool is_exp = c.op == emo::test::Op::Exp;
+    const bool is_addsub = c.op == emo::test::Op::Add || c.op == emo::test::Op::Sub;
+    const bool mine = (std::is_same_v<Unit, ExpUnit> && is_exp) ||
+                      (std::is_same_v<Unit, AddSubUnit> && is_addsub) ||
+                      (std::is_same_v<Unit, MulUnit> && c.op == emo::test::Op::Mul) ||
+                      (std::is_same_v<Unit, DivUnit> && c.op == emo::test::Op::Div);
+    if (mine) ops.push_back({c.a, c.b, c.op == emo::test::Op::Sub});
+  }
+  return ops;
+}
+
+template <class Unit>
+class FpUnitRtl : public ::testing::Test {};
+
+using Units = ::testing::Types<AddSubUnit, MulUnit, DivUnit, ExpUnit>;
+TYPED_TEST_SUITE(FpUnitRtl, Units);
+
+// Register stages between input and output, counted in enabled edges: the edge that samples
+// valid_i is the first, and valid_o rises right after the L-th, so a downstream register takes
+// the result at the L-th edge after the sampling one.
+template <class Unit, class EnableSource>
+int measured_latency(EnableSource&& enable) {
+  UnitHarness<Unit> h;
+  auto& m = h.model();
+  Unit::drive(m, {0x3F800000, 0x40000000, false});
+  int enabled_edges = 0;
+  bool sampled = false;
+  while (enabled_edges < 100) {
+    const bool en = enable();
+    m.en_i = en;
+    m.valid_i = !sampled;
+    h.tick();
+    if (!en) continue;
+    sampled = true;
+    ++enabled_edges;
+    if (m.valid_o) return enabled_edges;
+  }
+  return -1;
+}
+
+TYPED_TEST(FpUnitRtl, LatencyEqualsPaperTable5) {
+  EXPECT_EQ(measured_latency<TypeParam>(always_enabled), TypeParam::PaperLatency);
+}
+
+TYPED_TEST(FpUnitRtl, LatencyCountsOnlyEnabledCycles) {
+  RandomStalls stalls(test::test_seed(std::string(TypeParam::Name) + " latency stalls"), 3, 5);
+  EXPECT_EQ(measured_latency<TypeParam>(stalls), TypeParam::PaperLatency);
+}
+
+TYPED_TEST(FpUnitRtl, OneResultPerCycle) {
+  const auto ops = random_operands<TypeParam>(1000, 7);
+  UnitHarness<TypeParam> h;
+  const auto results = h.stream(ops, always_enabled);
+  // The first result needs L-1 edges after the first sample edge; each further one, one edge.
+  EXPECT_EQ(h.edges(), ops.size() + TypeParam::PaperLatency - 1);
+  ASSERT_EQ(results.size(), ops.size());
+}
+
+TYPED_TEST(FpUnitRtl, DirectedCasesMatchGolden) {
+  const auto ops = directed_operands<TypeParam>();
+  ASSERT_FALSE(ops.empty());
+  UnitHarness<TypeParam> h;
+  const auto results = h.stream(ops, always_enabled);
+  ASSERT_EQ(results.size(), ops.size());
+  for (std::size_t i = 0; i < ops.size(); ++i) {
+    EXPECT_EQ(hex(results[i]), hex(TypeParam::golden(ops[i])))
+        << TypeParam::Name << "(" << hex(ops[i].a) << ", " << hex(ops[i].b) << ")";
+  }
+}
+
+TYPED_TEST(FpUnitRtl, MillionOperandsBitExactWithGolden) {
+  const auto ops = random_operands<TypeParam>(
+      OperandsPerUnit, test::test_seed(std::string(TypeParam::Name) + " operands"));
+  UnitHarness<TypeParam> h;
+  const auto results = h.stream(ops, always_enabled);
+  ASSERT_EQ(results.size(), ops.size());
+  int mismatches = 0;
+  for (std::size_t i = 0; i < ops.size(); ++i) {
+    const std::uint32_t expected = TypeParam::golden(ops[i]);
+    if (results[i] != expected && ++mismatches <= 10) {
+      ADD_FAILURE() << TypeParam::Name << (ops[i].sub ? " sub" : "") << "(" << hex(ops[i].a)
+                    << ", " << hex(ops[i].b) << "): RTL " << hex(results[i]) << ", golden "
+                    << hex(expected);
+    }
+  }
+  EXPECT_EQ(mismatches, 0) << "of " << ops.size();
+}
+
+TYPED_TEST(FpUnitRtl, RandomStallsChangeNoResult) {
+  const auto ops = random_operands<TypeParam>(
+      50'000, test::test_seed(std::string(TypeParam::Name) + " stalled operands"));
+  UnitHarness<TypeParam> smooth;
+  const auto expected = smooth.stream(ops, always_enabled);
+  UnitHarness<TypeParam> stalled;
+  RandomStalls stalls(test::test_seed(std::string(TypeParam::Name) + " stall pattern"), 40, 25);
+  const auto results = stalled.stream(ops, stalls);
+  EXPECT_GT(stalled.edges(), smooth.edges() + ops.size() / 4) << "stalls did happen";
+  ASSERT_EQ(results.size(), expected.size());
+  for (std::size_t i = 0; i < ops.size(); ++i) {
+    ASSERT_EQ(hex(results[i]), hex(expected[i])) << "result " << i;
+  }
+}
+
+}  // namespace
+}  // namespace emo::tb
