@@ -1,5 +1,5 @@
 # Bit-exact models of the RTL (emo_golden) and the correctly rounded MPFR reference beside them.
-add_library(emo_golden STATIC fp_exp.cpp)
+add_library(emo_golden STATIC fp_exp.cpp emotion_model.cpp)
 target_include_directories(emo_golden PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(emo_golden PRIVATE -Wall -Wextra)
 

@@ -1,0 +1,38 @@
+// Bit-exact golden model of the emotion operator (SPEC §2): the exact sequence of rounded
+// binary32 operations that hdl/emo_tanh, emo_tanh_param, emo_contribution and emo_operator
+// perform, built from the bit-exact unit models.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace emo {
+
+// One contribution's appraisal and parameters, as binary32 bit patterns.
+struct Contribution {
+  std::uint32_t a = 0, x0 = 0, dx = 0, y0 = 0, dy = 0, w = 0;
+};
+
+inline constexpr std::size_t MaxContributionsPerEmotion = 6;
+// The accumulator's start value: -0.0 is the exact additive identity, so an emotion of one
+// contribution returns that contribution bit for bit.
+inline constexpr std::uint32_t AccumulatorStart = 0x80000000u;
+// The tanh block clamps v = 2u into [-TanhClamp, +TanhClamp] before exp, so that e^v never
+// overflows into inf/inf = NaN; for |v| >= 17.4 the quotient already rounds to exactly +-1.
+inline constexpr std::uint32_t TanhClampBits = 0x42000000u;  // 32.0f
+
+// Steps C-F: th(u) = (e^(2u) - 1) / (e^(2u) + 1).
+std::uint32_t tanh_block(std::uint32_t u);
+// Steps A-H: th*(a) = (th((a - x0) dx) - y0) dy.
+std::uint32_t tanh_param(const Contribution& c);
+// Step I: w th*(a).
+std::uint32_t contribution_value(const Contribution& c);
+// Step J over an emotion's contributions, in order, from AccumulatorStart.
+std::uint32_t emotion_value(const Contribution* contributions, std::size_t count);
+
+inline std::uint32_t emotion_value(const std::vector<Contribution>& contributions) {
+  return emotion_value(contributions.data(), contributions.size());
+}
+
+}  // namespace emo
