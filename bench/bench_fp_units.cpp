@@ -8,6 +8,7 @@
 
 #include "exp_exhaustive.hpp"
 #include "operand_classes.hpp"
+#include "stall_pattern.hpp"
 #include "unit_harness.hpp"
 
 namespace emo::tb {
