@@ -1,0 +1,28 @@
+// The processor's input beat: the contract between the host stream scheduler and the RTL
+// (hdl/emo_processor.sv). Beat n of a stream feeds lane n mod Lanes of every replica; slot r
+// goes to replica r.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "emotion_model.hpp"
+
+namespace emo {
+
+inline constexpr int Lanes = 14;
+inline constexpr int MaxReplicas = 16;
+
+struct Slot {
+  bool valid = false;
+  bool first = false;
+  bool last = false;
+  std::uint16_t tag = 0;
+  Contribution c;
+};
+
+struct Beat {
+  std::array<Slot, MaxReplicas> slots;  // only the first R slots are used
+};
+
+}  // namespace emo
