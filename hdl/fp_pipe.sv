@@ -1,6 +1,11 @@
-// A delay line of Depth register stages carrying a valid bit and a payload. en_i low holds every
-// stage. Used to balance a unit's logic stages up to its named latency, and by the emotion
-// operator to align parameters with the units' results.
+// A delay line of Depth register stages carrying a valid bit and a payload; en_i low holds every
+// stage. Balances a unit's logic stages up to its named latency, and aligns the emotion
+// operator's parameters with the units' results (the paper's "FIFO queues to adjust the
+// latencies").
+//
+// Short lines are shift registers. Long ones keep the payload in a ring of Depth-1 entries
+// read into an output register, as an FPGA would in block RAM: the same timing, and a
+// simulation cost that does not grow with Depth. Valid bits always shift, and are reset.
 module fp_pipe #(
   parameter int unsigned Width = 32,
   parameter int unsigned Depth = 1
@@ -14,13 +19,14 @@ module fp_pipe #(
   output logic [Width-1:0] data_o
 );
 
+  localparam int unsigned RingMinDepth = 4;
+
   if (Depth == 0) begin : gen_wire
     assign valid_o = valid_i;
     assign data_o  = data_i;
   end else begin : gen_regs
-    // Packed arrays: Verilator cannot unroll non-blocking assignments to long unpacked arrays.
-    logic [Depth-1:0]            valid_q;
-    logic [Depth-1:0][Width-1:0] data_q;
+    // Packed: Verilator cannot unroll non-blocking assignments to long unpacked arrays.
+    logic [Depth-1:0] valid_q;
 
     always_ff @(posedge clk_i or negedge rst_ni) begin
       if (!rst_ni) begin
@@ -32,19 +38,46 @@ module fp_pipe #(
         end
       end
     end
+    assign valid_o = valid_q[Depth-1];
 
-    // Payload registers need no reset: a stage's data is meaningful only where its valid is set.
-    always_ff @(posedge clk_i) begin
-      if (en_i) begin
-        data_q[0] <= data_i;
-        for (int unsigned i = 1; i < Depth; i++) begin
-          data_q[i] <= data_q[i-1];
+    // Payload registers need no reset: a stage's data means something only where valid is set.
+    if (Depth < RingMinDepth) begin : gen_shift
+      logic [Depth-1:0][Width-1:0] data_q;
+
+      always_ff @(posedge clk_i) begin
+        if (en_i) begin
+          data_q[0] <= data_i;
+          for (int unsigned i = 1; i < Depth; i++) begin
+            data_q[i] <= data_q[i-1];
+          end
         end
       end
-    end
+      assign data_o = data_q[Depth-1];
+    end else begin : gen_ring
+      localparam int unsigned RingSize = Depth - 1;
+      localparam int unsigned PtrWidth = $clog2(RingSize);
 
-    assign valid_o = valid_q[Depth-1];
-    assign data_o  = data_q[Depth-1];
+      logic [Width-1:0]    ring_q [RingSize];
+      logic [PtrWidth-1:0] ptr_q;
+      logic [Width-1:0]    data_q;
+
+      always_ff @(posedge clk_i or negedge rst_ni) begin
+        if (!rst_ni) begin
+          ptr_q <= '0;
+        end else if (en_i) begin
+          ptr_q <= (ptr_q == PtrWidth'(RingSize - 1)) ? '0 : ptr_q + 1'b1;
+        end
+      end
+
+      // A value written at ring slot p is read back RingSize enabled edges later, into data_q.
+      always_ff @(posedge clk_i) begin
+        if (en_i) begin
+          data_q        <= ring_q[ptr_q];
+          ring_q[ptr_q] <= data_i;
+        end
+      end
+      assign data_o = data_q;
+    end
   end
 
 endmodule

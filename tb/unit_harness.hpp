@@ -5,16 +5,14 @@
 // leaves the previous result on res_o.
 #pragma once
 
-#include <verilated.h>
-
 #include <cstdint>
-#include <memory>
 #include <vector>
 
 #include "Vfp_addsub.h"
 #include "Vfp_div.h"
 #include "Vfp_exp.h"
 #include "Vfp_mul.h"
+#include "clocked_model.hpp"
 #include "fp_ops.hpp"
 
 namespace emo::tb {
@@ -72,60 +70,32 @@ struct ExpUnit {
 };
 
 template <class Unit>
-class UnitHarness {
+class UnitHarness : public ClockedModel<typename Unit::Model> {
  public:
-  using Model = typename Unit::Model;
-
-  UnitHarness() : context_(std::make_unique<VerilatedContext>()),
-                  model_(std::make_unique<Model>(context_.get(), Unit::Name)) {
-    model_->clk_i = 0;
-    model_->en_i = 1;
-    model_->valid_i = 0;
-    model_->rst_ni = 0;
-    model_->eval();
-    model_->rst_ni = 1;
-    model_->eval();
-  }
-
-  Model& model() { return *model_; }
-
-  // One clock period: a rising edge, then the clock low again ready for new inputs.
-  void tick() {
-    model_->clk_i = 1;
-    model_->eval();
-    model_->clk_i = 0;
-    model_->eval();
-    ++edges_;
-  }
-
-  std::uint64_t edges() const { return edges_; }
+  UnitHarness() : ClockedModel<typename Unit::Model>(Unit::Name) {}
 
   // Feeds `ops` one per enabled cycle and returns the results in order; `enable()` gives each
   // cycle's en_i.
   template <class EnableSource>
   std::vector<std::uint32_t> stream(const std::vector<FpOperands>& ops, EnableSource&& enable) {
+    auto& m = this->model();
     std::vector<std::uint32_t> results;
     results.reserve(ops.size());
     std::size_t next = 0;
     while (results.size() < ops.size()) {
       const bool en = enable();
-      model_->en_i = en;
-      model_->valid_i = next < ops.size();
-      if (next < ops.size()) Unit::drive(*model_, ops[next]);
-      tick();
+      m.en_i = en;
+      m.valid_i = next < ops.size();
+      if (next < ops.size()) Unit::drive(m, ops[next]);
+      this->tick();
       if (!en) continue;
       if (next < ops.size()) ++next;
-      if (model_->valid_o) results.push_back(model_->res_o);
+      if (m.valid_o) results.push_back(m.res_o);
     }
-    model_->valid_i = 0;
-    model_->en_i = 1;
+    m.valid_i = 0;
+    m.en_i = 1;
     return results;
   }
-
- private:
-  std::unique_ptr<VerilatedContext> context_;
-  std::unique_ptr<Model> model_;
-  std::uint64_t edges_ = 0;
 };
 
 }  // namespace emo::tb

@@ -16,3 +16,7 @@ gtest_discover_tests(test_fp_units_rtl DISCOVERY_TIMEOUT 60)
 add_test(NAME exp_tables_up_to_date
   COMMAND sh -c "$<TARGET_FILE:gen_exp_tables> fp_exp_tables_pkg.sv fp_exp_tables.inc && cmp fp_exp_tables_pkg.sv ${PROJECT_SOURCE_DIR}/hdl/fp_exp_tables_pkg.sv && cmp fp_exp_tables.inc ${PROJECT_SOURCE_DIR}/golden/fp_exp_tables.inc"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
+add_executable(test_emo_rtl test_emo_rtl.cpp)
+target_link_libraries(test_emo_rtl PRIVATE emo_tb GTest::gtest_main)
+gtest_discover_tests(test_emo_rtl DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200)

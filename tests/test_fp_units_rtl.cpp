@@ -90,27 +90,10 @@ class FpUnitRtl : public ::testing::Test {};
 using Units = ::testing::Types<AddSubUnit, MulUnit, DivUnit, ExpUnit>;
 TYPED_TEST_SUITE(FpUnitRtl, Units);
 
-// Register stages between input and output, counted in enabled edges: the edge that samples
-// valid_i is the first, and valid_o rises right after the L-th, so a downstream register takes
-// the result at the L-th edge after the sampling one.
 template <class Unit, class EnableSource>
 int measured_latency(EnableSource&& enable) {
-  UnitHarness<Unit> h;
-  auto& m = h.model();
-  Unit::drive(m, {0x3F800000, 0x40000000, false});
-  int enabled_edges = 0;
-  bool sampled = false;
-  while (enabled_edges < 100) {
-    const bool en = enable();
-    m.en_i = en;
-    m.valid_i = !sampled;
-    h.tick();
-    if (!en) continue;
-    sampled = true;
-    ++enabled_edges;
-    if (m.valid_o) return enabled_edges;
-  }
-  return -1;
+  return measure_latency<typename Unit::Model>(
+      [](typename Unit::Model& m) { Unit::drive(m, {0x3F800000, 0x40000000, false}); }, enable);
 }
 
 TYPED_TEST(FpUnitRtl, LatencyEqualsPaperTable5) {

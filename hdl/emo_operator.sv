@@ -1,0 +1,88 @@
+// The emotion operator: contributions in, emotions out (SPEC §3). es_o leaves with valid_o (the
+// paper's new_es) and the emotion's tag emo_pkg::OperatorLatency (131) enabled cycles after the
+// contribution marked last_i.
+//
+// The interleaved accumulator keeps its 14 lane sums inside the adder's own pipeline: the adder
+// runs every enabled cycle, and what leaves it re-enters at once, AddSubLatency cycles after it
+// entered, to meet the next contribution of the same lane (lane = enabled cycle mod 14). A
+// contribution marked first_i is added to -0.0 instead of its lane's old sum; a cycle with no
+// contribution adds -0.0, which leaves every sum bit for bit unchanged.
+module emo_operator
+  import emo_pkg::*;
+#(
+  parameter int unsigned TagW = 16
+) (
+  input  logic            clk_i,
+  input  logic            rst_ni,
+  input  logic            en_i,
+  input  logic            valid_i,
+  input  logic            first_i,
+  input  logic            last_i,
+  input  logic [TagW-1:0] tag_i,
+  input  logic [31:0]     a_i,
+  input  logic [31:0]     x0_i,
+  input  logic [31:0]     dx_i,
+  input  logic [31:0]     y0_i,
+  input  logic [31:0]     dy_i,
+  input  logic [31:0]     w_i,
+  output logic            valid_o,
+  output logic [31:0]     es_o,
+  output logic [TagW-1:0] tag_o
+);
+  /* verilator no_inline_module */
+
+  typedef struct packed {
+    logic            first;
+    logic            last;
+    logic [TagW-1:0] tag;
+  } marks_t;
+
+  logic        c_valid;
+  logic [31:0] c;
+  marks_t      marks_at_j;
+
+  emo_contribution u_contribution (
+    .clk_i, .rst_ni, .en_i,
+    .valid_i, .a_i, .x0_i, .dx_i, .y0_i, .dy_i, .w_i,
+    .valid_o(c_valid),
+    .c_o    (c)
+  );
+
+  fp_pipe #(.Width($bits(marks_t)), .Depth(ContributionLatency)) u_marks_delay (
+    .clk_i, .rst_ni, .en_i,
+    .valid_i(1'b0),
+    .data_i (marks_t'{first: first_i, last: last_i, tag: tag_i}),
+    .valid_o(),
+    .data_o (marks_at_j)
+  );
+
+  logic [31:0] lane_sum;      // the sum leaving the adder: this cycle's lane
+  logic [31:0] acc_a, acc_b;
+
+  always_comb begin
+    acc_a = (c_valid && marks_at_j.first) ? FpNegZero : lane_sum;
+    acc_b = c_valid ? c : FpNegZero;
+  end
+
+  fp_addsub u_accumulator (
+    .clk_i, .rst_ni, .en_i,
+    .valid_i(1'b1),
+    .sub_i  (1'b0),
+    .a_i    (acc_a),
+    .b_i    (acc_b),
+    .valid_o(),
+    .res_o  (lane_sum)
+  );
+
+  // The tag rides beside the sum it names; valid marks the sum of a completed emotion.
+  fp_pipe #(.Width(TagW), .Depth(fp_pkg::AddSubLatency)) u_result_marks (
+    .clk_i, .rst_ni, .en_i,
+    .valid_i(c_valid && marks_at_j.last),
+    .data_i (marks_at_j.tag),
+    .valid_o,
+    .data_o (tag_o)
+  );
+
+  assign es_o = lane_sum;
+
+endmodule

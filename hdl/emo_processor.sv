@@ -1,0 +1,186 @@
+// The emotion processor (SPEC §4, paper Fig. 14): Replicas emotion operators side by side behind
+// FIFO-in and FIFO-out. One input beat carries up to Replicas contribution slots (slot r goes to
+// replica r); one output beat carries the results that left the replicas in the same cycle.
+//
+// Lane alignment: the host scheduler (SPEC §5) places consecutive contributions of an emotion 14
+// beats apart, and beat n belongs to lane n mod 14. The replicas' lane is their enabled-cycle
+// count mod 14 (phase_q). A beat is taken from FIFO-in only in a cycle whose phase equals its
+// lane (beat_lane_q); when FIFO-in runs dry the replicas go on with bubbles, so results drain,
+// and the next beat waits for its phase. Beat spacing is thereby kept whatever the link does.
+// While no emotion is open (first taken, last not yet) in any lane, lane numbering is free, so
+// the next beat is taken at once and its lane becomes the current phase: an idle processor
+// answers a new stream in exactly ProcessorLatency cycles.
+//
+// Backpressure: all replicas advance together (en of every unit) only when FIFO-out has room for
+// the beat that may leave them this cycle, so no result is lost, duplicated or altered.
+module emo_processor
+  import emo_pkg::*;
+#(
+  parameter int unsigned Replicas     = 8,
+  parameter int unsigned TagW         = 16,
+  parameter int unsigned InFifoDepth  = 4,
+  parameter int unsigned OutFifoDepth = 4
+) (
+  input  logic                           clk_i,
+  input  logic                           rst_ni,
+  input  logic                           en_i,
+  // FIFO-in: one beat of contribution slots.
+  input  logic                           in_valid_i,
+  output logic                           in_ready_o,
+  input  logic [Replicas-1:0]            in_slot_valid_i,
+  input  logic [Replicas-1:0]            in_first_i,
+  input  logic [Replicas-1:0]            in_last_i,
+  input  logic [Replicas-1:0][TagW-1:0]  in_tag_i,
+  input  logic [Replicas-1:0][31:0]      in_a_i,
+  input  logic [Replicas-1:0][31:0]      in_x0_i,
+  input  logic [Replicas-1:0][31:0]      in_dx_i,
+  input  logic [Replicas-1:0][31:0]      in_y0_i,
+  input  logic [Replicas-1:0][31:0]      in_dy_i,
+  input  logic [Replicas-1:0][31:0]      in_w_i,
+  // FIFO-out: one beat of emotion results.
+  output logic                           out_valid_o,
+  input  logic                           out_ready_i,
+  output logic [Replicas-1:0]            out_slot_valid_o,
+  output logic [Replicas-1:0][31:0]      out_es_o,
+  output logic [Replicas-1:0][TagW-1:0]  out_tag_o,
+  // Observation: the replicas held this cycle (FIFO-out full), the FIFO levels, the lane.
+  output logic                           stall_o,
+  output logic [$clog2(InFifoDepth+1)-1:0]  in_level_o,
+  output logic [$clog2(OutFifoDepth+1)-1:0] out_level_o,
+  output logic [$clog2(Lanes)-1:0]       phase_o
+);
+
+  localparam int unsigned LaneWidth = $clog2(Lanes);
+
+  typedef struct packed {
+    logic            valid;
+    logic            first;
+    logic            last;
+    logic [TagW-1:0] tag;
+    logic [31:0]     a, x0, dx, y0, dy, w;
+  } in_slot_t;
+
+  typedef struct packed {
+    logic            valid;
+    logic [TagW-1:0] tag;
+    logic [31:0]     es;
+  } out_slot_t;
+
+  typedef in_slot_t  [Replicas-1:0] in_beat_t;
+  typedef out_slot_t [Replicas-1:0] out_beat_t;
+
+  in_beat_t  in_beat, head_beat, replica_in;
+  out_beat_t replica_out;
+  logic      head_valid, take_beat, out_push, out_room, replicas_en;
+  logic [LaneWidth-1:0] phase_q, beat_lane_q;
+
+  // Emotions open across the replicas: at most one per (replica, lane).
+  localparam int unsigned OpenWidth = $clog2(Replicas * Lanes + 1);
+  logic [OpenWidth-1:0] open_q, open_d;
+  logic                 lanes_free;
+
+  always_comb begin
+    for (int unsigned r = 0; r < Replicas; r++) begin
+      in_beat[r] = '{valid: in_slot_valid_i[r], first: in_first_i[r], last: in_last_i[r],
+                     tag: in_tag_i[r], a: in_a_i[r], x0: in_x0_i[r], dx: in_dx_i[r],
+                     y0: in_y0_i[r], dy: in_dy_i[r], w: in_w_i[r]};
+    end
+  end
+
+  emo_fifo #(.Width($bits(in_beat_t)), .Depth(InFifoDepth)) u_fifo_in (
+    .clk_i, .rst_ni, .en_i,
+    .valid_i(in_valid_i),
+    .ready_o(in_ready_o),
+    .data_i (in_beat),
+    .valid_o(head_valid),
+    .ready_i(take_beat),
+    .data_o (head_beat),
+    .level_o(in_level_o)
+  );
+
+  function automatic logic [LaneWidth-1:0] next_lane(input logic [LaneWidth-1:0] lane);
+    return (lane == LaneWidth'(Lanes - 1)) ? '0 : lane + 1'b1;
+  endfunction
+
+  assign replicas_en = en_i && out_room;
+  assign stall_o     = en_i && !out_room;
+  assign lanes_free  = open_q == '0;
+  assign take_beat   = replicas_en && head_valid && (lanes_free || beat_lane_q == phase_q);
+  assign replica_in  = take_beat ? head_beat : '0;
+  assign phase_o     = phase_q;
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      phase_q     <= '0;
+      beat_lane_q <= '0;
+      open_q      <= '0;
+    end else begin
+      if (replicas_en) phase_q <= next_lane(phase_q);
+      if (take_beat) beat_lane_q <= next_lane(phase_q);
+      open_q <= open_d;
+    end
+  end
+
+  always_comb begin
+    open_d = open_q;
+    for (int unsigned r = 0; r < Replicas; r++) begin
+      if (replica_in[r].valid && replica_in[r].first && !replica_in[r].last) open_d = open_d + 1'b1;
+      if (replica_in[r].valid && replica_in[r].last && !replica_in[r].first) open_d = open_d - 1'b1;
+    end
+  end
+
+  for (genvar r = 0; r < Replicas; r++) begin : gen_replica
+    emo_operator #(.TagW(TagW)) u_operator (
+      .clk_i, .rst_ni,
+      .en_i   (replicas_en),
+      .valid_i(replica_in[r].valid),
+      .first_i(replica_in[r].first),
+      .last_i (replica_in[r].last),
+      .tag_i  (replica_in[r].tag),
+      .a_i    (replica_in[r].a),
+      .x0_i   (replica_in[r].x0),
+      .dx_i   (replica_in[r].dx),
+      .y0_i   (replica_in[r].y0),
+      .dy_i   (replica_in[r].dy),
+      .w_i    (replica_in[r].w),
+      .valid_o(replica_out[r].valid),
+      .es_o   (replica_out[r].es),
+      .tag_o  (replica_out[r].tag)
+    );
+  end
+
+  // The replicas' outputs change only at enabled edges, so each result is pushed exactly once:
+  // in the enabled cycle right after it appeared.
+  always_comb begin
+    out_push = 1'b0;
+    for (int unsigned r = 0; r < Replicas; r++) out_push |= replica_out[r].valid;
+    out_push = out_push && replicas_en;
+  end
+
+  out_beat_t out_beat;
+  logic      out_fifo_ready;
+
+  // Room is judged on the registered level, so the replicas' enable does not depend on
+  // out_ready_i combinationally.
+  assign out_room = out_level_o != ($clog2(OutFifoDepth+1))'(OutFifoDepth);
+
+  emo_fifo #(.Width($bits(out_beat_t)), .Depth(OutFifoDepth)) u_fifo_out (
+    .clk_i, .rst_ni, .en_i,
+    .valid_i(out_push),
+    .ready_o(out_fifo_ready),
+    .data_i (replica_out),
+    .valid_o(out_valid_o),
+    .ready_i(out_ready_i),
+    .data_o (out_beat),
+    .level_o(out_level_o)
+  );
+
+  always_comb begin
+    for (int unsigned r = 0; r < Replicas; r++) begin
+      out_slot_valid_o[r] = out_beat[r].valid;
+      out_es_o[r]         = out_beat[r].es;
+      out_tag_o[r]        = out_beat[r].tag;
+    end
+  end
+
+endmodule

@@ -1,0 +1,71 @@
+// th(u) = (e^(2u) - 1) / (e^(2u) + 1), steps C-F of SPEC §2, emo_pkg::TanhLatency (56) stages.
+module emo_tanh
+  import emo_pkg::*;
+(
+  input  logic        clk_i,
+  input  logic        rst_ni,
+  input  logic        en_i,
+  input  logic        valid_i,
+  input  logic [31:0] u_i,
+  output logic        valid_o,
+  output logic [31:0] t_o
+);
+
+  logic        v_valid, e_valid, nm_valid;
+  logic [31:0] v, v_clamped, e, n, m;
+
+  fp_mul u_double (
+    .clk_i, .rst_ni, .en_i,
+    .valid_i,
+    .a_i    (u_i),
+    .b_i    (FpTwo),
+    .valid_o(v_valid),
+    .res_o  (v)
+  );
+
+  // NaN (magnitude above infinity's) passes unchanged; +-inf and large values become +-32.
+  always_comb begin
+    v_clamped = v;
+    if (v[30:0] > TanhClampMagnitude && v[30:0] <= fp_pkg::PosInf[30:0]) begin
+      v_clamped = {v[31], TanhClampMagnitude};
+    end
+  end
+
+  fp_exp u_exp (
+    .clk_i, .rst_ni, .en_i,
+    .valid_i(v_valid),
+    .a_i    (v_clamped),
+    .valid_o(e_valid),
+    .res_o  (e)
+  );
+
+  fp_addsub u_minus_one (
+    .clk_i, .rst_ni, .en_i,
+    .valid_i(e_valid),
+    .sub_i  (1'b1),
+    .a_i    (e),
+    .b_i    (FpOne),
+    .valid_o(nm_valid),
+    .res_o  (n)
+  );
+
+  fp_addsub u_plus_one (
+    .clk_i, .rst_ni, .en_i,
+    .valid_i(e_valid),
+    .sub_i  (1'b0),
+    .a_i    (e),
+    .b_i    (FpOne),
+    .valid_o(),
+    .res_o  (m)
+  );
+
+  fp_div u_quotient (
+    .clk_i, .rst_ni, .en_i,
+    .valid_i(nm_valid),
+    .a_i    (n),
+    .b_i    (m),
+    .valid_o,
+    .res_o  (t_o)
+  );
+
+endmodule

@@ -1,0 +1,69 @@
+// Owns a Verilated model with clk_i / rst_ni / en_i, resets it, and advances it one clock
+// period at a time. Inputs change while the clock is low; tick() makes one rising edge.
+#pragma once
+
+#include <verilated.h>
+
+#include <cstdint>
+#include <memory>
+
+namespace emo::tb {
+
+template <class Model>
+class ClockedModel {
+ public:
+  explicit ClockedModel(const char* name)
+      : context_(std::make_unique<VerilatedContext>()),
+        model_(std::make_unique<Model>(context_.get(), name)) {
+    model_->clk_i = 0;
+    model_->en_i = 1;
+    model_->valid_i = 0;
+    model_->rst_ni = 0;
+    model_->eval();
+    model_->rst_ni = 1;
+    model_->eval();
+  }
+
+  Model& model() { return *model_; }
+  const Model& model() const { return *model_; }
+
+  void tick() {
+    model_->clk_i = 1;
+    model_->eval();
+    model_->clk_i = 0;
+    model_->eval();
+    ++edges_;
+  }
+
+  std::uint64_t edges() const { return edges_; }
+
+ private:
+  std::unique_ptr<VerilatedContext> context_;
+  std::unique_ptr<Model> model_;
+  std::uint64_t edges_ = 0;
+};
+
+// Register stages from input to output, counted in enabled edges: `present(model)` sets the
+// operand; the edge that samples valid_i counts as the first, and the latency is the count at
+// which valid_o is first seen high. Returns -1 when nothing comes out within `limit` edges.
+template <class Model, class Present, class EnableSource>
+int measure_latency(Present&& present, EnableSource&& enable, int limit = 400) {
+  ClockedModel<Model> h("latency");
+  auto& m = h.model();
+  present(m);
+  int enabled_edges = 0;
+  bool sampled = false;
+  while (enabled_edges < limit) {
+    const bool en = enable();
+    m.en_i = en;
+    m.valid_i = !sampled;
+    h.tick();
+    if (!en) continue;
+    sampled = true;
+    ++enabled_edges;
+    if (m.valid_o) return enabled_edges;
+  }
+  return -1;
+}
+
+}  // namespace emo::tb

@@ -1,0 +1,113 @@
+#include "processor_driver.hpp"
+
+#include <verilated.h>
+
+#include <stdexcept>
+#include <string>
+
+#include "port_fields.hpp"
+#include "processor_models.inc"  // generated: includes and EMO_FOR_EACH_PROCESSOR_MODEL(X)
+
+namespace emo::tb {
+
+namespace {
+
+constexpr unsigned TagWidth = 16;
+constexpr unsigned WordWidth = 32;
+
+template <class Model, int Replicas>
+class VerilatedProcessor final : public ProcessorDriver {
+ public:
+  VerilatedProcessor()
+      : context_(std::make_unique<VerilatedContext>()),
+        model_(std::make_unique<Model>(context_.get(), "emo_processor")) {
+    model_->clk_i = 0;
+    model_->en_i = 1;
+    model_->in_valid_i = 0;
+    model_->out_ready_i = 0;
+    model_->rst_ni = 0;
+    model_->eval();
+    model_->rst_ni = 1;
+    model_->eval();
+  }
+
+  int replicas() const override { return Replicas; }
+
+  void present(const Beat* beat) override {
+    Model& m = *model_;
+    m.in_valid_i = beat != nullptr;
+    if (beat == nullptr) return;
+    for (int r = 0; r < Replicas; ++r) {
+      const Slot& s = beat->slots[r];
+      const unsigned bit = static_cast<unsigned>(r);
+      const unsigned word = bit * WordWidth;
+      set_field(m.in_slot_valid_i, bit, 1, s.valid);
+      set_field(m.in_first_i, bit, 1, s.first);
+      set_field(m.in_last_i, bit, 1, s.last);
+      set_field(m.in_tag_i, bit * TagWidth, TagWidth, s.tag);
+      set_field(m.in_a_i, word, WordWidth, s.c.a);
+      set_field(m.in_x0_i, word, WordWidth, s.c.x0);
+      set_field(m.in_dx_i, word, WordWidth, s.c.dx);
+      set_field(m.in_y0_i, word, WordWidth, s.c.y0);
+      set_field(m.in_dy_i, word, WordWidth, s.c.dy);
+      set_field(m.in_w_i, word, WordWidth, s.c.w);
+    }
+  }
+
+  void set_out_ready(bool ready) override { model_->out_ready_i = ready; }
+  void set_enable(bool enable) override { model_->en_i = enable; }
+  void settle() override { model_->eval(); }
+  bool in_ready() const override { return model_->in_ready_o; }
+  bool out_valid() const override { return model_->out_valid_o; }
+
+  void read_results(ResultBeat& beat) const override {
+    const Model& m = *model_;
+    for (int r = 0; r < Replicas; ++r) {
+      const unsigned bit = static_cast<unsigned>(r);
+      ResultSlot& s = beat.slots[r];
+      s.valid = get_field(m.out_slot_valid_o, bit, 1);
+      s.tag = static_cast<std::uint16_t>(get_field(m.out_tag_o, bit * TagWidth, TagWidth));
+      s.es = get_field(m.out_es_o, bit * WordWidth, WordWidth);
+    }
+  }
+
+  ProcessorObservation observe() const override {
+    return {model_->stall_o != 0, model_->in_level_o, model_->out_level_o, model_->phase_o};
+  }
+
+  void tick() override {
+    model_->clk_i = 1;
+    model_->eval();
+    model_->clk_i = 0;
+    model_->eval();
+  }
+
+ private:
+  std::unique_ptr<VerilatedContext> context_;
+  std::unique_ptr<Model> model_;
+};
+
+}  // namespace
+
+const std::vector<int>& built_replica_counts() {
+  static const std::vector<int> counts = {
+#define EMO_REPLICA_COUNT(R) R,
+      EMO_FOR_EACH_PROCESSOR_MODEL(EMO_REPLICA_COUNT)
+#undef EMO_REPLICA_COUNT
+  };
+  return counts;
+}
+
+std::unique_ptr<ProcessorDriver> make_processor(int replicas) {
+#define EMO_MAKE_PROCESSOR(R) \
+  if (replicas == R) return std::make_unique<VerilatedProcessor<Vemo_processor_r##R, R>>();
+  EMO_FOR_EACH_PROCESSOR_MODEL(EMO_MAKE_PROCESSOR)
+#undef EMO_MAKE_PROCESSOR
+  std::string built;
+  for (int r : built_replica_counts()) built += (built.empty() ? "" : ", ") + std::to_string(r);
+  throw std::invalid_argument("no emo_processor model with " + std::to_string(replicas) +
+                              " replicas in this build (built: " + built +
+                              "; set EMO_PROCESSOR_REPLICAS)");
+}
+
+}  // namespace emo::tb

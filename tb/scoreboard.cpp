@@ -1,0 +1,53 @@
+#include "scoreboard.hpp"
+
+#include <cstdio>
+
+namespace emo::tb {
+
+namespace {
+constexpr std::size_t MaxProblems = 10;
+}
+
+EmotionScoreboard::EmotionScoreboard(std::vector<std::uint32_t> expected,
+                                     const std::vector<int>& replica,
+                                     const std::vector<std::uint16_t>& tag)
+    : expected_(std::move(expected)) {
+  for (std::size_t e = 0; e < expected_.size(); ++e) pending_[{replica[e], tag[e]}].push_back(e);
+  arrival_.reserve(expected_.size());
+}
+
+void EmotionScoreboard::note(std::string problem) {
+  if (problems_.size() < MaxProblems) problems_.push_back(std::move(problem));
+}
+
+bool EmotionScoreboard::check(int replica, std::uint16_t tag, std::uint32_t es) {
+  char line[160];
+  auto it = pending_.find({replica, tag});
+  if (it == pending_.end() || it->second.empty()) {
+    ++unexpected_;
+    std::snprintf(line, sizeof line, "unexpected result: replica %d tag %u es 0x%08X", replica,
+                  static_cast<unsigned>(tag), es);
+    note(line);
+    return false;
+  }
+  const std::size_t e = it->second.front();
+  it->second.pop_front();
+  arrival_.push_back(e);
+  if (es != expected_[e]) {
+    ++mismatched_;
+    std::snprintf(line, sizeof line, "emotion %zu (replica %d tag %u): es 0x%08X, golden 0x%08X",
+                  e, replica, static_cast<unsigned>(tag), es, expected_[e]);
+    note(line);
+    return false;
+  }
+  ++matched_;
+  return true;
+}
+
+std::size_t EmotionScoreboard::missing() const {
+  std::size_t n = 0;
+  for (const auto& [key, queue] : pending_) n += queue.size();
+  return n;
+}
+
+}  // namespace emo::tb

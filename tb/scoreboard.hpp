@@ -1,0 +1,44 @@
+// Checks emotion results against the golden model by (replica, tag), not by arrival order:
+// every emotion must come back exactly once, bit for bit.
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace emo::tb {
+
+class EmotionScoreboard {
+ public:
+  // `expected[e]` is emotion e's golden result; `replica[e]` and `tag[e]` where it was sent.
+  // Emotions sharing (replica, tag) are expected in the order they were listed.
+  EmotionScoreboard(std::vector<std::uint32_t> expected, const std::vector<int>& replica,
+                    const std::vector<std::uint16_t>& tag);
+
+  // One result from the hardware. Returns false (and records why) if it is unexpected or wrong.
+  bool check(int replica, std::uint16_t tag, std::uint32_t es);
+
+  std::size_t matched() const { return matched_; }
+  std::size_t mismatched() const { return mismatched_; }
+  std::size_t unexpected() const { return unexpected_; }
+  std::size_t missing() const;  // expected emotions not yet seen
+  bool all_matched() const { return mismatched_ == 0 && unexpected_ == 0 && missing() == 0; }
+  // The first few problems, one line each, for a report.
+  const std::vector<std::string>& problems() const { return problems_; }
+  // The emotion a result was attributed to, in arrival order (for mapping back to ids).
+  const std::vector<std::size_t>& arrival_order() const { return arrival_; }
+
+ private:
+  void note(std::string problem);
+
+  std::vector<std::uint32_t> expected_;
+  std::map<std::pair<int, std::uint16_t>, std::deque<std::size_t>> pending_;
+  std::vector<std::size_t> arrival_;
+  std::size_t matched_ = 0, mismatched_ = 0, unexpected_ = 0;
+  std::vector<std::string> problems_;
+};
+
+}  // namespace emo::tb

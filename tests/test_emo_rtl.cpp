@@ -1,0 +1,307 @@
+// The emotion RTL (SPEC §2-§4): latencies counted on the modules themselves, bit-exact
+// agreement with the golden emotion model, and the processor under backpressure.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "Vemo_contribution.h"
+#include "Vemo_operator.h"
+#include "Vemo_tanh.h"
+#include "Vemo_tanh_param.h"
+#include "clocked_model.hpp"
+#include "contribution_classes.hpp"
+#include "emotion_model.hpp"
+#include "emotion_stream.hpp"
+#include "processor_driver.hpp"
+#include "processor_run.hpp"
+#include "scoreboard.hpp"
+#include "stall_pattern.hpp"
+#include "test_seed.hpp"
+
+namespace emo::tb {
+namespace {
+
+// The paper's figures (§4.2.1), not the RTL's constants: these are what is being checked.
+constexpr int PaperTanhLatency = 56;
+constexpr int PaperTanhParamLatency = 106;
+constexpr int PaperContributionLatency = 117;
+constexpr int PaperOperatorLatency = 131;
+// emo_processor adds one register stage in FIFO-in and one in FIFO-out (README).
+constexpr int ProcessorFifoStages = 2;
+
+std::string hex(std::uint32_t v) {
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "0x%08X", v);
+  return buf;
+}
+
+const Contribution SampleContribution{0x3F000000u, 0x3E800000u, 0x40A00000u,
+                                      0x3DCCCCCDu, 0x3FC00000u, 0x3F400000u};
+
+template <class Model>
+void drive_contribution(Model& m, const Contribution& c) {
+  m.a_i = c.a;
+  m.x0_i = c.x0;
+  m.dx_i = c.dx;
+  m.y0_i = c.y0;
+  m.dy_i = c.dy;
+  if constexpr (!std::is_same_v<Model, Vemo_tanh_param>) m.w_i = c.w;
+}
+
+TEST(EmoRtlLatency, TanhIs56) {
+  auto present = [](Vemo_tanh& m) { m.u_i = 0x3F000000u; };
+  EXPECT_EQ(measure_latency<Vemo_tanh>(present, always_enabled), PaperTanhLatency);
+  RandomStalls stalls(test::test_seed("tanh latency stalls"), 4, 6);
+  EXPECT_EQ(measure_latency<Vemo_tanh>(present, stalls), PaperTanhLatency);
+}
+
+TEST(EmoRtlLatency, TanhParamIs106) {
+  auto present = [](Vemo_tanh_param& m) { drive_contribution(m, SampleContribution); };
+  EXPECT_EQ(measure_latency<Vemo_tanh_param>(present, always_enabled), PaperTanhParamLatency);
+  RandomStalls stalls(test::test_seed("tanh_param latency stalls"), 4, 6);
+  EXPECT_EQ(measure_latency<Vemo_tanh_param>(present, stalls), PaperTanhParamLatency);
+}
+
+TEST(EmoRtlLatency, ContributionIs117) {
+  auto present = [](Vemo_contribution& m) { drive_contribution(m, SampleContribution); };
+  EXPECT_EQ(measure_latency<Vemo_contribution>(present, always_enabled), PaperContributionLatency);
+  RandomStalls stalls(test::test_seed("contribution latency stalls"), 4, 6);
+  EXPECT_EQ(measure_latency<Vemo_contribution>(present, stalls), PaperContributionLatency);
+}
+
+TEST(EmoRtlLatency, OperatorIs131AfterLast) {
+  auto present = [](Vemo_operator& m) {
+    drive_contribution(m, SampleContribution);
+    m.first_i = 1;
+    m.last_i = 1;
+    m.tag_i = 0x1234;
+  };
+  EXPECT_EQ(measure_latency<Vemo_operator>(present, always_enabled), PaperOperatorLatency);
+  RandomStalls stalls(test::test_seed("operator latency stalls"), 4, 6);
+  EXPECT_EQ(measure_latency<Vemo_operator>(present, stalls), PaperOperatorLatency);
+}
+
+// An emotion of three contributions 14 cycles apart: the result leaves 131 cycles after the last.
+TEST(EmoRtlLatency, OperatorResultFollowsTheLastContribution) {
+  ClockedModel<Vemo_operator> h("operator");
+  auto& m = h.model();
+  int first_result_edge = -1;
+  for (int edge = 1; edge <= 250 && first_result_edge < 0; ++edge) {
+    const int k = (edge - 1) / Lanes;
+    const bool sends = (edge - 1) % Lanes == 0 && k < 3;
+    m.valid_i = sends;
+    m.first_i = sends && k == 0;
+    m.last_i = sends && k == 2;
+    m.tag_i = 7;
+    drive_contribution(m, SampleContribution);
+    h.tick();
+    if (m.valid_o) {
+      first_result_edge = edge;
+      EXPECT_EQ(m.tag_o, 7);
+      const std::vector<Contribution> three(3, SampleContribution);
+      EXPECT_EQ(hex(m.es_o), hex(emotion_value(three)));
+    }
+  }
+  EXPECT_EQ(first_result_edge, 2 * Lanes + PaperOperatorLatency);
+}
+
+TEST(EmoRtlLatency, ProcessorEndToEndForEveryReplicaCount) {
+  for (int replicas : built_replica_counts()) {
+    auto dut = make_processor(replicas);
+    Beat beat;
+    for (int r = 0; r < replicas; ++r) {
+      beat.slots[r] = {true, true, true, static_cast<std::uint16_t>(r), SampleContribution};
+    }
+    ProcessorRunStats stats;
+    const auto results = run_beats(*dut, {beat}, replicas, [](std::uint64_t) { return true; },
+                                   [](std::uint64_t) { return true; }, stats, 1000);
+    ASSERT_EQ(results.size(), static_cast<std::size_t>(replicas)) << replicas << " replicas";
+    for (const auto& r : results) {
+      // Accepted at edge 1; handed over at the L-th edge after it.
+      EXPECT_EQ(r.cycle - 1, static_cast<std::uint64_t>(PaperOperatorLatency + ProcessorFifoStages))
+          << replicas << " replicas, replica " << r.replica;
+      EXPECT_EQ(r.tag, r.replica);
+      EXPECT_EQ(hex(r.es), hex(contribution_value(SampleContribution)));
+    }
+  }
+}
+
+TEST(EmoRtlBitExact, ContributionOnAMillionInputs) {
+  constexpr int Count = 1'000'000;
+  std::mt19937_64 rng(test::test_seed("contribution inputs"));
+  std::vector<Contribution> inputs(Count);
+  for (auto& c : inputs) c = random_contribution(rng);
+  ClockedModel<Vemo_contribution> h("contribution");
+  auto& m = h.model();
+  std::size_t next = 0, got = 0;
+  int mismatches = 0;
+  while (got < inputs.size()) {
+    m.valid_i = next < inputs.size();
+    if (next < inputs.size()) drive_contribution(m, inputs[next++]);
+    h.tick();
+    if (!m.valid_o) continue;
+    const Contribution& c = inputs[got++];
+    const std::uint32_t expected = contribution_value(c);
+    if (m.c_o != expected && ++mismatches <= 10) {
+      ADD_FAILURE() << "contribution a=" << hex(c.a) << " x0=" << hex(c.x0) << " dx=" << hex(c.dx)
+                    << " y0=" << hex(c.y0) << " dy=" << hex(c.dy) << " w=" << hex(c.w)
+                    << ": RTL " << hex(m.c_o) << ", golden " << hex(expected);
+    }
+  }
+  EXPECT_EQ(mismatches, 0) << "of " << Count;
+}
+
+struct EmotionSet {
+  EmotionList emotions;
+  std::vector<std::uint32_t> golden;
+};
+
+// `single_share`: fraction of emotions with exactly one contribution; the rest have 1 to 6.
+EmotionSet random_emotions(std::size_t count, double single_share, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::bernoulli_distribution single(single_share);
+  std::uniform_int_distribution<int> size(1, static_cast<int>(MaxContributionsPerEmotion));
+  EmotionSet set;
+  set.emotions.resize(count);
+  set.golden.resize(count);
+  for (std::size_t e = 0; e < count; ++e) {
+    const int n = single(rng) ? 1 : size(rng);
+    for (int i = 0; i < n; ++i) set.emotions[e].push_back(random_contribution(rng));
+    set.golden[e] = emotion_value(set.emotions[e]);
+  }
+  return set;
+}
+
+EmotionScoreboard scoreboard_for(const EmotionSet& set, const EmotionStream& stream) {
+  std::vector<int> replica;
+  std::vector<std::uint16_t> tag;
+  for (const auto& p : stream.placement) {
+    replica.push_back(p.replica);
+    tag.push_back(p.tag);
+  }
+  return EmotionScoreboard(set.golden, replica, tag);
+}
+
+void expect_all_matched(const EmotionScoreboard& board, const std::string& what) {
+  EXPECT_TRUE(board.all_matched()) << what << ": " << board.matched() << " matched, "
+                                   << board.mismatched() << " mismatched, " << board.unexpected()
+                                   << " unexpected, " << board.missing() << " missing";
+  for (const auto& p : board.problems()) ADD_FAILURE() << what << ": " << p;
+}
+
+// Drives emo_operator directly: beat n at enabled cycle n, en_i from `enable`.
+template <class EnableSource>
+void run_operator(const EmotionSet& set, const StreamShape& shape, std::uint64_t seed,
+                  EnableSource&& enable, const std::string& what) {
+  const EmotionStream stream = build_emotion_stream(set.emotions, 1, shape, seed);
+  EmotionScoreboard board = scoreboard_for(set, stream);
+  ClockedModel<Vemo_operator> h("operator");
+  auto& m = h.model();
+  std::size_t next = 0;
+  const std::uint64_t limit = (stream.beats.size() + 1000) * 40;
+  while (board.matched() + board.mismatched() + board.unexpected() < set.emotions.size() &&
+         h.edges() < limit) {
+    const bool en = enable();
+    m.en_i = en;
+    const Slot* s = next < stream.beats.size() ? &stream.beats[next].slots[0] : nullptr;
+    m.valid_i = s != nullptr && s->valid;
+    m.first_i = s != nullptr && s->first;
+    m.last_i = s != nullptr && s->last;
+    m.tag_i = s != nullptr ? s->tag : 0;
+    if (s != nullptr) drive_contribution(m, s->c);
+    h.tick();
+    if (!en) continue;
+    ++next;
+    if (m.valid_o) board.check(0, m.tag_o, m.es_o);
+  }
+  expect_all_matched(board, what);
+}
+
+TEST(EmoRtlBitExact, OperatorAllLanesBusy) {
+  const auto set = random_emotions(100'000, 0.0, test::test_seed("operator dense emotions"));
+  run_operator(set, {}, 1, always_enabled, "dense");
+}
+
+TEST(EmoRtlBitExact, OperatorBubblesRunsAndSingles) {
+  const auto set = random_emotions(100'000, 0.4, test::test_seed("operator shaped emotions"));
+  RandomStalls stalls(test::test_seed("operator stalls"), 60, 9);
+  run_operator(set, {0.15, 0.3}, 2, stalls, "bubbles, same-lane runs, singles, stalls");
+}
+
+TEST(EmoRtlBitExact, OperatorLongRunsOnOneLane) {
+  const auto set = random_emotions(20'000, 0.2, test::test_seed("operator one-lane emotions"));
+  run_operator(set, {0.05, 0.95}, 3, always_enabled, "long runs on one lane");
+}
+
+std::vector<ProcessorResult> run_processor(int replicas, const EmotionSet& set,
+                                           const EmotionStream& stream, double offer_probability,
+                                           double ready_probability, std::uint64_t seed,
+                                           ProcessorRunStats& stats) {
+  auto dut = make_processor(replicas);
+  std::mt19937_64 rng(seed);
+  // Bursts: the source offers for a random run of cycles, then pauses.
+  std::bernoulli_distribution burst_on(offer_probability), ready(ready_probability);
+  bool offering = true;
+  int burst_left = 0;
+  auto offer = [&](std::uint64_t) {
+    if (offer_probability >= 1.0) return true;
+    if (burst_left-- <= 0) {
+      offering = burst_on(rng);
+      burst_left = std::uniform_int_distribution<int>(1, 40)(rng);
+    }
+    return offering;
+  };
+  auto out_ready = [&](std::uint64_t) { return ready_probability >= 1.0 || ready(rng); };
+  const std::uint64_t limit = (stream.beats.size() + 1000) * 20;
+  return run_beats(*dut, stream.beats, set.emotions.size(), offer, out_ready, stats, limit);
+}
+
+class EmoProcessorRtl : public ::testing::TestWithParam<int> {};
+
+TEST_P(EmoProcessorRtl, HundredThousandEmotionsBitExact) {
+  const int replicas = GetParam();
+  const auto set = random_emotions(100'000, 0.15,
+                                   test::test_seed("processor emotions R=" + std::to_string(replicas)));
+  const auto stream = build_emotion_stream(set.emotions, replicas, {0.05, 0.1}, 4);
+  ProcessorRunStats stats;
+  const auto results = run_processor(replicas, set, stream, 1.0, 1.0, 5, stats);
+  EXPECT_FALSE(stats.timed_out);
+  EXPECT_EQ(stats.beats_taken, stream.beats.size());
+  EXPECT_EQ(stats.stall_cycles, 0u);
+  EmotionScoreboard board = scoreboard_for(set, stream);
+  for (const auto& r : results) board.check(r.replica, r.tag, r.es);
+  expect_all_matched(board, std::to_string(replicas) + " replicas");
+}
+
+TEST_P(EmoProcessorRtl, BackpressureChangesNothing) {
+  const int replicas = GetParam();
+  const auto set = random_emotions(20'000, 0.15,
+                                   test::test_seed("backpressure emotions R=" + std::to_string(replicas)));
+  const auto stream = build_emotion_stream(set.emotions, replicas, {0.05, 0.1}, 6);
+  ProcessorRunStats smooth_stats, rough_stats;
+  const auto smooth = run_processor(replicas, set, stream, 1.0, 1.0, 7, smooth_stats);
+  // FIFO-out refuses 35 % of cycles; FIFO-in is fed in random bursts.
+  const auto rough = run_processor(replicas, set, stream, 0.7, 0.65,
+                                   test::test_seed("backpressure pattern"), rough_stats);
+  EXPECT_FALSE(rough_stats.timed_out);
+  EXPECT_GT(rough_stats.stall_cycles, 0u) << "FIFO-out did fill and stall the replicas";
+  EXPECT_EQ(rough_stats.beats_taken, stream.beats.size()) << "every beat was taken once";
+  ASSERT_EQ(rough.size(), smooth.size());
+  for (std::size_t i = 0; i < smooth.size(); ++i) {
+    ASSERT_EQ(rough[i].replica, smooth[i].replica) << "result " << i;
+    ASSERT_EQ(rough[i].tag, smooth[i].tag) << "result " << i;
+    ASSERT_EQ(hex(rough[i].es), hex(smooth[i].es)) << "result " << i;
+  }
+  EmotionScoreboard board = scoreboard_for(set, stream);
+  for (const auto& r : rough) board.check(r.replica, r.tag, r.es);
+  expect_all_matched(board, std::to_string(replicas) + " replicas under backpressure");
+}
+
+INSTANTIATE_TEST_SUITE_P(Replicas, EmoProcessorRtl, ::testing::ValuesIn(built_replica_counts()),
+                         [](const auto& info) { return "R" + std::to_string(info.param); });
+
+}  // namespace
+}  // namespace emo::tb
