@@ -1,0 +1,185 @@
+#include "stream_scheduler.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+namespace emo {
+
+namespace {
+
+// Greedy fill: each queue in turn takes as many whole emotions as fit in `capacity`. Returns
+// false if the emotions do not all fit; otherwise writes the queues' first emotions.
+bool fill_queues(const std::vector<std::uint32_t>& offsets, std::uint64_t capacity, int queues,
+                 std::vector<std::uint32_t>& first_emotion) {
+  const std::size_t emotions = offsets.size() - 1;
+  std::size_t start = 0;
+  for (int q = 0; q < queues; ++q) {
+    first_emotion[q] = static_cast<std::uint32_t>(start);
+    if (start == emotions) continue;
+    // The last boundary whose offset is within capacity of this queue's start.
+    const std::uint64_t limit = offsets[start] + capacity;
+    const auto after = std::upper_bound(offsets.begin() + static_cast<std::ptrdiff_t>(start),
+                                        offsets.end(), limit,
+                                        [](std::uint64_t v, std::uint32_t o) { return v < o; });
+    start = static_cast<std::size_t>(after - offsets.begin()) - 1;
+  }
+  first_emotion[queues] = static_cast<std::uint32_t>(emotions);
+  return start == emotions;
+}
+
+}  // namespace
+
+Schedule make_schedule(const AttentionCycle& cycle, int replicas) {
+  if (replicas < 1 || replicas > MaxReplicas)
+    throw std::invalid_argument("replicas must be 1 to " + std::to_string(MaxReplicas) + ", not " +
+                                std::to_string(replicas));
+  const std::size_t emotions = cycle.emotion_count();
+  if (cycle.contribution_count() >= 0xFFFFFFFFu)
+    throw std::invalid_argument("too many contributions in one cycle");
+  // The offsets of every emotion boundary, searched in place.
+  const std::vector<std::uint32_t>& offsets = cycle.contribution_begins();
+  for (std::size_t e = 0; e < emotions; ++e) {
+    const std::uint32_t n = offsets[e + 1] - offsets[e];
+    if (n == 0 || n > MaxContributionsPerEmotion)
+      throw std::invalid_argument("emotion " + std::to_string(e) + " has " + std::to_string(n) +
+                                  " contributions (1 to 6 allowed)");
+  }
+
+  Schedule s;
+  s.replicas_ = replicas;
+  const int queues = replicas * Lanes;
+  s.queue_emotion_begin_.assign(queues + 1, 0);
+  const std::uint64_t total = cycle.contribution_count();
+  // No queue can hold less than its share or less than the largest emotion; the greedy fill
+  // succeeds at most MaxContributionsPerEmotion above the share, so this loop is short.
+  std::uint64_t capacity = std::max<std::uint64_t>((total + queues - 1) / queues, 1);
+  while (!fill_queues(offsets, capacity, queues, s.queue_emotion_begin_)) ++capacity;
+
+  s.queue_contribution_begin_.resize(queues + 1);
+  for (int q = 0; q <= queues; ++q) s.queue_contribution_begin_[q] = offsets[s.queue_emotion_begin_[q]];
+  s.beat_count_ = 0;
+  s.largest_queue_ = 0;
+  for (int q = 0; q < queues; ++q) {
+    const std::uint64_t load = s.queue_contributions(q);
+    s.largest_queue_ = std::max(s.largest_queue_, load);
+    if (load > 0)
+      s.beat_count_ = std::max<std::uint64_t>(s.beat_count_, static_cast<std::uint64_t>(q % Lanes) + Lanes * (load - 1) + 1);
+  }
+  return s;
+}
+
+int Schedule::queue_of_emotion(std::size_t emotion) const {
+  // The last queue whose first emotion is <= emotion and that is not empty.
+  const auto after = std::upper_bound(queue_emotion_begin_.begin(), queue_emotion_begin_.end() - 1,
+                                      static_cast<std::uint32_t>(emotion));
+  return static_cast<int>(after - queue_emotion_begin_.begin()) - 1;
+}
+
+std::uint64_t Schedule::first_beat_of(const AttentionCycle& cycle, std::size_t emotion) const {
+  const int q = queue_of_emotion(emotion);
+  const std::uint64_t before = cycle.first_contribution(emotion) - queue_contribution_begin_[q];
+  return static_cast<std::uint64_t>(q % Lanes) + Lanes * before;
+}
+
+BeatEmitter::BeatEmitter(const AttentionCycle& cycle, const Schedule& schedule)
+    : cycle_(cycle), replicas_(schedule.replicas()), beat_count_(schedule.beat_count()) {
+  cursors_.resize(schedule.queue_count());
+  for (int q = 0; q < schedule.queue_count(); ++q) {
+    Cursor& c = cursors_[q];
+    c.emotion = schedule.queue_first_emotion(q);
+    const bool empty = c.emotion == schedule.queue_first_emotion(q + 1);
+    c.next = static_cast<std::uint32_t>(empty ? 0 : cycle.first_contribution(c.emotion));
+    c.end = static_cast<std::uint32_t>(c.next + schedule.queue_contributions(q));
+    c.emotion_begin = c.next;
+    c.emotion_end = empty ? 0 : static_cast<std::uint32_t>(c.next + cycle.contribution_count(c.emotion));
+  }
+}
+
+std::size_t BeatEmitter::emit(Beat* out, std::size_t capacity) {
+  const Contribution* contributions = cycle_.contributions().data();
+  const std::uint32_t* begins = cycle_.contribution_begins().data();
+  const std::uint32_t last_begin = static_cast<std::uint32_t>(cycle_.emotion_count());
+  std::size_t written = 0;
+  int lane = static_cast<int>(next_beat_ % Lanes);
+  while (written < capacity && next_beat_ < beat_count_) {
+    Slot* slot = out[written].slots.data();
+    Cursor* cursor = cursors_.data() + lane;
+    for (int r = 0; r < replicas_; ++r, ++slot, cursor += Lanes) {
+      Cursor& c = *cursor;
+      const std::uint32_t next = c.next;
+      if (next == c.end) {  // a drained queue: rare, and predictable once it happens
+        *slot = Slot{};
+        continue;
+      }
+      // An emotion ends every few contributions in no pattern a branch predictor could learn,
+      // so the step to the next emotion is done with masks instead of a branch.
+      const bool last = next + 1 == c.emotion_end;
+      Slot s;
+      s.valid = true;
+      s.first = next == c.emotion_begin;
+      s.last = last;
+      s.tag = static_cast<std::uint16_t>(c.emotion);
+      s.c = contributions[next];
+      *slot = s;
+      const std::uint32_t mask = 0u - static_cast<std::uint32_t>(last);
+      const std::uint32_t emotion = c.emotion + static_cast<std::uint32_t>(last);
+      const std::uint32_t following = std::min(emotion + 1, last_begin);
+      c.next = next + 1;
+      c.emotion = emotion;
+      c.emotion_begin = (c.emotion_begin & ~mask) | ((next + 1) & mask);
+      c.emotion_end = (c.emotion_end & ~mask) | (begins[following] & mask);
+    }
+    ++written;
+    ++next_beat_;
+    if (++lane == Lanes) lane = 0;
+  }
+  return written;
+}
+
+std::vector<Beat> emit_all_beats(const AttentionCycle& cycle, const Schedule& schedule) {
+  std::vector<Beat> beats(schedule.beat_count());
+  BeatEmitter emitter(cycle, schedule);
+  emitter.emit(beats.data(), beats.size());
+  return beats;
+}
+
+ResultMapper::ResultMapper(const AttentionCycle& cycle, const Schedule& schedule) {
+  constexpr std::size_t Tags = 65536;
+  const std::size_t keys = static_cast<std::size_t>(schedule.replicas()) * Tags;
+  const std::size_t emotions = cycle.emotion_count();
+  // Replica of every emotion, from the queues' contiguous runs.
+  std::vector<std::uint8_t> replica(emotions);
+  for (int q = 0; q < schedule.queue_count(); ++q)
+    for (std::uint32_t e = schedule.queue_first_emotion(q); e < schedule.queue_first_emotion(q + 1); ++e)
+      replica[e] = static_cast<std::uint8_t>(q / Lanes);
+  auto key_of = [&](std::size_t e) { return replica[e] * Tags + (e & 0xFFFFu); };
+  begin_.assign(keys + 1, 0);
+  for (std::size_t e = 0; e < emotions; ++e) ++begin_[key_of(e) + 1];
+  for (std::size_t k = 0; k < keys; ++k) begin_[k + 1] += begin_[k];
+  emotions_.resize(emotions);
+  next_.assign(begin_.begin(), begin_.end() - 1);
+  for (std::size_t e = 0; e < emotions; ++e)
+    emotions_[next_[key_of(e)]++] = static_cast<std::uint32_t>(e);
+  // Within one (replica, tag), results leave in the order the emotions' last contributions
+  // entered the replica: sort each (short) range by that beat.
+  for (std::size_t k = 0; k < keys; ++k)
+    if (begin_[k + 1] - begin_[k] > 1)
+      std::sort(emotions_.begin() + begin_[k], emotions_.begin() + begin_[k + 1],
+                [&](std::uint32_t a, std::uint32_t b) {
+                  return schedule.last_beat_of(cycle, a) < schedule.last_beat_of(cycle, b);
+                });
+  next_.assign(begin_.begin(), begin_.end() - 1);
+  outstanding_ = emotions;
+}
+
+std::uint32_t ResultMapper::resolve(int replica, std::uint16_t tag) {
+  const std::size_t key = static_cast<std::size_t>(replica) * 65536 + tag;
+  if (replica < 0 || key + 1 >= begin_.size() || next_[key] == begin_[key + 1])
+    throw std::out_of_range("no outstanding emotion with tag " + std::to_string(tag) +
+                            " in replica " + std::to_string(replica));
+  --outstanding_;
+  return emotions_[next_[key]++];
+}
+
+}  // namespace emo
