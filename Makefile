@@ -47,7 +47,7 @@ run: build
 	@echo "run: nothing to run yet: the co-simulation (cosim/) has not landed; make test exercises the units."
 
 bench: build
-	$(BUILD_DIR)/bench/bench_fp_units
+	@for b in $(BUILD_DIR)/bench/bench_*; do echo "== $$b"; $$b || exit 1; done
 
 clean:
 	rm -rf $(BUILD_DIR)

@@ -1,2 +1,5 @@
 add_executable(bench_fp_units bench_fp_units.cpp)
 target_link_libraries(bench_fp_units PRIVATE emo_tb emo_reference benchmark::benchmark)
+
+add_executable(bench_emotion bench_emotion.cpp)
+target_link_libraries(bench_emotion PRIVATE emo_tb benchmark::benchmark)

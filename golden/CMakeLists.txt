@@ -1,6 +1,9 @@
 # Bit-exact models of the RTL (emo_golden) and the correctly rounded MPFR reference beside them.
-add_library(emo_golden STATIC fp_exp.cpp emotion_model.cpp)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+add_library(emo_golden STATIC fp_exp.cpp emotion_model.cpp emotion_batch.cpp emotion_reference.cpp)
 target_include_directories(emo_golden PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(emo_golden PUBLIC Eigen3::Eigen)
 target_compile_options(emo_golden PRIVATE -Wall -Wextra)
 
 add_library(emo_reference STATIC fp_reference.cpp exp_exhaustive.cpp)
@@ -11,3 +14,7 @@ target_compile_options(emo_reference PRIVATE -Wall -Wextra)
 add_executable(gen_exp_tables tools/gen_exp_tables.cpp)
 target_include_directories(gen_exp_tables PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gen_exp_tables PRIVATE ${MPFR_LIBRARY} ${GMP_LIBRARY})
+
+add_executable(emo_accuracy tools/emo_accuracy.cpp)
+target_link_libraries(emo_accuracy PRIVATE emo_golden)
+set_target_properties(emo_accuracy PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -20,3 +20,7 @@ add_test(NAME exp_tables_up_to_date
 add_executable(test_emo_rtl test_emo_rtl.cpp)
 target_link_libraries(test_emo_rtl PRIVATE emo_tb GTest::gtest_main)
 gtest_discover_tests(test_emo_rtl DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200)
+
+add_executable(test_emotion_golden test_emotion_golden.cpp)
+target_link_libraries(test_emotion_golden PRIVATE emo_tb GTest::gtest_main)
+gtest_discover_tests(test_emotion_golden DISCOVERY_TIMEOUT 60)

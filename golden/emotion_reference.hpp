@@ -1,0 +1,15 @@
+// The emotion equations (SPEC §2, paper eqs. 2-4) in double precision, on the exact values of
+// the binary32 inputs: the mathematics the hardware's binary32 evaluation is measured against.
+#pragma once
+
+#include <cstddef>
+
+#include "emotion_model.hpp"
+
+namespace emo {
+
+double reference_tanh_param(const Contribution& c);
+double reference_contribution(const Contribution& c);
+double reference_emotion(const Contribution* contributions, std::size_t count);
+
+}  // namespace emo
