@@ -286,7 +286,7 @@ void AgentSimulator::decide() {
     bool asked = false;
     for (int j = 0; j < n; ++j) {
       const Decision& d = registered_decision(p, j);
-      if (float_of(p.decision_es[j]) < fire_threshold(d)) continue;
+      if (!(float_of(p.decision_es[j]) > fire_threshold(d))) continue;
       if (d.response == Response::Monitor) {
         // The robot reacts: the situation that worried it eases, a leaf loses some progress.
         ++stats_.decisions_fired;

@@ -24,3 +24,23 @@ gtest_discover_tests(test_emo_rtl DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200)
 add_executable(test_emotion_golden test_emotion_golden.cpp)
 target_link_libraries(test_emotion_golden PRIVATE emo_tb GTest::gtest_main)
 gtest_discover_tests(test_emotion_golden DISCOVERY_TIMEOUT 60)
+
+# Traces, the stream scheduler and the agent simulator (issue 4). The replay tests read the
+# committed traces/ and trace/fuzz/corpus/ and run build/emotrace.
+add_executable(test_trace_formats test_trace_formats.cpp)
+target_link_libraries(test_trace_formats PRIVATE emo_trace GTest::gtest_main)
+gtest_discover_tests(test_trace_formats DISCOVERY_TIMEOUT 60)
+add_executable(test_trace_replay test_trace_replay.cpp ${PROJECT_SOURCE_DIR}/trace/fuzz/fuzz_trace_readers.cpp)
+target_link_libraries(test_trace_replay PRIVATE emo_agent emo_scheduler GTest::gtest_main)
+target_compile_definitions(test_trace_replay PRIVATE EMOCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           EMOTRACE_PATH="$<TARGET_FILE:emotrace>")
+add_dependencies(test_trace_replay emotrace)
+gtest_discover_tests(test_trace_replay DISCOVERY_TIMEOUT 60)
+add_executable(test_scheduler_stream test_scheduler_stream.cpp)
+target_link_libraries(test_scheduler_stream PRIVATE emo_agent emo_scheduler GTest::gtest_main)
+target_compile_definitions(test_scheduler_stream PRIVATE EMOCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_scheduler_stream DISCOVERY_TIMEOUT 60)
+add_executable(test_agent_simulator test_agent_simulator.cpp)
+target_link_libraries(test_agent_simulator PRIVATE emo_agent GTest::gtest_main)
+target_compile_definitions(test_agent_simulator PRIVATE EMOCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_agent_simulator DISCOVERY_TIMEOUT 60)

@@ -107,6 +107,28 @@ class MemoryBoundsCursor {
   const unsigned char* end_;
 };
 
+// Walks the records of a chunk body by their own counts; returns why they disagree with the
+// chunk header's counts, or "" when they agree (or cannot be told apart from corruption).
+std::string count_disagreement(const unsigned char* body, std::size_t size, std::uint32_t emotions,
+                               std::uint32_t contributions) {
+  std::size_t at = 0;
+  std::uint64_t held = 0;
+  for (std::uint32_t e = 0; e < emotions; ++e) {
+    if (at + RecordHeaderBytes > size) break;
+    const unsigned count = body[at + 8];
+    if (count == 0 || count > MaxContributionsPerEmotion) return "";
+    at += RecordHeaderBytes + count * ContributionBytes;
+    held += count;
+    if (at > size)
+      return "counts disagree: the chunk header says " + std::to_string(contributions) +
+             " contributions, its records hold more";
+  }
+  if (held != contributions && at <= size)
+    return "counts disagree: the chunk header says " + std::to_string(contributions) +
+           " contributions, its records hold " + std::to_string(held);
+  return "";
+}
+
 }  // namespace
 
 std::uint32_t trace_crc32(const void* data, std::size_t size, std::uint32_t crc) {
@@ -380,9 +402,15 @@ bool BinaryTraceReader::next_chunk(AttentionCycle& chunk) {
   read_exact(chunk_bytes_.data() + ChunkHeaderBytes, body + 4, record, "the chunk");
   const std::uint32_t stored_crc = le::get_u32(chunk_bytes_.data() + ChunkHeaderBytes + body);
   const std::uint32_t crc = trace_crc32(chunk_bytes_.data(), ChunkHeaderBytes + body);
-  if (crc != stored_crc)
+  if (crc != stored_crc) {
+    // A chunk whose header counts disagree with its records puts its checksum somewhere else;
+    // say so rather than just "checksum mismatch" when the records show it.
+    const std::string disagreement = count_disagreement(
+        chunk_bytes_.data() + ChunkHeaderBytes, body, emotions, contributions);
+    if (!disagreement.empty()) fail(record, disagreement);
     fail(record, "checksum mismatch at byte " + std::to_string(chunk_offset) + " (stored " +
                      format_hex32(stored_crc) + ", computed " + format_hex32(crc) + ")");
+  }
 
   chunk.reserve(emotions, contributions);
   MemoryBoundsCursor in(chunk_bytes_.data() + ChunkHeaderBytes, body);

@@ -1,0 +1,166 @@
+// The host stream scheduler: the stream's timing and completeness, results mapping back, the
+// chunked emitter, and slot utilization on full-size and smaller cycles.
+#include <gtest/gtest.h>
+
+#include "agent_simulator.hpp"
+#include "scheduler_checks.hpp"
+#include "stream_scheduler.hpp"
+#include "test_seed.hpp"
+
+namespace emo {
+namespace {
+
+AttentionCycle random_cycle(std::size_t emotions, std::uint64_t seed) {
+  SeededRandom random(seed);
+  AttentionCycle cycle;
+  std::vector<Contribution> cs;
+  for (std::size_t e = 0; e < emotions; ++e) {
+    cs.assign(1 + random.below(6), Contribution{});
+    for (Contribution& c : cs) {
+      c.a = static_cast<std::uint32_t>(random.next()) & 0xBF7FFFFFu;  // finite, |x| < 2
+      c.x0 = 0x3f000000u;
+      c.dx = 0x40400000u;
+      c.y0 = 0xbf800000u;
+      c.dy = 0x3f000000u;
+      c.w = 0x3e99999au;
+    }
+    cycle.add_emotion(e * 2 + 1, cs);
+  }
+  return cycle;
+}
+
+TEST(SchedulerStream, RandomCycleTimingCompletenessAndFlagsForEveryReplicaCount) {
+  const AttentionCycle cycle = random_cycle(3000, test::test_seed("scheduler random cycle"));
+  for (int r = 1; r <= 8; ++r) {
+    SCOPED_TRACE("R=" + std::to_string(r));
+    const Schedule schedule = make_schedule(cycle, r);
+    const std::vector<Beat> beats = emit_all_beats(cycle, schedule);
+    ASSERT_EQ(beats.size(), schedule.beat_count());
+    const test::StreamCheck check = test::check_stream(cycle, beats, r);
+    EXPECT_EQ(check.emotions_seen, cycle.emotion_count());
+    test::check_results_map_back(cycle, schedule, beats);
+  }
+}
+
+TEST(SchedulerStream, ScheduleAgreesWithTheBeats) {
+  const AttentionCycle cycle = random_cycle(500, 7);
+  const Schedule schedule = make_schedule(cycle, 3);
+  const std::vector<Beat> beats = emit_all_beats(cycle, schedule);
+  for (std::size_t e = 0; e < cycle.emotion_count(); ++e) {
+    const std::uint64_t first = schedule.first_beat_of(cycle, e);
+    const Slot& s = beats.at(first).slots[schedule.replica_of(e)];
+    EXPECT_TRUE(s.valid && s.first && s.tag == e) << "emotion " << e;
+    EXPECT_EQ(static_cast<int>(first % Lanes), schedule.lane_of(e));
+    const Slot& l = beats.at(schedule.last_beat_of(cycle, e)).slots[schedule.replica_of(e)];
+    EXPECT_TRUE(l.valid && l.last && l.tag == e) << "emotion " << e;
+  }
+}
+
+TEST(SchedulerStream, ChunkedEmissionEqualsEmittingAllAtOnce) {
+  const AttentionCycle cycle = random_cycle(2000, 11);
+  const Schedule schedule = make_schedule(cycle, 5);
+  const std::vector<Beat> all = emit_all_beats(cycle, schedule);
+  BeatEmitter emitter(cycle, schedule);
+  std::vector<Beat> buffer(37);  // not a multiple of 14
+  std::size_t n = 0;
+  while (std::size_t k = emitter.emit(buffer.data(), buffer.size())) {
+    for (std::size_t i = 0; i < k; ++i, ++n)
+      for (int r = 0; r < 5; ++r) {
+        const Slot& a = all.at(n).slots[r];
+        const Slot& b = buffer[i].slots[r];
+        ASSERT_TRUE(a.valid == b.valid && a.first == b.first && a.last == b.last && a.tag == b.tag &&
+                    a.c == b.c)
+            << "beat " << n << " slot " << r;
+      }
+  }
+  EXPECT_EQ(n, all.size());
+  EXPECT_TRUE(emitter.done());
+}
+
+TEST(SchedulerStream, TagsWrapAt65536AndStillMapBack) {
+  // 70000 one-contribution emotions on one replica: tags repeat, the mapper uses completion order.
+  AttentionCycle cycle;
+  Contribution c{0x3f000000u, 0x3f000000u, 0x40400000u, 0xbf800000u, 0x3f000000u, 0x3e99999au};
+  for (std::uint32_t e = 0; e < 70000; ++e) {
+    c.a = 0x3e000000u + e;
+    cycle.add_emotion(e, &c, 1);
+  }
+  const Schedule schedule = make_schedule(cycle, 1);
+  const std::vector<Beat> beats = emit_all_beats(cycle, schedule);
+  ResultMapper mapper(cycle, schedule);
+  std::size_t n_results = 0;
+  for (std::size_t n = 0; n < beats.size(); ++n) {
+    const Slot& s = beats[n].slots[0];
+    if (!s.valid) continue;
+    const std::uint32_t e = mapper.resolve(0, s.tag);
+    ASSERT_EQ(e & 0xFFFFu, s.tag);
+    ASSERT_TRUE(cycle.contributions_of(e)[0] == s.c) << "beat " << n;
+    ++n_results;
+  }
+  EXPECT_EQ(n_results, 70000u);
+  EXPECT_THROW(mapper.resolve(0, 5), std::out_of_range);
+}
+
+TEST(SchedulerStream, EdgeCases) {
+  AttentionCycle empty;
+  const Schedule s = make_schedule(empty, 4);
+  EXPECT_EQ(s.beat_count(), 0u);
+  EXPECT_TRUE(emit_all_beats(empty, s).empty());
+  EXPECT_THROW(make_schedule(empty, 0), std::invalid_argument);
+  EXPECT_THROW(make_schedule(empty, MaxReplicas + 1), std::invalid_argument);
+  AttentionCycle bad;
+  bad.add_emotion(1, std::vector<Contribution>(7));
+  EXPECT_THROW(make_schedule(bad, 1), std::invalid_argument);
+  AttentionCycle one;
+  one.add_emotion(9, std::vector<Contribution>(3));
+  const Schedule s1 = make_schedule(one, 8);
+  EXPECT_EQ(s1.beat_count(), 29u);  // beats 0, 14, 28 of lane 0
+  test::check_stream(one, emit_all_beats(one, s1), 8);
+}
+
+// The largest queue is at most one emotion above the ideal share.
+TEST(SchedulerStream, BalanceBound) {
+  const AttentionCycle cycle = random_cycle(20000, 3);
+  for (int r = 1; r <= 16; ++r) {
+    const Schedule s = make_schedule(cycle, r);
+    const std::uint64_t queues = static_cast<std::uint64_t>(r) * Lanes;
+    const std::uint64_t share = (cycle.contribution_count() + queues - 1) / queues;
+    EXPECT_LE(s.largest_queue(), share + MaxContributionsPerEmotion - 1) << "R=" << r;
+    EXPECT_EQ(s.contribution_count(), cycle.contribution_count());
+  }
+}
+
+void expect_utilization(const AttentionCycle& cycle, double bound, const std::string& what) {
+  for (int r = 1; r <= 8; ++r) {
+    const Schedule s = make_schedule(cycle, r);
+    // Independent of the schedule's own figure: contributions / (beats x R).
+    const double u = static_cast<double>(cycle.contribution_count()) /
+                     (static_cast<double>(s.beat_count()) * r);
+    EXPECT_DOUBLE_EQ(u, s.utilization());
+    EXPECT_GE(u, bound) << what << " R=" << r;
+  }
+}
+
+TEST(SchedulerUtilization, FullSizeComplexRelaxedFastCycle) {
+  const std::uint64_t seed = test::test_seed("utilization complex/relaxed/2.0");
+  AgentSimulator agent(parse_scenario("complex/relaxed/2.0"), default_character(), seed);
+  expect_utilization(agent.cycle(), 0.99, "complex/relaxed/2.0 cycle 0");
+  agent.advance();
+  expect_utilization(agent.cycle(), 0.99, "complex/relaxed/2.0 cycle 1");
+}
+
+TEST(SchedulerUtilization, FullSizeSimpleStressedSlowCycle) {
+  const std::uint64_t seed = test::test_seed("utilization simple/stressed/0.1");
+  AgentSimulator agent(parse_scenario("simple/stressed/0.1"), default_character(), seed);
+  expect_utilization(agent.cycle(), 0.99, "simple/stressed/0.1 cycle 0");
+}
+
+TEST(SchedulerUtilization, SmallerCyclesForEveryReplicaCount) {
+  // 100 k contributions, a twentieth of a complex cycle: still at least 99 % for R = 1..8.
+  AgentSimulator agent(parse_scenario("normal/normal/1.0"), default_character(), 5, 100000);
+  expect_utilization(agent.cycle(), 0.99, "normal/normal/1.0 at 100k");
+  expect_utilization(random_cycle(40000, 9), 0.99, "random 40000 emotions");
+}
+
+}  // namespace
+}  // namespace emo

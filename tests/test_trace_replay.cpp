@@ -1,0 +1,213 @@
+// The committed traces (traces/): their golden results match the committed digests, the agent
+// regenerates them byte for byte, and the scheduler's stream is right on every cycle for every
+// replica count. The fuzz corpus (trace/fuzz/corpus/) replayed through the fuzz target and the
+// readers. The emotrace tool's one-line errors and exit status.
+#include <gtest/gtest.h>
+
+#include <dirent.h>
+#include <sys/wait.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "agent_simulator.hpp"
+#include "binary_trace.hpp"
+#include "csv_trace.hpp"
+#include "digest.hpp"
+#include "scheduler_checks.hpp"
+#include "trace_test_files.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size);
+
+namespace emo {
+namespace {
+
+const std::string Root = EMOCOSIM_SOURCE_DIR;
+
+struct CommittedTrace {
+  std::string file;
+  std::size_t cycles;
+  std::string digest;
+};
+
+std::vector<CommittedTrace> committed_traces() {
+  std::ifstream in(Root + "/traces/DIGESTS");
+  std::vector<CommittedTrace> out;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream fields(line);
+    CommittedTrace t;
+    fields >> t.file >> t.cycles >> t.digest;
+    out.push_back(t);
+  }
+  return out;
+}
+
+bool is_csv(const std::string& f) { return f.size() > 4 && f.substr(f.size() - 4) == ".csv"; }
+
+std::vector<AttentionCycle> load(const std::string& path, TraceHeader* header = nullptr) {
+  if (is_csv(path)) return {read_csv_trace(path)};
+  return read_binary_trace(path, header);
+}
+
+std::string hex64(std::uint64_t v) {
+  char text[20];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(v));
+  return text;
+}
+
+TEST(TraceReplay, CommittedTracesAreListed) {
+  const auto traces = committed_traces();
+  EXPECT_GE(traces.size(), 4u);
+  std::size_t binary = 0, csv = 0;
+  for (const auto& t : traces) (is_csv(t.file) ? csv : binary) += 1;
+  EXPECT_GE(binary, 3u);
+  EXPECT_GE(csv, 1u);
+}
+
+TEST(TraceReplay, GoldenResultsMatchTheCommittedDigests) {
+  for (const CommittedTrace& t : committed_traces()) {
+    const auto cycles = load(Root + "/traces/" + t.file);
+    EXPECT_EQ(cycles.size(), t.cycles) << t.file;
+    ResultsDigest digest;
+    for (const AttentionCycle& c : cycles) digest.add(golden_results(c));
+    EXPECT_EQ(hex64(digest.value()), t.digest) << t.file;
+  }
+}
+
+TEST(TraceReplay, TheAgentRegeneratesEachCommittedTraceByteForByte) {
+  for (const CommittedTrace& t : committed_traces()) {
+    if (is_csv(t.file)) continue;
+    const std::string path = Root + "/traces/" + t.file;
+    const TraceHeader h = BinaryTraceReader(path).header();
+    AgentSimulator agent(parse_scenario(h.scenario), Character::from_entries(h.character), h.seed,
+                         h.target_contributions);
+    const std::string again = test::scratch_path("regenerated.bin");
+    BinaryTraceWriter writer(again, agent.trace_header());
+    for (std::uint32_t k = 0; k < h.cycle_count; ++k) {
+      if (k > 0) agent.advance();
+      writer.write_cycle(agent.cycle());
+    }
+    writer.finish();
+    EXPECT_TRUE(test::read_file(again) == test::read_file(path))
+        << t.file << " differs from what the agent makes now with its recorded scenario and seed";
+    std::remove(again.c_str());
+  }
+}
+
+TEST(TraceReplay, StreamIsRightOnEveryCommittedCycleForOneToEightReplicas) {
+  for (const CommittedTrace& t : committed_traces()) {
+    const auto cycles = load(Root + "/traces/" + t.file);
+    for (std::size_t k = 0; k < cycles.size(); ++k)
+      for (int r = 1; r <= 8; ++r) {
+        SCOPED_TRACE(t.file + " cycle " + std::to_string(k) + " R=" + std::to_string(r));
+        const Schedule schedule = make_schedule(cycles[k], r);
+        const std::vector<Beat> beats = emit_all_beats(cycles[k], schedule);
+        const test::StreamCheck check = test::check_stream(cycles[k], beats, r);
+        EXPECT_EQ(check.emotions_seen, cycles[k].emotion_count());
+        test::check_results_map_back(cycles[k], schedule, beats);
+      }
+  }
+}
+
+std::vector<std::string> corpus_files() {
+  std::vector<std::string> files;
+  const std::string dir = Root + "/trace/fuzz/corpus";
+  if (DIR* d = opendir(dir.c_str())) {
+    while (dirent* entry = readdir(d))
+      if (entry->d_name[0] != '.') files.push_back(entry->d_name);
+    closedir(d);
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+TEST(TraceFuzzCorpus, EveryFileGoesThroughTheFuzzTargetWithoutEscapingErrors) {
+  const auto files = corpus_files();
+  ASSERT_GE(files.size(), 20u);
+  for (const std::string& f : files) {
+    const std::string bytes = test::read_file(Root + "/trace/fuzz/corpus/" + f);
+    EXPECT_NO_THROW(LLVMFuzzerTestOneInput(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()))
+        << f;
+  }
+}
+
+// The corpus names say what its files are: good_* read, bad_* are refused with a TraceError
+// naming the file.
+TEST(TraceFuzzCorpus, GoodFilesReadAndBadFilesAreRefused) {
+  for (const std::string& f : corpus_files()) {
+    const std::string path = Root + "/trace/fuzz/corpus/" + f;
+    const bool good = f.rfind("good_", 0) == 0;
+    ASSERT_TRUE(good || f.rfind("bad_", 0) == 0) << "corpus file without good_/bad_ prefix: " << f;
+    try {
+      load(path);
+      EXPECT_TRUE(good) << f << " was accepted";
+    } catch (const TraceError& e) {
+      EXPECT_FALSE(good) << f << ": " << e.what();
+      EXPECT_EQ(std::string(e.what()).rfind(path + ": ", 0), 0u) << e.what();
+    }
+  }
+}
+
+struct RunResult {
+  int status;
+  std::string out, err;
+};
+
+RunResult run_emotrace(const std::string& args) {
+  const std::string out = test::scratch_path("cli.out"), err = test::scratch_path("cli.err");
+  const std::string command = std::string(EMOTRACE_PATH) + " " + args + " >" + out + " 2>" + err;
+  const int raw = std::system(command.c_str());
+  RunResult r{WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, test::read_file(out), test::read_file(err)};
+  std::remove(out.c_str());
+  std::remove(err.c_str());
+  return r;
+}
+
+TEST(EmotraceTool, BadTraceGivesOneLineNamingFileAndRecordAndExitOne) {
+  const std::string bad = Root + "/trace/fuzz/corpus/bad_zero_contributions.bin";
+  const RunResult r = run_emotrace("golden --trace " + bad);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find(bad + ": cycle 0, chunk 0, emotion 1 (id 101): 0 contributions"), std::string::npos) << r.err;
+  const std::string bad_csv = Root + "/trace/fuzz/corpus/bad_number.csv";
+  const RunResult c = run_emotrace("info --trace " + bad_csv);
+  EXPECT_EQ(c.status, 1);
+  EXPECT_NE(c.err.find(bad_csv + ": line 2: field dy"), std::string::npos) << c.err;
+  EXPECT_EQ(run_emotrace("generate --scenario complex/tense/2.0 --out /dev/null").status, 1);
+  EXPECT_EQ(run_emotrace("frobnicate").status, 1);
+}
+
+TEST(EmotraceTool, GoldenWritesResultsWhoseDigestIsTheCommittedOne) {
+  const std::string results = test::scratch_path("results.csv");
+  const RunResult r = run_emotrace("golden --trace " + Root + "/traces/agent_normal_normal_1.0.bin --results " + results);
+  EXPECT_EQ(r.status, 0) << r.err;
+  const std::vector<EmotionResult> rows = read_results_csv(results);
+  ResultsDigest digest;
+  for (const EmotionResult& row : rows) digest.add(row.es);
+  std::string expected;
+  for (const CommittedTrace& t : committed_traces())
+    if (t.file == "agent_normal_normal_1.0.bin") expected = t.digest;
+  EXPECT_EQ(hex64(digest.value()), expected);
+  EXPECT_NE(r.out.find(expected), std::string::npos) << r.out;
+  std::remove(results.c_str());
+}
+
+TEST(EmotraceTool, GenerateIsDeterministicAndPrintsItsSeed) {
+  const std::string a = test::scratch_path("gen_a.bin"), b = test::scratch_path("gen_b.bin");
+  const RunResult ra = run_emotrace("generate --scenario simple/relaxed/1.0 --seed 99 --cycles 2 --contributions 3000 --out " + a);
+  const RunResult rb = run_emotrace("generate --scenario simple/relaxed/1.0 --seed 99 --cycles 2 --contributions 3000 --out " + b);
+  EXPECT_EQ(ra.status, 0) << ra.err;
+  EXPECT_NE(ra.out.find("seed 99"), std::string::npos) << ra.out;
+  EXPECT_TRUE(test::read_file(a) == test::read_file(b));
+  const std::string csv = test::scratch_path("gen.csv"), back = test::scratch_path("back.bin");
+  EXPECT_EQ(run_emotrace("convert --in " + a + " --out " + csv + " --cycle 1").status, 0);
+  EXPECT_EQ(run_emotrace("convert --in " + csv + " --out " + back).status, 0);
+  EXPECT_TRUE(read_binary_trace(back).at(0) == read_binary_trace(a).at(1));
+  for (const std::string& f : {a, b, csv, back}) std::remove(f.c_str());
+  EXPECT_EQ(run_emotrace("--help").status, 0);
+}
+
+}  // namespace
+}  // namespace emo
