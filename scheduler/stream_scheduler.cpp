@@ -96,45 +96,54 @@ BeatEmitter::BeatEmitter(const AttentionCycle& cycle, const Schedule& schedule)
   }
 }
 
+// Queue by queue rather than beat by beat: each queue's run of the cycle is then read
+// sequentially. Beat-major order reads 14 R distant streams in turn, which at some replica
+// counts (3, 4) defeated the hardware prefetcher and cost twice the time.
 std::size_t BeatEmitter::emit(Beat* out, std::size_t capacity) {
   const Contribution* contributions = cycle_.contributions().data();
   const std::uint32_t* begins = cycle_.contribution_begins().data();
   const std::uint32_t last_begin = static_cast<std::uint32_t>(cycle_.emotion_count());
-  std::size_t written = 0;
-  int lane = static_cast<int>(next_beat_ % Lanes);
-  while (written < capacity && next_beat_ < beat_count_) {
-    Slot* slot = out[written].slots.data();
-    Cursor* cursor = cursors_.data() + lane;
-    for (int r = 0; r < replicas_; ++r, ++slot, cursor += Lanes) {
-      Cursor& c = *cursor;
-      const std::uint32_t next = c.next;
-      if (next == c.end) {  // a drained queue: rare, and predictable once it happens
-        *slot = Slot{};
-        continue;
+  const std::uint64_t first_beat = next_beat_;
+  const std::uint64_t end_beat = std::min<std::uint64_t>(beat_count_, next_beat_ + capacity);
+  if (first_beat == end_beat) return 0;
+  const int first_lane = static_cast<int>(first_beat % Lanes);
+  constexpr std::size_t SlotsPerLaneStep = sizeof(Beat) / sizeof(Slot) * Lanes;
+  static_assert(sizeof(Beat) == sizeof(Slot) * MaxReplicas, "slots are the whole beat");
+  for (int r = 0; r < replicas_; ++r) {
+    for (int lane = 0; lane < Lanes; ++lane) {
+      const std::uint64_t beat =
+          first_beat + static_cast<std::uint64_t>((lane - first_lane + Lanes) % Lanes);
+      if (beat >= end_beat) continue;
+      const std::uint64_t visits = (end_beat - beat + Lanes - 1) / Lanes;
+      Cursor c = cursors_[r * Lanes + lane];
+      const std::uint64_t sending = std::min<std::uint64_t>(visits, c.end - c.next);
+      Slot* slot = &out[beat - first_beat].slots[r];
+      for (std::uint64_t i = 0; i < sending; ++i, slot += SlotsPerLaneStep) {
+        const std::uint32_t next = c.next;
+        // An emotion ends every few contributions in no pattern a branch predictor could
+        // learn, so the step to the next emotion is done with masks instead of a branch.
+        const bool last = next + 1 == c.emotion_end;
+        Slot s;
+        s.valid = true;
+        s.first = next == c.emotion_begin;
+        s.last = last;
+        s.tag = static_cast<std::uint16_t>(c.emotion);
+        s.c = contributions[next];
+        *slot = s;
+        const std::uint32_t mask = 0u - static_cast<std::uint32_t>(last);
+        const std::uint32_t emotion = c.emotion + static_cast<std::uint32_t>(last);
+        const std::uint32_t following = std::min(emotion + 1, last_begin);
+        c.next = next + 1;
+        c.emotion = emotion;
+        c.emotion_begin = (c.emotion_begin & ~mask) | ((next + 1) & mask);
+        c.emotion_end = (c.emotion_end & ~mask) | (begins[following] & mask);
       }
-      // An emotion ends every few contributions in no pattern a branch predictor could learn,
-      // so the step to the next emotion is done with masks instead of a branch.
-      const bool last = next + 1 == c.emotion_end;
-      Slot s;
-      s.valid = true;
-      s.first = next == c.emotion_begin;
-      s.last = last;
-      s.tag = static_cast<std::uint16_t>(c.emotion);
-      s.c = contributions[next];
-      *slot = s;
-      const std::uint32_t mask = 0u - static_cast<std::uint32_t>(last);
-      const std::uint32_t emotion = c.emotion + static_cast<std::uint32_t>(last);
-      const std::uint32_t following = std::min(emotion + 1, last_begin);
-      c.next = next + 1;
-      c.emotion = emotion;
-      c.emotion_begin = (c.emotion_begin & ~mask) | ((next + 1) & mask);
-      c.emotion_end = (c.emotion_end & ~mask) | (begins[following] & mask);
+      for (std::uint64_t i = sending; i < visits; ++i, slot += SlotsPerLaneStep) *slot = Slot{};
+      cursors_[r * Lanes + lane] = c;
     }
-    ++written;
-    ++next_beat_;
-    if (++lane == Lanes) lane = 0;
   }
-  return written;
+  next_beat_ = end_beat;
+  return static_cast<std::size_t>(end_beat - first_beat);
 }
 
 std::vector<Beat> emit_all_beats(const AttentionCycle& cycle, const Schedule& schedule) {

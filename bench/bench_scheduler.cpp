@@ -1,0 +1,70 @@
+// The host stream scheduler's time for one full complex attention cycle (2 M contributions) on
+// one core, against the tightest t_e budget of Table 4 (10 ms), and the agent simulator's time
+// to generate such a cycle.
+#include <benchmark/benchmark.h>
+
+#include <memory>
+
+#include "agent_simulator.hpp"
+#include "stream_scheduler.hpp"
+
+namespace {
+
+const emo::AttentionCycle& complex_cycle() {
+  // Built once for all scheduler benchmarks: complex/relaxed/2.0, seed 1, 2 M contributions.
+  static const auto agent = std::make_unique<emo::AgentSimulator>(
+      emo::parse_scenario("complex/relaxed/2.0"), emo::default_character(), 1);
+  return agent->cycle();
+}
+
+// The assignment of emotions to (replica, lane) queues alone.
+void BM_ScheduleAssign2M(benchmark::State& state) {
+  const emo::AttentionCycle& cycle = complex_cycle();
+  const int replicas = static_cast<int>(state.range(0));
+  for (auto _ : state) benchmark::DoNotOptimize(emo::make_schedule(cycle, replicas));
+  state.counters["contributions"] = static_cast<double>(cycle.contribution_count());
+  state.counters["utilization_%"] = 100.0 * emo::make_schedule(cycle, replicas).utilization();
+}
+
+// Assignment plus emitting every input beat into a reused 1024-beat buffer: the whole scheduler.
+void BM_ScheduleAndEmitBeats2M(benchmark::State& state) {
+  const emo::AttentionCycle& cycle = complex_cycle();
+  const int replicas = static_cast<int>(state.range(0));
+  std::vector<emo::Beat> buffer(1024);
+  for (auto _ : state) {
+    const emo::Schedule schedule = emo::make_schedule(cycle, replicas);
+    emo::BeatEmitter emitter(cycle, schedule);
+    std::size_t beats = 0;
+    while (std::size_t n = emitter.emit(buffer.data(), buffer.size())) beats += n;
+    benchmark::DoNotOptimize(buffer.data());
+    benchmark::DoNotOptimize(beats);
+  }
+  state.counters["contributions"] = static_cast<double>(cycle.contribution_count());
+}
+
+// The agent: bootstrap and build cycle 0 of complex/relaxed/2.0 (2 M contributions).
+void BM_AgentFirstComplexCycle(benchmark::State& state) {
+  for (auto _ : state) {
+    emo::AgentSimulator agent(emo::parse_scenario("complex/relaxed/2.0"), emo::default_character(), 1);
+    benchmark::DoNotOptimize(agent.cycle().contribution_count());
+  }
+}
+
+// The agent: one closed-loop step on a full complex cycle (golden evaluation of 2 M
+// contributions, decisions, appraisal moves, building the next cycle).
+void BM_AgentNextComplexCycle(benchmark::State& state) {
+  emo::AgentSimulator agent(emo::parse_scenario("complex/relaxed/2.0"), emo::default_character(), 1);
+  for (auto _ : state) {
+    agent.advance();
+    benchmark::DoNotOptimize(agent.cycle().contribution_count());
+  }
+}
+
+}  // namespace
+
+BENCHMARK(BM_ScheduleAssign2M)->Arg(1)->Arg(4)->Arg(8)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ScheduleAndEmitBeats2M)->Arg(1)->Arg(4)->Arg(8)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AgentFirstComplexCycle)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_AgentNextComplexCycle)->Unit(benchmark::kMillisecond)->Iterations(5);
+
+BENCHMARK_MAIN();
