@@ -13,7 +13,8 @@ CMAKE_BUILD_TYPE ?= Release
 
 DEBIAN_PACKAGES := build-essential cmake pkg-config verilator libsystemc-dev libeigen3-dev \
                    libboost-program-options-dev libgtest-dev libbenchmark-dev gtkwave \
-                   libmpfr-dev libgmp-dev zlib1g-dev
+                   libmpfr-dev libgmp-dev zlib1g-dev \
+                   clang-14 libclang-rt-14-dev
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
@@ -51,3 +52,27 @@ bench: build
 
 clean:
 	rm -rf $(BUILD_DIR)
+
+# Full-size traces of all 27 scenarios (cycle 0 of each, not committed), then the scheduler's
+# slot utilization on them for 1..8 replicas.
+TRACE_SEED ?= 1
+TRACE_DIR  ?= traces/generated
+.PHONY: traces fuzz
+traces: build
+	@mkdir -p $(TRACE_DIR)
+	@for s in $$($(BUILD_DIR)/emotrace scenarios | awk '$$1 ~ /\//{print $$1}'); do \
+	  f=$(TRACE_DIR)/$$(echo $$s | tr / _); \
+	  $(BUILD_DIR)/emotrace generate --scenario $$s --seed $(TRACE_SEED) --out $$f.bin > $$f.log \
+	    || { cat $$f.log; exit 1; }; \
+	  tail -1 $$f.log; \
+	done
+	$(BUILD_DIR)/emotrace utilization --trace $(TRACE_DIR)/*.bin --replicas 1..8
+
+# The trace readers' libFuzzer target, built with clang in build-fuzz/ and run for FUZZ_SECONDS
+# from the committed corpus (new inputs go to build-fuzz/corpus).
+FUZZ_SECONDS ?= 60
+fuzz: deps
+	cmake -S trace/fuzz -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo
+	cmake --build build-fuzz -j $(JOBS)
+	mkdir -p build-fuzz/corpus
+	build-fuzz/fuzz_trace_readers -max_total_time=$(FUZZ_SECONDS) build-fuzz/corpus trace/fuzz/corpus

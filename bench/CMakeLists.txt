@@ -3,3 +3,6 @@ target_link_libraries(bench_fp_units PRIVATE emo_tb emo_reference benchmark::ben
 
 add_executable(bench_emotion bench_emotion.cpp)
 target_link_libraries(bench_emotion PRIVATE emo_tb benchmark::benchmark)
+
+add_executable(bench_scheduler bench_scheduler.cpp)
+target_link_libraries(bench_scheduler PRIVATE emo_agent emo_scheduler benchmark::benchmark)
