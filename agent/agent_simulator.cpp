@@ -22,6 +22,9 @@ constexpr float UrgencyPerSecond = 1.0f / 60.0f;  // deadlines about a minute aw
 constexpr float BatteryPerSecond = 0.0005f;
 constexpr float ImportancePropagation = 1.0f;     // a sub-problem inherits its parent's importance
 constexpr float BootstrapDescent = 0.8f;
+// Closed-loop cycles run after the bootstrap before cycle 0, so that cycle 0 already carries the
+// scenario's dynamics (speed, Ta) rather than only the bootstrap's draw.
+constexpr int WarmupCycles = 2;
 // Attending a problem gathers what its decision points need: their appraisals rise.
 constexpr float AttentionGain = 0.12f;
 
@@ -45,14 +48,22 @@ AgentSimulator::AgentSimulator(const Scenario& scenario, Character character, st
       character_(std::move(character)),
       seed_(seed),
       target_(target_contributions ? target_contributions : scenario.contributions_per_cycle()),
-      random_(seed) {
+      // The scenario is mixed into the seed: the same seed gives different agents in different
+      // scenarios (and the same agent in the same scenario).
+      random_(seed ^ (0x9e3779b97f4a7c15ull * static_cast<std::uint64_t>(
+                                                    1 + 9 * static_cast<int>(scenario.complexity) +
+                                                    3 * static_cast<int>(scenario.state) +
+                                                    scenario.speed_index))) {
   const float ta = static_cast<float>(scenario_.attention_cycle_s());
   const float metres_per_cycle = static_cast<float>(scenario_.speed_mps()) * ta;
   spatial_step_ = SpatialNoisePerMetre * metres_per_cycle;
   temporal_step_ = TemporalNoisePerSecond * ta;
   problems_.reserve(target_ / 8 + 16);
+  risk_baseline_ = 0.2f + 0.15f * static_cast<float>(scenario_.speed_mps());
   bootstrap();
   build_cycle();
+  for (int k = 0; k < WarmupCycles; ++k) advance();
+  stats_.cycle = 0;
 }
 
 TraceHeader AgentSimulator::trace_header() const {
@@ -103,8 +114,17 @@ float AgentSimulator::fire_threshold(const Decision& d) const {
 }
 
 void AgentSimulator::initialise_decision_appraisals(Problem& p) {
-  for (auto& alternative : p.decision)
-    for (float& a : alternative) a = random_.unit();
+  const int n = registered_alternatives(p);
+  for (int j = 0; j < n; ++j) {
+    const Decision& d = registered_decision(p, j);
+    for (int k = 0; k < d.size; ++k) {
+      const Appraisal a = d.appraisals[k];
+      // Collision risk and obstacle proximity start near the level the robot's speed sets.
+      p.decision[j][k] = (a == Appraisal::CollisionRisk || a == Appraisal::ObstacleProximity)
+                             ? clamp01(risk_baseline_ + 0.25f * random_.symmetric())
+                             : random_.unit();
+    }
+  }
 }
 
 std::int32_t AgentSimulator::create_problem(ProblemType type, std::int32_t parent,
@@ -139,7 +159,6 @@ std::int32_t AgentSimulator::create_problem(ProblemType type, std::int32_t paren
   p.intrinsic[5] = random_.unit();
   initialise_decision_appraisals(p);
   load_ += load_of(p);
-  stats_.max_depth = std::max<std::uint32_t>(stats_.max_depth, p.depth);
   return index;
 }
 
@@ -215,6 +234,7 @@ void AgentSimulator::bootstrap() {
       load_ += stage_delta;
       p.stage = stage;
       p.repeats_done = static_cast<std::uint8_t>(random_.below(d.repeats));
+      initialise_decision_appraisals(p);
       const std::int32_t child = create_problem(d.child, current, level);
       problems_[current].child = child;
       current = child;
@@ -360,7 +380,7 @@ void AgentSimulator::move_appraisals() {
   const float battery_step = BatteryPerSecond * ta;
   const float progress_step = 0.02f * speed * ta;
   // A faster robot lives closer to collisions (paper §4.1: speed sets the collision risk).
-  const float risk_baseline = 0.2f + 0.15f * speed;
+  const float risk_baseline = risk_baseline_;
   for (Problem& p : problems_) {
     if (!p.alive) continue;
     float* in = p.intrinsic;
@@ -415,10 +435,12 @@ void AgentSimulator::build_cycle() {
   Contribution buffer[6];
   std::uint64_t problems = 0;
   std::uint64_t by_type[ProblemTypeCount] = {};
+  std::uint32_t depth = 0;
   for (const Problem& p : problems_) {
     if (!p.alive) continue;
     ++problems;
     ++by_type[static_cast<int>(p.type)];
+    depth = std::max<std::uint32_t>(depth, p.depth);
     for (int k = 0; k < IntrinsicContributions; ++k) {
       const ContributionParameters& c = character_.of(static_cast<Appraisal>(k));
       buffer[k] = Contribution{bits_of(p.intrinsic[k]), c.x0, c.dx, c.y0, c.dy, c.w};
@@ -435,6 +457,7 @@ void AgentSimulator::build_cycle() {
     }
   }
   stats_.problems = problems;
+  stats_.max_depth = depth;
   std::copy(std::begin(by_type), std::end(by_type), stats_.problems_by_type);
 }
 

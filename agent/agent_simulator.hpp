@@ -37,7 +37,7 @@ struct AgentStatistics {
   std::uint64_t abandoned = 0;
   std::uint64_t new_services = 0;
   std::uint64_t growth_deferred = 0;  // growth refused this cycle for lack of processor
-  std::uint32_t max_depth = 0;
+  std::uint32_t max_depth = 0;       // of the agenda tree (a service is depth 0)
 };
 
 class AgentSimulator {
@@ -116,6 +116,7 @@ class AgentSimulator {
   SeededRandom random_;
   float spatial_step_;   // appraisal noise amplitude from the distance travelled per cycle
   float temporal_step_;  // appraisal noise amplitude from the time elapsed per cycle
+  float risk_baseline_;  // collision risk a robot at this speed lives with (paper §4.1)
   std::vector<Problem> problems_;
   std::vector<std::int32_t> free_slots_;
   std::uint64_t next_id_ = 0;
