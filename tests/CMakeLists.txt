@@ -44,3 +44,9 @@ add_executable(test_agent_simulator test_agent_simulator.cpp)
 target_link_libraries(test_agent_simulator PRIVATE emo_agent GTest::gtest_main)
 target_compile_definitions(test_agent_simulator PRIVATE EMOCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_agent_simulator DISCOVERY_TIMEOUT 60)
+
+# The Nios II firmware against a fake register file (issue 5).
+add_executable(test_firmware test_firmware.cpp)
+target_link_libraries(test_firmware PRIVATE emo_firmware GTest::gtest_main)
+target_compile_options(test_firmware PRIVATE -Wall -Wextra)
+gtest_discover_tests(test_firmware DISCOVERY_TIMEOUT 60)

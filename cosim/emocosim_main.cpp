@@ -1,0 +1,326 @@
+// emocosim: the co-simulation's command line. `emocosim --help` for the commands.
+#include <unistd.h>
+
+#include <cstdlib>
+
+#include <boost/program_options.hpp>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <systemc>
+#include <vector>
+
+#include "agent_simulator.hpp"
+#include "atomic_file.hpp"
+#include "binary_trace.hpp"
+#include "csv_trace.hpp"
+#include "platform.hpp"
+#include "platform_presets.hpp"
+#include "processor_driver.hpp"
+#include "report.hpp"
+#include "scenario.hpp"
+#include "stream_format.hpp"
+#include "trace_error.hpp"
+
+namespace po = boost::program_options;
+using namespace emo;
+using namespace emo::cosim;
+
+namespace {
+
+constexpr int ExitFail = 1;   // a mismatch, a failed latency check, a platform fault
+constexpr int ExitUsage = 2;  // bad options or bad input
+
+const char* Usage = R"(emocosim: the emotion co-processor's co-simulation (SystemC TLM-2.0 platform
+around the Verilated RTL, checked against the golden model).
+
+Commands:
+  emocosim run [options]       run attention cycles through the platform and report
+  emocosim generate [options]  record agent traces (the same generator as emotrace)
+  emocosim list [what]         list platforms, devices, links and scenarios
+
+Examples:
+  emocosim run --scenario complex/relaxed/2.0 --platform stratix4-pcie --replicas 8
+  emocosim run --trace traces/small.bin --platform stratix3-ethernet --replicas 1 --results out.csv
+  emocosim generate --scenario simple/normal/1.0 --seed 7 --cycles 3 --out t.bin
+  emocosim list platforms
+
+`emocosim run --help` and `emocosim generate --help` list their options.
+)";
+
+bool is_csv(const std::string& path) { return path.size() >= 4 && path.compare(path.size() - 4, 4, ".csv") == 0; }
+
+class ProgressBar {
+ public:
+  explicit ProgressBar(bool enabled) : enabled_(enabled && isatty(STDERR_FILENO)), start_(clock::now()) {}
+  void update(std::uint64_t done, std::uint64_t total) {
+    if (!enabled_ || total == 0) return;
+    const auto now = clock::now();
+    // Only runs longer than a second get a bar, redrawn at most ten times a second.
+    if (now - start_ < std::chrono::seconds(1) || now - last_ < std::chrono::milliseconds(100)) return;
+    last_ = now;
+    const double f = std::min(1.0, static_cast<double>(done) / static_cast<double>(total));
+    const int width = 30, filled = static_cast<int>(f * width);
+    std::fprintf(stderr, "\r[%s%s] %5.1f %% of %llu contributions", std::string(filled, '#').c_str(),
+                 std::string(width - filled, ' ').c_str(), 100 * f, static_cast<unsigned long long>(total));
+    drawn_ = true;
+  }
+  // Clears the bar so that the report starts on a clean line.
+  void finish() {
+    if (drawn_) std::fprintf(stderr, "\r%60s\r", "");
+    drawn_ = false;
+    enabled_ = false;
+  }
+  ~ProgressBar() { finish(); }
+
+ private:
+  using clock = std::chrono::steady_clock;
+  bool enabled_;
+  clock::time_point start_, last_ = clock::time_point{};
+  bool drawn_ = false;
+};
+
+std::vector<AttentionCycle> generate_cycles(const Scenario& scenario, std::uint64_t seed, unsigned cycles,
+                                            std::uint64_t contributions) {
+  AgentSimulator agent(scenario, default_character(), seed, contributions);
+  std::vector<AttentionCycle> out;
+  for (unsigned k = 0; k < cycles; ++k) {
+    if (k > 0) agent.advance();
+    out.push_back(agent.cycle());
+  }
+  return out;
+}
+
+int cmd_list(const std::vector<std::string>& args) {
+  const std::string what = args.empty() ? "all" : args.front();
+  const bool all = what == "all";
+  if (!all && what != "platforms" && what != "devices" && what != "links" && what != "scenarios") {
+    std::cerr << "emocosim list: unknown list '" << what << "' (platforms, devices, links, scenarios)\n";
+    return ExitUsage;
+  }
+  if (all || what == "platforms") {
+    std::printf("platforms (--platform):\n");
+    for (const auto& p : platform_presets()) {
+      const auto& d = find_device(p.device);
+      const double link = link_contribution_rate(find_link(p.link), ContributionBytes) / 1e6;
+      std::printf("  %-24s %s + %s: link %.1f MOPS, compute %.0f MOPS at %d replicas. %s\n", p.name.c_str(),
+                  p.device.c_str(), p.link.c_str(), link, d.max_replicas * fmax_for(d, d.max_replicas).mhz,
+                  d.max_replicas, p.description.c_str());
+    }
+  }
+  if (all || what == "devices") {
+    std::printf("devices (--device):\n");
+    for (const auto& d : device_presets()) {
+      std::printf("  %-10s up to %d replicas; Fmax", d.name.c_str(), d.max_replicas);
+      for (const auto& p : d.fmax) std::printf(" %d:%.2f", p.replicas, p.mhz);
+      std::printf(" MHz. %s\n", d.description.c_str());
+    }
+  }
+  if (all || what == "links") {
+    std::printf("links (--link):\n");
+    for (const auto& l : link_presets()) {
+      std::printf("  %-14s %.2f Gb/s, %d B packets + %d B, %.0f ns: %.1f M contributions/s. %s\n", l.name.c_str(),
+                  l.bit_rate_bps / 1e9, l.max_payload_bytes, l.overhead_bytes, l.latency_ns,
+                  link_contribution_rate(l, ContributionBytes) / 1e6, l.description.c_str());
+    }
+  }
+  if (all || what == "scenarios") {
+    std::printf("scenarios (--scenario): complexity/state/speed, Mopc, required MOPS, t_e budget\n");
+    for (const auto& s : all_scenarios()) {
+      std::printf("  %-22s %.1f M  %3d MOPS  %7.3f ms\n", s.name().c_str(), s.contributions_per_cycle() / 1e6,
+                  s.required_mops(), s.budget_s() * 1e3);
+    }
+  }
+  std::printf("replica counts built into this binary:");
+  for (int r : tb::built_replica_counts()) std::printf(" %d", r);
+  std::printf("\n");
+  return 0;
+}
+
+int cmd_generate(int argc, char** argv) {
+  po::options_description opts("emocosim generate options");
+  std::string scenario_name, out;
+  std::uint64_t seed = 1, contributions = 0;
+  unsigned cycles = 1;
+  opts.add_options()("help,h", "this help")
+      ("scenario", po::value(&scenario_name)->required(), "a Table 4 scenario, e.g. complex/relaxed/2.0")
+      ("seed", po::value(&seed)->default_value(1), "the agent simulator's seed")
+      ("cycles", po::value(&cycles)->default_value(1), "attention cycles to record")
+      ("contributions", po::value(&contributions)->default_value(0),
+       "contributions per cycle (0: the scenario's Mopc)")
+      ("out", po::value(&out)->required(), "output trace: .bin (binary, any cycles) or .csv (one cycle)");
+  po::variables_map vm;
+  po::store(po::parse_command_line(argc, argv, opts), vm);
+  if (vm.count("help")) {
+    std::cout << opts;
+    return 0;
+  }
+  po::notify(vm);
+  if (cycles == 0) throw po::error("--cycles must be at least 1");
+  if (is_csv(out) && cycles != 1) throw po::error("a CSV trace holds one cycle; use .bin for --cycles " + std::to_string(cycles));
+  const Scenario scenario = parse_scenario(scenario_name);
+  std::printf("generate: %s, seed %llu, %u cycle(s)\n", scenario.name().c_str(), static_cast<unsigned long long>(seed),
+              cycles);
+  AgentSimulator agent(scenario, default_character(), seed, contributions);
+  std::vector<AttentionCycle> all;
+  for (unsigned k = 0; k < cycles; ++k) {
+    if (k > 0) agent.advance();
+    all.push_back(agent.cycle());
+  }
+  if (is_csv(out)) {
+    write_csv_trace(out, all.front());
+  } else {
+    write_binary_trace(out, agent.trace_header(), all);
+  }
+  std::printf("wrote %s\n", out.c_str());
+  return 0;
+}
+
+int cmd_run(int argc, char** argv) {
+  po::options_description opts("emocosim run options");
+  std::string trace, scenario_name, platform_name, device, link, results_path, json_path;
+  std::uint64_t seed = 1, contributions = 0;
+  unsigned cycles = 1;
+  int replicas = 0;
+  bool allow_non_finite = false, no_progress = false;
+  std::string fault;
+  opts.add_options()("help,h", "this help")
+      ("trace", po::value(&trace), "replay a recorded trace (.bin or .csv)")
+      ("scenario", po::value(&scenario_name), "or generate cycles of a Table 4 scenario, e.g. complex/relaxed/2.0")
+      ("seed", po::value(&seed)->default_value(1), "the agent simulator's seed (with --scenario)")
+      ("cycles", po::value(&cycles)->default_value(1), "attention cycles to generate (with --scenario)")
+      ("contributions", po::value(&contributions)->default_value(0),
+       "contributions per generated cycle (0: the scenario's Mopc)")
+      ("platform", po::value(&platform_name)->default_value("stratix4-pcie"), "platform preset (emocosim list platforms)")
+      ("device", po::value(&device), "override the preset's device (stratix3, stratix4)")
+      ("link", po::value(&link), "override the preset's link (emocosim list links)")
+      ("replicas", po::value(&replicas)->default_value(0), "emotion operators (0: the device's maximum)")
+      ("results", po::value(&results_path), "write the hardware's results as CSV (emotion,es,es_hex)")
+      ("json", po::value(&json_path), "also write the report as JSON")
+      ("allow-non-finite", po::bool_switch(&allow_non_finite), "accept NaN/inf parameters in the trace")
+      ("no-progress", po::bool_switch(&no_progress), "no progress bar")
+      ("inject-fault", po::value(&fault),
+       "for testing the platform: keep:N (the link loses stream bytes after N), flip:N (a bit of stream byte N), "
+       "nios-hang, processor-hang:N (after N cycles), unknown-command");
+  po::variables_map vm;
+  po::store(po::parse_command_line(argc, argv, opts), vm);
+  if (vm.count("help")) {
+    std::cout << opts;
+    return 0;
+  }
+  po::notify(vm);
+  if (trace.empty() == scenario_name.empty()) throw po::error("give exactly one of --trace FILE and --scenario NAME");
+
+  PlatformConfig config;
+  const PlatformPreset& preset = find_platform(platform_name);
+  config.device = device.empty() ? preset.device : device;
+  config.link = link.empty() ? preset.link : link;
+  const DevicePreset& dev = find_device(config.device);
+  find_link(config.link);
+  config.replicas = replicas == 0 ? dev.max_replicas : replicas;
+  if (config.replicas < 1 || config.replicas > MaxReplicas) {
+    throw po::error("--replicas must be 1 to " + std::to_string(MaxReplicas) + ", got " + std::to_string(config.replicas));
+  }
+  tb::make_processor(config.replicas);  // fails early, naming the built counts
+
+  if (!fault.empty()) {
+    const auto colon = fault.find(':');
+    const std::string kind = fault.substr(0, colon);
+    const std::uint64_t n = colon == std::string::npos ? 0 : std::stoull(fault.substr(colon + 1));
+    if (kind == "keep") config.faults.keep_stream_bytes = n;
+    else if (kind == "flip") config.faults.flip_stream_byte = n;
+    else if (kind == "nios-hang") config.faults.nios_hang_after_commands = 2;  // after PING, at RUN1
+    else if (kind == "processor-hang") config.faults.processor_hang_after_cycles = std::max<std::uint64_t>(n, 1);
+    else if (kind == "unknown-command") config.faults.send_unknown_command = true;
+    else throw po::error("unknown --inject-fault '" + fault + "'");
+  }
+
+  RunContext context;
+  context.platform = platform_name + (device.empty() && link.empty() ? "" : " (" + config.device + "/" + config.link + ")");
+  std::vector<AttentionCycle> all;
+  if (!trace.empty()) {
+    context.source = trace;
+    const ReadOptions options{allow_non_finite};
+    if (is_csv(trace)) {
+      all.push_back(read_csv_trace(trace, options));
+    } else {
+      TraceHeader header;
+      all = read_binary_trace(trace, &header, options);
+      context.scenario = header.scenario;
+      context.seed = header.seed;
+      context.seeded = true;
+      config.budget_s = header.budget_s;
+    }
+  } else {
+    if (cycles == 0) throw po::error("--cycles must be at least 1");
+    const Scenario scenario = parse_scenario(scenario_name);
+    context.source = "scenario " + scenario.name();
+    context.scenario = scenario.name();
+    context.seed = seed;
+    context.seeded = true;
+    config.budget_s = scenario.budget_s();
+    std::fprintf(stderr, "emocosim: generating %u cycle(s) of %s with seed %llu\n", cycles, scenario.name().c_str(),
+                 static_cast<unsigned long long>(seed));
+    all = generate_cycles(scenario, seed, cycles, contributions);
+  }
+
+  ProgressBar bar(!no_progress);
+  config.progress = [&bar](std::uint64_t done, std::uint64_t total) { bar.update(done, total); };
+  const PlatformReport report = run_platform(config, all);
+  bar.finish();
+
+  print_report(std::cout, context, report);
+  if (!json_path.empty()) {
+    AtomicOutputFile out(json_path);
+    out.stream() << report_json(context, report);
+    out.commit();
+  }
+  if (!results_path.empty()) {
+    std::vector<std::uint64_t> ids;
+    std::vector<std::uint32_t> es;
+    for (std::size_t k = 0; k < report.cycles.size(); ++k) {
+      ids.insert(ids.end(), all[k].emotion_ids().begin(), all[k].emotion_ids().end());
+      es.insert(es.end(), report.cycles[k].results.begin(), report.cycles[k].results.end());
+    }
+    write_results_csv(results_path, ids, es);
+  }
+  return report.ok() ? 0 : ExitFail;
+}
+
+}  // namespace
+
+int sc_main(int argc, char** argv) {
+  try {
+    if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h" ||
+        std::string(argv[1]) == "help") {
+      std::cout << Usage;
+      return argc < 2 ? ExitUsage : 0;
+    }
+    const std::string command = argv[1];
+    if (command == "run") return cmd_run(argc - 1, argv + 1);
+    if (command == "generate") return cmd_generate(argc - 1, argv + 1);
+    if (command == "list") return cmd_list(std::vector<std::string>(argv + 2, argv + argc));
+    std::cerr << "emocosim: unknown command '" << command << "' (run, generate, list; --help)\n";
+    return ExitUsage;
+  } catch (const TraceError& e) {
+    std::cerr << "emocosim: " << e.what() << "\n";
+    return ExitUsage;
+  } catch (const po::error& e) {
+    std::cerr << "emocosim: " << e.what() << " (--help for the options)\n";
+    return ExitUsage;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "emocosim: " << e.what() << "\n";
+    return ExitUsage;
+  } catch (const std::exception& e) {
+    std::cerr << "emocosim: " << e.what() << "\n";
+    return ExitFail;
+  }
+}
+
+// Our own main, ahead of SystemC's: the kernel's banner would otherwise open every report.
+int main(int argc, char** argv) {
+  setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 0);
+  return sc_core::sc_elab_and_sim(argc, argv);
+}

@@ -1,0 +1,269 @@
+#include "host_cc.hpp"
+
+#include <cstdio>
+#include <stdexcept>
+
+#include "emo_firmware.h"
+#include "emo_regs.h"
+#include "emotion_batch.hpp"
+#include "scoreboard.hpp"
+#include "stream_format.hpp"
+#include "stream_scheduler.hpp"
+
+namespace emo::cosim {
+
+using sc_core::sc_time;
+using sc_core::SC_MS;
+
+namespace {
+
+constexpr std::uint32_t PingToken = 0x600DF00Du;
+constexpr std::uint32_t UnknownCommand = 0xDEADBEEFu;
+const sc_time PingTimeout(10, SC_MS);
+constexpr std::size_t EmitBatchBeats = 4096;
+
+std::string hex32(std::uint32_t v) {
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "0x%08X", v);
+  return buf;
+}
+
+const char* stream_error_name(std::uint32_t code) {
+  switch (code) {
+    case EMO_STREAM_ERR_CRC: return "CRC-32 mismatch (corrupted transfer)";
+    case EMO_STREAM_ERR_SEQUENCE: return "sequence mismatch";
+    case EMO_STREAM_ERR_FORMAT: return "malformed stream";
+    case EMO_STREAM_ERR_REPLICAS: return "stream packed for more slots than the processor has";
+    default: return "unknown error";
+  }
+}
+
+}  // namespace
+
+HostCc::HostCc(sc_core::sc_module_name name, const PlatformConfig& config,
+               const std::vector<AttentionCycle>& cycles, Link& link, HostMemory& memory,
+               const IrqLine& response_irq, const StreamEngine& stream_view, const SysRegs& sys_view)
+    : sc_module(name),
+      link_port("link_port"),
+      config_(config),
+      cycles_(cycles),
+      link_(link),
+      memory_(memory),
+      response_irq_(response_irq),
+      stream_view_(stream_view),
+      sys_view_(sys_view) {
+  SC_HAS_PROCESS(HostCc);
+  SC_THREAD(run);
+}
+
+void HostCc::write(std::uint64_t address, const std::uint8_t* data, std::size_t length) {
+  tlm::tlm_generic_payload trans;
+  trans.set_command(tlm::TLM_WRITE_COMMAND);
+  trans.set_address(address);
+  trans.set_data_ptr(const_cast<std::uint8_t*>(data));
+  trans.set_data_length(static_cast<unsigned int>(length));
+  trans.set_streaming_width(static_cast<unsigned int>(length));
+  trans.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
+  sc_time delay = sc_core::SC_ZERO_TIME;
+  link_port->b_transport(trans, delay);
+  sc_core::wait(delay);
+  if (trans.get_response_status() != tlm::TLM_OK_RESPONSE) {
+    throw std::runtime_error("link write to " + hex32(static_cast<std::uint32_t>(address)) + " failed: " +
+                             trans.get_response_string());
+  }
+}
+
+void HostCc::write32(std::uint64_t address, std::uint32_t value) {
+  std::uint8_t bytes[4];
+  for (int i = 0; i < 4; ++i) bytes[i] = static_cast<std::uint8_t>(value >> (8 * i));
+  write(address, bytes, 4);
+}
+
+std::uint32_t HostCc::read32(std::uint64_t address) {
+  std::uint32_t value = 0;
+  tlm::tlm_generic_payload trans;
+  trans.set_command(tlm::TLM_READ_COMMAND);
+  trans.set_address(address);
+  trans.set_data_ptr(reinterpret_cast<unsigned char*>(&value));
+  trans.set_data_length(4);
+  trans.set_streaming_width(4);
+  sc_time delay = sc_core::SC_ZERO_TIME;
+  link_port->b_transport(trans, delay);
+  sc_core::wait(delay);
+  if (trans.get_response_status() != tlm::TLM_OK_RESPONSE) {
+    throw std::runtime_error("link read of " + hex32(static_cast<std::uint32_t>(address)) + " failed");
+  }
+  return value;
+}
+
+void HostCc::post(std::uint32_t command, std::uint32_t pointer) {
+  write32(EMO_MBOX_CMD_BASE + EMO_MBOX_POINTER, pointer);
+  write32(EMO_MBOX_CMD_BASE + EMO_MBOX_COMMAND, command);
+}
+
+HostCc::Response HostCc::wait_response(const sc_time& timeout) {
+  const sc_time deadline = sc_core::sc_time_stamp() + timeout;
+  while (!response_irq_.level()) {
+    const sc_time now = sc_core::sc_time_stamp();
+    if (now >= deadline) return {};
+    sc_core::wait(deadline - now, response_irq_.changed());
+  }
+  sc_core::wait(link_.latency());  // the interrupt crosses the link as an MSI
+  Response r;
+  r.arrived = true;
+  r.detail = read32(EMO_MBOX_RESP_BASE + EMO_MBOX_POINTER);
+  r.command = read32(EMO_MBOX_RESP_BASE + EMO_MBOX_COMMAND);
+  return r;
+}
+
+HostCc::Response HostCc::command(std::uint32_t command, std::uint32_t pointer, const sc_time& timeout) {
+  post(command, pointer);
+  return wait_response(timeout);
+}
+
+std::string HostCc::firmware_situation() {
+  return "firmware state " + std::string(firmware_state_name(sys_view_.firmware_state())) + ", stream engine " +
+         std::to_string(stream_view_.beats_delivered()) + " beats delivered, " +
+         std::to_string(stream_view_.bytes_received()) + " bytes received";
+}
+
+std::string HostCc::describe_response(const Response& r) const {
+  switch (r.command) {
+    case EMO_RESP_OK: return "OK";
+    case EMO_RESP_ERR_UNKNOWN_CMD: return "firmware error: unknown command " + hex32(r.detail);
+    case EMO_RESP_ERR_STREAM:
+      return "stream engine error: " + std::string(stream_error_name(EMO_STATUS_ERROR_CODE(r.detail))) +
+             " (status " + hex32(r.detail) + ")";
+    case EMO_RESP_ERR_RESULT: return "result engine error (status " + hex32(r.detail) + ")";
+    case EMO_RESP_ERR_TIMEOUT:
+      return "timeout in stage " + std::string(firmware_state_name(r.detail)) +
+             (r.detail == EMO_FW_STATE_WAIT_STREAM ? " (the stream engine never completed)"
+                                                   : " (the result engine never completed)");
+    case EMO_RESP_ERR_DESCRIPTOR: return "firmware refused the descriptor (word " + hex32(r.detail) + ")";
+    default: return "unexpected response " + hex32(r.command);
+  }
+}
+
+void HostCc::run() {
+  try {
+    write32(EMO_MBOX_RESP_BASE + EMO_MBOX_INTMASK, EMO_MBOX_INT_MESSAGE);
+    const Response ping = command(EMO_CMD_PING, PingToken, PingTimeout);
+    if (!ping.arrived || ping.command != EMO_RESP_OK || ping.detail != PingToken) {
+      fatal_ = ping.arrived ? "firmware answered PING with " + describe_response(ping)
+                            : "timeout: the Nios II firmware did not answer PING within 10 ms (" +
+                                  firmware_situation() + ")";
+    }
+    if (fatal_.empty() && config_.faults.send_unknown_command) {
+      const Response r = command(UnknownCommand, 0, PingTimeout);
+      fatal_ = r.arrived ? describe_response(r) : "timeout: no answer to command " + hex32(UnknownCommand);
+    }
+    for (std::size_t i = 0; i < cycles_.size() && (fatal_.empty() || config_.faults.send_unknown_command); ++i) {
+      reports_.push_back(run_cycle(i, cycles_[i]));
+      if (!reports_.back().error.empty()) break;
+    }
+    if (reports_.empty() || reports_.back().error.empty()) {
+      const Response bye = command(EMO_CMD_SHUTDOWN, 0, PingTimeout);
+      if (!bye.arrived && fatal_.empty()) fatal_ = "timeout: the firmware did not answer HALT";
+    }
+  } catch (const std::exception& e) {
+    fatal_ = e.what();
+  }
+  finished_ = true;
+  sc_core::sc_stop();
+}
+
+CycleReport HostCc::run_cycle(std::size_t index, const AttentionCycle& cycle) {
+  CycleReport rep;
+  rep.index = index;
+  rep.emotions = cycle.emotion_count();
+  rep.contributions = cycle.contribution_count();
+  rep.budget_s = config_.budget_s;
+  const int replicas = config_.replicas;
+
+  // The CC's work before the first byte: schedule, pack, checksum, and the golden results.
+  const Schedule schedule = make_schedule(cycle, replicas);
+  rep.beats = schedule.beat_count();
+  rep.scheduler_utilization = schedule.utilization();
+  const std::uint32_t sequence = ++sequence_;
+  std::vector<std::uint8_t> stream;
+  stream.reserve(StreamHeaderBytes + cycle.contribution_count() * (ContributionBytes + 1) +
+                 cycle.emotion_count() * TagBytes + schedule.beat_count() * 3 * mask_bytes(replicas));
+  pack_stream_header({sequence, static_cast<std::uint16_t>(replicas), static_cast<std::uint32_t>(schedule.beat_count())},
+                     stream);
+  BeatEmitter emitter(cycle, schedule);
+  std::vector<Beat> beats(EmitBatchBeats);
+  for (std::size_t n; (n = emitter.emit(beats.data(), beats.size())) > 0;) {
+    for (std::size_t i = 0; i < n; ++i) pack_beat(beats[i], replicas, stream);
+  }
+  rep.stream_bytes = stream.size();
+  const std::uint32_t crc = crc32_update(0, stream.data(), stream.size());
+
+  ContributionBatch batch;
+  for (std::size_t e = 0; e < cycle.emotion_count(); ++e) {
+    batch.add_emotion(cycle.contributions_of(e), cycle.contribution_count(e));
+  }
+  std::vector<int> replica_of(cycle.emotion_count());
+  std::vector<std::uint16_t> tag_of(cycle.emotion_count());
+  for (std::size_t e = 0; e < cycle.emotion_count(); ++e) {
+    replica_of[e] = schedule.replica_of(e);
+    tag_of[e] = static_cast<std::uint16_t>(e & 0xFFFFu);
+  }
+  tb::EmotionScoreboard board(batch_emotion_values(batch), replica_of, tag_of);
+
+  memory_.expect(cycle.emotion_count() * ResultRecordBytes);
+  const std::uint32_t descriptor[EMO_DESC_WORDS] = {
+      sequence, static_cast<std::uint32_t>(replicas), static_cast<std::uint32_t>(schedule.beat_count()),
+      static_cast<std::uint32_t>(stream.size()), crc, static_cast<std::uint32_t>(cycle.emotion_count()),
+      static_cast<std::uint32_t>(HostResultBase), static_cast<std::uint32_t>(HostResultBase >> 32)};
+  std::uint8_t descriptor_bytes[sizeof descriptor];
+  for (std::size_t w = 0; w < EMO_DESC_WORDS; ++w) {
+    for (int b = 0; b < 4; ++b) descriptor_bytes[4 * w + b] = static_cast<std::uint8_t>(descriptor[w] >> (8 * b));
+  }
+
+  const LinkDirectionStats link_before = link_.downstream();
+  const sc_time first_byte = sc_core::sc_time_stamp();
+  write(DescriptorAddress, descriptor_bytes, sizeof descriptor_bytes);
+  post(EMO_CMD_RUN_CYCLE, static_cast<std::uint32_t>(DescriptorAddress));
+  for (std::size_t offset = 0; offset < stream.size(); offset += config_.host_chunk_bytes) {
+    const std::size_t n = std::min(config_.host_chunk_bytes, stream.size() - offset);
+    write(RxWindowBase + offset, stream.data() + offset, n);
+  }
+  // The firmware gives each of its two stages emo_fw_stage_timeout() Nios cycles; wait longer.
+  const sc_time nios_period(1e6 / config_.nios_mhz, sc_core::SC_PS);
+  const sc_time timeout = nios_period * (2.0 * emo_fw_stage_timeout(static_cast<std::uint32_t>(stream.size()))) +
+                          link_.serialization(stream.size()) * 2.0 + sc_time(1, SC_MS);
+  const Response r = wait_response(timeout);
+  const sc_time end = memory_.last_arrival() > first_byte ? memory_.last_arrival() : sc_core::sc_time_stamp();
+
+  if (!r.arrived) {
+    rep.error = "timeout: no answer from the Nios II firmware to RUN1 of cycle " + std::to_string(index) +
+                " within " + (timeout).to_string() + " (" + firmware_situation() + ")";
+    fatal_ = rep.error;
+  } else if (r.command != EMO_RESP_OK) {
+    rep.error = describe_response(r) + " in cycle " + std::to_string(index) + " (" + firmware_situation() + ")";
+  }
+
+  const std::size_t records = std::min<std::size_t>(memory_.bytes_written() / ResultRecordBytes, cycle.emotion_count());
+  rep.results.assign(cycle.emotion_count(), 0);
+  for (std::size_t i = 0; i < records; ++i) {
+    const ResultRecord rec = unpack_result(memory_.bytes().data() + i * ResultRecordBytes);
+    const std::size_t attributed = board.arrival_order().size();
+    board.check(rec.replica, rec.tag, rec.es);
+    if (board.arrival_order().size() > attributed) rep.results[board.arrival_order().back()] = rec.es;
+  }
+  rep.matched = board.matched();
+  rep.mismatched = board.mismatched();
+  rep.missing = board.missing();
+  rep.unexpected = board.unexpected();
+  rep.problems = board.problems();
+
+  rep.t_e_s = (end - first_byte).to_seconds();
+  rep.mops = rep.t_e_s > 0 ? static_cast<double>(rep.contributions) / rep.t_e_s / 1e6 : 0;
+  rep.budget_met = rep.error.empty() && rep.budget_s > 0 && rep.t_e_s <= rep.budget_s;
+  const sc_time busy = link_.downstream().busy - link_before.busy;
+  rep.link_utilization = rep.t_e_s > 0 ? busy.to_seconds() / rep.t_e_s : 0;
+  if (annotate_) annotate_(rep);
+  return rep;
+}
+
+}  // namespace emo::cosim

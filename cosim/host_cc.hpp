@@ -1,0 +1,77 @@
+// The robot's control computer (CC) on the host side of the link: for each attention cycle it
+// schedules the emotions (scheduler/), packs the beats into the link stream, writes a command
+// descriptor and posts RUN1 through the command mailbox, streams the data, waits for the
+// firmware's answer on the response mailbox, and checks every result against the golden model
+// by (replica, tag).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <systemc>
+#include <tlm>
+#include <tlm_utils/simple_initiator_socket.h>
+#include <vector>
+
+#include "attention_cycle.hpp"
+#include "host_memory.hpp"
+#include "irq_line.hpp"
+#include "link.hpp"
+#include "platform_config.hpp"
+#include "stream_engine.hpp"
+#include "sys_regs.hpp"
+
+namespace emo::cosim {
+
+// Where the CC puts things in the FPGA's address space and in its own.
+inline constexpr std::uint64_t DescriptorAddress = 0x00000100u;
+inline constexpr std::uint64_t RxWindowBase = 0x10000000u;
+inline constexpr std::uint64_t RxWindowSize = 0x10000000u;
+inline constexpr std::uint64_t HostResultBase = 0x80000000u;
+
+class HostCc : public sc_core::sc_module {
+ public:
+  tlm_utils::simple_initiator_socket<HostCc> link_port;
+
+  HostCc(sc_core::sc_module_name name, const PlatformConfig& config,
+         const std::vector<AttentionCycle>& cycles, Link& link, HostMemory& memory,
+         const IrqLine& response_irq, const StreamEngine& stream_view, const SysRegs& sys_view);
+
+  const std::vector<CycleReport>& reports() const { return reports_; }
+  // Called at the end of each cycle so the platform can add what only it sees (processor stats).
+  void on_cycle_done(std::function<void(CycleReport&)> annotate) { annotate_ = std::move(annotate); }
+  const std::string& fatal_error() const { return fatal_; }
+  bool finished() const { return finished_; }
+
+ private:
+  struct Response {
+    bool arrived = false;
+    std::uint32_t command = 0, detail = 0;
+  };
+
+  void run();
+  CycleReport run_cycle(std::size_t index, const AttentionCycle& cycle);
+  void post(std::uint32_t command, std::uint32_t pointer);
+  Response wait_response(const sc_core::sc_time& timeout);
+  Response command(std::uint32_t command, std::uint32_t pointer, const sc_core::sc_time& timeout);
+  void write(std::uint64_t address, const std::uint8_t* data, std::size_t length);
+  void write32(std::uint64_t address, std::uint32_t value);
+  std::uint32_t read32(std::uint64_t address);
+  std::string describe_response(const Response& r) const;
+  std::string firmware_situation();
+
+  const PlatformConfig& config_;
+  const std::vector<AttentionCycle>& cycles_;
+  Link& link_;
+  HostMemory& memory_;
+  const IrqLine& response_irq_;
+  const StreamEngine& stream_view_;  // read only for fault reports, as a JTAG probe would
+  const SysRegs& sys_view_;
+  std::vector<CycleReport> reports_;
+  std::string fatal_;
+  bool finished_ = false;
+  std::uint32_t sequence_ = 0;
+  std::function<void(CycleReport&)> annotate_;
+};
+
+}  // namespace emo::cosim

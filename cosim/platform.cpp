@@ -1,0 +1,161 @@
+#include "platform.hpp"
+
+#include <chrono>
+#include <memory>
+#include <systemc>
+
+#include "avalon_interconnect.hpp"
+#include "emo_regs.h"
+#include "host_cc.hpp"
+#include "host_memory.hpp"
+#include "latency_check.hpp"
+#include "link.hpp"
+#include "mailbox.hpp"
+#include "nios_cpu.hpp"
+#include "onchip_ram.hpp"
+#include "platform_presets.hpp"
+#include "processor_model.hpp"
+#include "result_engine.hpp"
+#include "stream_engine.hpp"
+#include "sys_regs.hpp"
+
+namespace emo::cosim {
+
+using sc_core::sc_time;
+using sc_core::SC_PS;
+
+namespace {
+
+constexpr std::uint64_t RegisterBlockSize = 0x100;
+constexpr std::uint64_t MailboxSize = 0x20;
+constexpr double AvalonCyclesPerAccess = 2;  // address and data phase of a simple slave
+constexpr std::uint64_t ProgressEveryCycles = 1u << 16;
+
+class Platform : public sc_core::sc_module {
+ public:
+  Platform(sc_core::sc_module_name name, const PlatformConfig& config, const std::vector<AttentionCycle>& cycles)
+      : sc_module(name),
+        config_(config),
+        nios_period_(1e6 / config.nios_mhz, SC_PS),
+        link("link", find_link(config.link)),
+        bus("avalon", nios_period_ * AvalonCyclesPerAccess),
+        ram("onchip_ram", EMO_ONCHIP_RAM_BASE, EMO_ONCHIP_RAM_SIZE),
+        command_mailbox("mailbox_cmd", command_irq_),
+        response_mailbox("mailbox_resp", response_irq_),
+        stream("stream_engine", stream_irq_, config.replicas, config.rx_buffer_bytes),
+        results("result_engine", result_irq_, config.result_burst_records),
+        sys("sys_regs", config.replicas),
+        processor("processor", tb::make_processor(config.replicas), clock_period(config), link.latency(), stream,
+                  results),
+        nios("nios", nios_period_, {&command_irq_, &stream_irq_, &result_irq_}),
+        memory("host_memory", HostResultBase),
+        host("cc", config, cycles, link, memory, response_irq_, stream, sys) {
+    host.link_port.bind(link.from_host);
+    link.to_fpga.bind(bus.masters);
+    nios.data_master.bind(bus.masters);
+    // Slave ports in the order of map().
+    bus.map("onchip_ram", EMO_ONCHIP_RAM_BASE, EMO_ONCHIP_RAM_SIZE);
+    bus.slaves.bind(ram.port);
+    bus.map("mailbox_cmd", EMO_MBOX_CMD_BASE, MailboxSize);
+    bus.slaves.bind(command_mailbox.regs);
+    bus.map("mailbox_resp", EMO_MBOX_RESP_BASE, MailboxSize);
+    bus.slaves.bind(response_mailbox.regs);
+    bus.map("stream_engine", EMO_STREAM_BASE, RegisterBlockSize);
+    bus.slaves.bind(stream.regs);
+    bus.map("result_engine", EMO_RESULT_BASE, RegisterBlockSize);
+    bus.slaves.bind(results.regs);
+    bus.map("sys_regs", EMO_SYS_BASE, RegisterBlockSize);
+    bus.slaves.bind(sys.regs);
+    bus.map("rx_window", RxWindowBase, RxWindowSize);
+    bus.slaves.bind(stream.rx_window);
+    results.to_host.bind(link.from_fpga);
+    link.to_host.bind(memory.port);
+
+    const FaultInjection& f = config.faults;
+    if (f.keep_stream_bytes) link.inject_truncation(RxWindowBase, *f.keep_stream_bytes);
+    if (f.flip_stream_byte) link.inject_bit_flip(RxWindowBase, *f.flip_stream_byte);
+    if (f.nios_hang_after_commands != 0) nios.inject_hang_after_commands(f.nios_hang_after_commands);
+    if (f.processor_hang_after_cycles != 0) processor.inject_hang_after(f.processor_hang_after_cycles);
+
+    std::uint64_t total = 0;
+    for (const auto& c : cycles) total += c.contribution_count();
+    if (config.progress) {
+      processor.on_progress([this, total](std::uint64_t done) { config_.progress(done_before_ + done, total); },
+                            ProgressEveryCycles);
+    }
+    host.on_cycle_done([this](CycleReport& rep) {
+      const ProcessorStats& s = processor.stats();
+      rep.processor_cycles = s.cycles;
+      rep.evaluated_cycles = s.evaluated_cycles;
+      rep.stall_cycles = s.stall_cycles;
+      rep.slot_utilization = s.beats_taken == 0 ? 0.0
+                                                : static_cast<double>(s.slots_used) /
+                                                      (static_cast<double>(s.beats_taken) * config_.replicas);
+      done_before_ += s.slots_used;
+      processor.reset_stats();
+    });
+  }
+
+  static sc_time clock_period(const PlatformConfig& config) {
+    return sc_time(1e6 / fmax_for(find_device(config.device), config.replicas).mhz, SC_PS);
+  }
+
+ private:
+  const PlatformConfig& config_;
+  sc_time nios_period_;
+  IrqLine command_irq_, response_irq_, stream_irq_, result_irq_;
+  std::uint64_t done_before_ = 0;
+
+ public:
+  Link link;
+  AvalonInterconnect bus;
+  OnchipRam ram;
+  Mailbox command_mailbox, response_mailbox;
+  StreamEngine stream;
+  ResultEngine results;
+  SysRegs sys;
+  ProcessorModel processor;
+  NiosCpu nios;
+  HostMemory memory;
+  HostCc host;
+};
+
+}  // namespace
+
+bool PlatformReport::ok() const {
+  if (!firmware_error.empty() || cycles.empty()) return false;
+  for (const auto& l : latencies) {
+    if (!l.ok()) return false;
+  }
+  for (const auto& c : cycles) {
+    if (!c.error.empty() || c.mismatched || c.missing || c.unexpected) return false;
+  }
+  return true;
+}
+
+PlatformReport run_platform(const PlatformConfig& config, const std::vector<AttentionCycle>& cycles) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  PlatformReport report;
+  report.device = config.device;
+  report.link = config.link;
+  report.replicas = config.replicas;
+  const FmaxEstimate fmax = fmax_for(find_device(config.device), config.replicas);
+  report.fmax_mhz = fmax.mhz;
+  report.fmax_extrapolated = fmax.extrapolated;
+  report.link_contribution_rate = link_contribution_rate(find_link(config.link), ContributionBytes);
+  report.latencies = measure_latencies(config.replicas);
+
+  sc_core::sc_report_handler::set_actions("/IEEE_Std_1666/deprecated", sc_core::SC_DO_NOTHING);
+  sc_core::sc_report_handler::set_actions(sc_core::SC_INFO, sc_core::SC_DO_NOTHING);  // "stopped by user"
+  auto platform = std::make_unique<Platform>("platform", config, cycles);
+  sc_core::sc_start();
+  report.cycles = platform->host.reports();
+  report.firmware_error = platform->host.fatal_error();
+  if (report.firmware_error.empty() && !platform->host.finished()) {
+    report.firmware_error = "the simulation stopped before the CC finished (deadlock)";
+  }
+  report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return report;
+}
+
+}  // namespace emo::cosim

@@ -1,0 +1,72 @@
+// What a platform run is asked to do, and what it reports back.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace emo::cosim {
+
+// Faults a test can inject to prove they are reported, not hidden.
+struct FaultInjection {
+  std::optional<std::uint64_t> keep_stream_bytes;  // the link loses every later stream byte
+  std::optional<std::uint64_t> flip_stream_byte;   // the link flips a bit of this stream byte
+  std::uint32_t nios_hang_after_commands = 0;      // the Nios II stops after reading n commands
+  std::uint64_t processor_hang_after_cycles = 0;   // the processor's clock stops
+  bool send_unknown_command = false;               // the CC sends a command the firmware lacks
+};
+
+struct PlatformConfig {
+  std::string device = "stratix4";
+  std::string link = "pcie-paper";
+  int replicas = 8;
+  double nios_mhz = 100.0;                 // Nios II / Avalon clock
+  std::size_t rx_buffer_bytes = 256 * 1024;  // the stream engine's receive buffer
+  std::size_t host_chunk_bytes = 64 * 1024;  // the CC's DMA write size
+  std::size_t result_burst_records = 32;
+  double budget_s = 0;                     // the scenario's t_e budget; 0 when none applies
+  FaultInjection faults;
+  std::function<void(std::uint64_t done, std::uint64_t total)> progress;  // contributions
+};
+
+struct CycleReport {
+  std::size_t index = 0;
+  std::uint64_t emotions = 0, contributions = 0;
+  std::uint64_t stream_bytes = 0, beats = 0;
+  double t_e_s = 0;                  // CC's first byte to its last result
+  double budget_s = 0;
+  bool budget_met = false;
+  double mops = 0;                   // contributions / t_e, in millions per second
+  std::uint64_t processor_cycles = 0, evaluated_cycles = 0, stall_cycles = 0;
+  double slot_utilization = 0;       // contributions / (beats x R)
+  double scheduler_utilization = 0;  // the same for the schedule as planned
+  double link_utilization = 0;       // downstream wire busy / t_e
+  std::uint64_t matched = 0, mismatched = 0, missing = 0, unexpected = 0;
+  std::vector<std::string> problems;  // scoreboard lines
+  std::string error;                  // a platform fault; empty when the cycle completed
+  std::vector<std::uint32_t> results;  // es per emotion in input order (hardware's)
+};
+
+struct LatencyCheck {
+  std::string what;
+  int expected = 0, measured = 0;
+  bool ok() const { return expected == measured; }
+};
+
+struct PlatformReport {
+  std::string device, link;
+  int replicas = 0;
+  double fmax_mhz = 0;
+  bool fmax_extrapolated = false;
+  double link_contribution_rate = 0;  // contributions/s the link carries at 24 B each
+  std::vector<LatencyCheck> latencies;
+  std::vector<CycleReport> cycles;
+  std::string firmware_error;  // the firmware or platform stopped answering
+  double wall_s = 0;
+
+  bool ok() const;
+};
+
+}  // namespace emo::cosim

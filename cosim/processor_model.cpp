@@ -1,0 +1,125 @@
+#include "processor_model.hpp"
+
+#include <cmath>
+
+#include "emo_pkg_constants.hpp"
+
+namespace emo::cosim {
+
+using sc_core::sc_time;
+
+ProcessorModel::ProcessorModel(sc_core::sc_module_name name, std::unique_ptr<tb::ProcessorDriver> dut,
+                               sc_time clock_period, sc_time lookahead, StreamEngine& stream,
+                               ResultEngine& results)
+    : sc_module(name),
+      dut_(std::move(dut)),
+      period_(clock_period),
+      lookahead_(lookahead),
+      stream_(stream),
+      results_(results) {
+  SC_HAS_PROCESS(ProcessorModel);
+  SC_THREAD(run);
+}
+
+void ProcessorModel::on_progress(std::function<void(std::uint64_t)> callback, std::uint64_t every_cycles) {
+  progress_ = std::move(callback);
+  progress_every_ = every_cycles;
+}
+
+bool ProcessorModel::pipeline_idle() const {
+  const auto o = dut_->observe();
+  return quiet_cycles_ > ProcessorIdleCycles && o.in_level == 0 && o.out_level == 0;
+}
+
+void ProcessorModel::cycle(const sc_time& t) {
+  const Beat* beat = stream_.head(t);
+  dut_->present(beat);
+  dut_->set_out_ready(true);
+  dut_->settle();
+  const bool taken = beat != nullptr && dut_->in_ready();
+  if (dut_->out_valid()) {
+    dut_->read_results(out_);
+    for (int r = 0; r < dut_->replicas(); ++r) {
+      if (!out_.slots[r].valid) continue;
+      results_.accept({out_.slots[r].tag, static_cast<std::uint8_t>(r), out_.slots[r].es}, t);
+      ++stats_.results;
+      stats_.last_result = t;
+    }
+  }
+  if (dut_->observe().stall) ++stats_.stall_cycles;
+  dut_->tick();
+  if (on_cycle_) on_cycle_(t);
+  ++stats_.cycles;
+  ++stats_.evaluated_cycles;
+  ++quiet_cycles_;
+  if (taken) {
+    int used = 0;
+    for (int r = 0; r < dut_->replicas(); ++r) used += beat->slots[r].valid ? 1 : 0;
+    if (stats_.beats_taken == 0) stats_.first_beat = t;
+    ++stats_.beats_taken;
+    stats_.slots_used += static_cast<std::uint64_t>(used);
+    if (used > 0) quiet_cycles_ = 0;
+    stream_.pop(t);
+  }
+  if (progress_ && stats_.evaluated_cycles % progress_every_ == 0) progress_(stats_.slots_used);
+}
+
+void ProcessorModel::run() {
+  // Clock edges fall on multiples of the period from time zero.
+  auto next_edge = [this](const sc_time& at) { return period_ * std::ceil(at / period_); };
+  for (;;) {
+    while (!stream_.started()) sc_core::wait(stream_.start_event());
+    run_cycles_ = 0;
+    sc_time t = next_edge(sc_core::sc_time_stamp());
+    for (;;) {
+      // No beat will come any more; stop once the results are out, or once nothing is in flight
+      // (a missing result will never come: the firmware's timeout reports it).
+      const bool inputs_over = stream_.finished() || stream_.delivering_done();
+      const bool results_over = !results_.started() || results_.finished();
+      if (inputs_over && (results_over || pipeline_idle())) break;
+      if (hang_after_ != 0 && run_cycles_ >= hang_after_) {
+        // A hung processor: no more clock until the firmware gives up and aborts the stream.
+        while (!stream_.finished()) sc_core::wait(stream_.stop_event());
+        break;
+      }
+      if (pipeline_idle() && !stream_.has_queued_beats()) {
+        // Nothing to do until data arrives: sleep, then skip whole 14-cycle rounds.
+        const sc_time now = sc_core::sc_time_stamp();
+        if (t > now) sc_core::wait(t - now);
+        if (!stream_.has_queued_beats() && !stream_.finished()) {
+          sc_core::wait(stream_.data_event() | stream_.stop_event());
+        }
+        const sc_time wake = stream_.has_queued_beats()
+                                 ? std::max(sc_core::sc_time_stamp(), stream_.head_ready())
+                                 : sc_core::sc_time_stamp();
+        if (wake > t) {
+          const auto idle = static_cast<std::uint64_t>((wake - t) / period_);
+          const std::uint64_t skipped = idle - idle % static_cast<std::uint64_t>(Lanes);
+          t += period_ * static_cast<double>(skipped);
+          stats_.cycles += skipped;
+          run_cycles_ += skipped;
+        }
+        continue;
+      }
+      // Run as far ahead as the inputs are known: a latency ahead of the present, or to the end
+      // once the whole stream has arrived.
+      const sc_time horizon = (inputs_over || stream_.all_bytes_received())
+                                  ? t + period_ * static_cast<double>(FreeRunCycles)
+                                  : sc_core::sc_time_stamp() + lookahead_;
+      while (t < horizon) {
+        cycle(t);
+        t += period_;
+        ++run_cycles_;
+        if (hang_after_ != 0 && run_cycles_ >= hang_after_) break;
+        if ((stream_.finished() || stream_.delivering_done()) &&
+            ((!results_.started() || results_.finished()) || pipeline_idle())) {
+          break;
+        }
+      }
+      const sc_time now = sc_core::sc_time_stamp();
+      if (t > now) sc_core::wait(t - now);
+    }
+  }
+}
+
+}  // namespace emo::cosim

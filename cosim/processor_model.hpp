@@ -1,0 +1,74 @@
+// The Verilated emo_processor inside the platform, clocked at its preset's Fmax.
+//
+// One SystemC thread advances the RTL many cycles per activation in a plain C++ loop (an
+// sc_clock edge per cycle would cost more than the RTL itself), ahead of SystemC time as
+// TLM-2.0 temporal decoupling allows. It may run ahead only as far as it knows its inputs:
+// anything the link has not delivered yet arrives at least one link latency after the present,
+// so each activation covers up to one latency of cycles; once the whole stream has arrived it
+// runs freely to the end. Results go to the result engine stamped with their cycle's time.
+//
+// When the pipeline is empty and no beat is waiting, the thread sleeps until data or a stop
+// instead of clocking idle cycles, and on waking skips a multiple of 14 idle cycles without
+// evaluating them: the lanes, the phase and every valid bit are then exactly as if it had
+// clocked them (an idle cycle adds -0.0 to each lane sum and changes no bit).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <systemc>
+
+#include "processor_driver.hpp"
+#include "result_engine.hpp"
+#include "stream_engine.hpp"
+
+namespace emo::cosim {
+
+struct ProcessorStats {
+  std::uint64_t cycles = 0;            // clock cycles of simulated time while running
+  std::uint64_t evaluated_cycles = 0;  // of which the RTL was evaluated (the rest were idle)
+  std::uint64_t stall_cycles = 0;      // replicas held: FIFO-out full
+  std::uint64_t beats_taken = 0;
+  std::uint64_t slots_used = 0;        // contributions taken into the replicas
+  std::uint64_t results = 0;
+  sc_core::sc_time first_beat = sc_core::SC_ZERO_TIME, last_result = sc_core::SC_ZERO_TIME;
+};
+
+class ProcessorModel : public sc_core::sc_module {
+ public:
+  ProcessorModel(sc_core::sc_module_name name, std::unique_ptr<tb::ProcessorDriver> dut,
+                 sc_core::sc_time clock_period, sc_core::sc_time lookahead, StreamEngine& stream,
+                 ResultEngine& results);
+
+  int replicas() const { return dut_->replicas(); }
+  sc_core::sc_time clock_period() const { return period_; }
+  const ProcessorStats& stats() const { return stats_; }
+  void reset_stats() { stats_ = {}; }
+  // Called every `every_cycles` evaluated cycles with the contributions taken so far.
+  void on_progress(std::function<void(std::uint64_t)> callback, std::uint64_t every_cycles);
+  // Fault injection: after `cycles` cycles of a run the clock stops (a hung processor).
+  void inject_hang_after(std::uint64_t cycles) { hang_after_ = cycles; }
+  tb::ProcessorDriver& driver() { return *dut_; }
+  // Called after each evaluated cycle with its time (waveform dumping hooks in here).
+  void on_cycle(std::function<void(const sc_core::sc_time&)> callback) { on_cycle_ = std::move(callback); }
+
+ private:
+  void run();
+  bool pipeline_idle() const;
+  void cycle(const sc_core::sc_time& t);
+
+  std::unique_ptr<tb::ProcessorDriver> dut_;
+  sc_core::sc_time period_, lookahead_;
+  StreamEngine& stream_;
+  ResultEngine& results_;
+  ProcessorStats stats_;
+  std::uint64_t quiet_cycles_ = 0;  // cycles since a contribution last entered the replicas
+  std::uint64_t run_cycles_ = 0;
+  std::uint64_t hang_after_ = 0;
+  std::function<void(std::uint64_t)> progress_;
+  std::uint64_t progress_every_ = 0;
+  std::function<void(const sc_core::sc_time&)> on_cycle_;
+  tb::ResultBeat out_;
+};
+
+}  // namespace emo::cosim

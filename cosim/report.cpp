@@ -1,0 +1,114 @@
+#include "report.hpp"
+
+#include <cstdio>
+#include <sstream>
+
+namespace emo::cosim {
+
+namespace {
+
+std::string fixed(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+std::string json_string(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", c);
+      out += buf;
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
+std::string json_number(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return buf;
+}
+
+}  // namespace
+
+void print_report(std::ostream& out, const RunContext& context, const PlatformReport& report) {
+  out << "emocosim report\n";
+  out << "  input     " << context.source;
+  if (context.seeded) out << " (seed " << context.seed << ")";
+  out << "\n  platform  " << context.platform << ": " << report.device << " over " << report.link << ", "
+      << report.replicas << " replica" << (report.replicas == 1 ? "" : "s") << " at " << fixed(report.fmax_mhz, 2)
+      << " MHz" << (report.fmax_extrapolated ? " (Fmax extrapolated beyond the paper's measurements)" : "") << "\n";
+  out << "  ceilings  compute " << fixed(report.replicas * report.fmax_mhz, 1) << " MOPS, link "
+      << fixed(report.link_contribution_rate / 1e6, 1) << " MOPS at 24 B per contribution\n";
+  out << "  latencies";
+  for (const auto& l : report.latencies) {
+    out << " " << l.what << " " << l.measured << (l.ok() ? "" : " (EXPECTED " + std::to_string(l.expected) + ")");
+    out << (&l == &report.latencies.back() ? "" : ",");
+  }
+  out << " cycles\n";
+  for (const auto& c : report.cycles) {
+    out << "  cycle " << c.index << ": " << c.emotions << " emotions, " << c.contributions << " contributions, "
+        << c.beats << " beats\n";
+    out << "    results   " << c.matched << " match the golden model, " << c.mismatched << " mismatch, " << c.missing
+        << " missing, " << c.unexpected << " unexpected\n";
+    out << "    t_e       " << fixed(c.t_e_s * 1e3, 3) << " ms";
+    if (c.budget_s > 0) {
+      out << " against a budget of " << fixed(c.budget_s * 1e3, 3) << " ms: " << (c.budget_met ? "met" : "MISSED");
+    }
+    out << "\n    throughput " << fixed(c.mops, 1) << " MOPS (contributions / t_e)\n";
+    out << "    processor " << c.processor_cycles << " cycles (" << c.evaluated_cycles << " evaluated), "
+        << c.stall_cycles << " stalled, slot utilization " << fixed(100 * c.slot_utilization, 2) << " % (schedule "
+        << fixed(100 * c.scheduler_utilization, 2) << " %)\n";
+    out << "    link      " << fixed(100 * c.link_utilization, 1) << " % busy, " << c.stream_bytes
+        << " stream bytes\n";
+    for (const auto& p : c.problems) out << "    mismatch: " << p << "\n";
+    if (!c.error.empty()) out << "    ERROR: " << c.error << "\n";
+  }
+  if (!report.firmware_error.empty()) out << "  ERROR: " << report.firmware_error << "\n";
+  out << "  verdict   " << (report.ok() ? "PASS" : "FAIL") << " (wall time " << fixed(report.wall_s, 2) << " s)\n";
+}
+
+std::string report_json(const RunContext& context, const PlatformReport& report) {
+  std::ostringstream j;
+  j << "{\n  \"source\": " << json_string(context.source) << ",\n  \"scenario\": " << json_string(context.scenario)
+    << ",\n  \"platform\": " << json_string(context.platform) << ",\n  \"device\": " << json_string(report.device)
+    << ",\n  \"link\": " << json_string(report.link) << ",\n  \"replicas\": " << report.replicas
+    << ",\n  \"seed\": " << (context.seeded ? std::to_string(context.seed) : "null")
+    << ",\n  \"fmax_mhz\": " << json_number(report.fmax_mhz)
+    << ",\n  \"fmax_extrapolated\": " << (report.fmax_extrapolated ? "true" : "false")
+    << ",\n  \"link_ceiling_mops\": " << json_number(report.link_contribution_rate / 1e6)
+    << ",\n  \"compute_ceiling_mops\": " << json_number(report.replicas * report.fmax_mhz)
+    << ",\n  \"latencies\": [";
+  for (std::size_t i = 0; i < report.latencies.size(); ++i) {
+    const auto& l = report.latencies[i];
+    j << (i ? ", " : "") << "{\"module\": " << json_string(l.what) << ", \"expected\": " << l.expected
+      << ", \"measured\": " << l.measured << "}";
+  }
+  j << "],\n  \"cycles\": [";
+  for (std::size_t i = 0; i < report.cycles.size(); ++i) {
+    const auto& c = report.cycles[i];
+    j << (i ? "," : "") << "\n    {\"index\": " << c.index << ", \"emotions\": " << c.emotions
+      << ", \"contributions\": " << c.contributions << ", \"beats\": " << c.beats
+      << ", \"stream_bytes\": " << c.stream_bytes << ", \"t_e_s\": " << json_number(c.t_e_s)
+      << ", \"budget_s\": " << json_number(c.budget_s) << ", \"budget_met\": " << (c.budget_met ? "true" : "false")
+      << ", \"mops\": " << json_number(c.mops) << ", \"processor_cycles\": " << c.processor_cycles
+      << ", \"evaluated_cycles\": " << c.evaluated_cycles << ", \"stall_cycles\": " << c.stall_cycles
+      << ", \"slot_utilization\": " << json_number(c.slot_utilization)
+      << ", \"scheduler_utilization\": " << json_number(c.scheduler_utilization)
+      << ", \"link_utilization\": " << json_number(c.link_utilization) << ", \"matched\": " << c.matched
+      << ", \"mismatched\": " << c.mismatched << ", \"missing\": " << c.missing << ", \"unexpected\": " << c.unexpected
+      << ", \"error\": " << json_string(c.error) << "}";
+  }
+  j << "\n  ],\n  \"error\": " << json_string(report.firmware_error) << ",\n  \"ok\": " << (report.ok() ? "true" : "false")
+    << ",\n  \"wall_s\": " << json_number(report.wall_s) << "\n}\n";
+  return j.str();
+}
+
+}  // namespace emo::cosim
