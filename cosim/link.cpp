@@ -90,9 +90,10 @@ void Link::carry(Direction& dir, tlm_utils::simple_initiator_socket<Link>& out,
     const sc_time now = sc_core::sc_time_stamp();
     sc_time annotated = arrival > now ? arrival - now : sc_core::SC_ZERO_TIME;
     out->b_transport(packet, annotated);
-    // The far side may have held the packet back (flow control): the wire waited as long.
+    // If the far side held the packet back (flow control: the call returned later in
+    // simulated time), the wire could not go on before it took the packet.
+    if (sc_core::sc_time_stamp() > now) dir.wire_free = std::max(dir.wire_free, sc_core::sc_time_stamp());
     const sc_time delivered = sc_core::sc_time_stamp() + annotated;
-    if (delivered > arrival) dir.wire_free = std::max(dir.wire_free, delivered - latency_);
     dir.stats.last_arrival = std::max(dir.stats.last_arrival, delivered);
     completion = trans.is_write() ? dir.wire_free
                                   : delivered + latency_ + sc_time(static_cast<double>(length) * ps_per_byte_, SC_PS);
