@@ -48,6 +48,9 @@ void ProcessorModel::cycle(const sc_time& t) {
   }
   if (dut_->observe().stall) ++stats_.stall_cycles;
   dut_->tick();
+  // A beat waits in FIFO-in for its lane's phase before the replicas take it: nothing is known
+  // to be drained until FIFO-in has been empty for a whole pipeline's latency.
+  if (dut_->observe().in_level != 0) quiet_cycles_ = 0;
   if (on_cycle_) on_cycle_(t);
   ++stats_.cycles;
   ++stats_.evaluated_cycles;

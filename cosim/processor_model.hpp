@@ -62,7 +62,7 @@ class ProcessorModel : public sc_core::sc_module {
   StreamEngine& stream_;
   ResultEngine& results_;
   ProcessorStats stats_;
-  std::uint64_t quiet_cycles_ = 0;  // cycles since a contribution last entered the replicas
+  std::uint64_t quiet_cycles_ = 0;  // cycles since a contribution last entered or waited in FIFO-in
   std::uint64_t run_cycles_ = 0;
   std::uint64_t hang_after_ = 0;
   std::function<void(std::uint64_t)> progress_;
