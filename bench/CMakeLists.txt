@@ -6,3 +6,6 @@ target_link_libraries(bench_emotion PRIVATE emo_tb benchmark::benchmark)
 
 add_executable(bench_scheduler bench_scheduler.cpp)
 target_link_libraries(bench_scheduler PRIVATE emo_agent emo_scheduler benchmark::benchmark)
+
+add_executable(bench_platform bench_platform.cpp)
+target_link_libraries(bench_platform PRIVATE emo_cosim emo_agent)

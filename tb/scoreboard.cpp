@@ -10,9 +10,13 @@ constexpr std::size_t MaxProblems = 10;
 
 EmotionScoreboard::EmotionScoreboard(std::vector<std::uint32_t> expected,
                                      const std::vector<int>& replica,
-                                     const std::vector<std::uint16_t>& tag)
+                                     const std::vector<std::uint16_t>& tag,
+                                     const std::vector<std::size_t>& completion_order)
     : expected_(std::move(expected)) {
-  for (std::size_t e = 0; e < expected_.size(); ++e) pending_[{replica[e], tag[e]}].push_back(e);
+  for (std::size_t i = 0; i < expected_.size(); ++i) {
+    const std::size_t e = completion_order.empty() ? i : completion_order[i];
+    pending_[{replica[e], tag[e]}].push_back(e);
+  }
   arrival_.reserve(expected_.size());
 }
 

@@ -14,9 +14,12 @@ namespace emo::tb {
 class EmotionScoreboard {
  public:
   // `expected[e]` is emotion e's golden result; `replica[e]` and `tag[e]` where it was sent.
-  // Emotions sharing (replica, tag) are expected in the order they were listed.
+  // Emotions sharing (replica, tag) (tags wrap at 2^16) are expected in the order they complete:
+  // `completion_order` lists every emotion index in that order (in one replica, the order of
+  // their last contributions); empty means the listed order.
   EmotionScoreboard(std::vector<std::uint32_t> expected, const std::vector<int>& replica,
-                    const std::vector<std::uint16_t>& tag);
+                    const std::vector<std::uint16_t>& tag,
+                    const std::vector<std::size_t>& completion_order = {});
 
   // One result from the hardware. Returns false (and records why) if it is unexpected or wrong.
   bool check(int replica, std::uint16_t tag, std::uint32_t es);

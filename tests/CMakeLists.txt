@@ -50,3 +50,11 @@ add_executable(test_firmware test_firmware.cpp)
 target_link_libraries(test_firmware PRIVATE emo_firmware GTest::gtest_main)
 target_compile_options(test_firmware PRIVATE -Wall -Wextra)
 gtest_discover_tests(test_firmware DISCOVERY_TIMEOUT 60)
+
+# The platform end to end, the link timing, fault reports and emocosim's command line (issue 5).
+add_executable(test_cosim test_cosim.cpp)
+target_link_libraries(test_cosim PRIVATE emo_cosim emo_agent GTest::gtest_main)
+target_compile_definitions(test_cosim PRIVATE EMO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  EMOCOSIM_BINARY="$<TARGET_FILE:emocosim>" EMOTRACE_BINARY="$<TARGET_FILE:emotrace>")
+add_dependencies(test_cosim emocosim emotrace)
+gtest_discover_tests(test_cosim DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200)

@@ -1,0 +1,79 @@
+// The platform's cost over the RTL it wraps: one full complex/relaxed/2.0 attention cycle
+// (2 M contributions) on Stratix IV / PCIe with 8 replicas, through the whole SystemC platform,
+// and through the same Verilated processor driven by a bare C++ loop that offers each beat at the
+// cycle its bytes would have crossed the link. Prints wall times, contributions per second and
+// the overhead. (A plain program: SystemC elaborates once per process.)
+#include <chrono>
+#include <cstdio>
+#include <vector>
+
+#include "agent_simulator.hpp"
+#include "platform.hpp"
+#include "platform_presets.hpp"
+#include "processor_driver.hpp"
+#include "processor_run.hpp"
+#include "scenario.hpp"
+#include "stream_format.hpp"
+#include "stream_scheduler.hpp"
+
+using namespace emo;
+using namespace emo::cosim;
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+int sc_main(int, char**) { return 0; }
+
+int main() {
+  const Scenario scenario = parse_scenario("complex/relaxed/2.0");
+  AgentSimulator agent(scenario, default_character(), 1);
+  const AttentionCycle& cycle = agent.cycle();
+  PlatformConfig config;  // stratix4 / pcie-paper
+  config.replicas = 8;
+  const double period_s = 1e-6 / fmax_for(find_device(config.device), config.replicas).mhz;
+  const LinkPreset& link = find_link(config.link);
+
+  // The bare loop: the same beats, each offered once its last byte has crossed the link.
+  const Schedule schedule = make_schedule(cycle, config.replicas);
+  const std::vector<Beat> beats = emit_all_beats(cycle, schedule);
+  std::vector<std::uint64_t> ready_cycle(beats.size());
+  std::uint64_t offset = StreamHeaderBytes;
+  for (std::size_t b = 0; b < beats.size(); ++b) {
+    offset += beat_record_bytes(beats[b], config.replicas);
+    const double packets = std::ceil(static_cast<double>(offset) / link.max_payload_bytes);
+    const double arrival = (static_cast<double>(offset) + packets * link.overhead_bytes) * 8.0 / link.bit_rate_bps +
+                           link.latency_ns * 1e-9;
+    ready_cycle[b] = static_cast<std::uint64_t>(std::ceil(arrival / period_s));
+  }
+  auto dut = tb::make_processor(config.replicas);
+  tb::ProcessorRunStats bare_stats;
+  const auto bare_start = std::chrono::steady_clock::now();
+  const auto results = tb::run_beats(
+      *dut, beats, cycle.emotion_count(),
+      [&](std::uint64_t c) { return bare_stats.beats_taken < beats.size() && c >= ready_cycle[bare_stats.beats_taken]; },
+      [](std::uint64_t) { return true; }, bare_stats, 1ull << 40);
+  const double bare_s = seconds_since(bare_start);
+
+  const auto platform_start = std::chrono::steady_clock::now();
+  const PlatformReport report = run_platform(config, {cycle});
+  const double platform_s = seconds_since(platform_start);
+
+  const double n = static_cast<double>(cycle.contribution_count());
+  std::printf("platform overhead, one complex/relaxed/2.0 cycle (%zu contributions), stratix4-pcie, 8 replicas\n",
+              cycle.contribution_count());
+  std::printf("  bare C++ loop   %8.2f s  %10.0f contributions/s  %llu cycles, %zu results\n", bare_s, n / bare_s,
+              static_cast<unsigned long long>(bare_stats.cycles), results.size());
+  if (!report.cycles.empty()) {
+    std::printf("  SystemC platform %7.2f s  %10.0f contributions/s  %llu cycles (%llu evaluated), %s, t_e %.3f ms\n",
+                platform_s, n / platform_s, static_cast<unsigned long long>(report.cycles[0].processor_cycles),
+                static_cast<unsigned long long>(report.cycles[0].evaluated_cycles), report.ok() ? "PASS" : "FAIL",
+                report.cycles[0].t_e_s * 1e3);
+  }
+  std::printf("  overhead        %7.1f %% (goal: under 30 %%)\n", 100.0 * (platform_s / bare_s - 1.0));
+  return report.ok() ? 0 : 1;
+}

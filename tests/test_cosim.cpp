@@ -1,0 +1,393 @@
+// The SystemC platform end to end (issue 5): committed traces on the paper's presets with zero
+// mismatches, the link's timing against the arithmetic, faults reported rather than hidden, the
+// full-size link-bound figures, and emocosim's command line on bad input.
+//
+// SystemC elaborates one design per process, so every platform run happens in a forked child
+// that sends back a summary of its report.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <systemc>
+#include <tlm>
+#include <tlm_utils/simple_initiator_socket.h>
+#include <tlm_utils/simple_target_socket.h>
+#include <vector>
+
+#include "agent_simulator.hpp"
+#include "binary_trace.hpp"
+#include "csv_trace.hpp"
+#include "link.hpp"
+#include "platform.hpp"
+#include "platform_presets.hpp"
+#include "scenario.hpp"
+
+namespace emo::cosim {
+namespace {
+
+const std::string Traces = EMO_SOURCE_DIR "/traces/";
+
+// Runs `body` in a child process and returns what it printed to its pipe.
+template <class Body>
+std::string in_child(Body body) {
+  int fds[2];
+  if (pipe(fds) != 0) return "pipe failed";
+  const pid_t pid = fork();
+  if (pid == 0) {
+    close(fds[0]);
+    std::string out;
+    try {
+      out = body();
+    } catch (const std::exception& e) {
+      out = std::string("exception=") + e.what() + "\n";
+    }
+    std::size_t done = 0;
+    while (done < out.size()) {
+      const ssize_t n = write(fds[1], out.data() + done, out.size() - done);
+      if (n <= 0) break;
+      done += static_cast<std::size_t>(n);
+    }
+    close(fds[1]);
+    _exit(0);
+  }
+  close(fds[1]);
+  std::string out;
+  char buf[4096];
+  for (ssize_t n; (n = read(fds[0], buf, sizeof buf)) > 0;) out.append(buf, static_cast<std::size_t>(n));
+  close(fds[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) out += "child_status=" + std::to_string(status) + "\n";
+  return out;
+}
+
+using Summary = std::map<std::string, std::string>;
+
+Summary parse(const std::string& text) {
+  Summary s;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    const auto eq = line.find('=');
+    if (eq != std::string::npos) s[line.substr(0, eq)] = line.substr(eq + 1);
+  }
+  return s;
+}
+
+std::string summarize(const PlatformReport& r) {
+  std::ostringstream o;
+  o.precision(12);
+  o << "ok=" << r.ok() << "\nerror=" << r.firmware_error << "\ncycles=" << r.cycles.size() << "\n";
+  bool latencies = !r.latencies.empty();
+  for (const auto& l : r.latencies) latencies = latencies && l.ok();
+  o << "latencies_ok=" << latencies << "\n";
+  for (std::size_t i = 0; i < r.cycles.size(); ++i) {
+    const auto& c = r.cycles[i];
+    const std::string p = "c" + std::to_string(i) + ".";
+    o << p << "emotions=" << c.emotions << "\n" << p << "matched=" << c.matched << "\n"
+      << p << "mismatched=" << c.mismatched << "\n" << p << "missing=" << c.missing << "\n"
+      << p << "unexpected=" << c.unexpected << "\n" << p << "t_e=" << c.t_e_s << "\n"
+      << p << "mops=" << c.mops << "\n" << p << "stream_bytes=" << c.stream_bytes << "\n"
+      << p << "error=" << c.error << "\n";
+  }
+  return o.str();
+}
+
+std::vector<AttentionCycle> load(const std::string& name) {
+  if (name.size() > 4 && name.substr(name.size() - 4) == ".csv") {
+    return {read_csv_trace(Traces + name, ReadOptions{true})};
+  }
+  return read_binary_trace(Traces + name);
+}
+
+Summary run_in_child(const PlatformConfig& config, const std::vector<AttentionCycle>& cycles) {
+  return parse(in_child([&] { return summarize(run_platform(config, cycles)); }));
+}
+
+PlatformConfig config_for(const std::string& platform, int replicas) {
+  const PlatformPreset& p = find_platform(platform);
+  PlatformConfig c;
+  c.device = p.device;
+  c.link = p.link;
+  c.replicas = replicas;
+  return c;
+}
+
+void expect_all_matched(const Summary& s, std::size_t expected_cycles, const std::string& what) {
+  EXPECT_EQ(s.at("ok"), "1") << what << ": " << s.at("error");
+  EXPECT_EQ(s.at("latencies_ok"), "1") << what;
+  ASSERT_EQ(s.at("cycles"), std::to_string(expected_cycles)) << what;
+  for (std::size_t i = 0; i < expected_cycles; ++i) {
+    const std::string p = "c" + std::to_string(i) + ".";
+    EXPECT_EQ(s.at(p + "matched"), s.at(p + "emotions")) << what << " cycle " << i << ": " << s.at(p + "error");
+    EXPECT_EQ(s.at(p + "mismatched"), "0") << what << " cycle " << i;
+    EXPECT_EQ(s.at(p + "missing"), "0") << what << " cycle " << i;
+    EXPECT_EQ(s.at(p + "unexpected"), "0") << what << " cycle " << i;
+  }
+}
+
+struct EndToEndCase {
+  std::string trace, platform;
+  int replicas;
+};
+
+class CosimEndToEnd : public ::testing::TestWithParam<EndToEndCase> {};
+
+TEST_P(CosimEndToEnd, EveryEmotionOnceAndBitExact) {
+  const auto& p = GetParam();
+  const auto cycles = load(p.trace);
+  expect_all_matched(run_in_child(config_for(p.platform, p.replicas), cycles), cycles.size(),
+                     p.trace + " on " + p.platform + " R=" + std::to_string(p.replicas));
+}
+
+std::vector<EndToEndCase> end_to_end_cases() {
+  std::vector<EndToEndCase> out;
+  for (const char* t : {"agent_simple_stressed_0.1.bin", "agent_normal_normal_1.0.bin", "agent_complex_relaxed_2.0.bin",
+                        "handmade_edge_cases.csv"}) {
+    for (const char* p : {"stratix4-pcie", "stratix3-ethernet"}) {
+      for (int r : {1, 8}) out.push_back({t, p, r});
+    }
+  }
+  return out;
+}
+
+INSTANTIATE_TEST_SUITE_P(CommittedTraces, CosimEndToEnd, ::testing::ValuesIn(end_to_end_cases()),
+                         [](const auto& info) {
+                           std::string n = info.param.trace + "_" + info.param.platform + "_R" +
+                                           std::to_string(info.param.replicas);
+                           for (char& ch : n) {
+                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                           }
+                           return n;
+                         });
+
+// A bare testbench for the link: one initiator writing, one sink remembering the last arrival.
+struct LinkBench : sc_core::sc_module {
+  tlm_utils::simple_initiator_socket<LinkBench> out{"out"};
+  tlm_utils::simple_target_socket<LinkBench> sink{"sink"};
+  tlm_utils::simple_initiator_socket<LinkBench> unused_up{"unused_up"};      // the upstream direction,
+  tlm_utils::simple_target_socket<LinkBench> unused_host{"unused_host"};   // bound but idle
+  Link link;
+  std::uint64_t bytes;
+  std::size_t write_size;
+  sc_core::sc_time last_arrival;
+  std::uint64_t received = 0;
+
+  LinkBench(sc_core::sc_module_name name, const LinkPreset& preset, std::uint64_t total, std::size_t chunk)
+      : sc_module(name), link("link", preset), bytes(total), write_size(chunk) {
+    out.bind(link.from_host);
+    link.to_fpga.bind(sink);
+    unused_up.bind(link.from_fpga);
+    link.to_host.bind(unused_host);
+    sink.register_b_transport(this, &LinkBench::arrive);
+    SC_HAS_PROCESS(LinkBench);
+    SC_THREAD(send);
+  }
+  void arrive(tlm::tlm_generic_payload& t, sc_core::sc_time& delay) {
+    received += t.get_data_length();
+    last_arrival = sc_core::sc_time_stamp() + delay;
+    t.set_response_status(tlm::TLM_OK_RESPONSE);
+  }
+  void send() {
+    std::vector<std::uint8_t> data(write_size);
+    for (std::uint64_t sent = 0; sent < bytes; sent += write_size) {
+      tlm::tlm_generic_payload t;
+      t.set_command(tlm::TLM_WRITE_COMMAND);
+      t.set_address(0);
+      t.set_data_ptr(data.data());
+      const auto n = static_cast<unsigned int>(std::min<std::uint64_t>(write_size, bytes - sent));
+      t.set_data_length(n);
+      t.set_streaming_width(n);
+      sc_core::sc_time delay = sc_core::SC_ZERO_TIME;
+      out->b_transport(t, delay);
+      sc_core::wait(delay);
+    }
+  }
+};
+
+// The test's own arithmetic: every write is cut into packets of the preset's payload, each pays
+// its overhead, the wire runs at the bit rate, and the last packet lands one latency later.
+double expected_seconds(const LinkPreset& link, std::uint64_t bytes, std::size_t chunk) {
+  std::uint64_t packets = 0;
+  for (std::uint64_t sent = 0; sent < bytes; sent += chunk) {
+    const std::uint64_t n = std::min<std::uint64_t>(chunk, bytes - sent);
+    packets += (n + link.max_payload_bytes - 1) / link.max_payload_bytes;
+  }
+  const double wire_bits = 8.0 * static_cast<double>(bytes + packets * static_cast<std::uint64_t>(link.overhead_bytes));
+  return wire_bits / link.bit_rate_bps + link.latency_ns * 1e-9;
+}
+
+TEST(CosimLinkTiming, TwoMillionContributionsMatchTheArithmetic) {
+  constexpr std::uint64_t Contributions = 2'000'000;
+  constexpr std::uint64_t Bytes = Contributions * 24;
+  constexpr std::size_t Chunk = 64 * 1024;
+  for (const char* name : {"pcie-paper", "ethernet-10g", "pcie-gen3-x8"}) {
+    const LinkPreset& preset = find_link(name);
+    const Summary s = parse(in_child([&] {
+      LinkBench bench("bench", preset, Bytes, Chunk);
+      sc_core::sc_start();
+      std::ostringstream o;
+      o.precision(15);
+      o << "seconds=" << bench.last_arrival.to_seconds() << "\nreceived=" << bench.received << "\n";
+      return o.str();
+    }));
+    ASSERT_TRUE(s.count("seconds")) << name << ": " << (s.count("exception") ? s.at("exception") : "no answer");
+    const double expected = expected_seconds(preset, Bytes, Chunk);
+    const double measured = std::stod(s.at("seconds"));
+    EXPECT_EQ(s.at("received"), std::to_string(Bytes)) << name;
+    // The model keeps time in picoseconds per packet: it may round by at most 1 ps a packet.
+    const double packets = std::ceil(static_cast<double>(Bytes) / preset.max_payload_bytes) + Bytes / Chunk;
+    EXPECT_NEAR(measured, expected, packets * 1e-12) << name;
+    if (std::string(name) == "pcie-paper") {
+      // 2 M x 24 B / (40 Gb/s) = 9.6 ms, plus the one-way latency.
+      EXPECT_NEAR(measured, 9.6e-3 + 1e-6, 1e-9);
+    }
+  }
+}
+
+std::vector<AttentionCycle> small_trace() { return load("agent_simple_stressed_0.1.bin"); }
+
+TEST(CosimFaults, ShortTransferEndsInAStreamTimeout) {
+  auto c = config_for("stratix4-pcie", 1);
+  c.faults.keep_stream_bytes = 20000;
+  const Summary s = run_in_child(c, {small_trace().front()});
+  EXPECT_EQ(s.at("ok"), "0");
+  EXPECT_NE(s.at("c0.error").find("timeout in stage WAIT_STREAM"), std::string::npos) << s.at("c0.error");
+  EXPECT_NE(s.at("c0.error").find("bytes received"), std::string::npos) << s.at("c0.error");
+}
+
+TEST(CosimFaults, CorruptedTransferFailsTheChecksum) {
+  auto c = config_for("stratix4-pcie", 1);
+  c.faults.flip_stream_byte = 1000;
+  const Summary s = run_in_child(c, {small_trace().front()});
+  EXPECT_EQ(s.at("ok"), "0");
+  EXPECT_NE(s.at("c0.error").find("CRC-32 mismatch"), std::string::npos) << s.at("c0.error");
+}
+
+TEST(CosimFaults, HungFirmwareEndsInAHostTimeout) {
+  auto c = config_for("stratix4-pcie", 1);
+  c.faults.nios_hang_after_commands = 2;  // answers PING, then stops at RUN1
+  const Summary s = run_in_child(c, {small_trace().front()});
+  EXPECT_EQ(s.at("ok"), "0");
+  EXPECT_NE(s.at("c0.error").find("no answer from the Nios II firmware"), std::string::npos) << s.at("c0.error");
+  // It stopped right after taking the command, so its state register still says so.
+  EXPECT_NE(s.at("c0.error").find("firmware state IDLE"), std::string::npos) << s.at("c0.error");
+}
+
+TEST(CosimFaults, HungProcessorEndsInAFirmwareTimeoutNamingTheStage) {
+  auto c = config_for("stratix4-pcie", 1);
+  c.faults.processor_hang_after_cycles = 300;
+  const Summary s = run_in_child(c, {small_trace().front()});
+  EXPECT_EQ(s.at("ok"), "0");
+  EXPECT_NE(s.at("c0.error").find("timeout in stage WAIT_STREAM"), std::string::npos) << s.at("c0.error");
+}
+
+TEST(CosimFaults, UnknownCommandGetsAnErrorStatus) {
+  auto c = config_for("stratix4-pcie", 1);
+  c.faults.send_unknown_command = true;
+  const Summary s = run_in_child(c, {small_trace().front()});
+  EXPECT_EQ(s.at("ok"), "0");
+  EXPECT_NE(s.at("error").find("unknown command 0xDEADBEEF"), std::string::npos) << s.at("error");
+  // The firmware went on serving: the cycle after it still ran clean.
+  EXPECT_EQ(s.at("c0.matched"), s.at("c0.emotions"));
+}
+
+std::vector<AttentionCycle> full_complex_cycle() {
+  AgentSimulator agent(parse_scenario("complex/relaxed/2.0"), default_character(), 1);
+  return {agent.cycle()};
+}
+
+void expect_link_bound(const std::string& platform, int replicas, double paper_mops) {
+  const auto cycles = full_complex_cycle();
+  ASSERT_NEAR(static_cast<double>(cycles.front().contribution_count()), 2e6, 0.02 * 2e6);
+  const PlatformConfig config = config_for(platform, replicas);
+  const Summary s = run_in_child(config, cycles);
+  expect_all_matched(s, 1, platform);
+  const double mops = std::stod(s.at("c0.mops"));
+  EXPECT_NEAR(mops, paper_mops, 0.05 * paper_mops) << platform;
+  // t_e is the stream's wire time plus little more: the link is the bottleneck.
+  const LinkPreset& link = find_link(config.link);
+  const double wire = expected_seconds(link, std::stoull(s.at("c0.stream_bytes")), config.host_chunk_bytes);
+  EXPECT_NEAR(std::stod(s.at("c0.t_e")), wire, 0.01 * wire) << platform;
+}
+
+TEST(CosimFullSize, ComplexRelaxedOnStratix4PcieIsLinkBoundAt208) { expect_link_bound("stratix4-pcie", 8, 208.0); }
+
+TEST(CosimFullSize, ComplexRelaxedOnStratix3EthernetIsLinkBoundAt40) {
+  expect_link_bound("stratix3-ethernet", 7, 40.0);
+}
+
+// emocosim on bad input: one line naming what is wrong, and exit status 2.
+struct CliResult {
+  int status;
+  std::string err;
+};
+
+CliResult emocosim(const std::string& args) {
+  const std::string cmd = std::string(EMOCOSIM_BINARY) + " " + args + " 2>&1 >/dev/null";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string err;
+  char buf[512];
+  while (p && fgets(buf, sizeof buf, p)) err += buf;
+  const int status = p ? pclose(p) : -1;
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, err};
+}
+
+void expect_one_line_error(const std::string& args, const std::string& must_say) {
+  const CliResult r = emocosim(args);
+  EXPECT_EQ(r.status, 2) << args << ": " << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
+  EXPECT_NE(r.err.find(must_say), std::string::npos) << args << ": " << r.err;
+}
+
+TEST(EmocosimCli, BadInputGetsOneLineAndExitTwo) {
+  expect_one_line_error("run --trace /nonexistent/t.bin --no-progress", "/nonexistent/t.bin");
+  expect_one_line_error("run --trace " + Traces + "agent_simple_stressed_0.1.bin --replicas 17", "--replicas");
+  expect_one_line_error("run --trace " + Traces + "agent_simple_stressed_0.1.bin --replicas 3", "3 replicas");
+  expect_one_line_error("run --trace " + Traces + "agent_simple_stressed_0.1.bin --platform nope", "unknown platform 'nope'");
+  expect_one_line_error("run --scenario complex/angry/2.0", "complex/angry/2.0");
+  expect_one_line_error("run", "exactly one of --trace");
+  expect_one_line_error("frobnicate", "unknown command 'frobnicate'");
+  expect_one_line_error("run --scenario simple/normal/1.0 --replicas many", "replicas");
+
+  // A trace with one flipped byte: the reader names the file and the failing record.
+  const std::string corrupt = ::testing::TempDir() + "corrupt.bin";
+  {
+    std::ifstream in(Traces + "agent_simple_stressed_0.1.bin", std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    bytes[bytes.size() / 2] = static_cast<char>(bytes[bytes.size() / 2] ^ 0x10);
+    std::ofstream(corrupt, std::ios::binary) << bytes;
+  }
+  expect_one_line_error("run --trace " + corrupt + " --no-progress", "corrupt.bin");
+  // NaN parameters are refused unless asked for.
+  const std::string with_nan = ::testing::TempDir() + "with_nan.csv";
+  std::ofstream(with_nan) << "emotion,a,x0,dx,y0,dy,w\n0,0.5,0.5,3,-1,0.5,0.3\n1,nan,0.5,3,-1,0.5,0.3\n";
+  expect_one_line_error("run --trace " + with_nan + " --no-progress", "with_nan.csv");
+}
+
+TEST(EmocosimCli, ResultsCsvEqualsTheGoldenResults) {
+  const std::string out = ::testing::TempDir() + "emocosim_results.csv";
+  const std::string golden = ::testing::TempDir() + "golden_results.csv";
+  const std::string trace = Traces + "agent_normal_normal_1.0.bin";
+  const CliResult run = emocosim("run --trace " + trace + " --replicas 8 --no-progress --results " + out);
+  ASSERT_EQ(run.status, 0) << run.err;
+  const int g = std::system((std::string(EMOTRACE_BINARY) + " golden --trace " + trace + " --results " + golden +
+                             " > /dev/null").c_str());
+  ASSERT_EQ(g, 0);
+  std::ifstream a(out), b(golden);
+  const std::string sa((std::istreambuf_iterator<char>(a)), std::istreambuf_iterator<char>());
+  const std::string sb((std::istreambuf_iterator<char>(b)), std::istreambuf_iterator<char>());
+  EXPECT_GT(sa.size(), 100u);
+  EXPECT_EQ(sa, sb) << "the hardware's results CSV differs from the golden model's";
+}
+
+}  // namespace
+}  // namespace emo::cosim
+
+// libsystemc wants an sc_main; the tests run under GoogleTest's main instead.
+int sc_main(int, char**) { return 0; }
