@@ -4,6 +4,7 @@
 // cycle its bytes would have crossed the link. Prints wall times, contributions per second and
 // the overhead. (A plain program: SystemC elaborates once per process.)
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <vector>
 
