@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <systemc>
 #include <vector>
 
 #include "agent_simulator.hpp"

@@ -136,6 +136,10 @@ struct EndToEndCase {
   int replicas;
 };
 
+void PrintTo(const EndToEndCase& c, std::ostream* os) {
+  *os << c.trace << " on " << c.platform << " with " << c.replicas << " replicas";
+}
+
 class CosimEndToEnd : public ::testing::TestWithParam<EndToEndCase> {};
 
 TEST_P(CosimEndToEnd, EveryEmotionOnceAndBitExact) {
