@@ -44,8 +44,11 @@ build: deps $(BUILD_DIR)/CMakeCache.txt
 test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
 
+# The default scenario: one attention cycle of complex/relaxed/2.0 (2 M contributions, a 10 ms
+# t_e budget) on the paper's Stratix IV over PCIe with 8 replicas.
+RUN_ARGS ?= --scenario complex/relaxed/2.0 --platform stratix4-pcie --replicas 8
 run: build
-	@echo "run: nothing to run yet: the co-simulation (cosim/) has not landed; make test exercises the units."
+	$(BUILD_DIR)/emocosim run $(RUN_ARGS)
 
 bench: build
 	@for b in $(BUILD_DIR)/bench/bench_*; do echo "== $$b"; $$b || exit 1; done
