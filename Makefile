@@ -18,7 +18,7 @@ DEBIAN_PACKAGES := build-essential cmake pkg-config verilator libsystemc-dev lib
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: all deps build test run bench clean
+.PHONY: all deps build test run bench waves clean
 
 all: build
 
@@ -49,6 +49,17 @@ test: build
 RUN_ARGS ?= --scenario complex/relaxed/2.0 --platform stratix4-pcie --replicas 8
 run: build
 	$(BUILD_DIR)/emocosim run $(RUN_ARGS)
+
+# A short default scenario dumped for GTKWave: two small attention cycles on Stratix IV / PCIe with
+# two replicas; the views in waves/ group and name the signals (floats shown as reals).
+WAVE_FILE ?= waves/emocosim.fst
+WAVE_ARGS ?= --trace traces/agent_complex_relaxed_2.0.bin --platform stratix4-pcie --replicas 2
+waves: build
+	$(BUILD_DIR)/emocosim run $(WAVE_ARGS) --no-progress --wave $(WAVE_FILE)
+	@echo "open the dump with its views:"
+	@echo "  gtkwave $(WAVE_FILE) waves/processor.gtkw"
+	@echo "  gtkwave $(WAVE_FILE) waves/platform.gtkw"
+	@if [ "$(VIEW)" = 1 ] && [ -n "$$DISPLAY" ]; then gtkwave $(WAVE_FILE) waves/processor.gtkw & fi
 
 bench: build
 	@for b in $(BUILD_DIR)/bench/bench_*; do echo "== $$b"; $$b || exit 1; done

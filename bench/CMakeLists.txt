@@ -9,3 +9,6 @@ target_link_libraries(bench_scheduler PRIVATE emo_agent emo_scheduler benchmark:
 
 add_executable(bench_platform bench_platform.cpp)
 target_link_libraries(bench_platform PRIVATE emo_cosim emo_agent)
+
+add_executable(bench_waves bench_waves.cpp)
+target_link_libraries(bench_waves PRIVATE emo_tb)

@@ -23,6 +23,7 @@
 #include "scenario.hpp"
 #include "stream_format.hpp"
 #include "trace_error.hpp"
+#include "wave_dump.hpp"
 
 namespace po = boost::program_options;
 using namespace emo;
@@ -185,7 +186,8 @@ int cmd_run(int argc, char** argv) {
   unsigned cycles = 1;
   int replicas = 0;
   bool allow_non_finite = false, no_progress = false;
-  std::string fault;
+  std::string fault, wave, wave_from, wave_to, wave_scope;
+  int wave_depth = 0;
   opts.add_options()("help,h", "this help")
       ("trace", po::value(&trace), "replay a recorded trace (.bin or .csv)")
       ("scenario", po::value(&scenario_name), "or generate cycles of a Table 4 scenario, e.g. complex/relaxed/2.0")
@@ -201,6 +203,12 @@ int cmd_run(int argc, char** argv) {
       ("json", po::value(&json_path), "also write the report as JSON")
       ("allow-non-finite", po::bool_switch(&allow_non_finite), "accept NaN/inf parameters in the trace")
       ("no-progress", po::bool_switch(&no_progress), "no progress bar")
+      ("wave", po::value(&wave), "dump the processor and the platform's activity: FILE.fst (or FILE.vcd); "
+       "open it with the views in waves/ (make waves)")
+      ("wave-from", po::value(&wave_from), "start the dump at a cycle (5000) or a time (20us, 1.5ms)")
+      ("wave-to", po::value(&wave_to), "end the dump at a cycle or a time")
+      ("wave-depth", po::value(&wave_depth)->default_value(0), "hierarchy levels to dump (0: all)")
+      ("wave-scope", po::value(&wave_scope), "dump only this hierarchy, e.g. TOP.emo_processor_probe.u_processor")
       ("inject-fault", po::value(&fault),
        "for testing the platform: keep:N (the link loses stream bytes after N), flip:N (a bit of stream byte N), "
        "nios-hang, processor-hang:N (after N cycles), unknown-command");
@@ -235,6 +243,17 @@ int cmd_run(int argc, char** argv) {
     else if (kind == "processor-hang") config.faults.processor_hang_after_cycles = std::max<std::uint64_t>(n, 1);
     else if (kind == "unknown-command") config.faults.send_unknown_command = true;
     else throw po::error("unknown --inject-fault '" + fault + "'");
+  }
+
+  if (!wave.empty()) {
+    if (wave_depth < 0) throw po::error("--wave-depth must be 0 or more");
+    config.wave.path = wave;
+    config.wave.from = tb::WaveBound::parse(wave_from, "--wave-from");
+    config.wave.to = tb::WaveBound::parse(wave_to, "--wave-to");
+    config.wave.depth = wave_depth;
+    config.wave.scope = wave_scope;
+  } else if (!wave_from.empty() || !wave_to.empty() || !wave_scope.empty()) {
+    throw po::error("--wave-from, --wave-to and --wave-scope need --wave FILE");
   }
 
   RunContext context;

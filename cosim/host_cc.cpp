@@ -233,6 +233,8 @@ CycleReport HostCc::run_cycle(std::size_t index, const AttentionCycle& cycle) {
 
   const LinkDirectionStats link_before = link_.downstream();
   const sc_time first_byte = sc_core::sc_time_stamp();
+  current_cycle_ = static_cast<std::uint32_t>(index);
+  cycle_active_ = true;
   write(DescriptorAddress, descriptor_bytes, sizeof descriptor_bytes);
   post(EMO_CMD_RUN_CYCLE, static_cast<std::uint32_t>(DescriptorAddress));
   for (std::size_t offset = 0; offset < stream.size(); offset += config_.host_chunk_bytes) {
@@ -244,6 +246,7 @@ CycleReport HostCc::run_cycle(std::size_t index, const AttentionCycle& cycle) {
   const sc_time timeout = nios_period * (2.0 * emo_fw_stage_timeout(static_cast<std::uint32_t>(stream.size()))) +
                           link_.serialization(stream.size()) * 2.0 + sc_time(1, SC_MS);
   const Response r = wait_response(timeout);
+  cycle_active_ = false;
   const sc_time end = memory_.last_arrival() > first_byte ? memory_.last_arrival() : sc_core::sc_time_stamp();
 
   if (!r.arrived) {

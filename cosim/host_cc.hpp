@@ -42,6 +42,10 @@ class HostCc : public sc_core::sc_module {
   void on_cycle_done(std::function<void(CycleReport&)> annotate) { annotate_ = std::move(annotate); }
   const std::string& fatal_error() const { return fatal_; }
   bool finished() const { return finished_; }
+  // The attention cycle in flight (for waveforms): its index, and whether it is between its
+  // first byte and its answer.
+  std::uint32_t current_cycle() const { return current_cycle_; }
+  bool cycle_active() const { return cycle_active_; }
 
  private:
   struct Response {
@@ -71,6 +75,8 @@ class HostCc : public sc_core::sc_module {
   std::string fatal_;
   bool finished_ = false;
   std::uint32_t sequence_ = 0;
+  std::uint32_t current_cycle_ = 0;
+  bool cycle_active_ = false;
   std::function<void(CycleReport&)> annotate_;
 };
 

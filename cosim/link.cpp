@@ -8,6 +8,10 @@ namespace emo::cosim {
 using sc_core::sc_time;
 using sc_core::SC_PS;
 
+namespace {
+constexpr std::size_t MaxTrackedPackets = 1u << 16;
+}  // namespace
+
 Link::Link(sc_core::sc_module_name name, const LinkPreset& preset)
     : sc_module(name),
       from_host("from_host"),
@@ -27,6 +31,17 @@ sc_time Link::serialization(std::uint64_t bytes) const {
       std::max<std::uint64_t>(1, (bytes + preset_.max_payload_bytes - 1) / preset_.max_payload_bytes);
   const double wire = static_cast<double>(bytes + packets * static_cast<std::uint64_t>(preset_.overhead_bytes));
   return sc_time(wire * ps_per_byte_, SC_PS);
+}
+
+Link::Activity Link::downstream_activity(const sc_time& t) {
+  while (!down_packets_.empty() && down_packets_.front().arrival <= t) down_packets_.pop_front();
+  Activity a;
+  for (const Packet& p : down_packets_) {
+    if (p.wire_start > t) break;
+    a.in_flight_bytes += p.bytes;
+    if (t < p.wire_end) a.busy = true;
+  }
+  return a;
 }
 
 void Link::inject_truncation(std::uint64_t window_base, std::uint64_t keep_bytes) {
@@ -63,6 +78,11 @@ void Link::carry(Direction& dir, tlm_utils::simple_initiator_socket<Link>& out,
     dir.stats.payload_bytes += trans.is_write() ? chunk : 0;
     ++dir.stats.packets;
     const sc_time arrival = dir.wire_free + latency_;
+    if (&dir == &down_) {
+      down_packets_.push_back({wire_start, dir.wire_free, arrival, wire_bytes});
+      // Keep what a waveform could still ask about: packets younger than a few latencies.
+      while (down_packets_.size() > MaxTrackedPackets) down_packets_.pop_front();
+    }
 
     tlm::tlm_generic_payload packet;
     packet.set_command(trans.get_command());

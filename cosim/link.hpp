@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <systemc>
 #include <tlm>
 #include <tlm_utils/simple_initiator_socket.h>
@@ -44,6 +45,13 @@ class Link : public sc_core::sc_module {
   // Wire time of `bytes` of payload in one direction, packet overhead included.
   sc_core::sc_time serialization(std::uint64_t bytes) const;
 
+  // What a waveform shows of the downstream direction at time t (t never decreasing).
+  struct Activity {
+    bool busy = false;
+    std::uint64_t in_flight_bytes = 0;  // on the wire or travelling, not yet arrived
+  };
+  Activity downstream_activity(const sc_core::sc_time& t);
+
   // Fault injection for tests, on host writes into the window at `window_base`: lose every byte
   // after the first `keep_bytes`, or flip bit 0 of the byte at `offset` (counted across writes).
   void inject_truncation(std::uint64_t window_base, std::uint64_t keep_bytes);
@@ -53,6 +61,10 @@ class Link : public sc_core::sc_module {
   struct Direction {
     sc_core::sc_time wire_free = sc_core::SC_ZERO_TIME;
     LinkDirectionStats stats;
+  };
+  struct Packet {
+    sc_core::sc_time wire_start, wire_end, arrival;
+    std::uint64_t bytes;
   };
 
   void host_transport(tlm::tlm_generic_payload& trans, sc_core::sc_time& delay);
@@ -65,6 +77,7 @@ class Link : public sc_core::sc_module {
   sc_core::sc_time latency_;
   double ps_per_byte_;
   Direction down_, up_;
+  std::deque<Packet> down_packets_;  // recent downstream packets, for downstream_activity()
 
   std::uint64_t fault_window_ = 0;
   bool truncate_ = false;

@@ -9,6 +9,8 @@ Mailbox::Mailbox(sc_core::sc_module_name name, IrqLine& irq) : sc_module(name), 
   regs.register_b_transport(this, &Mailbox::b_transport);
 }
 
+std::uint32_t Mailbox::status() const { return pending_ ? EMO_MBOX_STATUS_PENDING | EMO_MBOX_STATUS_FULL : 0u; }
+
 void Mailbox::update_irq() {
   const bool message = pending_ && (int_mask_ & EMO_MBOX_INT_MESSAGE);
   const bool space = !pending_ && (int_mask_ & EMO_MBOX_INT_SPACE);
@@ -42,7 +44,7 @@ void Mailbox::b_transport(tlm::tlm_generic_payload& trans, sc_core::sc_time&) {
         v = command_;
         pending_ = false;
         break;
-      case EMO_MBOX_STATUS: v = (pending_ ? EMO_MBOX_STATUS_PENDING | EMO_MBOX_STATUS_FULL : 0u); break;
+      case EMO_MBOX_STATUS: v = status(); break;
       case EMO_MBOX_INTMASK: v = int_mask_; break;
       default: break;
     }

@@ -22,6 +22,7 @@ class Mailbox : public sc_core::sc_module {
   Mailbox(sc_core::sc_module_name name, IrqLine& irq);
 
   bool pending() const { return pending_; }
+  std::uint32_t status() const;  // the Status register's value
   std::uint32_t command() const { return command_; }
   std::uint64_t messages_posted() const { return posted_; }
   std::uint64_t messages_refused() const { return refused_; }

@@ -83,6 +83,27 @@ class Platform : public sc_core::sc_module {
       processor.on_progress([this, total](std::uint64_t done) { config_.progress(done_before_ + done, total); },
                             ProgressEveryCycles);
     }
+    if (config.wave.enabled() && !processor.driver().wave_open()) {
+      processor.driver().open_wave(config.wave, static_cast<std::uint64_t>(clock_period(config).value()));
+    }
+    processor.probe_platform([this](const sc_time& t) {
+      tb::PlatformProbe p;
+      const Link::Activity a = link.downstream_activity(t);
+      p.attention_cycle = host.current_cycle();
+      p.cycle_active = host.cycle_active();
+      p.link_busy = a.busy;
+      p.link_in_flight = static_cast<std::uint32_t>(a.in_flight_bytes);
+      p.rx_level = static_cast<std::uint32_t>(stream.rx_level());
+      p.beats_delivered = static_cast<std::uint32_t>(stream.beats_delivered());
+      p.results_written = static_cast<std::uint32_t>(results.results_written());
+      p.mbox_cmd_status = command_mailbox.status();
+      p.mbox_cmd_command = command_mailbox.command();
+      p.mbox_resp_status = response_mailbox.status();
+      p.mbox_resp_command = response_mailbox.command();
+      p.fw_state = sys.firmware_state();
+      p.fw_command = sys.firmware_command();
+      return p;
+    });
     host.on_cycle_done([this](CycleReport& rep) {
       const ProcessorStats& s = processor.stats();
       rep.processor_cycles = s.cycles;
@@ -150,6 +171,14 @@ PlatformReport run_platform(const PlatformConfig& config, const std::vector<Atte
   auto platform = std::make_unique<Platform>("platform", config, cycles);
   sc_core::sc_start();
   report.cycles = platform->host.reports();
+  if (platform->processor.driver().wave_open()) {
+    try {
+      platform->processor.driver().close_wave();
+      report.wave_path = config.wave.path;
+    } catch (const std::exception& e) {
+      if (report.firmware_error.empty()) report.firmware_error = e.what();
+    }
+  }
   report.firmware_error = platform->host.fatal_error();
   if (report.firmware_error.empty() && !platform->host.finished()) {
     report.firmware_error = "the simulation stopped before the CC finished (deadlock)";

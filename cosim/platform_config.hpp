@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "wave_dump.hpp"
+
 namespace emo::cosim {
 
 // Faults a test can inject to prove they are reported, not hidden.
@@ -28,6 +30,7 @@ struct PlatformConfig {
   std::size_t result_burst_records = 32;
   double budget_s = 0;                     // the scenario's t_e budget; 0 when none applies
   FaultInjection faults;
+  tb::WaveOptions wave;                    // dump the processor and the platform's activity
   std::function<void(std::uint64_t done, std::uint64_t total)> progress;  // contributions
 };
 
@@ -64,6 +67,7 @@ struct PlatformReport {
   std::vector<LatencyCheck> latencies;
   std::vector<CycleReport> cycles;
   std::string firmware_error;  // the firmware or platform stopped answering
+  std::string wave_path;       // the dump written, if one was asked for
   double wall_s = 0;
 
   bool ok() const;

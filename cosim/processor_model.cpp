@@ -47,11 +47,11 @@ void ProcessorModel::cycle(const sc_time& t) {
     }
   }
   if (dut_->observe().stall) ++stats_.stall_cycles;
-  dut_->tick();
+  if (probe_ && dut_->wave_open()) dut_->set_probe(probe_(t));
+  dut_->tick_at(static_cast<std::uint64_t>(t.value()));  // SystemC's default resolution is 1 ps
   // A beat waits in FIFO-in for its lane's phase before the replicas take it: nothing is known
   // to be drained until FIFO-in has been empty for a whole pipeline's latency.
   if (dut_->observe().in_level != 0) quiet_cycles_ = 0;
-  if (on_cycle_) on_cycle_(t);
   ++stats_.cycles;
   ++stats_.evaluated_cycles;
   ++quiet_cycles_;

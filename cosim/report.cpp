@@ -71,6 +71,7 @@ void print_report(std::ostream& out, const RunContext& context, const PlatformRe
     for (const auto& p : c.problems) out << "    mismatch: " << p << "\n";
     if (!c.error.empty()) out << "    ERROR: " << c.error << "\n";
   }
+  if (!report.wave_path.empty()) out << "  waves     " << report.wave_path << "\n";
   if (!report.firmware_error.empty()) out << "  ERROR: " << report.firmware_error << "\n";
   out << "  verdict   " << (report.ok() ? "PASS" : "FAIL") << " (wall time " << fixed(report.wall_s, 2) << " s)\n";
 }

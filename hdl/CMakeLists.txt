@@ -8,16 +8,23 @@ set(EMO_VERILATOR_ARGS -O3 --x-assign fast --x-initial fast -Wall -Wno-UNUSEDPAR
     -Wno-UNUSEDSIGNAL -Wno-PINCONNECTEMPTY)
 
 # Replica counts built as processor models; the suite tests each.
-set(EMO_PROCESSOR_REPLICAS 1 2 4 7 8 CACHE STRING "Replica counts to build emo_processor for")
+# Replica counts built as processor models: every count up to the largest device (8), and the
+# what-if points beyond it up to 16 that the sweep visits. The suite tests 1, 2, 4, 7, 8 and 16.
+# Each model takes about a minute to compile on one core; add counts here if you need them.
+set(EMO_PROCESSOR_REPLICAS 1 2 3 4 5 6 7 8 10 12 14 16 CACHE STRING
+    "Replica counts to build emo_processor for")
 
 add_library(emo_rtl STATIC)
+# Every model can dump FST waveforms on request (tb/wave_dump.hpp); it costs nothing until opened.
 foreach(top fp_addsub fp_mul fp_div fp_exp emo_tanh emo_tanh_param emo_contribution emo_operator)
-  verilate(emo_rtl PREFIX V${top} TOP_MODULE ${top} SOURCES ${RTL_SOURCES}
+  verilate(emo_rtl PREFIX V${top} TOP_MODULE ${top} SOURCES ${RTL_SOURCES} TRACE_FST
     VERILATOR_ARGS ${EMO_VERILATOR_ARGS})
 endforeach()
+# The processor is simulated inside tb/sv/emo_processor_probe, which adds the platform's activity
+# to the dump and leaves emo_processor itself untouched.
 foreach(replicas ${EMO_PROCESSOR_REPLICAS})
-  verilate(emo_rtl PREFIX Vemo_processor_r${replicas} TOP_MODULE emo_processor
-    SOURCES ${RTL_SOURCES}
+  verilate(emo_rtl PREFIX Vemo_processor_r${replicas} TOP_MODULE emo_processor_probe
+    SOURCES ${RTL_SOURCES} ${PROJECT_SOURCE_DIR}/tb/sv/emo_processor_probe.sv TRACE_FST
     VERILATOR_ARGS ${EMO_VERILATOR_ARGS} -GReplicas=${replicas})
 endforeach()
 target_link_libraries(emo_rtl PUBLIC Threads::Threads)

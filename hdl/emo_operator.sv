@@ -85,4 +85,26 @@ module emo_operator
 
   assign es_o = lane_sum;
 
+  // Observation only, for waveforms: the input lane whose sum leaves the adder this cycle, and
+  // the latest sum of every lane. Nothing reads them, so synthesis removes them. A contribution
+  // sampled at enabled edge k (lane k mod 14) has its sum on lane_sum right after edge k + 130,
+  // so the counter starts OperatorLatency mod Lanes behind.
+  localparam int unsigned LaneWidth = $clog2(Lanes);
+  localparam int unsigned LaneAtReset = (Lanes - OperatorLatency % Lanes) % Lanes;
+
+  logic [LaneWidth-1:0] lane_q;
+  logic [31:0]          lane_sums_q [Lanes];
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      lane_q <= LaneWidth'(LaneAtReset);
+    end else if (en_i) begin
+      lane_q <= (lane_q == LaneWidth'(Lanes - 1)) ? '0 : lane_q + 1'b1;
+    end
+  end
+
+  always_ff @(posedge clk_i) begin
+    if (en_i) lane_sums_q[lane_q] <= lane_sum;
+  end
+
 endmodule

@@ -95,13 +95,19 @@ package fp_pkg;
   endfunction
 
   // Number of leading zeros of a 64-bit vector (64 for zero); narrower vectors are left-aligned
-  // by the caller.
+  // by the caller. A six-level binary search, as a synthesized priority encoder would be built.
   function automatic logic [6:0] fp_lzc64(input logic [63:0] v);
-    logic [6:0] n;
-    n = 7'd64;
-    for (int i = 0; i < 64; i++) begin
-      if (v[i]) n = 7'(63 - i);
-    end
+    logic [6:0]  n;
+    logic [63:0] x;
+    if (v == '0) return 7'd64;
+    n = '0;
+    x = v;
+    if (x[63:32] == '0) begin n = n + 7'd32; x = x << 32; end
+    if (x[63:48] == '0) begin n = n + 7'd16; x = x << 16; end
+    if (x[63:56] == '0) begin n = n + 7'd8;  x = x << 8;  end
+    if (x[63:60] == '0) begin n = n + 7'd4;  x = x << 4;  end
+    if (x[63:62] == '0) begin n = n + 7'd2;  x = x << 2;  end
+    if (!x[63]) n = n + 7'd1;
     return n;
   endfunction
 

@@ -1,5 +1,6 @@
 // Owns a Verilated model with clk_i / rst_ni / en_i, resets it, and advances it one clock
 // period at a time. Inputs change while the clock is low; tick() makes one rising edge.
+// With EMOCOSIM_WAVE set it dumps its waves (wave_dump.hpp), one nominal nanosecond a cycle.
 #pragma once
 
 #include <verilated.h>
@@ -7,14 +8,18 @@
 #include <cstdint>
 #include <memory>
 
+#include "wave_dump.hpp"
+
 namespace emo::tb {
 
 template <class Model>
 class ClockedModel {
  public:
-  explicit ClockedModel(const char* name)
-      : context_(std::make_unique<VerilatedContext>()),
-        model_(std::make_unique<Model>(context_.get(), name)) {
+  explicit ClockedModel(const char* name) : ClockedModel(name, WaveOptions::from_environment(name)) {}
+
+  ClockedModel(const char* name, const WaveOptions& wave)
+      : context_(context_for(wave.enabled())), model_(std::make_unique<Model>(context_.get(), name)) {
+    if (wave.enabled()) wave_.open(*model_, wave);
     model_->clk_i = 0;
     model_->en_i = 1;
     model_->valid_i = 0;
@@ -30,16 +35,27 @@ class ClockedModel {
   void tick() {
     model_->clk_i = 1;
     model_->eval();
+    wave_.sample(edges_, edges_ * NominalPeriodPs);
     model_->clk_i = 0;
     model_->eval();
+    wave_.sample(edges_, edges_ * NominalPeriodPs + NominalPeriodPs / 2);
     ++edges_;
   }
 
   std::uint64_t edges() const { return edges_; }
 
  private:
+  static constexpr std::uint64_t NominalPeriodPs = 1000;
+  // Tracing costs eval time, so the context traces only when a dump is asked for.
+  static std::unique_ptr<VerilatedContext> context_for(bool traced) {
+    auto context = std::make_unique<VerilatedContext>();
+    context->traceEverOn(traced);
+    return context;
+  }
+
   std::unique_ptr<VerilatedContext> context_;
   std::unique_ptr<Model> model_;
+  WaveDump wave_;
   std::uint64_t edges_ = 0;
 };
 

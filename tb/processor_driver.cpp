@@ -18,9 +18,17 @@ constexpr unsigned WordWidth = 32;
 template <class Model, int Replicas>
 class VerilatedProcessor final : public ProcessorDriver {
  public:
-  VerilatedProcessor()
-      : context_(std::make_unique<VerilatedContext>()),
-        model_(std::make_unique<Model>(context_.get(), "emo_processor")) {
+  // Tracing costs eval time even with no dump open, so a model is built traced only when a dump
+  // is asked for (Verilator needs traceEverOn before the model exists).
+  explicit VerilatedProcessor(bool traced) { build(traced); }
+
+  void build(bool traced) {
+    model_.reset();
+    context_ = std::make_unique<VerilatedContext>();
+    context_->traceEverOn(traced);
+    traced_ = traced;
+    model_ = std::make_unique<Model>(context_.get(), "emo_processor");
+    cycles_ = 0;
     model_->clk_i = 0;
     model_->en_i = 1;
     model_->in_valid_i = 0;
@@ -75,16 +83,50 @@ class VerilatedProcessor final : public ProcessorDriver {
     return {model_->stall_o != 0, model_->in_level_o, model_->out_level_o, model_->phase_o};
   }
 
-  void tick() override {
+  void tick_at(std::uint64_t rise_time_ps) override {
     model_->clk_i = 1;
     model_->eval();
+    const std::uint64_t cycle = rise_time_ps / period_ps_;  // the clock's cycle since time 0
+    wave_.sample(cycle, rise_time_ps);
     model_->clk_i = 0;
     model_->eval();
+    wave_.sample(cycle, rise_time_ps + period_ps_ / 2);
+    ++cycles_;
+  }
+
+  void open_wave(const WaveOptions& options, std::uint64_t period_ps) override {
+    if (!traced_) {
+      if (cycles_ != 0) throw std::logic_error("open_wave() after the processor has started");
+      build(true);
+    }
+    period_ps_ = period_ps;
+    wave_.open(*model_, options);
+  }
+  bool wave_open() const override { return wave_.is_open(); }
+  void close_wave() override { wave_.close(); }
+
+  void set_probe(const PlatformProbe& p) override {
+    Model& m = *model_;
+    m.platform_attention_cycle_i = p.attention_cycle;
+    m.platform_cycle_active_i = p.cycle_active;
+    m.platform_link_busy_i = p.link_busy;
+    m.platform_link_in_flight_i = p.link_in_flight;
+    m.platform_rx_level_i = p.rx_level;
+    m.platform_beats_delivered_i = p.beats_delivered;
+    m.platform_results_written_i = p.results_written;
+    m.platform_mbox_cmd_status_i = static_cast<std::uint8_t>(p.mbox_cmd_status);
+    m.platform_mbox_cmd_command_i = p.mbox_cmd_command;
+    m.platform_mbox_resp_status_i = static_cast<std::uint8_t>(p.mbox_resp_status);
+    m.platform_mbox_resp_command_i = p.mbox_resp_command;
+    m.platform_fw_state_i = static_cast<std::uint8_t>(p.fw_state);
+    m.platform_fw_command_i = p.fw_command;
   }
 
  private:
   std::unique_ptr<VerilatedContext> context_;
   std::unique_ptr<Model> model_;
+  WaveDump wave_;
+  bool traced_ = false;
 };
 
 }  // namespace
@@ -99,8 +141,13 @@ const std::vector<int>& built_replica_counts() {
 }
 
 std::unique_ptr<ProcessorDriver> make_processor(int replicas) {
-#define EMO_MAKE_PROCESSOR(R) \
-  if (replicas == R) return std::make_unique<VerilatedProcessor<Vemo_processor_r##R, R>>();
+#define EMO_MAKE_PROCESSOR(R)                                                           \
+  if (replicas == R) {                                                                  \
+    const WaveOptions wave = WaveOptions::from_environment("emo_processor_r" #R);       \
+    auto dut = std::make_unique<VerilatedProcessor<Vemo_processor_r##R, R>>(wave.enabled()); \
+    if (wave.enabled()) dut->open_wave(wave, 1000);                                     \
+    return dut;                                                                         \
+  }
   EMO_FOR_EACH_PROCESSOR_MODEL(EMO_MAKE_PROCESSOR)
 #undef EMO_MAKE_PROCESSOR
   std::string built;

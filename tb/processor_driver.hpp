@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "beat.hpp"
+#include "wave_dump.hpp"
 
 namespace emo::tb {
 
@@ -31,6 +32,16 @@ struct ProcessorObservation {
   unsigned phase = 0;        // the lane the replicas take next
 };
 
+// The platform's activity, carried into the processor's waveform dump (tb/sv/emo_processor_probe).
+struct PlatformProbe {
+  std::uint32_t attention_cycle = 0;
+  bool cycle_active = false;
+  bool link_busy = false;
+  std::uint32_t link_in_flight = 0, rx_level = 0, beats_delivered = 0, results_written = 0;
+  std::uint32_t mbox_cmd_status = 0, mbox_cmd_command = 0, mbox_resp_status = 0, mbox_resp_command = 0;
+  std::uint32_t fw_state = 0, fw_command = 0;
+};
+
 class ProcessorDriver {
  public:
   virtual ~ProcessorDriver() = default;
@@ -43,14 +54,29 @@ class ProcessorDriver {
   virtual bool out_valid() const = 0;
   virtual void read_results(ResultBeat& beat) const = 0;
   virtual ProcessorObservation observe() const = 0;
-  virtual void tick() = 0;                      // one rising edge, clock low again after
+  // One rising edge at `rise_time_ps`, clock low again half a period later (the times only
+  // matter to a waveform dump).
+  virtual void tick_at(std::uint64_t rise_time_ps) = 0;
+  void tick() { tick_at(cycles_ * period_ps_); }
+  std::uint64_t cycles() const { return cycles_; }
+
+  // Waveforms: open a dump with a clock period for its time axis; the window's cycles count
+  // rising edges since reset, its times are the rise times given to tick_at().
+  virtual void open_wave(const WaveOptions& options, std::uint64_t period_ps) = 0;
+  virtual bool wave_open() const = 0;
+  virtual void close_wave() = 0;
+  virtual void set_probe(const PlatformProbe& probe) = 0;
+
+ protected:
+  std::uint64_t cycles_ = 0;
+  std::uint64_t period_ps_ = 1000;
 };
 
 // The replica counts this build has models for (CMake's EMO_PROCESSOR_REPLICAS).
 const std::vector<int>& built_replica_counts();
 
 // A processor with `replicas` replicas, out of reset. Throws std::invalid_argument naming the
-// built counts when there is no model for it.
+// built counts when there is no model for it. With EMOCOSIM_WAVE set it dumps its waves.
 std::unique_ptr<ProcessorDriver> make_processor(int replicas);
 
 }  // namespace emo::tb

@@ -58,3 +58,11 @@ target_compile_definitions(test_cosim PRIVATE EMO_SOURCE_DIR="${PROJECT_SOURCE_D
   EMOCOSIM_BINARY="$<TARGET_FILE:emocosim>" EMOTRACE_BINARY="$<TARGET_FILE:emotrace>")
 add_dependencies(test_cosim emocosim emotrace)
 gtest_discover_tests(test_cosim DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200)
+
+# Waveform dumps read back: the shipped views, the 131-cycle latency, windows (issue 6).
+add_executable(test_waves test_waves.cpp)
+target_link_libraries(test_waves PRIVATE emo_tb GTest::gtest_main)
+target_compile_definitions(test_waves PRIVATE EMO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  EMOCOSIM_BINARY="$<TARGET_FILE:emocosim>")
+add_dependencies(test_waves emocosim)
+gtest_discover_tests(test_waves DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

@@ -300,7 +300,16 @@ TEST_P(EmoProcessorRtl, BackpressureChangesNothing) {
   expect_all_matched(board, std::to_string(replicas) + " replicas under backpressure");
 }
 
-INSTANTIATE_TEST_SUITE_P(Replicas, EmoProcessorRtl, ::testing::ValuesIn(built_replica_counts()),
+// The replica counts the issue names, and the largest.
+std::vector<int> tested_replica_counts() {
+  std::vector<int> out;
+  for (int r : built_replica_counts()) {
+    if (r == 1 || r == 2 || r == 4 || r == 7 || r == 8 || r == MaxReplicas) out.push_back(r);
+  }
+  return out;
+}
+
+INSTANTIATE_TEST_SUITE_P(Replicas, EmoProcessorRtl, ::testing::ValuesIn(tested_replica_counts()),
                          [](const auto& info) { return "R" + std::to_string(info.param); });
 
 }  // namespace
