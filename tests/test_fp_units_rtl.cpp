@@ -27,31 +27,30 @@ std::string hex(std::uint32_t v) {
 template <class Unit>
 std::vector<FpOperands> random_operands(std::size_t n, std::uint64_t seed);
 
-template <>
-std::vector<FpOperands> random_operands<AddSubUnit>(std::size_t n, std::uint64_t seed) {
+// Operand pairs for a binary unit; add/sub also draws the operation.
+std::vector<FpOperands> random_pairs(UnitKind kind, std::size_t n, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::vector<FpOperands> ops(n);
   for (auto& op : ops) {
-    std::tie(op.a, op.b) = random_operand_pair(UnitKind::AddSub, rng);
-    op.sub = rng() & 1u;
+    std::tie(op.a, op.b) = random_operand_pair(kind, rng);
+    if (kind == UnitKind::AddSub) op.sub = rng() & 1u;
   }
   return ops;
 }
 
 template <>
+std::vector<FpOperands> random_operands<AddSubUnit>(std::size_t n, std::uint64_t seed) {
+  return random_pairs(UnitKind::AddSub, n, seed);
+}
+
+template <>
 std::vector<FpOperands> random_operands<MulUnit>(std::size_t n, std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  std::vector<FpOperands> ops(n);
-  for (auto& op : ops) std::tie(op.a, op.b) = random_operand_pair(UnitKind::Mul, rng);
-  return ops;
+  return random_pairs(UnitKind::Mul, n, seed);
 }
 
 template <>
 std::vector<FpOperands> random_operands<DivUnit>(std::size_t n, std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  std::vector<FpOperands> ops(n);
-  for (auto& op : ops) std::tie(op.a, op.b) = random_operand_pair(UnitKind::Div, rng);
-  return ops;
+  return random_pairs(UnitKind::Div, n, seed);
 }
 
 template <>
