@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -26,6 +27,7 @@
 #include "link.hpp"
 #include "platform.hpp"
 #include "platform_presets.hpp"
+#include "processor_driver.hpp"
 #include "scenario.hpp"
 
 namespace emo::cosim {
@@ -352,7 +354,14 @@ void expect_one_line_error(const std::string& args, const std::string& must_say)
 TEST(EmocosimCli, BadInputGetsOneLineAndExitTwo) {
   expect_one_line_error("run --trace /nonexistent/t.bin --no-progress", "/nonexistent/t.bin");
   expect_one_line_error("run --trace " + Traces + "agent_simple_stressed_0.1.bin --replicas 17", "--replicas");
-  expect_one_line_error("run --trace " + Traces + "agent_simple_stressed_0.1.bin --replicas 3", "3 replicas");
+  // A count this build has no model for (EMO_PROCESSOR_REPLICAS): named, with the built ones.
+  const auto& built = tb::built_replica_counts();
+  for (int r = 1; r <= MaxReplicas; ++r) {
+    if (std::find(built.begin(), built.end(), r) != built.end()) continue;
+    expect_one_line_error("run --trace " + Traces + "agent_simple_stressed_0.1.bin --replicas " + std::to_string(r),
+                          std::to_string(r) + " replicas");
+    break;
+  }
   expect_one_line_error("run --trace " + Traces + "agent_simple_stressed_0.1.bin --platform nope", "unknown platform 'nope'");
   expect_one_line_error("run --scenario complex/angry/2.0", "complex/angry/2.0");
   expect_one_line_error("run", "exactly one of --trace");
