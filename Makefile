@@ -15,6 +15,8 @@ DEBIAN_PACKAGES := build-essential cmake pkg-config verilator libsystemc-dev lib
                    libboost-program-options-dev libgtest-dev libbenchmark-dev gtkwave \
                    libmpfr-dev libgmp-dev zlib1g-dev \
                    clang-14 libclang-rt-14-dev
+# make report and make sweep draw their figures with gnuplot.
+DEBIAN_PACKAGES += gnuplot-nox
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
@@ -90,3 +92,16 @@ fuzz: deps
 	cmake --build build-fuzz -j $(JOBS)
 	mkdir -p build-fuzz/corpus
 	build-fuzz/fuzz_trace_readers -max_total_time=$(FUZZ_SECONDS) build-fuzz/corpus trace/fuzz/corpus
+
+# The paper's platform comparison (27 scenarios x single/dual/quad core, the co-simulated Stratix
+# III / Ethernet and Stratix IV / PCIe, this machine's multicore processor) and the replica sweep
+# (every device x link preset, R = 1..16), measured here; each prints its run time. QUICK=1 is the
+# CI variant (a few minutes): reduced cycles, fewer points. Outputs in build/report, build/sweep.
+REPORT_DIR ?= $(BUILD_DIR)/report
+SWEEP_DIR  ?= $(BUILD_DIR)/sweep
+QUICK_FLAG  = $(if $(filter 1,$(QUICK)),--quick,)
+.PHONY: report sweep
+report: build
+	$(BUILD_DIR)/emoreport --out $(REPORT_DIR) $(QUICK_FLAG) --command "make report$(if $(QUICK_FLAG), QUICK=1,)"
+sweep: build
+	$(BUILD_DIR)/emosweep --out $(SWEEP_DIR) $(QUICK_FLAG) --command "make sweep$(if $(QUICK_FLAG), QUICK=1,)"

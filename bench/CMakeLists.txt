@@ -12,3 +12,7 @@ target_link_libraries(bench_platform PRIVATE emo_cosim emo_agent)
 
 add_executable(bench_waves bench_waves.cpp)
 target_link_libraries(bench_waves PRIVATE emo_tb)
+
+# The multicore emotional processor beside the paper's i7-980X figures (issue 7).
+add_executable(bench_multicore bench_multicore.cpp)
+target_link_libraries(bench_multicore PRIVATE emo_multicore emo_agent)

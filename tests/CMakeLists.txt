@@ -66,3 +66,23 @@ target_compile_definitions(test_waves PRIVATE EMO_SOURCE_DIR="${PROJECT_SOURCE_D
   EMOCOSIM_BINARY="$<TARGET_FILE:emocosim>")
 add_dependencies(test_waves emocosim)
 gtest_discover_tests(test_waves DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# The platform comparison's logic, the replica sweep's ceilings and a small sweep run, and the
+# multicore emotional processor (issue 7).
+add_executable(test_report_verdicts test_report_verdicts.cpp)
+target_link_libraries(test_report_verdicts PRIVATE emo_comparison GTest::gtest_main)
+gtest_discover_tests(test_report_verdicts DISCOVERY_TIMEOUT 60)
+add_executable(test_sweep_ceilings test_sweep_ceilings.cpp)
+target_link_libraries(test_sweep_ceilings PRIVATE emo_sweep GTest::gtest_main)
+gtest_discover_tests(test_sweep_ceilings DISCOVERY_TIMEOUT 60)
+add_executable(test_sweep_points test_sweep_points.cpp)
+target_link_libraries(test_sweep_points PRIVATE emo_sweep GTest::gtest_main)
+target_compile_definitions(test_sweep_points PRIVATE EMOCOSIM_BINARY="$<TARGET_FILE:emocosim>")
+add_dependencies(test_sweep_points emocosim)
+gtest_discover_tests(test_sweep_points DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+add_executable(test_multicore_processor test_multicore_processor.cpp)
+target_link_libraries(test_multicore_processor PRIVATE emo_multicore emo_agent GTest::gtest_main)
+target_compile_definitions(test_multicore_processor PRIVATE EMO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  EMOCOSIM_BINARY="$<TARGET_FILE:emocosim>" EMOMULTICORE_BINARY="$<TARGET_FILE:emomulticore>")
+add_dependencies(test_multicore_processor emocosim emomulticore)
+gtest_discover_tests(test_multicore_processor DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

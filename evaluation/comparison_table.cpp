@@ -1,0 +1,266 @@
+#include "comparison_table.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <sstream>
+#include <stdexcept>
+
+namespace emo::evaluation {
+
+namespace {
+
+std::string format(const char* fmt, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, fmt, v);
+  return buf;
+}
+
+std::string mops_text(double v) { return format(v >= 100 ? "%.1f" : v >= 10 ? "%.1f" : "%.2f", v); }
+
+std::size_t scenario_index(const std::vector<Scenario>& scenarios, const std::string& name) {
+  for (std::size_t i = 0; i < scenarios.size(); ++i) {
+    if (scenarios[i].name() == name) return i;
+  }
+  throw std::out_of_range("no scenario '" + name + "' in the report");
+}
+
+// The measured column standing for `platform`, if the report has one.
+const CapacityColumn* measured_column_for(const ComparisonReport& report, PaperPlatform platform) {
+  for (const auto& c : report.columns) {
+    if (c.measured && c.stands_for && *c.stands_for == platform) return &c;
+  }
+  return nullptr;
+}
+
+// Why a column's verdict differs from the text's: the two cases SPEC §8 and the text itself
+// raise, explained; anything else gets the arithmetic, so that a surprise is never silent.
+std::string disagreement_reason(const ComparisonReport& report, const CapacityColumn& column, std::size_t s,
+                                const ClaimAssertion& claim) {
+  const Scenario& scenario = report.scenarios[s];
+  const double capacity = column.capacity_mops[s];
+  const int required = scenario.required_mops();
+  const CapacityColumn* measured_s3 = measured_column_for(report, PaperPlatform::StratixIII);
+  std::ostringstream why;
+  if (claim.platform == PaperPlatform::StratixIII && scenario.name() == "complex/stressed/2.0" &&
+      !column.measured) {
+    why << "Table 9's 40 MOPS exceeds 39 strictly, so by the paper's own Stratix III figure it solves this "
+           "scenario, yet the text says only Dual, Quad and Stratix IV do (SPEC §8). ";
+    if (measured_s3) {
+      why << "The co-simulation sides with the text: Stratix III behind 10 Gb/s Ethernet is link-bound at "
+          << mops_text(measured_s3->capacity_mops[s])
+          << " MOPS, because the link carries at most 39.9 M contributions/s (24 B each in 216 B UDP datagrams "
+             "paying 66 B of Ethernet/IP/UDP framing and gap) and the stream's own framing (slot masks per beat, a "
+             "tag per emotion) costs about 4 % more at 7 replicas; its 7 replicas could do 1467 MOPS. Table 9's 40 "
+             "is the link's rate rounded up; a platform that delivers what the link allows is under 39, which is "
+             "the text's verdict (and the '38 MOPS' the text quotes for Stratix III elsewhere).";
+    }
+    return why.str();
+  }
+  if (claim.platform == PaperPlatform::StratixIII && scenario.name() == "complex/normal/1.0" && !claim.solves) {
+    why << "The text contradicts itself: one sentence has Stratix III solving 'complex problem and normal agent at "
+           "1m/s - 38MOPS', the next has Dual-Core solving it where Stratix III cannot, at 33 MOPS. Table 4 says "
+           "33 MOPS; "
+        << mops_text(capacity) << " MOPS exceeds it, so Stratix III solves it"
+        << (column.measured ? " as measured" : " by the paper's own figure")
+        << ". The '38 MOPS' is no Table 4 figure for this scenario; it is close to what the co-simulated Stratix "
+           "III delivers, so the sentence may quote the platform's throughput rather than the requirement.";
+    return why.str();
+  }
+  why << column.label << " has " << mops_text(capacity) << " MOPS against " << required << " required: "
+      << (capacity > required ? "strictly more, so it solves it" : "not strictly more, so it does not");
+  if (column.measured && s < column.t_e_s.size() && column.t_e_s[s] > 0) {
+    why << " (t_e " << format("%.3f", column.t_e_s[s] * 1e3) << " ms against a budget of "
+        << format("%.3f", scenario.budget_s() * 1e3) << " ms)";
+  }
+  why << "; the text says it " << (claim.solves ? "does." : "does not.");
+  return why.str();
+}
+
+std::string yes_no(bool b) { return b ? "yes" : "no"; }
+
+// Scenarios where a paper bar and the measured column of the same platform reach different
+// verdicts, so that the effect of measuring instead of quoting is listed in full.
+std::vector<std::string> verdict_changes(const ComparisonReport& report) {
+  std::vector<std::string> out;
+  for (const auto& paper : report.columns) {
+    if (paper.measured || !paper.stands_for) continue;
+    const CapacityColumn* measured = measured_column_for(report, *paper.stands_for);
+    if (!measured) continue;
+    int changed = 0;
+    for (std::size_t s = 0; s < report.scenarios.size(); ++s) {
+      const int required = report.scenarios[s].required_mops();
+      const bool by_paper = capacity_solves(paper.capacity_mops[s], required);
+      const bool by_measure = capacity_solves(measured->capacity_mops[s], required);
+      if (by_paper == by_measure) continue;
+      ++changed;
+      out.push_back(report.scenarios[s].name() + " (" + std::to_string(required) + " MOPS): " + paper.label +
+                    (by_paper ? " solves it, " : " does not solve it, ") + measured->label + " at " +
+                    mops_text(measured->capacity_mops[s]) + (by_measure ? " does." : " does not."));
+    }
+    if (changed == 0) {
+      out.push_back(paper.label + " and " + measured->label + " reach the same verdict on all " +
+                    std::to_string(report.scenarios.size()) + " scenarios.");
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+CapacityColumn paper_column(const PaperPlatformFigure& figure, std::size_t scenarios) {
+  CapacityColumn c;
+  c.key = figure.key;
+  c.label = figure.label + " (paper, " + format("%g", figure.capacity_mops) + ")";
+  c.source = "the paper's figure: " + figure.where;
+  c.stands_for = figure.platform;
+  c.capacity_mops.assign(scenarios, figure.capacity_mops);
+  return c;
+}
+
+const CapacityColumn& ComparisonReport::column(const std::string& key) const {
+  for (const auto& c : columns) {
+    if (c.key == key) return c;
+  }
+  throw std::out_of_range("no column '" + key + "' in the report");
+}
+
+SolvedCount ComparisonReport::solved(const CapacityColumn& column) const {
+  return count_solved(column.capacity_mops, scenarios);
+}
+
+std::vector<Disagreement> find_disagreements(const ComparisonReport& report) {
+  std::vector<Disagreement> out;
+  for (const auto& claim : paper_text_claims()) {
+    for (const auto& assertion : claim.assertions) {
+      const std::size_t s = scenario_index(report.scenarios, assertion.scenario);
+      for (const auto& column : report.columns) {
+        if (!column.stands_for || *column.stands_for != assertion.platform) continue;
+        const double capacity = column.capacity_mops[s];
+        const bool verdict = capacity_solves(capacity, report.scenarios[s].required_mops());
+        if (verdict == assertion.solves) continue;
+        Disagreement d;
+        d.quote = claim.quote;
+        d.column = column.label;
+        d.scenario = assertion.scenario;
+        d.required_mops = report.scenarios[s].required_mops();
+        d.text_says_solves = assertion.solves;
+        d.capacity_mops = capacity;
+        d.verdict_solves = verdict;
+        d.reason = disagreement_reason(report, column, s, assertion);
+        out.push_back(std::move(d));
+      }
+    }
+  }
+  return out;
+}
+
+std::vector<std::string> quoted_requirement_mismatches(const std::vector<Scenario>& scenarios) {
+  std::vector<std::string> out;
+  for (const auto& q : paper_quoted_requirements()) {
+    const std::size_t s = scenario_index(scenarios, q.scenario);
+    const int table = scenarios[s].required_mops();
+    if (static_cast<double>(table) == q.quoted_mops) continue;
+    std::ostringstream line;
+    line << "'" << q.quote << "': the text quotes " << q.quoted_mops << " MOPS for " << q.scenario
+         << ", Table 4 says " << table << ". The tables and figures here use Table 4.";
+    out.push_back(line.str());
+  }
+  return out;
+}
+
+std::string comparison_markdown(const ComparisonReport& report, const std::string& figure_name) {
+  std::ostringstream md;
+  md << "# Platform comparison: the 27 scenarios of Table 4 on every platform\n\n"
+     << "Made by `" << report.command << "` on " << report.machine << " in " << format("%.0f", report.run_time_s)
+     << " s. A platform solves a scenario when its capacity exceeds the scenario's required MOPS strictly "
+        "(SPEC §8); measured capacities are contributions / t_e of the run named in the CSV.\n\n";
+  md << "![capacity bars against each scenario's requirement](" << figure_name << ")\n\n";
+
+  md << "## Summary, next to the paper's\n\n| platform | capacity (MOPS) | solved here | the paper says |\n|---|---|---|---|\n";
+  for (const auto& column : report.columns) {
+    double lo = column.capacity_mops.front(), hi = lo;
+    for (double v : column.capacity_mops) {
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+    const SolvedCount n = report.solved(column);
+    std::string paper = "";
+    if (!column.measured && column.stands_for) {
+      for (const auto& p : paper_summary()) {
+        if (p.platform == *column.stands_for) {
+          paper = std::to_string(p.solved) + "/27 (" + std::to_string(p.percent) + " %)";
+        }
+      }
+    }
+    if (column.measured && column.stands_for) {
+      for (const auto& p : paper_summary()) {
+        if (p.platform == *column.stands_for) paper = std::to_string(p.solved) + "/27 at " +
+                                                      mops_text(paper_platform(p.platform).capacity_mops);
+      }
+    }
+    md << "| " << column.label << " | "
+       << (hi - lo < 0.05 ? mops_text(lo) : mops_text(lo) + " to " + mops_text(hi)) << " | " << n.solved << "/"
+       << n.total << " (" << format("%.1f", n.percent()) << " %) | " << (paper.empty() ? "-" : paper) << " |\n";
+  }
+  md << "\nThe paper's counts are reproduced from its own capacities: quad core 24/27, single core 15/27 (its "
+        "25 MOPS does not solve simple/relaxed/1.0's 25: the rule is strict), Stratix IV 27/27.\n\n";
+
+  md << "## Scenario by scenario\n\nEach cell: capacity in MOPS, and whether it solves the scenario.\n\n"
+     << "| scenario | Mopc | required MOPS | t_e budget (ms) |";
+  for (const auto& column : report.columns) md << " " << column.label << " |";
+  md << "\n|---|---|---|---|";
+  for (std::size_t c = 0; c < report.columns.size(); ++c) md << "---|";
+  md << "\n";
+  for (std::size_t s = 0; s < report.scenarios.size(); ++s) {
+    const Scenario& sc = report.scenarios[s];
+    md << "| " << sc.name() << " | " << format("%.1f M", sc.contributions_per_cycle() / 1e6) << " | "
+       << sc.required_mops() << " | " << format("%.3f", sc.budget_s() * 1e3) << " |";
+    for (const auto& column : report.columns) {
+      const double v = column.capacity_mops[s];
+      md << " " << mops_text(v) << " " << yes_no(capacity_solves(v, sc.required_mops())) << " |";
+    }
+    md << "\n";
+  }
+
+  md << "\n## Where our measurement and the paper's text disagree\n\n";
+  const std::vector<Disagreement> disagreements = find_disagreements(report);
+  if (disagreements.empty()) md << "Nowhere: every sentence of §5 holds for every column standing for its platform.\n";
+  for (const auto& d : disagreements) {
+    md << "- **" << d.scenario << ", " << d.column << "** (" << d.required_mops << " MOPS required): the text says it "
+       << (d.text_says_solves ? "solves" : "does not solve") << " it (\"" << d.quote << "\"); "
+       << mops_text(d.capacity_mops) << " MOPS " << (d.verdict_solves ? "does" : "does not") << ". " << d.reason
+       << "\n";
+  }
+  for (const auto& q : quoted_requirement_mismatches(report.scenarios)) md << "- " << q << "\n";
+  md << "- Capacities: the paper's Stratix III and Stratix IV bars are Table 9's link rates (40 and 208 MOPS); the "
+        "co-simulated platforms deliver what the summary above shows, a few percent under them, because the "
+        "stream carries slot masks and tags besides the 24 B per contribution (README, \"The platform\").\n";
+  for (const auto& d : verdict_changes(report)) md << "- " << d << "\n";
+
+  md << "\n## How each column was made\n\n";
+  for (const auto& column : report.columns) md << "- **" << column.label << "**: " << column.source << "\n";
+  for (const auto& m : report.method) md << "- " << m << "\n";
+  return md.str();
+}
+
+std::string comparison_csv(const ComparisonReport& report) {
+  std::ostringstream csv;
+  csv << "scenario,complexity,state,speed_mps,mopc,required_mops,budget_ms,column,label,measured,capacity_mops,"
+         "t_e_ms,solved,measured_on\n";
+  for (std::size_t s = 0; s < report.scenarios.size(); ++s) {
+    const Scenario& sc = report.scenarios[s];
+    for (const auto& column : report.columns) {
+      const double t_e = s < column.t_e_s.size() ? column.t_e_s[s] : 0.0;
+      csv << sc.name() << "," << complexity_name(sc.complexity) << "," << state_name(sc.state) << ","
+          << format("%.1f", sc.speed_mps()) << "," << sc.contributions_per_cycle() << "," << sc.required_mops()
+          << "," << format("%.6f", sc.budget_s() * 1e3) << "," << column.key << ",\"" << column.label << "\","
+          << (column.measured ? 1 : 0) << "," << format("%.4f", column.capacity_mops[s]) << ","
+          << (t_e > 0 ? format("%.6f", t_e * 1e3) : "") << ","
+          << (capacity_solves(column.capacity_mops[s], sc.required_mops()) ? 1 : 0) << ","
+          << (s < column.measured_on.size() ? column.measured_on[s] : "") << "\n";
+    }
+  }
+  return csv.str();
+}
+
+}  // namespace emo::evaluation

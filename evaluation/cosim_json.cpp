@@ -1,0 +1,55 @@
+#include "cosim_json.hpp"
+
+// Boost 1.74's JSON parser pulls in the old global bind placeholders and warns unless asked for them.
+#define BOOST_BIND_GLOBAL_PLACEHOLDERS
+#include <boost/property_tree/json_parser.hpp>
+#include <boost/property_tree/ptree.hpp>
+#include <stdexcept>
+
+namespace emo::evaluation {
+
+CosimPoint read_cosim_json(const std::string& path) {
+  namespace pt = boost::property_tree;
+  pt::ptree root;
+  try {
+    pt::read_json(path, root);
+  } catch (const pt::json_parser_error& e) {
+    throw std::runtime_error(path + ": not an emocosim JSON report: " + e.what());
+  }
+  try {
+    CosimPoint p;
+    p.scenario = root.get<std::string>("scenario", "");
+    p.device = root.get<std::string>("device");
+    p.link = root.get<std::string>("link");
+    p.replicas = root.get<int>("replicas");
+    p.fmax_mhz = root.get<double>("fmax_mhz");
+    p.fmax_extrapolated = root.get<bool>("fmax_extrapolated");
+    p.link_ceiling_mops = root.get<double>("link_ceiling_mops");
+    p.ok = root.get<bool>("ok");
+    p.error = root.get<std::string>("error", "");
+    p.wall_s = root.get<double>("wall_s", 0);
+    const auto& cycles = root.get_child("cycles");
+    if (cycles.empty()) throw std::runtime_error(path + ": the report has no cycle");
+    const pt::ptree& c = cycles.front().second;
+    p.emotions = c.get<std::uint64_t>("emotions");
+    p.contributions = c.get<std::uint64_t>("contributions");
+    p.beats = c.get<std::uint64_t>("beats");
+    p.stream_bytes = c.get<std::uint64_t>("stream_bytes");
+    p.processor_cycles = c.get<std::uint64_t>("processor_cycles");
+    p.mismatched = c.get<std::uint64_t>("mismatched");
+    p.t_e_s = c.get<double>("t_e_s");
+    p.budget_s = c.get<double>("budget_s");
+    p.mops = c.get<double>("mops");
+    p.budget_met = c.get<bool>("budget_met");
+    p.slot_utilization = c.get<double>("slot_utilization");
+    p.scheduler_utilization = c.get<double>("scheduler_utilization");
+    p.link_utilization = c.get<double>("link_utilization");
+    const std::string cycle_error = c.get<std::string>("error", "");
+    if (p.error.empty()) p.error = cycle_error;
+    return p;
+  } catch (const pt::ptree_error& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+}
+
+}  // namespace emo::evaluation

@@ -1,0 +1,29 @@
+// The figures a sweep or report point needs from `emocosim run --json`'s report.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace emo::evaluation {
+
+struct CosimPoint {
+  std::string scenario, device, link;
+  int replicas = 0;
+  double fmax_mhz = 0;
+  bool fmax_extrapolated = false;
+  double link_ceiling_mops = 0;  // the link preset's contribution rate at 24 B
+  bool ok = false;               // every result matched, every latency check passed
+  std::string error;             // the platform's fault, if any
+  // Cycle 0 (the points run one cycle each):
+  std::uint64_t emotions = 0, contributions = 0, beats = 0, stream_bytes = 0;
+  std::uint64_t processor_cycles = 0, mismatched = 0;
+  double t_e_s = 0, budget_s = 0, mops = 0;
+  bool budget_met = false;
+  double slot_utilization = 0, scheduler_utilization = 0, link_utilization = 0;
+  double wall_s = 0;
+};
+
+// Throws std::runtime_error naming the file when it is missing, not JSON, or has no cycle.
+CosimPoint read_cosim_json(const std::string& path);
+
+}  // namespace emo::evaluation

@@ -1,0 +1,33 @@
+// This machine's multicore emotional processor as a column of the comparison: each scenario's
+// agent cycles run periodically on 1, 2, ... pinned cores, MOPS = contributions / t_e.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "scenario.hpp"
+
+namespace emo::evaluation {
+
+struct MulticoreMeasurement {
+  std::string scenario;
+  std::size_t cores = 0;
+  double median_t_e_s = 0;  // over the cycles
+  double median_mops = 0;
+  double min_mops = 0;
+  bool states_equal_golden = false;  // every cycle's states equal emo::golden_results bit for bit
+  bool pinned = false, realtime = false;
+  std::string setup_note;  // core 0's pinning and priority, as granted
+};
+
+// Generates `cycles` closed-loop agent cycles of each scenario (seed, full size unless
+// contributions > 0), runs them at the scenario's Ta on each core count and checks the states.
+// `progress` gets one line per scenario.
+std::vector<MulticoreMeasurement> measure_multicore(const std::vector<Scenario>& scenarios,
+                                                    const std::vector<std::size_t>& core_counts,
+                                                    std::uint64_t seed, unsigned cycles,
+                                                    std::uint64_t contributions, bool realtime,
+                                                    void (*progress)(const std::string&));
+
+}  // namespace emo::evaluation

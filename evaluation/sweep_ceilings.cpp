@@ -1,0 +1,42 @@
+#include "sweep_ceilings.hpp"
+
+#include <stdexcept>
+
+#include "stream_format.hpp"
+
+namespace emo::evaluation {
+
+double compute_ceiling_mops(int replicas, double fmax_mhz, double utilization) {
+  return static_cast<double>(replicas) * fmax_mhz * utilization;
+}
+
+double link_ceiling_mops(const cosim::LinkPreset& link) {
+  return cosim::link_contribution_rate(link, static_cast<double>(cosim::ContributionBytes)) / 1e6;
+}
+
+Ceilings ceilings_for(const cosim::DevicePreset& device, const cosim::LinkPreset& link, int replicas,
+                      double utilization) {
+  const cosim::FmaxEstimate fmax = cosim::fmax_for(device, replicas);
+  Ceilings c;
+  c.fmax_mhz = fmax.mhz;
+  c.fmax_extrapolated = fmax.extrapolated;
+  c.compute_mops = compute_ceiling_mops(replicas, fmax.mhz, utilization);
+  c.link_mops = link_ceiling_mops(link);
+  return c;
+}
+
+int first_link_bound_replicas(const cosim::DevicePreset& device, const cosim::LinkPreset& link, int max_replicas,
+                              const std::vector<double>& utilization) {
+  if (static_cast<int>(utilization.size()) < max_replicas) {
+    throw std::invalid_argument("first_link_bound_replicas: need a utilization for each of 1.." +
+                                std::to_string(max_replicas) + " replicas");
+  }
+  for (int r = 1; r <= max_replicas; ++r) {
+    if (ceilings_for(device, link, r, utilization[r - 1]).bound() == Bound::Link) return r;
+  }
+  return 0;
+}
+
+const char* bound_name(Bound bound) { return bound == Bound::Link ? "link" : "compute"; }
+
+}  // namespace emo::evaluation

@@ -1,0 +1,143 @@
+#include "sweep_results.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+#include <sstream>
+
+#include "platform_presets.hpp"
+#include "stream_format.hpp"
+
+namespace emo::evaluation {
+
+namespace {
+std::string num(double v, const char* fmt = "%.6g") {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, fmt, v);
+  return buf;
+}
+}  // namespace
+
+bool SweepResult::under_both() const {
+  const double tolerance = 1e-9;
+  return measured.mops <= ceilings.compute_mops * (1 + tolerance) &&
+         measured.mops <= ceilings.link_mops * (1 + tolerance);
+}
+
+double SweepResult::stream_bytes_per_contribution() const {
+  return measured.contributions ? static_cast<double>(measured.stream_bytes) / static_cast<double>(measured.contributions)
+                                : 0.0;
+}
+
+double SweepResult::framed_link_mops() const {
+  const double bytes = stream_bytes_per_contribution();
+  return bytes > 0 ? ceilings.link_mops * static_cast<double>(cosim::ContributionBytes) / bytes : 0.0;
+}
+
+SweepResult evaluate_sweep_point(const SweepPoint& point, const CosimPoint& measured) {
+  SweepResult r;
+  r.point = point;
+  r.measured = measured;
+  r.ceilings = ceilings_for(cosim::find_device(point.device), cosim::find_link(point.link), point.replicas,
+                            measured.scheduler_utilization);
+  return r;
+}
+
+std::string sweep_csv(const std::vector<SweepResult>& results) {
+  std::ostringstream csv;
+  csv << "device,link,replicas,device_max_replicas,contributions,full_size,fmax_mhz,fmax_extrapolated,"
+         "slot_utilization,compute_ceiling_mops,link_ceiling_mops,bound,measured_mops,fraction_of_lower,under_both,"
+         "t_e_ms,processor_cycles,link_utilization,stream_bytes_per_contribution,framed_link_mops,wall_s\n";
+  for (const auto& r : results) {
+    csv << r.point.device << "," << r.point.link << "," << r.point.replicas << ","
+        << cosim::find_device(r.point.device).max_replicas << "," << r.point.contributions << ","
+        << (r.point.full_size ? 1 : 0) << "," << num(r.ceilings.fmax_mhz, "%.4f") << ","
+        << (r.ceilings.fmax_extrapolated ? 1 : 0) << "," << num(r.measured.scheduler_utilization, "%.6f") << ","
+        << num(r.ceilings.compute_mops, "%.3f") << "," << num(r.ceilings.link_mops, "%.3f") << ","
+        << bound_name(r.ceilings.bound()) << "," << num(r.measured.mops, "%.3f") << ","
+        << num(r.fraction_of_lower(), "%.5f") << "," << (r.under_both() ? 1 : 0) << ","
+        << num(r.measured.t_e_s * 1e3, "%.6f") << "," << r.measured.processor_cycles << ","
+        << num(r.measured.link_utilization, "%.4f") << "," << num(r.stream_bytes_per_contribution(), "%.4f") << ","
+        << num(r.framed_link_mops(), "%.3f") << "," << num(r.measured.wall_s, "%.2f") << "\n";
+  }
+  return csv.str();
+}
+
+std::string sweep_figure_gnuplot(const std::vector<SweepResult>& results, const std::string& png_path,
+                                 const std::string& svg_path, const std::string& subtitle) {
+  // Panels in the order the results first name each device and link.
+  std::vector<std::string> devices, links;
+  for (const auto& r : results) {
+    if (std::find(devices.begin(), devices.end(), r.point.device) == devices.end()) devices.push_back(r.point.device);
+    if (std::find(links.begin(), links.end(), r.point.link) == links.end()) links.push_back(r.point.link);
+  }
+  std::ostringstream gp, draw;
+  gp << "# Made by emosweep: the replica sweep. Run: gnuplot THIS_FILE\n";
+  int max_r = 1;
+  double y_max = 10, y_min = 1e9;
+  for (const auto& r : results) {
+    max_r = std::max(max_r, r.point.replicas);
+    y_max = std::max({y_max, r.ceilings.compute_mops, r.ceilings.link_mops});
+    y_min = std::min({y_min, r.measured.mops > 0 ? r.measured.mops : y_min, r.ceilings.link_mops});
+  }
+  int panel = 0;
+  draw << "set multiplot layout " << devices.size() << "," << links.size()
+       << " title \"Replica sweep: co-simulated MOPS (points) under the compute ceiling R x Fmax(R) x utilization "
+          "(solid) and the link ceiling at 24 B per contribution (dashed; dotted: at the bytes the stream really spent). " << subtitle
+       << "\\ncircle: full-size cycle, triangle: reduced cycle; filled: Fmax from the paper's Tables 7/8 "
+          "(measured or interpolated), open: extrapolated; grey dotted: the device's capacity; arrow: first "
+          "link-bound R\" font \",11\"\n";
+  for (const auto& device : devices) {
+    const int capacity = cosim::find_device(device).max_replicas;
+    for (const auto& link : links) {
+      std::vector<const SweepResult*> rs;
+      for (const auto& r : results) {
+        if (r.point.device == device && r.point.link == link) rs.push_back(&r);
+      }
+      std::sort(rs.begin(), rs.end(), [](auto a, auto b) { return a->point.replicas < b->point.replicas; });
+      // columns: R compute link measured point_type
+      gp << "$S" << panel << " << EOD\n";
+      int first_link_bound = 0;
+      for (const SweepResult* r : rs) {
+        // gnuplot point types 7/6: filled/open circle (full size), 9/8: filled/open triangle (reduced).
+        const int type = r->point.full_size ? (r->ceilings.fmax_extrapolated ? 6 : 7)
+                                            : (r->ceilings.fmax_extrapolated ? 8 : 9);
+        gp << r->point.replicas << " " << num(r->ceilings.compute_mops) << " " << num(r->ceilings.link_mops) << " "
+           << num(r->measured.mops) << " " << type << " " << num(r->framed_link_mops()) << "\n";
+        if (!first_link_bound && r->ceilings.bound() == Bound::Link) first_link_bound = r->point.replicas;
+      }
+      if (rs.empty()) gp << "1 1 1 1 7 1\n";
+      gp << "EOD\n";
+      draw << "unset arrow\nunset label\nset title \"" << device << " + " << link << "\"\n";
+      draw << "set arrow from " << capacity << ", graph 0 to " << capacity
+           << ", graph 1 nohead dt 3 lc rgb \"#555555\"\n";
+      if (first_link_bound) {
+        draw << "set arrow from " << first_link_bound << ", graph 0.93 to " << first_link_bound
+             << ", graph 0.80 head filled size screen 0.008,20 lc rgb \"#d62728\" lw 1.5\n"
+             << "set label \"link-bound from R=" << first_link_bound << "\" at " << first_link_bound
+             << ", graph 0.96 center font \",8\" tc rgb \"#d62728\"\n";
+      } else {
+        draw << "set label \"compute-bound throughout\" at graph 0.5, graph 0.96 center font \",8\"\n";
+      }
+      draw << "plot $S" << panel << " using 1:2 with lines lw 2 lc rgb \"#1f77b4\" title \"compute\", \\\n"
+           << "     $S" << panel << " using 1:3 with lines lw 2 dt 2 lc rgb \"#d62728\" title \"link\", \\\n"
+           << "     $S" << panel << " using 1:6 with lines lw 1 dt 3 lc rgb \"#ff7f0e\" title \"link, stream's bytes\", \\\n"
+           << "     $S" << panel << " using 1:4:5 with points pt variable ps 1.1 lc rgb \"#000000\" notitle, \\\n"
+           << "     NaN with points pt 7 lc rgb \"#000000\" title \"co-sim, full size\", \\\n"
+           << "     NaN with points pt 9 lc rgb \"#000000\" title \"co-sim, reduced cycle\"\n";
+      ++panel;
+    }
+  }
+  draw << "unset multiplot\n";
+  gp << "set logscale y\nset yrange [" << num(std::max(1.0, y_min * 0.6)) << ":" << num(y_max * 1.6) << "]\n"
+     << "set xrange [0.5:" << max_r + 0.5 << "]\nset xtics 1,1," << max_r << " font \",7\"\n"
+     << "set xlabel \"replicas R\" font \",9\"\nset ylabel \"MOPS\" font \",9\"\nset grid lc rgb \"#dddddd\"\n"
+     << "unset key\nset tmargin 2.5\n";
+  gp << "set terminal pngcairo size 1900,900 font \"DejaVu Sans,9\"\nset output \"" << png_path << "\"\n"
+     << draw.str() << "set output\n";
+  gp << "set terminal svg size 1900,900 font \"DejaVu Sans,9\"\nset output \"" << svg_path << "\"\n"
+     << draw.str() << "set output\n";
+  return gp.str();
+}
+
+}  // namespace emo::evaluation

@@ -1,0 +1,143 @@
+// emomulticore: the multicore emotional processor on this machine. Replays a trace or generates
+// agent cycles, runs them periodically on N pinned cores and prints t_e and MOPS per cycle.
+#include <boost/program_options.hpp>
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "agent_simulator.hpp"
+#include "binary_trace.hpp"
+#include "csv_trace.hpp"
+#include "multicore_processor.hpp"
+#include "scenario.hpp"
+#include "trace_error.hpp"
+
+namespace po = boost::program_options;
+using namespace emo;
+
+namespace {
+
+constexpr int ExitFail = 1;
+constexpr int ExitUsage = 2;
+
+bool ends_with(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+int run(int argc, char** argv) {
+  std::string trace, scenario_name, results_path;
+  std::uint64_t seed = 1, contributions = 0;
+  unsigned cycles = 3;
+  std::size_t cores = 1, batch = 2048;
+  double period = 0;
+  bool no_realtime = false;
+  po::options_description opts(
+      "emomulticore: the emotional processes of each attention cycle partitioned over N cores by Worst Fit,\n"
+      "each worker pinned (sched_setaffinity) at SCHED_FIFO when granted, released every period;\n"
+      "bit-exact golden model. Options");
+  opts.add_options()("help,h", "this help")
+      ("trace", po::value(&trace), "replay a recorded trace (.bin or .csv)")
+      ("scenario", po::value(&scenario_name), "or generate cycles of a Table 4 scenario, e.g. complex/relaxed/2.0")
+      ("seed", po::value(&seed)->default_value(1), "the agent simulator's seed (with --scenario)")
+      ("cycles", po::value(&cycles)->default_value(3), "attention cycles to generate (with --scenario)")
+      ("contributions", po::value(&contributions)->default_value(0), "contributions per generated cycle (0: Mopc)")
+      ("cores", po::value(&cores)->default_value(1), "emotion cores (worker threads, one per CPU)")
+      ("period", po::value(&period)->default_value(0), "release period in s (0: the scenario's Ta; 0.1 s for a CSV)")
+      ("batch-emotions", po::value(&batch)->default_value(2048), "emotions per golden batch")
+      ("no-realtime", po::bool_switch(&no_realtime), "do not ask for SCHED_FIFO")
+      ("results", po::value(&results_path), "write the states as CSV (emotion,es,es_hex), cycles one after another");
+  po::variables_map vm;
+  po::store(po::parse_command_line(argc, argv, opts), vm);
+  if (vm.count("help")) {
+    std::cout << opts;
+    return 0;
+  }
+  po::notify(vm);
+  if (trace.empty() == scenario_name.empty()) throw po::error("give exactly one of --trace FILE and --scenario NAME");
+
+  std::vector<AttentionCycle> all;
+  double budget = 0, ta = 0.1;
+  if (!trace.empty()) {
+    if (ends_with(trace, ".csv")) {
+      all.push_back(read_csv_trace(trace));
+    } else {
+      TraceHeader header;
+      all = read_binary_trace(trace, &header);
+      budget = header.budget_s;
+      if (header.attention_cycle_s > 0) ta = header.attention_cycle_s;
+      std::printf("emomulticore: trace %s (%s, seed %llu)\n", trace.c_str(), header.scenario.c_str(),
+                  static_cast<unsigned long long>(header.seed));
+    }
+  } else {
+    if (cycles == 0) throw po::error("--cycles must be at least 1");
+    const Scenario scenario = parse_scenario(scenario_name);
+    budget = scenario.budget_s();
+    ta = scenario.attention_cycle_s();
+    std::printf("emomulticore: generating %u cycle(s) of %s with seed %llu\n", cycles, scenario.name().c_str(),
+                static_cast<unsigned long long>(seed));
+    std::fflush(stdout);
+    AgentSimulator agent(scenario, default_character(), seed, contributions);
+    for (unsigned k = 0; k < cycles; ++k) {
+      if (k > 0) agent.advance();
+      all.push_back(agent.cycle());
+    }
+  }
+
+  multicore::MulticoreConfig config;
+  config.cores = cores;
+  config.period_s = period > 0 ? period : ta;
+  config.realtime = !no_realtime;
+  config.batch_emotions = batch;
+  const multicore::MulticoreRun run = multicore::run_periodic(config, all);
+
+  std::printf("  %zu core(s), period %.3f ms, Worst Fit of every cycle %.1f ms before the first release%s\n", cores,
+              config.period_s * 1e3, run.partition_s * 1e3,
+              run.oversubscribed ? " (more cores than CPUs: oversubscribed)" : "");
+  for (std::size_t c = 0; c < run.cores.size(); ++c) std::printf("  core %zu: %s\n", c, run.cores[c].note.c_str());
+  bool all_equal = true;
+  for (std::size_t k = 0; k < run.cycles.size(); ++k) {
+    const auto& c = run.cycles[k];
+    const bool equal = run.states[k] == golden_results(all[k]);
+    all_equal = all_equal && equal;
+    std::printf("  cycle %zu: %llu emotions, %llu contributions, t_e %.3f ms", k,
+                static_cast<unsigned long long>(c.emotions), static_cast<unsigned long long>(c.contributions),
+                c.t_e_s * 1e3);
+    if (budget > 0) std::printf(" (budget %.3f ms: %s)", budget * 1e3, c.t_e_s <= budget ? "met" : "MISSED");
+    std::printf(", %.1f MOPS, deadline Ta %s; per core", c.mops, c.deadline_met ? "met" : "MISSED");
+    for (const auto& t : c.cores) {
+      std::printf(" [%llu contributions, %.3f ms]", static_cast<unsigned long long>(t.contributions),
+                  (t.finish_s - t.start_s) * 1e3);
+    }
+    std::printf("; states %s the golden model\n", equal ? "equal" : "DIFFER FROM");
+  }
+  std::printf("  median %.1f MOPS, lowest %.1f MOPS on %zu core(s)\n", run.median_mops(), run.min_mops(), cores);
+
+  if (!results_path.empty()) {
+    std::vector<std::uint64_t> ids;
+    std::vector<std::uint32_t> es;
+    for (std::size_t k = 0; k < all.size(); ++k) {
+      ids.insert(ids.end(), all[k].emotion_ids().begin(), all[k].emotion_ids().end());
+      es.insert(es.end(), run.states[k].begin(), run.states[k].end());
+    }
+    write_results_csv(results_path, ids, es);
+  }
+  return all_equal ? 0 : ExitFail;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const po::error& e) {
+    std::cerr << "emomulticore: " << e.what() << " (emomulticore --help)\n";
+    return ExitUsage;
+  } catch (const TraceError& e) {
+    std::cerr << "emomulticore: " << e.what() << "\n";
+    return ExitUsage;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "emomulticore: " << e.what() << "\n";
+    return ExitUsage;
+  }
+}

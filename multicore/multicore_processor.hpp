@@ -1,0 +1,68 @@
+// The paper's second implementation (§4.3) run for real: the emotional processes of each
+// attention cycle partitioned over N cores by Worst Fit, one worker thread per core pinned to
+// its CPU with sched_setaffinity, at a SCHED_FIFO priority when the system grants one, released
+// periodically every attention cycle Ta; each process evaluates its emotion with the bit-exact
+// golden model (the Eigen batch path, equal bit for bit to emo::emotion_value and to the RTL).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "attention_cycle.hpp"
+
+namespace emo::multicore {
+
+struct MulticoreConfig {
+  std::size_t cores = 1;
+  // The CPU each core's worker is pinned to; empty: the first `cores` CPUs the process may use
+  // (wrapping round when there are fewer, which the run then reports as oversubscribed).
+  std::vector<int> cpus;
+  double period_s = 0.1;  // the attention cycle Ta: cycle k is released at k x period
+  bool realtime = true;   // ask SCHED_FIFO for the workers (refusal is reported, not fatal)
+  int realtime_priority = 50;
+  // Emotions gathered into one golden batch: small enough that a batch's six parameter arrays
+  // and intermediates stay in L2, large enough that Eigen's loops run long.
+  std::size_t batch_emotions = 2048;
+};
+
+struct CoreCycleTiming {
+  double start_s = 0;   // after the release (wake-up latency included)
+  double finish_s = 0;  // the core's last emotional state written
+  std::uint64_t emotions = 0, contributions = 0;
+};
+
+struct CycleTiming {
+  double release_s = 0;  // nominal release, from the run's start
+  double t_e_s = 0;      // release to the last core's finish
+  double mops = 0;       // contributions / t_e, millions per second
+  bool deadline_met = false;  // t_e <= period (the job finished before the next release)
+  std::uint64_t emotions = 0, contributions = 0;
+  std::vector<CoreCycleTiming> cores;
+};
+
+struct CoreSetup {
+  int cpu = -1;
+  bool pinned = false;
+  bool realtime = false;
+  std::string note;  // what was asked and what was granted
+};
+
+struct MulticoreRun {
+  std::vector<CycleTiming> cycles;
+  std::vector<std::vector<std::uint32_t>> states;  // per cycle, in emotion order
+  std::vector<CoreSetup> cores;
+  double partition_s = 0;  // Worst Fit for every cycle, done before the first release
+  bool oversubscribed = false;  // more cores than CPUs to pin them to
+
+  double median_mops() const;
+  double min_mops() const;
+  bool all_pinned() const;
+  bool all_realtime() const;
+};
+
+// Runs every cycle once, cycle k released at k x period after a common start. Throws
+// std::invalid_argument for cores < 1 or a non-positive period.
+MulticoreRun run_periodic(const MulticoreConfig& config, const std::vector<AttentionCycle>& cycles);
+
+}  // namespace emo::multicore

@@ -1,0 +1,173 @@
+// The multicore emotional processor (issue 7): Worst Fit, rate-monotonic priorities, pinning,
+// and states equal bit for bit to the golden model and to the co-simulated RTL's.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+
+#include "agent_simulator.hpp"
+#include "binary_trace.hpp"
+#include "blackboard.hpp"
+#include "core_affinity.hpp"
+#include "csv_trace.hpp"
+#include "multicore_processor.hpp"
+#include "rate_monotonic.hpp"
+#include "test_seed.hpp"
+#include "worst_fit.hpp"
+
+using namespace emo;
+using namespace emo::multicore;
+
+namespace {
+
+const std::string Traces = EMO_SOURCE_DIR "/traces/";
+
+MulticoreConfig test_config(std::size_t cores) {
+  MulticoreConfig config;
+  config.cores = cores;
+  config.period_s = 0.002;
+  // Real-time threads would take the CPUs from the rest of a parallel test run.
+  config.realtime = false;
+  config.batch_emotions = 97;  // odd, so batches end mid-core and mid-cycle
+  return config;
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+}  // namespace
+
+TEST(MulticoreWorstFit, EachProcessGoesToTheLeastLoadedCore) {
+  const CorePartition p = partition_worst_fit({5, 1, 1, 1, 6, 2, 2}, 2);
+  // 5->c0 (0,0); 1->c1 (5,1); 1->c1 (5,2); 1->c1 (5,3); 6->c1 (5,9); 2->c0 (7,9); 2->c0 (9,9).
+  EXPECT_EQ(p.processes_of_core[0], (std::vector<std::uint32_t>{0, 5, 6}));
+  EXPECT_EQ(p.processes_of_core[1], (std::vector<std::uint32_t>{1, 2, 3, 4}));
+  EXPECT_EQ(p.load_of_core, (std::vector<std::uint64_t>{9, 9}));
+  for (std::uint32_t proc = 0; proc < 7; ++proc) {
+    EXPECT_EQ(p.processes_of_core[p.core_of_process[proc]][p.slot_of_process[proc]], proc);
+  }
+}
+
+TEST(MulticoreWorstFit, TiesGoToTheLowestCoreAndOneCoreTakesAll) {
+  const CorePartition p = partition_worst_fit({1, 1, 1, 1}, 4);
+  for (std::uint32_t proc = 0; proc < 4; ++proc) EXPECT_EQ(p.core_of_process[proc], proc);
+  const CorePartition one = partition_worst_fit({3, 2, 1}, 1);
+  EXPECT_EQ(one.processes_of_core[0], (std::vector<std::uint32_t>{0, 1, 2}));
+  EXPECT_THROW(partition_worst_fit({1}, 0), std::invalid_argument);
+}
+
+TEST(MulticoreWorstFit, AnAgentCycleIsBalancedWithinOneProcess) {
+  const auto cycles = read_binary_trace(Traces + "agent_complex_relaxed_2.0.bin");
+  for (std::size_t cores : {2u, 3u, 4u}) {
+    const CycleBlackboard board(cycles.front(), cores);
+    std::uint64_t lo = ~0ull, hi = 0, total = 0;
+    for (auto l : board.partition().load_of_core) {
+      lo = std::min(lo, l);
+      hi = std::max(hi, l);
+      total += l;
+    }
+    EXPECT_EQ(total, cycles.front().contribution_count());
+    EXPECT_LE(hi - lo, MaxContributionsPerEmotion) << cores << " cores";
+  }
+}
+
+TEST(MulticoreRateMonotonic, ShorterPeriodsRunFirstAndEqualPeriodsKeepTheirOrder) {
+  const std::vector<PeriodicProcess> processes = {{0, 0.2}, {1, 0.1}, {2, 0.2}, {3, 0.05}, {4, 0.1}};
+  EXPECT_EQ(rate_monotonic_order(processes), (std::vector<std::uint32_t>{3, 1, 4, 0, 2}));
+  // One period, as in every scenario: RM leaves the assignment order alone.
+  EXPECT_EQ(rate_monotonic_order({{7, 0.1}, {3, 0.1}, {5, 0.1}}), (std::vector<std::uint32_t>{7, 3, 5}));
+  const std::vector<double> periods = {0.2, 0.1, 0.2, 0.05};
+  EXPECT_EQ(rate_monotonic_priority(0.05, periods, 1, 50), 50);
+  EXPECT_EQ(rate_monotonic_priority(0.1, periods, 1, 50), 49);
+  EXPECT_EQ(rate_monotonic_priority(0.2, periods, 1, 50), 48);
+  EXPECT_EQ(rate_monotonic_priority(0.2, periods, 49, 50), 49);
+  EXPECT_NEAR(liu_layland_bound(1), 1.0, 1e-12);
+  EXPECT_NEAR(liu_layland_bound(2), 0.8284271, 1e-6);
+}
+
+TEST(MulticoreAffinity, AWorkerIsPinnedToTheCpuItAskedFor) {
+  const std::vector<int> cpus = allowed_cpus();
+  ASSERT_FALSE(cpus.empty());
+  std::thread worker([&] {
+    const PinOutcome pin = pin_calling_thread(cpus.back());
+    ASSERT_TRUE(pin.pinned) << pin.error;
+    EXPECT_EQ(current_cpu(), cpus.back());
+    EXPECT_EQ(allowed_cpus(), std::vector<int>{cpus.back()});
+  });
+  worker.join();
+  EXPECT_FALSE(pin_calling_thread(-1).pinned);
+}
+
+TEST(MulticoreProcessor, StatesEqualTheGoldenModelOnEveryCommittedTrace) {
+  for (const char* name : {"agent_simple_stressed_0.1.bin", "agent_normal_normal_1.0.bin", "agent_complex_relaxed_2.0.bin"}) {
+    const auto cycles = read_binary_trace(Traces + name);
+    for (std::size_t cores : {1u, 2u, 3u}) {
+      const MulticoreRun run = run_periodic(test_config(cores), cycles);
+      ASSERT_EQ(run.states.size(), cycles.size());
+      ASSERT_EQ(run.cycles.size(), cycles.size());
+      EXPECT_TRUE(run.all_pinned());
+      for (std::size_t k = 0; k < cycles.size(); ++k) {
+        EXPECT_EQ(run.states[k], golden_results(cycles[k])) << name << " cycle " << k << ", " << cores << " cores";
+        std::uint64_t contributions = 0;
+        for (const auto& c : run.cycles[k].cores) contributions += c.contributions;
+        EXPECT_EQ(contributions, cycles[k].contribution_count());
+        EXPECT_GT(run.cycles[k].t_e_s, 0);
+      }
+    }
+  }
+}
+
+TEST(MulticoreProcessor, StatesEqualTheGoldenModelOnEdgeCasesAndAGeneratedCycle) {
+  std::vector<AttentionCycle> cycles;
+  cycles.push_back(read_csv_trace(Traces + "handmade_edge_cases.csv"));
+  const std::uint64_t seed = test::test_seed("multicore generated cycle");
+  AgentSimulator agent(parse_scenario("normal/relaxed/1.0"), default_character(), seed, 30000);
+  cycles.push_back(agent.cycle());
+  agent.advance();
+  cycles.push_back(agent.cycle());
+  for (std::size_t cores : {1u, 2u}) {
+    const MulticoreRun run = run_periodic(test_config(cores), cycles);
+    for (std::size_t k = 0; k < cycles.size(); ++k) EXPECT_EQ(run.states[k], golden_results(cycles[k])) << k;
+  }
+}
+
+TEST(MulticoreProcessor, ReleasesArePeriodic) {
+  const auto cycles = read_binary_trace(Traces + "agent_normal_normal_1.0.bin");
+  MulticoreConfig config = test_config(2);
+  config.period_s = 0.02;
+  const MulticoreRun run = run_periodic(config, cycles);
+  for (std::size_t k = 0; k < run.cycles.size(); ++k) {
+    EXPECT_DOUBLE_EQ(run.cycles[k].release_s, 0.02 * static_cast<double>(k));
+    // A job never starts before its release (absolute sleeps on CLOCK_MONOTONIC).
+    for (const auto& c : run.cycles[k].cores) EXPECT_GE(c.start_s, run.cycles[k].release_s);
+  }
+  MulticoreConfig no_period = test_config(1), no_cores = test_config(1);
+  no_period.period_s = 0;
+  no_cores.cores = 0;
+  EXPECT_THROW(run_periodic(no_period, cycles), std::invalid_argument);
+  EXPECT_THROW(run_periodic(no_cores, cycles), std::invalid_argument);
+}
+
+// The RTL's results, as the co-simulation writes them, and the multicore processor's are the
+// same file byte for byte.
+TEST(MulticoreProcessor, StatesEqualTheCosimulatedRtlsResultsFile) {
+  const std::string trace = Traces + "agent_normal_normal_1.0.bin";
+  const std::string dir = ::testing::TempDir();
+  const std::string rtl = dir + "/multicore_rtl.results.csv", mc = dir + "/multicore_mc.results.csv";
+  const std::string cosim = std::string(EMOCOSIM_BINARY) + " run --trace " + trace +
+                            " --platform stratix4-pcie --replicas 2 --no-progress --results " + rtl + " > /dev/null";
+  ASSERT_EQ(std::system(cosim.c_str()), 0) << cosim;
+  const std::string multicore = std::string(EMOMULTICORE_BINARY) + " --trace " + trace +
+                                " --cores 2 --period 0.005 --no-realtime --results " + mc + " > /dev/null";
+  ASSERT_EQ(std::system(multicore.c_str()), 0) << multicore;
+  const std::string a = read_file(rtl), b = read_file(mc);
+  EXPECT_FALSE(a.empty());
+  EXPECT_EQ(a, b);
+}

@@ -1,0 +1,153 @@
+// The comparison report's logic on the paper's own capacities (issue 7): the strict rule, the
+// paper's summary counts, the checks of §5's text, and the tables' shape.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <sstream>
+#include <string>
+
+#include "comparison_table.hpp"
+#include "paper_claims.hpp"
+#include "scenario.hpp"
+#include "scenario_verdict.hpp"
+
+using namespace emo;
+using namespace emo::evaluation;
+
+namespace {
+
+ComparisonReport paper_only_report() {
+  ComparisonReport report;
+  report.scenarios = all_scenarios();
+  for (const auto& p : paper_platforms()) report.columns.push_back(paper_column(p, report.scenarios.size()));
+  report.machine = "test";
+  report.command = "test";
+  return report;
+}
+
+CapacityColumn measured_column(const std::string& key, PaperPlatform platform, double mops, std::size_t n) {
+  CapacityColumn c;
+  c.key = key;
+  c.label = key;
+  c.measured = true;
+  c.stands_for = platform;
+  c.capacity_mops.assign(n, mops);
+  c.t_e_s.assign(n, 0.01);
+  c.measured_on.assign(n, "synthetic");
+  return c;
+}
+
+}  // namespace
+
+TEST(ReportVerdicts, ACapacityMustExceedTheRequirementStrictly) {
+  EXPECT_FALSE(capacity_solves(25, 25));
+  EXPECT_TRUE(capacity_solves(25.001, 25));
+  EXPECT_FALSE(capacity_solves(24.999, 25));
+  // The case that makes the single core's 15: its 25 MOPS against simple/relaxed/1.0's 25.
+  const Scenario s = parse_scenario("simple/relaxed/1.0");
+  ASSERT_EQ(s.required_mops(), 25);
+  EXPECT_FALSE(capacity_solves(paper_platform(PaperPlatform::SingleCore).capacity_mops, s.required_mops()));
+}
+
+TEST(ReportVerdicts, ThePapersCapacitiesGiveItsSummary) {
+  const auto scenarios = all_scenarios();
+  ASSERT_EQ(scenarios.size(), 27u);
+  EXPECT_EQ(count_solved(paper_platform(PaperPlatform::QuadCore).capacity_mops, scenarios).solved, 24);
+  EXPECT_EQ(count_solved(paper_platform(PaperPlatform::SingleCore).capacity_mops, scenarios).solved, 15);
+  EXPECT_EQ(count_solved(paper_platform(PaperPlatform::StratixIV).capacity_mops, scenarios).solved, 27);
+  // Every summary the paper states, and its percentage to within its rounding (15/27 = 55.6 %,
+  // which the paper writes 55 %).
+  for (const auto& summary : paper_summary()) {
+    const SolvedCount n = count_solved(paper_platform(summary.platform).capacity_mops, scenarios);
+    EXPECT_EQ(n.solved, summary.solved) << summary.quote;
+    EXPECT_LT(std::abs(n.percent() - summary.percent), 1.0) << summary.quote;
+  }
+}
+
+TEST(ReportVerdicts, TheOtherBarsCountAsTheTableSays) {
+  const auto scenarios = all_scenarios();
+  // 40 MOPS exceeds every requirement up to 39: 20 of the 27; 46 the same set (none lies in 40..45).
+  EXPECT_EQ(count_solved(40, scenarios).solved, 20);
+  EXPECT_EQ(count_solved(46, scenarios).solved, 20);
+  // Just under 39 loses complex/stressed/2.0.
+  EXPECT_EQ(count_solved(38.4, scenarios).solved, 19);
+  EXPECT_EQ(count_solved(200, scenarios).solved, 26);  // 200 does not exceed complex/relaxed/2.0's 200
+}
+
+TEST(ReportVerdicts, ThePapersTextDisagreesWithItsOwnCapacitiesInExactlyTheKnownPlaces) {
+  const ComparisonReport report = paper_only_report();
+  const auto d = find_disagreements(report);
+  ASSERT_EQ(d.size(), 2u);
+  // SPEC §8: Table 9's 40 MOPS exceeds 39, the text says Stratix III fails it.
+  EXPECT_EQ(d[0].scenario, "complex/stressed/2.0");
+  EXPECT_EQ(d[0].required_mops, 39);
+  EXPECT_FALSE(d[0].text_says_solves);
+  EXPECT_TRUE(d[0].verdict_solves);
+  // The sentence that has Stratix III failing complex/normal/1.0 (33 MOPS) against its 40.
+  EXPECT_EQ(d[1].scenario, "complex/normal/1.0");
+  EXPECT_FALSE(d[1].text_says_solves);
+  EXPECT_NE(d[1].reason.find("contradicts itself"), std::string::npos);
+}
+
+TEST(ReportVerdicts, AMeasuredStratixIIIUnder39SidesWithTheText) {
+  ComparisonReport report = paper_only_report();
+  report.columns.push_back(measured_column("s3", PaperPlatform::StratixIII, 38.4, report.scenarios.size()));
+  report.columns.push_back(measured_column("s4", PaperPlatform::StratixIV, 200.9, report.scenarios.size()));
+  const auto d = find_disagreements(report);
+  // The paper bar's two, and the measured column's complex/normal/1.0 (38.4 > 33 solves it).
+  ASSERT_EQ(d.size(), 3u);
+  for (const auto& x : d) {
+    if (x.column == "s3") {
+      EXPECT_EQ(x.scenario, "complex/normal/1.0");
+    }
+    EXPECT_NE(x.column, "s4");
+  }
+  // The paper-bar reason cites the measurement.
+  EXPECT_NE(d[0].reason.find("38.4"), std::string::npos);
+}
+
+TEST(ReportVerdicts, AMeasuredStratixIVUnder200WouldBeListed) {
+  ComparisonReport report = paper_only_report();
+  report.columns.push_back(measured_column("s4", PaperPlatform::StratixIV, 199.5, report.scenarios.size()));
+  const auto d = find_disagreements(report);
+  const auto it = std::find_if(d.begin(), d.end(), [](const Disagreement& x) { return x.column == "s4"; });
+  ASSERT_NE(it, d.end());
+  EXPECT_EQ(it->scenario, "complex/relaxed/2.0");
+  EXPECT_TRUE(it->text_says_solves);
+  EXPECT_FALSE(it->verdict_solves);
+}
+
+TEST(ReportVerdicts, TheTextsQuotedRequirementsThatDifferFromTable4AreListed) {
+  const auto lines = quoted_requirement_mismatches(all_scenarios());
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_NE(lines[0].find("38"), std::string::npos);
+  EXPECT_NE(lines[0].find("Table 4 says 33"), std::string::npos);
+  EXPECT_NE(lines[1].find("Table 4 says 51"), std::string::npos);
+}
+
+TEST(ReportVerdicts, TheTablesHaveARowPerScenario) {
+  ComparisonReport report = paper_only_report();
+  report.columns.push_back(measured_column("s3", PaperPlatform::StratixIII, 38.4, report.scenarios.size()));
+  const std::string csv = comparison_csv(report);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 27 * static_cast<long>(report.columns.size()));
+  EXPECT_EQ(csv.rfind("scenario,complexity,state,", 0), 0u);
+  const std::string md = comparison_markdown(report, "figure.png");
+  for (const auto& s : report.scenarios) EXPECT_NE(md.find("| " + s.name() + " |"), std::string::npos) << s.name();
+  EXPECT_NE(md.find("24/27"), std::string::npos);
+  EXPECT_NE(md.find("15/27"), std::string::npos);
+  EXPECT_NE(md.find("27/27"), std::string::npos);
+  EXPECT_NE(md.find("![capacity bars"), std::string::npos);
+}
+
+TEST(ReportVerdicts, EveryClaimNamesARealScenario) {
+  const auto scenarios = all_scenarios();
+  std::size_t assertions = 0;
+  for (const auto& claim : paper_text_claims()) {
+    for (const auto& a : claim.assertions) {
+      ++assertions;
+      EXPECT_NO_THROW(parse_scenario(a.scenario)) << claim.quote;
+      EXPECT_EQ(parse_scenario(a.scenario).name(), a.scenario) << claim.quote;
+    }
+  }
+  EXPECT_GT(assertions, 100u);
+}

@@ -1,0 +1,102 @@
+// A small replica sweep run for real (issue 7): co-simulated points, run through the sweep's job
+// pool (one at a time here: the suite itself runs tests in parallel), lie under both ceilings,
+// and the link-bound ones close to the link's (the full-size figures, within a few percent of the lower ceiling, are measured by
+// `make sweep` and recorded in the README: they take minutes, not a test's seconds).
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "cosim_json.hpp"
+#include "job_pool.hpp"
+#include "sweep_results.hpp"
+
+using namespace emo::evaluation;
+
+namespace {
+
+struct SmallPoint {
+  const char* device;
+  const char* link;
+  int replicas;
+};
+
+}  // namespace
+
+TEST(SweepPoints, CosimulatedPointsLieUnderBothCeilings) {
+  // A compute-bound point (one Stratix III replica behind PCIe 4.0 x16), link-bound ones on the
+  // paper's two links, and one with extrapolated Fmax beyond the device.
+  const std::vector<SmallPoint> points = {{"stratix3", "pcie-gen4-x16", 1},
+                                          {"stratix4", "pcie-paper", 8},
+                                          {"stratix3", "ethernet-10g", 2},
+                                          {"stratix4", "pcie-gen3-x8", 16}};
+  const std::uint64_t contributions = 20000;
+  const std::string dir = ::testing::TempDir();
+  std::vector<Job> jobs;
+  std::vector<SweepPoint> plan;
+  for (const auto& p : points) {
+    const std::string stem = dir + "/sweep_point_" + p.device + "_" + p.link + "_" + std::to_string(p.replicas);
+    jobs.push_back({stem,
+                    {EMOCOSIM_BINARY, "run", "--scenario", "complex/relaxed/2.0", "--seed", "1", "--contributions",
+                     std::to_string(contributions), "--device", p.device, "--link", p.link, "--replicas",
+                     std::to_string(p.replicas), "--json", stem + ".json", "--no-progress"},
+                    stem + ".log"});
+    SweepPoint sp;
+    sp.device = p.device;
+    sp.link = p.link;
+    sp.replicas = p.replicas;
+    sp.contributions = contributions;
+    plan.push_back(sp);
+  }
+  const auto results = run_jobs(jobs, 1);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    ASSERT_EQ(results[i].exit_status, 0) << jobs[i].name << ": " << results[i].failure << " (log " << jobs[i].log_path
+                                         << ")";
+    const CosimPoint measured = read_cosim_json(jobs[i].name + ".json");
+    ASSERT_TRUE(measured.ok) << measured.error;
+    EXPECT_EQ(measured.mismatched, 0u);
+    EXPECT_GT(measured.contributions, contributions * 99 / 100);
+    const SweepResult r = evaluate_sweep_point(plan[i], measured);
+    EXPECT_TRUE(r.under_both()) << jobs[i].name << ": " << measured.mops << " MOPS, compute "
+                                << r.ceilings.compute_mops << ", link " << r.ceilings.link_mops;
+    // The JSON's own ceilings agree with the sweep's arithmetic.
+    EXPECT_NEAR(measured.link_ceiling_mops, r.ceilings.link_mops, 1e-6 * r.ceilings.link_mops);
+    EXPECT_NEAR(measured.fmax_mhz, r.ceilings.fmax_mhz, 1e-6);
+    EXPECT_EQ(measured.fmax_extrapolated, r.ceilings.fmax_extrapolated);
+    if (r.ceilings.bound() == Bound::Link) {
+      // Even a 20 k cycle is long enough for the link to dominate: within 10 % of its ceiling
+      // (the stream's framing alone costs 3.6 %; the rest is fixed latency).
+      EXPECT_GT(r.fraction_of_lower(), 0.90) << jobs[i].name;
+    }
+  }
+  EXPECT_EQ(evaluate_sweep_point(plan[0], read_cosim_json(jobs[0].name + ".json")).ceilings.bound(), Bound::Compute);
+}
+
+TEST(SweepJobPool, RunsEveryJobAndReportsHowEachEnded) {
+  const std::string dir = ::testing::TempDir();
+  const std::vector<Job> jobs = {
+      {"ok", {"/bin/sh", "-c", "echo hello"}, dir + "/pool_ok.log"},
+      {"exit3", {"/bin/sh", "-c", "exit 3"}, dir + "/pool_exit3.log"},
+      {"missing", {"/nonexistent/program"}, dir + "/pool_missing.log"},
+      {"killed", {"/bin/sh", "-c", "kill -9 $$"}, dir + "/pool_killed.log"},
+      {"ok2", {"/bin/sh", "-c", "true"}, ""},
+  };
+  std::vector<std::size_t> done;
+  const auto r = run_jobs(jobs, 2, [&](std::size_t i, const JobResult&) { done.push_back(i); });
+  ASSERT_EQ(r.size(), jobs.size());
+  EXPECT_EQ(done.size(), jobs.size());
+  EXPECT_EQ(r[0].exit_status, 0);
+  EXPECT_EQ(r[0].name, "ok");
+  EXPECT_EQ(r[1].exit_status, 3);
+  EXPECT_EQ(r[2].exit_status, 127);
+  EXPECT_FALSE(r[2].failure.empty());
+  EXPECT_EQ(r[3].exit_status, -1);
+  EXPECT_NE(r[3].failure.find("signal 9"), std::string::npos);
+  EXPECT_EQ(r[4].exit_status, 0);
+  std::ifstream log(dir + "/pool_ok.log");
+  std::string line;
+  std::getline(log, line);
+  EXPECT_EQ(line, "hello");
+  EXPECT_THROW(run_jobs(jobs, 0), std::invalid_argument);
+}
