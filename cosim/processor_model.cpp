@@ -70,17 +70,21 @@ void ProcessorModel::cycle(const sc_time& t) {
 void ProcessorModel::run() {
   // Clock edges fall on multiples of the period from time zero.
   auto next_edge = [this](const sc_time& at) { return period_ * std::ceil(at / period_); };
+  // No beat will come any more, and the results are out or nothing is in flight (a missing
+  // result will never come: the firmware's timeout reports it).
+  auto run_over = [this] {
+    const bool inputs_over = stream_.finished() || stream_.delivering_done();
+    const bool results_over = !results_.started() || results_.finished();
+    return inputs_over && (results_over || pipeline_idle());
+  };
+  auto hung = [this] { return hang_after_ != 0 && run_cycles_ >= hang_after_; };
   for (;;) {
     while (!stream_.started()) sc_core::wait(stream_.start_event());
     run_cycles_ = 0;
     sc_time t = next_edge(sc_core::sc_time_stamp());
     for (;;) {
-      // No beat will come any more; stop once the results are out, or once nothing is in flight
-      // (a missing result will never come: the firmware's timeout reports it).
-      const bool inputs_over = stream_.finished() || stream_.delivering_done();
-      const bool results_over = !results_.started() || results_.finished();
-      if (inputs_over && (results_over || pipeline_idle())) break;
-      if (hang_after_ != 0 && run_cycles_ >= hang_after_) {
+      if (run_over()) break;
+      if (hung()) {
         // A hung processor: no more clock until the firmware gives up and aborts the stream.
         while (!stream_.finished()) sc_core::wait(stream_.stop_event());
         break;
@@ -106,6 +110,7 @@ void ProcessorModel::run() {
       }
       // Run as far ahead as the inputs are known: a latency ahead of the present, or to the end
       // once the whole stream has arrived.
+      const bool inputs_over = stream_.finished() || stream_.delivering_done();
       const sc_time horizon = (inputs_over || stream_.all_bytes_received())
                                   ? t + period_ * static_cast<double>(FreeRunCycles)
                                   : sc_core::sc_time_stamp() + lookahead_;
@@ -113,11 +118,7 @@ void ProcessorModel::run() {
         cycle(t);
         t += period_;
         ++run_cycles_;
-        if (hang_after_ != 0 && run_cycles_ >= hang_after_) break;
-        if ((stream_.finished() || stream_.delivering_done()) &&
-            ((!results_.started() || results_.finished()) || pipeline_idle())) {
-          break;
-        }
+        if (hung() || run_over()) break;
       }
       const sc_time now = sc_core::sc_time_stamp();
       if (t > now) sc_core::wait(t - now);
