@@ -1,6 +1,7 @@
 #include "comparison_table.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 #include <stdexcept>
@@ -236,6 +237,23 @@ std::string comparison_markdown(const ComparisonReport& report, const std::strin
         "co-simulated platforms deliver what the summary above shows, a few percent under them, because the "
         "stream carries slot masks and tags besides the 24 B per contribution (README, \"The platform\").\n";
   for (const auto& d : verdict_changes(report)) md << "- " << d << "\n";
+
+  md << "\n## Marginal verdicts\n\nMeasured capacities within 5 % of a scenario's requirement, where a small "
+        "change of platform (framing, a clock) or, for this machine, of its load would turn the verdict:\n\n";
+  int marginal = 0;
+  for (const auto& column : report.columns) {
+    if (!column.measured) continue;
+    for (std::size_t s = 0; s < report.scenarios.size(); ++s) {
+      const double required = report.scenarios[s].required_mops();
+      const double margin = (column.capacity_mops[s] - required) / required;
+      if (std::abs(margin) >= 0.05) continue;
+      ++marginal;
+      md << "- " << report.scenarios[s].name() << " (" << required << " MOPS): " << column.label << " at "
+         << mops_text(column.capacity_mops[s]) << " (" << format("%+.1f", margin * 100) << " %), "
+         << (margin > 0 ? "solved" : "not solved") << "\n";
+    }
+  }
+  if (marginal == 0) md << "- none\n";
 
   md << "\n## How each column was made\n\n";
   for (const auto& column : report.columns) md << "- **" << column.label << "**: " << column.source << "\n";

@@ -129,10 +129,24 @@ int run(int argc, char** argv) {
 
   // 1. The multicore processor, alone on the machine (the co-simulations come after it).
   const std::vector<std::size_t> core_counts = {1, 2};
-  std::printf("multicore: %u periodic cycle(s) of each scenario at its Ta on 1 and 2 pinned cores\n", multicore_cycles);
-  std::fflush(stdout);
-  const std::vector<MulticoreMeasurement> multicore =
-      measure_multicore(scenarios, core_counts, seed, multicore_cycles, 0, !no_realtime, print_line);
+  const std::string multicore_csv = out_dir + "/multicore.csv";
+  std::vector<MulticoreMeasurement> multicore;
+  bool reused_any = false;
+  if (reuse && fs::exists(multicore_csv)) {
+    std::printf("multicore: reusing %s\n", multicore_csv.c_str());
+    multicore = read_multicore_measurements_csv(multicore_csv);
+    reused_any = true;
+    if (multicore.size() != scenarios.size() * core_counts.size()) {
+      throw std::runtime_error(multicore_csv + ": " + std::to_string(multicore.size()) + " rows, expected " +
+                               std::to_string(scenarios.size() * core_counts.size()));
+    }
+  } else {
+    std::printf("multicore: %u periodic cycle(s) of each scenario at its Ta on 1 and 2 pinned cores\n",
+                multicore_cycles);
+    std::fflush(stdout);
+    multicore = measure_multicore(scenarios, core_counts, seed, multicore_cycles, 0, !no_realtime, print_line);
+    write_text(multicore_csv, multicore_measurements_csv(multicore));
+  }
   bool multicore_equal = true;
   for (const auto& m : multicore) multicore_equal = multicore_equal && m.states_equal_golden;
 
@@ -154,7 +168,10 @@ int run(int argc, char** argv) {
       for (char& c : stem) c = c == '/' ? '_' : c;
       const std::string json = out_dir + "/cosim/" + stem + ".json";
       points.push_back({p, s, json});
-      if (reuse && fs::exists(json)) continue;
+      if (reuse && fs::exists(json)) {
+        reused_any = true;
+        continue;
+      }
       job_list.push_back({cp.preset + " " + sc.name(),
                           {emocosim, "run", "--scenario", sc.name(), "--seed", std::to_string(seed), "--contributions",
                            std::to_string(contributions), "--platform", cp.preset, "--replicas",
@@ -198,7 +215,9 @@ int run(int argc, char** argv) {
   ComparisonReport report;
   report.scenarios = scenarios;
   report.machine = machine;
-  report.command = command_label;
+  report.command = command_label + (reused_any ? " (redrawn from the measurements of an earlier run in " + out_dir +
+                                                    ", --reuse)"
+                                              : "");
   auto paper = [&](PaperPlatform p) { return paper_column(paper_platform(p), scenarios.size()); };
   std::vector<CapacityColumn> cosim_columns;
   for (std::size_t p = 0; p < cosim_platforms().size(); ++p) {

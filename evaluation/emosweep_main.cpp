@@ -210,7 +210,7 @@ int run(int argc, char** argv) {
 
   // The summary: where each configuration turns link-bound, and how close the points come.
   std::printf("configuration                 link-bound from   MOPS / lower ceiling: full-size points; all points;"
-              " link-bound points / the link's rate at the stream's bytes per contribution\n");
+              " / min(compute, the link at the stream's bytes per contribution)\n");
   bool all_under = true;
   for (const auto& device : rule.devices) {
     for (const auto& link : rule.links) {
@@ -220,10 +220,8 @@ int run(int argc, char** argv) {
         if (r.point.device != device || r.point.link != link) continue;
         all_under = all_under && r.under_both();
         if (!first && r.ceilings.bound() == Bound::Link) first = r.point.replicas;
-        if (r.ceilings.bound() == Bound::Link) {
-          framed_lo = std::min(framed_lo, r.measured.mops / r.framed_link_mops());
-          framed_hi = std::max(framed_hi, r.measured.mops / r.framed_link_mops());
-        }
+        framed_lo = std::min(framed_lo, r.fraction_of_framed_lower());
+        framed_hi = std::max(framed_hi, r.fraction_of_framed_lower());
         all_lo = std::min(all_lo, r.fraction_of_lower());
         all_hi = std::max(all_hi, r.fraction_of_lower());
         if (r.point.full_size) {

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
 
 #include "agent_simulator.hpp"
 #include "multicore_processor.hpp"
@@ -62,6 +65,56 @@ std::vector<MulticoreMeasurement> measure_multicore(const std::vector<Scenario>&
       out.push_back(std::move(m));
     }
     if (progress) progress(line);
+  }
+  return out;
+}
+
+std::string multicore_measurements_csv(const std::vector<MulticoreMeasurement>& measurements) {
+  std::ostringstream csv;
+  csv << "scenario,cores,median_t_e_s,median_mops,min_mops,states_equal_golden,pinned,realtime,setup_note\n";
+  for (const auto& m : measurements) {
+    char buf[128];
+    std::snprintf(buf, sizeof buf, "%.9g,%.9g,%.9g", m.median_t_e_s, m.median_mops, m.min_mops);
+    std::string note = m.setup_note;
+    for (char& c : note) c = c == ',' ? ';' : c;  // one field, no quoting needed
+    csv << m.scenario << "," << m.cores << "," << buf << "," << m.states_equal_golden << "," << m.pinned << ","
+        << m.realtime << "," << note << "\n";
+  }
+  return csv.str();
+}
+
+std::vector<MulticoreMeasurement> read_multicore_measurements_csv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open");
+  std::string line;
+  std::getline(in, line);  // header
+  std::vector<MulticoreMeasurement> out;
+  int number = 1;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.empty()) continue;
+    // Split on every comma, keeping a trailing empty field (an empty setup note).
+    std::vector<std::string> f(1);
+    for (char c : line) {
+      if (c == ',') f.emplace_back();
+      else f.back() += c;
+    }
+    if (f.size() != 9) throw std::runtime_error(path + ": line " + std::to_string(number) + ": expected 9 fields");
+    MulticoreMeasurement m;
+    try {
+      m.scenario = f[0];
+      m.cores = std::stoul(f[1]);
+      m.median_t_e_s = std::stod(f[2]);
+      m.median_mops = std::stod(f[3]);
+      m.min_mops = std::stod(f[4]);
+      m.states_equal_golden = f[5] == "1";
+      m.pinned = f[6] == "1";
+      m.realtime = f[7] == "1";
+      m.setup_note = f[8];
+    } catch (const std::logic_error&) {
+      throw std::runtime_error(path + ": line " + std::to_string(number) + ": not a number");
+    }
+    out.push_back(std::move(m));
   }
   return out;
 }

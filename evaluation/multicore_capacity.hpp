@@ -30,4 +30,10 @@ std::vector<MulticoreMeasurement> measure_multicore(const std::vector<Scenario>&
                                                     std::uint64_t contributions, bool realtime,
                                                     void (*progress)(const std::string&));
 
+// The measurements as CSV (scenario,cores,median_t_e_s,median_mops,min_mops,states_equal_golden,
+// pinned,realtime,setup_note), so that a report can be redrawn without measuring again.
+std::string multicore_measurements_csv(const std::vector<MulticoreMeasurement>& measurements);
+// Throws std::runtime_error naming the file and line on a malformed row.
+std::vector<MulticoreMeasurement> read_multicore_measurements_csv(const std::string& path);
+
 }  // namespace emo::evaluation

@@ -34,6 +34,12 @@ double SweepResult::framed_link_mops() const {
   return bytes > 0 ? ceilings.link_mops * static_cast<double>(cosim::ContributionBytes) / bytes : 0.0;
 }
 
+double SweepResult::fraction_of_framed_lower() const {
+  const double framed = framed_link_mops();
+  const double lower = framed > 0 && framed < ceilings.compute_mops ? framed : ceilings.compute_mops;
+  return measured.mops / lower;
+}
+
 SweepResult evaluate_sweep_point(const SweepPoint& point, const CosimPoint& measured) {
   SweepResult r;
   r.point = point;
@@ -47,7 +53,7 @@ std::string sweep_csv(const std::vector<SweepResult>& results) {
   std::ostringstream csv;
   csv << "device,link,replicas,device_max_replicas,contributions,full_size,fmax_mhz,fmax_extrapolated,"
          "slot_utilization,compute_ceiling_mops,link_ceiling_mops,bound,measured_mops,fraction_of_lower,under_both,"
-         "t_e_ms,processor_cycles,link_utilization,stream_bytes_per_contribution,framed_link_mops,wall_s\n";
+         "t_e_ms,processor_cycles,link_utilization,stream_bytes_per_contribution,framed_link_mops,fraction_of_framed_lower,wall_s\n";
   for (const auto& r : results) {
     csv << r.point.device << "," << r.point.link << "," << r.point.replicas << ","
         << cosim::find_device(r.point.device).max_replicas << "," << r.point.contributions << ","
@@ -58,7 +64,8 @@ std::string sweep_csv(const std::vector<SweepResult>& results) {
         << num(r.fraction_of_lower(), "%.5f") << "," << (r.under_both() ? 1 : 0) << ","
         << num(r.measured.t_e_s * 1e3, "%.6f") << "," << r.measured.processor_cycles << ","
         << num(r.measured.link_utilization, "%.4f") << "," << num(r.stream_bytes_per_contribution(), "%.4f") << ","
-        << num(r.framed_link_mops(), "%.3f") << "," << num(r.measured.wall_s, "%.2f") << "\n";
+        << num(r.framed_link_mops(), "%.3f") << "," << num(r.fraction_of_framed_lower(), "%.5f") << ","
+        << num(r.measured.wall_s, "%.2f") << "\n";
   }
   return csv.str();
 }

@@ -21,6 +21,9 @@ struct SweepResult {
   // per emotion and headers), and the link's rate at that cost: what a link-bound point can reach.
   double stream_bytes_per_contribution() const;
   double framed_link_mops() const;
+  // measured / min(compute ceiling, framed link rate): how close a point comes to what its
+  // processor and its link, with the stream's real framing, allow.
+  double fraction_of_framed_lower() const;
 };
 
 // The ceilings of a co-simulated point, with the utilization its schedule achieved.
@@ -29,7 +32,7 @@ SweepResult evaluate_sweep_point(const SweepPoint& point, const CosimPoint& meas
 // device,link,replicas,device_max_replicas,contributions,full_size,fmax_mhz,fmax_extrapolated,
 // slot_utilization,compute_ceiling_mops,link_ceiling_mops,bound,measured_mops,fraction_of_lower,
 // under_both,t_e_ms,processor_cycles,link_utilization,stream_bytes_per_contribution,
-// framed_link_mops,wall_s
+// framed_link_mops,fraction_of_framed_lower,wall_s
 std::string sweep_csv(const std::vector<SweepResult>& results);
 
 // One panel per device x link: measured MOPS against R beside the compute ceiling curve and the

@@ -3,10 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <fstream>
 #include <sstream>
 #include <string>
 
 #include "comparison_table.hpp"
+#include "multicore_capacity.hpp"
 #include "paper_claims.hpp"
 #include "scenario.hpp"
 #include "scenario_verdict.hpp"
@@ -150,4 +152,35 @@ TEST(ReportVerdicts, EveryClaimNamesARealScenario) {
     }
   }
   EXPECT_GT(assertions, 100u);
+}
+
+TEST(ReportVerdicts, MulticoreMeasurementsSurviveTheirCsv) {
+  std::vector<MulticoreMeasurement> m(2);
+  m[0].scenario = "complex/relaxed/2.0";
+  m[0].cores = 2;
+  m[0].median_t_e_s = 0.0323456789;
+  m[0].median_mops = 61.83;
+  m[0].min_mops = 60.1;
+  m[0].states_equal_golden = true;
+  m[0].pinned = true;
+  m[0].realtime = false;
+  m[0].setup_note = "pinned to CPU 0, 1, normal priority";
+  m[1].scenario = "simple/stressed/0.1";
+  m[1].cores = 1;
+  const std::string path = ::testing::TempDir() + "/multicore_roundtrip.csv";
+  {
+    std::ofstream out(path);
+    out << multicore_measurements_csv(m);
+  }
+  const auto back = read_multicore_measurements_csv(path);
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_EQ(back[0].scenario, m[0].scenario);
+  EXPECT_EQ(back[0].cores, 2u);
+  EXPECT_DOUBLE_EQ(back[0].median_t_e_s, m[0].median_t_e_s);
+  EXPECT_DOUBLE_EQ(back[0].median_mops, m[0].median_mops);
+  EXPECT_TRUE(back[0].states_equal_golden);
+  EXPECT_TRUE(back[0].pinned);
+  EXPECT_FALSE(back[0].realtime);
+  EXPECT_EQ(back[0].setup_note, "pinned to CPU 0; 1; normal priority");  // commas kept out of the field
+  EXPECT_EQ(back[1].scenario, m[1].scenario);
 }
