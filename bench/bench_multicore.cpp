@@ -3,6 +3,7 @@
 // Benchmark: the processor releases its cycles periodically (every Ta), and what is measured is
 // each cycle's t_e from its release, which a benchmark loop would not respect.
 #include <cstdio>
+#include <string>
 #include <vector>
 
 #include "agent_simulator.hpp"
@@ -46,8 +47,10 @@ int main() {
     if (p.cores == 1) single = run.median_mops();
     char here[64];
     std::snprintf(here, sizeof here, "%.1f (x%.2f)", run.median_mops(), single > 0 ? run.median_mops() / single : 1.0);
-    std::printf("  %-6zu %-16s %-12.1f %-22.0f %s; states %s\n", p.cores, here, run.min_mops(), p.mops,
-                run.cores.front().note.c_str(), equal ? "equal to the golden model" : "DIFFER from the golden model");
+    std::string setup;
+    for (const auto& c : run.cores) setup += (setup.empty() ? "" : " | ") + c.note;
+    std::printf("  %-6zu %-16s %-12.1f %-22.0f %s; states %s\n", p.cores, here, run.min_mops(), p.mops, setup.c_str(),
+                equal ? "equal to the golden model" : "DIFFER from the golden model");
   }
   return 0;
 }

@@ -172,8 +172,8 @@ std::vector<std::string> quoted_requirement_mismatches(const std::vector<Scenari
 std::string comparison_markdown(const ComparisonReport& report, const std::string& figure_name) {
   std::ostringstream md;
   md << "# Platform comparison: the 27 scenarios of Table 4 on every platform\n\n"
-     << "Made by `" << report.command << "` on " << report.machine << " in " << format("%.0f", report.run_time_s)
-     << " s. A platform solves a scenario when its capacity exceeds the scenario's required MOPS strictly "
+     << "Made by `" << report.command << "`" << (report.provenance.empty() ? "" : " (" + report.provenance + ")")
+     << " on " << report.machine << " in " << format("%.0f", report.run_time_s) << " s. A platform solves a scenario when its capacity exceeds the scenario's required MOPS strictly "
         "(SPEC §8); measured capacities are contributions / t_e of the run named in the CSV.\n\n";
   md << "![capacity bars against each scenario's requirement](" << figure_name << ")\n\n";
 

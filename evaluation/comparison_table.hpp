@@ -45,6 +45,7 @@ struct ComparisonReport {
   std::vector<std::string> method;  // how each measured column was made (commands, sizes, seeds)
   std::string machine;              // "2-core AMD EPYC ..."
   std::string command;              // the command that made the report
+  std::string provenance;           // e.g. that some measurements were reused from an earlier run
   double run_time_s = 0;
 
   const CapacityColumn& column(const std::string& key) const;  // throws std::out_of_range

@@ -215,9 +215,8 @@ int run(int argc, char** argv) {
   ComparisonReport report;
   report.scenarios = scenarios;
   report.machine = machine;
-  report.command = command_label + (reused_any ? " (redrawn from the measurements of an earlier run in " + out_dir +
-                                                    ", --reuse)"
-                                              : "");
+  report.command = command_label;
+  if (reused_any) report.provenance = "redrawn with --reuse from measurements an earlier run left in " + out_dir;
   auto paper = [&](PaperPlatform p) { return paper_column(paper_platform(p), scenarios.size()); };
   std::vector<CapacityColumn> cosim_columns;
   for (std::size_t p = 0; p < cosim_platforms().size(); ++p) {
