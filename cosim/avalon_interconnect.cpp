@@ -8,8 +8,11 @@ AvalonInterconnect::AvalonInterconnect(sc_core::sc_module_name name, sc_core::sc
   masters.register_transport_dbg(this, &AvalonInterconnect::transport_dbg);
 }
 
-void AvalonInterconnect::map(const std::string& slave, std::uint64_t base, std::uint64_t size) {
+void AvalonInterconnect::map(const std::string& slave, std::uint64_t base, std::uint64_t size,
+                             tlm::tlm_target_socket<>& target) {
+  // The n-th window is slave port n: the order of windows_ is the order of binding.
   windows_.push_back({slave, base, size});
+  slaves.bind(target);
 }
 
 int AvalonInterconnect::decode(std::uint64_t address) const {

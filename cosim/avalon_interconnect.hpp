@@ -20,9 +20,10 @@ class AvalonInterconnect : public sc_core::sc_module {
 
   AvalonInterconnect(sc_core::sc_module_name name, sc_core::sc_time access_latency);
 
-  // Slaves are bound in the order of map() calls: the n-th call names slave port n. Addresses
-  // reach the slave unchanged (each slave masks what it decodes).
-  void map(const std::string& slave, std::uint64_t base, std::uint64_t size);
+  // Maps [base, base + size) to `target` and binds it. Addresses reach the slave unchanged (each
+  // slave masks what it decodes).
+  void map(const std::string& slave, std::uint64_t base, std::uint64_t size,
+           tlm::tlm_target_socket<>& target);
 
   std::uint64_t decode_errors() const { return decode_errors_; }
 

@@ -83,9 +83,8 @@ class ProgressBar {
   bool drawn_ = false;
 };
 
-std::vector<AttentionCycle> generate_cycles(const Scenario& scenario, std::uint64_t seed, unsigned cycles,
-                                            std::uint64_t contributions) {
-  AgentSimulator agent(scenario, default_character(), seed, contributions);
+// Cycle 0 and the k-1 closed-loop cycles after it.
+std::vector<AttentionCycle> record_cycles(AgentSimulator& agent, unsigned cycles) {
   std::vector<AttentionCycle> out;
   for (unsigned k = 0; k < cycles; ++k) {
     if (k > 0) agent.advance();
@@ -165,11 +164,7 @@ int cmd_generate(int argc, char** argv) {
   std::printf("generate: %s, seed %llu, %u cycle(s)\n", scenario.name().c_str(), static_cast<unsigned long long>(seed),
               cycles);
   AgentSimulator agent(scenario, default_character(), seed, contributions);
-  std::vector<AttentionCycle> all;
-  for (unsigned k = 0; k < cycles; ++k) {
-    if (k > 0) agent.advance();
-    all.push_back(agent.cycle());
-  }
+  const std::vector<AttentionCycle> all = record_cycles(agent, cycles);
   if (is_csv(out)) {
     write_csv_trace(out, all.front());
   } else {
@@ -282,7 +277,8 @@ int cmd_run(int argc, char** argv) {
     config.budget_s = scenario.budget_s();
     std::fprintf(stderr, "emocosim: generating %u cycle(s) of %s with seed %llu\n", cycles, scenario.name().c_str(),
                  static_cast<unsigned long long>(seed));
-    all = generate_cycles(scenario, seed, cycles, contributions);
+    AgentSimulator agent(scenario, default_character(), seed, contributions);
+    all = record_cycles(agent, cycles);
   }
 
   ProgressBar bar(!no_progress);

@@ -53,21 +53,13 @@ class Platform : public sc_core::sc_module {
     host.link_port.bind(link.from_host);
     link.to_fpga.bind(bus.masters);
     nios.data_master.bind(bus.masters);
-    // Slave ports in the order of map().
-    bus.map("onchip_ram", EMO_ONCHIP_RAM_BASE, EMO_ONCHIP_RAM_SIZE);
-    bus.slaves.bind(ram.port);
-    bus.map("mailbox_cmd", EMO_MBOX_CMD_BASE, MailboxSize);
-    bus.slaves.bind(command_mailbox.regs);
-    bus.map("mailbox_resp", EMO_MBOX_RESP_BASE, MailboxSize);
-    bus.slaves.bind(response_mailbox.regs);
-    bus.map("stream_engine", EMO_STREAM_BASE, RegisterBlockSize);
-    bus.slaves.bind(stream.regs);
-    bus.map("result_engine", EMO_RESULT_BASE, RegisterBlockSize);
-    bus.slaves.bind(results.regs);
-    bus.map("sys_regs", EMO_SYS_BASE, RegisterBlockSize);
-    bus.slaves.bind(sys.regs);
-    bus.map("rx_window", RxWindowBase, RxWindowSize);
-    bus.slaves.bind(stream.rx_window);
+    bus.map("onchip_ram", EMO_ONCHIP_RAM_BASE, EMO_ONCHIP_RAM_SIZE, ram.port);
+    bus.map("mailbox_cmd", EMO_MBOX_CMD_BASE, MailboxSize, command_mailbox.regs);
+    bus.map("mailbox_resp", EMO_MBOX_RESP_BASE, MailboxSize, response_mailbox.regs);
+    bus.map("stream_engine", EMO_STREAM_BASE, RegisterBlockSize, stream.regs);
+    bus.map("result_engine", EMO_RESULT_BASE, RegisterBlockSize, results.regs);
+    bus.map("sys_regs", EMO_SYS_BASE, RegisterBlockSize, sys.regs);
+    bus.map("rx_window", RxWindowBase, RxWindowSize, stream.rx_window);
     results.to_host.bind(link.from_fpga);
     link.to_host.bind(memory.port);
 
