@@ -15,6 +15,7 @@
 #include "processor_driver.hpp"
 #include "processor_run.hpp"
 #include "scenario.hpp"
+#include "link_stream.hpp"
 #include "stream_format.hpp"
 #include "stream_scheduler.hpp"
 
@@ -42,11 +43,21 @@ int main() {
 
   // The bare loop: the same beats, each offered once its last byte has crossed the link.
   const Schedule schedule = make_schedule(cycle, config.replicas);
-  const std::vector<Beat> beats = emit_all_beats(cycle, schedule);
-  std::vector<std::uint64_t> ready_cycle(beats.size());
-  std::uint64_t offset = StreamHeaderBytes;
-  for (std::size_t b = 0; b < beats.size(); ++b) {
-    offset += beat_record_bytes(beats[b], config.replicas);
+  // The beats are parsed from the stream the CC packs, to know where each one's bytes end.
+  const std::vector<std::uint8_t> stream = pack_stream(cycle, schedule, 1);
+  StreamParser parser(config.replicas);
+  std::vector<ParsedBeat> parsed;
+  if (!parser.feed(stream.data(), stream.size(), parsed)) {
+    std::fprintf(stderr, "bench_platform: %s\n", parser.error_text().c_str());
+    return 1;
+  }
+  std::vector<Beat> beats;
+  beats.reserve(parsed.size());
+  std::vector<std::uint64_t> ready_cycle(parsed.size());
+  std::uint64_t offset = stream_prefix_bytes(config.replicas);
+  for (std::size_t b = 0; b < parsed.size(); ++b) {
+    beats.push_back(parsed[b].beat);
+    offset += parsed[b].bytes;
     const double packets = std::ceil(static_cast<double>(offset) / link.max_payload_bytes);
     const double arrival = (static_cast<double>(offset) + packets * link.overhead_bytes) * 8.0 / link.bit_rate_bps +
                            link.latency_ns * 1e-9;

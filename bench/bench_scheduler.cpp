@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "agent_simulator.hpp"
+#include "link_stream.hpp"
 #include "stream_scheduler.hpp"
 
 namespace {
@@ -26,7 +27,8 @@ void BM_ScheduleAssign2M(benchmark::State& state) {
   state.counters["utilization_%"] = 100.0 * emo::make_schedule(cycle, replicas).utilization();
 }
 
-// Assignment plus emitting every input beat into a reused 1024-beat buffer: the whole scheduler.
+// Assignment plus emitting every input beat, unpacked (the testbench's form, 512-byte Beats),
+// into a reused 1024-beat buffer.
 void BM_ScheduleAndEmitBeats2M(benchmark::State& state) {
   const emo::AttentionCycle& cycle = complex_cycle();
   const int replicas = static_cast<int>(state.range(0));
@@ -40,6 +42,24 @@ void BM_ScheduleAndEmitBeats2M(benchmark::State& state) {
     benchmark::DoNotOptimize(beats);
   }
   state.counters["contributions"] = static_cast<double>(cycle.contribution_count());
+}
+
+// Assignment plus packing the link stream the CC sends, into a reused 256 KB DMA buffer: the
+// whole of the CC's per-cycle scheduling work (the goal: under 10 ms).
+void BM_ScheduleAndPackStream2M(benchmark::State& state) {
+  const emo::AttentionCycle& cycle = complex_cycle();
+  const int replicas = static_cast<int>(state.range(0));
+  std::vector<std::uint8_t> buffer(256 * 1024);
+  std::uint64_t bytes = 0;
+  for (auto _ : state) {
+    const emo::Schedule schedule = emo::make_schedule(cycle, replicas);
+    emo::StreamPacker packer(cycle, schedule, 1);
+    bytes = 0;
+    while (std::size_t n = packer.pack(buffer.data(), buffer.size())) bytes += n;
+    benchmark::DoNotOptimize(buffer.data());
+  }
+  state.counters["contributions"] = static_cast<double>(cycle.contribution_count());
+  state.counters["bytes_per_contribution"] = static_cast<double>(bytes) / static_cast<double>(cycle.contribution_count());
 }
 
 // The agent: bootstrap and build cycle 0 of complex/relaxed/2.0 (2 M contributions).
@@ -63,6 +83,7 @@ void BM_AgentNextComplexCycle(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_ScheduleAssign2M)->Arg(1)->Arg(4)->Arg(8)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ScheduleAndPackStream2M)->Arg(1)->Arg(2)->Arg(4)->Arg(7)->Arg(8)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ScheduleAndEmitBeats2M)->Arg(1)->Arg(4)->Arg(8)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AgentFirstComplexCycle)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_AgentNextComplexCycle)->Unit(benchmark::kMillisecond)->Iterations(5);

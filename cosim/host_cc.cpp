@@ -9,6 +9,7 @@
 #include "emotion_batch.hpp"
 #include "scoreboard.hpp"
 #include "stream_format.hpp"
+#include "link_stream.hpp"
 #include "stream_scheduler.hpp"
 
 namespace emo::cosim {
@@ -21,7 +22,6 @@ namespace {
 constexpr std::uint32_t PingToken = 0x600DF00Du;
 constexpr std::uint32_t UnknownCommand = 0xDEADBEEFu;
 const sc_time PingTimeout(10, SC_MS);
-constexpr std::size_t EmitBatchBeats = 4096;
 
 std::string hex32(std::uint32_t v) {
   char buf[16];
@@ -186,16 +186,7 @@ CycleReport HostCc::run_cycle(std::size_t index, const AttentionCycle& cycle) {
   rep.beats = schedule.beat_count();
   rep.scheduler_utilization = schedule.utilization();
   const std::uint32_t sequence = ++sequence_;
-  std::vector<std::uint8_t> stream;
-  stream.reserve(StreamHeaderBytes + cycle.contribution_count() * (ContributionBytes + 1) +
-                 cycle.emotion_count() * TagBytes + schedule.beat_count() * 3 * mask_bytes(replicas));
-  pack_stream_header({sequence, static_cast<std::uint16_t>(replicas), static_cast<std::uint32_t>(schedule.beat_count())},
-                     stream);
-  BeatEmitter emitter(cycle, schedule);
-  std::vector<Beat> beats(EmitBatchBeats);
-  for (std::size_t n; (n = emitter.emit(beats.data(), beats.size())) > 0;) {
-    for (std::size_t i = 0; i < n; ++i) pack_beat(beats[i], replicas, stream);
-  }
+  const std::vector<std::uint8_t> stream = pack_stream(cycle, schedule, sequence);
   rep.stream_bytes = stream.size();
   const std::uint32_t crc = crc32_update(0, stream.data(), stream.size());
 

@@ -169,8 +169,7 @@ void StreamEngine::rx_transport(tlm::tlm_generic_payload& trans, sc_time& delay)
   // The buffer holds the records of queued beats; the header and a partial record are counted
   // as they stand.
   rx_level_ += parser_.bytes_consumed() - consumed_before;
-  const int slots = parser_.header() ? parser_.header()->replicas : 1;
-  for (const Beat& b : parsed_) queue_.push_back({b, arrival, beat_record_bytes(b, slots)});
+  for (const ParsedBeat& b : parsed_) queue_.push_back({b.beat, arrival, b.bytes});
   if (!parsed_.empty()) data_event_.notify(delay);
   check_header();
   check_complete(arrival);

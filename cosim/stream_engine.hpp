@@ -78,7 +78,7 @@ class StreamEngine : public sc_core::sc_module {
   // The stream in flight.
   StreamParser parser_;
   std::deque<TimedBeat> queue_;
-  std::vector<Beat> parsed_;
+  std::vector<ParsedBeat> parsed_;
   std::uint64_t rx_level_ = 0;  // bytes held: queued beats and the partial record
   std::uint64_t bytes_received_ = 0, beats_delivered_ = 0;
   std::uint32_t crc_ = 0;

@@ -11,7 +11,7 @@ double compute_ceiling_mops(int replicas, double fmax_mhz, double utilization) {
 }
 
 double link_ceiling_mops(const cosim::LinkPreset& link) {
-  return cosim::link_contribution_rate(link, static_cast<double>(cosim::ContributionBytes)) / 1e6;
+  return cosim::link_contribution_rate(link, static_cast<double>(ContributionBytes)) / 1e6;
 }
 
 Ceilings ceilings_for(const cosim::DevicePreset& device, const cosim::LinkPreset& link, int replicas,

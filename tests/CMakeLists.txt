@@ -52,6 +52,11 @@ target_compile_options(test_firmware PRIVATE -Wall -Wextra)
 gtest_discover_tests(test_firmware DISCOVERY_TIMEOUT 60)
 
 # The platform end to end, the link timing, fault reports and emocosim's command line (issue 5).
+# The link stream: packed by the CC, parsed back by the stream engine (issues 4 and 7).
+add_executable(test_link_stream test_link_stream.cpp)
+target_link_libraries(test_link_stream PRIVATE emo_cosim emo_agent GTest::gtest_main)
+gtest_discover_tests(test_link_stream DISCOVERY_TIMEOUT 60)
+
 add_executable(test_cosim test_cosim.cpp)
 target_link_libraries(test_cosim PRIVATE emo_cosim emo_agent GTest::gtest_main)
 target_compile_definitions(test_cosim PRIVATE EMO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

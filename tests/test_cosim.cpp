@@ -315,7 +315,7 @@ void expect_link_bound(const std::string& platform, int replicas, double paper_m
   const Summary s = run_in_child(config, cycles);
   expect_all_matched(s, 1, platform);
   const double mops = std::stod(s.at("c0.mops"));
-  EXPECT_NEAR(mops, paper_mops, 0.05 * paper_mops) << platform;
+  EXPECT_NEAR(mops, paper_mops, 0.02 * paper_mops) << platform;
   // t_e is the stream's wire time plus little more: the link is the bottleneck.
   const LinkPreset& link = find_link(config.link);
   const double wire = expected_seconds(link, std::stoull(s.at("c0.stream_bytes")), config.host_chunk_bytes);
