@@ -1,6 +1,6 @@
-// The FPGA's side of the link formats (documented in cosim/README.md, "Link formats"): the
-// stream engine's parser of the CC's stream (its layout is in scheduler/link_stream.hpp, where
-// the CC packs it), and the result records the FPGA sends back.
+// The FPGA's side of the link formats: the stream engine's parser of the CC's stream (its layout
+// is in scheduler/link_stream.hpp, where the CC packs it), and the result records the FPGA sends
+// back.
 //
 // Results: 8-byte records {tag u16, replica u8, reserved u8, es u32}, in FIFO-out order.
 #pragma once

@@ -8,6 +8,10 @@
 #include <string>
 #include <thread>
 
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include "agent_simulator.hpp"
 #include "binary_trace.hpp"
 #include "blackboard.hpp"
@@ -153,6 +157,36 @@ TEST(MulticoreProcessor, ReleasesArePeriodic) {
   no_cores.cores = 0;
   EXPECT_THROW(run_periodic(no_period, cycles), std::invalid_argument);
   EXPECT_THROW(run_periodic(no_cores, cycles), std::invalid_argument);
+}
+
+// Where SCHED_FIFO is refused the run goes on at normal priority, says so, and its states are
+// unchanged. A forked child gives up the right first: as root it becomes nobody (which drops
+// CAP_SYS_NICE), and with RLIMIT_RTPRIO 0 no unprivileged thread may ask for a real-time policy.
+TEST(MulticoreProcessor, RefusedRealtimePriorityFallsBackToNormalAndSaysSo) {
+  const auto cycles = read_binary_trace(Traces + "agent_simple_stressed_0.1.bin");
+  const auto expected = golden_results(cycles.front());
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    const rlimit none{0, 0};
+    if (setrlimit(RLIMIT_RTPRIO, &none) != 0) _exit(10);
+    if (geteuid() == 0 && (setgid(65534) != 0 || setuid(65534) != 0)) _exit(11);
+    MulticoreConfig config = test_config(2);
+    config.realtime = true;
+    const MulticoreRun run = run_periodic(config, {cycles.front()});
+    if (run.all_realtime()) _exit(12);
+    for (const CoreSetup& core : run.cores)
+      if (core.realtime || core.note.find("SCHED_FIFO refused") == std::string::npos) _exit(13);
+    if (!run.all_pinned()) _exit(14);
+    if (run.states.at(0) != expected) _exit(15);
+    _exit(0);
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFEXITED(status));
+  // 10/11: could not give up the right; 12/13: a worker still got or claimed SCHED_FIFO;
+  // 14: not pinned; 15: different states.
+  EXPECT_EQ(WEXITSTATUS(status), 0);
 }
 
 // The RTL's results, as the co-simulation writes them, and the multicore processor's are the
