@@ -47,13 +47,21 @@ std::string disagreement_reason(const ComparisonReport& report, const CapacityCo
     why << "Table 9's 40 MOPS exceeds 39 strictly, so by the paper's own Stratix III figure it solves this "
            "scenario, yet the text says only Dual, Quad and Stratix IV do (SPEC §8). ";
     if (measured_s3) {
-      why << "The co-simulation sides with the text: Stratix III behind 10 Gb/s Ethernet is link-bound at "
-          << mops_text(measured_s3->capacity_mops[s])
-          << " MOPS, because the link carries at most 39.9 M contributions/s (24 B each in 216 B UDP datagrams "
-             "paying 66 B of Ethernet/IP/UDP framing and gap) and the stream's own framing (slot masks per beat, a "
-             "tag per emotion) costs about 4 % more at 7 replicas; its 7 replicas could do 1467 MOPS. Table 9's 40 "
-             "is the link's rate rounded up; a platform that delivers what the link allows is under 39, which is "
-             "the text's verdict (and the '38 MOPS' the text quotes for Stratix III elsewhere).";
+      const double measured = measured_s3->capacity_mops[s];
+      const bool solves = capacity_solves(measured, required);
+      why << "The co-simulation sides with " << (solves ? "Table 9" : "the text")
+          << ": Stratix III behind 10 Gb/s Ethernet is link-bound at " << mops_text(measured)
+          << " MOPS, the link carrying at most 39.9 M contributions/s (24 B each in 216 B UDP datagrams paying 66 B "
+             "of Ethernet/IP/UDP framing and gap) less the stream's own framing; its 7 replicas could do 1467 MOPS. ";
+      if (solves) {
+        why << "That is " << format("%.1f", (measured / required - 1) * 100)
+            << " % above 39, so it solves the scenario; the text's verdict needs a platform that loses more than "
+            << format("%.1f", (1 - required / 39.9) * 100)
+            << " % of the link's rate (to framing, DMA gaps or a slower clock), which this one does not.";
+      } else {
+        why << "Table 9's 40 is the link's rate rounded up; a platform that delivers what the link allows is under "
+               "39, which is the text's verdict (and the '38 MOPS' the text quotes for Stratix III elsewhere).";
+      }
     }
     return why.str();
   }
@@ -234,8 +242,9 @@ std::string comparison_markdown(const ComparisonReport& report, const std::strin
   }
   for (const auto& q : quoted_requirement_mismatches(report.scenarios)) md << "- " << q << "\n";
   md << "- Capacities: the paper's Stratix III and Stratix IV bars are Table 9's link rates (40 and 208 MOPS); the "
-        "co-simulated platforms deliver what the summary above shows, a few percent under them, because the "
-        "stream carries slot masks and tags besides the 24 B per contribution (README, \"The platform\").\n";
+        "co-simulated platforms deliver what the summary above shows, just under them: 10 Gb/s Ethernet carries 39.9 M "
+        "contributions/s, not 40, and the stream adds one flag bit per slot and a queue table to the 24 B per "
+        "contribution (README, \"The platform\").\n";
   for (const auto& d : verdict_changes(report)) md << "- " << d << "\n";
 
   md << "\n## Marginal verdicts\n\nMeasured capacities within 5 % of a scenario's requirement, where a small "

@@ -17,8 +17,9 @@ struct SweepResult {
   // measured MOPS <= both ceilings (a relative 1e-9 for the printing of doubles)
   bool under_both() const;
   double fraction_of_lower() const { return measured.mops / ceilings.lower_mops(); }
-  // Bytes the stream spent per contribution (24 B of operands, plus slot masks per beat, a tag
-  // per emotion and headers), and the link's rate at that cost: what a link-bound point can reach.
+  // Bytes the stream spent per contribution (24 B of operands, plus a flag bit per slot, the
+  // header and the queue table), and the link's rate at that cost: what a link-bound point can
+  // reach.
   double stream_bytes_per_contribution() const;
   double framed_link_mops() const;
   // measured / min(compute ceiling, framed link rate): how close a point comes to what its

@@ -106,6 +106,25 @@ TEST(ReportVerdicts, AMeasuredStratixIIIUnder39SidesWithTheText) {
   }
   // The paper-bar reason cites the measurement.
   EXPECT_NE(d[0].reason.find("38.4"), std::string::npos);
+  EXPECT_NE(d[0].reason.find("sides with the text"), std::string::npos) << d[0].reason;
+}
+
+TEST(ReportVerdicts, AMeasuredStratixIIIOver39SidesWithTable9AndIsListed) {
+  ComparisonReport report = paper_only_report();
+  report.columns.push_back(measured_column("s3", PaperPlatform::StratixIII, 39.7, report.scenarios.size()));
+  const auto d = find_disagreements(report);
+  // The paper bar's two, and the measured column's complex/stressed/2.0 (39.7 > 39 solves it
+  // where the text says it does not) and complex/normal/1.0.
+  ASSERT_EQ(d.size(), 4u);
+  EXPECT_NE(d[0].reason.find("sides with Table 9"), std::string::npos) << d[0].reason;
+  EXPECT_NE(d[0].reason.find("39.7"), std::string::npos) << d[0].reason;
+  EXPECT_NE(d[0].reason.find("1.8 % above 39"), std::string::npos) << d[0].reason;
+  const auto it = std::find_if(d.begin(), d.end(), [](const Disagreement& x) {
+    return x.column == "s3" && x.scenario == "complex/stressed/2.0";
+  });
+  ASSERT_NE(it, d.end());
+  EXPECT_FALSE(it->text_says_solves);
+  EXPECT_TRUE(it->verdict_solves);
 }
 
 TEST(ReportVerdicts, AMeasuredStratixIVUnder200WouldBeListed) {

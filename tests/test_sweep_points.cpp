@@ -66,7 +66,7 @@ TEST(SweepPoints, CosimulatedPointsLieUnderBothCeilings) {
     EXPECT_EQ(measured.fmax_extrapolated, r.ceilings.fmax_extrapolated);
     if (r.ceilings.bound() == Bound::Link) {
       // Even a 20 k cycle is long enough for the link to dominate: within 10 % of its ceiling
-      // (the stream's framing alone costs 3.6 %; the rest is fixed latency).
+      // (the stream's framing costs 0.5 %; the rest is the fixed latency of link and pipeline).
       EXPECT_GT(r.fraction_of_lower(), 0.90) << jobs[i].name;
     }
   }
