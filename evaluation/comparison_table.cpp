@@ -71,8 +71,10 @@ std::string disagreement_reason(const ComparisonReport& report, const CapacityCo
            "33 MOPS; "
         << mops_text(capacity) << " MOPS exceeds it, so Stratix III solves it"
         << (column.measured ? " as measured" : " by the paper's own figure")
-        << ". The '38 MOPS' is no Table 4 figure for this scenario; it is close to what the co-simulated Stratix "
-           "III delivers, so the sentence may quote the platform's throughput rather than the requirement.";
+        << ". The '38 MOPS' is no Table 4 figure for this scenario; the sentence may quote a platform's throughput "
+           "rather than the requirement";
+    if (measured_s3) why << " (the co-simulated Stratix III delivers " << mops_text(measured_s3->capacity_mops[s]) << ")";
+    why << ".";
     return why.str();
   }
   why << column.label << " has " << mops_text(capacity) << " MOPS against " << required << " required: "
