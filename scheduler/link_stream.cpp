@@ -112,6 +112,7 @@ void StreamPacker::pack_full_blocks(std::uint8_t* out, std::uint64_t first, std:
   const std::size_t flag_bytes = block_flag_bytes(BlockBeats, replicas_);
   const std::size_t block_size = flag_bytes + ContributionBytes * BlockBeats * r_count;
   const Contribution* contributions = cycle_.contributions().data();
+  const std::uint32_t last_contribution = static_cast<std::uint32_t>(cycle_.contribution_count() - 1);
   for (std::uint64_t k = first; k < end; ++k) std::memset(out + (k - first) * block_size, 0, flag_bytes);
   const std::uint64_t first_beat = first * BlockBeats, end_beat = end * BlockBeats;
   for (int r = 0; r < replicas_; ++r) {
@@ -127,7 +128,7 @@ void StreamPacker::pack_full_blocks(std::uint8_t* out, std::uint64_t first, std:
         const std::uint32_t last = next + 1 == *c.emotion_end;
         // Each queue's run is read in short bursts between the other queues', too short for the
         // hardware prefetcher to get ahead of: ask for the lines ahead of the burst.
-        __builtin_prefetch(contributions + next + PrefetchAhead);
+        __builtin_prefetch(contributions + std::min(next + PrefetchAhead, last_contribution));
         std::memcpy(block + flag_bytes + slot * ContributionBytes, contributions + next, ContributionBytes);
         block[slot / 8] = static_cast<std::uint8_t>(block[slot / 8] | last << (slot % 8));
         c.next = next + 1;
