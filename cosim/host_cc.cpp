@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "byte_order.hpp"
 #include "emo_firmware.h"
 #include "emo_regs.h"
 #include "emotion_batch.hpp"
@@ -76,7 +77,7 @@ void HostCc::write(std::uint64_t address, const std::uint8_t* data, std::size_t 
 
 void HostCc::write32(std::uint64_t address, std::uint32_t value) {
   std::uint8_t bytes[4];
-  for (int i = 0; i < 4; ++i) bytes[i] = static_cast<std::uint8_t>(value >> (8 * i));
+  le::store_u32(bytes, value);
   write(address, bytes, 4);
 }
 
@@ -218,9 +219,7 @@ CycleReport HostCc::run_cycle(std::size_t index, const AttentionCycle& cycle) {
       static_cast<std::uint32_t>(stream.size()), crc, static_cast<std::uint32_t>(cycle.emotion_count()),
       static_cast<std::uint32_t>(HostResultBase), static_cast<std::uint32_t>(HostResultBase >> 32)};
   std::uint8_t descriptor_bytes[sizeof descriptor];
-  for (std::size_t w = 0; w < EMO_DESC_WORDS; ++w) {
-    for (int b = 0; b < 4; ++b) descriptor_bytes[4 * w + b] = static_cast<std::uint8_t>(descriptor[w] >> (8 * b));
-  }
+  for (std::size_t w = 0; w < EMO_DESC_WORDS; ++w) le::store_u32(descriptor_bytes + 4 * w, descriptor[w]);
 
   const LinkDirectionStats link_before = link_.downstream();
   const sc_time first_byte = sc_core::sc_time_stamp();

@@ -4,18 +4,9 @@
 
 #include <algorithm>
 
+#include "byte_order.hpp"
+
 namespace emo::cosim {
-
-namespace {
-
-std::uint16_t get16(const std::uint8_t* p) { return static_cast<std::uint16_t>(p[0] | p[1] << 8); }
-
-std::uint32_t get32(const std::uint8_t* p) {
-  return static_cast<std::uint32_t>(p[0]) | static_cast<std::uint32_t>(p[1]) << 8 |
-         static_cast<std::uint32_t>(p[2]) << 16 | static_cast<std::uint32_t>(p[3]) << 24;
-}
-
-}  // namespace
 
 std::uint32_t crc32_update(std::uint32_t crc, const std::uint8_t* data, std::size_t size) {
   // zlib's crc32 resumes from a finished CRC, which is what a stream in packets needs.
@@ -51,17 +42,17 @@ std::size_t StreamParser::part_bytes() const {
 
 bool StreamParser::read_header() {
   const std::uint8_t* p = partial_.data();
-  if (get32(p) != StreamMagic) return fail(Error::Magic, "stream header has no EMOS magic");
-  const std::uint16_t version = get16(p + 4);
+  if (le::get_u32(p) != StreamMagic) return fail(Error::Magic, "stream header has no EMOS magic");
+  const std::uint16_t version = le::get_u16(p + 4);
   if (version != StreamVersion)
     return fail(Error::Version, "stream format version " + std::to_string(version) + ", this engine reads " +
                                     std::to_string(StreamVersion));
-  replicas_ = get16(p + 6);
+  replicas_ = le::get_u16(p + 6);
   if (replicas_ < 1 || replicas_ > max_replicas_)
     return fail(Error::Replicas, "stream packed for " + std::to_string(replicas_) + " slots, processor has " +
                                      std::to_string(max_replicas_));
-  sequence_ = get32(p + 8);
-  beats_ = get32(p + 12);
+  sequence_ = le::get_u32(p + 8);
+  beats_ = le::get_u32(p + 12);
   part_ = Part::Queues;
   return true;
 }
@@ -71,7 +62,7 @@ bool StreamParser::read_queue_table() {
   queues_.assign(table.size(), QueueState{});
   for (std::size_t q = 0; q < table.size(); ++q) {
     const std::uint8_t* p = partial_.data() + q * QueueEntryBytes;
-    table[q] = {get32(p), get16(p + 4)};
+    table[q] = {le::get_u32(p), le::get_u16(p + 4)};
     queues_[q].remaining = table[q].contributions;
     queues_[q].tag = table[q].first_tag;
   }
@@ -107,7 +98,7 @@ bool StreamParser::read_beat(std::vector<ParsedBeat>& beats) {
     s.first = queue.run == 0;
     s.last = last;
     s.tag = queue.tag;
-    s.c = {get32(p), get32(p + 4), get32(p + 8), get32(p + 12), get32(p + 16), get32(p + 20)};
+    s.c = {le::get_u32(p), le::get_u32(p + 4), le::get_u32(p + 8), le::get_u32(p + 12), le::get_u32(p + 16), le::get_u32(p + 20)};
     p += ContributionBytes;
     --queue.remaining;
     if (last) {
@@ -164,15 +155,14 @@ bool StreamParser::feed(const std::uint8_t* data, std::size_t size, std::vector<
 }
 
 void pack_result(const ResultRecord& record, std::uint8_t* out) {
-  out[0] = static_cast<std::uint8_t>(record.tag);
-  out[1] = static_cast<std::uint8_t>(record.tag >> 8);
+  le::store_u16(out, record.tag);
   out[2] = record.replica;
   out[3] = 0;
-  for (int i = 0; i < 4; ++i) out[4 + i] = static_cast<std::uint8_t>(record.es >> (8 * i));
+  le::store_u32(out + 4, record.es);
 }
 
 ResultRecord unpack_result(const std::uint8_t* in) {
-  return {get16(in), in[2], get32(in + 4)};
+  return {le::get_u16(in), in[2], le::get_u32(in + 4)};
 }
 
 }  // namespace emo::cosim

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "byte_order.hpp"
+
 namespace emo {
 
 static_assert(sizeof(Contribution) == ContributionBytes, "a contribution is six packed u32");
@@ -13,15 +15,6 @@ static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__,
               "a little-endian host");
 
 namespace {
-
-void put16(std::uint8_t* p, std::uint16_t v) {
-  p[0] = static_cast<std::uint8_t>(v);
-  p[1] = static_cast<std::uint8_t>(v >> 8);
-}
-
-void put32(std::uint8_t* p, std::uint32_t v) {
-  for (int i = 0; i < 4; ++i) p[i] = static_cast<std::uint8_t>(v >> (8 * i));
-}
 
 // The first beat >= `from` that lane `lane` owns.
 std::uint64_t first_visit(std::uint64_t from, int lane) {
@@ -91,16 +84,16 @@ std::size_t StreamPacker::largest_piece_bytes() const {
 }
 
 void StreamPacker::write_prefix(std::uint8_t* out) const {
-  put32(out, StreamMagic);
-  put16(out + 4, StreamVersion);
-  put16(out + 6, static_cast<std::uint16_t>(replicas_));
-  put32(out + 8, sequence_);
-  put32(out + 12, static_cast<std::uint32_t>(beat_count_));
+  le::store_u32(out, StreamMagic);
+  le::store_u16(out + 4, StreamVersion);
+  le::store_u16(out + 6, static_cast<std::uint16_t>(replicas_));
+  le::store_u32(out + 8, sequence_);
+  le::store_u32(out + 12, static_cast<std::uint32_t>(beat_count_));
   std::uint8_t* entry = out + StreamHeaderBytes;
   for (int q = 0; q < schedule_.queue_count(); ++q, entry += QueueEntryBytes) {
-    put32(entry, static_cast<std::uint32_t>(schedule_.queue_contributions(q)));
-    put16(entry + 4, static_cast<std::uint16_t>(schedule_.queue_first_emotion(q)));
-    put16(entry + 6, 0);
+    le::store_u32(entry, static_cast<std::uint32_t>(schedule_.queue_contributions(q)));
+    le::store_u16(entry + 4, static_cast<std::uint16_t>(schedule_.queue_first_emotion(q)));
+    le::store_u16(entry + 6, 0);
   }
 }
 

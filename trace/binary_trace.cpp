@@ -86,7 +86,7 @@ std::vector<unsigned char> encode_header(const TraceHeader& h) {
     for (std::uint32_t v : {e.x0, e.dx, e.y0, e.dy, e.w}) le::put_u32(out, v);
   }
   const std::uint32_t size = static_cast<std::uint32_t>(out.size() + 4);
-  for (int i = 0; i < 4; ++i) out[12 + i] = static_cast<unsigned char>(size >> (8 * i));
+  le::store_u32(out.data() + 12, size);
   le::put_u32(out, trace_crc32(out.data(), out.size()));
   return out;
 }

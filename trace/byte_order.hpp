@@ -1,5 +1,5 @@
-// Little-endian packing for the trace format, written out byte by byte so the files are the same
-// on any host.
+// Little-endian packing for the trace and link formats, written out byte by byte so the bytes are
+// the same on any host.
 #pragma once
 
 #include <cstdint>
@@ -27,6 +27,15 @@ inline void put_f64(std::vector<unsigned char>& out, double v) {
 inline void put_bytes(std::vector<unsigned char>& out, const void* data, std::size_t size) {
   const auto* p = static_cast<const unsigned char*>(data);
   out.insert(out.end(), p, p + size);
+}
+
+// In place, into bytes already there.
+inline void store_u16(unsigned char* p, std::uint16_t v) {
+  p[0] = static_cast<unsigned char>(v);
+  p[1] = static_cast<unsigned char>(v >> 8);
+}
+inline void store_u32(unsigned char* p, std::uint32_t v) {
+  for (int i = 0; i < 4; ++i) p[i] = static_cast<unsigned char>(v >> (8 * i));
 }
 
 inline std::uint16_t get_u16(const unsigned char* p) {
