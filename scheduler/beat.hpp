@@ -13,6 +13,11 @@ namespace emo {
 inline constexpr int Lanes = 14;
 inline constexpr int MaxReplicas = 16;
 
+// The first beat at or after `from` that feeds `lane`.
+inline std::uint64_t next_beat_of_lane(std::uint64_t from, int lane) {
+  return from + (static_cast<std::uint64_t>(lane) + Lanes - from % Lanes) % Lanes;
+}
+
 struct Slot {
   bool valid = false;
   bool first = false;

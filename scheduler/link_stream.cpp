@@ -16,61 +16,51 @@ static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__,
 
 namespace {
 
-// The first beat >= `from` that lane `lane` owns.
-std::uint64_t first_visit(std::uint64_t from, int lane) {
-  const std::uint64_t l = static_cast<std::uint64_t>(lane);
-  return from <= l ? l : from + (l + Lanes - from % Lanes) % Lanes;
-}
-
 constexpr std::uint32_t PrefetchAhead = 128;  // contributions, 48 cache lines: measured best
 
 }  // namespace
 
 std::uint64_t beats_of_queue_table(const std::vector<QueueEntry>& queues) {
   std::uint64_t beats = 0;
-  for (std::size_t q = 0; q < queues.size(); ++q) {
-    if (queues[q].contributions == 0) continue;
-    beats = std::max<std::uint64_t>(beats, q % Lanes + Lanes * (queues[q].contributions - 1ull) + 1);
-  }
+  for (std::size_t q = 0; q < queues.size(); ++q)
+    beats = std::max(beats, Schedule::end_beat(static_cast<int>(q), queues[q].contributions));
   return beats;
 }
 
 StreamPacker::StreamPacker(const AttentionCycle& cycle, const Schedule& schedule, std::uint32_t sequence)
     : cycle_(cycle),
       schedule_(schedule),
-      replicas_(schedule.replicas()),
       sequence_(sequence),
-      beat_count_(schedule.beat_count()),
-      block_count_((schedule.beat_count() + BlockBeats - 1) / BlockBeats) {
+      full_block_bytes_(block_flag_bytes(BlockBeats, schedule.replicas()) +
+                        ContributionBytes * BlockBeats * static_cast<std::size_t>(schedule.replicas())),
+      cursors_(queue_cursors(cycle, schedule)) {
   if (schedule.contribution_count() != cycle.contribution_count())
     throw std::invalid_argument("the schedule was not made from this cycle");
-  if (beat_count_ > 0xFFFFFFFFu) throw std::invalid_argument("more than 2^32 beats in one stream");
-  const std::uint32_t* begins = cycle.contribution_begins().data();
-  cursors_.resize(schedule.queue_count());
-  std::uint64_t full_beats = beat_count_;
-  for (int q = 0; q < schedule.queue_count(); ++q) {
-    const std::uint32_t e = schedule.queue_first_emotion(q);
-    const std::uint32_t start = begins[e];
-    cursors_[q] = {start, static_cast<std::uint32_t>(start + schedule.queue_contributions(q)), begins + e + 1};
-    full_beats = std::min<std::uint64_t>(full_beats, q % Lanes + Lanes * schedule.queue_contributions(q));
-  }
+  if (beat_count() > 0xFFFFFFFFu) throw std::invalid_argument("more than 2^32 beats in one stream");
+  // Beat b is full while every queue still has a contribution for it: below the first beat
+  // past any queue's end.
+  std::uint64_t full_beats = beat_count();
+  for (int q = 0; q < schedule.queue_count(); ++q)
+    full_beats = std::min(full_beats, Schedule::beat_of(q, schedule.queue_contributions(q)));
   full_blocks_ = full_beats / BlockBeats;
-  stream_bytes_ = stream_prefix_bytes(replicas_) + ContributionBytes * cycle.contribution_count();
-  for (std::uint64_t k = 0; k < block_count_; ++k) {
-    const std::uint64_t n = std::min<std::uint64_t>(BlockBeats, beat_count_ - k * BlockBeats);
-    stream_bytes_ += block_flag_bytes(static_cast<int>(n), replicas_);
-  }
+  stream_bytes_ = stream_prefix_bytes(replicas()) + ContributionBytes * cycle.contribution_count();
+  if (block_count() > 0)
+    stream_bytes_ += (block_count() - 1) * block_flag_bytes(BlockBeats, replicas()) +
+                     block_flag_bytes(beats_in_block(block_count() - 1), replicas());
+}
+
+int StreamPacker::beats_in_block(std::uint64_t block) const {
+  return static_cast<int>(std::min<std::uint64_t>(BlockBeats, beat_count() - block * BlockBeats));
 }
 
 std::size_t StreamPacker::block_bytes(std::uint64_t block) const {
+  if (block < full_blocks_) return full_block_bytes_;
   const std::uint64_t first = block * BlockBeats;
-  const int n = static_cast<int>(std::min<std::uint64_t>(BlockBeats, beat_count_ - first));
-  if (block < full_blocks_)
-    return block_flag_bytes(BlockBeats, replicas_) + ContributionBytes * BlockBeats * static_cast<std::size_t>(replicas_);
-  std::size_t bytes = block_flag_bytes(n, replicas_);
+  const int n = beats_in_block(block);
+  std::size_t bytes = block_flag_bytes(n, replicas());
   for (int j = 0; j < n; ++j) {
     const std::uint64_t beat = first + static_cast<std::uint64_t>(j);
-    for (int r = 0; r < replicas_; ++r) {
+    for (int r = 0; r < replicas(); ++r) {
       const int q = Schedule::queue_of(r, static_cast<int>(beat % Lanes));
       if (beat / Lanes < schedule_.queue_contributions(q)) bytes += ContributionBytes;
     }
@@ -79,16 +69,15 @@ std::size_t StreamPacker::block_bytes(std::uint64_t block) const {
 }
 
 std::size_t StreamPacker::largest_piece_bytes() const {
-  return std::max(stream_prefix_bytes(replicas_),
-                  block_flag_bytes(BlockBeats, replicas_) + ContributionBytes * BlockBeats * static_cast<std::size_t>(replicas_));
+  return std::max(stream_prefix_bytes(replicas()), full_block_bytes_);
 }
 
 void StreamPacker::write_prefix(std::uint8_t* out) const {
   le::store_u32(out, StreamMagic);
   le::store_u16(out + 4, StreamVersion);
-  le::store_u16(out + 6, static_cast<std::uint16_t>(replicas_));
+  le::store_u16(out + 6, static_cast<std::uint16_t>(replicas()));
   le::store_u32(out + 8, sequence_);
-  le::store_u32(out + 12, static_cast<std::uint32_t>(beat_count_));
+  le::store_u32(out + 12, static_cast<std::uint32_t>(beat_count()));
   std::uint8_t* entry = out + StreamHeaderBytes;
   for (int q = 0; q < schedule_.queue_count(); ++q, entry += QueueEntryBytes) {
     le::store_u32(entry, static_cast<std::uint32_t>(schedule_.queue_contributions(q)));
@@ -101,31 +90,27 @@ void StreamPacker::write_prefix(std::uint8_t* out) const {
 // sequentially: beat-major order reads 14 R distant streams in turn, which defeats the hardware
 // prefetcher at some replica counts. Every slot is valid here, so each one's place is known.
 void StreamPacker::pack_full_blocks(std::uint8_t* out, std::uint64_t first, std::uint64_t end) {
-  const std::size_t r_count = static_cast<std::size_t>(replicas_);
-  const std::size_t flag_bytes = block_flag_bytes(BlockBeats, replicas_);
-  const std::size_t block_size = flag_bytes + ContributionBytes * BlockBeats * r_count;
+  const std::size_t r_count = static_cast<std::size_t>(replicas());
+  const std::size_t flag_bytes = block_flag_bytes(BlockBeats, replicas());
+  const std::size_t block_size = full_block_bytes_;
   const Contribution* contributions = cycle_.contributions().data();
   const std::uint32_t last_contribution = static_cast<std::uint32_t>(cycle_.contribution_count() - 1);
   for (std::uint64_t k = first; k < end; ++k) std::memset(out + (k - first) * block_size, 0, flag_bytes);
   const std::uint64_t first_beat = first * BlockBeats, end_beat = end * BlockBeats;
-  for (int r = 0; r < replicas_; ++r) {
+  for (int r = 0; r < replicas(); ++r) {
     for (int lane = 0; lane < Lanes; ++lane) {
-      Cursor c = cursors_[Schedule::queue_of(r, lane)];
-      for (std::uint64_t beat = first_visit(first_beat, lane); beat < end_beat; beat += Lanes) {
+      QueueCursor c = cursors_[Schedule::queue_of(r, lane)];
+      for (std::uint64_t beat = next_beat_of_lane(first_beat, lane); beat < end_beat; beat += Lanes) {
         const std::uint64_t local = beat - first_beat;
         std::uint8_t* block = out + (local / BlockBeats) * block_size;
         const std::size_t slot = (local % BlockBeats) * r_count + static_cast<std::size_t>(r);
-        const std::uint32_t next = c.next;
-        // Emotions end every few contributions in no pattern a branch predictor could learn,
-        // so the flag and the step to the next emotion are arithmetic, not branches.
-        const std::uint32_t last = next + 1 == *c.emotion_end;
+        const bool last = c.last();
         // Each queue's run is read in short bursts between the other queues', too short for the
         // hardware prefetcher to get ahead of: ask for the lines ahead of the burst.
-        __builtin_prefetch(contributions + std::min(next + PrefetchAhead, last_contribution));
-        std::memcpy(block + flag_bytes + slot * ContributionBytes, contributions + next, ContributionBytes);
-        block[slot / 8] = static_cast<std::uint8_t>(block[slot / 8] | last << (slot % 8));
-        c.next = next + 1;
-        c.emotion_end += last;
+        __builtin_prefetch(contributions + std::min(c.next + PrefetchAhead, last_contribution));
+        std::memcpy(block + flag_bytes + slot * ContributionBytes, contributions + c.next, ContributionBytes);
+        block[slot / 8] = static_cast<std::uint8_t>(block[slot / 8] | static_cast<unsigned>(last) << (slot % 8));
+        c.advance(last);
       }
       cursors_[Schedule::queue_of(r, lane)] = c;
     }
@@ -134,23 +119,22 @@ void StreamPacker::pack_full_blocks(std::uint8_t* out, std::uint64_t first, std:
 
 void StreamPacker::pack_tail_block(std::uint8_t* out, std::uint64_t block) {
   const std::uint64_t first = block * BlockBeats;
-  const int n = static_cast<int>(std::min<std::uint64_t>(BlockBeats, beat_count_ - first));
-  const std::size_t flag_bytes = block_flag_bytes(n, replicas_);
+  const int n = beats_in_block(block);
+  const std::size_t flag_bytes = block_flag_bytes(n, replicas());
   std::memset(out, 0, flag_bytes);
   std::uint8_t* p = out + flag_bytes;
   const Contribution* contributions = cycle_.contributions().data();
   for (int j = 0; j < n; ++j) {
     const int lane = static_cast<int>((first + static_cast<std::uint64_t>(j)) % Lanes);
-    for (int r = 0; r < replicas_; ++r) {
-      Cursor& c = cursors_[Schedule::queue_of(r, lane)];
-      if (c.next == c.end) continue;
-      const std::size_t slot = static_cast<std::size_t>(j * replicas_ + r);
-      const bool last = c.next + 1 == *c.emotion_end;
+    for (int r = 0; r < replicas(); ++r) {
+      QueueCursor& c = cursors_[Schedule::queue_of(r, lane)];
+      if (c.done()) continue;
+      const std::size_t slot = static_cast<std::size_t>(j * replicas() + r);
+      const bool last = c.last();
       std::memcpy(p, contributions + c.next, ContributionBytes);
       p += ContributionBytes;
       if (last) out[slot / 8] = static_cast<std::uint8_t>(out[slot / 8] | 1u << (slot % 8));
-      ++c.next;
-      c.emotion_end += last;
+      c.advance(last);
     }
   }
 }
@@ -158,7 +142,7 @@ void StreamPacker::pack_tail_block(std::uint8_t* out, std::uint64_t block) {
 std::size_t StreamPacker::pack(std::uint8_t* out, std::size_t capacity) {
   std::size_t written = 0;
   if (!prefix_written_) {
-    const std::size_t prefix = stream_prefix_bytes(replicas_);
+    const std::size_t prefix = stream_prefix_bytes(replicas());
     if (capacity < prefix)
       throw std::invalid_argument("stream buffer of " + std::to_string(capacity) + " bytes cannot hold the " +
                                   std::to_string(prefix) + "-byte stream header");
@@ -167,7 +151,7 @@ std::size_t StreamPacker::pack(std::uint8_t* out, std::size_t capacity) {
     written = prefix;
   }
   if (next_block_ < full_blocks_) {
-    const std::size_t full_size = block_bytes(0);
+    const std::size_t full_size = full_block_bytes_;
     const std::uint64_t fit = (capacity - written) / full_size;
     const std::uint64_t end = std::min(full_blocks_, next_block_ + fit);
     pack_full_blocks(out + written, next_block_, end);
@@ -180,7 +164,7 @@ std::size_t StreamPacker::pack(std::uint8_t* out, std::size_t capacity) {
       return written;
     }
   }
-  while (next_block_ < block_count_) {
+  while (next_block_ < block_count()) {
     const std::size_t size = block_bytes(next_block_);
     if (size > capacity - written) {
       if (written == 0)

@@ -70,14 +70,13 @@ class StreamPacker {
   // Writes the next pieces that fit in `capacity` bytes; returns the bytes written, 0 once the
   // stream is done. Throws std::invalid_argument if not even the next piece fits.
   std::size_t pack(std::uint8_t* out, std::size_t capacity);
-  bool done() const { return prefix_written_ && next_block_ == block_count_; }
+  bool done() const { return prefix_written_ && next_block_ == block_count(); }
 
  private:
-  struct Cursor {
-    std::uint32_t next;              // the queue's next contribution (index into the cycle)
-    std::uint32_t end;               // one past its last
-    const std::uint32_t* emotion_end;  // where the emotion of `next` ends, in the cycle's begins
-  };
+  int replicas() const { return schedule_.replicas(); }
+  std::uint64_t beat_count() const { return schedule_.beat_count(); }
+  std::uint64_t block_count() const { return (beat_count() + BlockBeats - 1) / BlockBeats; }
+  int beats_in_block(std::uint64_t block) const;
   std::size_t block_bytes(std::uint64_t block) const;
   void pack_full_blocks(std::uint8_t* out, std::uint64_t first, std::uint64_t end);
   void pack_tail_block(std::uint8_t* out, std::uint64_t block);
@@ -85,14 +84,12 @@ class StreamPacker {
 
   const AttentionCycle& cycle_;
   const Schedule& schedule_;
-  int replicas_;
   std::uint32_t sequence_;
-  std::uint64_t beat_count_;
-  std::uint64_t block_count_;
-  // Blocks [0, full_blocks_) have every slot valid and so a fixed size.
+  // Blocks [0, full_blocks_) have every slot valid and so full_block_bytes_ each.
   std::uint64_t full_blocks_;
+  std::size_t full_block_bytes_;
   std::uint64_t stream_bytes_;
-  std::vector<Cursor> cursors_;
+  std::vector<QueueCursor> cursors_;
   bool prefix_written_ = false;
   std::uint64_t next_block_ = 0;
 };

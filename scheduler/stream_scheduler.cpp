@@ -59,14 +59,14 @@ Schedule make_schedule(const AttentionCycle& cycle, int replicas) {
   s.queue_contribution_begin_.resize(queues + 1);
   for (int q = 0; q <= queues; ++q) s.queue_contribution_begin_[q] = offsets[s.queue_emotion_begin_[q]];
   s.beat_count_ = 0;
-  s.largest_queue_ = 0;
-  for (int q = 0; q < queues; ++q) {
-    const std::uint64_t load = s.queue_contributions(q);
-    s.largest_queue_ = std::max(s.largest_queue_, load);
-    if (load > 0)
-      s.beat_count_ = std::max<std::uint64_t>(s.beat_count_, static_cast<std::uint64_t>(q % Lanes) + Lanes * (load - 1) + 1);
-  }
+  for (int q = 0; q < queues; ++q) s.beat_count_ = std::max(s.beat_count_, Schedule::end_beat(q, s.queue_contributions(q)));
   return s;
+}
+
+std::uint64_t Schedule::largest_queue() const {
+  std::uint64_t largest = 0;
+  for (int q = 0; q < queue_count(); ++q) largest = std::max(largest, queue_contributions(q));
+  return largest;
 }
 
 int Schedule::queue_of_emotion(std::size_t emotion) const {
@@ -78,23 +78,24 @@ int Schedule::queue_of_emotion(std::size_t emotion) const {
 
 std::uint64_t Schedule::first_beat_of(const AttentionCycle& cycle, std::size_t emotion) const {
   const int q = queue_of_emotion(emotion);
-  const std::uint64_t before = cycle.first_contribution(emotion) - queue_contribution_begin_[q];
-  return static_cast<std::uint64_t>(q % Lanes) + Lanes * before;
+  return beat_of(q, cycle.first_contribution(emotion) - queue_contribution_begin_[q]);
+}
+
+std::vector<QueueCursor> queue_cursors(const AttentionCycle& cycle, const Schedule& schedule) {
+  const std::uint32_t* begins = cycle.contribution_begins().data();
+  std::vector<QueueCursor> cursors(schedule.queue_count());
+  for (int q = 0; q < schedule.queue_count(); ++q) {
+    const std::uint32_t e = schedule.queue_first_emotion(q);
+    cursors[q] = {begins[e], static_cast<std::uint32_t>(begins[e] + schedule.queue_contributions(q)), begins + e + 1};
+  }
+  return cursors;
 }
 
 BeatEmitter::BeatEmitter(const AttentionCycle& cycle, const Schedule& schedule)
-    : cycle_(cycle), replicas_(schedule.replicas()), beat_count_(schedule.beat_count()) {
-  cursors_.resize(schedule.queue_count());
-  for (int q = 0; q < schedule.queue_count(); ++q) {
-    Cursor& c = cursors_[q];
-    c.emotion = schedule.queue_first_emotion(q);
-    const bool empty = c.emotion == schedule.queue_first_emotion(q + 1);
-    c.next = static_cast<std::uint32_t>(empty ? 0 : cycle.first_contribution(c.emotion));
-    c.end = static_cast<std::uint32_t>(c.next + schedule.queue_contributions(q));
-    c.emotion_begin = c.next;
-    c.emotion_end = empty ? 0 : static_cast<std::uint32_t>(c.next + cycle.contribution_count(c.emotion));
-  }
-}
+    : cycle_(cycle),
+      replicas_(schedule.replicas()),
+      beat_count_(schedule.beat_count()),
+      cursors_(queue_cursors(cycle, schedule)) {}
 
 // Queue by queue rather than beat by beat: each queue's run of the cycle is then read
 // sequentially. Beat-major order reads 14 R distant streams in turn, which at some replica
@@ -102,44 +103,32 @@ BeatEmitter::BeatEmitter(const AttentionCycle& cycle, const Schedule& schedule)
 std::size_t BeatEmitter::emit(Beat* out, std::size_t capacity) {
   const Contribution* contributions = cycle_.contributions().data();
   const std::uint32_t* begins = cycle_.contribution_begins().data();
-  const std::uint32_t last_begin = static_cast<std::uint32_t>(cycle_.emotion_count());
   const std::uint64_t first_beat = next_beat_;
   const std::uint64_t end_beat = std::min<std::uint64_t>(beat_count_, next_beat_ + capacity);
   if (first_beat == end_beat) return 0;
-  const int first_lane = static_cast<int>(first_beat % Lanes);
   constexpr std::size_t SlotsPerLaneStep = sizeof(Beat) / sizeof(Slot) * Lanes;
   static_assert(sizeof(Beat) == sizeof(Slot) * MaxReplicas, "slots are the whole beat");
   for (int r = 0; r < replicas_; ++r) {
     for (int lane = 0; lane < Lanes; ++lane) {
-      const std::uint64_t beat =
-          first_beat + static_cast<std::uint64_t>((lane - first_lane + Lanes) % Lanes);
+      const std::uint64_t beat = next_beat_of_lane(first_beat, lane);
       if (beat >= end_beat) continue;
       const std::uint64_t visits = (end_beat - beat + Lanes - 1) / Lanes;
-      Cursor c = cursors_[r * Lanes + lane];
+      QueueCursor c = cursors_[Schedule::queue_of(r, lane)];
       const std::uint64_t sending = std::min<std::uint64_t>(visits, c.end - c.next);
       Slot* slot = &out[beat - first_beat].slots[r];
       for (std::uint64_t i = 0; i < sending; ++i, slot += SlotsPerLaneStep) {
-        const std::uint32_t next = c.next;
-        // An emotion ends every few contributions in no pattern a branch predictor could
-        // learn, so the step to the next emotion is done with masks instead of a branch.
-        const bool last = next + 1 == c.emotion_end;
+        const bool last = c.last();
         Slot s;
         s.valid = true;
-        s.first = next == c.emotion_begin;
+        s.first = c.first();
         s.last = last;
-        s.tag = static_cast<std::uint16_t>(c.emotion);
-        s.c = contributions[next];
+        s.tag = static_cast<std::uint16_t>(c.emotion(begins));
+        s.c = contributions[c.next];
         *slot = s;
-        const std::uint32_t mask = 0u - static_cast<std::uint32_t>(last);
-        const std::uint32_t emotion = c.emotion + static_cast<std::uint32_t>(last);
-        const std::uint32_t following = std::min(emotion + 1, last_begin);
-        c.next = next + 1;
-        c.emotion = emotion;
-        c.emotion_begin = (c.emotion_begin & ~mask) | ((next + 1) & mask);
-        c.emotion_end = (c.emotion_end & ~mask) | (begins[following] & mask);
+        c.advance(last);
       }
       for (std::uint64_t i = sending; i < visits; ++i, slot += SlotsPerLaneStep) *slot = Slot{};
-      cursors_[r * Lanes + lane] = c;
+      cursors_[Schedule::queue_of(r, lane)] = c;
     }
   }
   next_beat_ = end_beat;

@@ -28,13 +28,17 @@ class Schedule {
   int replicas() const { return replicas_; }
   int queue_count() const { return replicas_ * Lanes; }
   static int queue_of(int replica, int lane) { return replica * Lanes + lane; }
+  // The beat carrying contribution k (from 0) of queue q, and one past a queue of `load`
+  // contributions' last beat (0 for an empty queue).
+  static std::uint64_t beat_of(int q, std::uint64_t k) { return static_cast<std::uint64_t>(q % Lanes) + Lanes * k; }
+  static std::uint64_t end_beat(int q, std::uint64_t load) { return load == 0 ? 0 : beat_of(q, load - 1) + 1; }
 
   // Queue q sends emotions [queue_first_emotion(q), queue_first_emotion(q + 1)) in order.
   std::uint32_t queue_first_emotion(int q) const { return queue_emotion_begin_[q]; }
   std::uint64_t queue_contributions(int q) const {
     return queue_contribution_begin_[q + 1] - queue_contribution_begin_[q];
   }
-  std::uint64_t largest_queue() const { return largest_queue_; }
+  std::uint64_t largest_queue() const;
 
   // Where emotion e goes (O(log queues)).
   int queue_of_emotion(std::size_t emotion) const;
@@ -61,13 +65,37 @@ class Schedule {
   int replicas_ = 1;
   std::vector<std::uint32_t> queue_emotion_begin_;       // queues + 1
   std::vector<std::uint64_t> queue_contribution_begin_;  // queues + 1
-  std::uint64_t largest_queue_ = 0;
   std::uint64_t beat_count_ = 0;
 };
 
 // Throws std::invalid_argument unless 1 <= replicas <= MaxReplicas and every emotion has 1 to 6
 // contributions.
 Schedule make_schedule(const AttentionCycle& cycle, int replicas);
+
+// A queue's place in its run of the cycle while its beats are emitted (unpacked or packed).
+struct QueueCursor {
+  std::uint32_t next;                // the queue's next contribution (index into the cycle)
+  std::uint32_t end;                 // one past its last
+  const std::uint32_t* emotion_end;  // where the emotion of `next` ends, in contribution_begins()
+
+  bool done() const { return next == end; }
+  // Only while !done():
+  bool last() const { return next + 1 == *emotion_end; }
+  bool first() const { return next == emotion_end[-1]; }
+  // `begins`: the cycle's contribution_begins().data().
+  std::uint32_t emotion(const std::uint32_t* begins) const {
+    return static_cast<std::uint32_t>(emotion_end - begins - 1);
+  }
+  // Steps past `next`, whose last() the caller has at hand. Emotions end every few
+  // contributions in no pattern a branch predictor could learn, so this is arithmetic.
+  void advance(bool was_last) {
+    ++next;
+    emotion_end += was_last;
+  }
+};
+
+// Every queue's cursor at the start of its run.
+std::vector<QueueCursor> queue_cursors(const AttentionCycle& cycle, const Schedule& schedule);
 
 // Emits the beats of a schedule in order, a buffer at a time, so that a 2 M-contribution stream
 // needs no 2 M-beat array (a Beat is 512 bytes). Writes slots [0, R) of each beat and leaves the
@@ -82,17 +110,10 @@ class BeatEmitter {
   bool done() const { return next_beat_ == beat_count_; }
 
  private:
-  struct Cursor {
-    std::uint32_t next;           // the queue's next contribution (index into the cycle)
-    std::uint32_t end;            // one past the queue's last contribution
-    std::uint32_t emotion;        // the emotion `next` belongs to
-    std::uint32_t emotion_begin;  // its first contribution
-    std::uint32_t emotion_end;    // one past its last
-  };
   const AttentionCycle& cycle_;
   int replicas_;
   std::uint64_t beat_count_;
-  std::vector<Cursor> cursors_;
+  std::vector<QueueCursor> cursors_;
   std::uint64_t next_beat_ = 0;
 };
 
