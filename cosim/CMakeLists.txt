@@ -1,14 +1,13 @@
 # The SystemC TLM-2.0 platform model around the Verilated emotion processor, and emocosim.
 find_library(SYSTEMC_LIBRARY systemc REQUIRED)
 find_package(Boost REQUIRED COMPONENTS program_options)
-find_package(ZLIB REQUIRED)
 
 add_library(emo_cosim STATIC
   platform_presets.cpp stream_format.cpp link.cpp avalon_interconnect.cpp onchip_ram.cpp mailbox.cpp
   stream_engine.cpp result_engine.cpp sys_regs.cpp processor_model.cpp nios_cpu.cpp host_memory.cpp
   host_cc.cpp latency_check.cpp platform.cpp report.cpp)
 target_include_directories(emo_cosim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(emo_cosim PUBLIC emo_tb emo_scheduler emo_trace emo_firmware ${SYSTEMC_LIBRARY} Boost::boost ZLIB::ZLIB)
+target_link_libraries(emo_cosim PUBLIC emo_tb emo_scheduler emo_trace emo_firmware ${SYSTEMC_LIBRARY} Boost::boost)
 target_compile_options(emo_cosim PRIVATE -Wall -Wextra)
 
 add_executable(emocosim emocosim_main.cpp)

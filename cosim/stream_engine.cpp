@@ -1,5 +1,6 @@
 #include "stream_engine.hpp"
 
+#include "binary_trace.hpp"
 #include "emo_regs.h"
 #include "register_target.hpp"
 
@@ -23,6 +24,8 @@ StreamEngine::StreamEngine(sc_core::sc_module_name name, IrqLine& irq, int proce
   sensitive << pending_event_;
   dont_initialize();
 }
+
+bool StreamEngine::finished() const { return (status_ & (EMO_STATUS_DONE | EMO_STATUS_ERROR)) || aborted_; }
 
 void StreamEngine::reset_stream() {
   parser_ = StreamParser(processor_replicas_);
@@ -151,7 +154,7 @@ void StreamEngine::rx_transport(tlm::tlm_generic_payload& trans, sc_time& delay)
   while (rx_level_ + length > rx_capacity_ && rx_level_ > 0) sc_core::wait(space_event_);
   const sc_time arrival = sc_core::sc_time_stamp() + delay;
   const std::uint8_t* data = trans.get_data_ptr();
-  crc_ = crc32_update(crc_, data, length);
+  crc_ = trace_crc32(data, length, crc_);
   bytes_received_ += length;
   trans.set_response_status(tlm::TLM_OK_RESPONSE);
   if (started_ && bytes_received_ > bytes_) {

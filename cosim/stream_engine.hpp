@@ -29,7 +29,7 @@ class StreamEngine : public sc_core::sc_module {
 
   // The processor's side. A beat is available at time t once its bytes have arrived by t.
   bool started() const { return started_; }
-  bool finished() const { return status_ & (EmoStatusDone | EmoStatusError) || aborted_; }
+  bool finished() const;
   const sc_core::sc_event& start_event() const { return start_event_; }
   const sc_core::sc_event& data_event() const { return data_event_; }
   const sc_core::sc_event& stop_event() const { return stop_event_; }
@@ -49,7 +49,6 @@ class StreamEngine : public sc_core::sc_module {
   std::uint64_t rx_level() const { return rx_level_; }
 
  private:
-  static constexpr std::uint32_t EmoStatusBusy = 0x1, EmoStatusDone = 0x2, EmoStatusError = 0x4;
   struct TimedBeat {
     Beat beat;
     sc_core::sc_time ready;

@@ -1,17 +1,10 @@
 #include "stream_format.hpp"
 
-#include <zlib.h>
-
 #include <algorithm>
 
 #include "byte_order.hpp"
 
 namespace emo::cosim {
-
-std::uint32_t crc32_update(std::uint32_t crc, const std::uint8_t* data, std::size_t size) {
-  // zlib's crc32 resumes from a finished CRC, which is what a stream in packets needs.
-  return static_cast<std::uint32_t>(::crc32(crc, data, static_cast<uInt>(size)));
-}
 
 StreamParser::StreamParser(int max_replicas) : max_replicas_(max_replicas) {}
 

@@ -18,9 +18,6 @@ namespace emo::cosim {
 
 inline constexpr std::size_t ResultRecordBytes = 8;
 
-// CRC-32 (IEEE 802.3, as zlib) of a byte range, continuing from `crc` (0 to start).
-std::uint32_t crc32_update(std::uint32_t crc, const std::uint8_t* data, std::size_t size);
-
 // A beat as the parser hands it on, with the stream bytes that carried it (a block's flags count
 // towards its first beat), which is what leaves the receive buffer when FIFO-in takes it.
 struct ParsedBeat {

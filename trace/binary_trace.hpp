@@ -21,7 +21,8 @@ namespace emo {
 inline constexpr std::uint32_t TraceFormatVersion = 1;
 inline constexpr std::size_t ChunkEmotions = 4096;
 
-// CRC-32 (ISO-HDLC, zlib's crc32) as the format uses it.
+// CRC-32 (ISO-HDLC, zlib's crc32) as the trace format and the link stream use it; `crc` continues an
+// earlier call's result, so a stream arriving in packets can be checked as it comes.
 std::uint32_t trace_crc32(const void* data, std::size_t size, std::uint32_t crc = 0);
 
 class BinaryTraceWriter {
