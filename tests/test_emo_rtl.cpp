@@ -15,6 +15,7 @@
 #include "contribution_classes.hpp"
 #include "emotion_model.hpp"
 #include "emotion_stream.hpp"
+#include "latency_probe.hpp"
 #include "processor_driver.hpp"
 #include "processor_run.hpp"
 #include "scoreboard.hpp"
@@ -24,31 +25,10 @@
 namespace emo::tb {
 namespace {
 
-// The paper's figures (§4.2.1), not the RTL's constants: these are what is being checked.
-constexpr int PaperTanhLatency = 56;
-constexpr int PaperTanhParamLatency = 106;
-constexpr int PaperContributionLatency = 117;
-constexpr int PaperOperatorLatency = 131;
-// emo_processor adds one register stage in FIFO-in and one in FIFO-out (README).
-constexpr int ProcessorFifoStages = 2;
-
 std::string hex(std::uint32_t v) {
   char buf[16];
   std::snprintf(buf, sizeof buf, "0x%08X", v);
   return buf;
-}
-
-const Contribution SampleContribution{0x3F000000u, 0x3E800000u, 0x40A00000u,
-                                      0x3DCCCCCDu, 0x3FC00000u, 0x3F400000u};
-
-template <class Model>
-void drive_contribution(Model& m, const Contribution& c) {
-  m.a_i = c.a;
-  m.x0_i = c.x0;
-  m.dx_i = c.dx;
-  m.y0_i = c.y0;
-  m.dy_i = c.dy;
-  if constexpr (!std::is_same_v<Model, Vemo_tanh_param>) m.w_i = c.w;
 }
 
 TEST(EmoRtlLatency, TanhIs56) {
@@ -59,14 +39,14 @@ TEST(EmoRtlLatency, TanhIs56) {
 }
 
 TEST(EmoRtlLatency, TanhParamIs106) {
-  auto present = [](Vemo_tanh_param& m) { drive_contribution(m, SampleContribution); };
+  auto present = [](Vemo_tanh_param& m) { drive_contribution(m, ProbeContribution); };
   EXPECT_EQ(measure_latency<Vemo_tanh_param>(present, always_enabled), PaperTanhParamLatency);
   RandomStalls stalls(test::test_seed("tanh_param latency stalls"), 4, 6);
   EXPECT_EQ(measure_latency<Vemo_tanh_param>(present, stalls), PaperTanhParamLatency);
 }
 
 TEST(EmoRtlLatency, ContributionIs117) {
-  auto present = [](Vemo_contribution& m) { drive_contribution(m, SampleContribution); };
+  auto present = [](Vemo_contribution& m) { drive_contribution(m, ProbeContribution); };
   EXPECT_EQ(measure_latency<Vemo_contribution>(present, always_enabled), PaperContributionLatency);
   RandomStalls stalls(test::test_seed("contribution latency stalls"), 4, 6);
   EXPECT_EQ(measure_latency<Vemo_contribution>(present, stalls), PaperContributionLatency);
@@ -74,7 +54,7 @@ TEST(EmoRtlLatency, ContributionIs117) {
 
 TEST(EmoRtlLatency, OperatorIs131AfterLast) {
   auto present = [](Vemo_operator& m) {
-    drive_contribution(m, SampleContribution);
+    drive_contribution(m, ProbeContribution);
     m.first_i = 1;
     m.last_i = 1;
     m.tag_i = 0x1234;
@@ -96,12 +76,12 @@ TEST(EmoRtlLatency, OperatorResultFollowsTheLastContribution) {
     m.first_i = sends && k == 0;
     m.last_i = sends && k == 2;
     m.tag_i = 7;
-    drive_contribution(m, SampleContribution);
+    drive_contribution(m, ProbeContribution);
     h.tick();
     if (m.valid_o) {
       first_result_edge = edge;
       EXPECT_EQ(m.tag_o, 7);
-      const std::vector<Contribution> three(3, SampleContribution);
+      const std::vector<Contribution> three(3, ProbeContribution);
       EXPECT_EQ(hex(m.es_o), hex(emotion_value(three)));
     }
   }
@@ -110,21 +90,14 @@ TEST(EmoRtlLatency, OperatorResultFollowsTheLastContribution) {
 
 TEST(EmoRtlLatency, ProcessorEndToEndForEveryReplicaCount) {
   for (int replicas : built_replica_counts()) {
-    auto dut = make_processor(replicas);
-    Beat beat;
-    for (int r = 0; r < replicas; ++r) {
-      beat.slots[r] = {true, true, true, static_cast<std::uint16_t>(r), SampleContribution};
-    }
-    ProcessorRunStats stats;
-    const auto results = run_beats(*dut, {beat}, replicas, [](std::uint64_t) { return true; },
-                                   [](std::uint64_t) { return true; }, stats, 1000);
+    const auto results = run_probe_beat(replicas, ProbeContribution);
     ASSERT_EQ(results.size(), static_cast<std::size_t>(replicas)) << replicas << " replicas";
     for (const auto& r : results) {
       // Accepted at edge 1; handed over at the L-th edge after it.
       EXPECT_EQ(r.cycle - 1, static_cast<std::uint64_t>(PaperOperatorLatency + ProcessorFifoStages))
           << replicas << " replicas, replica " << r.replica;
       EXPECT_EQ(r.tag, r.replica);
-      EXPECT_EQ(hex(r.es), hex(contribution_value(SampleContribution)));
+      EXPECT_EQ(hex(r.es), hex(contribution_value(ProbeContribution)));
     }
   }
 }
