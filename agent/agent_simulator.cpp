@@ -461,6 +461,15 @@ void AgentSimulator::build_cycle() {
   std::copy(std::begin(by_type), std::end(by_type), stats_.problems_by_type);
 }
 
+std::vector<AttentionCycle> AgentSimulator::record_cycles(unsigned count) {
+  std::vector<AttentionCycle> out;
+  for (unsigned k = 0; k < count; ++k) {
+    if (k > 0) advance();
+    out.push_back(cycle());
+  }
+  return out;
+}
+
 void AgentSimulator::advance() {
   evaluate();
   decide();

@@ -52,6 +52,9 @@ class AgentSimulator {
   // Evaluates the current cycle with the golden model, lets its emotional states decide, moves
   // the robot one attention cycle on and builds the next cycle.
   void advance();
+  // The current cycle and the closed-loop cycles after it, `count` in all: the agent is left at
+  // the last of them.
+  std::vector<AttentionCycle> record_cycles(unsigned count);
   // The golden results of the cycle advance() last evaluated.
   const std::vector<std::uint32_t>& last_results() const { return results_; }
   const AgentStatistics& statistics() const { return stats_; }

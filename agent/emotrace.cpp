@@ -41,14 +41,10 @@ examples:
 Formats: trace/FORMAT.md.
 )";
 
-bool is_csv(const std::string& path) {
-  return path.size() >= 4 && path.compare(path.size() - 4, 4, ".csv") == 0;
-}
-
 // Visits every cycle of a trace, streaming binary traces one cycle at a time.
 template <typename Visit>
 TraceHeader for_each_cycle(const std::string& path, ReadOptions options, Visit visit) {
-  if (is_csv(path)) {
+  if (is_csv_path(path)) {
     AttentionCycle cycle = read_csv_trace(path, options);
     TraceHeader header;
     header.cycle_count = 1;
@@ -139,7 +135,7 @@ int command_generate(const std::vector<std::string>& args) {
       ("out", po::value(&out)->required(), "output trace: FILE.bin (any cycles) or FILE.csv (one cycle)");
   if (!parse("generate", args, cl, "run the agent simulator and record its attention cycles")) return 0;
   if (cycles == 0) throw std::invalid_argument("--cycles must be at least 1");
-  if (is_csv(out) && cycles != 1)
+  if (is_csv_path(out) && cycles != 1)
     throw std::invalid_argument("--out " + out + ": a CSV trace holds one cycle (use .bin for " +
                                 std::to_string(cycles) + ")");
   const Scenario scenario = parse_scenario(scenario_name);
@@ -150,7 +146,7 @@ int command_generate(const std::vector<std::string>& args) {
   const auto start = std::chrono::steady_clock::now();
   AgentSimulator agent(scenario, std::move(character), seed, contributions);
   std::unique_ptr<BinaryTraceWriter> writer;
-  if (!is_csv(out)) writer = std::make_unique<BinaryTraceWriter>(out, agent.trace_header());
+  if (!is_csv_path(out)) writer = std::make_unique<BinaryTraceWriter>(out, agent.trace_header());
   for (unsigned k = 0; k < cycles; ++k) {
     if (k > 0) agent.advance();
     const AttentionCycle& cycle = agent.cycle();
@@ -192,7 +188,7 @@ int command_info(const std::vector<std::string>& args) {
     lines.push_back(line);
   });
   std::printf("trace %s\n", trace.c_str());
-  if (!is_csv(trace)) {
+  if (!is_csv_path(trace)) {
     std::printf("scenario %s, seed %llu, Ta %.6g s, t_e budget %.6g s, epsilon band [%g, %g], "
                 "target %llu contributions/cycle, %u cycles, character of %zu contribution types\n",
                 h.scenario.empty() ? "(none)" : h.scenario.c_str(), static_cast<unsigned long long>(h.seed),
@@ -215,7 +211,7 @@ int command_convert(const std::vector<std::string>& args) {
       ("allow-non-finite", po::bool_switch(&allow_non_finite), "accept inf/NaN appraisals and parameters");
   if (!parse("convert", args, cl, "convert a trace between the binary and CSV forms")) return 0;
   const ReadOptions options{allow_non_finite};
-  if (is_csv(out)) {
+  if (is_csv_path(out)) {
     bool found = false;
     for_each_cycle(in, options, [&](std::uint32_t index, const AttentionCycle& c) {
       if (index == cycle_index) {
@@ -227,7 +223,7 @@ int command_convert(const std::vector<std::string>& args) {
   } else {
     std::unique_ptr<BinaryTraceWriter> writer;
     TraceHeader header;
-    if (!is_csv(in)) header = BinaryTraceReader(in, options).header();
+    if (!is_csv_path(in)) header = BinaryTraceReader(in, options).header();
     writer = std::make_unique<BinaryTraceWriter>(out, header);
     for_each_cycle(in, options, [&](std::uint32_t, const AttentionCycle& c) { writer->write_cycle(c); });
     writer->finish();

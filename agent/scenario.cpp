@@ -24,9 +24,11 @@ int index_of(const char* const* names, int count, const std::string& text) {
 }
 }  // namespace
 
+std::string complexity_name(Complexity complexity) { return ComplexityNames[static_cast<int>(complexity)]; }
+std::string state_name(EmotionalState state) { return StateNames[static_cast<int>(state)]; }
+
 std::string Scenario::name() const {
-  return std::string(ComplexityNames[static_cast<int>(complexity)]) + "/" +
-         StateNames[static_cast<int>(state)] + "/" + SpeedNames[speed_index];
+  return complexity_name(complexity) + "/" + state_name(state) + "/" + SpeedNames[speed_index];
 }
 
 double Scenario::speed_mps() const { return Speeds[speed_index]; }

@@ -36,6 +36,9 @@ struct Scenario {
 // Parses "complexity/state/speed" (simple|normal|complex, stressed|normal|relaxed,
 // 0.1|1.0|2.0, also 1 and 2); throws std::invalid_argument with the accepted forms.
 Scenario parse_scenario(const std::string& name);
+// "simple", "normal", "complex"; "stressed", "normal", "relaxed": the parts of a scenario's name.
+std::string complexity_name(Complexity complexity);
+std::string state_name(EmotionalState state);
 // All 27 in Table 4's order: complexity, then state (stressed, normal, relaxed), then speed.
 std::vector<Scenario> all_scenarios();
 

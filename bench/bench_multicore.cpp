@@ -20,11 +20,7 @@ int main() {
   std::printf("bench_multicore: %u closed-loop cycles of %s (seed %llu, full size), released every Ta = %.1f ms\n",
               cycles, scenario_name, static_cast<unsigned long long>(seed), scenario.attention_cycle_s() * 1e3);
   AgentSimulator agent(scenario, default_character(), seed);
-  std::vector<AttentionCycle> all;
-  for (unsigned k = 0; k < cycles; ++k) {
-    if (k > 0) agent.advance();
-    all.push_back(agent.cycle());
-  }
+  const std::vector<AttentionCycle> all = agent.record_cycles(cycles);
   const std::size_t cpus = multicore::allowed_cpus().size();
   struct PaperFigure {
     std::size_t cores;

@@ -51,7 +51,6 @@ Examples:
 `emocosim run --help` and `emocosim generate --help` list their options.
 )";
 
-bool is_csv(const std::string& path) { return path.size() >= 4 && path.compare(path.size() - 4, 4, ".csv") == 0; }
 
 class ProgressBar {
  public:
@@ -82,16 +81,6 @@ class ProgressBar {
   clock::time_point start_, last_ = clock::time_point{};
   bool drawn_ = false;
 };
-
-// Cycle 0 and the k-1 closed-loop cycles after it.
-std::vector<AttentionCycle> record_cycles(AgentSimulator& agent, unsigned cycles) {
-  std::vector<AttentionCycle> out;
-  for (unsigned k = 0; k < cycles; ++k) {
-    if (k > 0) agent.advance();
-    out.push_back(agent.cycle());
-  }
-  return out;
-}
 
 int cmd_list(const std::vector<std::string>& args) {
   const std::string what = args.empty() ? "all" : args.front();
@@ -159,13 +148,13 @@ int cmd_generate(int argc, char** argv) {
   }
   po::notify(vm);
   if (cycles == 0) throw po::error("--cycles must be at least 1");
-  if (is_csv(out) && cycles != 1) throw po::error("a CSV trace holds one cycle; use .bin for --cycles " + std::to_string(cycles));
+  if (is_csv_path(out) && cycles != 1) throw po::error("a CSV trace holds one cycle; use .bin for --cycles " + std::to_string(cycles));
   const Scenario scenario = parse_scenario(scenario_name);
   std::printf("generate: %s, seed %llu, %u cycle(s)\n", scenario.name().c_str(), static_cast<unsigned long long>(seed),
               cycles);
   AgentSimulator agent(scenario, default_character(), seed, contributions);
-  const std::vector<AttentionCycle> all = record_cycles(agent, cycles);
-  if (is_csv(out)) {
+  const std::vector<AttentionCycle> all = agent.record_cycles(cycles);
+  if (is_csv_path(out)) {
     write_csv_trace(out, all.front());
   } else {
     write_binary_trace(out, agent.trace_header(), all);
@@ -257,7 +246,7 @@ int cmd_run(int argc, char** argv) {
   if (!trace.empty()) {
     context.source = trace;
     const ReadOptions options{allow_non_finite};
-    if (is_csv(trace)) {
+    if (is_csv_path(trace)) {
       all.push_back(read_csv_trace(trace, options));
     } else {
       TraceHeader header;
@@ -278,7 +267,7 @@ int cmd_run(int argc, char** argv) {
     std::fprintf(stderr, "emocosim: generating %u cycle(s) of %s with seed %llu\n", cycles, scenario.name().c_str(),
                  static_cast<unsigned long long>(seed));
     AgentSimulator agent(scenario, default_character(), seed, contributions);
-    all = record_cycles(agent, cycles);
+    all = agent.record_cycles(cycles);
   }
 
   ProgressBar bar(!no_progress);

@@ -6,17 +6,15 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "number_text.hpp"
+
 namespace emo::evaluation {
 
 namespace {
 
-std::string format(const char* fmt, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, fmt, v);
-  return buf;
-}
+std::string format(const char* fmt, double v) { return number_text(v, fmt); }
 
-std::string mops_text(double v) { return format(v >= 100 ? "%.1f" : v >= 10 ? "%.1f" : "%.2f", v); }
+std::string mops_text(double v) { return format(v >= 10 ? "%.1f" : "%.2f", v); }
 
 std::size_t scenario_index(const std::vector<Scenario>& scenarios, const std::string& name) {
   for (std::size_t i = 0; i < scenarios.size(); ++i) {
@@ -78,7 +76,7 @@ std::string disagreement_reason(const ComparisonReport& report, const CapacityCo
     return why.str();
   }
   why << column.label << " has " << mops_text(capacity) << " MOPS against " << required << " required: "
-      << (capacity > required ? "strictly more, so it solves it" : "not strictly more, so it does not");
+      << (capacity_solves(capacity, required) ? "strictly more, so it solves it" : "not strictly more, so it does not");
   if (column.measured && s < column.t_e_s.size() && column.t_e_s[s] > 0) {
     why << " (t_e " << format("%.3f", column.t_e_s[s] * 1e3) << " ms against a budget of "
         << format("%.3f", scenario.budget_s() * 1e3) << " ms)";

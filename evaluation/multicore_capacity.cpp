@@ -29,13 +29,9 @@ std::vector<MulticoreMeasurement> measure_multicore(const std::vector<Scenario>&
   for (const Scenario& scenario : scenarios) {
     // The agent runs before the measurement, never beside it: it would compete for the cores.
     AgentSimulator agent(scenario, default_character(), seed, contributions);
-    std::vector<AttentionCycle> all;
+    const std::vector<AttentionCycle> all = agent.record_cycles(std::max(1u, cycles));
     std::vector<std::vector<std::uint32_t>> golden;
-    for (unsigned k = 0; k < std::max(1u, cycles); ++k) {
-      if (k > 0) agent.advance();
-      all.push_back(agent.cycle());
-      golden.push_back(golden_results(all.back()));
-    }
+    for (const AttentionCycle& cycle : all) golden.push_back(golden_results(cycle));
     std::string line = scenario.name() + ":";
     for (std::size_t cores : core_counts) {
       multicore::MulticoreConfig config;

@@ -23,22 +23,4 @@ SolvedCount count_solved(double capacity_mops, const std::vector<Scenario>& scen
   return count_solved(std::vector<double>(scenarios.size(), capacity_mops), scenarios);
 }
 
-std::string complexity_name(Complexity complexity) {
-  switch (complexity) {
-    case Complexity::Simple: return "simple";
-    case Complexity::Normal: return "normal";
-    case Complexity::Complex: return "complex";
-  }
-  return "?";
-}
-
-std::string state_name(EmotionalState state) {
-  switch (state) {
-    case EmotionalState::Stressed: return "stressed";
-    case EmotionalState::Normal: return "normal";
-    case EmotionalState::Relaxed: return "relaxed";
-  }
-  return "?";
-}
-
 }  // namespace emo::evaluation

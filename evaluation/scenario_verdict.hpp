@@ -24,8 +24,4 @@ SolvedCount count_solved(const std::vector<double>& capacities, const std::vecto
 // The same capacity on every scenario (the paper's bars).
 SolvedCount count_solved(double capacity_mops, const std::vector<Scenario>& scenarios);
 
-// "simple", "normal", "complex"; "stressed", "normal", "relaxed".
-std::string complexity_name(Complexity complexity);
-std::string state_name(EmotionalState state);
-
 }  // namespace emo::evaluation

@@ -21,10 +21,6 @@ namespace {
 constexpr int ExitFail = 1;
 constexpr int ExitUsage = 2;
 
-bool ends_with(const std::string& s, const std::string& tail) {
-  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
-}
-
 int run(int argc, char** argv) {
   std::string trace, scenario_name, results_path;
   std::uint64_t seed = 1, contributions = 0;
@@ -59,7 +55,7 @@ int run(int argc, char** argv) {
   std::vector<AttentionCycle> all;
   double budget = 0, ta = 0.1;
   if (!trace.empty()) {
-    if (ends_with(trace, ".csv")) {
+    if (is_csv_path(trace)) {
       all.push_back(read_csv_trace(trace));
     } else {
       TraceHeader header;
@@ -78,10 +74,7 @@ int run(int argc, char** argv) {
                 static_cast<unsigned long long>(seed));
     std::fflush(stdout);
     AgentSimulator agent(scenario, default_character(), seed, contributions);
-    for (unsigned k = 0; k < cycles; ++k) {
-      if (k > 0) agent.advance();
-      all.push_back(agent.cycle());
-    }
+    all = agent.record_cycles(cycles);
   }
 
   multicore::MulticoreConfig config;

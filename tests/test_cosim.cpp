@@ -101,7 +101,7 @@ std::string summarize(const PlatformReport& r) {
 }
 
 std::vector<AttentionCycle> load(const std::string& name) {
-  if (name.size() > 4 && name.substr(name.size() - 4) == ".csv") {
+  if (is_csv_path(name)) {
     return {read_csv_trace(Traces + name, ReadOptions{true})};
   }
   return read_binary_trace(Traces + name);

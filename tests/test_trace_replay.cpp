@@ -44,10 +44,8 @@ std::vector<CommittedTrace> committed_traces() {
   return out;
 }
 
-bool is_csv(const std::string& f) { return f.size() > 4 && f.substr(f.size() - 4) == ".csv"; }
-
 std::vector<AttentionCycle> load(const std::string& path, TraceHeader* header = nullptr) {
-  if (is_csv(path)) return {read_csv_trace(path)};
+  if (is_csv_path(path)) return {read_csv_trace(path)};
   return read_binary_trace(path, header);
 }
 
@@ -61,7 +59,7 @@ TEST(TraceReplay, CommittedTracesAreListed) {
   const auto traces = committed_traces();
   EXPECT_GE(traces.size(), 4u);
   std::size_t binary = 0, csv = 0;
-  for (const auto& t : traces) (is_csv(t.file) ? csv : binary) += 1;
+  for (const auto& t : traces) (is_csv_path(t.file) ? csv : binary) += 1;
   EXPECT_GE(binary, 3u);
   EXPECT_GE(csv, 1u);
 }
@@ -78,7 +76,7 @@ TEST(TraceReplay, GoldenResultsMatchTheCommittedDigests) {
 
 TEST(TraceReplay, TheAgentRegeneratesEachCommittedTraceByteForByte) {
   for (const CommittedTrace& t : committed_traces()) {
-    if (is_csv(t.file)) continue;
+    if (is_csv_path(t.file)) continue;
     const std::string path = Root + "/traces/" + t.file;
     const TraceHeader h = BinaryTraceReader(path).header();
     AgentSimulator agent(parse_scenario(h.scenario), Character::from_entries(h.character), h.seed,

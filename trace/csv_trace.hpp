@@ -43,6 +43,11 @@ class CsvTraceReader {
   std::unordered_set<std::uint64_t> seen_ids_;
 };
 
+// Whether a trace path names the CSV form (by its .csv ending) rather than the binary one.
+inline bool is_csv_path(const std::string& path) {
+  return path.size() >= 4 && path.compare(path.size() - 4, 4, ".csv") == 0;
+}
+
 AttentionCycle read_csv_trace(const std::string& path, ReadOptions options = {});
 // Writes every number with nine significant digits, which reads back bit for bit.
 void write_csv_trace(const std::string& path, const AttentionCycle& cycle);
