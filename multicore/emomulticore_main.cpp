@@ -132,5 +132,9 @@ int main(int argc, char** argv) {
   } catch (const std::invalid_argument& e) {
     std::cerr << "emomulticore: " << e.what() << "\n";
     return ExitUsage;
+  } catch (const std::exception& e) {
+    // A results file that cannot be written, a thread that cannot start: one line, not an abort.
+    std::cerr << "emomulticore: " << e.what() << "\n";
+    return ExitFail;
   }
 }

@@ -2,6 +2,7 @@
 // and states equal bit for bit to the golden model and to the co-simulated RTL's.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -204,4 +205,18 @@ TEST(MulticoreProcessor, StatesEqualTheCosimulatedRtlsResultsFile) {
   const std::string a = read_file(rtl), b = read_file(mc);
   EXPECT_FALSE(a.empty());
   EXPECT_EQ(a, b);
+}
+
+// A results file that cannot be written ends the run with one line naming it and status 1.
+TEST(MulticoreProcessor, AnUnwritableResultsFileIsOneLineAndExitOne) {
+  const std::string err = ::testing::TempDir() + "/multicore_unwritable.err";
+  const std::string cmd = std::string(EMOMULTICORE_BINARY) + " --trace " + Traces +
+                          "agent_simple_stressed_0.1.bin --cores 1 --period 0.005 --no-realtime"
+                          " --results /nonexistent-dir/r.csv > /dev/null 2> " + err;
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status)) << cmd;
+  EXPECT_EQ(WEXITSTATUS(status), 1) << cmd;
+  const std::string text = read_file(err);
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1) << text;
+  EXPECT_NE(text.find("/nonexistent-dir/r.csv"), std::string::npos) << text;
 }
