@@ -15,6 +15,7 @@
 #include "contribution_classes.hpp"
 #include "emotion_model.hpp"
 #include "emotion_stream.hpp"
+#include "hex_text.hpp"
 #include "latency_probe.hpp"
 #include "processor_driver.hpp"
 #include "processor_run.hpp"
@@ -25,11 +26,7 @@
 namespace emo::tb {
 namespace {
 
-std::string hex(std::uint32_t v) {
-  char buf[16];
-  std::snprintf(buf, sizeof buf, "0x%08X", v);
-  return buf;
-}
+using emo::test::hex;
 
 TEST(EmoRtlLatency, TanhIs56) {
   auto present = [](Vemo_tanh& m) { m.u_i = 0x3F000000u; };

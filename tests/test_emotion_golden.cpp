@@ -11,16 +11,13 @@
 #include "emotion_model.hpp"
 #include "emotion_reference.hpp"
 #include "fp_bits.hpp"
+#include "hex_text.hpp"
 #include "test_seed.hpp"
 
 namespace emo {
 namespace {
 
-std::string hex(std::uint32_t v) {
-  char buf[16];
-  std::snprintf(buf, sizeof buf, "0x%08X", v);
-  return buf;
-}
+using emo::test::hex;
 
 TEST(EmotionGolden, TanhSaturatesToExactlyOneInsteadOfNan) {
   EXPECT_EQ(hex(tanh_block(bits_of(100.0f))), "0x3F800000");

@@ -27,6 +27,7 @@
 #include "emo_firmware.h"
 #include "emo_hal.h"
 #include "emo_regs.h"
+#include "hex_text.hpp"
 
 namespace {
 
@@ -54,11 +55,7 @@ struct Message {
   bool operator==(const Message& o) const { return command == o.command && pointer == o.pointer; }
 };
 
-std::string hex(std::uint32_t v) {
-  char buf[16];
-  std::snprintf(buf, sizeof buf, "0x%08X", v);
-  return buf;
-}
+using emo::test::hex;
 
 std::ostream& operator<<(std::ostream& os, const Message& m) {
   return os << "{" << hex(m.command) << ", " << hex(m.pointer) << "}";

@@ -8,6 +8,7 @@
 #include "fp_directed_cases.hpp"
 #include "fp_ops.hpp"
 #include "fp_reference.hpp"
+#include "hex_text.hpp"
 #include "operand_classes.hpp"
 #include "test_seed.hpp"
 
@@ -16,11 +17,7 @@ namespace {
 
 constexpr int OperandsPerUnit = 1'000'000;
 
-std::string hex(std::uint32_t v) {
-  char buf[16];
-  std::snprintf(buf, sizeof buf, "0x%08X", v);
-  return buf;
-}
+using emo::test::hex;
 
 std::uint32_t golden(test::Op op, std::uint32_t a, std::uint32_t b) {
   switch (op) {

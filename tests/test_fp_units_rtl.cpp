@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "fp_directed_cases.hpp"
+#include "hex_text.hpp"
 #include "operand_classes.hpp"
 #include "stall_pattern.hpp"
 #include "test_seed.hpp"
@@ -18,11 +19,7 @@ namespace {
 
 constexpr int OperandsPerUnit = 1'000'000;
 
-std::string hex(std::uint32_t v) {
-  char buf[16];
-  std::snprintf(buf, sizeof buf, "0x%08X", v);
-  return buf;
-}
+using emo::test::hex;
 
 template <class Unit>
 std::vector<FpOperands> random_operands(std::size_t n, std::uint64_t seed);

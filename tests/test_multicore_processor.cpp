@@ -21,6 +21,7 @@
 #include "multicore_processor.hpp"
 #include "rate_monotonic.hpp"
 #include "test_seed.hpp"
+#include "trace_test_files.hpp"
 #include "worst_fit.hpp"
 
 using namespace emo;
@@ -40,12 +41,7 @@ MulticoreConfig test_config(std::size_t cores) {
   return config;
 }
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using emo::test::read_file;
 
 }  // namespace
 
