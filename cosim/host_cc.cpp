@@ -196,23 +196,11 @@ CycleReport HostCc::run_cycle(std::size_t index, const AttentionCycle& cycle) {
   for (std::size_t e = 0; e < cycle.emotion_count(); ++e) {
     batch.add_emotion(cycle.contributions_of(e), cycle.contribution_count(e));
   }
-  std::vector<int> replica_of(cycle.emotion_count());
-  std::vector<std::uint16_t> tag_of(cycle.emotion_count());
-  for (std::size_t e = 0; e < cycle.emotion_count(); ++e) {
-    replica_of[e] = schedule.replica_of(e);
-    tag_of[e] = static_cast<std::uint16_t>(e & 0xFFFFu);
-  }
-  // Tags wrap at 2^16, so one replica may carry several emotions with the same tag: they come
-  // back in the order their last contributions went out.
-  std::vector<std::size_t> completion(cycle.emotion_count());
-  std::vector<std::uint64_t> last_beat(cycle.emotion_count());
-  for (std::size_t e = 0; e < cycle.emotion_count(); ++e) {
-    completion[e] = e;
-    last_beat[e] = schedule.last_beat_of(cycle, e);
-  }
-  std::stable_sort(completion.begin(), completion.end(),
-                   [&](std::size_t a, std::size_t b) { return last_beat[a] < last_beat[b]; });
-  tb::EmotionScoreboard board(batch_emotion_values(batch), replica_of, tag_of, completion);
+  ResultMapper mapper(cycle, schedule);
+  tb::EmotionScoreboard board(batch_emotion_values(batch), [&mapper](int replica, std::uint16_t tag) {
+    const std::optional<std::uint32_t> e = mapper.try_resolve(replica, tag);
+    return e ? std::optional<std::size_t>(*e) : std::nullopt;
+  });
 
   memory_.expect(cycle.emotion_count() * ResultRecordBytes);
   const std::uint32_t descriptor[EMO_DESC_WORDS] = {

@@ -171,13 +171,19 @@ ResultMapper::ResultMapper(const AttentionCycle& cycle, const Schedule& schedule
   outstanding_ = emotions;
 }
 
-std::uint32_t ResultMapper::resolve(int replica, std::uint16_t tag) {
+std::optional<std::uint32_t> ResultMapper::try_resolve(int replica, std::uint16_t tag) {
   const std::size_t key = static_cast<std::size_t>(replica) * 65536 + tag;
-  if (replica < 0 || key + 1 >= begin_.size() || next_[key] == begin_[key + 1])
-    throw std::out_of_range("no outstanding emotion with tag " + std::to_string(tag) +
-                            " in replica " + std::to_string(replica));
+  if (replica < 0 || key + 1 >= begin_.size() || next_[key] == begin_[key + 1]) return std::nullopt;
   --outstanding_;
   return emotions_[next_[key]++];
+}
+
+std::uint32_t ResultMapper::resolve(int replica, std::uint16_t tag) {
+  const std::optional<std::uint32_t> e = try_resolve(replica, tag);
+  if (!e)
+    throw std::out_of_range("no outstanding emotion with tag " + std::to_string(tag) + " in replica " +
+                            std::to_string(replica));
+  return *e;
 }
 
 }  // namespace emo

@@ -16,6 +16,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "attention_cycle.hpp"
@@ -131,6 +132,8 @@ class ResultMapper {
   // The emotion index of the next outstanding result of `replica` with `tag`; throws
   // std::out_of_range if that replica has no outstanding emotion with that tag.
   std::uint32_t resolve(int replica, std::uint16_t tag);
+  // The same, or none where resolve() would throw.
+  std::optional<std::uint32_t> try_resolve(int replica, std::uint16_t tag);
   std::size_t outstanding() const { return outstanding_; }
 
  private:

@@ -1,6 +1,10 @@
 #include "scoreboard.hpp"
 
 #include <cstdio>
+#include <deque>
+#include <map>
+#include <memory>
+#include <utility>
 
 namespace emo::tb {
 
@@ -13,10 +17,23 @@ EmotionScoreboard::EmotionScoreboard(std::vector<std::uint32_t> expected,
                                      const std::vector<std::uint16_t>& tag,
                                      const std::vector<std::size_t>& completion_order)
     : expected_(std::move(expected)) {
+  auto pending = std::make_shared<std::map<std::pair<int, std::uint16_t>, std::deque<std::size_t>>>();
   for (std::size_t i = 0; i < expected_.size(); ++i) {
     const std::size_t e = completion_order.empty() ? i : completion_order[i];
-    pending_[{replica[e], tag[e]}].push_back(e);
+    (*pending)[{replica[e], tag[e]}].push_back(e);
   }
+  attribute_ = [pending](int r, std::uint16_t t) -> std::optional<std::size_t> {
+    auto it = pending->find({r, t});
+    if (it == pending->end() || it->second.empty()) return std::nullopt;
+    const std::size_t e = it->second.front();
+    it->second.pop_front();
+    return e;
+  };
+  arrival_.reserve(expected_.size());
+}
+
+EmotionScoreboard::EmotionScoreboard(std::vector<std::uint32_t> expected, ResultAttribution attribute)
+    : expected_(std::move(expected)), attribute_(std::move(attribute)) {
   arrival_.reserve(expected_.size());
 }
 
@@ -26,16 +43,15 @@ void EmotionScoreboard::note(std::string problem) {
 
 bool EmotionScoreboard::check(int replica, std::uint16_t tag, std::uint32_t es) {
   char line[160];
-  auto it = pending_.find({replica, tag});
-  if (it == pending_.end() || it->second.empty()) {
+  const std::optional<std::size_t> attributed = attribute_(replica, tag);
+  if (!attributed) {
     ++unexpected_;
     std::snprintf(line, sizeof line, "unexpected result: replica %d tag %u es 0x%08X", replica,
                   static_cast<unsigned>(tag), es);
     note(line);
     return false;
   }
-  const std::size_t e = it->second.front();
-  it->second.pop_front();
+  const std::size_t e = *attributed;
   arrival_.push_back(e);
   if (es != expected_[e]) {
     ++mismatched_;
@@ -46,12 +62,6 @@ bool EmotionScoreboard::check(int replica, std::uint16_t tag, std::uint32_t es) 
   }
   ++matched_;
   return true;
-}
-
-std::size_t EmotionScoreboard::missing() const {
-  std::size_t n = 0;
-  for (const auto& [key, queue] : pending_) n += queue.size();
-  return n;
 }
 
 }  // namespace emo::tb

@@ -3,13 +3,16 @@
 #pragma once
 
 #include <cstdint>
-#include <deque>
-#include <map>
+#include <functional>
+#include <optional>
 #include <string>
-#include <utility>
 #include <vector>
 
 namespace emo::tb {
+
+// The emotion a result from (replica, tag) stands for, or none if no outstanding emotion was sent
+// there; each emotion is handed out at most once.
+using ResultAttribution = std::function<std::optional<std::size_t>(int replica, std::uint16_t tag)>;
 
 class EmotionScoreboard {
  public:
@@ -20,6 +23,8 @@ class EmotionScoreboard {
   EmotionScoreboard(std::vector<std::uint32_t> expected, const std::vector<int>& replica,
                     const std::vector<std::uint16_t>& tag,
                     const std::vector<std::size_t>& completion_order = {});
+  // Results attributed by `attribute` (e.g. the scheduler's ResultMapper).
+  EmotionScoreboard(std::vector<std::uint32_t> expected, ResultAttribution attribute);
 
   // One result from the hardware. Returns false (and records why) if it is unexpected or wrong.
   bool check(int replica, std::uint16_t tag, std::uint32_t es);
@@ -27,7 +32,8 @@ class EmotionScoreboard {
   std::size_t matched() const { return matched_; }
   std::size_t mismatched() const { return mismatched_; }
   std::size_t unexpected() const { return unexpected_; }
-  std::size_t missing() const;  // expected emotions not yet seen
+  // Expected emotions not yet seen.
+  std::size_t missing() const { return expected_.size() - matched_ - mismatched_; }
   bool all_matched() const { return mismatched_ == 0 && unexpected_ == 0 && missing() == 0; }
   // The first few problems, one line each, for a report.
   const std::vector<std::string>& problems() const { return problems_; }
@@ -38,7 +44,7 @@ class EmotionScoreboard {
   void note(std::string problem);
 
   std::vector<std::uint32_t> expected_;
-  std::map<std::pair<int, std::uint16_t>, std::deque<std::size_t>> pending_;
+  ResultAttribution attribute_;
   std::vector<std::size_t> arrival_;
   std::size_t matched_ = 0, mismatched_ = 0, unexpected_ = 0;
   std::vector<std::string> problems_;
