@@ -7,7 +7,6 @@ list(TRANSFORM RTL_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 set(EMO_VERILATOR_ARGS -O3 --x-assign fast --x-initial fast -Wall -Wno-UNUSEDPARAM
     -Wno-UNUSEDSIGNAL -Wno-PINCONNECTEMPTY)
 
-# Replica counts built as processor models; the suite tests each.
 # Replica counts built as processor models: every count up to the largest device (8), and the
 # what-if points beyond it up to 16 that the sweep visits. The suite tests 1, 2, 4, 7, 8 and 16.
 # Each model takes about a minute to compile on one core; add counts here if you need them.

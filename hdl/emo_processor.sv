@@ -71,7 +71,7 @@ module emo_processor
 
   in_beat_t  in_beat, head_beat, replica_in;
   out_beat_t replica_out;
-  logic      head_valid, take_beat, out_push, out_room, replicas_en;
+  logic      head_valid, take_beat, out_push, out_fifo_ready, replicas_en;
   logic [LaneWidth-1:0] phase_q, beat_lane_q;
 
   // Emotions open across the replicas: at most one per (replica, lane).
@@ -102,8 +102,10 @@ module emo_processor
     return (lane == LaneWidth'(Lanes - 1)) ? '0 : lane + 1'b1;
   endfunction
 
-  assign replicas_en = en_i && out_room;
-  assign stall_o     = en_i && !out_room;
+  // FIFO-out's ready is judged on its registered level, so the replicas' enable does not depend
+  // on out_ready_i combinationally.
+  assign replicas_en = out_fifo_ready;
+  assign stall_o     = en_i && !out_fifo_ready;
   assign lanes_free  = open_q == '0;
   assign take_beat   = replicas_en && head_valid && (lanes_free || beat_lane_q == phase_q);
   assign replica_in  = take_beat ? head_beat : '0;
@@ -158,11 +160,6 @@ module emo_processor
   end
 
   out_beat_t out_beat;
-  logic      out_fifo_ready;
-
-  // Room is judged on the registered level, so the replicas' enable does not depend on
-  // out_ready_i combinationally.
-  assign out_room = out_level_o != ($clog2(OutFifoDepth+1))'(OutFifoDepth);
 
   emo_fifo #(.Width($bits(out_beat_t)), .Depth(OutFifoDepth)) u_fifo_out (
     .clk_i, .rst_ni, .en_i,

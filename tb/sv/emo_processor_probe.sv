@@ -5,8 +5,10 @@
 module emo_processor_probe
   import emo_pkg::*;
 #(
-  parameter int unsigned Replicas = 8,
-  parameter int unsigned TagW     = 16
+  parameter int unsigned Replicas     = 8,
+  parameter int unsigned TagW         = 16,
+  parameter int unsigned InFifoDepth  = 4,
+  parameter int unsigned OutFifoDepth = 4
 ) (
   input  logic                           clk_i,
   input  logic                           rst_ni,
@@ -29,9 +31,9 @@ module emo_processor_probe
   output logic [Replicas-1:0][31:0]      out_es_o,
   output logic [Replicas-1:0][TagW-1:0]  out_tag_o,
   output logic                           stall_o,
-  output logic [2:0]                     in_level_o,
-  output logic [2:0]                     out_level_o,
-  output logic [3:0]                     phase_o,
+  output logic [$clog2(InFifoDepth+1)-1:0]  in_level_o,
+  output logic [$clog2(OutFifoDepth+1)-1:0] out_level_o,
+  output logic [$clog2(Lanes)-1:0]       phase_o,
   /* verilator lint_off UNUSEDSIGNAL */
   // Platform activity, for the dump only.
   input  logic [31:0]                    platform_attention_cycle_i,  // index of the cycle in flight
@@ -51,8 +53,10 @@ module emo_processor_probe
 );
 
   emo_processor #(
-    .Replicas(Replicas),
-    .TagW    (TagW)
+    .Replicas    (Replicas),
+    .TagW        (TagW),
+    .InFifoDepth (InFifoDepth),
+    .OutFifoDepth(OutFifoDepth)
   ) u_processor (
     .clk_i, .rst_ni, .en_i,
     .in_valid_i, .in_ready_o, .in_slot_valid_i, .in_first_i, .in_last_i, .in_tag_i,
