@@ -8,6 +8,14 @@ namespace emo {
 
 namespace {
 
+// A path-planning problem's path-planning sub-problem is one level deeper (a finer plan); every
+// other sub-problem starts at level 0.
+std::uint8_t child_level(ProblemType parent, std::uint8_t parent_level, ProblemType child) {
+  return parent == ProblemType::PathPlanning && child == ProblemType::PathPlanning
+             ? static_cast<std::uint8_t>(parent_level + 1)
+             : 0;
+}
+
 // How the loop reads emotional states (all fractions of an emotion's full range, i.e. of the sum
 // of its weights, since every th* of the shipped character lies in [0, 1]).
 constexpr float AttendedShare = 0.25f;    // of the agenda, the most motivated first
@@ -227,9 +235,7 @@ void AgentSimulator::bootstrap() {
                  static_cast<int>(random_.below(static_cast<std::uint32_t>(alternatives)));
       const Decision& d = m.stage[stage].decisions[pick];
       if (d.response == Response::Monitor) break;
-      const std::uint8_t level = d.child == ProblemType::PathPlanning && p.type == ProblemType::PathPlanning
-                                     ? static_cast<std::uint8_t>(p.level + 1)
-                                     : 0;
+      const std::uint8_t level = child_level(p.type, p.level, d.child);
       if (load_ + stage_delta + new_problem_load(d.child, level) > target_) break;
       load_ += stage_delta;
       p.stage = stage;
@@ -314,11 +320,11 @@ void AgentSimulator::decide() {
         if (m.leaf) p.progress -= MonitorSetback;
       } else if (!asked && p.child < 0 && !p.advance_pending) {
         ++stats_.decisions_fired;
-        requests.push_back(Growth{p.decision_es[j], index, p.id, j, 0});
+        requests.push_back(Growth{p.decision_es[j], index, p.id, j});
         asked = true;
       }
     }
-    if (p.advance_pending) requests.push_back(Growth{p.intrinsic_es, index, p.id, -1, 0});
+    if (p.advance_pending) requests.push_back(Growth{p.intrinsic_es, index, p.id, -1});
     if (m.leaf) {
       const float pace = p.type == ProblemType::MotorAction
                              ? 0.5f + 0.5f * static_cast<float>(scenario_.speed_mps())
@@ -360,9 +366,7 @@ void AgentSimulator::admit_growth(std::vector<Growth>& requests) {
     }
     if (p.child >= 0 || p.advance_pending) continue;
     const Decision& d = registered_decision(p, g.decision);
-    const std::uint8_t level = (p.type == ProblemType::PathPlanning && d.child == ProblemType::PathPlanning)
-                                   ? static_cast<std::uint8_t>(p.level + 1)
-                                   : 0;
+    const std::uint8_t level = child_level(p.type, p.level, d.child);
     if (load_ + new_problem_load(d.child, level) > target_) {
       ++stats_.growth_deferred;
       continue;

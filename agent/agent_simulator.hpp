@@ -89,7 +89,6 @@ class AgentSimulator {
     std::int32_t problem;
     std::uint64_t id;
     std::int32_t decision;  // alternative that fired, or -1 for a stage advance
-    std::uint32_t contributions;
   };
 
   // Which decisions are registered (evaluated every cycle) for a problem now.

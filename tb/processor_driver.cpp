@@ -63,7 +63,6 @@ class VerilatedProcessor final : public ProcessorDriver {
   }
 
   void set_out_ready(bool ready) override { model_->out_ready_i = ready; }
-  void set_enable(bool enable) override { model_->en_i = enable; }
   void settle() override { model_->eval(); }
   bool in_ready() const override { return model_->in_ready_o; }
   bool out_valid() const override { return model_->out_valid_o; }

@@ -48,7 +48,6 @@ class ProcessorDriver {
   virtual int replicas() const = 0;
   virtual void present(const Beat* beat) = 0;   // nullptr: in_valid low
   virtual void set_out_ready(bool ready) = 0;
-  virtual void set_enable(bool enable) = 0;
   virtual void settle() = 0;                    // evaluate combinational outputs
   virtual bool in_ready() const = 0;
   virtual bool out_valid() const = 0;

@@ -33,7 +33,6 @@ VcdDump VcdDump::read(const std::string& path) {
   if (!in) throw std::runtime_error(path + ": cannot open");
   VcdDump dump;
   std::vector<std::string> scope;
-  std::string token;
   std::uint64_t time = 0;
   std::uint64_t line = 0;
   std::string text;
@@ -52,7 +51,7 @@ VcdDump VcdDump::read(const std::string& path) {
           if (scope.empty()) throw std::runtime_error(path + ": line " + std::to_string(line) + ": $upscope without scope");
           scope.pop_back();
         } else if (w == "$var") {
-          std::string kind, width, id, name, rest;
+          std::string kind, width, id, name;
           words >> kind >> width >> id >> name;
           std::string full;
           for (const auto& s : scope) full += s + ".";

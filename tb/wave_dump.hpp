@@ -64,7 +64,6 @@ class WaveDump {
   // Flushes, converts to VCD if asked, and moves the file into place. Throws std::runtime_error
   // naming the file if that fails.
   void close();
-  const std::string& path() const { return options_.path; }
 
  private:
   WaveOptions options_;
