@@ -39,12 +39,9 @@ Schedule make_schedule(const AttentionCycle& cycle, int replicas) {
     throw std::invalid_argument("too many contributions in one cycle");
   // The offsets of every emotion boundary, searched in place.
   const std::vector<std::uint32_t>& offsets = cycle.contribution_begins();
-  for (std::size_t e = 0; e < emotions; ++e) {
-    const std::uint32_t n = offsets[e + 1] - offsets[e];
-    if (n == 0 || n > MaxContributionsPerEmotion)
-      throw std::invalid_argument("emotion " + std::to_string(e) + " has " + std::to_string(n) +
-                                  " contributions (1 to 6 allowed)");
-  }
+  if (const auto e = first_misshapen_emotion(cycle))
+    throw std::invalid_argument("emotion " + std::to_string(*e) + " has " +
+                                std::to_string(cycle.contribution_count(*e)) + " contributions (1 to 6 allowed)");
 
   Schedule s;
   s.replicas_ = replicas;

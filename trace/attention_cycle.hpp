@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "emotion_model.hpp"
@@ -74,6 +75,16 @@ inline bool operator==(const Contribution& l, const Contribution& r) {
 inline bool AttentionCycle::operator==(const AttentionCycle& other) const {
   return emotion_ids_ == other.emotion_ids_ && contribution_begin_ == other.contribution_begin_ &&
          contributions_ == other.contributions_;
+}
+
+// The first emotion with no contributions or more than MaxContributionsPerEmotion, if any: what
+// the RTL's operator and the trace formats cannot take.
+inline std::optional<std::size_t> first_misshapen_emotion(const AttentionCycle& cycle) {
+  for (std::size_t e = 0; e < cycle.emotion_count(); ++e) {
+    const std::size_t n = cycle.contribution_count(e);
+    if (n == 0 || n > MaxContributionsPerEmotion) return e;
+  }
+  return std::nullopt;
 }
 
 // The bit-exact golden emotional state of every emotion, in order.

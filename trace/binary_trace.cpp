@@ -159,12 +159,9 @@ void BinaryTraceWriter::write_header() {
 }
 
 void BinaryTraceWriter::write_cycle(const AttentionCycle& cycle) {
-  for (std::size_t e = 0; e < cycle.emotion_count(); ++e) {
-    const std::size_t n = cycle.contribution_count(e);
-    if (n == 0 || n > MaxContributionsPerEmotion)
-      throw std::invalid_argument("emotion " + std::to_string(cycle.emotion_id(e)) + " has " +
-                                  std::to_string(n) + " contributions (1 to 6 allowed)");
-  }
+  if (const auto e = first_misshapen_emotion(cycle))
+    throw std::invalid_argument("emotion " + std::to_string(cycle.emotion_id(*e)) + " has " +
+                                std::to_string(cycle.contribution_count(*e)) + " contributions (1 to 6 allowed)");
   std::vector<unsigned char>& out = buffer_;
   out.clear();
   le::put_u32(out, CycleMagic);
