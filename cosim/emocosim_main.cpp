@@ -277,9 +277,7 @@ int cmd_run(int argc, char** argv) {
 
   print_report(std::cout, context, report);
   if (!json_path.empty()) {
-    AtomicOutputFile out(json_path);
-    out.stream() << report_json(context, report);
-    out.commit();
+    write_text_file(json_path, report_json(context, report));
   }
   if (!results_path.empty()) {
     std::vector<std::uint64_t> ids;

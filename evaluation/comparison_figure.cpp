@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <sstream>
 
-#include "number_text.hpp"
+#include "printf_text.hpp"
 
 namespace emo::evaluation {
 
@@ -14,7 +14,7 @@ namespace {
 constexpr Complexity PanelRows[] = {Complexity::Simple, Complexity::Normal, Complexity::Complex};
 constexpr EmotionalState PanelColumns[] = {EmotionalState::Relaxed, EmotionalState::Normal, EmotionalState::Stressed};
 
-std::string number(double v, const char* fmt = "%.4g") { return number_text(v, fmt); }
+std::string number(double v, const char* fmt = "%.4g") { return printf_text(v, fmt); }
 
 // Writes the drawing commands once; the script runs them for each terminal.
 void draw_panels(std::ostringstream& gp, const ComparisonReport& report) {

@@ -6,13 +6,13 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "number_text.hpp"
+#include "printf_text.hpp"
 
 namespace emo::evaluation {
 
 namespace {
 
-std::string format(const char* fmt, double v) { return number_text(v, fmt); }
+std::string format(const char* fmt, double v) { return printf_text(v, fmt); }
 
 std::string mops_text(double v) { return format(v >= 10 ? "%.1f" : "%.2f", v); }
 

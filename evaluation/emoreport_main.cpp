@@ -75,12 +75,6 @@ void print_line(const std::string& line) {
   std::fflush(stdout);
 }
 
-void write_text(const std::string& path, const std::string& text) {
-  AtomicOutputFile out(path);
-  out.stream() << text;
-  out.commit();
-}
-
 // The runs' relative cost, only to start the longest first so that the two job slots finish
 // together: the Verilated processor is clocked through the whole t_e, and behind 10 GbE t_e is
 // five times PCIe's for the same cycle, at 7 replicas against 8.
@@ -145,7 +139,7 @@ int run(int argc, char** argv) {
                 multicore_cycles);
     std::fflush(stdout);
     multicore = measure_multicore(scenarios, core_counts, seed, multicore_cycles, 0, !no_realtime, print_line);
-    write_text(multicore_csv, multicore_measurements_csv(multicore));
+    write_text_file(multicore_csv, multicore_measurements_csv(multicore));
   }
   bool multicore_equal = true;
   for (const auto& m : multicore) multicore_equal = multicore_equal && m.states_equal_golden;
@@ -176,17 +170,9 @@ int run(int argc, char** argv) {
                           {emocosim, "run", "--scenario", sc.name(), "--seed", std::to_string(seed), "--contributions",
                            std::to_string(contributions), "--platform", cp.preset, "--replicas",
                            std::to_string(cp.replicas), "--json", json, "--no-progress"},
-                          out_dir + "/cosim/" + stem + ".log"});
+                          out_dir + "/cosim/" + stem + ".log", relative_cost(cp, sc)});
     }
   }
-  // Longest first, so that the job slots finish close together.
-  std::map<std::string, double> cost;
-  for (const auto& pr : points) {
-    cost[cosim_platforms()[pr.platform].preset + " " + scenarios[pr.scenario].name()] =
-        relative_cost(cosim_platforms()[pr.platform], scenarios[pr.scenario]);
-  }
-  std::stable_sort(job_list.begin(), job_list.end(),
-                   [&](const Job& a, const Job& b) { return cost[a.name] > cost[b.name]; });
   std::printf("co-simulation: %zu run(s) of one %s cycle, %u at a time (%s)\n", job_list.size(),
               quick ? "eighth-size" : "full-size", jobs, emocosim.c_str());
   std::fflush(stdout);
@@ -299,8 +285,8 @@ int run(int argc, char** argv) {
   report.run_time_s = elapsed;
 
   // 4. The outputs.
-  write_text(out_dir + "/comparison.md", comparison_markdown(report, "comparison.png"));
-  write_text(out_dir + "/comparison.csv", comparison_csv(report));
+  write_text_file(out_dir + "/comparison.md", comparison_markdown(report, "comparison.png"));
+  write_text_file(out_dir + "/comparison.csv", comparison_csv(report));
   const std::vector<FigureBar> bars = {
       {"single", "Single (paper)", "#7f7f7f"},        {"stratix3", "S III (paper)", "#2ca02c"},
       {"stratix3-cosim", "S III (co-sim)", "#2ca02c"}, {"dual", "Dual (paper)", "#9467bd"},
@@ -309,7 +295,7 @@ int run(int argc, char** argv) {
       {"multicore-2", "here, 2 cores", "#e377c2"}};
   const std::string png = out_dir + "/comparison.png", svg = out_dir + "/comparison.svg";
   const std::string gp = out_dir + "/comparison_figure.gp";
-  write_text(gp, comparison_figure_gnuplot(report, bars, png + ".tmp", svg + ".tmp"));
+  write_text_file(gp, comparison_figure_gnuplot(report, bars, png + ".tmp", svg + ".tmp"));
   const auto plot = run_jobs({{"gnuplot", {"gnuplot", gp}, out_dir + "/comparison_figure.log"}}, 1);
   if (plot[0].exit_status != 0) {
     std::fprintf(stderr, "emoreport: gnuplot failed; see %s/comparison_figure.log\n", out_dir.c_str());

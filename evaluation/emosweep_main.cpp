@@ -29,12 +29,6 @@ namespace {
 
 const char* SweepScenario = "complex/relaxed/2.0";
 
-void write_text(const std::string& path, const std::string& text) {
-  AtomicOutputFile out(path);
-  out.stream() << text;
-  out.commit();
-}
-
 // The replica counts emocosim was built with, from `emocosim list`'s last line.
 std::vector<int> built_replica_counts(const std::string& emocosim, const std::string& scratch) {
   const auto r = run_jobs({{"emocosim list", {emocosim, "list", "devices"}, scratch}}, 1);
@@ -149,7 +143,6 @@ int run(int argc, char** argv) {
 
   std::vector<Job> job_list;
   std::vector<std::string> json_of(plan.size());
-  std::vector<std::size_t> job_point;
   for (std::size_t i = 0; i < plan.size(); ++i) {
     const SweepPoint& p = plan[i];
     const std::string stem = p.device + "_" + p.link + "_r" + std::to_string(p.replicas) + "_n" +
@@ -161,28 +154,19 @@ int run(int argc, char** argv) {
                         {emocosim, "run", "--scenario", SweepScenario, "--seed", std::to_string(seed), "--contributions",
                          p.full_size ? "0" : std::to_string(p.contributions), "--device", p.device, "--link", p.link,
                          "--replicas", std::to_string(p.replicas), "--json", json_of[i], "--no-progress"},
-                        out_dir + "/points/" + stem + ".log"});
-    job_point.push_back(i);
+                        out_dir + "/points/" + stem + ".log", p.estimated_replica_cycles});
   }
-  // Longest first, so that the two slots finish together.
-  std::vector<std::size_t> order(job_list.size());
-  for (std::size_t j = 0; j < order.size(); ++j) order[j] = j;
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return plan[job_point[a]].estimated_replica_cycles > plan[job_point[b]].estimated_replica_cycles;
-  });
-  std::vector<Job> sorted_jobs;
-  for (std::size_t j : order) sorted_jobs.push_back(job_list[j]);
   std::size_t finished = 0;
-  const auto results = run_jobs(sorted_jobs, jobs, [&](std::size_t, const JobResult& r) {
+  const auto results = run_jobs(job_list, jobs, [&](std::size_t, const JobResult& r) {
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::printf("  [%zu/%zu %5.0f s] %s: %s, %.1f s\n", ++finished, sorted_jobs.size(), elapsed, r.name.c_str(),
+    std::printf("  [%zu/%zu %5.0f s] %s: %s, %.1f s\n", ++finished, job_list.size(), elapsed, r.name.c_str(),
                 r.failure.empty() && r.exit_status == 0 ? "ok" : "FAILED", r.wall_s);
     std::fflush(stdout);
   });
   bool failed = false;
   for (std::size_t j = 0; j < results.size(); ++j) {
     if (results[j].exit_status != 0) {
-      std::fprintf(stderr, "emosweep: %s failed; see %s\n", results[j].name.c_str(), sorted_jobs[j].log_path.c_str());
+      std::fprintf(stderr, "emosweep: %s failed; see %s\n", results[j].name.c_str(), job_list[j].log_path.c_str());
       failed = true;
     }
   }
@@ -195,9 +179,9 @@ int run(int argc, char** argv) {
     sweep.push_back(evaluate_sweep_point(plan[i], measured));
   }
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  write_text(out_dir + "/sweep.csv", sweep_csv(sweep));
+  write_text_file(out_dir + "/sweep.csv", sweep_csv(sweep));
   const std::string png = out_dir + "/sweep.png", svg = out_dir + "/sweep.svg", gp = out_dir + "/sweep_figure.gp";
-  write_text(gp, sweep_figure_gnuplot(sweep, png + ".tmp", svg + ".tmp",
+  write_text_file(gp, sweep_figure_gnuplot(sweep, png + ".tmp", svg + ".tmp",
                                       std::string(quick ? "QUICK: " : "") + "one cycle of " + SweepScenario + ", seed " +
                                           std::to_string(seed)));
   const auto plot = run_jobs({{"gnuplot", {"gnuplot", gp}, out_dir + "/sweep_figure.log"}}, 1);

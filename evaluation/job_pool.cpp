@@ -1,5 +1,7 @@
 #include "job_pool.hpp"
 
+#include <algorithm>
+
 #include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -56,10 +58,14 @@ std::vector<JobResult> run_jobs(const std::vector<Job>& jobs, unsigned parallel,
   if (parallel < 1) throw std::invalid_argument("run_jobs: parallel must be at least 1");
   std::vector<JobResult> results(jobs.size());
   std::map<pid_t, std::pair<std::size_t, Clock::time_point>> running;
+  std::vector<std::size_t> start_order(jobs.size());
+  for (std::size_t j = 0; j < jobs.size(); ++j) start_order[j] = j;
+  std::stable_sort(start_order.begin(), start_order.end(),
+                   [&](std::size_t a, std::size_t b) { return jobs[a].cost > jobs[b].cost; });
   std::size_t next = 0;
   while (next < jobs.size() || !running.empty()) {
     while (next < jobs.size() && running.size() < parallel) {
-      const std::size_t index = next++;
+      const std::size_t index = start_order[next++];
       results[index].name = jobs[index].name;
       const pid_t pid = start_job(jobs[index], results[index].failure);
       if (pid < 0) {

@@ -13,6 +13,7 @@ struct Job {
   std::string name;               // for progress lines
   std::vector<std::string> argv;  // argv[0] is the program
   std::string log_path;           // stdout and stderr of the child go here (truncated)
+  double cost = 0;                // its expected run time, in any unit: costliest start first
 };
 
 struct JobResult {
@@ -22,8 +23,8 @@ struct JobResult {
   double wall_s = 0;
 };
 
-// Runs every job, starting the next as soon as one ends, and returns the results in the jobs'
-// order. `on_done` (optional) is called in the parent as each job ends, with its index.
+// Runs every job, starting the next as soon as one ends, the costliest first (ties in the jobs'
+// order) so that the slots finish close together, and returns the results in the jobs' order. `on_done` (optional) is called in the parent as each job ends, with its index.
 std::vector<JobResult> run_jobs(const std::vector<Job>& jobs, unsigned parallel,
                                 const std::function<void(std::size_t, const JobResult&)>& on_done = {});
 

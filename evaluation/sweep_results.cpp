@@ -5,14 +5,14 @@
 #include <map>
 #include <sstream>
 
-#include "number_text.hpp"
+#include "printf_text.hpp"
 #include "platform_presets.hpp"
 #include "stream_format.hpp"
 
 namespace emo::evaluation {
 
 namespace {
-std::string num(double v, const char* fmt = "%.6g") { return number_text(v, fmt); }
+std::string num(double v, const char* fmt = "%.6g") { return printf_text(v, fmt); }
 }  // namespace
 
 bool SweepResult::under_both() const {

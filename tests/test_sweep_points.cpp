@@ -4,6 +4,7 @@
 // `make sweep` and recorded in the README: they take minutes, not a test's seconds).
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -71,6 +72,27 @@ TEST(SweepPoints, CosimulatedPointsLieUnderBothCeilings) {
     }
   }
   EXPECT_EQ(evaluate_sweep_point(plan[0], read_cosim_json(jobs[0].name + ".json")).ceilings.bound(), Bound::Compute);
+}
+
+// One slot: the jobs start costliest first (ties in the given order), and the results still
+// come back in the given order.
+TEST(SweepJobPool, StartsTheCostliestFirst) {
+  const std::string order = ::testing::TempDir() + "/pool_order.txt";
+  std::remove(order.c_str());
+  auto job = [&](const std::string& name, double cost) {
+    return Job{name, {"/bin/sh", "-c", "echo " + name + " >> " + order}, "", cost};
+  };
+  const std::vector<Job> jobs = {job("a", 1), job("b", 5), job("c", 1), job("d", 9)};
+  std::vector<std::size_t> done;
+  const auto r = run_jobs(jobs, 1, [&](std::size_t i, const JobResult&) { done.push_back(i); });
+  EXPECT_EQ(done, (std::vector<std::size_t>{3, 1, 0, 2}));
+  ASSERT_EQ(r.size(), 4u);
+  EXPECT_EQ(r[0].name, "a");
+  EXPECT_EQ(r[3].name, "d");
+  std::ifstream in(order);
+  std::string line, started;
+  while (std::getline(in, line)) started += line;
+  EXPECT_EQ(started, "dbac");
 }
 
 TEST(SweepJobPool, RunsEveryJobAndReportsHowEachEnded) {

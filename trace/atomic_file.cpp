@@ -38,4 +38,10 @@ void AtomicOutputFile::commit() {
   committed_ = true;
 }
 
+void write_text_file(const std::string& path, const std::string& text) {
+  AtomicOutputFile out(path);
+  out.stream() << text;
+  out.commit();
+}
+
 }  // namespace emo

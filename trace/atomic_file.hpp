@@ -27,4 +27,7 @@ class AtomicOutputFile {
   bool committed_ = false;
 };
 
+// The whole of `text` as the file at `path`, atomically.
+void write_text_file(const std::string& path, const std::string& text);
+
 }  // namespace emo

@@ -7,7 +7,7 @@
 
 namespace emo::evaluation {
 
-inline std::string number_text(double v, const char* fmt) {
+inline std::string printf_text(double v, const char* fmt) {
   char buf[64];
   std::snprintf(buf, sizeof buf, fmt, v);
   return buf;
