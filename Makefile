@@ -14,7 +14,7 @@ CMAKE_BUILD_TYPE ?= Release
 DEBIAN_PACKAGES := build-essential cmake pkg-config verilator libsystemc-dev libeigen3-dev \
                    libboost-program-options-dev libgtest-dev libbenchmark-dev gtkwave \
                    libmpfr-dev libgmp-dev zlib1g-dev \
-                   clang-14 libclang-rt-14-dev
+                   clang-14 libclang-rt-14-dev ccache
 # make report and make sweep draw their figures with gnuplot.
 DEBIAN_PACKAGES += gnuplot-nox
 
