@@ -28,12 +28,23 @@ endif()
 
 enable_testing()
 
+# One include root: every project header is included by where it lives ("core/beat.hpp").
+include_directories(${PROJECT_SOURCE_DIR})
+
+# The warnings every target of ours builds with (the Verilated models' generated code aside).
+add_library(emo_warnings INTERFACE)
+target_compile_options(emo_warnings INTERFACE -Wall -Wextra)
+
+# In the order data flows: the ground floor and the paper's facts, the golden model, the RTL and
+# its C++ face, the workload, the host, the firmware, the platform, and what measures them.
+add_subdirectory(core)
+add_subdirectory(paper)
 add_subdirectory(golden)
 add_subdirectory(hdl)
+add_subdirectory(verilated)
 add_subdirectory(tb)
-add_subdirectory(trace)
-add_subdirectory(scheduler)
-add_subdirectory(agent)
+add_subdirectory(workload)
+add_subdirectory(host)
 add_subdirectory(firmware)
 add_subdirectory(cosim)
 add_subdirectory(multicore)

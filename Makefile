@@ -55,7 +55,7 @@ run: build
 # A short default scenario dumped for GTKWave: two small attention cycles on Stratix IV / PCIe with
 # two replicas; the views in waves/ group and name the signals (floats shown as reals).
 WAVE_FILE ?= waves/emocosim.fst
-WAVE_ARGS ?= --trace traces/agent_complex_relaxed_2.0.bin --platform stratix4-pcie --replicas 2
+WAVE_ARGS ?= --trace workload/traces/agent_complex_relaxed_2.0.bin --platform stratix4-pcie --replicas 2
 waves: build
 	$(BUILD_DIR)/emocosim run $(WAVE_ARGS) --no-progress --wave $(WAVE_FILE)
 	@echo "open the dump with its views:"
@@ -72,7 +72,7 @@ clean:
 # Full-size traces of all 27 scenarios (cycle 0 of each, not committed), then the scheduler's
 # slot utilization on them for 1..8 replicas.
 TRACE_SEED ?= 1
-TRACE_DIR  ?= traces/generated
+TRACE_DIR  ?= workload/traces/generated
 .PHONY: traces fuzz
 traces: build
 	@mkdir -p $(TRACE_DIR)
@@ -88,10 +88,10 @@ traces: build
 # from the committed corpus (new inputs go to build-fuzz/corpus).
 FUZZ_SECONDS ?= 60
 fuzz: deps
-	cmake -S trace/fuzz -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo
+	cmake -S workload/trace/fuzz -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo
 	cmake --build build-fuzz -j $(JOBS)
 	mkdir -p build-fuzz/corpus
-	build-fuzz/fuzz_trace_readers -max_total_time=$(FUZZ_SECONDS) build-fuzz/corpus trace/fuzz/corpus
+	build-fuzz/fuzz_trace_readers -max_total_time=$(FUZZ_SECONDS) build-fuzz/corpus workload/trace/fuzz/corpus
 
 # The paper's platform comparison (27 scenarios x single/dual/quad core, the co-simulated Stratix
 # III / Ethernet and Stratix IV / PCIe, this machine's multicore processor) and the replica sweep

@@ -5,12 +5,12 @@
 #include <random>
 #include <vector>
 
-#include "contribution_classes.hpp"
-#include "emotion_batch.hpp"
-#include "emotion_model.hpp"
-#include "emotion_stream.hpp"
-#include "processor_driver.hpp"
-#include "processor_run.hpp"
+#include "tb/contribution_classes.hpp"
+#include "golden/emotion_batch.hpp"
+#include "golden/emotion_model.hpp"
+#include "tb/emotion_stream.hpp"
+#include "verilated/processor_driver.hpp"
+#include "verilated/processor_run.hpp"
 
 namespace emo::tb {
 namespace {
@@ -71,9 +71,9 @@ void BM_VerilatedProcessor(benchmark::State& state) {
   const auto stream = build_emotion_stream(emotions, replicas, {}, 3);
   std::uint64_t cycles = 0;
   for (auto _ : state) {
-    auto dut = make_processor(replicas);
-    ProcessorRunStats stats;
-    auto results = run_beats(*dut, stream.beats, emotions.size(), [](std::uint64_t) { return true; },
+    auto dut = verilated::make_processor(replicas);
+    verilated::ProcessorRunStats stats;
+    auto results = verilated::run_beats(*dut, stream.beats, emotions.size(), [](std::uint64_t) { return true; },
                              [](std::uint64_t) { return true; }, stats, 1u << 30);
     benchmark::DoNotOptimize(results.data());
     cycles += stats.cycles;

@@ -6,19 +6,19 @@
 #include <thread>
 #include <vector>
 
-#include "exp_exhaustive.hpp"
-#include "operand_classes.hpp"
-#include "stall_pattern.hpp"
-#include "unit_harness.hpp"
+#include "golden/exp_exhaustive.hpp"
+#include "tb/operand_classes.hpp"
+#include "tb/stall_pattern.hpp"
+#include "verilated/unit_harness.hpp"
 
 namespace emo::tb {
 namespace {
 
 constexpr std::size_t StreamLength = 1u << 18;
 
-std::vector<FpOperands> bench_operands(bool unary) {
+std::vector<verilated::FpOperands> bench_operands(bool unary) {
   std::mt19937_64 rng(1);
-  std::vector<FpOperands> ops(StreamLength);
+  std::vector<verilated::FpOperands> ops(StreamLength);
   for (auto& op : ops) {
     if (unary) {
       op.a = random_exp_input(rng);
@@ -31,8 +31,8 @@ std::vector<FpOperands> bench_operands(bool unary) {
 
 template <class Unit>
 void BM_VerilatedUnit(benchmark::State& state) {
-  const auto ops = bench_operands(std::is_same_v<Unit, ExpUnit>);
-  UnitHarness<Unit> h;
+  const auto ops = bench_operands(std::is_same_v<Unit, verilated::ExpUnit>);
+  verilated::UnitHarness<Unit> h;
   for (auto _ : state) {
     auto results = h.stream(ops, always_enabled);
     benchmark::DoNotOptimize(results.data());
@@ -40,10 +40,10 @@ void BM_VerilatedUnit(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * ops.size()));
   state.SetLabel("ops/s through the RTL");
 }
-BENCHMARK_TEMPLATE(BM_VerilatedUnit, AddSubUnit)->Unit(benchmark::kMillisecond);
-BENCHMARK_TEMPLATE(BM_VerilatedUnit, MulUnit)->Unit(benchmark::kMillisecond);
-BENCHMARK_TEMPLATE(BM_VerilatedUnit, DivUnit)->Unit(benchmark::kMillisecond);
-BENCHMARK_TEMPLATE(BM_VerilatedUnit, ExpUnit)->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_VerilatedUnit, verilated::AddSubUnit)->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_VerilatedUnit, verilated::MulUnit)->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_VerilatedUnit, verilated::DivUnit)->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_VerilatedUnit, verilated::ExpUnit)->Unit(benchmark::kMillisecond);
 
 void BM_GoldenExp(benchmark::State& state) {
   const auto ops = bench_operands(true);

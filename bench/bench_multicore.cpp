@@ -6,9 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "agent_simulator.hpp"
-#include "core_affinity.hpp"
-#include "multicore_processor.hpp"
+#include "workload/agent/agent_simulator.hpp"
+#include "multicore/core_affinity.hpp"
+#include "multicore/multicore_processor.hpp"
+#include "golden/emotion_model.hpp"
 
 using namespace emo;
 
@@ -16,7 +17,7 @@ int main() {
   const char* scenario_name = "complex/relaxed/2.0";
   const std::uint64_t seed = 1;
   const unsigned cycles = 5;
-  const Scenario scenario = parse_scenario(scenario_name);
+  const paper::Scenario scenario = paper::parse_scenario(scenario_name);
   std::printf("bench_multicore: %u closed-loop cycles of %s (seed %llu, full size), released every Ta = %.1f ms\n",
               cycles, scenario_name, static_cast<unsigned long long>(seed), scenario.attention_cycle_s() * 1e3);
   AgentSimulator agent(scenario, default_character(), seed);

@@ -9,15 +9,15 @@
 #include <systemc>
 #include <vector>
 
-#include "agent_simulator.hpp"
-#include "platform.hpp"
-#include "platform_presets.hpp"
-#include "processor_driver.hpp"
-#include "processor_run.hpp"
-#include "scenario.hpp"
-#include "link_stream.hpp"
-#include "stream_format.hpp"
-#include "stream_scheduler.hpp"
+#include "workload/agent/agent_simulator.hpp"
+#include "cosim/platform.hpp"
+#include "paper/platform_presets.hpp"
+#include "verilated/processor_driver.hpp"
+#include "verilated/processor_run.hpp"
+#include "paper/scenario.hpp"
+#include "host/link_stream.hpp"
+#include "cosim/stream_format.hpp"
+#include "host/stream_scheduler.hpp"
 
 using namespace emo;
 using namespace emo::cosim;
@@ -33,13 +33,13 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 int sc_main(int, char**) { return 0; }
 
 int main() {
-  const Scenario scenario = parse_scenario("complex/relaxed/2.0");
+  const paper::Scenario scenario = paper::parse_scenario("complex/relaxed/2.0");
   AgentSimulator agent(scenario, default_character(), 1);
   const AttentionCycle& cycle = agent.cycle();
   PlatformConfig config;  // stratix4 / pcie-paper
   config.replicas = 8;
-  const double period_s = 1e-6 / fmax_for(find_device(config.device), config.replicas).mhz;
-  const LinkPreset& link = find_link(config.link);
+  const double period_s = 1e-6 / paper::fmax_for(paper::find_device(config.device), config.replicas).mhz;
+  const paper::LinkPreset& link = paper::find_link(config.link);
 
   // The bare loop: the same beats, each offered once its last byte has crossed the link.
   const Schedule schedule = make_schedule(cycle, config.replicas);
@@ -63,10 +63,10 @@ int main() {
                            link.latency_ns * 1e-9;
     ready_cycle[b] = static_cast<std::uint64_t>(std::ceil(arrival / period_s));
   }
-  auto dut = tb::make_processor(config.replicas);
-  tb::ProcessorRunStats bare_stats;
+  auto dut = verilated::make_processor(config.replicas);
+  verilated::ProcessorRunStats bare_stats;
   const auto bare_start = std::chrono::steady_clock::now();
-  const auto results = tb::run_beats(
+  const auto results = verilated::run_beats(
       *dut, beats, cycle.emotion_count(),
       [&](std::uint64_t c) { return bare_stats.beats_taken < beats.size() && c >= ready_cycle[bare_stats.beats_taken]; },
       [](std::uint64_t) { return true; }, bare_stats, 1ull << 40);

@@ -6,10 +6,10 @@
 #include <random>
 #include <string>
 
-#include "contribution_classes.hpp"
-#include "emotion_stream.hpp"
-#include "processor_driver.hpp"
-#include "processor_run.hpp"
+#include "tb/contribution_classes.hpp"
+#include "tb/emotion_stream.hpp"
+#include "verilated/processor_driver.hpp"
+#include "verilated/processor_run.hpp"
 
 using namespace emo;
 using namespace emo::tb;
@@ -17,15 +17,15 @@ using namespace emo::tb;
 namespace {
 
 double run_once(const EmotionStream& stream, std::size_t emotions, const std::string& wave, std::uint64_t& bytes) {
-  auto dut = make_processor(8);
+  auto dut = verilated::make_processor(8);
   if (!wave.empty()) {
-    WaveOptions o;
+    verilated::WaveOptions o;
     o.path = wave;
     dut->open_wave(o, 4339);  // 230.47 MHz, the Stratix IV figure for 8 replicas
   }
-  ProcessorRunStats stats;
+  verilated::ProcessorRunStats stats;
   const auto start = std::chrono::steady_clock::now();
-  auto results = run_beats(*dut, stream.beats, emotions, [](std::uint64_t) { return true; },
+  auto results = verilated::run_beats(*dut, stream.beats, emotions, [](std::uint64_t) { return true; },
                            [](std::uint64_t) { return true; }, stats, 1ull << 30);
   if (!wave.empty()) dut->close_wave();
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -3,13 +3,12 @@ find_library(SYSTEMC_LIBRARY systemc REQUIRED)
 find_package(Boost REQUIRED COMPONENTS program_options)
 
 add_library(emo_cosim STATIC
-  platform_presets.cpp stream_format.cpp link.cpp avalon_interconnect.cpp onchip_ram.cpp mailbox.cpp
+  stream_format.cpp link.cpp avalon_interconnect.cpp onchip_ram.cpp mailbox.cpp
   stream_engine.cpp result_engine.cpp sys_regs.cpp processor_model.cpp nios_cpu.cpp host_memory.cpp
   host_cc.cpp latency_check.cpp platform.cpp report.cpp)
-target_include_directories(emo_cosim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(emo_cosim PUBLIC emo_tb emo_scheduler emo_trace emo_firmware ${SYSTEMC_LIBRARY} Boost::boost)
-target_compile_options(emo_cosim PRIVATE -Wall -Wextra)
+target_link_libraries(emo_cosim PUBLIC emo_tb emo_verilated emo_host emo_trace emo_paper emo_firmware
+                      ${SYSTEMC_LIBRARY} Boost::boost PRIVATE emo_warnings)
 
 add_executable(emocosim emocosim_main.cpp)
-target_link_libraries(emocosim PRIVATE emo_cosim emo_agent Boost::program_options)
+target_link_libraries(emocosim PRIVATE emo_cosim emo_workload Boost::program_options emo_warnings)
 set_target_properties(emocosim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,4 +1,4 @@
-#include "avalon_interconnect.hpp"
+#include "cosim/avalon_interconnect.hpp"
 
 namespace emo::cosim {
 

@@ -3,7 +3,7 @@
 
 #include <cstdint>
 
-#include "beat.hpp"
+#include "core/beat.hpp"
 
 namespace emo::cosim {
 

@@ -12,18 +12,17 @@
 #include <systemc>
 #include <vector>
 
-#include "agent_simulator.hpp"
-#include "atomic_file.hpp"
-#include "binary_trace.hpp"
-#include "csv_trace.hpp"
-#include "platform.hpp"
-#include "platform_presets.hpp"
-#include "processor_driver.hpp"
-#include "report.hpp"
-#include "scenario.hpp"
-#include "stream_format.hpp"
-#include "trace_error.hpp"
-#include "wave_dump.hpp"
+#include "core/atomic_file.hpp"
+#include "workload/trace/csv_trace.hpp"
+#include "cosim/platform.hpp"
+#include "paper/platform_presets.hpp"
+#include "verilated/processor_driver.hpp"
+#include "cosim/report.hpp"
+#include "paper/scenario.hpp"
+#include "cosim/stream_format.hpp"
+#include "workload/trace/trace_error.hpp"
+#include "verilated/wave_dump.hpp"
+#include "workload/workload_source.hpp"
 
 namespace po = boost::program_options;
 using namespace emo;
@@ -39,16 +38,14 @@ around the Verilated RTL, checked against the golden model).
 
 Commands:
   emocosim run [options]       run attention cycles through the platform and report
-  emocosim generate [options]  record agent traces (the same generator as emotrace)
   emocosim list [what]         list platforms, devices, links and scenarios
 
 Examples:
   emocosim run --scenario complex/relaxed/2.0 --platform stratix4-pcie --replicas 8
-  emocosim run --trace traces/small.bin --platform stratix3-ethernet --replicas 1 --results out.csv
-  emocosim generate --scenario simple/normal/1.0 --seed 7 --cycles 3 --out t.bin
+  emocosim run --trace workload/traces/small.bin --platform stratix3-ethernet --replicas 1 --results out.csv
   emocosim list platforms
 
-`emocosim run --help` and `emocosim generate --help` list their options.
+`emocosim run --help` lists its options; build/emotrace records traces (emotrace generate).
 )";
 
 
@@ -91,17 +88,17 @@ int cmd_list(const std::vector<std::string>& args) {
   }
   if (all || what == "platforms") {
     std::printf("platforms (--platform):\n");
-    for (const auto& p : platform_presets()) {
-      const auto& d = find_device(p.device);
-      const double link = link_contribution_rate(find_link(p.link), ContributionBytes) / 1e6;
+    for (const auto& p : paper::platform_presets()) {
+      const auto& d = paper::find_device(p.device);
+      const double link = paper::link_contribution_rate(paper::find_link(p.link), ContributionBytes) / 1e6;
       std::printf("  %-24s %s + %s: link %.1f MOPS, compute %.0f MOPS at %d replicas. %s\n", p.name.c_str(),
-                  p.device.c_str(), p.link.c_str(), link, d.max_replicas * fmax_for(d, d.max_replicas).mhz,
+                  p.device.c_str(), p.link.c_str(), link, d.max_replicas * paper::fmax_for(d, d.max_replicas).mhz,
                   d.max_replicas, p.description.c_str());
     }
   }
   if (all || what == "devices") {
     std::printf("devices (--device):\n");
-    for (const auto& d : device_presets()) {
+    for (const auto& d : paper::device_presets()) {
       std::printf("  %-10s up to %d replicas; Fmax", d.name.c_str(), d.max_replicas);
       for (const auto& p : d.fmax) std::printf(" %d:%.2f", p.replicas, p.mhz);
       std::printf(" MHz. %s\n", d.description.c_str());
@@ -109,57 +106,22 @@ int cmd_list(const std::vector<std::string>& args) {
   }
   if (all || what == "links") {
     std::printf("links (--link):\n");
-    for (const auto& l : link_presets()) {
+    for (const auto& l : paper::link_presets()) {
       std::printf("  %-14s %.2f Gb/s, %d B packets + %d B, %.0f ns: %.1f M contributions/s. %s\n", l.name.c_str(),
                   l.bit_rate_bps / 1e9, l.max_payload_bytes, l.overhead_bytes, l.latency_ns,
-                  link_contribution_rate(l, ContributionBytes) / 1e6, l.description.c_str());
+                  paper::link_contribution_rate(l, ContributionBytes) / 1e6, l.description.c_str());
     }
   }
   if (all || what == "scenarios") {
     std::printf("scenarios (--scenario): complexity/state/speed, Mopc, required MOPS, t_e budget\n");
-    for (const auto& s : all_scenarios()) {
+    for (const auto& s : paper::all_scenarios()) {
       std::printf("  %-22s %.1f M  %3d MOPS  %7.3f ms\n", s.name().c_str(), s.contributions_per_cycle() / 1e6,
                   s.required_mops(), s.budget_s() * 1e3);
     }
   }
   std::printf("replica counts built into this binary:");
-  for (int r : tb::built_replica_counts()) std::printf(" %d", r);
+  for (int r : verilated::built_replica_counts()) std::printf(" %d", r);
   std::printf("\n");
-  return 0;
-}
-
-int cmd_generate(int argc, char** argv) {
-  po::options_description opts("emocosim generate options");
-  std::string scenario_name, out;
-  std::uint64_t seed = 1, contributions = 0;
-  unsigned cycles = 1;
-  opts.add_options()("help,h", "this help")
-      ("scenario", po::value(&scenario_name)->required(), "a Table 4 scenario, e.g. complex/relaxed/2.0")
-      ("seed", po::value(&seed)->default_value(1), "the agent simulator's seed")
-      ("cycles", po::value(&cycles)->default_value(1), "attention cycles to record")
-      ("contributions", po::value(&contributions)->default_value(0),
-       "contributions per cycle (0: the scenario's Mopc)")
-      ("out", po::value(&out)->required(), "output trace: .bin (binary, any cycles) or .csv (one cycle)");
-  po::variables_map vm;
-  po::store(po::parse_command_line(argc, argv, opts), vm);
-  if (vm.count("help")) {
-    std::cout << opts;
-    return 0;
-  }
-  po::notify(vm);
-  if (cycles == 0) throw po::error("--cycles must be at least 1");
-  if (is_csv_path(out) && cycles != 1) throw po::error("a CSV trace holds one cycle; use .bin for --cycles " + std::to_string(cycles));
-  const Scenario scenario = parse_scenario(scenario_name);
-  std::printf("generate: %s, seed %llu, %u cycle(s)\n", scenario.name().c_str(), static_cast<unsigned long long>(seed),
-              cycles);
-  AgentSimulator agent(scenario, default_character(), seed, contributions);
-  const std::vector<AttentionCycle> all = agent.record_cycles(cycles);
-  if (is_csv_path(out)) {
-    write_csv_trace(out, all.front());
-  } else {
-    write_binary_trace(out, agent.trace_header(), all);
-  }
-  std::printf("wrote %s\n", out.c_str());
   return 0;
 }
 
@@ -203,19 +165,20 @@ int cmd_run(int argc, char** argv) {
     return 0;
   }
   po::notify(vm);
+  const workload::WorkloadRequest request{trace, scenario_name, seed, cycles, contributions, allow_non_finite};
   if (trace.empty() == scenario_name.empty()) throw po::error("give exactly one of --trace FILE and --scenario NAME");
 
   PlatformConfig config;
-  const PlatformPreset& preset = find_platform(platform_name);
+  const paper::PlatformPreset& preset = paper::find_platform(platform_name);
   config.device = device.empty() ? preset.device : device;
   config.link = link.empty() ? preset.link : link;
-  const DevicePreset& dev = find_device(config.device);
-  find_link(config.link);
+  const paper::DevicePreset& dev = paper::find_device(config.device);
+  paper::find_link(config.link);
   config.replicas = replicas == 0 ? dev.max_replicas : replicas;
   if (config.replicas < 1 || config.replicas > MaxReplicas) {
     throw po::error("--replicas must be 1 to " + std::to_string(MaxReplicas) + ", got " + std::to_string(config.replicas));
   }
-  tb::make_processor(config.replicas);  // fails early, naming the built counts
+  verilated::make_processor(config.replicas);  // fails early, naming the built counts
 
   if (!fault.empty()) {
     const auto colon = fault.find(':');
@@ -232,8 +195,8 @@ int cmd_run(int argc, char** argv) {
   if (!wave.empty()) {
     if (wave_depth < 0) throw po::error("--wave-depth must be 0 or more");
     config.wave.path = wave;
-    config.wave.from = tb::WaveBound::parse(wave_from, "--wave-from");
-    config.wave.to = tb::WaveBound::parse(wave_to, "--wave-to");
+    config.wave.from = verilated::WaveBound::parse(wave_from, "--wave-from");
+    config.wave.to = verilated::WaveBound::parse(wave_to, "--wave-to");
     config.wave.depth = wave_depth;
     config.wave.scope = wave_scope;
   } else if (!wave_from.empty() || !wave_to.empty() || !wave_scope.empty()) {
@@ -242,33 +205,18 @@ int cmd_run(int argc, char** argv) {
 
   RunContext context;
   context.platform = platform_name + (device.empty() && link.empty() ? "" : " (" + config.device + "/" + config.link + ")");
-  std::vector<AttentionCycle> all;
-  if (!trace.empty()) {
-    context.source = trace;
-    const ReadOptions options{allow_non_finite};
-    if (is_csv_path(trace)) {
-      all.push_back(read_csv_trace(trace, options));
-    } else {
-      TraceHeader header;
-      all = read_binary_trace(trace, &header, options);
-      context.scenario = header.scenario;
-      context.seed = header.seed;
-      context.seeded = true;
-      config.budget_s = header.budget_s;
-    }
-  } else {
+  if (!scenario_name.empty()) {
     if (cycles == 0) throw po::error("--cycles must be at least 1");
-    const Scenario scenario = parse_scenario(scenario_name);
-    context.source = "scenario " + scenario.name();
-    context.scenario = scenario.name();
-    context.seed = seed;
-    context.seeded = true;
-    config.budget_s = scenario.budget_s();
-    std::fprintf(stderr, "emocosim: generating %u cycle(s) of %s with seed %llu\n", cycles, scenario.name().c_str(),
-                 static_cast<unsigned long long>(seed));
-    AgentSimulator agent(scenario, default_character(), seed, contributions);
-    all = agent.record_cycles(cycles);
+    std::fprintf(stderr, "emocosim: generating %u cycle(s) of %s with seed %llu\n", cycles,
+                 paper::parse_scenario(scenario_name).name().c_str(), static_cast<unsigned long long>(seed));
   }
+  const workload::Workload work = workload::load_workload(request);
+  const std::vector<AttentionCycle>& all = work.cycles;
+  context.source = work.source;
+  context.scenario = work.scenario;
+  context.seed = work.seed;
+  context.seeded = work.seeded;
+  config.budget_s = work.budget_s;
 
   ProgressBar bar(!no_progress);
   config.progress = [&bar](std::uint64_t done, std::uint64_t total) { bar.update(done, total); };
@@ -302,9 +250,8 @@ int sc_main(int argc, char** argv) {
     }
     const std::string command = argv[1];
     if (command == "run") return cmd_run(argc - 1, argv + 1);
-    if (command == "generate") return cmd_generate(argc - 1, argv + 1);
     if (command == "list") return cmd_list(std::vector<std::string>(argv + 2, argv + argc));
-    std::cerr << "emocosim: unknown command '" << command << "' (run, generate, list; --help)\n";
+    std::cerr << "emocosim: unknown command '" << command << "' (run, list; --help)\n";
     return ExitUsage;
   } catch (const TraceError& e) {
     std::cerr << "emocosim: " << e.what() << "\n";

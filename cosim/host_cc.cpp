@@ -1,18 +1,18 @@
-#include "host_cc.hpp"
+#include "cosim/host_cc.hpp"
 
 #include <algorithm>
 #include <cstdio>
 #include <stdexcept>
 
-#include "binary_trace.hpp"
-#include "byte_order.hpp"
-#include "emo_firmware.h"
-#include "emo_regs.h"
-#include "emotion_batch.hpp"
-#include "link_stream.hpp"
-#include "scoreboard.hpp"
-#include "stream_format.hpp"
-#include "stream_scheduler.hpp"
+#include "workload/trace/binary_trace.hpp"
+#include "core/byte_order.hpp"
+#include "firmware/emo_firmware.h"
+#include "core/emo_regs.h"
+#include "golden/emotion_batch.hpp"
+#include "host/link_stream.hpp"
+#include "tb/scoreboard.hpp"
+#include "cosim/stream_format.hpp"
+#include "host/stream_scheduler.hpp"
 
 namespace emo::cosim {
 
@@ -190,7 +190,7 @@ CycleReport HostCc::run_cycle(std::size_t index, const AttentionCycle& cycle) {
   const std::uint32_t sequence = ++sequence_;
   const std::vector<std::uint8_t> stream = pack_stream(cycle, schedule, sequence);
   rep.stream_bytes = stream.size();
-  const std::uint32_t crc = trace_crc32(stream.data(), stream.size());
+  const std::uint32_t crc = crc32(stream.data(), stream.size());
 
   ContributionBatch batch;
   for (std::size_t e = 0; e < cycle.emotion_count(); ++e) {

@@ -1,5 +1,5 @@
 // The robot's control computer (CC) on the host side of the link: for each attention cycle it
-// schedules the emotions (scheduler/), packs the beats into the link stream, writes a command
+// schedules the emotions (host/), packs the beats into the link stream, writes a command
 // descriptor and posts RUN1 through the command mailbox, streams the data, waits for the
 // firmware's answer on the response mailbox, and checks every result against the golden model
 // by (replica, tag).
@@ -13,13 +13,13 @@
 #include <tlm_utils/simple_initiator_socket.h>
 #include <vector>
 
-#include "attention_cycle.hpp"
-#include "host_memory.hpp"
-#include "irq_line.hpp"
-#include "link.hpp"
-#include "platform_config.hpp"
-#include "stream_engine.hpp"
-#include "sys_regs.hpp"
+#include "core/attention_cycle.hpp"
+#include "cosim/host_memory.hpp"
+#include "cosim/irq_line.hpp"
+#include "cosim/link.hpp"
+#include "cosim/platform_config.hpp"
+#include "cosim/stream_engine.hpp"
+#include "cosim/sys_regs.hpp"
 
 namespace emo::cosim {
 

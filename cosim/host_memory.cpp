@@ -1,4 +1,4 @@
-#include "host_memory.hpp"
+#include "cosim/host_memory.hpp"
 
 #include <algorithm>
 #include <cstring>

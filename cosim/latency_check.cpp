@@ -1,13 +1,13 @@
-#include "latency_check.hpp"
+#include "cosim/latency_check.hpp"
 
 #include "Vemo_contribution.h"
 #include "Vemo_operator.h"
 #include "Vemo_tanh.h"
 #include "Vemo_tanh_param.h"
-#include "clocked_model.hpp"
-#include "emo_pkg_constants.hpp"
-#include "latency_probe.hpp"
-#include "stall_pattern.hpp"
+#include "verilated/clocked_model.hpp"
+#include "cosim/emo_pkg_constants.hpp"
+#include "tb/latency_probe.hpp"
+#include "tb/stall_pattern.hpp"
 
 namespace emo::cosim {
 

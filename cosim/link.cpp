@@ -1,4 +1,4 @@
-#include "link.hpp"
+#include "cosim/link.hpp"
 
 #include <algorithm>
 #include <vector>
@@ -12,7 +12,7 @@ namespace {
 constexpr std::size_t MaxTrackedPackets = 1u << 16;
 }  // namespace
 
-Link::Link(sc_core::sc_module_name name, const LinkPreset& preset)
+Link::Link(sc_core::sc_module_name name, const paper::LinkPreset& preset)
     : sc_module(name),
       from_host("from_host"),
       to_fpga("to_fpga"),

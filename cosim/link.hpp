@@ -15,7 +15,7 @@
 #include <tlm_utils/simple_initiator_socket.h>
 #include <tlm_utils/simple_target_socket.h>
 
-#include "platform_presets.hpp"
+#include "paper/platform_presets.hpp"
 
 namespace emo::cosim {
 
@@ -36,9 +36,9 @@ class Link : public sc_core::sc_module {
   tlm_utils::simple_target_socket<Link> from_fpga;
   tlm_utils::simple_initiator_socket<Link> to_host;
 
-  Link(sc_core::sc_module_name name, const LinkPreset& preset);
+  Link(sc_core::sc_module_name name, const paper::LinkPreset& preset);
 
-  const LinkPreset& preset() const { return preset_; }
+  const paper::LinkPreset& preset() const { return preset_; }
   const LinkDirectionStats& downstream() const { return down_.stats; }  // host -> FPGA
   const LinkDirectionStats& upstream() const { return up_.stats; }      // FPGA -> host
   sc_core::sc_time latency() const { return latency_; }
@@ -73,7 +73,7 @@ class Link : public sc_core::sc_module {
   void carry(Direction& dir, tlm_utils::simple_initiator_socket<Link>& out,
              tlm::tlm_generic_payload& trans, sc_core::sc_time& delay, bool apply_faults);
 
-  LinkPreset preset_;
+  paper::LinkPreset preset_;
   sc_core::sc_time latency_;
   double ps_per_byte_;
   Direction down_, up_;

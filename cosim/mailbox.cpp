@@ -1,7 +1,7 @@
-#include "mailbox.hpp"
+#include "cosim/mailbox.hpp"
 
-#include "emo_regs.h"
-#include "register_target.hpp"
+#include "core/emo_regs.h"
+#include "cosim/register_target.hpp"
 
 namespace emo::cosim {
 

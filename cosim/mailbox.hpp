@@ -1,5 +1,5 @@
 // A register-level model of Altera's Avalon Mailbox (simple): Command, Pointer, Status,
-// Interrupt mask at byte offsets 0x0, 0x4, 0x8, 0xC (firmware/emo_regs.h). The sender writes
+// Interrupt mask at byte offsets 0x0, 0x4, 0x8, 0xC (core/emo_regs.h). The sender writes
 // Pointer then Command (the Command write posts the message); the receiver reads Pointer then
 // Command (the Command read frees the mailbox). One message deep, as the Altera core.
 #pragma once
@@ -11,7 +11,7 @@
 #include <tlm>
 #include <tlm_utils/simple_target_socket.h>
 
-#include "irq_line.hpp"
+#include "cosim/irq_line.hpp"
 
 namespace emo::cosim {
 

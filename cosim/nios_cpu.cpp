@@ -1,7 +1,7 @@
-#include "nios_cpu.hpp"
+#include "cosim/nios_cpu.hpp"
 
-#include "emo_firmware.h"
-#include "emo_regs.h"
+#include "firmware/emo_firmware.h"
+#include "core/emo_regs.h"
 
 namespace emo::cosim {
 

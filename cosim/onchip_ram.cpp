@@ -1,4 +1,4 @@
-#include "onchip_ram.hpp"
+#include "cosim/onchip_ram.hpp"
 
 #include <cstring>
 

@@ -1,23 +1,23 @@
-#include "platform.hpp"
+#include "cosim/platform.hpp"
 
 #include <chrono>
 #include <memory>
 #include <systemc>
 
-#include "avalon_interconnect.hpp"
-#include "emo_regs.h"
-#include "host_cc.hpp"
-#include "host_memory.hpp"
-#include "latency_check.hpp"
-#include "link.hpp"
-#include "mailbox.hpp"
-#include "nios_cpu.hpp"
-#include "onchip_ram.hpp"
-#include "platform_presets.hpp"
-#include "processor_model.hpp"
-#include "result_engine.hpp"
-#include "stream_engine.hpp"
-#include "sys_regs.hpp"
+#include "cosim/avalon_interconnect.hpp"
+#include "core/emo_regs.h"
+#include "cosim/host_cc.hpp"
+#include "cosim/host_memory.hpp"
+#include "cosim/latency_check.hpp"
+#include "cosim/link.hpp"
+#include "cosim/mailbox.hpp"
+#include "cosim/nios_cpu.hpp"
+#include "cosim/onchip_ram.hpp"
+#include "paper/platform_presets.hpp"
+#include "cosim/processor_model.hpp"
+#include "cosim/result_engine.hpp"
+#include "cosim/stream_engine.hpp"
+#include "cosim/sys_regs.hpp"
 
 namespace emo::cosim {
 
@@ -37,7 +37,7 @@ class Platform : public sc_core::sc_module {
       : sc_module(name),
         config_(config),
         nios_period_(1e6 / config.nios_mhz, SC_PS),
-        link("link", find_link(config.link)),
+        link("link", paper::find_link(config.link)),
         bus("avalon", nios_period_ * AvalonCyclesPerAccess),
         ram("onchip_ram", EMO_ONCHIP_RAM_BASE, EMO_ONCHIP_RAM_SIZE),
         command_mailbox("mailbox_cmd", command_irq_),
@@ -45,7 +45,7 @@ class Platform : public sc_core::sc_module {
         stream("stream_engine", stream_irq_, config.replicas, config.rx_buffer_bytes),
         results("result_engine", result_irq_, config.result_burst_records),
         sys("sys_regs", config.replicas),
-        processor("processor", tb::make_processor(config.replicas), clock_period(config), link.latency(), stream,
+        processor("processor", verilated::make_processor(config.replicas), clock_period(config), link.latency(), stream,
                   results),
         nios("nios", nios_period_, {&command_irq_, &stream_irq_, &result_irq_}),
         memory("host_memory", HostResultBase),
@@ -79,7 +79,7 @@ class Platform : public sc_core::sc_module {
       processor.driver().open_wave(config.wave, static_cast<std::uint64_t>(clock_period(config).value()));
     }
     processor.probe_platform([this](const sc_time& t) {
-      tb::PlatformProbe p;
+      verilated::PlatformProbe p;
       const Link::Activity a = link.downstream_activity(t);
       p.attention_cycle = host.current_cycle();
       p.cycle_active = host.cycle_active();
@@ -110,7 +110,7 @@ class Platform : public sc_core::sc_module {
   }
 
   static sc_time clock_period(const PlatformConfig& config) {
-    return sc_time(1e6 / fmax_for(find_device(config.device), config.replicas).mhz, SC_PS);
+    return sc_time(1e6 / paper::fmax_for(paper::find_device(config.device), config.replicas).mhz, SC_PS);
   }
 
  private:
@@ -152,10 +152,10 @@ PlatformReport run_platform(const PlatformConfig& config, const std::vector<Atte
   report.device = config.device;
   report.link = config.link;
   report.replicas = config.replicas;
-  const FmaxEstimate fmax = fmax_for(find_device(config.device), config.replicas);
+  const paper::FmaxEstimate fmax = paper::fmax_for(paper::find_device(config.device), config.replicas);
   report.fmax_mhz = fmax.mhz;
   report.fmax_extrapolated = fmax.extrapolated;
-  report.link_contribution_rate = link_contribution_rate(find_link(config.link), ContributionBytes);
+  report.link_contribution_rate = paper::link_contribution_rate(paper::find_link(config.link), ContributionBytes);
   report.latencies = measure_latencies(config.replicas);
 
   sc_core::sc_report_handler::set_actions("/IEEE_Std_1666/deprecated", sc_core::SC_DO_NOTHING);

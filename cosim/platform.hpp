@@ -12,8 +12,8 @@
 
 #include <vector>
 
-#include "attention_cycle.hpp"
-#include "platform_config.hpp"
+#include "core/attention_cycle.hpp"
+#include "cosim/platform_config.hpp"
 
 namespace emo::cosim {
 

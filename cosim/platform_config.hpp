@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "wave_dump.hpp"
+#include "verilated/wave_dump.hpp"
 
 namespace emo::cosim {
 
@@ -30,7 +30,7 @@ struct PlatformConfig {
   std::size_t result_burst_records = 32;
   double budget_s = 0;                     // the scenario's t_e budget; 0 when none applies
   FaultInjection faults;
-  tb::WaveOptions wave;                    // dump the processor and the platform's activity
+  verilated::WaveOptions wave;                    // dump the processor and the platform's activity
   std::function<void(std::uint64_t done, std::uint64_t total)> progress;  // contributions
 };
 

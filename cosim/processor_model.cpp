@@ -1,14 +1,14 @@
-#include "processor_model.hpp"
+#include "cosim/processor_model.hpp"
 
 #include <cmath>
 
-#include "emo_pkg_constants.hpp"
+#include "cosim/emo_pkg_constants.hpp"
 
 namespace emo::cosim {
 
 using sc_core::sc_time;
 
-ProcessorModel::ProcessorModel(sc_core::sc_module_name name, std::unique_ptr<tb::ProcessorDriver> dut,
+ProcessorModel::ProcessorModel(sc_core::sc_module_name name, std::unique_ptr<verilated::ProcessorDriver> dut,
                                sc_time clock_period, sc_time lookahead, StreamEngine& stream,
                                ResultEngine& results)
     : sc_module(name),

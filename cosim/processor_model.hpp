@@ -18,9 +18,9 @@
 #include <memory>
 #include <systemc>
 
-#include "processor_driver.hpp"
-#include "result_engine.hpp"
-#include "stream_engine.hpp"
+#include "verilated/processor_driver.hpp"
+#include "cosim/result_engine.hpp"
+#include "cosim/stream_engine.hpp"
 
 namespace emo::cosim {
 
@@ -36,7 +36,7 @@ struct ProcessorStats {
 
 class ProcessorModel : public sc_core::sc_module {
  public:
-  ProcessorModel(sc_core::sc_module_name name, std::unique_ptr<tb::ProcessorDriver> dut,
+  ProcessorModel(sc_core::sc_module_name name, std::unique_ptr<verilated::ProcessorDriver> dut,
                  sc_core::sc_time clock_period, sc_core::sc_time lookahead, StreamEngine& stream,
                  ResultEngine& results);
 
@@ -48,9 +48,9 @@ class ProcessorModel : public sc_core::sc_module {
   void on_progress(std::function<void(std::uint64_t)> callback, std::uint64_t every_cycles);
   // Fault injection: after `cycles` cycles of a run the clock stops (a hung processor).
   void inject_hang_after(std::uint64_t cycles) { hang_after_ = cycles; }
-  tb::ProcessorDriver& driver() { return *dut_; }
+  verilated::ProcessorDriver& driver() { return *dut_; }
   // While a waveform dump is open, the platform's activity at each cycle's time goes into it.
-  void probe_platform(std::function<tb::PlatformProbe(const sc_core::sc_time&)> source) {
+  void probe_platform(std::function<verilated::PlatformProbe(const sc_core::sc_time&)> source) {
     probe_ = std::move(source);
   }
 
@@ -59,7 +59,7 @@ class ProcessorModel : public sc_core::sc_module {
   bool pipeline_idle() const;
   void cycle(const sc_core::sc_time& t);
 
-  std::unique_ptr<tb::ProcessorDriver> dut_;
+  std::unique_ptr<verilated::ProcessorDriver> dut_;
   sc_core::sc_time period_, lookahead_;
   StreamEngine& stream_;
   ResultEngine& results_;
@@ -69,8 +69,8 @@ class ProcessorModel : public sc_core::sc_module {
   std::uint64_t hang_after_ = 0;
   std::function<void(std::uint64_t)> progress_;
   std::uint64_t progress_every_ = 0;
-  std::function<tb::PlatformProbe(const sc_core::sc_time&)> probe_;
-  tb::ResultBeat out_;
+  std::function<verilated::PlatformProbe(const sc_core::sc_time&)> probe_;
+  verilated::ResultBeat out_;
 };
 
 }  // namespace emo::cosim

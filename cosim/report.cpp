@@ -1,4 +1,4 @@
-#include "report.hpp"
+#include "cosim/report.hpp"
 
 #include <cstdio>
 #include <sstream>

@@ -4,7 +4,7 @@
 #include <ostream>
 #include <string>
 
-#include "platform_config.hpp"
+#include "cosim/platform_config.hpp"
 
 namespace emo::cosim {
 

@@ -1,7 +1,7 @@
-#include "result_engine.hpp"
+#include "cosim/result_engine.hpp"
 
-#include "emo_regs.h"
-#include "register_target.hpp"
+#include "core/emo_regs.h"
+#include "cosim/register_target.hpp"
 
 namespace emo::cosim {
 

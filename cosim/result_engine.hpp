@@ -10,8 +10,8 @@
 #include <tlm_utils/simple_target_socket.h>
 #include <vector>
 
-#include "irq_line.hpp"
-#include "stream_format.hpp"
+#include "cosim/irq_line.hpp"
+#include "cosim/stream_format.hpp"
 
 namespace emo::cosim {
 

@@ -1,8 +1,8 @@
-#include "stream_engine.hpp"
+#include "cosim/stream_engine.hpp"
 
-#include "binary_trace.hpp"
-#include "emo_regs.h"
-#include "register_target.hpp"
+#include "workload/trace/binary_trace.hpp"
+#include "core/emo_regs.h"
+#include "cosim/register_target.hpp"
 
 namespace emo::cosim {
 
@@ -154,7 +154,7 @@ void StreamEngine::rx_transport(tlm::tlm_generic_payload& trans, sc_time& delay)
   while (rx_level_ + length > rx_capacity_ && rx_level_ > 0) sc_core::wait(space_event_);
   const sc_time arrival = sc_core::sc_time_stamp() + delay;
   const std::uint8_t* data = trans.get_data_ptr();
-  crc_ = trace_crc32(data, length, crc_);
+  crc_ = crc32(data, length, crc_);
   bytes_received_ += length;
   trans.set_response_status(tlm::TLM_OK_RESPONSE);
   if (started_ && bytes_received_ > bytes_) {

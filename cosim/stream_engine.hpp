@@ -13,9 +13,9 @@
 #include <tlm>
 #include <tlm_utils/simple_target_socket.h>
 
-#include "beat.hpp"
-#include "irq_line.hpp"
-#include "stream_format.hpp"
+#include "core/beat.hpp"
+#include "cosim/irq_line.hpp"
+#include "cosim/stream_format.hpp"
 
 namespace emo::cosim {
 

@@ -1,8 +1,5 @@
-// The FPGA's side of the link formats: the stream engine's parser of the CC's stream (its layout
-// is in scheduler/link_stream.hpp, where the CC packs it), and the result records the FPGA sends
-// back.
-//
-// Results: 8-byte records {tag u16, replica u8, reserved u8, es u32}, in FIFO-out order.
+// The FPGA's side of the link stream: the stream engine's parser of the CC's stream (its layout is
+// core/link_stream_layout.hpp; the CC packs it in host/link_stream).
 #pragma once
 
 #include <cstddef>
@@ -11,12 +8,11 @@
 #include <string>
 #include <vector>
 
-#include "beat.hpp"
-#include "link_stream.hpp"
+#include "core/beat.hpp"
+#include "core/link_stream_layout.hpp"
+#include "core/result_record.hpp"
 
 namespace emo::cosim {
-
-inline constexpr std::size_t ResultRecordBytes = 8;
 
 // A beat as the parser hands it on, with the stream bytes that carried it (a block's flags count
 // towards its first beat), which is what leaves the receive buffer when FIFO-in takes it.
@@ -73,14 +69,5 @@ class StreamParser {
   Error error_ = Error::None;
   std::string error_text_;
 };
-
-struct ResultRecord {
-  std::uint16_t tag = 0;
-  std::uint8_t replica = 0;
-  std::uint32_t es = 0;
-};
-
-void pack_result(const ResultRecord& record, std::uint8_t* out);
-ResultRecord unpack_result(const std::uint8_t* in);
 
 }  // namespace emo::cosim

@@ -1,7 +1,7 @@
-#include "sys_regs.hpp"
+#include "cosim/sys_regs.hpp"
 
-#include "emo_regs.h"
-#include "register_target.hpp"
+#include "core/emo_regs.h"
+#include "cosim/register_target.hpp"
 
 namespace emo::cosim {
 

@@ -1,18 +1,18 @@
-#include "comparison_figure.hpp"
+#include "evaluation/comparison_figure.hpp"
 
 #include <algorithm>
 #include <cstdio>
 #include <sstream>
 
-#include "printf_text.hpp"
+#include "evaluation/printf_text.hpp"
 
 namespace emo::evaluation {
 
 namespace {
 
 // The paper's figure order: Fig. 18 simple/relaxed, 19 simple/normal, 20 simple/stressed, ...
-constexpr Complexity PanelRows[] = {Complexity::Simple, Complexity::Normal, Complexity::Complex};
-constexpr EmotionalState PanelColumns[] = {EmotionalState::Relaxed, EmotionalState::Normal, EmotionalState::Stressed};
+constexpr paper::Complexity PanelRows[] = {paper::Complexity::Simple, paper::Complexity::Normal, paper::Complexity::Complex};
+constexpr paper::EmotionalState PanelColumns[] = {paper::EmotionalState::Relaxed, paper::EmotionalState::Normal, paper::EmotionalState::Stressed};
 
 std::string number(double v, const char* fmt = "%.4g") { return printf_text(v, fmt); }
 
@@ -22,17 +22,17 @@ void draw_panels(std::ostringstream& gp, const ComparisonReport& report) {
         "hatched = the paper's figure, solid = measured here (log scale)\" font \",13\"\n";
   int figure = 18;
   int panel = 0;
-  for (Complexity complexity : PanelRows) {
-    for (EmotionalState state : PanelColumns) {
+  for (paper::Complexity complexity : PanelRows) {
+    for (paper::EmotionalState state : PanelColumns) {
       std::vector<std::size_t> scenarios;
       for (std::size_t s = 0; s < report.scenarios.size(); ++s) {
         if (report.scenarios[s].complexity == complexity && report.scenarios[s].state == state) scenarios.push_back(s);
       }
       gp << "unset arrow\nunset label\n";
-      gp << "set title \"Fig. " << figure++ << ": " << complexity_name(complexity) << " problem, "
-         << state_name(state) << " agent\"\n";
+      gp << "set title \"Fig. " << figure++ << ": " << paper::complexity_name(complexity) << " problem, "
+         << paper::state_name(state) << " agent\"\n";
       for (std::size_t s : scenarios) {
-        const Scenario& sc = report.scenarios[s];
+        const paper::Scenario& sc = report.scenarios[s];
         gp << "set arrow from graph 0, first " << sc.required_mops() << " to graph 1, first " << sc.required_mops()
            << " nohead dt 2 lw 1.5 lc rgb \"#d62728\" front\n";
         gp << "set label \"" << number(sc.speed_mps(), "%.1f") << " m/s: " << sc.required_mops()
@@ -60,8 +60,8 @@ std::string comparison_figure_gnuplot(const ComparisonReport& report, const std:
   std::ostringstream gp;
   gp << "# Made by emoreport: the paper's Figs. 18-26 from the comparison report. Run: gnuplot THIS_FILE\n";
   int panel = 0;
-  for (Complexity complexity : PanelRows) {
-    for (EmotionalState state : PanelColumns) {
+  for (paper::Complexity complexity : PanelRows) {
+    for (paper::EmotionalState state : PanelColumns) {
       std::ostringstream paper, measured;
       for (std::size_t b = 0; b < bars.size(); ++b) {
         const CapacityColumn& column = report.column(bars[b].column_key);

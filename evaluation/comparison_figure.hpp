@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "comparison_table.hpp"
+#include "evaluation/comparison_table.hpp"
 
 namespace emo::evaluation {
 

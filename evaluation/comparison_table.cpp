@@ -1,4 +1,4 @@
-#include "comparison_table.hpp"
+#include "evaluation/comparison_table.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "printf_text.hpp"
+#include "evaluation/printf_text.hpp"
 
 namespace emo::evaluation {
 
@@ -16,7 +16,7 @@ std::string format(const char* fmt, double v) { return printf_text(v, fmt); }
 
 std::string mops_text(double v) { return format(v >= 10 ? "%.1f" : "%.2f", v); }
 
-std::size_t scenario_index(const std::vector<Scenario>& scenarios, const std::string& name) {
+std::size_t scenario_index(const std::vector<paper::Scenario>& scenarios, const std::string& name) {
   for (std::size_t i = 0; i < scenarios.size(); ++i) {
     if (scenarios[i].name() == name) return i;
   }
@@ -24,7 +24,7 @@ std::size_t scenario_index(const std::vector<Scenario>& scenarios, const std::st
 }
 
 // The measured column standing for `platform`, if the report has one.
-const CapacityColumn* measured_column_for(const ComparisonReport& report, PaperPlatform platform) {
+const CapacityColumn* measured_column_for(const ComparisonReport& report, paper::PaperPlatform platform) {
   for (const auto& c : report.columns) {
     if (c.measured && c.stands_for && *c.stands_for == platform) return &c;
   }
@@ -34,13 +34,13 @@ const CapacityColumn* measured_column_for(const ComparisonReport& report, PaperP
 // Why a column's verdict differs from the text's: the two cases SPEC §8 and the text itself
 // raise, explained; anything else gets the arithmetic, so that a surprise is never silent.
 std::string disagreement_reason(const ComparisonReport& report, const CapacityColumn& column, std::size_t s,
-                                const ClaimAssertion& claim) {
-  const Scenario& scenario = report.scenarios[s];
+                                const paper::ClaimAssertion& claim) {
+  const paper::Scenario& scenario = report.scenarios[s];
   const double capacity = column.capacity_mops[s];
   const int required = scenario.required_mops();
-  const CapacityColumn* measured_s3 = measured_column_for(report, PaperPlatform::StratixIII);
+  const CapacityColumn* measured_s3 = measured_column_for(report, paper::PaperPlatform::StratixIII);
   std::ostringstream why;
-  if (claim.platform == PaperPlatform::StratixIII && scenario.name() == "complex/stressed/2.0" &&
+  if (claim.platform == paper::PaperPlatform::StratixIII && scenario.name() == "complex/stressed/2.0" &&
       !column.measured) {
     why << "Table 9's 40 MOPS exceeds 39 strictly, so by the paper's own Stratix III figure it solves this "
            "scenario, yet the text says only Dual, Quad and Stratix IV do (SPEC §8). ";
@@ -63,7 +63,7 @@ std::string disagreement_reason(const ComparisonReport& report, const CapacityCo
     }
     return why.str();
   }
-  if (claim.platform == PaperPlatform::StratixIII && scenario.name() == "complex/normal/1.0" && !claim.solves) {
+  if (claim.platform == paper::PaperPlatform::StratixIII && scenario.name() == "complex/normal/1.0" && !claim.solves) {
     why << "The text contradicts itself: one sentence has Stratix III solving 'complex problem and normal agent at "
            "1m/s - 38MOPS', the next has Dual-Core solving it where Stratix III cannot, at 33 MOPS. Table 4 says "
            "33 MOPS; "
@@ -116,7 +116,7 @@ std::vector<std::string> verdict_changes(const ComparisonReport& report) {
 
 }  // namespace
 
-CapacityColumn paper_column(const PaperPlatformFigure& figure, std::size_t scenarios) {
+CapacityColumn paper_column(const paper::PaperPlatformFigure& figure, std::size_t scenarios) {
   CapacityColumn c;
   c.key = figure.key;
   c.label = figure.label + " (paper, " + format("%g", figure.capacity_mops) + ")";
@@ -139,7 +139,7 @@ SolvedCount ComparisonReport::solved(const CapacityColumn& column) const {
 
 std::vector<Disagreement> find_disagreements(const ComparisonReport& report) {
   std::vector<Disagreement> out;
-  for (const auto& claim : paper_text_claims()) {
+  for (const auto& claim : paper::paper_text_claims()) {
     for (const auto& assertion : claim.assertions) {
       const std::size_t s = scenario_index(report.scenarios, assertion.scenario);
       for (const auto& column : report.columns) {
@@ -163,9 +163,9 @@ std::vector<Disagreement> find_disagreements(const ComparisonReport& report) {
   return out;
 }
 
-std::vector<std::string> quoted_requirement_mismatches(const std::vector<Scenario>& scenarios) {
+std::vector<std::string> quoted_requirement_mismatches(const std::vector<paper::Scenario>& scenarios) {
   std::vector<std::string> out;
-  for (const auto& q : paper_quoted_requirements()) {
+  for (const auto& q : paper::paper_quoted_requirements()) {
     const std::size_t s = scenario_index(scenarios, q.scenario);
     const int table = scenarios[s].required_mops();
     if (static_cast<double>(table) == q.quoted_mops) continue;
@@ -195,16 +195,16 @@ std::string comparison_markdown(const ComparisonReport& report, const std::strin
     const SolvedCount n = report.solved(column);
     std::string paper = "";
     if (!column.measured && column.stands_for) {
-      for (const auto& p : paper_summary()) {
+      for (const auto& p : paper::paper_summary()) {
         if (p.platform == *column.stands_for) {
           paper = std::to_string(p.solved) + "/27 (" + std::to_string(p.percent) + " %)";
         }
       }
     }
     if (column.measured && column.stands_for) {
-      for (const auto& p : paper_summary()) {
+      for (const auto& p : paper::paper_summary()) {
         if (p.platform == *column.stands_for) paper = std::to_string(p.solved) + "/27 at " +
-                                                      mops_text(paper_platform(p.platform).capacity_mops);
+                                                      mops_text(paper::paper_platform(p.platform).capacity_mops);
       }
     }
     md << "| " << column.label << " | "
@@ -214,14 +214,14 @@ std::string comparison_markdown(const ComparisonReport& report, const std::strin
   md << "\nThe paper's counts are reproduced from its own capacities: quad core 24/27, single core 15/27 (its "
         "25 MOPS does not solve simple/relaxed/1.0's 25: the rule is strict), Stratix IV 27/27.\n\n";
 
-  md << "## Scenario by scenario\n\nEach cell: capacity in MOPS, and whether it solves the scenario.\n\n"
+  md << "## paper::Scenario by scenario\n\nEach cell: capacity in MOPS, and whether it solves the scenario.\n\n"
      << "| scenario | Mopc | required MOPS | t_e budget (ms) |";
   for (const auto& column : report.columns) md << " " << column.label << " |";
   md << "\n|---|---|---|---|";
   for (std::size_t c = 0; c < report.columns.size(); ++c) md << "---|";
   md << "\n";
   for (std::size_t s = 0; s < report.scenarios.size(); ++s) {
-    const Scenario& sc = report.scenarios[s];
+    const paper::Scenario& sc = report.scenarios[s];
     md << "| " << sc.name() << " | " << format("%.1f M", sc.contributions_per_cycle() / 1e6) << " | "
        << sc.required_mops() << " | " << format("%.3f", sc.budget_s() * 1e3) << " |";
     for (const auto& column : report.columns) {
@@ -275,10 +275,10 @@ std::string comparison_csv(const ComparisonReport& report) {
   csv << "scenario,complexity,state,speed_mps,mopc,required_mops,budget_ms,column,label,measured,capacity_mops,"
          "t_e_ms,solved,measured_on\n";
   for (std::size_t s = 0; s < report.scenarios.size(); ++s) {
-    const Scenario& sc = report.scenarios[s];
+    const paper::Scenario& sc = report.scenarios[s];
     for (const auto& column : report.columns) {
       const double t_e = s < column.t_e_s.size() ? column.t_e_s[s] : 0.0;
-      csv << sc.name() << "," << complexity_name(sc.complexity) << "," << state_name(sc.state) << ","
+      csv << sc.name() << "," << paper::complexity_name(sc.complexity) << "," << paper::state_name(sc.state) << ","
           << format("%.1f", sc.speed_mps()) << "," << sc.contributions_per_cycle() << "," << sc.required_mops()
           << "," << format("%.6f", sc.budget_s() * 1e3) << "," << column.key << ",\"" << column.label << "\","
           << (column.measured ? 1 : 0) << "," << format("%.4f", column.capacity_mops[s]) << ","

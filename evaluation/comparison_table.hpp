@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "paper_claims.hpp"
-#include "scenario.hpp"
-#include "scenario_verdict.hpp"
+#include "paper/paper_claims.hpp"
+#include "paper/scenario.hpp"
+#include "evaluation/scenario_verdict.hpp"
 
 namespace emo::evaluation {
 
@@ -19,14 +19,14 @@ struct CapacityColumn {
   std::string source; // where the figure comes from, in a sentence
   bool measured = false;
   // The paper platform this column stands for, when the paper's text makes claims about it.
-  std::optional<PaperPlatform> stands_for;
+  std::optional<paper::PaperPlatform> stands_for;
   std::vector<double> capacity_mops;     // one per scenario, in the report's scenario order
   std::vector<double> t_e_s;             // measured columns: t_e on each scenario (0 when none)
   std::vector<std::string> measured_on;  // measured columns: the run the figure comes from
 };
 
 // A column with the same capacity on every scenario: one of the paper's bars.
-CapacityColumn paper_column(const PaperPlatformFigure& figure, std::size_t scenarios);
+CapacityColumn paper_column(const paper::PaperPlatformFigure& figure, std::size_t scenarios);
 
 struct Disagreement {
   std::string quote;
@@ -40,7 +40,7 @@ struct Disagreement {
 };
 
 struct ComparisonReport {
-  std::vector<Scenario> scenarios;
+  std::vector<paper::Scenario> scenarios;
   std::vector<CapacityColumn> columns;
   std::vector<std::string> method;  // how each measured column was made (commands, sizes, seeds)
   std::string machine;              // "2-core AMD EPYC ..."
@@ -56,7 +56,7 @@ struct ComparisonReport {
 // with the reason (SPEC §8's Stratix III / 39-MOPS case among them).
 std::vector<Disagreement> find_disagreements(const ComparisonReport& report);
 // Text that quotes a requirement other than Table 4's.
-std::vector<std::string> quoted_requirement_mismatches(const std::vector<Scenario>& scenarios);
+std::vector<std::string> quoted_requirement_mismatches(const std::vector<paper::Scenario>& scenarios);
 
 // The report in Markdown: summary against the paper's, scenario by scenario, disagreements, method.
 std::string comparison_markdown(const ComparisonReport& report, const std::string& figure_name);

@@ -1,4 +1,4 @@
-#include "cosim_json.hpp"
+#include "evaluation/cosim_json.hpp"
 
 // Boost 1.74's JSON parser pulls in the old global bind placeholders and warns unless asked for them.
 #define BOOST_BIND_GLOBAL_PLACEHOLDERS

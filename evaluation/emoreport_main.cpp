@@ -13,14 +13,14 @@
 #include <string>
 #include <vector>
 
-#include "atomic_file.hpp"
-#include "comparison_figure.hpp"
-#include "comparison_table.hpp"
-#include "cosim_json.hpp"
-#include "job_pool.hpp"
-#include "machine_info.hpp"
-#include "multicore_capacity.hpp"
-#include "scenario.hpp"
+#include "core/atomic_file.hpp"
+#include "evaluation/comparison_figure.hpp"
+#include "evaluation/comparison_table.hpp"
+#include "evaluation/cosim_json.hpp"
+#include "evaluation/job_pool.hpp"
+#include "evaluation/machine_info.hpp"
+#include "evaluation/multicore_capacity.hpp"
+#include "paper/scenario.hpp"
 
 namespace po = boost::program_options;
 namespace fs = std::filesystem;
@@ -31,7 +31,7 @@ namespace {
 
 struct CosimPlatform {
   std::string key, label, preset;
-  PaperPlatform stands_for;
+  paper::PaperPlatform stands_for;
   int replicas;
   // Full-size runs of all 27 scenarios, or of one per complexity applied to its 9. Stratix III
   // behind 10 GbE simulates 11 M processor cycles of 7 replicas for a 2 M cycle (about 150 s
@@ -42,8 +42,8 @@ struct CosimPlatform {
 // The paper's two FPGA platforms, at the replica counts the paper synthesized.
 const std::vector<CosimPlatform>& cosim_platforms() {
   static const std::vector<CosimPlatform> platforms = {
-      {"stratix3-cosim", "Stratix III / 10GbE (co-sim, R=7)", "stratix3-ethernet", PaperPlatform::StratixIII, 7, false},
-      {"stratix4-cosim", "Stratix IV / PCIe (co-sim, R=8)", "stratix4-pcie", PaperPlatform::StratixIV, 8, true},
+      {"stratix3-cosim", "Stratix III / 10GbE (co-sim, R=7)", "stratix3-ethernet", paper::PaperPlatform::StratixIII, 7, false},
+      {"stratix4-cosim", "Stratix IV / PCIe (co-sim, R=8)", "stratix4-pcie", paper::PaperPlatform::StratixIV, 8, true},
   };
   return platforms;
 }
@@ -52,9 +52,9 @@ const std::vector<CosimPlatform>& cosim_platforms() {
 // where a measured capacity a few percent off the paper's could turn the verdict, so the one
 // worth a full-size run (Stratix III: simple/relaxed/2.0's 51, normal/normal/2.0's 33,
 // complex/stressed/2.0's 39).
-std::size_t representative_scenario(const std::vector<Scenario>& scenarios, Complexity complexity,
-                                    PaperPlatform platform) {
-  const double capacity = paper_platform(platform).capacity_mops;
+std::size_t representative_scenario(const std::vector<paper::Scenario>& scenarios, paper::Complexity complexity,
+                                    paper::PaperPlatform platform) {
+  const double capacity = paper::paper_platform(platform).capacity_mops;
   std::size_t best = scenarios.size();
   for (std::size_t s = 0; s < scenarios.size(); ++s) {
     if (scenarios[s].complexity != complexity) continue;
@@ -78,7 +78,7 @@ void print_line(const std::string& line) {
 // The runs' relative cost, only to start the longest first so that the two job slots finish
 // together: the Verilated processor is clocked through the whole t_e, and behind 10 GbE t_e is
 // five times PCIe's for the same cycle, at 7 replicas against 8.
-double relative_cost(const CosimPlatform& p, const Scenario& s) {
+double relative_cost(const CosimPlatform& p, const paper::Scenario& s) {
   const double slow_link = p.preset == "stratix3-ethernet" ? 5.2 * 7.0 / 8.0 : 1.0;
   return static_cast<double>(s.contributions_per_cycle()) * slow_link;
 }
@@ -116,7 +116,7 @@ int run(int argc, char** argv) {
   }
   const auto start = std::chrono::steady_clock::now();
   fs::create_directories(out_dir + "/cosim");
-  const std::vector<Scenario> scenarios = all_scenarios();
+  const std::vector<paper::Scenario> scenarios = paper::all_scenarios();
   const std::string machine = machine_description();
   std::printf("emoreport: %s, seed %llu, %s; output in %s\n", quick ? "QUICK" : "full size", static_cast<unsigned long long>(seed),
               machine.c_str(), out_dir.c_str());
@@ -153,7 +153,7 @@ int run(int argc, char** argv) {
   std::vector<Job> job_list;
   for (std::size_t p = 0; p < cosim_platforms().size(); ++p) {
     for (std::size_t s = 0; s < scenarios.size(); ++s) {
-      const Scenario& sc = scenarios[s];
+      const paper::Scenario& sc = scenarios[s];
       const CosimPlatform& cp = cosim_platforms()[p];
       const bool every = cp.every_scenario && !quick;
       if (!every && s != representative_scenario(scenarios, sc.complexity, cp.stands_for)) continue;
@@ -203,7 +203,7 @@ int run(int argc, char** argv) {
   report.machine = machine;
   report.command = command_label;
   if (reused_any) report.provenance = "redrawn with --reuse from measurements an earlier run left in " + out_dir;
-  auto paper = [&](PaperPlatform p) { return paper_column(paper_platform(p), scenarios.size()); };
+  auto paper = [&](paper::PaperPlatform p) { return paper_column(paper::paper_platform(p), scenarios.size()); };
   std::vector<CapacityColumn> cosim_columns;
   for (std::size_t p = 0; p < cosim_platforms().size(); ++p) {
     const CosimPlatform& cp = cosim_platforms()[p];
@@ -215,7 +215,7 @@ int run(int argc, char** argv) {
     c.capacity_mops.assign(scenarios.size(), 0);
     c.t_e_s.assign(scenarios.size(), 0);
     c.measured_on.assign(scenarios.size(), "");
-    std::map<Complexity, std::pair<CosimPoint, std::string>> by_complexity;
+    std::map<paper::Complexity, std::pair<CosimPoint, std::string>> by_complexity;
     for (const auto& pr : points) {
       if (pr.platform != p) continue;
       const CosimPoint point = read_cosim_json(pr.json);
@@ -247,7 +247,7 @@ int run(int argc, char** argv) {
                (quick ? ", an eighth of the scenario's Mopc: QUICK" : ", full size") + ") of " +
                (every ? std::string("every scenario")
                       : std::string("one scenario per complexity, the one whose requirement is nearest the paper's ") +
-                            std::to_string(static_cast<int>(paper_platform(cp.stands_for).capacity_mops)) +
+                            std::to_string(static_cast<int>(paper::paper_platform(cp.stands_for).capacity_mops)) +
                             " MOPS, its MOPS applied to the 9 scenarios of that complexity (a link-bound t_e depends on "
                             "the cycle's size, not on its appraisals; the Stratix IV column, run on all 27 in the "
                             "full report, shows how little it varies within a complexity)") +
@@ -276,8 +276,8 @@ int run(int argc, char** argv) {
                "states " + (multicore_equal ? "equal" : "NOT equal") + " to the golden model's bit for bit.";
     multicore_columns.push_back(std::move(c));
   }
-  report.columns = {paper(PaperPlatform::SingleCore), paper(PaperPlatform::StratixIII), cosim_columns[0],
-                    paper(PaperPlatform::DualCore),   paper(PaperPlatform::QuadCore),   paper(PaperPlatform::StratixIV),
+  report.columns = {paper(paper::PaperPlatform::SingleCore), paper(paper::PaperPlatform::StratixIII), cosim_columns[0],
+                    paper(paper::PaperPlatform::DualCore),   paper(paper::PaperPlatform::QuadCore),   paper(paper::PaperPlatform::StratixIV),
                     cosim_columns[1],                 multicore_columns[0],             multicore_columns[1]};
   report.method.push_back("Multicore: SCHED_FIFO is asked for and used when granted (the note above says which); "
                           "the machine was shared with other work, so its figures are those of a busy 2-core host.");

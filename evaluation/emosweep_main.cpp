@@ -13,12 +13,12 @@
 #include <string>
 #include <vector>
 
-#include "atomic_file.hpp"
-#include "job_pool.hpp"
-#include "machine_info.hpp"
-#include "platform_presets.hpp"
-#include "sweep_plan.hpp"
-#include "sweep_results.hpp"
+#include "core/atomic_file.hpp"
+#include "evaluation/job_pool.hpp"
+#include "evaluation/machine_info.hpp"
+#include "paper/platform_presets.hpp"
+#include "evaluation/sweep_plan.hpp"
+#include "evaluation/sweep_results.hpp"
 
 namespace po = boost::program_options;
 namespace fs = std::filesystem;
@@ -97,7 +97,7 @@ int run(int argc, char** argv) {
 
   SweepPlanRule rule;
   rule.devices = {"stratix3", "stratix4"};
-  for (const auto& l : cosim::link_presets()) rule.links.push_back(l.name);
+  for (const auto& l : paper::link_presets()) rule.links.push_back(l.name);
   rule.replica_counts = replicas_text.empty() ? (quick ? std::vector<int>{1, 2, 4, 7, 8, 12, 16} : parse_replicas("1..16"))
                                               : parse_replicas(replicas_text);
   // The cost of a point is about 2 us of this machine's time per simulated replica-cycle. Full

@@ -1,4 +1,4 @@
-#include "job_pool.hpp"
+#include "evaluation/job_pool.hpp"
 
 #include <algorithm>
 

@@ -1,4 +1,4 @@
-#include "machine_info.hpp"
+#include "evaluation/machine_info.hpp"
 
 #include <sched.h>
 #include <unistd.h>

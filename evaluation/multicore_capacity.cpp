@@ -1,4 +1,4 @@
-#include "multicore_capacity.hpp"
+#include "evaluation/multicore_capacity.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -6,8 +6,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "agent_simulator.hpp"
-#include "multicore_processor.hpp"
+#include "workload/agent/agent_simulator.hpp"
+#include "multicore/multicore_processor.hpp"
+#include "golden/emotion_model.hpp"
 
 namespace emo::evaluation {
 
@@ -20,13 +21,13 @@ double median(std::vector<double> v) {
 }
 }  // namespace
 
-std::vector<MulticoreMeasurement> measure_multicore(const std::vector<Scenario>& scenarios,
+std::vector<MulticoreMeasurement> measure_multicore(const std::vector<paper::Scenario>& scenarios,
                                                     const std::vector<std::size_t>& core_counts,
                                                     std::uint64_t seed, unsigned cycles,
                                                     std::uint64_t contributions, bool realtime,
                                                     void (*progress)(const std::string&)) {
   std::vector<MulticoreMeasurement> out;
-  for (const Scenario& scenario : scenarios) {
+  for (const paper::Scenario& scenario : scenarios) {
     // The agent runs before the measurement, never beside it: it would compete for the cores.
     AgentSimulator agent(scenario, default_character(), seed, contributions);
     const std::vector<AttentionCycle> all = agent.record_cycles(std::max(1u, cycles));

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "scenario.hpp"
+#include "paper/scenario.hpp"
 
 namespace emo::evaluation {
 
@@ -24,7 +24,7 @@ struct MulticoreMeasurement {
 // Generates `cycles` closed-loop agent cycles of each scenario (seed, full size unless
 // contributions > 0), runs them at the scenario's Ta on each core count and checks the states.
 // `progress` gets one line per scenario.
-std::vector<MulticoreMeasurement> measure_multicore(const std::vector<Scenario>& scenarios,
+std::vector<MulticoreMeasurement> measure_multicore(const std::vector<paper::Scenario>& scenarios,
                                                     const std::vector<std::size_t>& core_counts,
                                                     std::uint64_t seed, unsigned cycles,
                                                     std::uint64_t contributions, bool realtime,

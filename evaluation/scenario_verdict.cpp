@@ -1,4 +1,4 @@
-#include "scenario_verdict.hpp"
+#include "evaluation/scenario_verdict.hpp"
 
 #include <stdexcept>
 
@@ -6,7 +6,7 @@ namespace emo::evaluation {
 
 bool capacity_solves(double capacity_mops, double required_mops) { return capacity_mops > required_mops; }
 
-SolvedCount count_solved(const std::vector<double>& capacities, const std::vector<Scenario>& scenarios) {
+SolvedCount count_solved(const std::vector<double>& capacities, const std::vector<paper::Scenario>& scenarios) {
   if (capacities.size() != scenarios.size()) {
     throw std::invalid_argument("count_solved: " + std::to_string(capacities.size()) + " capacities for " +
                                 std::to_string(scenarios.size()) + " scenarios");
@@ -19,7 +19,7 @@ SolvedCount count_solved(const std::vector<double>& capacities, const std::vecto
   return count;
 }
 
-SolvedCount count_solved(double capacity_mops, const std::vector<Scenario>& scenarios) {
+SolvedCount count_solved(double capacity_mops, const std::vector<paper::Scenario>& scenarios) {
   return count_solved(std::vector<double>(scenarios.size(), capacity_mops), scenarios);
 }
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "scenario.hpp"
+#include "paper/scenario.hpp"
 
 namespace emo::evaluation {
 
@@ -20,8 +20,8 @@ struct SolvedCount {
 };
 
 // capacities[i] is the platform's capacity on scenarios[i].
-SolvedCount count_solved(const std::vector<double>& capacities, const std::vector<Scenario>& scenarios);
+SolvedCount count_solved(const std::vector<double>& capacities, const std::vector<paper::Scenario>& scenarios);
 // The same capacity on every scenario (the paper's bars).
-SolvedCount count_solved(double capacity_mops, const std::vector<Scenario>& scenarios);
+SolvedCount count_solved(double capacity_mops, const std::vector<paper::Scenario>& scenarios);
 
 }  // namespace emo::evaluation

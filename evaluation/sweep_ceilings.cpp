@@ -1,8 +1,8 @@
-#include "sweep_ceilings.hpp"
+#include "evaluation/sweep_ceilings.hpp"
 
 #include <stdexcept>
 
-#include "stream_format.hpp"
+#include "cosim/stream_format.hpp"
 
 namespace emo::evaluation {
 
@@ -10,13 +10,13 @@ double compute_ceiling_mops(int replicas, double fmax_mhz, double utilization) {
   return static_cast<double>(replicas) * fmax_mhz * utilization;
 }
 
-double link_ceiling_mops(const cosim::LinkPreset& link) {
-  return cosim::link_contribution_rate(link, static_cast<double>(ContributionBytes)) / 1e6;
+double link_ceiling_mops(const paper::LinkPreset& link) {
+  return paper::link_contribution_rate(link, static_cast<double>(ContributionBytes)) / 1e6;
 }
 
-Ceilings ceilings_for(const cosim::DevicePreset& device, const cosim::LinkPreset& link, int replicas,
+Ceilings ceilings_for(const paper::DevicePreset& device, const paper::LinkPreset& link, int replicas,
                       double utilization) {
-  const cosim::FmaxEstimate fmax = cosim::fmax_for(device, replicas);
+  const paper::FmaxEstimate fmax = paper::fmax_for(device, replicas);
   Ceilings c;
   c.fmax_mhz = fmax.mhz;
   c.fmax_extrapolated = fmax.extrapolated;
@@ -25,7 +25,7 @@ Ceilings ceilings_for(const cosim::DevicePreset& device, const cosim::LinkPreset
   return c;
 }
 
-int first_link_bound_replicas(const cosim::DevicePreset& device, const cosim::LinkPreset& link, int max_replicas,
+int first_link_bound_replicas(const paper::DevicePreset& device, const paper::LinkPreset& link, int max_replicas,
                               const std::vector<double>& utilization) {
   if (static_cast<int>(utilization.size()) < max_replicas) {
     throw std::invalid_argument("first_link_bound_replicas: need a utilization for each of 1.." +

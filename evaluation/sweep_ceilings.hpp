@@ -1,20 +1,20 @@
 // The two ceilings a co-simulated sweep point must lie under (SPEC §4, §6): the processor's,
 // R x Fmax(R) x slot utilization (one contribution per replica per cycle, Fmax from the paper's
-// Tables 7/8, interpolated and extrapolated as cosim/platform_presets says), and the link's
+// Tables 7/8, interpolated and extrapolated as paper/platform_presets says), and the link's
 // contribution rate at 24 B per contribution.
 #pragma once
 
 #include <string>
 #include <vector>
 
-#include "platform_presets.hpp"
+#include "paper/platform_presets.hpp"
 
 namespace emo::evaluation {
 
 // R x Fmax x utilization, in MOPS (Fmax in MHz, utilization in [0, 1]).
 double compute_ceiling_mops(int replicas, double fmax_mhz, double utilization);
 // The link preset's contribution rate at the paper's 24 B per contribution, in MOPS.
-double link_ceiling_mops(const cosim::LinkPreset& link);
+double link_ceiling_mops(const paper::LinkPreset& link);
 
 enum class Bound { Compute, Link };
 
@@ -29,12 +29,12 @@ struct Ceilings {
   Bound bound() const { return link_mops < compute_mops ? Bound::Link : Bound::Compute; }
 };
 
-Ceilings ceilings_for(const cosim::DevicePreset& device, const cosim::LinkPreset& link, int replicas,
+Ceilings ceilings_for(const paper::DevicePreset& device, const paper::LinkPreset& link, int replicas,
                       double utilization);
 
 // The smallest replica count in [1, max_replicas] at which the configuration is link-bound, with
 // utilization[r-1] the slot utilization at r replicas; 0 when it never is.
-int first_link_bound_replicas(const cosim::DevicePreset& device, const cosim::LinkPreset& link, int max_replicas,
+int first_link_bound_replicas(const paper::DevicePreset& device, const paper::LinkPreset& link, int max_replicas,
                               const std::vector<double>& utilization);
 
 const char* bound_name(Bound bound);

@@ -1,20 +1,20 @@
-#include "sweep_plan.hpp"
+#include "evaluation/sweep_plan.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-#include "platform_presets.hpp"
-#include "sweep_ceilings.hpp"
+#include "paper/platform_presets.hpp"
+#include "evaluation/sweep_ceilings.hpp"
 
 namespace emo::evaluation {
 
 double estimated_replica_cycles(const std::string& device, const std::string& link, int replicas,
                                 std::uint64_t contributions) {
-  const auto& d = cosim::find_device(device);
-  const auto& l = cosim::find_link(link);
+  const auto& d = paper::find_device(device);
+  const auto& l = paper::find_link(link);
   const double n = static_cast<double>(contributions);
-  const double fmax_hz = cosim::fmax_for(d, replicas).mhz * 1e6;
+  const double fmax_hz = paper::fmax_for(d, replicas).mhz * 1e6;
   const double compute_cycles = n / replicas;
   const double link_cycles = n / (link_ceiling_mops(l) * 1e6) * fmax_hz;
   return std::max(compute_cycles, link_cycles) * replicas;
@@ -27,9 +27,9 @@ std::vector<SweepPoint> plan_sweep(const SweepPlanRule& rule) {
   if (rule.replica_cycle_cap <= 0) throw std::invalid_argument("plan_sweep: the replica-cycle cap must be positive");
   std::vector<SweepPoint> points;
   for (const auto& device : rule.devices) {
-    const int capacity = cosim::find_device(device).max_replicas;
+    const int capacity = paper::find_device(device).max_replicas;
     for (const auto& link : rule.links) {
-      cosim::find_link(link);
+      paper::find_link(link);
       for (int r : rule.replica_counts) {
         if (r < 1) throw std::invalid_argument("plan_sweep: replica counts start at 1");
         const bool always_full =

@@ -1,13 +1,13 @@
-#include "sweep_results.hpp"
+#include "evaluation/sweep_results.hpp"
 
 #include <algorithm>
 #include <cstdio>
 #include <map>
 #include <sstream>
 
-#include "printf_text.hpp"
-#include "platform_presets.hpp"
-#include "stream_format.hpp"
+#include "evaluation/printf_text.hpp"
+#include "paper/platform_presets.hpp"
+#include "cosim/stream_format.hpp"
 
 namespace emo::evaluation {
 
@@ -41,7 +41,7 @@ SweepResult evaluate_sweep_point(const SweepPoint& point, const CosimPoint& meas
   SweepResult r;
   r.point = point;
   r.measured = measured;
-  r.ceilings = ceilings_for(cosim::find_device(point.device), cosim::find_link(point.link), point.replicas,
+  r.ceilings = ceilings_for(paper::find_device(point.device), paper::find_link(point.link), point.replicas,
                             measured.scheduler_utilization);
   return r;
 }
@@ -53,7 +53,7 @@ std::string sweep_csv(const std::vector<SweepResult>& results) {
          "t_e_ms,processor_cycles,link_utilization,stream_bytes_per_contribution,framed_link_mops,fraction_of_framed_lower,wall_s\n";
   for (const auto& r : results) {
     csv << r.point.device << "," << r.point.link << "," << r.point.replicas << ","
-        << cosim::find_device(r.point.device).max_replicas << "," << r.point.contributions << ","
+        << paper::find_device(r.point.device).max_replicas << "," << r.point.contributions << ","
         << (r.point.full_size ? 1 : 0) << "," << num(r.ceilings.fmax_mhz, "%.4f") << ","
         << (r.ceilings.fmax_extrapolated ? 1 : 0) << "," << num(r.measured.scheduler_utilization, "%.6f") << ","
         << num(r.ceilings.compute_mops, "%.3f") << "," << num(r.ceilings.link_mops, "%.3f") << ","
@@ -92,7 +92,7 @@ std::string sweep_figure_gnuplot(const std::vector<SweepResult>& results, const 
           "(measured or interpolated), open: extrapolated; grey dotted: the device's capacity; arrow: first "
           "link-bound R\" font \",11\"\n";
   for (const auto& device : devices) {
-    const int capacity = cosim::find_device(device).max_replicas;
+    const int capacity = paper::find_device(device).max_replicas;
     for (const auto& link : links) {
       std::vector<const SweepResult*> rs;
       for (const auto& r : results) {

@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
-#include "cosim_json.hpp"
-#include "sweep_ceilings.hpp"
-#include "sweep_plan.hpp"
+#include "evaluation/cosim_json.hpp"
+#include "evaluation/sweep_ceilings.hpp"
+#include "evaluation/sweep_plan.hpp"
 
 namespace emo::evaluation {
 

@@ -2,6 +2,5 @@
 # its register accesses into TLM transactions, and into the unit tests against a fake register
 # file. Built as strict C99, as it would be for the Nios II, with every warning an error.
 add_library(emo_firmware STATIC emo_firmware.c)
-target_include_directories(emo_firmware PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 set_target_properties(emo_firmware PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
 target_compile_options(emo_firmware PRIVATE -Wall -Wextra -Wpedantic -Werror)

@@ -4,12 +4,12 @@
  * WAIT_STREAM -> WAIT_RESULTS -> REPORT (one response on the response mailbox) -> IDLE. Every
  * state is written to EMO_SYS_FW_STATE as it is entered, so waveforms and fault reports show
  * where the firmware is. No globals: everything lives on the stack of emo_firmware_run. */
-#include "emo_firmware.h"
+#include "firmware/emo_firmware.h"
 
 #include <stdint.h>
 
-#include "emo_hal.h"
-#include "emo_regs.h"
+#include "firmware/emo_hal.h"
+#include "core/emo_regs.h"
 
 #define WORD_BYTES       4u
 #define DESCRIPTOR_BYTES (EMO_DESC_WORDS * WORD_BYTES)

@@ -8,7 +8,7 @@
 
 #include <stdint.h>
 
-#include "emo_hal.h"
+#include "firmware/emo_hal.h"
 
 #ifdef __cplusplus
 extern "C" {

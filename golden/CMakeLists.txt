@@ -2,19 +2,15 @@
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 add_library(emo_golden STATIC fp_exp.cpp emotion_model.cpp emotion_batch.cpp emotion_reference.cpp)
-target_include_directories(emo_golden PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(emo_golden PUBLIC Eigen3::Eigen)
-target_compile_options(emo_golden PRIVATE -Wall -Wextra)
+target_link_libraries(emo_golden PUBLIC emo_core Eigen3::Eigen PRIVATE emo_warnings)
 
 add_library(emo_reference STATIC fp_reference.cpp exp_exhaustive.cpp)
-target_include_directories(emo_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(emo_reference PUBLIC emo_golden ${MPFR_LIBRARY} ${GMP_LIBRARY} Threads::Threads)
-target_compile_options(emo_reference PRIVATE -Wall -Wextra)
+target_link_libraries(emo_reference PUBLIC emo_golden ${MPFR_LIBRARY} ${GMP_LIBRARY} Threads::Threads
+                      PRIVATE emo_warnings)
 
 add_executable(gen_exp_tables tools/gen_exp_tables.cpp)
-target_include_directories(gen_exp_tables PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(gen_exp_tables PRIVATE ${MPFR_LIBRARY} ${GMP_LIBRARY})
+target_link_libraries(gen_exp_tables PRIVATE ${MPFR_LIBRARY} ${GMP_LIBRARY} emo_warnings)
 
 add_executable(emo_accuracy tools/emo_accuracy.cpp)
-target_link_libraries(emo_accuracy PRIVATE emo_golden)
+target_link_libraries(emo_accuracy PRIVATE emo_golden emo_warnings)
 set_target_properties(emo_accuracy PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,9 +1,9 @@
-#include "emotion_batch.hpp"
+#include "golden/emotion_batch.hpp"
 
 #include <Eigen/Core>
 
-#include "fp_bits.hpp"
-#include "fp_ops.hpp"
+#include "golden/fp_bits.hpp"
+#include "golden/fp_ops.hpp"
 
 namespace emo {
 

@@ -11,7 +11,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "emotion_model.hpp"
+#include "golden/emotion_model.hpp"
 
 namespace emo {
 

@@ -1,7 +1,7 @@
-#include "emotion_model.hpp"
+#include "golden/emotion_model.hpp"
 
-#include "fp_bits.hpp"
-#include "fp_ops.hpp"
+#include "golden/fp_bits.hpp"
+#include "golden/fp_ops.hpp"
 
 namespace emo {
 
@@ -35,6 +35,13 @@ std::uint32_t emotion_value(const Contribution* contributions, std::size_t count
   std::uint32_t sum = AccumulatorStart;
   for (std::size_t i = 0; i < count; ++i) sum = fp_add(sum, contribution_value(contributions[i]));
   return sum;
+}
+
+std::vector<std::uint32_t> golden_results(const AttentionCycle& cycle) {
+  std::vector<std::uint32_t> results(cycle.emotion_count());
+  for (std::size_t e = 0; e < cycle.emotion_count(); ++e)
+    results[e] = emotion_value(cycle.contributions_of(e), cycle.contribution_count(e));
+  return results;
 }
 
 }  // namespace emo

@@ -7,14 +7,11 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/attention_cycle.hpp"
+#include "core/contribution.hpp"
+
 namespace emo {
 
-// One contribution's appraisal and parameters, as binary32 bit patterns.
-struct Contribution {
-  std::uint32_t a = 0, x0 = 0, dx = 0, y0 = 0, dy = 0, w = 0;
-};
-
-inline constexpr std::size_t MaxContributionsPerEmotion = 6;
 // The accumulator's start value: -0.0 is the exact additive identity, so an emotion of one
 // contribution returns that contribution bit for bit.
 inline constexpr std::uint32_t AccumulatorStart = 0x80000000u;
@@ -34,5 +31,8 @@ std::uint32_t emotion_value(const Contribution* contributions, std::size_t count
 inline std::uint32_t emotion_value(const std::vector<Contribution>& contributions) {
   return emotion_value(contributions.data(), contributions.size());
 }
+
+// The bit-exact emotional state of every emotion of a cycle, in order.
+std::vector<std::uint32_t> golden_results(const AttentionCycle& cycle);
 
 }  // namespace emo

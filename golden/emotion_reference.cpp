@@ -1,8 +1,8 @@
-#include "emotion_reference.hpp"
+#include "golden/emotion_reference.hpp"
 
 #include <cmath>
 
-#include "fp_bits.hpp"
+#include "golden/fp_bits.hpp"
 
 namespace emo {
 

@@ -4,7 +4,7 @@
 
 #include <cstddef>
 
-#include "emotion_model.hpp"
+#include "golden/emotion_model.hpp"
 
 namespace emo {
 

@@ -1,12 +1,12 @@
-#include "exp_exhaustive.hpp"
+#include "golden/exp_exhaustive.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <thread>
 
-#include "fp_bits.hpp"
-#include "fp_ops.hpp"
-#include "fp_reference.hpp"
+#include "golden/fp_bits.hpp"
+#include "golden/fp_ops.hpp"
+#include "golden/fp_reference.hpp"
 
 namespace emo {
 

@@ -9,9 +9,9 @@
 // for correct rounding of every binary32 input (binary32 exp needs about 2^-53).
 #include <cstdint>
 
-#include "fp_bits.hpp"
-#include "fp_exp_tables.hpp"
-#include "fp_ops.hpp"
+#include "golden/fp_bits.hpp"
+#include "golden/fp_exp_tables.hpp"
+#include "golden/fp_ops.hpp"
 
 namespace emo {
 

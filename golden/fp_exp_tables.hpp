@@ -6,10 +6,10 @@
 #include <array>
 #include <cstdint>
 
-#include "fp_exp_layout.hpp"
+#include "golden/fp_exp_layout.hpp"
 
 namespace emo::exp_tables {
 
-#include "fp_exp_tables.inc"
+#include "golden/fp_exp_tables.inc"
 
 }  // namespace emo::exp_tables

@@ -7,7 +7,7 @@
 
 #include <cstdint>
 
-#include "fp_bits.hpp"
+#include "golden/fp_bits.hpp"
 
 namespace emo {
 

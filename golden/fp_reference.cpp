@@ -1,6 +1,6 @@
-#include "fp_reference.hpp"
+#include "golden/fp_reference.hpp"
 
-#include "fp_bits.hpp"
+#include "golden/fp_bits.hpp"
 
 namespace emo {
 

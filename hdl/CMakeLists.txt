@@ -14,16 +14,16 @@ set(EMO_PROCESSOR_REPLICAS 1 2 3 4 5 6 7 8 10 12 14 16 CACHE STRING
     "Replica counts to build emo_processor for")
 
 add_library(emo_rtl STATIC)
-# Every model can dump FST waveforms on request (tb/wave_dump.hpp); it costs nothing until opened.
+# Every model can dump FST waveforms on request (verilated/wave_dump.hpp); it costs nothing until opened.
 foreach(top fp_addsub fp_mul fp_div fp_exp emo_tanh emo_tanh_param emo_contribution emo_operator)
   verilate(emo_rtl PREFIX V${top} TOP_MODULE ${top} SOURCES ${RTL_SOURCES} TRACE_FST
     VERILATOR_ARGS ${EMO_VERILATOR_ARGS})
 endforeach()
-# The processor is simulated inside tb/sv/emo_processor_probe, which adds the platform's activity
+# The processor is simulated inside verilated/sv/emo_processor_probe, which adds the platform's activity
 # to the dump and leaves emo_processor itself untouched.
 foreach(replicas ${EMO_PROCESSOR_REPLICAS})
   verilate(emo_rtl PREFIX Vemo_processor_r${replicas} TOP_MODULE emo_processor_probe
-    SOURCES ${RTL_SOURCES} ${PROJECT_SOURCE_DIR}/tb/sv/emo_processor_probe.sv TRACE_FST
+    SOURCES ${RTL_SOURCES} ${PROJECT_SOURCE_DIR}/verilated/sv/emo_processor_probe.sv TRACE_FST
     VERILATOR_ARGS ${EMO_VERILATOR_ARGS} -GReplicas=${replicas})
 endforeach()
 target_link_libraries(emo_rtl PUBLIC Threads::Threads)

@@ -4,11 +4,8 @@ find_package(Boost REQUIRED COMPONENTS program_options)
 
 add_library(emo_multicore STATIC worst_fit.cpp rate_monotonic.cpp core_affinity.cpp blackboard.cpp
                                  multicore_processor.cpp)
-target_include_directories(emo_multicore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(emo_multicore PUBLIC emo_trace emo_golden Threads::Threads)
-target_compile_options(emo_multicore PRIVATE -Wall -Wextra)
+target_link_libraries(emo_multicore PUBLIC emo_trace emo_golden Threads::Threads PRIVATE emo_warnings)
 
 add_executable(emomulticore emomulticore_main.cpp)
-target_link_libraries(emomulticore PRIVATE emo_multicore emo_agent Boost::program_options)
-target_compile_options(emomulticore PRIVATE -Wall -Wextra)
+target_link_libraries(emomulticore PRIVATE emo_multicore emo_workload Boost::program_options emo_warnings)
 set_target_properties(emomulticore PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,4 +1,4 @@
-#include "blackboard.hpp"
+#include "multicore/blackboard.hpp"
 
 namespace emo::multicore {
 

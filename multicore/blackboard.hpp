@@ -11,8 +11,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "attention_cycle.hpp"
-#include "worst_fit.hpp"
+#include "core/attention_cycle.hpp"
+#include "multicore/worst_fit.hpp"
 
 namespace emo::multicore {
 

@@ -1,4 +1,4 @@
-#include "core_affinity.hpp"
+#include "multicore/core_affinity.hpp"
 
 #include <sched.h>
 

@@ -6,12 +6,12 @@
 #include <string>
 #include <vector>
 
-#include "agent_simulator.hpp"
-#include "binary_trace.hpp"
-#include "csv_trace.hpp"
-#include "multicore_processor.hpp"
-#include "scenario.hpp"
-#include "trace_error.hpp"
+#include "workload/workload_source.hpp"
+#include "workload/trace/csv_trace.hpp"
+#include "multicore/multicore_processor.hpp"
+#include "paper/scenario.hpp"
+#include "workload/trace/trace_error.hpp"
+#include "golden/emotion_model.hpp"
 
 namespace po = boost::program_options;
 using namespace emo;
@@ -52,29 +52,20 @@ int run(int argc, char** argv) {
   po::notify(vm);
   if (trace.empty() == scenario_name.empty()) throw po::error("give exactly one of --trace FILE and --scenario NAME");
 
-  std::vector<AttentionCycle> all;
   double budget = 0, ta = 0.1;
-  if (!trace.empty()) {
-    if (is_csv_path(trace)) {
-      all.push_back(read_csv_trace(trace));
-    } else {
-      TraceHeader header;
-      all = read_binary_trace(trace, &header);
-      budget = header.budget_s;
-      if (header.attention_cycle_s > 0) ta = header.attention_cycle_s;
-      std::printf("emomulticore: trace %s (%s, seed %llu)\n", trace.c_str(), header.scenario.c_str(),
-                  static_cast<unsigned long long>(header.seed));
-    }
-  } else {
+  if (!scenario_name.empty()) {
     if (cycles == 0) throw po::error("--cycles must be at least 1");
-    const Scenario scenario = parse_scenario(scenario_name);
-    budget = scenario.budget_s();
-    ta = scenario.attention_cycle_s();
-    std::printf("emomulticore: generating %u cycle(s) of %s with seed %llu\n", cycles, scenario.name().c_str(),
-                static_cast<unsigned long long>(seed));
+    std::printf("emomulticore: generating %u cycle(s) of %s with seed %llu\n", cycles,
+                paper::parse_scenario(scenario_name).name().c_str(), static_cast<unsigned long long>(seed));
     std::fflush(stdout);
-    AgentSimulator agent(scenario, default_character(), seed, contributions);
-    all = agent.record_cycles(cycles);
+  }
+  const workload::Workload work = workload::load_workload({trace, scenario_name, seed, cycles, contributions});
+  const std::vector<AttentionCycle>& all = work.cycles;
+  budget = work.budget_s;
+  if (work.attention_cycle_s > 0) ta = work.attention_cycle_s;
+  if (!trace.empty() && work.seeded) {
+    std::printf("emomulticore: trace %s (%s, seed %llu)\n", trace.c_str(), work.scenario.c_str(),
+                static_cast<unsigned long long>(work.seed));
   }
 
   multicore::MulticoreConfig config;

@@ -1,4 +1,4 @@
-#include "multicore_processor.hpp"
+#include "multicore/multicore_processor.hpp"
 
 #include <time.h>
 
@@ -11,9 +11,9 @@
 #include <stdexcept>
 #include <thread>
 
-#include "blackboard.hpp"
-#include "core_affinity.hpp"
-#include "emotion_batch.hpp"
+#include "multicore/blackboard.hpp"
+#include "multicore/core_affinity.hpp"
+#include "golden/emotion_batch.hpp"
 
 namespace emo::multicore {
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "attention_cycle.hpp"
+#include "core/attention_cycle.hpp"
 
 namespace emo::multicore {
 

@@ -1,4 +1,4 @@
-#include "rate_monotonic.hpp"
+#include "multicore/rate_monotonic.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "worst_fit.hpp"
+#include "multicore/worst_fit.hpp"
 
 #include <limits>
 #include <stdexcept>

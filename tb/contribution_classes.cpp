@@ -1,6 +1,6 @@
-#include "contribution_classes.hpp"
+#include "tb/contribution_classes.hpp"
 
-#include "fp_bits.hpp"
+#include "golden/fp_bits.hpp"
 
 namespace emo::tb {
 

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <random>
 
-#include "emotion_model.hpp"
+#include "golden/emotion_model.hpp"
 
 namespace emo::tb {
 

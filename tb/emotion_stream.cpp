@@ -1,4 +1,4 @@
-#include "emotion_stream.hpp"
+#include "tb/emotion_stream.hpp"
 
 #include <deque>
 #include <random>

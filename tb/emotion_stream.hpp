@@ -2,14 +2,14 @@
 // as processor input beats under the scheduler's rule (beat n feeds lane n mod 14; an emotion's
 // contributions go to one (replica, lane), each a multiple of 14 beats after the last), shaped
 // to stress the accumulator: bubbles inside and between emotions, and long runs on one lane.
-// The production scheduler lives in scheduler/; this one is for stimulus, not for speed.
+// The production scheduler lives in host/; this one is for stimulus, not for speed.
 #pragma once
 
 #include <cstdint>
 #include <vector>
 
-#include "beat.hpp"
-#include "emotion_model.hpp"
+#include "core/beat.hpp"
+#include "golden/emotion_model.hpp"
 
 namespace emo::tb {
 

@@ -1,23 +1,24 @@
 // The probe that the RTL tests and emocosim's pre-run check both drive into the Verilated units
-// to count their latencies, and the paper's figures (§4.2.1) those counts are held to. They are
-// written out here, not taken from emo_pkg: the RTL's constants are what is being checked.
+// to count their latencies. The figures the counts are held to are the paper's
+// (paper/latencies.hpp), not emo_pkg's: the RTL's constants are what is being checked.
 #pragma once
 
 #include <type_traits>
 #include <utility>
 #include <vector>
 
-#include "emotion_model.hpp"
-#include "processor_driver.hpp"
-#include "processor_run.hpp"
+#include "golden/emotion_model.hpp"
+#include "paper/latencies.hpp"
+#include "verilated/processor_driver.hpp"
+#include "verilated/processor_run.hpp"
 
 namespace emo::tb {
 
-inline constexpr int PaperTanhLatency = 56;
-inline constexpr int PaperTanhParamLatency = 106;
-inline constexpr int PaperContributionLatency = 117;
-inline constexpr int PaperOperatorLatency = 131;
-// emo_processor adds one register stage in FIFO-in and one in FIFO-out (README).
+using paper::PaperContributionLatency;
+using paper::PaperOperatorLatency;
+using paper::PaperTanhLatency;
+using paper::PaperTanhParamLatency;
+// emo_processor adds one register stage in FIFO-in and one in FIFO-out (docs/design.md §4).
 inline constexpr int ProcessorFifoStages = 2;
 
 inline const Contribution ProbeContribution{0x3F000000u, 0x3E800000u, 0x40A00000u,
@@ -42,12 +43,12 @@ void drive_contribution(Model& m, const Contribution& c) {
 // One beat with `c` as a one-contribution emotion in every replica's slot (tag = replica), run
 // through a fresh processor with nothing held back: every result with the edge it left at (the
 // beat is taken at edge 1).
-inline std::vector<ProcessorResult> run_probe_beat(int replicas, const Contribution& c = ProbeContribution) {
-  auto dut = make_processor(replicas);
+inline std::vector<verilated::ProcessorResult> run_probe_beat(int replicas, const Contribution& c = ProbeContribution) {
+  auto dut = verilated::make_processor(replicas);
   Beat beat;
   for (int r = 0; r < replicas; ++r) beat.slots[r] = {true, true, true, static_cast<std::uint16_t>(r), c};
-  ProcessorRunStats stats;
-  return run_beats(*dut, {beat}, static_cast<std::size_t>(replicas), [](std::uint64_t) { return true; },
+  verilated::ProcessorRunStats stats;
+  return verilated::run_beats(*dut, {beat}, static_cast<std::size_t>(replicas), [](std::uint64_t) { return true; },
                    [](std::uint64_t) { return true; }, stats, 1000);
 }
 

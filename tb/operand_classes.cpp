@@ -1,9 +1,9 @@
-#include "operand_classes.hpp"
+#include "tb/operand_classes.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "fp_bits.hpp"
+#include "golden/fp_bits.hpp"
 
 namespace emo::tb {
 

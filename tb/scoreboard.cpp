@@ -1,4 +1,4 @@
-#include "scoreboard.hpp"
+#include "tb/scoreboard.hpp"
 
 #include <cstdio>
 #include <deque>

@@ -1,4 +1,4 @@
-#include "vcd_reader.hpp"
+#include "tb/vcd_reader.hpp"
 
 #include <algorithm>
 #include <fstream>

@@ -1,93 +1,81 @@
 include(GoogleTest)
 
-add_executable(test_fp_golden test_fp_golden.cpp)
-target_link_libraries(test_fp_golden PRIVATE emo_reference emo_tb GTest::gtest_main)
-gtest_discover_tests(test_fp_golden DISCOVERY_TIMEOUT 60)
+# emo_test(<name> <label> LIBS <libs...> [SLOW <gtest filter>] [TIMEOUT <s>] [SOURCES ...]
+#          [DEFS ...] [DEPENDS ...])
+# One GoogleTest executable tests/<name>.cpp, each test a CTest test labelled <label> (unit, rtl or
+# system); the tests that SLOW's filter matches are labelled slow as well, so that
+# `ctest -LE slow` is the quick subset.
+function(emo_test name label)
+  cmake_parse_arguments(T "" "SLOW;TIMEOUT" "LIBS;SOURCES;DEFS;DEPENDS" ${ARGN})
+  add_executable(${name} ${name}.cpp ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main emo_warnings)
+  if(T_DEFS)
+    target_compile_definitions(${name} PRIVATE ${T_DEFS})
+  endif()
+  if(T_DEPENDS)
+    add_dependencies(${name} ${T_DEPENDS})
+  endif()
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 300)
+  endif()
+  if(T_SLOW)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${T_SLOW}"
+      PROPERTIES TIMEOUT ${T_TIMEOUT} LABELS ${label})
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "${T_SLOW}"
+      PROPERTIES TIMEOUT ${T_TIMEOUT} LABELS "${label};slow")
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${T_TIMEOUT} LABELS ${label})
+  endif()
+endfunction()
 
-add_executable(test_exp_exhaustive test_exp_exhaustive.cpp)
-target_link_libraries(test_exp_exhaustive PRIVATE emo_reference GTest::gtest_main)
-gtest_discover_tests(test_exp_exhaustive DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1800)
-
-add_executable(test_fp_units_rtl test_fp_units_rtl.cpp)
-target_link_libraries(test_fp_units_rtl PRIVATE emo_tb GTest::gtest_main)
-gtest_discover_tests(test_fp_units_rtl DISCOVERY_TIMEOUT 60)
-
+# The bit-exact unit models against MPFR, and the exhaustive exp check (all 2^32 inputs).
+emo_test(test_fp_golden unit LIBS emo_reference emo_tb)
+emo_test(test_exp_exhaustive unit LIBS emo_reference SLOW "*" TIMEOUT 1800)
 # The committed exp tables (RTL package and C++ include) are what the generator makes now.
 add_test(NAME exp_tables_up_to_date
   COMMAND sh -c "$<TARGET_FILE:gen_exp_tables> fp_exp_tables_pkg.sv fp_exp_tables.inc && cmp fp_exp_tables_pkg.sv ${PROJECT_SOURCE_DIR}/hdl/fp_exp_tables_pkg.sv && cmp fp_exp_tables.inc ${PROJECT_SOURCE_DIR}/golden/fp_exp_tables.inc"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(exp_tables_up_to_date PROPERTIES LABELS unit)
+emo_test(test_emotion_golden unit LIBS emo_tb)
 
-add_executable(test_emo_rtl test_emo_rtl.cpp)
-target_link_libraries(test_emo_rtl PRIVATE emo_tb GTest::gtest_main)
-gtest_discover_tests(test_emo_rtl DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200)
+# The Verilated units and emotion modules: latencies cycle by cycle, bit-exact results, stalls.
+emo_test(test_fp_units_rtl rtl LIBS emo_tb)
+emo_test(test_emo_rtl rtl LIBS emo_tb TIMEOUT 1200)
 
-add_executable(test_emotion_golden test_emotion_golden.cpp)
-target_link_libraries(test_emotion_golden PRIVATE emo_tb GTest::gtest_main)
-gtest_discover_tests(test_emotion_golden DISCOVERY_TIMEOUT 60)
+# Traces, the stream scheduler and the agent simulator. The replay tests read the committed
+# workload/traces/ and workload/trace/fuzz/corpus/ and run build/emotrace.
+emo_test(test_trace_formats unit LIBS emo_trace)
+emo_test(test_trace_replay unit LIBS emo_agent emo_host
+  SOURCES ${PROJECT_SOURCE_DIR}/workload/trace/fuzz/fuzz_trace_readers.cpp
+  DEFS EMOCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" EMOTRACE_PATH="$<TARGET_FILE:emotrace>"
+  DEPENDS emotrace)
+emo_test(test_scheduler_stream unit LIBS emo_agent emo_host DEFS EMOCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+emo_test(test_agent_simulator unit LIBS emo_agent DEFS EMOCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# Traces, the stream scheduler and the agent simulator (issue 4). The replay tests read the
-# committed traces/ and trace/fuzz/corpus/ and run build/emotrace.
-add_executable(test_trace_formats test_trace_formats.cpp)
-target_link_libraries(test_trace_formats PRIVATE emo_trace GTest::gtest_main)
-gtest_discover_tests(test_trace_formats DISCOVERY_TIMEOUT 60)
-add_executable(test_trace_replay test_trace_replay.cpp ${PROJECT_SOURCE_DIR}/trace/fuzz/fuzz_trace_readers.cpp)
-target_link_libraries(test_trace_replay PRIVATE emo_agent emo_scheduler GTest::gtest_main)
-target_compile_definitions(test_trace_replay PRIVATE EMOCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                           EMOTRACE_PATH="$<TARGET_FILE:emotrace>")
-add_dependencies(test_trace_replay emotrace)
-gtest_discover_tests(test_trace_replay DISCOVERY_TIMEOUT 60)
-add_executable(test_scheduler_stream test_scheduler_stream.cpp)
-target_link_libraries(test_scheduler_stream PRIVATE emo_agent emo_scheduler GTest::gtest_main)
-target_compile_definitions(test_scheduler_stream PRIVATE EMOCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(test_scheduler_stream DISCOVERY_TIMEOUT 60)
-add_executable(test_agent_simulator test_agent_simulator.cpp)
-target_link_libraries(test_agent_simulator PRIVATE emo_agent GTest::gtest_main)
-target_compile_definitions(test_agent_simulator PRIVATE EMOCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(test_agent_simulator DISCOVERY_TIMEOUT 60)
+# The Nios II firmware against a fake register file.
+emo_test(test_firmware unit LIBS emo_firmware)
 
-# The Nios II firmware against a fake register file (issue 5).
-add_executable(test_firmware test_firmware.cpp)
-target_link_libraries(test_firmware PRIVATE emo_firmware GTest::gtest_main)
-target_compile_options(test_firmware PRIVATE -Wall -Wextra)
-gtest_discover_tests(test_firmware DISCOVERY_TIMEOUT 60)
+# The link stream: packed by the CC, parsed back by the stream engine.
+emo_test(test_link_stream unit LIBS emo_cosim emo_agent)
 
-# The platform end to end, the link timing, fault reports and emocosim's command line (issue 5).
-# The link stream: packed by the CC, parsed back by the stream engine (issues 4 and 7).
-add_executable(test_link_stream test_link_stream.cpp)
-target_link_libraries(test_link_stream PRIVATE emo_cosim emo_agent GTest::gtest_main)
-gtest_discover_tests(test_link_stream DISCOVERY_TIMEOUT 60)
+# The platform end to end, the link timing, fault reports and emocosim's command line.
+emo_test(test_cosim system LIBS emo_cosim emo_agent SLOW "CosimFullSize.*" TIMEOUT 1200
+  DEFS EMO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" EMOCOSIM_BINARY="$<TARGET_FILE:emocosim>"
+       EMOTRACE_BINARY="$<TARGET_FILE:emotrace>"
+  DEPENDS emocosim emotrace)
 
-add_executable(test_cosim test_cosim.cpp)
-target_link_libraries(test_cosim PRIVATE emo_cosim emo_agent GTest::gtest_main)
-target_compile_definitions(test_cosim PRIVATE EMO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  EMOCOSIM_BINARY="$<TARGET_FILE:emocosim>" EMOTRACE_BINARY="$<TARGET_FILE:emotrace>")
-add_dependencies(test_cosim emocosim emotrace)
-gtest_discover_tests(test_cosim DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200)
-
-# Waveform dumps read back: the shipped views, the 131-cycle latency, windows (issue 6).
-add_executable(test_waves test_waves.cpp)
-target_link_libraries(test_waves PRIVATE emo_tb GTest::gtest_main)
-target_compile_definitions(test_waves PRIVATE EMO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  EMOCOSIM_BINARY="$<TARGET_FILE:emocosim>")
-add_dependencies(test_waves emocosim)
-gtest_discover_tests(test_waves DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+# Waveform dumps read back: the shipped views, the 131-cycle latency, windows.
+emo_test(test_waves system LIBS emo_tb TIMEOUT 600
+  DEFS EMO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" EMOCOSIM_BINARY="$<TARGET_FILE:emocosim>"
+  DEPENDS emocosim)
 
 # The platform comparison's logic, the replica sweep's ceilings and a small sweep run, and the
-# multicore emotional processor (issue 7).
-add_executable(test_report_verdicts test_report_verdicts.cpp)
-target_link_libraries(test_report_verdicts PRIVATE emo_comparison GTest::gtest_main)
-gtest_discover_tests(test_report_verdicts DISCOVERY_TIMEOUT 60)
-add_executable(test_sweep_ceilings test_sweep_ceilings.cpp)
-target_link_libraries(test_sweep_ceilings PRIVATE emo_sweep GTest::gtest_main)
-gtest_discover_tests(test_sweep_ceilings DISCOVERY_TIMEOUT 60)
-add_executable(test_sweep_points test_sweep_points.cpp)
-target_link_libraries(test_sweep_points PRIVATE emo_sweep GTest::gtest_main)
-target_compile_definitions(test_sweep_points PRIVATE EMOCOSIM_BINARY="$<TARGET_FILE:emocosim>")
-add_dependencies(test_sweep_points emocosim)
-gtest_discover_tests(test_sweep_points DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
-add_executable(test_multicore_processor test_multicore_processor.cpp)
-target_link_libraries(test_multicore_processor PRIVATE emo_multicore emo_agent GTest::gtest_main)
-target_compile_definitions(test_multicore_processor PRIVATE EMO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  EMOCOSIM_BINARY="$<TARGET_FILE:emocosim>" EMOMULTICORE_BINARY="$<TARGET_FILE:emomulticore>")
-add_dependencies(test_multicore_processor emocosim emomulticore)
-gtest_discover_tests(test_multicore_processor DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+# multicore emotional processor.
+emo_test(test_report_verdicts unit LIBS emo_comparison)
+emo_test(test_sweep_ceilings unit LIBS emo_sweep)
+emo_test(test_sweep_points system LIBS emo_sweep TIMEOUT 600
+  DEFS EMOCOSIM_BINARY="$<TARGET_FILE:emocosim>" DEPENDS emocosim)
+emo_test(test_multicore_processor system LIBS emo_multicore emo_agent TIMEOUT 600
+  DEFS EMO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" EMOCOSIM_BINARY="$<TARGET_FILE:emocosim>"
+       EMOMULTICORE_BINARY="$<TARGET_FILE:emomulticore>"
+  DEPENDS emocosim emomulticore)

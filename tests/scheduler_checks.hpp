@@ -8,10 +8,10 @@
 #include <map>
 #include <vector>
 
-#include "attention_cycle.hpp"
-#include "emotion_model.hpp"
-#include "fp_ops.hpp"
-#include "stream_scheduler.hpp"
+#include "core/attention_cycle.hpp"
+#include "golden/emotion_model.hpp"
+#include "golden/fp_ops.hpp"
+#include "host/stream_scheduler.hpp"
 
 namespace emo::test {
 

@@ -7,36 +7,37 @@
 #include <map>
 #include <sstream>
 
-#include "agent_simulator.hpp"
-#include "fp_bits.hpp"
-#include "test_seed.hpp"
+#include "workload/agent/agent_simulator.hpp"
+#include "golden/fp_bits.hpp"
+#include "tests/test_seed.hpp"
+#include "golden/emotion_model.hpp"
 
 namespace emo {
 namespace {
 
 TEST(AgentScenario, AllTwentySevenByNameWithTheirBudgets) {
-  const std::vector<Scenario> all = all_scenarios();
+  const std::vector<paper::Scenario> all = paper::all_scenarios();
   ASSERT_EQ(all.size(), 27u);
   std::map<std::string, int> names;
-  for (const Scenario& s : all) {
+  for (const paper::Scenario& s : all) {
     ++names[s.name()];
-    const Scenario back = parse_scenario(s.name());
+    const paper::Scenario back = paper::parse_scenario(s.name());
     EXPECT_EQ(back.name(), s.name());
     EXPECT_DOUBLE_EQ(s.budget_s(), s.contributions_per_cycle() / (s.required_mops() * 1e6));
     EXPECT_NEAR(s.attention_cycle_s() * s.epsilon_high(), s.budget_s(), 1e-15);
   }
   EXPECT_EQ(names.size(), 27u);
-  const Scenario c = parse_scenario("complex/relaxed/2.0");
+  const paper::Scenario c = paper::parse_scenario("complex/relaxed/2.0");
   EXPECT_EQ(c.contributions_per_cycle(), 2000000u);
   EXPECT_EQ(c.required_mops(), 200);
   EXPECT_DOUBLE_EQ(c.budget_s(), 0.01);
   EXPECT_DOUBLE_EQ(c.epsilon_high(), 0.1);
-  EXPECT_EQ(parse_scenario("simple/stressed/0.1").required_mops(), 3);
-  EXPECT_EQ(parse_scenario("normal/normal/1").required_mops(), 17);
-  EXPECT_DOUBLE_EQ(parse_scenario("normal/stressed/2.0").epsilon_low(), 0.25);
+  EXPECT_EQ(paper::parse_scenario("simple/stressed/0.1").required_mops(), 3);
+  EXPECT_EQ(paper::parse_scenario("normal/normal/1").required_mops(), 17);
+  EXPECT_DOUBLE_EQ(paper::parse_scenario("normal/stressed/2.0").epsilon_low(), 0.25);
   for (const char* bad : {"", "complex", "complex/relaxed", "complex/relaxed/3.0", "hard/relaxed/1.0",
                           "complex/calm/1.0", "complex/relaxed/1.0/x"})
-    EXPECT_THROW(parse_scenario(bad), std::invalid_argument) << bad;
+    EXPECT_THROW(paper::parse_scenario(bad), std::invalid_argument) << bad;
 }
 
 std::string read_text(const std::string& path) {
@@ -47,7 +48,7 @@ std::string read_text(const std::string& path) {
 }
 
 TEST(AgentCharacter, ShippedFileIsTheCompiledInDefaultAndParses) {
-  const std::string path = std::string(EMOCOSIM_SOURCE_DIR) + "/agent/default_character.ini";
+  const std::string path = std::string(EMOCOSIM_SOURCE_DIR) + "/workload/agent/default_character.ini";
   EXPECT_EQ(read_text(path), default_character_text());
   const Character c = load_character(path);
   EXPECT_EQ(c.of(Appraisal::Importance).w, bits_of(0.30f));
@@ -85,7 +86,7 @@ TEST(AgentCharacter, ErrorsNameTheFileAndLine) {
 }
 
 TEST(AgentSimulator, SameSeedSameCyclesOtherSeedOtherCycles) {
-  const Scenario s = parse_scenario("normal/relaxed/1.0");
+  const paper::Scenario s = paper::parse_scenario("normal/relaxed/1.0");
   AgentSimulator a(s, default_character(), 77, 20000);
   AgentSimulator b(s, default_character(), 77, 20000);
   AgentSimulator c(s, default_character(), 78, 20000);
@@ -113,21 +114,21 @@ void expect_size(const AttentionCycle& cycle, std::uint64_t target, const std::s
 TEST(AgentSimulator, FullSizeCyclesHoldTheirMopcWithinTwoPercent) {
   const std::uint64_t seed = test::test_seed("agent full-size cycles");
   for (const char* name : {"simple/normal/0.1", "normal/stressed/2.0"}) {
-    AgentSimulator agent(parse_scenario(name), default_character(), seed);
-    const std::uint64_t target = parse_scenario(name).contributions_per_cycle();
+    AgentSimulator agent(paper::parse_scenario(name), default_character(), seed);
+    const std::uint64_t target = paper::parse_scenario(name).contributions_per_cycle();
     for (int k = 0; k < 3; ++k) {
       expect_size(agent.cycle(), target, std::string(name) + " cycle " + std::to_string(k));
       agent.advance();
     }
   }
-  AgentSimulator complex(parse_scenario("complex/normal/1.0"), default_character(), seed);
+  AgentSimulator complex(paper::parse_scenario("complex/normal/1.0"), default_character(), seed);
   expect_size(complex.cycle(), 2000000, "complex/normal/1.0 cycle 0");
   complex.advance();
   expect_size(complex.cycle(), 2000000, "complex/normal/1.0 cycle 1");
 }
 
 TEST(AgentSimulator, EvaluatesEachCycleWithTheGoldenModel) {
-  AgentSimulator agent(parse_scenario("simple/relaxed/1.0"), default_character(), 3, 5000);
+  AgentSimulator agent(paper::parse_scenario("simple/relaxed/1.0"), default_character(), 3, 5000);
   const AttentionCycle before = agent.cycle();
   agent.advance();
   EXPECT_EQ(agent.last_results(), golden_results(before));
@@ -135,7 +136,7 @@ TEST(AgentSimulator, EvaluatesEachCycleWithTheGoldenModel) {
 
 TEST(AgentSimulator, TheAgendaGrowsAndShrinksThroughTheLoop) {
   const std::uint64_t seed = test::test_seed("agent loop");
-  AgentSimulator agent(parse_scenario("normal/normal/1.0"), default_character(), seed, 60000);
+  AgentSimulator agent(paper::parse_scenario("normal/normal/1.0"), default_character(), seed, 60000);
   std::uint64_t fired = 0, spawned = 0, solved = 0, abandoned = 0;
   std::uint32_t depth = 0;
   std::uint64_t types_seen[ProblemTypeCount] = {};
@@ -168,7 +169,7 @@ TEST(AgentSimulator, EmotionalStatesDecideWhatHappens) {
     p.w = 0;
     numb.set(static_cast<Appraisal>(a), p);
   }
-  const Scenario s = parse_scenario("normal/normal/1.0");
+  const paper::Scenario s = paper::parse_scenario("normal/normal/1.0");
   AgentSimulator normal(s, default_character(), 9, 20000);
   AgentSimulator unmoved(s, numb, 9, 20000);
   std::uint64_t fired_normal = 0, fired_unmoved = 0, spawned_unmoved = 0;
@@ -188,7 +189,7 @@ TEST(AgentSimulator, EmotionalStatesDecideWhatHappens) {
 // intrinsic emotions (confidence on observations and opportunity, contributions 1 and 5, which
 // change with the distance travelled) change more at 2 m/s than at 0.1 m/s.
 double mean_appraisal_change(const char* scenario) {
-  AgentSimulator agent(parse_scenario(scenario), default_character(), 21, 30000);
+  AgentSimulator agent(paper::parse_scenario(scenario), default_character(), 21, 30000);
   const AttentionCycle before = agent.cycle();
   agent.advance();
   const AttentionCycle& after = agent.cycle();
@@ -215,7 +216,7 @@ TEST(AgentSimulator, AppraisalsMoveWithTheRobotsSpeed) {
 }
 
 TEST(AgentSimulator, TraceHeaderDescribesTheRun) {
-  AgentSimulator agent(parse_scenario("complex/relaxed/2.0"), default_character(), 5, 1000);
+  AgentSimulator agent(paper::parse_scenario("complex/relaxed/2.0"), default_character(), 5, 1000);
   const TraceHeader h = agent.trace_header();
   EXPECT_EQ(h.scenario, "complex/relaxed/2.0");
   EXPECT_EQ(h.seed, 5u);

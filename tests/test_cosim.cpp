@@ -21,19 +21,19 @@
 #include <tlm_utils/simple_target_socket.h>
 #include <vector>
 
-#include "agent_simulator.hpp"
-#include "binary_trace.hpp"
-#include "csv_trace.hpp"
-#include "link.hpp"
-#include "platform.hpp"
-#include "platform_presets.hpp"
-#include "processor_driver.hpp"
-#include "scenario.hpp"
+#include "workload/agent/agent_simulator.hpp"
+#include "workload/trace/binary_trace.hpp"
+#include "workload/trace/csv_trace.hpp"
+#include "cosim/link.hpp"
+#include "cosim/platform.hpp"
+#include "paper/platform_presets.hpp"
+#include "verilated/processor_driver.hpp"
+#include "paper/scenario.hpp"
 
 namespace emo::cosim {
 namespace {
 
-const std::string Traces = EMO_SOURCE_DIR "/traces/";
+const std::string Traces = EMO_SOURCE_DIR "/workload/traces/";
 
 // Runs `body` in a child process and returns what it printed to its pipe.
 template <class Body>
@@ -112,7 +112,7 @@ Summary run_in_child(const PlatformConfig& config, const std::vector<AttentionCy
 }
 
 PlatformConfig config_for(const std::string& platform, int replicas) {
-  const PlatformPreset& p = find_platform(platform);
+  const paper::PlatformPreset& p = paper::find_platform(platform);
   PlatformConfig c;
   c.device = p.device;
   c.link = p.link;
@@ -184,7 +184,7 @@ struct LinkBench : sc_core::sc_module {
   sc_core::sc_time last_arrival;
   std::uint64_t received = 0;
 
-  LinkBench(sc_core::sc_module_name name, const LinkPreset& preset, std::uint64_t total, std::size_t chunk)
+  LinkBench(sc_core::sc_module_name name, const paper::LinkPreset& preset, std::uint64_t total, std::size_t chunk)
       : sc_module(name), link("link", preset), bytes(total), write_size(chunk) {
     out.bind(link.from_host);
     link.to_fpga.bind(sink);
@@ -218,7 +218,7 @@ struct LinkBench : sc_core::sc_module {
 
 // The test's own arithmetic: every write is cut into packets of the preset's payload, each pays
 // its overhead, the wire runs at the bit rate, and the last packet lands one latency later.
-double expected_seconds(const LinkPreset& link, std::uint64_t bytes, std::size_t chunk) {
+double expected_seconds(const paper::LinkPreset& link, std::uint64_t bytes, std::size_t chunk) {
   std::uint64_t packets = 0;
   for (std::uint64_t sent = 0; sent < bytes; sent += chunk) {
     const std::uint64_t n = std::min<std::uint64_t>(chunk, bytes - sent);
@@ -233,7 +233,7 @@ TEST(CosimLinkTiming, TwoMillionContributionsMatchTheArithmetic) {
   constexpr std::uint64_t Bytes = Contributions * 24;
   constexpr std::size_t Chunk = 64 * 1024;
   for (const char* name : {"pcie-paper", "ethernet-10g", "pcie-gen3-x8"}) {
-    const LinkPreset& preset = find_link(name);
+    const paper::LinkPreset& preset = paper::find_link(name);
     const Summary s = parse(in_child([&] {
       LinkBench bench("bench", preset, Bytes, Chunk);
       sc_core::sc_start();
@@ -304,7 +304,7 @@ TEST(CosimFaults, UnknownCommandGetsAnErrorStatus) {
 }
 
 std::vector<AttentionCycle> full_complex_cycle() {
-  AgentSimulator agent(parse_scenario("complex/relaxed/2.0"), default_character(), 1);
+  AgentSimulator agent(paper::parse_scenario("complex/relaxed/2.0"), default_character(), 1);
   return {agent.cycle()};
 }
 
@@ -317,7 +317,7 @@ void expect_link_bound(const std::string& platform, int replicas, double paper_m
   const double mops = std::stod(s.at("c0.mops"));
   EXPECT_NEAR(mops, paper_mops, 0.02 * paper_mops) << platform;
   // t_e is the stream's wire time plus little more: the link is the bottleneck.
-  const LinkPreset& link = find_link(config.link);
+  const paper::LinkPreset& link = paper::find_link(config.link);
   const double wire = expected_seconds(link, std::stoull(s.at("c0.stream_bytes")), config.host_chunk_bytes);
   EXPECT_NEAR(std::stod(s.at("c0.t_e")), wire, 0.01 * wire) << platform;
 }
@@ -355,7 +355,7 @@ TEST(EmocosimCli, BadInputGetsOneLineAndExitTwo) {
   expect_one_line_error("run --trace /nonexistent/t.bin --no-progress", "/nonexistent/t.bin");
   expect_one_line_error("run --trace " + Traces + "agent_simple_stressed_0.1.bin --replicas 17", "--replicas");
   // A count this build has no model for (EMO_PROCESSOR_REPLICAS): named, with the built ones.
-  const auto& built = tb::built_replica_counts();
+  const auto& built = verilated::built_replica_counts();
   for (int r = 1; r <= MaxReplicas; ++r) {
     if (std::find(built.begin(), built.end(), r) != built.end()) continue;
     expect_one_line_error("run --trace " + Traces + "agent_simple_stressed_0.1.bin --replicas " + std::to_string(r),

@@ -11,17 +11,17 @@
 #include "Vemo_operator.h"
 #include "Vemo_tanh.h"
 #include "Vemo_tanh_param.h"
-#include "clocked_model.hpp"
-#include "contribution_classes.hpp"
-#include "emotion_model.hpp"
-#include "emotion_stream.hpp"
-#include "hex_text.hpp"
-#include "latency_probe.hpp"
-#include "processor_driver.hpp"
-#include "processor_run.hpp"
-#include "scoreboard.hpp"
-#include "stall_pattern.hpp"
-#include "test_seed.hpp"
+#include "verilated/clocked_model.hpp"
+#include "tb/contribution_classes.hpp"
+#include "golden/emotion_model.hpp"
+#include "tb/emotion_stream.hpp"
+#include "tests/hex_text.hpp"
+#include "tb/latency_probe.hpp"
+#include "verilated/processor_driver.hpp"
+#include "verilated/processor_run.hpp"
+#include "tb/scoreboard.hpp"
+#include "tb/stall_pattern.hpp"
+#include "tests/test_seed.hpp"
 
 namespace emo::tb {
 namespace {
@@ -63,7 +63,7 @@ TEST(EmoRtlLatency, OperatorIs131AfterLast) {
 
 // An emotion of three contributions 14 cycles apart: the result leaves 131 cycles after the last.
 TEST(EmoRtlLatency, OperatorResultFollowsTheLastContribution) {
-  ClockedModel<Vemo_operator> h("operator");
+  verilated::ClockedModel<Vemo_operator> h("operator");
   auto& m = h.model();
   int first_result_edge = -1;
   for (int edge = 1; edge <= 250 && first_result_edge < 0; ++edge) {
@@ -86,7 +86,7 @@ TEST(EmoRtlLatency, OperatorResultFollowsTheLastContribution) {
 }
 
 TEST(EmoRtlLatency, ProcessorEndToEndForEveryReplicaCount) {
-  for (int replicas : built_replica_counts()) {
+  for (int replicas : verilated::built_replica_counts()) {
     const auto results = run_probe_beat(replicas, ProbeContribution);
     ASSERT_EQ(results.size(), static_cast<std::size_t>(replicas)) << replicas << " replicas";
     for (const auto& r : results) {
@@ -104,7 +104,7 @@ TEST(EmoRtlBitExact, ContributionOnAMillionInputs) {
   std::mt19937_64 rng(test::test_seed("contribution inputs"));
   std::vector<Contribution> inputs(Count);
   for (auto& c : inputs) c = random_contribution(rng);
-  ClockedModel<Vemo_contribution> h("contribution");
+  verilated::ClockedModel<Vemo_contribution> h("contribution");
   auto& m = h.model();
   std::size_t next = 0, got = 0;
   int mismatches = 0;
@@ -168,7 +168,7 @@ void run_operator(const EmotionSet& set, const StreamShape& shape, std::uint64_t
                   EnableSource&& enable, const std::string& what) {
   const EmotionStream stream = build_emotion_stream(set.emotions, 1, shape, seed);
   EmotionScoreboard board = scoreboard_for(set, stream);
-  ClockedModel<Vemo_operator> h("operator");
+  verilated::ClockedModel<Vemo_operator> h("operator");
   auto& m = h.model();
   std::size_t next = 0;
   const std::uint64_t limit = (stream.beats.size() + 1000) * 40;
@@ -206,11 +206,11 @@ TEST(EmoRtlBitExact, OperatorLongRunsOnOneLane) {
   run_operator(set, {0.05, 0.95}, 3, always_enabled, "long runs on one lane");
 }
 
-std::vector<ProcessorResult> run_processor(int replicas, const EmotionSet& set,
+std::vector<verilated::ProcessorResult> run_processor(int replicas, const EmotionSet& set,
                                            const EmotionStream& stream, double offer_probability,
                                            double ready_probability, std::uint64_t seed,
-                                           ProcessorRunStats& stats) {
-  auto dut = make_processor(replicas);
+                                           verilated::ProcessorRunStats& stats) {
+  auto dut = verilated::make_processor(replicas);
   std::mt19937_64 rng(seed);
   // Bursts: the source offers for a random run of cycles, then pauses.
   std::bernoulli_distribution burst_on(offer_probability), ready(ready_probability);
@@ -226,7 +226,7 @@ std::vector<ProcessorResult> run_processor(int replicas, const EmotionSet& set,
   };
   auto out_ready = [&](std::uint64_t) { return ready_probability >= 1.0 || ready(rng); };
   const std::uint64_t limit = (stream.beats.size() + 1000) * 20;
-  return run_beats(*dut, stream.beats, set.emotions.size(), offer, out_ready, stats, limit);
+  return verilated::run_beats(*dut, stream.beats, set.emotions.size(), offer, out_ready, stats, limit);
 }
 
 class EmoProcessorRtl : public ::testing::TestWithParam<int> {};
@@ -236,7 +236,7 @@ TEST_P(EmoProcessorRtl, HundredThousandEmotionsBitExact) {
   const auto set = random_emotions(100'000, 0.15,
                                    test::test_seed("processor emotions R=" + std::to_string(replicas)));
   const auto stream = build_emotion_stream(set.emotions, replicas, {0.05, 0.1}, 4);
-  ProcessorRunStats stats;
+  verilated::ProcessorRunStats stats;
   const auto results = run_processor(replicas, set, stream, 1.0, 1.0, 5, stats);
   EXPECT_FALSE(stats.timed_out);
   EXPECT_EQ(stats.beats_taken, stream.beats.size());
@@ -251,7 +251,7 @@ TEST_P(EmoProcessorRtl, BackpressureChangesNothing) {
   const auto set = random_emotions(20'000, 0.15,
                                    test::test_seed("backpressure emotions R=" + std::to_string(replicas)));
   const auto stream = build_emotion_stream(set.emotions, replicas, {0.05, 0.1}, 6);
-  ProcessorRunStats smooth_stats, rough_stats;
+  verilated::ProcessorRunStats smooth_stats, rough_stats;
   const auto smooth = run_processor(replicas, set, stream, 1.0, 1.0, 7, smooth_stats);
   // FIFO-out refuses 35 % of cycles; FIFO-in is fed in random bursts.
   const auto rough = run_processor(replicas, set, stream, 0.7, 0.65,
@@ -273,7 +273,7 @@ TEST_P(EmoProcessorRtl, BackpressureChangesNothing) {
 // The replica counts the issue names, and the largest.
 std::vector<int> tested_replica_counts() {
   std::vector<int> out;
-  for (int r : built_replica_counts()) {
+  for (int r : verilated::built_replica_counts()) {
     if (r == 1 || r == 2 || r == 4 || r == 7 || r == 8 || r == MaxReplicas) out.push_back(r);
   }
   return out;

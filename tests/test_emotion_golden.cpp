@@ -6,13 +6,13 @@
 #include <cstdio>
 #include <random>
 
-#include "contribution_classes.hpp"
-#include "emotion_batch.hpp"
-#include "emotion_model.hpp"
-#include "emotion_reference.hpp"
-#include "fp_bits.hpp"
-#include "hex_text.hpp"
-#include "test_seed.hpp"
+#include "tb/contribution_classes.hpp"
+#include "golden/emotion_batch.hpp"
+#include "golden/emotion_model.hpp"
+#include "golden/emotion_reference.hpp"
+#include "golden/fp_bits.hpp"
+#include "tests/hex_text.hpp"
+#include "tests/test_seed.hpp"
 
 namespace emo {
 namespace {

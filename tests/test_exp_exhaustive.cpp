@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <thread>
 
-#include "exp_exhaustive.hpp"
+#include "golden/exp_exhaustive.hpp"
 
 namespace emo {
 namespace {

@@ -24,10 +24,10 @@
 #include <string>
 #include <vector>
 
-#include "emo_firmware.h"
-#include "emo_hal.h"
-#include "emo_regs.h"
-#include "hex_text.hpp"
+#include "firmware/emo_firmware.h"
+#include "firmware/emo_hal.h"
+#include "core/emo_regs.h"
+#include "tests/hex_text.hpp"
 
 namespace {
 

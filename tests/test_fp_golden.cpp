@@ -5,12 +5,12 @@
 #include <cstdio>
 #include <random>
 
-#include "fp_directed_cases.hpp"
-#include "fp_ops.hpp"
-#include "fp_reference.hpp"
-#include "hex_text.hpp"
-#include "operand_classes.hpp"
-#include "test_seed.hpp"
+#include "tests/fp_directed_cases.hpp"
+#include "golden/fp_ops.hpp"
+#include "golden/fp_reference.hpp"
+#include "tests/hex_text.hpp"
+#include "tb/operand_classes.hpp"
+#include "tests/test_seed.hpp"
 
 namespace emo {
 namespace {

@@ -7,12 +7,12 @@
 #include <string>
 #include <vector>
 
-#include "fp_directed_cases.hpp"
-#include "hex_text.hpp"
-#include "operand_classes.hpp"
-#include "stall_pattern.hpp"
-#include "test_seed.hpp"
-#include "unit_harness.hpp"
+#include "tests/fp_directed_cases.hpp"
+#include "tests/hex_text.hpp"
+#include "tb/operand_classes.hpp"
+#include "tb/stall_pattern.hpp"
+#include "tests/test_seed.hpp"
+#include "verilated/unit_harness.hpp"
 
 namespace emo::tb {
 namespace {
@@ -22,12 +22,12 @@ constexpr int OperandsPerUnit = 1'000'000;
 using emo::test::hex;
 
 template <class Unit>
-std::vector<FpOperands> random_operands(std::size_t n, std::uint64_t seed);
+std::vector<verilated::FpOperands> random_operands(std::size_t n, std::uint64_t seed);
 
 // Operand pairs for a binary unit; add/sub also draws the operation.
-std::vector<FpOperands> random_pairs(UnitKind kind, std::size_t n, std::uint64_t seed) {
+std::vector<verilated::FpOperands> random_pairs(UnitKind kind, std::size_t n, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
-  std::vector<FpOperands> ops(n);
+  std::vector<verilated::FpOperands> ops(n);
   for (auto& op : ops) {
     std::tie(op.a, op.b) = random_operand_pair(kind, rng);
     if (kind == UnitKind::AddSub) op.sub = rng() & 1u;
@@ -36,24 +36,24 @@ std::vector<FpOperands> random_pairs(UnitKind kind, std::size_t n, std::uint64_t
 }
 
 template <>
-std::vector<FpOperands> random_operands<AddSubUnit>(std::size_t n, std::uint64_t seed) {
+std::vector<verilated::FpOperands> random_operands<verilated::AddSubUnit>(std::size_t n, std::uint64_t seed) {
   return random_pairs(UnitKind::AddSub, n, seed);
 }
 
 template <>
-std::vector<FpOperands> random_operands<MulUnit>(std::size_t n, std::uint64_t seed) {
+std::vector<verilated::FpOperands> random_operands<verilated::MulUnit>(std::size_t n, std::uint64_t seed) {
   return random_pairs(UnitKind::Mul, n, seed);
 }
 
 template <>
-std::vector<FpOperands> random_operands<DivUnit>(std::size_t n, std::uint64_t seed) {
+std::vector<verilated::FpOperands> random_operands<verilated::DivUnit>(std::size_t n, std::uint64_t seed) {
   return random_pairs(UnitKind::Div, n, seed);
 }
 
 template <>
-std::vector<FpOperands> random_operands<ExpUnit>(std::size_t n, std::uint64_t seed) {
+std::vector<verilated::FpOperands> random_operands<verilated::ExpUnit>(std::size_t n, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
-  std::vector<FpOperands> ops(n);
+  std::vector<verilated::FpOperands> ops(n);
   // A sweep over every exponent field first, then random inputs of every class.
   std::size_t i = 0;
   for (std::uint32_t e = 0; e < 256 && i < n; ++e) {
@@ -66,15 +66,15 @@ std::vector<FpOperands> random_operands<ExpUnit>(std::size_t n, std::uint64_t se
 }
 
 template <class Unit>
-std::vector<FpOperands> directed_operands() {
-  std::vector<FpOperands> ops;
+std::vector<verilated::FpOperands> directed_operands() {
+  std::vector<verilated::FpOperands> ops;
   for (const auto& c : emo::test::directed_cases()) {
     const bool is_exp = c.op == emo::test::Op::Exp;
     const bool is_addsub = c.op == emo::test::Op::Add || c.op == emo::test::Op::Sub;
-    const bool mine = (std::is_same_v<Unit, ExpUnit> && is_exp) ||
-                      (std::is_same_v<Unit, AddSubUnit> && is_addsub) ||
-                      (std::is_same_v<Unit, MulUnit> && c.op == emo::test::Op::Mul) ||
-                      (std::is_same_v<Unit, DivUnit> && c.op == emo::test::Op::Div);
+    const bool mine = (std::is_same_v<Unit, verilated::ExpUnit> && is_exp) ||
+                      (std::is_same_v<Unit, verilated::AddSubUnit> && is_addsub) ||
+                      (std::is_same_v<Unit, verilated::MulUnit> && c.op == emo::test::Op::Mul) ||
+                      (std::is_same_v<Unit, verilated::DivUnit> && c.op == emo::test::Op::Div);
     if (mine) ops.push_back({c.a, c.b, c.op == emo::test::Op::Sub});
   }
   return ops;
@@ -83,7 +83,7 @@ std::vector<FpOperands> directed_operands() {
 template <class Unit>
 class FpUnitRtl : public ::testing::Test {};
 
-using Units = ::testing::Types<AddSubUnit, MulUnit, DivUnit, ExpUnit>;
+using Units = ::testing::Types<verilated::AddSubUnit, verilated::MulUnit, verilated::DivUnit, verilated::ExpUnit>;
 TYPED_TEST_SUITE(FpUnitRtl, Units);
 
 template <class Unit, class EnableSource>
@@ -103,7 +103,7 @@ TYPED_TEST(FpUnitRtl, LatencyCountsOnlyEnabledCycles) {
 
 TYPED_TEST(FpUnitRtl, OneResultPerCycle) {
   const auto ops = random_operands<TypeParam>(1000, 7);
-  UnitHarness<TypeParam> h;
+  verilated::UnitHarness<TypeParam> h;
   const auto results = h.stream(ops, always_enabled);
   // The first result needs L-1 edges after the first sample edge; each further one, one edge.
   EXPECT_EQ(h.edges(), ops.size() + TypeParam::PaperLatency - 1);
@@ -113,7 +113,7 @@ TYPED_TEST(FpUnitRtl, OneResultPerCycle) {
 TYPED_TEST(FpUnitRtl, DirectedCasesMatchGolden) {
   const auto ops = directed_operands<TypeParam>();
   ASSERT_FALSE(ops.empty());
-  UnitHarness<TypeParam> h;
+  verilated::UnitHarness<TypeParam> h;
   const auto results = h.stream(ops, always_enabled);
   ASSERT_EQ(results.size(), ops.size());
   for (std::size_t i = 0; i < ops.size(); ++i) {
@@ -125,7 +125,7 @@ TYPED_TEST(FpUnitRtl, DirectedCasesMatchGolden) {
 TYPED_TEST(FpUnitRtl, MillionOperandsBitExactWithGolden) {
   const auto ops = random_operands<TypeParam>(
       OperandsPerUnit, test::test_seed(std::string(TypeParam::Name) + " operands"));
-  UnitHarness<TypeParam> h;
+  verilated::UnitHarness<TypeParam> h;
   const auto results = h.stream(ops, always_enabled);
   ASSERT_EQ(results.size(), ops.size());
   int mismatches = 0;
@@ -143,9 +143,9 @@ TYPED_TEST(FpUnitRtl, MillionOperandsBitExactWithGolden) {
 TYPED_TEST(FpUnitRtl, RandomStallsChangeNoResult) {
   const auto ops = random_operands<TypeParam>(
       50'000, test::test_seed(std::string(TypeParam::Name) + " stalled operands"));
-  UnitHarness<TypeParam> smooth;
+  verilated::UnitHarness<TypeParam> smooth;
   const auto expected = smooth.stream(ops, always_enabled);
-  UnitHarness<TypeParam> stalled;
+  verilated::UnitHarness<TypeParam> stalled;
   RandomStalls stalls(test::test_seed(std::string(TypeParam::Name) + " stall pattern"), 40, 25);
   const auto results = stalled.stream(ops, stalls);
   EXPECT_GT(stalled.edges(), smooth.edges() + ops.size() / 4) << "stalls did happen";

@@ -1,4 +1,4 @@
-// The link stream: what the CC packs (scheduler/link_stream) parses back on the FPGA's side
+// The link stream: what the CC packs (host/link_stream) parses back on the FPGA's side
 // (cosim/stream_format) into exactly the beats the scheduler emits unpacked, in any split of its
 // bytes; its size; chunked packing; and every framing error the stream engine must catch.
 #include <gtest/gtest.h>
@@ -6,11 +6,11 @@
 #include <cstring>
 #include <numeric>
 
-#include "link_stream.hpp"
-#include "random.hpp"
-#include "stream_format.hpp"
-#include "stream_scheduler.hpp"
-#include "test_seed.hpp"
+#include "host/link_stream.hpp"
+#include "workload/agent/random.hpp"
+#include "cosim/stream_format.hpp"
+#include "host/stream_scheduler.hpp"
+#include "tests/test_seed.hpp"
 
 namespace emo {
 namespace {

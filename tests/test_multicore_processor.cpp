@@ -13,23 +13,24 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "agent_simulator.hpp"
-#include "binary_trace.hpp"
-#include "blackboard.hpp"
-#include "core_affinity.hpp"
-#include "csv_trace.hpp"
-#include "multicore_processor.hpp"
-#include "rate_monotonic.hpp"
-#include "test_seed.hpp"
-#include "trace_test_files.hpp"
-#include "worst_fit.hpp"
+#include "workload/agent/agent_simulator.hpp"
+#include "workload/trace/binary_trace.hpp"
+#include "multicore/blackboard.hpp"
+#include "multicore/core_affinity.hpp"
+#include "workload/trace/csv_trace.hpp"
+#include "multicore/multicore_processor.hpp"
+#include "multicore/rate_monotonic.hpp"
+#include "tests/test_seed.hpp"
+#include "tests/trace_test_files.hpp"
+#include "multicore/worst_fit.hpp"
+#include "golden/emotion_model.hpp"
 
 using namespace emo;
 using namespace emo::multicore;
 
 namespace {
 
-const std::string Traces = EMO_SOURCE_DIR "/traces/";
+const std::string Traces = EMO_SOURCE_DIR "/workload/traces/";
 
 MulticoreConfig test_config(std::size_t cores) {
   MulticoreConfig config;
@@ -129,7 +130,7 @@ TEST(MulticoreProcessor, StatesEqualTheGoldenModelOnEdgeCasesAndAGeneratedCycle)
   std::vector<AttentionCycle> cycles;
   cycles.push_back(read_csv_trace(Traces + "handmade_edge_cases.csv"));
   const std::uint64_t seed = test::test_seed("multicore generated cycle");
-  AgentSimulator agent(parse_scenario("normal/relaxed/1.0"), default_character(), seed, 30000);
+  AgentSimulator agent(paper::parse_scenario("normal/relaxed/1.0"), default_character(), seed, 30000);
   cycles.push_back(agent.cycle());
   agent.advance();
   cycles.push_back(agent.cycle());

@@ -7,11 +7,11 @@
 #include <sstream>
 #include <string>
 
-#include "comparison_table.hpp"
-#include "multicore_capacity.hpp"
-#include "paper_claims.hpp"
-#include "scenario.hpp"
-#include "scenario_verdict.hpp"
+#include "evaluation/comparison_table.hpp"
+#include "evaluation/multicore_capacity.hpp"
+#include "paper/paper_claims.hpp"
+#include "paper/scenario.hpp"
+#include "evaluation/scenario_verdict.hpp"
 
 using namespace emo;
 using namespace emo::evaluation;
@@ -20,14 +20,14 @@ namespace {
 
 ComparisonReport paper_only_report() {
   ComparisonReport report;
-  report.scenarios = all_scenarios();
-  for (const auto& p : paper_platforms()) report.columns.push_back(paper_column(p, report.scenarios.size()));
+  report.scenarios = paper::all_scenarios();
+  for (const auto& p : paper::paper_platforms()) report.columns.push_back(paper_column(p, report.scenarios.size()));
   report.machine = "test";
   report.command = "test";
   return report;
 }
 
-CapacityColumn measured_column(const std::string& key, PaperPlatform platform, double mops, std::size_t n) {
+CapacityColumn measured_column(const std::string& key, paper::PaperPlatform platform, double mops, std::size_t n) {
   CapacityColumn c;
   c.key = key;
   c.label = key;
@@ -46,28 +46,28 @@ TEST(ReportVerdicts, ACapacityMustExceedTheRequirementStrictly) {
   EXPECT_TRUE(capacity_solves(25.001, 25));
   EXPECT_FALSE(capacity_solves(24.999, 25));
   // The case that makes the single core's 15: its 25 MOPS against simple/relaxed/1.0's 25.
-  const Scenario s = parse_scenario("simple/relaxed/1.0");
+  const paper::Scenario s = paper::parse_scenario("simple/relaxed/1.0");
   ASSERT_EQ(s.required_mops(), 25);
-  EXPECT_FALSE(capacity_solves(paper_platform(PaperPlatform::SingleCore).capacity_mops, s.required_mops()));
+  EXPECT_FALSE(capacity_solves(paper::paper_platform(paper::PaperPlatform::SingleCore).capacity_mops, s.required_mops()));
 }
 
 TEST(ReportVerdicts, ThePapersCapacitiesGiveItsSummary) {
-  const auto scenarios = all_scenarios();
+  const auto scenarios = paper::all_scenarios();
   ASSERT_EQ(scenarios.size(), 27u);
-  EXPECT_EQ(count_solved(paper_platform(PaperPlatform::QuadCore).capacity_mops, scenarios).solved, 24);
-  EXPECT_EQ(count_solved(paper_platform(PaperPlatform::SingleCore).capacity_mops, scenarios).solved, 15);
-  EXPECT_EQ(count_solved(paper_platform(PaperPlatform::StratixIV).capacity_mops, scenarios).solved, 27);
+  EXPECT_EQ(count_solved(paper::paper_platform(paper::PaperPlatform::QuadCore).capacity_mops, scenarios).solved, 24);
+  EXPECT_EQ(count_solved(paper::paper_platform(paper::PaperPlatform::SingleCore).capacity_mops, scenarios).solved, 15);
+  EXPECT_EQ(count_solved(paper::paper_platform(paper::PaperPlatform::StratixIV).capacity_mops, scenarios).solved, 27);
   // Every summary the paper states, and its percentage to within its rounding (15/27 = 55.6 %,
   // which the paper writes 55 %).
-  for (const auto& summary : paper_summary()) {
-    const SolvedCount n = count_solved(paper_platform(summary.platform).capacity_mops, scenarios);
+  for (const auto& summary : paper::paper_summary()) {
+    const SolvedCount n = count_solved(paper::paper_platform(summary.platform).capacity_mops, scenarios);
     EXPECT_EQ(n.solved, summary.solved) << summary.quote;
     EXPECT_LT(std::abs(n.percent() - summary.percent), 1.0) << summary.quote;
   }
 }
 
 TEST(ReportVerdicts, TheOtherBarsCountAsTheTableSays) {
-  const auto scenarios = all_scenarios();
+  const auto scenarios = paper::all_scenarios();
   // 40 MOPS exceeds every requirement up to 39: 20 of the 27; 46 the same set (none lies in 40..45).
   EXPECT_EQ(count_solved(40, scenarios).solved, 20);
   EXPECT_EQ(count_solved(46, scenarios).solved, 20);
@@ -93,8 +93,8 @@ TEST(ReportVerdicts, ThePapersTextDisagreesWithItsOwnCapacitiesInExactlyTheKnown
 
 TEST(ReportVerdicts, AMeasuredStratixIIIUnder39SidesWithTheText) {
   ComparisonReport report = paper_only_report();
-  report.columns.push_back(measured_column("s3", PaperPlatform::StratixIII, 38.4, report.scenarios.size()));
-  report.columns.push_back(measured_column("s4", PaperPlatform::StratixIV, 200.9, report.scenarios.size()));
+  report.columns.push_back(measured_column("s3", paper::PaperPlatform::StratixIII, 38.4, report.scenarios.size()));
+  report.columns.push_back(measured_column("s4", paper::PaperPlatform::StratixIV, 200.9, report.scenarios.size()));
   const auto d = find_disagreements(report);
   // The paper bar's two, and the measured column's complex/normal/1.0 (38.4 > 33 solves it).
   ASSERT_EQ(d.size(), 3u);
@@ -111,7 +111,7 @@ TEST(ReportVerdicts, AMeasuredStratixIIIUnder39SidesWithTheText) {
 
 TEST(ReportVerdicts, AMeasuredStratixIIIOver39SidesWithTable9AndIsListed) {
   ComparisonReport report = paper_only_report();
-  report.columns.push_back(measured_column("s3", PaperPlatform::StratixIII, 39.7, report.scenarios.size()));
+  report.columns.push_back(measured_column("s3", paper::PaperPlatform::StratixIII, 39.7, report.scenarios.size()));
   const auto d = find_disagreements(report);
   // The paper bar's two, and the measured column's complex/stressed/2.0 (39.7 > 39 solves it
   // where the text says it does not) and complex/normal/1.0.
@@ -129,7 +129,7 @@ TEST(ReportVerdicts, AMeasuredStratixIIIOver39SidesWithTable9AndIsListed) {
 
 TEST(ReportVerdicts, AMeasuredStratixIVUnder200WouldBeListed) {
   ComparisonReport report = paper_only_report();
-  report.columns.push_back(measured_column("s4", PaperPlatform::StratixIV, 199.5, report.scenarios.size()));
+  report.columns.push_back(measured_column("s4", paper::PaperPlatform::StratixIV, 199.5, report.scenarios.size()));
   const auto d = find_disagreements(report);
   const auto it = std::find_if(d.begin(), d.end(), [](const Disagreement& x) { return x.column == "s4"; });
   ASSERT_NE(it, d.end());
@@ -139,7 +139,7 @@ TEST(ReportVerdicts, AMeasuredStratixIVUnder200WouldBeListed) {
 }
 
 TEST(ReportVerdicts, TheTextsQuotedRequirementsThatDifferFromTable4AreListed) {
-  const auto lines = quoted_requirement_mismatches(all_scenarios());
+  const auto lines = quoted_requirement_mismatches(paper::all_scenarios());
   ASSERT_EQ(lines.size(), 2u);
   EXPECT_NE(lines[0].find("38"), std::string::npos);
   EXPECT_NE(lines[0].find("Table 4 says 33"), std::string::npos);
@@ -148,7 +148,7 @@ TEST(ReportVerdicts, TheTextsQuotedRequirementsThatDifferFromTable4AreListed) {
 
 TEST(ReportVerdicts, TheTablesHaveARowPerScenario) {
   ComparisonReport report = paper_only_report();
-  report.columns.push_back(measured_column("s3", PaperPlatform::StratixIII, 38.4, report.scenarios.size()));
+  report.columns.push_back(measured_column("s3", paper::PaperPlatform::StratixIII, 38.4, report.scenarios.size()));
   const std::string csv = comparison_csv(report);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 27 * static_cast<long>(report.columns.size()));
   EXPECT_EQ(csv.rfind("scenario,complexity,state,", 0), 0u);
@@ -161,13 +161,13 @@ TEST(ReportVerdicts, TheTablesHaveARowPerScenario) {
 }
 
 TEST(ReportVerdicts, EveryClaimNamesARealScenario) {
-  const auto scenarios = all_scenarios();
+  const auto scenarios = paper::all_scenarios();
   std::size_t assertions = 0;
-  for (const auto& claim : paper_text_claims()) {
+  for (const auto& claim : paper::paper_text_claims()) {
     for (const auto& a : claim.assertions) {
       ++assertions;
-      EXPECT_NO_THROW(parse_scenario(a.scenario)) << claim.quote;
-      EXPECT_EQ(parse_scenario(a.scenario).name(), a.scenario) << claim.quote;
+      EXPECT_NO_THROW(paper::parse_scenario(a.scenario)) << claim.quote;
+      EXPECT_EQ(paper::parse_scenario(a.scenario).name(), a.scenario) << claim.quote;
     }
   }
   EXPECT_GT(assertions, 100u);

@@ -2,10 +2,10 @@
 // chunked emitter, and slot utilization on full-size and smaller cycles.
 #include <gtest/gtest.h>
 
-#include "agent_simulator.hpp"
-#include "scheduler_checks.hpp"
-#include "stream_scheduler.hpp"
-#include "test_seed.hpp"
+#include "workload/agent/agent_simulator.hpp"
+#include "tests/scheduler_checks.hpp"
+#include "host/stream_scheduler.hpp"
+#include "tests/test_seed.hpp"
 
 namespace emo {
 namespace {
@@ -143,7 +143,7 @@ void expect_utilization(const AttentionCycle& cycle, double bound, const std::st
 
 TEST(SchedulerUtilization, FullSizeComplexRelaxedFastCycle) {
   const std::uint64_t seed = test::test_seed("utilization complex/relaxed/2.0");
-  AgentSimulator agent(parse_scenario("complex/relaxed/2.0"), default_character(), seed);
+  AgentSimulator agent(paper::parse_scenario("complex/relaxed/2.0"), default_character(), seed);
   expect_utilization(agent.cycle(), 0.99, "complex/relaxed/2.0 cycle 0");
   agent.advance();
   expect_utilization(agent.cycle(), 0.99, "complex/relaxed/2.0 cycle 1");
@@ -151,13 +151,13 @@ TEST(SchedulerUtilization, FullSizeComplexRelaxedFastCycle) {
 
 TEST(SchedulerUtilization, FullSizeSimpleStressedSlowCycle) {
   const std::uint64_t seed = test::test_seed("utilization simple/stressed/0.1");
-  AgentSimulator agent(parse_scenario("simple/stressed/0.1"), default_character(), seed);
+  AgentSimulator agent(paper::parse_scenario("simple/stressed/0.1"), default_character(), seed);
   expect_utilization(agent.cycle(), 0.99, "simple/stressed/0.1 cycle 0");
 }
 
 TEST(SchedulerUtilization, SmallerCyclesForEveryReplicaCount) {
   // 100 k contributions, a twentieth of a complex cycle: still at least 99 % for R = 1..8.
-  AgentSimulator agent(parse_scenario("normal/normal/1.0"), default_character(), 5, 100000);
+  AgentSimulator agent(paper::parse_scenario("normal/normal/1.0"), default_character(), 5, 100000);
   expect_utilization(agent.cycle(), 0.99, "normal/normal/1.0 at 100k");
   expect_utilization(random_cycle(40000, 9), 0.99, "random 40000 emotions");
 }

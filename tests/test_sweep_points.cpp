@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "cosim_json.hpp"
-#include "job_pool.hpp"
-#include "sweep_results.hpp"
+#include "evaluation/cosim_json.hpp"
+#include "evaluation/job_pool.hpp"
+#include "evaluation/sweep_results.hpp"
 
 using namespace emo::evaluation;
 

@@ -1,6 +1,6 @@
-// The committed traces (traces/): their golden results match the committed digests, the agent
+// The committed traces (workload/traces/): their golden results match the committed digests, the agent
 // regenerates them byte for byte, and the scheduler's stream is right on every cycle for every
-// replica count. The fuzz corpus (trace/fuzz/corpus/) replayed through the fuzz target and the
+// replica count. The fuzz corpus (workload/trace/fuzz/corpus/) replayed through the fuzz target and the
 // readers. The emotrace tool's one-line errors and exit status.
 #include <gtest/gtest.h>
 
@@ -10,12 +10,13 @@
 #include <fstream>
 #include <sstream>
 
-#include "agent_simulator.hpp"
-#include "binary_trace.hpp"
-#include "csv_trace.hpp"
-#include "digest.hpp"
-#include "scheduler_checks.hpp"
-#include "trace_test_files.hpp"
+#include "workload/agent/agent_simulator.hpp"
+#include "workload/trace/binary_trace.hpp"
+#include "workload/trace/csv_trace.hpp"
+#include "core/digest.hpp"
+#include "tests/scheduler_checks.hpp"
+#include "tests/trace_test_files.hpp"
+#include "golden/emotion_model.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size);
 
@@ -31,7 +32,7 @@ struct CommittedTrace {
 };
 
 std::vector<CommittedTrace> committed_traces() {
-  std::ifstream in(Root + "/traces/DIGESTS");
+  std::ifstream in(Root + "/workload/traces/DIGESTS");
   std::vector<CommittedTrace> out;
   std::string line;
   while (std::getline(in, line)) {
@@ -66,7 +67,7 @@ TEST(TraceReplay, CommittedTracesAreListed) {
 
 TEST(TraceReplay, GoldenResultsMatchTheCommittedDigests) {
   for (const CommittedTrace& t : committed_traces()) {
-    const auto cycles = load(Root + "/traces/" + t.file);
+    const auto cycles = load(Root + "/workload/traces/" + t.file);
     EXPECT_EQ(cycles.size(), t.cycles) << t.file;
     ResultsDigest digest;
     for (const AttentionCycle& c : cycles) digest.add(golden_results(c));
@@ -77,9 +78,9 @@ TEST(TraceReplay, GoldenResultsMatchTheCommittedDigests) {
 TEST(TraceReplay, TheAgentRegeneratesEachCommittedTraceByteForByte) {
   for (const CommittedTrace& t : committed_traces()) {
     if (is_csv_path(t.file)) continue;
-    const std::string path = Root + "/traces/" + t.file;
+    const std::string path = Root + "/workload/traces/" + t.file;
     const TraceHeader h = BinaryTraceReader(path).header();
-    AgentSimulator agent(parse_scenario(h.scenario), Character::from_entries(h.character), h.seed,
+    AgentSimulator agent(paper::parse_scenario(h.scenario), Character::from_entries(h.character), h.seed,
                          h.target_contributions);
     const std::string again = test::scratch_path("regenerated.bin");
     BinaryTraceWriter writer(again, agent.trace_header());
@@ -96,7 +97,7 @@ TEST(TraceReplay, TheAgentRegeneratesEachCommittedTraceByteForByte) {
 
 TEST(TraceReplay, StreamIsRightOnEveryCommittedCycleForOneToEightReplicas) {
   for (const CommittedTrace& t : committed_traces()) {
-    const auto cycles = load(Root + "/traces/" + t.file);
+    const auto cycles = load(Root + "/workload/traces/" + t.file);
     for (std::size_t k = 0; k < cycles.size(); ++k)
       for (int r = 1; r <= 8; ++r) {
         SCOPED_TRACE(t.file + " cycle " + std::to_string(k) + " R=" + std::to_string(r));
@@ -111,7 +112,7 @@ TEST(TraceReplay, StreamIsRightOnEveryCommittedCycleForOneToEightReplicas) {
 
 std::vector<std::string> corpus_files() {
   std::vector<std::string> files;
-  const std::string dir = Root + "/trace/fuzz/corpus";
+  const std::string dir = Root + "/workload/trace/fuzz/corpus";
   if (DIR* d = opendir(dir.c_str())) {
     while (dirent* entry = readdir(d))
       if (entry->d_name[0] != '.') files.push_back(entry->d_name);
@@ -125,7 +126,7 @@ TEST(TraceFuzzCorpus, EveryFileGoesThroughTheFuzzTargetWithoutEscapingErrors) {
   const auto files = corpus_files();
   ASSERT_GE(files.size(), 20u);
   for (const std::string& f : files) {
-    const std::string bytes = test::read_file(Root + "/trace/fuzz/corpus/" + f);
+    const std::string bytes = test::read_file(Root + "/workload/trace/fuzz/corpus/" + f);
     EXPECT_NO_THROW(LLVMFuzzerTestOneInput(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()))
         << f;
   }
@@ -135,7 +136,7 @@ TEST(TraceFuzzCorpus, EveryFileGoesThroughTheFuzzTargetWithoutEscapingErrors) {
 // naming the file.
 TEST(TraceFuzzCorpus, GoodFilesReadAndBadFilesAreRefused) {
   for (const std::string& f : corpus_files()) {
-    const std::string path = Root + "/trace/fuzz/corpus/" + f;
+    const std::string path = Root + "/workload/trace/fuzz/corpus/" + f;
     const bool good = f.rfind("good_", 0) == 0;
     ASSERT_TRUE(good || f.rfind("bad_", 0) == 0) << "corpus file without good_/bad_ prefix: " << f;
     try {
@@ -164,12 +165,12 @@ RunResult run_emotrace(const std::string& args) {
 }
 
 TEST(EmotraceTool, BadTraceGivesOneLineNamingFileAndRecordAndExitOne) {
-  const std::string bad = Root + "/trace/fuzz/corpus/bad_zero_contributions.bin";
+  const std::string bad = Root + "/workload/trace/fuzz/corpus/bad_zero_contributions.bin";
   const RunResult r = run_emotrace("golden --trace " + bad);
   EXPECT_EQ(r.status, 1);
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_NE(r.err.find(bad + ": cycle 0, chunk 0, emotion 1 (id 101): 0 contributions"), std::string::npos) << r.err;
-  const std::string bad_csv = Root + "/trace/fuzz/corpus/bad_number.csv";
+  const std::string bad_csv = Root + "/workload/trace/fuzz/corpus/bad_number.csv";
   const RunResult c = run_emotrace("info --trace " + bad_csv);
   EXPECT_EQ(c.status, 1);
   EXPECT_NE(c.err.find(bad_csv + ": line 2: field dy"), std::string::npos) << c.err;
@@ -179,7 +180,7 @@ TEST(EmotraceTool, BadTraceGivesOneLineNamingFileAndRecordAndExitOne) {
 
 TEST(EmotraceTool, GoldenWritesResultsWhoseDigestIsTheCommittedOne) {
   const std::string results = test::scratch_path("results.csv");
-  const RunResult r = run_emotrace("golden --trace " + Root + "/traces/agent_normal_normal_1.0.bin --results " + results);
+  const RunResult r = run_emotrace("golden --trace " + Root + "/workload/traces/agent_normal_normal_1.0.bin --results " + results);
   EXPECT_EQ(r.status, 0) << r.err;
   const std::vector<EmotionResult> rows = read_results_csv(results);
   ResultsDigest digest;

@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "Vfp_mul.h"
-#include "clocked_model.hpp"
-#include "vcd_reader.hpp"
+#include "verilated/clocked_model.hpp"
+#include "tb/vcd_reader.hpp"
 
 namespace emo::tb {
 namespace {
@@ -31,7 +31,7 @@ int run(const std::string& args) {
 const VcdDump& platform_dump() {
   static const VcdDump dump = [] {
     const std::string path = ::testing::TempDir() + "emocosim_waves.vcd";
-    const int status = run("run --trace " + Source + "/traces/agent_complex_relaxed_2.0.bin --platform stratix4-pcie "
+    const int status = run("run --trace " + Source + "/workload/traces/agent_complex_relaxed_2.0.bin --platform stratix4-pcie "
                            "--replicas 2 --no-progress --wave " + path + " --wave-to 40us");
     if (status != 0) throw std::runtime_error("emocosim --wave failed with status " + std::to_string(status));
     return VcdDump::read(path);
@@ -121,7 +121,7 @@ TEST(Waves, PlatformActivityIsInTheDump) {
 
 TEST(Waves, WindowAndDepthLimitTheDump) {
   const std::string path = ::testing::TempDir() + "window.vcd";
-  ASSERT_EQ(run("run --trace " + Source + "/traces/agent_complex_relaxed_2.0.bin --platform stratix4-pcie --replicas 2 "
+  ASSERT_EQ(run("run --trace " + Source + "/workload/traces/agent_complex_relaxed_2.0.bin --platform stratix4-pcie --replicas 2 "
                 "--no-progress --wave " + path + " --wave-from 10us --wave-to 12us --wave-depth 2"),
             0);
   const VcdDump d = VcdDump::read(path);
@@ -136,24 +136,24 @@ TEST(Waves, WindowAndDepthLimitTheDump) {
 
 TEST(Waves, FstByDefaultAndBadWindowsRefused) {
   const std::string fst = ::testing::TempDir() + "default.fst";
-  ASSERT_EQ(run("run --trace " + Source + "/traces/agent_simple_stressed_0.1.bin --replicas 1 --no-progress --wave " +
+  ASSERT_EQ(run("run --trace " + Source + "/workload/traces/agent_simple_stressed_0.1.bin --replicas 1 --no-progress --wave " +
                 fst + " --wave-to 2000"),
             0);
   std::ifstream in(fst, std::ios::binary);
   ASSERT_TRUE(in.good());
   EXPECT_EQ(in.get(), 0) << "an FST file starts with its header block (type 0)";
   EXPECT_FALSE(std::filesystem::exists(fst + ".partial.fst"));
-  EXPECT_EQ(run("run --trace " + Source + "/traces/agent_simple_stressed_0.1.bin --replicas 1 --wave " + fst +
+  EXPECT_EQ(run("run --trace " + Source + "/workload/traces/agent_simple_stressed_0.1.bin --replicas 1 --wave " + fst +
                 " --wave-from 5furlongs"),
             2);
-  EXPECT_EQ(run("run --trace " + Source + "/traces/agent_simple_stressed_0.1.bin --replicas 1 --wave-to 10us"), 2);
+  EXPECT_EQ(run("run --trace " + Source + "/workload/traces/agent_simple_stressed_0.1.bin --replicas 1 --wave-to 10us"), 2);
 }
 
 TEST(Waves, TestbenchesDumpOnRequest) {
   const std::string base = ::testing::TempDir() + "tb.vcd";
   setenv("EMOCOSIM_WAVE", base.c_str(), 1);
   {
-    ClockedModel<Vfp_mul> h("fp_mul");
+    verilated::ClockedModel<Vfp_mul> h("fp_mul");
     h.model().a_i = 0x40000000u;
     h.model().b_i = 0x40400000u;
     h.model().valid_i = 1;

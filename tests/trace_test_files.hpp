@@ -1,5 +1,5 @@
 // Helpers for the trace tests: scratch files, and a byte-level builder of binary traces that
-// follows trace/FORMAT.md on its own (so the reader is checked against the document, and bad
+// follows workload/trace/FORMAT.md on its own (so the reader is checked against the document, and bad
 // files can be made on purpose).
 #pragma once
 
@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "binary_trace.hpp"
-#include "emotion_model.hpp"
+#include "workload/trace/binary_trace.hpp"
+#include "golden/emotion_model.hpp"
 
 namespace emo::test {
 
@@ -43,7 +43,7 @@ class TraceBytes {
   std::size_t size() const { return bytes_.size(); }
   // CRC-32 of bytes [from, end) appended.
   void crc_from(std::size_t from, std::uint32_t tamper = 0) {
-    u32(trace_crc32(bytes_.data() + from, bytes_.size() - from) ^ tamper);
+    u32(crc32(bytes_.data() + from, bytes_.size() - from) ^ tamper);
   }
   std::string& bytes() { return bytes_; }
 

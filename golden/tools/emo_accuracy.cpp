@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "emotion_model.hpp"
-#include "emotion_reference.hpp"
-#include "fp_bits.hpp"
+#include "golden/emotion_model.hpp"
+#include "golden/emotion_reference.hpp"
+#include "golden/fp_bits.hpp"
 
 namespace {
 

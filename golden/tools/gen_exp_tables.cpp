@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "fp_exp_layout.hpp"
+#include "golden/fp_exp_layout.hpp"
 
 namespace {
 

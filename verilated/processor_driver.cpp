@@ -1,0 +1,159 @@
+#include "verilated/processor_driver.hpp"
+
+#include <verilated.h>
+
+#include <stdexcept>
+#include <string>
+
+#include "verilated/port_fields.hpp"
+#include "processor_models.inc"  // generated: includes and EMO_FOR_EACH_PROCESSOR_MODEL(X)
+
+namespace emo::verilated {
+
+namespace {
+
+constexpr unsigned TagWidth = 16;
+constexpr unsigned WordWidth = 32;
+
+template <class Model, int Replicas>
+class VerilatedProcessor final : public ProcessorDriver {
+ public:
+  // Tracing costs eval time even with no dump open, so a model is built traced only when a dump
+  // is asked for (Verilator needs traceEverOn before the model exists).
+  explicit VerilatedProcessor(bool traced) { build(traced); }
+
+  void build(bool traced) {
+    model_.reset();
+    context_ = std::make_unique<VerilatedContext>();
+    context_->traceEverOn(traced);
+    traced_ = traced;
+    model_ = std::make_unique<Model>(context_.get(), "emo_processor");
+    cycles_ = 0;
+    model_->clk_i = 0;
+    model_->en_i = 1;
+    model_->in_valid_i = 0;
+    model_->out_ready_i = 0;
+    model_->rst_ni = 0;
+    model_->eval();
+    model_->rst_ni = 1;
+    model_->eval();
+  }
+
+  int replicas() const override { return Replicas; }
+
+  void present(const Beat* beat) override {
+    Model& m = *model_;
+    m.in_valid_i = beat != nullptr;
+    if (beat == nullptr) return;
+    for (int r = 0; r < Replicas; ++r) {
+      const Slot& s = beat->slots[r];
+      const unsigned bit = static_cast<unsigned>(r);
+      const unsigned word = bit * WordWidth;
+      set_field(m.in_slot_valid_i, bit, 1, s.valid);
+      set_field(m.in_first_i, bit, 1, s.first);
+      set_field(m.in_last_i, bit, 1, s.last);
+      set_field(m.in_tag_i, bit * TagWidth, TagWidth, s.tag);
+      set_field(m.in_a_i, word, WordWidth, s.c.a);
+      set_field(m.in_x0_i, word, WordWidth, s.c.x0);
+      set_field(m.in_dx_i, word, WordWidth, s.c.dx);
+      set_field(m.in_y0_i, word, WordWidth, s.c.y0);
+      set_field(m.in_dy_i, word, WordWidth, s.c.dy);
+      set_field(m.in_w_i, word, WordWidth, s.c.w);
+    }
+  }
+
+  void set_out_ready(bool ready) override { model_->out_ready_i = ready; }
+  void settle() override { model_->eval(); }
+  bool in_ready() const override { return model_->in_ready_o; }
+  bool out_valid() const override { return model_->out_valid_o; }
+
+  void read_results(ResultBeat& beat) const override {
+    const Model& m = *model_;
+    for (int r = 0; r < Replicas; ++r) {
+      const unsigned bit = static_cast<unsigned>(r);
+      ResultSlot& s = beat.slots[r];
+      s.valid = get_field(m.out_slot_valid_o, bit, 1);
+      s.tag = static_cast<std::uint16_t>(get_field(m.out_tag_o, bit * TagWidth, TagWidth));
+      s.es = get_field(m.out_es_o, bit * WordWidth, WordWidth);
+    }
+  }
+
+  ProcessorObservation observe() const override {
+    return {model_->stall_o != 0, model_->in_level_o, model_->out_level_o, model_->phase_o};
+  }
+
+  void tick_at(std::uint64_t rise_time_ps) override {
+    model_->clk_i = 1;
+    model_->eval();
+    const std::uint64_t cycle = rise_time_ps / period_ps_;  // the clock's cycle since time 0
+    wave_.sample(cycle, rise_time_ps);
+    model_->clk_i = 0;
+    model_->eval();
+    wave_.sample(cycle, rise_time_ps + period_ps_ / 2);
+    ++cycles_;
+  }
+
+  void open_wave(const WaveOptions& options, std::uint64_t period_ps) override {
+    if (!traced_) {
+      if (cycles_ != 0) throw std::logic_error("open_wave() after the processor has started");
+      build(true);
+    }
+    period_ps_ = period_ps;
+    wave_.open(*model_, options);
+  }
+  bool wave_open() const override { return wave_.is_open(); }
+  void close_wave() override { wave_.close(); }
+
+  void set_probe(const PlatformProbe& p) override {
+    Model& m = *model_;
+    m.platform_attention_cycle_i = p.attention_cycle;
+    m.platform_cycle_active_i = p.cycle_active;
+    m.platform_link_busy_i = p.link_busy;
+    m.platform_link_in_flight_i = p.link_in_flight;
+    m.platform_rx_level_i = p.rx_level;
+    m.platform_beats_delivered_i = p.beats_delivered;
+    m.platform_results_written_i = p.results_written;
+    m.platform_mbox_cmd_status_i = static_cast<std::uint8_t>(p.mbox_cmd_status);
+    m.platform_mbox_cmd_command_i = p.mbox_cmd_command;
+    m.platform_mbox_resp_status_i = static_cast<std::uint8_t>(p.mbox_resp_status);
+    m.platform_mbox_resp_command_i = p.mbox_resp_command;
+    m.platform_fw_state_i = static_cast<std::uint8_t>(p.fw_state);
+    m.platform_fw_command_i = p.fw_command;
+  }
+
+ private:
+  std::unique_ptr<VerilatedContext> context_;
+  std::unique_ptr<Model> model_;
+  WaveDump wave_;
+  bool traced_ = false;
+};
+
+}  // namespace
+
+const std::vector<int>& built_replica_counts() {
+  static const std::vector<int> counts = {
+#define EMO_REPLICA_COUNT(R) R,
+      EMO_FOR_EACH_PROCESSOR_MODEL(EMO_REPLICA_COUNT)
+#undef EMO_REPLICA_COUNT
+  };
+  return counts;
+}
+
+std::unique_ptr<ProcessorDriver> make_processor(int replicas) {
+#define EMO_MAKE_PROCESSOR(R)                                                           \
+  if (replicas == R) {                                                                  \
+    const WaveOptions wave = WaveOptions::from_environment("emo_processor_r" #R);       \
+    auto dut = std::make_unique<VerilatedProcessor<Vemo_processor_r##R, R>>(wave.enabled()); \
+    if (wave.enabled()) dut->open_wave(wave, 1000);                                     \
+    return dut;                                                                         \
+  }
+  EMO_FOR_EACH_PROCESSOR_MODEL(EMO_MAKE_PROCESSOR)
+#undef EMO_MAKE_PROCESSOR
+  std::string built;
+  for (int r : built_replica_counts()) built += (built.empty() ? "" : ", ") + std::to_string(r);
+  throw std::invalid_argument("no emo_processor model with " + std::to_string(replicas) +
+                              " replicas in this build (built: " + built +
+                              "; set EMO_PROCESSOR_REPLICAS)");
+}
+
+}  // namespace emo::verilated

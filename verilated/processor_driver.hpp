@@ -1,0 +1,81 @@
+// A cycle-level handle on a Verilated emo_processor, chosen by replica count at run time.
+//
+// Each cycle: present the inputs (a beat or none, out_ready, en), settle(), read in_ready /
+// out_valid / the output beat to decide the handshakes, then tick() for the rising edge. A
+// handshake seen high before tick() happens at that edge.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "core/beat.hpp"
+#include "verilated/wave_dump.hpp"
+
+namespace emo::verilated {
+
+struct ResultSlot {
+  bool valid = false;
+  std::uint16_t tag = 0;
+  std::uint32_t es = 0;
+};
+
+struct ResultBeat {
+  std::array<ResultSlot, MaxReplicas> slots;
+};
+
+struct ProcessorObservation {
+  bool stall = false;        // the replicas held this cycle: FIFO-out full
+  unsigned in_level = 0;     // beats in FIFO-in
+  unsigned out_level = 0;    // beats in FIFO-out
+  unsigned phase = 0;        // the lane the replicas take next
+};
+
+// The platform's activity, carried into the processor's waveform dump (verilated/sv/emo_processor_probe).
+struct PlatformProbe {
+  std::uint32_t attention_cycle = 0;
+  bool cycle_active = false;
+  bool link_busy = false;
+  std::uint32_t link_in_flight = 0, rx_level = 0, beats_delivered = 0, results_written = 0;
+  std::uint32_t mbox_cmd_status = 0, mbox_cmd_command = 0, mbox_resp_status = 0, mbox_resp_command = 0;
+  std::uint32_t fw_state = 0, fw_command = 0;
+};
+
+class ProcessorDriver {
+ public:
+  virtual ~ProcessorDriver() = default;
+  virtual int replicas() const = 0;
+  virtual void present(const Beat* beat) = 0;   // nullptr: in_valid low
+  virtual void set_out_ready(bool ready) = 0;
+  virtual void settle() = 0;                    // evaluate combinational outputs
+  virtual bool in_ready() const = 0;
+  virtual bool out_valid() const = 0;
+  virtual void read_results(ResultBeat& beat) const = 0;
+  virtual ProcessorObservation observe() const = 0;
+  // One rising edge at `rise_time_ps`, clock low again half a period later (the times only
+  // matter to a waveform dump).
+  virtual void tick_at(std::uint64_t rise_time_ps) = 0;
+  void tick() { tick_at(cycles_ * period_ps_); }
+  std::uint64_t cycles() const { return cycles_; }
+
+  // Waveforms: open a dump with a clock period for its time axis; the window's cycles count
+  // rising edges since reset, its times are the rise times given to tick_at().
+  virtual void open_wave(const WaveOptions& options, std::uint64_t period_ps) = 0;
+  virtual bool wave_open() const = 0;
+  virtual void close_wave() = 0;
+  virtual void set_probe(const PlatformProbe& probe) = 0;
+
+ protected:
+  std::uint64_t cycles_ = 0;
+  std::uint64_t period_ps_ = 1000;
+};
+
+// The replica counts this build has models for (CMake's EMO_PROCESSOR_REPLICAS).
+const std::vector<int>& built_replica_counts();
+
+// A processor with `replicas` replicas, out of reset. Throws std::invalid_argument naming the
+// built counts when there is no model for it. With EMOCOSIM_WAVE set it dumps its waves.
+std::unique_ptr<ProcessorDriver> make_processor(int replicas);
+
+}  // namespace emo::verilated

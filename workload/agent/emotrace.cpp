@@ -1,0 +1,351 @@
+// emotrace: generate, inspect, convert and replay agent traces; measure the stream scheduler.
+// Every failure is one line on stderr and exit status 1.
+#include <boost/program_options.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "workload/agent/agent_simulator.hpp"
+#include "workload/trace/binary_trace.hpp"
+#include "workload/trace/csv_trace.hpp"
+#include "core/digest.hpp"
+#include "workload/trace/number_text.hpp"
+#include "host/stream_scheduler.hpp"
+#include "golden/emotion_model.hpp"
+
+namespace po = boost::program_options;
+using namespace emo;
+
+namespace {
+
+constexpr const char* Overview = R"(emotrace: agent traces for the emotion co-processor
+
+usage: emotrace <command> [options]        emotrace <command> --help for its options
+
+commands:
+  scenarios     list the 27 scenarios of the paper's Table 4 (Mopc, MOPS, t_e budget, Ta)
+  generate      run the agent simulator and record a trace (.bin, or .csv for one cycle)
+  info          print a trace's header and per-cycle counts
+  convert       binary <-> CSV (the format follows each file's extension)
+  golden        bit-exact golden results of a trace: results CSV and their digest
+  utilization   the stream scheduler's slot utilization for 1..8 replicas
+  character     print the shipped default character (or a trace's) as INI
+
+examples:
+  emotrace generate --scenario complex/relaxed/2.0 --seed 1 --out workload/traces/generated/c.bin
+  emotrace golden --trace workload/traces/agent_complex_relaxed_2.0.bin --results /tmp/r.csv
+  emotrace utilization --scenario all --replicas 1..8
+Formats: workload/trace/FORMAT.md.
+)";
+
+// Visits every cycle of a trace, streaming binary traces one cycle at a time.
+template <typename Visit>
+TraceHeader for_each_cycle(const std::string& path, ReadOptions options, Visit visit) {
+  if (is_csv_path(path)) {
+    AttentionCycle cycle = read_csv_trace(path, options);
+    TraceHeader header;
+    header.cycle_count = 1;
+    visit(0u, cycle);
+    return header;
+  }
+  BinaryTraceReader reader(path, options);
+  AttentionCycle cycle;
+  CycleInfo info;
+  while (reader.read_cycle(cycle, &info)) visit(info.index, cycle);
+  return reader.header();
+}
+
+std::vector<int> parse_replicas(const std::string& text) {
+  std::vector<int> out;
+  const std::size_t dots = text.find("..");
+  try {
+    if (dots != std::string::npos) {
+      const int lo = std::stoi(text.substr(0, dots));
+      const int hi = std::stoi(text.substr(dots + 2));
+      for (int r = lo; r <= hi; ++r) out.push_back(r);
+    } else {
+      std::size_t start = 0;
+      while (start <= text.size()) {
+        const std::size_t comma = text.find(',', start);
+        out.push_back(std::stoi(text.substr(start, comma - start)));
+        if (comma == std::string::npos) break;
+        start = comma + 1;
+      }
+    }
+  } catch (const std::exception&) {
+    throw std::invalid_argument("--replicas '" + text + "': expected N, A..B or A,B,C");
+  }
+  for (int r : out)
+    if (r < 1 || r > MaxReplicas)
+      throw std::invalid_argument("--replicas: " + std::to_string(r) + " is not in 1.." +
+                                  std::to_string(MaxReplicas));
+  if (out.empty()) throw std::invalid_argument("--replicas: no replica count given");
+  return out;
+}
+
+struct CommandLine {
+  po::options_description options{"options"};
+  po::variables_map values;
+  bool help = false;
+};
+
+bool parse(const std::string& command, const std::vector<std::string>& args, CommandLine& cl,
+           const char* summary) {
+  cl.options.add_options()("help,h", "this help");
+  po::store(po::command_line_parser(args).options(cl.options).run(), cl.values);
+  if (cl.values.count("help")) {
+    std::cout << "emotrace " << command << ": " << summary << "\n\n" << cl.options << "\n";
+    return false;
+  }
+  po::notify(cl.values);
+  return true;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+int command_scenarios(const std::vector<std::string>& args) {
+  CommandLine cl;
+  if (!parse("scenarios", args, cl, "the 27 scenarios of Table 4")) return 0;
+  std::printf("%-22s %10s %6s %12s %9s %14s\n", "scenario", "Mopc", "MOPS", "t_e budget", "Ta",
+              "epsilon band");
+  for (const paper::Scenario& s : paper::all_scenarios())
+    std::printf("%-22s %10llu %6d %9.3f ms %7.3f s  [%.2f, %.2f]\n", s.name().c_str(),
+                static_cast<unsigned long long>(s.contributions_per_cycle()), s.required_mops(),
+                s.budget_s() * 1e3, s.attention_cycle_s(), s.epsilon_low(), s.epsilon_high());
+  std::printf("Ta = budget / epsilon_high (the project's reading of Tables 3-4; see README).\n");
+  return 0;
+}
+
+int command_generate(const std::vector<std::string>& args) {
+  CommandLine cl;
+  std::string scenario_name, out, character_path;
+  std::uint64_t seed = 0, contributions = 0;
+  unsigned cycles = 1;
+  cl.options.add_options()
+      ("scenario", po::value(&scenario_name)->required(), "complexity/state/speed, e.g. complex/relaxed/2.0 (see 'emotrace scenarios')")
+      ("seed", po::value(&seed)->default_value(1), "the simulator's seed: same seed, same bytes")
+      ("cycles", po::value(&cycles)->default_value(1), "attention cycles to record")
+      ("contributions", po::value(&contributions)->default_value(0), "contributions per cycle; 0 = the scenario's Mopc (use less for small test traces)")
+      ("character", po::value(&character_path), "character INI file (default: the shipped workload/agent/default_character.ini)")
+      ("out", po::value(&out)->required(), "output trace: FILE.bin (any cycles) or FILE.csv (one cycle)");
+  if (!parse("generate", args, cl, "run the agent simulator and record its attention cycles")) return 0;
+  if (cycles == 0) throw std::invalid_argument("--cycles must be at least 1");
+  if (is_csv_path(out) && cycles != 1)
+    throw std::invalid_argument("--out " + out + ": a CSV trace holds one cycle (use .bin for " +
+                                std::to_string(cycles) + ")");
+  const paper::Scenario scenario = paper::parse_scenario(scenario_name);
+  Character character = character_path.empty() ? default_character() : load_character(character_path);
+  std::printf("generate: scenario %s, seed %llu, %u cycle(s), target %llu contributions/cycle\n",
+              scenario.name().c_str(), static_cast<unsigned long long>(seed), cycles,
+              static_cast<unsigned long long>(contributions ? contributions : scenario.contributions_per_cycle()));
+  const auto start = std::chrono::steady_clock::now();
+  AgentSimulator agent(scenario, std::move(character), seed, contributions);
+  std::unique_ptr<BinaryTraceWriter> writer;
+  if (!is_csv_path(out)) writer = std::make_unique<BinaryTraceWriter>(out, agent.trace_header());
+  for (unsigned k = 0; k < cycles; ++k) {
+    if (k > 0) agent.advance();
+    const AttentionCycle& cycle = agent.cycle();
+    const AgentStatistics& s = agent.statistics();
+    std::printf("  cycle %u: %llu problems, %zu emotions, %zu contributions (%.2f per emotion); "
+                "attended %llu, fired %llu, spawned %llu, solved %llu, abandoned %llu, new services %llu\n",
+                k, static_cast<unsigned long long>(s.problems), cycle.emotion_count(),
+                cycle.contribution_count(),
+                static_cast<double>(cycle.contribution_count()) / static_cast<double>(cycle.emotion_count()),
+                static_cast<unsigned long long>(s.attended), static_cast<unsigned long long>(s.decisions_fired),
+                static_cast<unsigned long long>(s.spawned), static_cast<unsigned long long>(s.solved),
+                static_cast<unsigned long long>(s.abandoned), static_cast<unsigned long long>(s.new_services));
+    if (writer) writer->write_cycle(cycle);
+    else write_csv_trace(out, cycle);
+  }
+  if (writer) writer->finish();
+  std::printf("wrote %s in %.2f s\n", out.c_str(), seconds_since(start));
+  return 0;
+}
+
+int command_info(const std::vector<std::string>& args) {
+  CommandLine cl;
+  std::string trace;
+  bool allow_non_finite = false;
+  cl.options.add_options()
+      ("trace", po::value(&trace)->required(), "trace file (.bin or .csv)")
+      ("allow-non-finite", po::bool_switch(&allow_non_finite), "accept inf/NaN appraisals and parameters");
+  if (!parse("info", args, cl, "print a trace's header and per-cycle counts")) return 0;
+  std::vector<std::string> lines;
+  const TraceHeader h = for_each_cycle(trace, ReadOptions{allow_non_finite}, [&](std::uint32_t index, const AttentionCycle& c) {
+    std::size_t by_size[7] = {};
+    for (std::size_t e = 0; e < c.emotion_count(); ++e) ++by_size[c.contribution_count(e)];
+    char line[256];
+    std::snprintf(line, sizeof line,
+                  "cycle %u: %zu emotions, %zu contributions (%.3f per emotion; sizes 1..6: %zu %zu %zu %zu %zu %zu)",
+                  index, c.emotion_count(), c.contribution_count(),
+                  c.emotion_count() ? static_cast<double>(c.contribution_count()) / c.emotion_count() : 0.0,
+                  by_size[1], by_size[2], by_size[3], by_size[4], by_size[5], by_size[6]);
+    lines.push_back(line);
+  });
+  std::printf("trace %s\n", trace.c_str());
+  if (!is_csv_path(trace)) {
+    std::printf("scenario %s, seed %llu, Ta %.6g s, t_e budget %.6g s, epsilon band [%g, %g], "
+                "target %llu contributions/cycle, %u cycles, character of %zu contribution types\n",
+                h.scenario.empty() ? "(none)" : h.scenario.c_str(), static_cast<unsigned long long>(h.seed),
+                h.attention_cycle_s, h.budget_s, h.epsilon_low, h.epsilon_high,
+                static_cast<unsigned long long>(h.target_contributions), h.cycle_count, h.character.size());
+  }
+  for (const std::string& l : lines) std::printf("%s\n", l.c_str());
+  return 0;
+}
+
+int command_convert(const std::vector<std::string>& args) {
+  CommandLine cl;
+  std::string in, out;
+  unsigned cycle_index = 0;
+  bool allow_non_finite = false;
+  cl.options.add_options()
+      ("in", po::value(&in)->required(), "input trace (.bin or .csv)")
+      ("out", po::value(&out)->required(), "output trace (.bin or .csv)")
+      ("cycle", po::value(&cycle_index)->default_value(0), "for .bin -> .csv: which cycle (a CSV holds one)")
+      ("allow-non-finite", po::bool_switch(&allow_non_finite), "accept inf/NaN appraisals and parameters");
+  if (!parse("convert", args, cl, "convert a trace between the binary and CSV forms")) return 0;
+  const ReadOptions options{allow_non_finite};
+  if (is_csv_path(out)) {
+    bool found = false;
+    for_each_cycle(in, options, [&](std::uint32_t index, const AttentionCycle& c) {
+      if (index == cycle_index) {
+        write_csv_trace(out, c);
+        found = true;
+      }
+    });
+    if (!found) throw std::invalid_argument(in + ": has no cycle " + std::to_string(cycle_index));
+  } else {
+    std::unique_ptr<BinaryTraceWriter> writer;
+    TraceHeader header;
+    if (!is_csv_path(in)) header = BinaryTraceReader(in, options).header();
+    writer = std::make_unique<BinaryTraceWriter>(out, header);
+    for_each_cycle(in, options, [&](std::uint32_t, const AttentionCycle& c) { writer->write_cycle(c); });
+    writer->finish();
+  }
+  std::printf("wrote %s\n", out.c_str());
+  return 0;
+}
+
+int command_golden(const std::vector<std::string>& args) {
+  CommandLine cl;
+  std::string trace, results;
+  int cycle_index = -1;
+  bool allow_non_finite = false;
+  cl.options.add_options()
+      ("trace", po::value(&trace)->required(), "trace file (.bin or .csv)")
+      ("results", po::value(&results), "write the results CSV (emotion,es,es_hex) here")
+      ("cycle", po::value(&cycle_index)->default_value(-1), "only this cycle (default: all, one after another)")
+      ("allow-non-finite", po::bool_switch(&allow_non_finite), "accept inf/NaN appraisals and parameters");
+  if (!parse("golden", args, cl, "bit-exact golden results of a trace, and their digest (64-bit FNV-1a, workload/trace/FORMAT.md)")) return 0;
+  std::vector<std::uint64_t> ids;
+  std::vector<std::uint32_t> values;
+  ResultsDigest digest;
+  std::size_t cycles = 0;
+  for_each_cycle(trace, ReadOptions{allow_non_finite}, [&](std::uint32_t index, const AttentionCycle& c) {
+    if (cycle_index >= 0 && index != static_cast<std::uint32_t>(cycle_index)) return;
+    const std::vector<std::uint32_t> r = golden_results(c);
+    digest.add(r);
+    ++cycles;
+    if (!results.empty()) {
+      ids.insert(ids.end(), c.emotion_ids().begin(), c.emotion_ids().end());
+      values.insert(values.end(), r.begin(), r.end());
+    }
+  });
+  if (cycle_index >= 0 && cycles == 0)
+    throw std::invalid_argument(trace + ": has no cycle " + std::to_string(cycle_index));
+  if (!results.empty()) write_results_csv(results, ids, values);
+  std::printf("%s: %zu cycle(s), results digest fnv1a64 %016llx\n", trace.c_str(), cycles,
+              static_cast<unsigned long long>(digest.value()));
+  return 0;
+}
+
+int command_utilization(const std::vector<std::string>& args) {
+  CommandLine cl;
+  std::vector<std::string> traces;
+  std::string scenario_name, replicas_text;
+  std::uint64_t seed = 0, contributions = 0;
+  cl.options.add_options()
+      ("trace", po::value(&traces)->multitoken(), "trace file(s): every cycle is scheduled")
+      ("scenario", po::value(&scenario_name), "generate cycle 0 of this scenario instead, or 'all' for the 27")
+      ("seed", po::value(&seed)->default_value(1), "seed for --scenario")
+      ("contributions", po::value(&contributions)->default_value(0), "contributions per generated cycle; 0 = the scenario's Mopc")
+      ("replicas", po::value(&replicas_text)->default_value("1..8"), "replica counts: N, A..B or A,B,C");
+  if (!parse("utilization", args, cl, "slot utilization = contributions / (beats x R) of the stream scheduler")) return 0;
+  const std::vector<int> replicas = parse_replicas(replicas_text);
+  if (traces.empty() == scenario_name.empty())
+    throw std::invalid_argument("give either --trace or --scenario");
+  std::printf("%-34s %10s", "cycle", "contribs");
+  for (int r : replicas) std::printf("   R=%-4d", r);
+  std::printf("\n");
+  double worst = 1.0;
+  auto row = [&](const std::string& label, const AttentionCycle& c) {
+    std::printf("%-34s %10zu", label.c_str(), c.contribution_count());
+    for (int r : replicas) {
+      const double u = make_schedule(c, r).utilization();
+      worst = std::min(worst, u);
+      std::printf(" %8.4f%%", 100.0 * u);
+    }
+    std::printf("\n");
+    std::fflush(stdout);
+  };
+  if (!scenario_name.empty()) {
+    std::printf("(seed %llu)\n", static_cast<unsigned long long>(seed));
+    std::vector<paper::Scenario> scenarios;
+    if (scenario_name == "all") scenarios = paper::all_scenarios();
+    else scenarios.push_back(paper::parse_scenario(scenario_name));
+    for (const paper::Scenario& s : scenarios) {
+      AgentSimulator agent(s, default_character(), seed, contributions);
+      row(s.name(), agent.cycle());
+    }
+  }
+  for (const std::string& t : traces)
+    for_each_cycle(t, ReadOptions{}, [&](std::uint32_t index, const AttentionCycle& c) {
+      row(t.substr(t.find_last_of('/') + 1) + " #" + std::to_string(index), c);
+    });
+  std::printf("worst: %.4f%%\n", 100.0 * worst);
+  return 0;
+}
+
+int command_character(const std::vector<std::string>& args) {
+  CommandLine cl;
+  std::string trace;
+  cl.options.add_options()("trace", po::value(&trace), "print this binary trace's character instead");
+  if (!parse("character", args, cl, "print a character as INI (exact hex floats)")) return 0;
+  const Character c = trace.empty() ? default_character()
+                                    : Character::from_entries(BinaryTraceReader(trace).header().character);
+  std::cout << c.to_ini();
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h" ||
+      std::string(argv[1]) == "help") {
+    std::cout << Overview;
+    return argc < 2 ? 1 : 0;
+  }
+  const std::string command = argv[1];
+  const std::vector<std::string> args(argv + 2, argv + argc);
+  try {
+    if (command == "scenarios") return command_scenarios(args);
+    if (command == "generate") return command_generate(args);
+    if (command == "info") return command_info(args);
+    if (command == "convert") return command_convert(args);
+    if (command == "golden") return command_golden(args);
+    if (command == "utilization") return command_utilization(args);
+    if (command == "character") return command_character(args);
+    std::cerr << "emotrace: unknown command '" << command << "' (emotrace --help lists them)\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "emotrace " << command << ": " << e.what() << "\n";
+    return 1;
+  }
+}

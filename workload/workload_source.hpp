@@ -1,0 +1,38 @@
+// The one way every tool and test turns "a trace file or a scenario" into attention cycles: read a
+// recorded trace (.bin or .csv), or run the agent simulator on a Table 4 scenario.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/attention_cycle.hpp"
+
+namespace emo::workload {
+
+struct WorkloadRequest {
+  std::string trace;     // a recorded trace, .bin or .csv; or
+  std::string scenario;  // a Table 4 scenario, "complex/relaxed/2.0"
+  std::uint64_t seed = 1;            // the agent simulator's (with a scenario)
+  unsigned cycles = 1;               // cycles to generate (with a scenario)
+  std::uint64_t contributions = 0;   // per generated cycle; 0: the scenario's Mopc
+  bool allow_non_finite = false;     // accept NaN/inf parameters in a trace
+};
+
+struct Workload {
+  std::vector<AttentionCycle> cycles;
+  std::string source;          // the trace's path, or "scenario NAME"
+  std::string scenario;        // the scenario's name; empty for a CSV trace
+  std::uint64_t seed = 0;
+  bool seeded = false;         // a generated workload or a binary trace, which records its seed
+  double budget_s = 0;         // the t_e budget; 0 when the source does not say
+  double attention_cycle_s = 0;  // Ta; 0 when the source does not say
+};
+
+// Throws std::invalid_argument for a request that names neither or both sources, or no cycles.
+void check_request(const WorkloadRequest& request);
+// check_request, then the cycles; throws std::invalid_argument for an unknown scenario and
+// TraceError for a trace that cannot be read.
+Workload load_workload(const WorkloadRequest& request);
+
+}  // namespace emo::workload
