@@ -13,7 +13,9 @@ namespace emo {
 inline constexpr int Lanes = 14;
 inline constexpr int MaxReplicas = 16;
 
-// Queue q = Lanes r + l holds replica r's lane l. The beat carrying contribution k (from 0) of queue
+// Queue q = Lanes r + l holds replica r's lane l.
+inline int queue_index(int replica, int lane) { return replica * Lanes + lane; }
+// The beat carrying contribution k (from 0) of queue
 // q, and one past a queue of `load` contributions' last beat (0 for an empty queue).
 inline std::uint64_t queue_beat(int q, std::uint64_t k) {
   return static_cast<std::uint64_t>(q % Lanes) + Lanes * k;

@@ -26,10 +26,10 @@ std::vector<LatencyCheck> measure_latencies(int replicas) {
   auto drive = [](auto& m) { drive_contribution(m, ProbeContribution); };
   std::vector<LatencyCheck> out;
   out.push_back({"emo_tanh", PaperTanhLatency,
-                 measure_latency<Vemo_tanh>([](Vemo_tanh& m) { m.u_i = ProbeContribution.a; }, always_enabled)});
-  out.push_back({"emo_tanh_param", PaperTanhParamLatency, measure_latency<Vemo_tanh_param>(drive, always_enabled)});
-  out.push_back({"emo_contribution", PaperContributionLatency, measure_latency<Vemo_contribution>(drive, always_enabled)});
-  out.push_back({"emo_operator", PaperOperatorLatency, measure_latency<Vemo_operator>(
+                 verilated::measure_latency<Vemo_tanh>([](Vemo_tanh& m) { m.u_i = ProbeContribution.a; }, always_enabled)});
+  out.push_back({"emo_tanh_param", PaperTanhParamLatency, verilated::measure_latency<Vemo_tanh_param>(drive, always_enabled)});
+  out.push_back({"emo_contribution", PaperContributionLatency, verilated::measure_latency<Vemo_contribution>(drive, always_enabled)});
+  out.push_back({"emo_operator", PaperOperatorLatency, verilated::measure_latency<Vemo_operator>(
                                                            [&](Vemo_operator& m) {
                                                              drive(m);
                                                              m.first_i = 1;

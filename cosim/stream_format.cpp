@@ -17,7 +17,7 @@ bool StreamParser::fail(Error e, std::string text) {
 int StreamParser::valid_slots(std::uint64_t beat) const {
   int n = 0;
   const int lane = static_cast<int>(beat % Lanes);
-  for (int r = 0; r < replicas_; ++r) n += queues_[static_cast<std::size_t>(Schedule::queue_of(r, lane))].remaining > 0;
+  for (int r = 0; r < replicas_; ++r) n += queues_[static_cast<std::size_t>(queue_index(r, lane))].remaining > 0;
   return n;
 }
 
@@ -76,7 +76,7 @@ bool StreamParser::read_beat(std::vector<ParsedBeat>& beats) {
   flag_bytes_pending_ = 0;
   const std::uint8_t* p = partial_.data();
   for (int r = 0; r < replicas_; ++r) {
-    const int q = Schedule::queue_of(r, lane);
+    const int q = queue_index(r, lane);
     QueueState& queue = queues_[static_cast<std::size_t>(q)];
     const std::size_t bit = static_cast<std::size_t>(b % BlockBeats) * static_cast<std::size_t>(replicas_) +
                             static_cast<std::size_t>(r);

@@ -214,7 +214,7 @@ std::string comparison_markdown(const ComparisonReport& report, const std::strin
   md << "\nThe paper's counts are reproduced from its own capacities: quad core 24/27, single core 15/27 (its "
         "25 MOPS does not solve simple/relaxed/1.0's 25: the rule is strict), Stratix IV 27/27.\n\n";
 
-  md << "## paper::Scenario by scenario\n\nEach cell: capacity in MOPS, and whether it solves the scenario.\n\n"
+  md << "## Scenario by scenario\n\nEach cell: capacity in MOPS, and whether it solves the scenario.\n\n"
      << "| scenario | Mopc | required MOPS | t_e budget (ms) |";
   for (const auto& column : report.columns) md << " " << column.label << " |";
   md << "\n|---|---|---|---|";

@@ -27,3 +27,7 @@ foreach(replicas ${EMO_PROCESSOR_REPLICAS})
     VERILATOR_ARGS ${EMO_VERILATOR_ARGS} -GReplicas=${replicas})
 endforeach()
 target_link_libraries(emo_rtl PUBLIC Threads::Threads)
+# The Verilator runtime's and the generated models' headers are not ours: included as system
+# headers, so that our targets' warnings (emo_warnings) speak only of our code.
+get_target_property(emo_rtl_includes emo_rtl INTERFACE_INCLUDE_DIRECTORIES)
+set_property(TARGET emo_rtl PROPERTY INTERFACE_SYSTEM_INCLUDE_DIRECTORIES ${emo_rtl_includes})

@@ -34,7 +34,6 @@ Schedule make_schedule(const AttentionCycle& cycle, int replicas) {
   if (replicas < 1 || replicas > MaxReplicas)
     throw std::invalid_argument("replicas must be 1 to " + std::to_string(MaxReplicas) + ", not " +
                                 std::to_string(replicas));
-  const std::size_t emotions = cycle.emotion_count();
   if (cycle.contribution_count() >= 0xFFFFFFFFu)
     throw std::invalid_argument("too many contributions in one cycle");
   // The offsets of every emotion boundary, searched in place.

@@ -28,7 +28,7 @@ class Schedule {
  public:
   int replicas() const { return replicas_; }
   int queue_count() const { return replicas_ * Lanes; }
-  static int queue_of(int replica, int lane) { return replica * Lanes + lane; }
+  static int queue_of(int replica, int lane) { return queue_index(replica, lane); }
   // The beat carrying contribution k (from 0) of queue q, and one past a queue of `load`
   // contributions' last beat (0 for an empty queue).
   static std::uint64_t beat_of(int q, std::uint64_t k) { return queue_beat(q, k); }

@@ -30,23 +30,23 @@ using emo::test::hex;
 
 TEST(EmoRtlLatency, TanhIs56) {
   auto present = [](Vemo_tanh& m) { m.u_i = 0x3F000000u; };
-  EXPECT_EQ(measure_latency<Vemo_tanh>(present, always_enabled), PaperTanhLatency);
+  EXPECT_EQ(verilated::measure_latency<Vemo_tanh>(present, always_enabled), PaperTanhLatency);
   RandomStalls stalls(test::test_seed("tanh latency stalls"), 4, 6);
-  EXPECT_EQ(measure_latency<Vemo_tanh>(present, stalls), PaperTanhLatency);
+  EXPECT_EQ(verilated::measure_latency<Vemo_tanh>(present, stalls), PaperTanhLatency);
 }
 
 TEST(EmoRtlLatency, TanhParamIs106) {
   auto present = [](Vemo_tanh_param& m) { drive_contribution(m, ProbeContribution); };
-  EXPECT_EQ(measure_latency<Vemo_tanh_param>(present, always_enabled), PaperTanhParamLatency);
+  EXPECT_EQ(verilated::measure_latency<Vemo_tanh_param>(present, always_enabled), PaperTanhParamLatency);
   RandomStalls stalls(test::test_seed("tanh_param latency stalls"), 4, 6);
-  EXPECT_EQ(measure_latency<Vemo_tanh_param>(present, stalls), PaperTanhParamLatency);
+  EXPECT_EQ(verilated::measure_latency<Vemo_tanh_param>(present, stalls), PaperTanhParamLatency);
 }
 
 TEST(EmoRtlLatency, ContributionIs117) {
   auto present = [](Vemo_contribution& m) { drive_contribution(m, ProbeContribution); };
-  EXPECT_EQ(measure_latency<Vemo_contribution>(present, always_enabled), PaperContributionLatency);
+  EXPECT_EQ(verilated::measure_latency<Vemo_contribution>(present, always_enabled), PaperContributionLatency);
   RandomStalls stalls(test::test_seed("contribution latency stalls"), 4, 6);
-  EXPECT_EQ(measure_latency<Vemo_contribution>(present, stalls), PaperContributionLatency);
+  EXPECT_EQ(verilated::measure_latency<Vemo_contribution>(present, stalls), PaperContributionLatency);
 }
 
 TEST(EmoRtlLatency, OperatorIs131AfterLast) {
@@ -56,9 +56,9 @@ TEST(EmoRtlLatency, OperatorIs131AfterLast) {
     m.last_i = 1;
     m.tag_i = 0x1234;
   };
-  EXPECT_EQ(measure_latency<Vemo_operator>(present, always_enabled), PaperOperatorLatency);
+  EXPECT_EQ(verilated::measure_latency<Vemo_operator>(present, always_enabled), PaperOperatorLatency);
   RandomStalls stalls(test::test_seed("operator latency stalls"), 4, 6);
-  EXPECT_EQ(measure_latency<Vemo_operator>(present, stalls), PaperOperatorLatency);
+  EXPECT_EQ(verilated::measure_latency<Vemo_operator>(present, stalls), PaperOperatorLatency);
 }
 
 // An emotion of three contributions 14 cycles apart: the result leaves 131 cycles after the last.

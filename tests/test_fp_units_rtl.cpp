@@ -88,7 +88,7 @@ TYPED_TEST_SUITE(FpUnitRtl, Units);
 
 template <class Unit, class EnableSource>
 int measured_latency(EnableSource&& enable) {
-  return measure_latency<typename Unit::Model>(
+  return verilated::measure_latency<typename Unit::Model>(
       [](typename Unit::Model& m) { Unit::drive(m, {0x3F800000, 0x40000000, false}); }, enable);
 }
 
