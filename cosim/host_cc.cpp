@@ -4,15 +4,10 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "workload/trace/binary_trace.hpp"
 #include "core/byte_order.hpp"
 #include "firmware/emo_firmware.h"
 #include "core/emo_regs.h"
-#include "golden/emotion_batch.hpp"
-#include "host/link_stream.hpp"
-#include "tb/scoreboard.hpp"
-#include "cosim/stream_format.hpp"
-#include "host/stream_scheduler.hpp"
+#include "core/result_record.hpp"
 
 namespace emo::cosim {
 
@@ -160,11 +155,15 @@ void HostCc::run() {
       const Response r = command(UnknownCommand, 0, PingTimeout);
       fatal_ = r.arrived ? describe_response(r) : "timeout: no answer to command " + hex32(UnknownCommand);
     }
+    bool last_ok = true;
     for (std::size_t i = 0; i < cycles_.size() && (fatal_.empty() || config_.faults.send_unknown_command); ++i) {
-      reports_.push_back(run_cycle(i, cycles_[i]));
-      if (!reports_.back().error.empty()) break;
+      CycleRecord record = run_cycle(i, cycles_[i]);
+      last_ok = record.error.empty();
+      ++cycles_done_;
+      if (done_) done_(cycles_[i], record);
+      if (!last_ok) break;
     }
-    if (reports_.empty() || reports_.back().error.empty()) {
+    if (last_ok) {
       const Response bye = command(EMO_CMD_SHUTDOWN, 0, PingTimeout);
       if (!bye.arrived && fatal_.empty()) fatal_ = "timeout: the firmware did not answer HALT";
     }
@@ -175,39 +174,13 @@ void HostCc::run() {
   sc_core::sc_stop();
 }
 
-CycleReport HostCc::run_cycle(std::size_t index, const AttentionCycle& cycle) {
-  CycleReport rep;
-  rep.index = index;
-  rep.emotions = cycle.emotion_count();
-  rep.contributions = cycle.contribution_count();
-  rep.budget_s = config_.budget_s;
-  const int replicas = config_.replicas;
-
-  // The CC's work before the first byte: schedule, pack, checksum, and the golden results.
-  const Schedule schedule = make_schedule(cycle, replicas);
-  rep.beats = schedule.beat_count();
-  rep.scheduler_utilization = schedule.utilization();
-  const std::uint32_t sequence = ++sequence_;
-  const std::vector<std::uint8_t> stream = pack_stream(cycle, schedule, sequence);
-  rep.stream_bytes = stream.size();
-  const std::uint32_t crc = crc32(stream.data(), stream.size());
-
-  ContributionBatch batch;
-  for (std::size_t e = 0; e < cycle.emotion_count(); ++e) {
-    batch.add_emotion(cycle.contributions_of(e), cycle.contribution_count(e));
-  }
-  ResultMapper mapper(cycle, schedule);
-  tb::EmotionScoreboard board(batch_emotion_values(batch), [&mapper](int replica, std::uint16_t tag) {
-    const std::optional<std::uint32_t> e = mapper.try_resolve(replica, tag);
-    return e ? std::optional<std::size_t>(*e) : std::nullopt;
-  });
-
+CycleRecord HostCc::run_cycle(std::size_t index, const AttentionCycle& cycle) {
+  // The CC's work before the first byte: schedule, pack, checksum, descriptor.
+  CyclePlan plan = plan_cycle(cycle, config_.replicas, ++sequence_);
+  const std::vector<std::uint8_t>& stream = plan.stream;
   memory_.expect(cycle.emotion_count() * ResultRecordBytes);
-  const std::uint32_t descriptor[EMO_DESC_WORDS] = {
-      sequence, static_cast<std::uint32_t>(replicas), static_cast<std::uint32_t>(schedule.beat_count()),
-      static_cast<std::uint32_t>(stream.size()), crc, static_cast<std::uint32_t>(cycle.emotion_count()),
-      static_cast<std::uint32_t>(HostResultBase), static_cast<std::uint32_t>(HostResultBase >> 32)};
-  std::uint8_t descriptor_bytes[sizeof descriptor];
+  const auto descriptor = plan.descriptor(cycle.emotion_count(), HostResultBase);
+  std::uint8_t descriptor_bytes[4 * EMO_DESC_WORDS];
   for (std::size_t w = 0; w < EMO_DESC_WORDS; ++w) le::store_u32(descriptor_bytes + 4 * w, descriptor[w]);
 
   const LinkDirectionStats link_before = link_.downstream();
@@ -228,35 +201,16 @@ CycleReport HostCc::run_cycle(std::size_t index, const AttentionCycle& cycle) {
   cycle_active_ = false;
   const sc_time end = memory_.last_arrival() > first_byte ? memory_.last_arrival() : sc_core::sc_time_stamp();
 
+  std::string error;
   if (!r.arrived) {
-    rep.error = "timeout: no answer from the Nios II firmware to RUN1 of cycle " + std::to_string(index) +
-                " within " + (timeout).to_string() + " (" + firmware_situation() + ")";
-    fatal_ = rep.error;
+    error = "timeout: no answer from the Nios II firmware to RUN1 of cycle " + std::to_string(index) + " within " +
+            (timeout).to_string() + " (" + firmware_situation() + ")";
+    fatal_ = error;
   } else if (r.command != EMO_RESP_OK) {
-    rep.error = describe_response(r) + " in cycle " + std::to_string(index) + " (" + firmware_situation() + ")";
+    error = describe_response(r) + " in cycle " + std::to_string(index) + " (" + firmware_situation() + ")";
   }
-
-  const std::size_t records = std::min<std::size_t>(memory_.bytes_written() / ResultRecordBytes, cycle.emotion_count());
-  rep.results.assign(cycle.emotion_count(), 0);
-  for (std::size_t i = 0; i < records; ++i) {
-    const ResultRecord rec = unpack_result(memory_.bytes().data() + i * ResultRecordBytes);
-    const std::size_t attributed = board.arrival_order().size();
-    board.check(rec.replica, rec.tag, rec.es);
-    if (board.arrival_order().size() > attributed) rep.results[board.arrival_order().back()] = rec.es;
-  }
-  rep.matched = board.matched();
-  rep.mismatched = board.mismatched();
-  rep.missing = board.missing();
-  rep.unexpected = board.unexpected();
-  rep.problems = board.problems();
-
-  rep.t_e_s = (end - first_byte).to_seconds();
-  rep.mops = rep.t_e_s > 0 ? static_cast<double>(rep.contributions) / rep.t_e_s / 1e6 : 0;
-  rep.budget_met = rep.error.empty() && rep.budget_s > 0 && rep.t_e_s <= rep.budget_s;
   const sc_time busy = link_.downstream().busy - link_before.busy;
-  rep.link_utilization = rep.t_e_s > 0 ? busy.to_seconds() / rep.t_e_s : 0;
-  if (annotate_) annotate_(rep);
-  return rep;
+  return {index, std::move(plan), first_byte, end, busy, std::move(error)};
 }
 
 }  // namespace emo::cosim

@@ -1,8 +1,8 @@
-// The robot's control computer (CC) on the host side of the link: for each attention cycle it
-// schedules the emotions (host/), packs the beats into the link stream, writes a command
-// descriptor and posts RUN1 through the command mailbox, streams the data, waits for the
-// firmware's answer on the response mailbox, and checks every result against the golden model
-// by (replica, tag).
+// The robot's control computer (CC) on the host side of the link, reduced to its protocol: for each
+// attention cycle it takes the host's plan (host/cycle_plan: schedule, stream, CRC-32, result
+// map), writes the command descriptor and posts RUN1 through the command mailbox, streams the
+// data, and waits for the firmware's answer on the response mailbox. What came back is checked
+// and accounted by whoever receives the cycle's record (the platform).
 #pragma once
 
 #include <cstdint>
@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/attention_cycle.hpp"
+#include "host/cycle_plan.hpp"
 #include "cosim/host_memory.hpp"
 #include "cosim/irq_line.hpp"
 #include "cosim/link.hpp"
@@ -29,6 +30,15 @@ inline constexpr std::uint64_t RxWindowBase = 0x10000000u;
 inline constexpr std::uint64_t RxWindowSize = 0x10000000u;
 inline constexpr std::uint64_t HostResultBase = 0x80000000u;
 
+// What the CC saw of one attention cycle.
+struct CycleRecord {
+  std::size_t index = 0;
+  CyclePlan plan;
+  sc_core::sc_time first_byte, end;  // its first byte, and its last result in host memory
+  sc_core::sc_time link_busy;        // the downstream wire's busy time in between
+  std::string error;                 // the firmware's answer or a timeout; empty when OK
+};
+
 class HostCc : public sc_core::sc_module {
  public:
   tlm_utils::simple_initiator_socket<HostCc> link_port;
@@ -37,9 +47,9 @@ class HostCc : public sc_core::sc_module {
          const std::vector<AttentionCycle>& cycles, Link& link, HostMemory& memory,
          const IrqLine& response_irq, const StreamEngine& stream_view, const SysRegs& sys_view);
 
-  const std::vector<CycleReport>& reports() const { return reports_; }
-  // Called at the end of each cycle so the platform can add what only it sees (processor stats).
-  void on_cycle_done(std::function<void(CycleReport&)> annotate) { annotate_ = std::move(annotate); }
+  // Called at the end of each cycle, while host memory still holds its results.
+  void on_cycle_done(std::function<void(const AttentionCycle&, CycleRecord&)> done) { done_ = std::move(done); }
+  std::size_t cycles_done() const { return cycles_done_; }
   const std::string& fatal_error() const { return fatal_; }
   bool finished() const { return finished_; }
   // The attention cycle in flight (for waveforms): its index, and whether it is between its
@@ -54,7 +64,7 @@ class HostCc : public sc_core::sc_module {
   };
 
   void run();
-  CycleReport run_cycle(std::size_t index, const AttentionCycle& cycle);
+  CycleRecord run_cycle(std::size_t index, const AttentionCycle& cycle);
   void post(std::uint32_t command, std::uint32_t pointer);
   Response wait_response(const sc_core::sc_time& timeout);
   Response command(std::uint32_t command, std::uint32_t pointer, const sc_core::sc_time& timeout);
@@ -71,13 +81,13 @@ class HostCc : public sc_core::sc_module {
   const IrqLine& response_irq_;
   const StreamEngine& stream_view_;  // read only for fault reports, as a JTAG probe would
   const SysRegs& sys_view_;
-  std::vector<CycleReport> reports_;
+  std::size_t cycles_done_ = 0;
   std::string fatal_;
   bool finished_ = false;
   std::uint32_t sequence_ = 0;
   std::uint32_t current_cycle_ = 0;
   bool cycle_active_ = false;
-  std::function<void(CycleReport&)> annotate_;
+  std::function<void(const AttentionCycle&, CycleRecord&)> done_;
 };
 
 }  // namespace emo::cosim

@@ -1,5 +1,6 @@
 #include "cosim/platform.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <memory>
 #include <systemc>
@@ -15,9 +16,12 @@
 #include "cosim/onchip_ram.hpp"
 #include "paper/platform_presets.hpp"
 #include "cosim/processor_model.hpp"
+#include "cosim/report.hpp"
 #include "cosim/result_engine.hpp"
 #include "cosim/stream_engine.hpp"
 #include "cosim/sys_regs.hpp"
+#include "core/result_record.hpp"
+#include "tb/result_checker.hpp"
 
 namespace emo::cosim {
 
@@ -96,14 +100,13 @@ class Platform : public sc_core::sc_module {
       p.fw_command = sys.firmware_command();
       return p;
     });
-    host.on_cycle_done([this](CycleReport& rep) {
+    host.on_cycle_done([this](const AttentionCycle& cycle, CycleRecord& record) {
+      tb::ResultChecker checker(cycle, std::move(record.plan.results));
+      const std::size_t records =
+          std::min<std::size_t>(memory.bytes_written() / ResultRecordBytes, cycle.emotion_count());
+      checker.check_records(memory.bytes().data(), records);
       const ProcessorStats& s = processor.stats();
-      rep.processor_cycles = s.cycles;
-      rep.evaluated_cycles = s.evaluated_cycles;
-      rep.stall_cycles = s.stall_cycles;
-      rep.slot_utilization = s.beats_taken == 0 ? 0.0
-                                                : static_cast<double>(s.slots_used) /
-                                                      (static_cast<double>(s.beats_taken) * config_.replicas);
+      reports.push_back(account_cycle(cycle, record, checker, s, config_.replicas, config_.budget_s));
       done_before_ += s.slots_used;
       processor.reset_stats();
     });
@@ -131,6 +134,7 @@ class Platform : public sc_core::sc_module {
   NiosCpu nios;
   HostMemory memory;
   HostCc host;
+  std::vector<CycleReport> reports;
 };
 
 }  // namespace
@@ -162,7 +166,7 @@ PlatformReport run_platform(const PlatformConfig& config, const std::vector<Atte
   sc_core::sc_report_handler::set_actions(sc_core::SC_INFO, sc_core::SC_DO_NOTHING);  // "stopped by user"
   auto platform = std::make_unique<Platform>("platform", config, cycles);
   sc_core::sc_start();
-  report.cycles = platform->host.reports();
+  report.cycles = std::move(platform->reports);
   if (platform->processor.driver().wave_open()) {
     try {
       platform->processor.driver().close_wave();

@@ -5,6 +5,40 @@
 
 namespace emo::cosim {
 
+CycleReport account_cycle(const AttentionCycle& cycle, const CycleRecord& record, const tb::ResultChecker& checker,
+                          const ProcessorStats& processor, int replicas, double budget_s) {
+  CycleReport rep;
+  rep.index = record.index;
+  rep.emotions = cycle.emotion_count();
+  rep.contributions = cycle.contribution_count();
+  rep.budget_s = budget_s;
+  rep.beats = record.plan.schedule.beat_count();
+  rep.scheduler_utilization = record.plan.schedule.utilization();
+  rep.stream_bytes = record.plan.stream.size();
+  rep.error = record.error;
+
+  const tb::EmotionScoreboard& board = checker.scoreboard();
+  rep.results = checker.results();
+  rep.matched = board.matched();
+  rep.mismatched = board.mismatched();
+  rep.missing = board.missing();
+  rep.unexpected = board.unexpected();
+  rep.problems = board.problems();
+
+  rep.t_e_s = (record.end - record.first_byte).to_seconds();
+  rep.mops = rep.t_e_s > 0 ? static_cast<double>(rep.contributions) / rep.t_e_s / 1e6 : 0;
+  rep.budget_met = rep.error.empty() && rep.budget_s > 0 && rep.t_e_s <= rep.budget_s;
+  rep.link_utilization = rep.t_e_s > 0 ? record.link_busy.to_seconds() / rep.t_e_s : 0;
+
+  rep.processor_cycles = processor.cycles;
+  rep.evaluated_cycles = processor.evaluated_cycles;
+  rep.stall_cycles = processor.stall_cycles;
+  rep.slot_utilization = processor.beats_taken == 0 ? 0.0
+                                                     : static_cast<double>(processor.slots_used) /
+                                                           (static_cast<double>(processor.beats_taken) * replicas);
+  return rep;
+}
+
 namespace {
 
 std::string fixed(double v, int digits) {

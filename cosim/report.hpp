@@ -4,7 +4,10 @@
 #include <ostream>
 #include <string>
 
+#include "cosim/host_cc.hpp"
 #include "cosim/platform_config.hpp"
+#include "cosim/processor_model.hpp"
+#include "tb/result_checker.hpp"
 
 namespace emo::cosim {
 
@@ -15,6 +18,11 @@ struct RunContext {
   std::uint64_t seed = 0;
   bool seeded = false;
 };
+
+// One cycle's figures from what the CC recorded, what the checker found and what the processor
+// did: t_e (first byte to last result), MOPS, the budget, slot and link utilization.
+CycleReport account_cycle(const AttentionCycle& cycle, const CycleRecord& record, const tb::ResultChecker& checker,
+                          const ProcessorStats& processor, int replicas, double budget_s);
 
 void print_report(std::ostream& out, const RunContext& context, const PlatformReport& report);
 std::string report_json(const RunContext& context, const PlatformReport& report);

@@ -1,5 +1,5 @@
 # Verification aids: operand and contribution classes, emotion streams, stall patterns, the
-# scoreboard, the VCD reader, the latency probe.
+# scoreboard and the result checker around it, the VCD reader, the latency probe.
 add_library(emo_tb STATIC operand_classes.cpp emotion_stream.cpp contribution_classes.cpp scoreboard.cpp
-  vcd_reader.cpp)
-target_link_libraries(emo_tb PUBLIC emo_verilated emo_golden PRIVATE emo_warnings)
+  vcd_reader.cpp result_checker.cpp)
+target_link_libraries(emo_tb PUBLIC emo_verilated emo_golden emo_host PRIVATE emo_warnings)

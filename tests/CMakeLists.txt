@@ -3,8 +3,9 @@ include(GoogleTest)
 # emo_test(<name> <label> LIBS <libs...> [SLOW <gtest filter>] [TIMEOUT <s>] [SOURCES ...]
 #          [DEFS ...] [DEPENDS ...])
 # One GoogleTest executable tests/<name>.cpp, each test a CTest test labelled <label> (unit, rtl or
-# system); the tests that SLOW's filter matches are labelled slow as well, so that
-# `ctest -LE slow` is the quick subset.
+# system); the tests that SLOW's filter matches are labelled <label>-slow instead, which
+# `ctest -L <label>` and `ctest -L slow` both select (-L takes a regular expression) and
+# `ctest -LE slow` leaves out. (One label: gtest_discover_tests cannot pass a list of labels.)
 function(emo_test name label)
   cmake_parse_arguments(T "" "SLOW;TIMEOUT" "LIBS;SOURCES;DEFS;DEPENDS" ${ARGN})
   add_executable(${name} ${name}.cpp ${T_SOURCES})
@@ -22,7 +23,7 @@ function(emo_test name label)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${T_SLOW}"
       PROPERTIES TIMEOUT ${T_TIMEOUT} LABELS ${label})
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "${T_SLOW}"
-      PROPERTIES TIMEOUT ${T_TIMEOUT} LABELS "${label};slow")
+      PROPERTIES TIMEOUT ${T_TIMEOUT} LABELS ${label}-slow)
   else()
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${T_TIMEOUT} LABELS ${label})
   endif()
