@@ -5,9 +5,9 @@
 #include <random>
 #include <vector>
 
-#include "tb/contribution_classes.hpp"
 #include "golden/emotion_batch.hpp"
 #include "golden/emotion_model.hpp"
+#include "tb/contribution_classes.hpp"
 #include "tb/emotion_stream.hpp"
 #include "verilated/processor_driver.hpp"
 #include "verilated/processor_run.hpp"

@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "workload/agent/agent_simulator.hpp"
+#include "golden/emotion_model.hpp"
 #include "multicore/core_affinity.hpp"
 #include "multicore/multicore_processor.hpp"
-#include "golden/emotion_model.hpp"
+#include "workload/agent/agent_simulator.hpp"
 
 using namespace emo;
 

@@ -9,15 +9,15 @@
 #include <systemc>
 #include <vector>
 
-#include "workload/agent/agent_simulator.hpp"
 #include "cosim/platform.hpp"
+#include "cosim/stream_format.hpp"
+#include "host/link_stream.hpp"
+#include "host/stream_scheduler.hpp"
 #include "paper/platform_presets.hpp"
+#include "paper/scenario.hpp"
 #include "verilated/processor_driver.hpp"
 #include "verilated/processor_run.hpp"
-#include "paper/scenario.hpp"
-#include "host/link_stream.hpp"
-#include "cosim/stream_format.hpp"
-#include "host/stream_scheduler.hpp"
+#include "workload/agent/agent_simulator.hpp"
 
 using namespace emo;
 using namespace emo::cosim;

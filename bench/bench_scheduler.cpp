@@ -5,9 +5,9 @@
 
 #include <memory>
 
-#include "workload/agent/agent_simulator.hpp"
 #include "host/link_stream.hpp"
 #include "host/stream_scheduler.hpp"
+#include "workload/agent/agent_simulator.hpp"
 
 namespace {
 

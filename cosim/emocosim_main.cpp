@@ -13,15 +13,15 @@
 #include <vector>
 
 #include "core/atomic_file.hpp"
-#include "workload/trace/csv_trace.hpp"
 #include "cosim/platform.hpp"
-#include "paper/platform_presets.hpp"
-#include "verilated/processor_driver.hpp"
 #include "cosim/report.hpp"
-#include "paper/scenario.hpp"
 #include "cosim/stream_format.hpp"
-#include "workload/trace/trace_error.hpp"
+#include "paper/platform_presets.hpp"
+#include "paper/scenario.hpp"
+#include "verilated/processor_driver.hpp"
 #include "verilated/wave_dump.hpp"
+#include "workload/trace/csv_trace.hpp"
+#include "workload/trace/trace_error.hpp"
 #include "workload/workload_source.hpp"
 
 namespace po = boost::program_options;

@@ -5,9 +5,9 @@
 #include <stdexcept>
 
 #include "core/byte_order.hpp"
-#include "firmware/emo_firmware.h"
 #include "core/emo_regs.h"
 #include "core/result_record.hpp"
+#include "firmware/emo_firmware.h"
 
 namespace emo::cosim {
 

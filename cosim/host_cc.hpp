@@ -14,13 +14,13 @@
 #include <vector>
 
 #include "core/attention_cycle.hpp"
-#include "host/cycle_plan.hpp"
 #include "cosim/host_memory.hpp"
 #include "cosim/irq_line.hpp"
 #include "cosim/link.hpp"
 #include "cosim/platform_config.hpp"
 #include "cosim/stream_engine.hpp"
 #include "cosim/sys_regs.hpp"
+#include "host/cycle_plan.hpp"
 
 namespace emo::cosim {
 

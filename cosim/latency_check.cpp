@@ -4,10 +4,10 @@
 #include "Vemo_operator.h"
 #include "Vemo_tanh.h"
 #include "Vemo_tanh_param.h"
-#include "verilated/clocked_model.hpp"
 #include "cosim/emo_pkg_constants.hpp"
 #include "tb/latency_probe.hpp"
 #include "tb/stall_pattern.hpp"
+#include "verilated/clocked_model.hpp"
 
 namespace emo::cosim {
 

@@ -1,7 +1,7 @@
 #include "cosim/nios_cpu.hpp"
 
-#include "firmware/emo_firmware.h"
 #include "core/emo_regs.h"
+#include "firmware/emo_firmware.h"
 
 namespace emo::cosim {
 

@@ -9,8 +9,8 @@
 #include <tlm>
 #include <tlm_utils/simple_initiator_socket.h>
 
-#include "firmware/emo_hal.h"
 #include "cosim/irq_line.hpp"
+#include "firmware/emo_hal.h"
 
 namespace emo::cosim {
 

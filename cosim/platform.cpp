@@ -5,8 +5,9 @@
 #include <memory>
 #include <systemc>
 
-#include "cosim/avalon_interconnect.hpp"
 #include "core/emo_regs.h"
+#include "core/result_record.hpp"
+#include "cosim/avalon_interconnect.hpp"
 #include "cosim/host_cc.hpp"
 #include "cosim/host_memory.hpp"
 #include "cosim/latency_check.hpp"
@@ -14,13 +15,12 @@
 #include "cosim/mailbox.hpp"
 #include "cosim/nios_cpu.hpp"
 #include "cosim/onchip_ram.hpp"
-#include "paper/platform_presets.hpp"
 #include "cosim/processor_model.hpp"
 #include "cosim/report.hpp"
 #include "cosim/result_engine.hpp"
 #include "cosim/stream_engine.hpp"
 #include "cosim/sys_regs.hpp"
-#include "core/result_record.hpp"
+#include "paper/platform_presets.hpp"
 #include "tb/result_checker.hpp"
 
 namespace emo::cosim {

@@ -1,4 +1,4 @@
-// The whole FPGA platform and the CC, wired (SPEC §6):
+// The whole FPGA platform and the CC, wired (docs/design.md §6):
 //
 //   HostCc --link(downstream)--> Avalon interconnect --> on-chip RAM, mailboxes, stream engine
 //                                       ^                 regs, result engine regs, sys regs,

@@ -18,9 +18,9 @@
 #include <memory>
 #include <systemc>
 
-#include "verilated/processor_driver.hpp"
 #include "cosim/result_engine.hpp"
 #include "cosim/stream_engine.hpp"
+#include "verilated/processor_driver.hpp"
 
 namespace emo::cosim {
 

@@ -1,8 +1,8 @@
 #include "cosim/stream_engine.hpp"
 
-#include "workload/trace/binary_trace.hpp"
 #include "core/emo_regs.h"
 #include "cosim/register_target.hpp"
+#include "workload/trace/binary_trace.hpp"
 
 namespace emo::cosim {
 

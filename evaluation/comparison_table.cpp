@@ -31,7 +31,7 @@ const CapacityColumn* measured_column_for(const ComparisonReport& report, paper:
   return nullptr;
 }
 
-// Why a column's verdict differs from the text's: the two cases SPEC §8 and the text itself
+// Why a column's verdict differs from the text's: the two cases docs/design.md §8 and the text itself
 // raise, explained; anything else gets the arithmetic, so that a surprise is never silent.
 std::string disagreement_reason(const ComparisonReport& report, const CapacityColumn& column, std::size_t s,
                                 const paper::ClaimAssertion& claim) {
@@ -43,7 +43,7 @@ std::string disagreement_reason(const ComparisonReport& report, const CapacityCo
   if (claim.platform == paper::PaperPlatform::StratixIII && scenario.name() == "complex/stressed/2.0" &&
       !column.measured) {
     why << "Table 9's 40 MOPS exceeds 39 strictly, so by the paper's own Stratix III figure it solves this "
-           "scenario, yet the text says only Dual, Quad and Stratix IV do (SPEC §8). ";
+           "scenario, yet the text says only Dual, Quad and Stratix IV do (docs/design.md §8). ";
     if (measured_s3) {
       const double measured = measured_s3->capacity_mops[s];
       const bool solves = capacity_solves(measured, required);
@@ -182,7 +182,7 @@ std::string comparison_markdown(const ComparisonReport& report, const std::strin
   md << "# Platform comparison: the 27 scenarios of Table 4 on every platform\n\n"
      << "Made by `" << report.command << "`" << (report.provenance.empty() ? "" : " (" + report.provenance + ")")
      << " on " << report.machine << " in " << format("%.0f", report.run_time_s) << " s. A platform solves a scenario when its capacity exceeds the scenario's required MOPS strictly "
-        "(SPEC §8); measured capacities are contributions / t_e of the run named in the CSV.\n\n";
+        "(docs/design.md §8); measured capacities are contributions / t_e of the run named in the CSV.\n\n";
   md << "![capacity bars against each scenario's requirement](" << figure_name << ")\n\n";
 
   md << "## Summary, next to the paper's\n\n| platform | capacity (MOPS) | solved here | the paper says |\n|---|---|---|---|\n";
@@ -244,7 +244,7 @@ std::string comparison_markdown(const ComparisonReport& report, const std::strin
   md << "- Capacities: the paper's Stratix III and Stratix IV bars are Table 9's link rates (40 and 208 MOPS); the "
         "co-simulated platforms deliver what the summary above shows, just under them: 10 Gb/s Ethernet carries 39.9 M "
         "contributions/s, not 40, and the stream adds one flag bit per slot and a queue table to the 24 B per "
-        "contribution (README, \"The platform\").\n";
+        "contribution (docs/design.md §6).\n";
   for (const auto& d : verdict_changes(report)) md << "- " << d << "\n";
 
   md << "\n## Marginal verdicts\n\nMeasured capacities within 5 % of a scenario's requirement, where a small "

@@ -1,5 +1,5 @@
 // The platform comparison (paper §5): a capacity per platform and scenario, the verdicts under
-// SPEC §8's strict rule, the checks of the paper's text against them, and the Markdown and CSV
+// docs/design.md §8's strict rule, the checks of the paper's text against them, and the Markdown and CSV
 // tables the report writes.
 #pragma once
 
@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "evaluation/scenario_verdict.hpp"
 #include "paper/paper_claims.hpp"
 #include "paper/scenario.hpp"
-#include "evaluation/scenario_verdict.hpp"
 
 namespace emo::evaluation {
 
@@ -53,7 +53,7 @@ struct ComparisonReport {
 };
 
 // Every assertion of the paper's §5 text that a column standing for that platform contradicts,
-// with the reason (SPEC §8's Stratix III / 39-MOPS case among them).
+// with the reason (docs/design.md §8's Stratix III / 39-MOPS case among them).
 std::vector<Disagreement> find_disagreements(const ComparisonReport& report);
 // Text that quotes a requirement other than Table 4's.
 std::vector<std::string> quoted_requirement_mismatches(const std::vector<paper::Scenario>& scenarios);

@@ -1,4 +1,4 @@
-// emosweep: the replica sweep (issue 7). For each device and link preset and each replica count,
+// emosweep: the replica sweep. For each device and link preset and each replica count,
 // one co-simulated attention cycle of complex/relaxed/2.0 (emocosim, two processes at a time),
 // beside the compute and link ceilings; writes a CSV and the figure.
 #include <boost/program_options.hpp>
@@ -16,9 +16,9 @@
 #include "core/atomic_file.hpp"
 #include "evaluation/job_pool.hpp"
 #include "evaluation/machine_info.hpp"
-#include "paper/platform_presets.hpp"
 #include "evaluation/sweep_plan.hpp"
 #include "evaluation/sweep_results.hpp"
+#include "paper/platform_presets.hpp"
 
 namespace po = boost::program_options;
 namespace fs = std::filesystem;

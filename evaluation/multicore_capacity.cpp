@@ -6,9 +6,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "workload/agent/agent_simulator.hpp"
-#include "multicore/multicore_processor.hpp"
 #include "golden/emotion_model.hpp"
+#include "multicore/multicore_processor.hpp"
+#include "workload/agent/agent_simulator.hpp"
 
 namespace emo::evaluation {
 

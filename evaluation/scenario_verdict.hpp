@@ -1,4 +1,4 @@
-// The rule of the paper's comparison (SPEC §8): a platform solves a scenario when its capacity
+// The rule of the paper's comparison (docs/design.md §8): a platform solves a scenario when its capacity
 // exceeds the scenario's required MOPS strictly; and the counts the paper summarizes.
 #pragma once
 

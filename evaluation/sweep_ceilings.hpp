@@ -1,4 +1,4 @@
-// The two ceilings a co-simulated sweep point must lie under (SPEC §4, §6): the processor's,
+// The two ceilings a co-simulated sweep point must lie under (docs/design.md §4, §6): the processor's,
 // R x Fmax(R) x slot utilization (one contribution per replica per cycle, Fmax from the paper's
 // Tables 7/8, interpolated and extrapolated as paper/platform_presets says), and the link's
 // contribution rate at 24 B per contribution.

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "paper/platform_presets.hpp"
 #include "evaluation/sweep_ceilings.hpp"
+#include "paper/platform_presets.hpp"
 
 namespace emo::evaluation {
 

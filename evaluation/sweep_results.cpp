@@ -5,9 +5,9 @@
 #include <map>
 #include <sstream>
 
+#include "cosim/stream_format.hpp"
 #include "evaluation/printf_text.hpp"
 #include "paper/platform_presets.hpp"
-#include "cosim/stream_format.hpp"
 
 namespace emo::evaluation {
 

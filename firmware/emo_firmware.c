@@ -8,8 +8,8 @@
 
 #include <stdint.h>
 
-#include "firmware/emo_hal.h"
 #include "core/emo_regs.h"
+#include "firmware/emo_hal.h"
 
 #define WORD_BYTES       4u
 #define DESCRIPTOR_BYTES (EMO_DESC_WORDS * WORD_BYTES)

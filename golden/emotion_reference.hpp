@@ -1,4 +1,4 @@
-// The emotion equations (SPEC §2, paper eqs. 2-4) in double precision, on the exact values of
+// The emotion equations (docs/design.md §2, paper eqs. 2-4) in double precision, on the exact values of
 // the binary32 inputs: the mathematics the hardware's binary32 evaluation is measured against.
 #pragma once
 

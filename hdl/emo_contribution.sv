@@ -1,4 +1,4 @@
-// c = w th*(a), steps A-I of SPEC §2, emo_pkg::ContributionLatency (117) stages.
+// c = w th*(a), steps A-I of docs/design.md §2, emo_pkg::ContributionLatency (117) stages.
 module emo_contribution
   import emo_pkg::*;
 (

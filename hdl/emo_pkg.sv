@@ -1,4 +1,4 @@
-// Latencies and constants of the emotion operator (SPEC §2-§4), derived from the unit latencies
+// Latencies and constants of the emotion operator (docs/design.md §2-§4), derived from the unit latencies
 // in the order the datapath composes them.
 package emo_pkg;
   import fp_pkg::*;

@@ -1,8 +1,8 @@
-// The emotion processor (SPEC §4, paper Fig. 14): Replicas emotion operators side by side behind
+// The emotion processor (docs/design.md §4, paper Fig. 14): Replicas emotion operators side by side behind
 // FIFO-in and FIFO-out. One input beat carries up to Replicas contribution slots (slot r goes to
 // replica r); one output beat carries the results that left the replicas in the same cycle.
 //
-// Lane alignment: the host scheduler (SPEC §5) places consecutive contributions of an emotion 14
+// Lane alignment: the host scheduler (docs/design.md §5) places consecutive contributions of an emotion 14
 // beats apart, and beat n belongs to lane n mod 14. The replicas' lane is their enabled-cycle
 // count mod 14 (phase_q). A beat is taken from FIFO-in only in a cycle whose phase equals its
 // lane (beat_lane_q); when FIFO-in runs dry the replicas go on with bubbles, so results drain,

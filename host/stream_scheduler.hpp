@@ -1,4 +1,4 @@
-// The host stream scheduler (SPEC §5): assigns each emotion of an attention cycle to one
+// The host stream scheduler (docs/design.md §5): assigns each emotion of an attention cycle to one
 // (replica, lane) queue and emits the processor's input beats from those queues.
 //
 // Queue q = 14 r + l sends its contributions in beats l, l+14, l+28, ... of replica r, one

@@ -6,12 +6,12 @@
 #include <string>
 #include <vector>
 
-#include "workload/workload_source.hpp"
-#include "workload/trace/csv_trace.hpp"
+#include "golden/emotion_model.hpp"
 #include "multicore/multicore_processor.hpp"
 #include "paper/scenario.hpp"
+#include "workload/trace/csv_trace.hpp"
 #include "workload/trace/trace_error.hpp"
-#include "golden/emotion_model.hpp"
+#include "workload/workload_source.hpp"
 
 namespace po = boost::program_options;
 using namespace emo;

@@ -11,9 +11,9 @@
 #include <stdexcept>
 #include <thread>
 
+#include "golden/emotion_batch.hpp"
 #include "multicore/blackboard.hpp"
 #include "multicore/core_affinity.hpp"
-#include "golden/emotion_batch.hpp"
 
 namespace emo::multicore {
 

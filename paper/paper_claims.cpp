@@ -52,7 +52,7 @@ const std::vector<PaperSummaryCount>& paper_summary() {
   static const std::vector<PaperSummaryCount> summary = {
       {P::QuadCore, 24, 89, "Using Quad-Core ... from the 27 proposed applications about 89% can be solved."},
       {P::SingleCore, 15, 55, "using the original implementation only 55 % can be tackled."},
-      {P::StratixIV, 27, 100, "Stratix IV can tackle every situation (SPEC §8: all 27)."},
+      {P::StratixIV, 27, 100, "Stratix IV can tackle every situation (docs/design.md §8: all 27)."},
   };
   return summary;
 }

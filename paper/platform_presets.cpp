@@ -35,7 +35,7 @@ const std::vector<DevicePreset>& device_presets() {
 const std::vector<LinkPreset>& link_presets() {
   // PCIe TLP overhead for the realistic presets: 12 B 3-DW header, 2 B sequence number, 4 B LCRC,
   // 2 B framing (STP/END), and 4 B for the share of ACK and flow-control DLLPs: 24 B per 256 B
-  // payload, 91.4 % efficient (SPEC §6: "about 92 %").
+  // payload, 91.4 % efficient (docs/design.md §6: "about 92 %").
   constexpr int TlpPayload = 256;
   constexpr int TlpOverhead = 24;
   constexpr double PcieLatencyNs = 1000.0;  // root complex to endpoint, posted write, typical
@@ -46,7 +46,7 @@ const std::vector<LinkPreset>& link_presets() {
        40e9, TlpPayload, 0, PcieLatencyNs},
       {"ethernet-10g",
        "10 Gb/s Ethernet, UDP datagrams of 216 B (9 contributions) paying 66 B each: 8 preamble, "
-       "14 Ethernet header, 20 IPv4, 8 UDP, 4 FCS, 12 inter-frame gap (SPEC §6: 39.9 M/s)",
+       "14 Ethernet header, 20 IPv4, 8 UDP, 4 FCS, 12 inter-frame gap (docs/design.md §6: 39.9 M/s)",
        10e9, 216, 66, 5000.0},
       {"pcie-gen2-x8", "PCIe 2.0 x8: 8 lanes x 5 GT/s x 8b/10b = 32 Gb/s, 256 B TLPs + 24 B",
        8 * 5e9 * 8.0 / 10.0, TlpPayload, TlpOverhead, PcieLatencyNs},

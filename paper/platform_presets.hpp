@@ -1,4 +1,4 @@
-// The devices, links and platforms a run can choose (SPEC §4, §6), with the figures behind them.
+// The devices, links and platforms a run can choose (docs/design.md §4, §6), with the figures behind them.
 #pragma once
 
 #include <string>

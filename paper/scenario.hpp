@@ -1,4 +1,4 @@
-// The 27 agent scenarios of the paper's Table 4 (SPEC §7): complexity x emotional state x speed.
+// The 27 agent scenarios of the paper's Table 4 (docs/design.md §7): complexity x emotional state x speed.
 #pragma once
 
 #include <cstdint>
@@ -22,7 +22,7 @@ struct Scenario {
   std::uint64_t contributions_per_cycle() const;
   // Table 4: the MOPS the CC needs to stay in this emotional state.
   int required_mops() const;
-  // t_e budget = Mopc / required MOPS (SPEC §7).
+  // t_e budget = Mopc / required MOPS (docs/design.md §7).
   double budget_s() const;
   // Table 3's band of epsilon = t_e / Ta: relaxed [0, 0.1), normal [0.1, 0.25], stressed [0.25, 0.4].
   double epsilon_low() const;

@@ -95,7 +95,7 @@ inline StreamCheck check_stream(const AttentionCycle& cycle, const std::vector<B
   return result;
 }
 
-// A behavioural model of the processor's output side (SPEC §3): per replica and lane an
+// A behavioural model of the processor's output side (docs/design.md §3): per replica and lane an
 // accumulator from -0.0; a result leaves 131 beats after its last contribution with its tag.
 // Results are then mapped back with ResultMapper in output order and compared with the golden
 // emotional state of the emotion they name.

@@ -7,10 +7,10 @@
 #include <map>
 #include <sstream>
 
-#include "workload/agent/agent_simulator.hpp"
+#include "golden/emotion_model.hpp"
 #include "golden/fp_bits.hpp"
 #include "tests/test_seed.hpp"
-#include "golden/emotion_model.hpp"
+#include "workload/agent/agent_simulator.hpp"
 
 namespace emo {
 namespace {

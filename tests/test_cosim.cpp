@@ -1,4 +1,4 @@
-// The SystemC platform end to end (issue 5): committed traces on the paper's presets with zero
+// The SystemC platform end to end: committed traces on the paper's presets with zero
 // mismatches, the link's timing against the arithmetic, faults reported rather than hidden, the
 // full-size link-bound figures, and emocosim's command line on bad input.
 //
@@ -21,14 +21,14 @@
 #include <tlm_utils/simple_target_socket.h>
 #include <vector>
 
-#include "workload/agent/agent_simulator.hpp"
-#include "workload/trace/binary_trace.hpp"
-#include "workload/trace/csv_trace.hpp"
 #include "cosim/link.hpp"
 #include "cosim/platform.hpp"
 #include "paper/platform_presets.hpp"
-#include "verilated/processor_driver.hpp"
 #include "paper/scenario.hpp"
+#include "verilated/processor_driver.hpp"
+#include "workload/agent/agent_simulator.hpp"
+#include "workload/trace/binary_trace.hpp"
+#include "workload/trace/csv_trace.hpp"
 
 namespace emo::cosim {
 namespace {

@@ -1,4 +1,4 @@
-// The emotion RTL (SPEC §2-§4): latencies counted on the modules themselves, bit-exact
+// The emotion RTL (docs/design.md §2-§4): latencies counted on the modules themselves, bit-exact
 // agreement with the golden emotion model, and the processor under backpressure.
 #include <gtest/gtest.h>
 
@@ -11,17 +11,17 @@
 #include "Vemo_operator.h"
 #include "Vemo_tanh.h"
 #include "Vemo_tanh_param.h"
-#include "verilated/clocked_model.hpp"
-#include "tb/contribution_classes.hpp"
 #include "golden/emotion_model.hpp"
+#include "tb/contribution_classes.hpp"
 #include "tb/emotion_stream.hpp"
-#include "tests/hex_text.hpp"
 #include "tb/latency_probe.hpp"
-#include "verilated/processor_driver.hpp"
-#include "verilated/processor_run.hpp"
 #include "tb/scoreboard.hpp"
 #include "tb/stall_pattern.hpp"
+#include "tests/hex_text.hpp"
 #include "tests/test_seed.hpp"
+#include "verilated/clocked_model.hpp"
+#include "verilated/processor_driver.hpp"
+#include "verilated/processor_run.hpp"
 
 namespace emo::tb {
 namespace {

@@ -6,11 +6,11 @@
 #include <cstdio>
 #include <random>
 
-#include "tb/contribution_classes.hpp"
 #include "golden/emotion_batch.hpp"
 #include "golden/emotion_model.hpp"
 #include "golden/emotion_reference.hpp"
 #include "golden/fp_bits.hpp"
+#include "tb/contribution_classes.hpp"
 #include "tests/hex_text.hpp"
 #include "tests/test_seed.hpp"
 

@@ -24,9 +24,9 @@
 #include <string>
 #include <vector>
 
+#include "core/emo_regs.h"
 #include "firmware/emo_firmware.h"
 #include "firmware/emo_hal.h"
-#include "core/emo_regs.h"
 #include "tests/hex_text.hpp"
 
 namespace {

@@ -5,11 +5,11 @@
 #include <cstdio>
 #include <random>
 
-#include "tests/fp_directed_cases.hpp"
 #include "golden/fp_ops.hpp"
 #include "golden/fp_reference.hpp"
-#include "tests/hex_text.hpp"
 #include "tb/operand_classes.hpp"
+#include "tests/fp_directed_cases.hpp"
+#include "tests/hex_text.hpp"
 #include "tests/test_seed.hpp"
 
 namespace emo {

@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "tests/fp_directed_cases.hpp"
-#include "tests/hex_text.hpp"
 #include "tb/operand_classes.hpp"
 #include "tb/stall_pattern.hpp"
+#include "tests/fp_directed_cases.hpp"
+#include "tests/hex_text.hpp"
 #include "tests/test_seed.hpp"
 #include "verilated/unit_harness.hpp"
 

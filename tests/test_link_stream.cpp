@@ -6,11 +6,11 @@
 #include <cstring>
 #include <numeric>
 
-#include "host/link_stream.hpp"
-#include "workload/agent/random.hpp"
 #include "cosim/stream_format.hpp"
+#include "host/link_stream.hpp"
 #include "host/stream_scheduler.hpp"
 #include "tests/test_seed.hpp"
+#include "workload/agent/random.hpp"
 
 namespace emo {
 namespace {

@@ -1,4 +1,4 @@
-// The multicore emotional processor (issue 7): Worst Fit, rate-monotonic priorities, pinning,
+// The multicore emotional processor: Worst Fit, rate-monotonic priorities, pinning,
 // and states equal bit for bit to the golden model and to the co-simulated RTL's.
 #include <gtest/gtest.h>
 
@@ -13,17 +13,17 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "workload/agent/agent_simulator.hpp"
-#include "workload/trace/binary_trace.hpp"
+#include "golden/emotion_model.hpp"
 #include "multicore/blackboard.hpp"
 #include "multicore/core_affinity.hpp"
-#include "workload/trace/csv_trace.hpp"
 #include "multicore/multicore_processor.hpp"
 #include "multicore/rate_monotonic.hpp"
+#include "multicore/worst_fit.hpp"
 #include "tests/test_seed.hpp"
 #include "tests/trace_test_files.hpp"
-#include "multicore/worst_fit.hpp"
-#include "golden/emotion_model.hpp"
+#include "workload/agent/agent_simulator.hpp"
+#include "workload/trace/binary_trace.hpp"
+#include "workload/trace/csv_trace.hpp"
 
 using namespace emo;
 using namespace emo::multicore;

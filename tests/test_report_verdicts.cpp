@@ -1,4 +1,4 @@
-// The comparison report's logic on the paper's own capacities (issue 7): the strict rule, the
+// The comparison report's logic on the paper's own capacities: the strict rule, the
 // paper's summary counts, the checks of §5's text, and the tables' shape.
 #include <gtest/gtest.h>
 
@@ -9,9 +9,9 @@
 
 #include "evaluation/comparison_table.hpp"
 #include "evaluation/multicore_capacity.hpp"
+#include "evaluation/scenario_verdict.hpp"
 #include "paper/paper_claims.hpp"
 #include "paper/scenario.hpp"
-#include "evaluation/scenario_verdict.hpp"
 
 using namespace emo;
 using namespace emo::evaluation;
@@ -80,7 +80,7 @@ TEST(ReportVerdicts, ThePapersTextDisagreesWithItsOwnCapacitiesInExactlyTheKnown
   const ComparisonReport report = paper_only_report();
   const auto d = find_disagreements(report);
   ASSERT_EQ(d.size(), 2u);
-  // SPEC §8: Table 9's 40 MOPS exceeds 39, the text says Stratix III fails it.
+  // docs/design.md §8: Table 9's 40 MOPS exceeds 39, the text says Stratix III fails it.
   EXPECT_EQ(d[0].scenario, "complex/stressed/2.0");
   EXPECT_EQ(d[0].required_mops, 39);
   EXPECT_FALSE(d[0].text_says_solves);

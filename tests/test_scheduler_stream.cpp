@@ -2,10 +2,10 @@
 // chunked emitter, and slot utilization on full-size and smaller cycles.
 #include <gtest/gtest.h>
 
-#include "workload/agent/agent_simulator.hpp"
-#include "tests/scheduler_checks.hpp"
 #include "host/stream_scheduler.hpp"
+#include "tests/scheduler_checks.hpp"
 #include "tests/test_seed.hpp"
+#include "workload/agent/agent_simulator.hpp"
 
 namespace emo {
 namespace {

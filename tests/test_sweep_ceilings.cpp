@@ -1,11 +1,11 @@
-// The replica sweep's arithmetic (issue 7): compute ceiling = R x Fmax(R) x utilization, link
+// The replica sweep's arithmetic: compute ceiling = R x Fmax(R) x utilization, link
 // ceiling = the link preset's contribution rate at 24 B, where each configuration turns
 // link-bound, and how the plan sizes its points.
 #include <gtest/gtest.h>
 
-#include "paper/platform_presets.hpp"
 #include "evaluation/sweep_ceilings.hpp"
 #include "evaluation/sweep_plan.hpp"
+#include "paper/platform_presets.hpp"
 
 using namespace emo;
 using namespace emo::evaluation;

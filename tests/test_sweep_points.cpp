@@ -1,7 +1,7 @@
-// A small replica sweep run for real (issue 7): co-simulated points, run through the sweep's job
+// A small replica sweep run for real: co-simulated points, run through the sweep's job
 // pool (one at a time here: the suite itself runs tests in parallel), lie under both ceilings,
 // and the link-bound ones close to the link's (the full-size figures, within a few percent of the lower ceiling, are measured by
-// `make sweep` and recorded in the README: they take minutes, not a test's seconds).
+// `make sweep` and recorded in docs/results.md: they take minutes, not a test's seconds).
 #include <gtest/gtest.h>
 
 #include <cstdio>

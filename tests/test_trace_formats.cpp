@@ -6,12 +6,12 @@
 #include <cmath>
 #include <sstream>
 
-#include "workload/trace/binary_trace.hpp"
-#include "workload/trace/csv_trace.hpp"
 #include "core/digest.hpp"
 #include "golden/fp_bits.hpp"
-#include "workload/trace/number_text.hpp"
 #include "tests/trace_test_files.hpp"
+#include "workload/trace/binary_trace.hpp"
+#include "workload/trace/csv_trace.hpp"
+#include "workload/trace/number_text.hpp"
 
 namespace emo {
 namespace {

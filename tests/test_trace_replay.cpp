@@ -10,13 +10,13 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/digest.hpp"
+#include "golden/emotion_model.hpp"
+#include "tests/scheduler_checks.hpp"
+#include "tests/trace_test_files.hpp"
 #include "workload/agent/agent_simulator.hpp"
 #include "workload/trace/binary_trace.hpp"
 #include "workload/trace/csv_trace.hpp"
-#include "core/digest.hpp"
-#include "tests/scheduler_checks.hpp"
-#include "tests/trace_test_files.hpp"
-#include "golden/emotion_model.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size);
 

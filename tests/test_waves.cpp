@@ -1,4 +1,4 @@
-// Waveforms (issue 6): a dump read back holds every signal the shipped GTKWave views name, shows
+// Waveforms: a dump read back holds every signal the shipped GTKWave views name, shows
 // a contribution's result leaving its replica 131 cycles after it entered, honours the window and
 // the depth filter; testbenches dump on request too.
 #include <gtest/gtest.h>
@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "Vfp_mul.h"
-#include "verilated/clocked_model.hpp"
 #include "tb/vcd_reader.hpp"
+#include "verilated/clocked_model.hpp"
 
 namespace emo::tb {
 namespace {

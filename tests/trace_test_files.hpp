@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "workload/trace/binary_trace.hpp"
 #include "golden/emotion_model.hpp"
+#include "workload/trace/binary_trace.hpp"
 
 namespace emo::test {
 

@@ -5,8 +5,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "verilated/port_fields.hpp"
 #include "processor_models.inc"  // generated: includes and EMO_FOR_EACH_PROCESSOR_MODEL(X)
+#include "verilated/port_fields.hpp"
 
 namespace emo::verilated {
 

@@ -12,9 +12,9 @@
 #include "Vfp_div.h"
 #include "Vfp_exp.h"
 #include "Vfp_mul.h"
-#include "verilated/clocked_model.hpp"
 #include "golden/fp_ops.hpp"
 #include "paper/latencies.hpp"
+#include "verilated/clocked_model.hpp"
 
 namespace emo::verilated {
 

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 
-#include "golden/fp_bits.hpp"
 #include "golden/emotion_model.hpp"
+#include "golden/fp_bits.hpp"
 
 namespace emo {
 

@@ -1,4 +1,4 @@
-// The agent simulator (SPEC §7): a deterministic, seeded simulation of the paper's multipurpose
+// The agent simulator (docs/design.md §7): a deterministic, seeded simulation of the paper's multipurpose
 // robot whose agenda of problems produces one attention cycle of emotions after another.
 //
 // Closed loop: each cycle's emotions are evaluated with the bit-exact golden model, and those
@@ -18,10 +18,10 @@
 #include <vector>
 
 #include "core/attention_cycle.hpp"
+#include "paper/scenario.hpp"
 #include "workload/agent/character.hpp"
 #include "workload/agent/problem_methods.hpp"
 #include "workload/agent/random.hpp"
-#include "paper/scenario.hpp"
 #include "workload/trace/trace_header.hpp"
 
 namespace emo {

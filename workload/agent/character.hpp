@@ -1,4 +1,4 @@
-// The agent's character (SPEC §7, paper §3.2): the x0, dx, y0, dy, w of every contribution type,
+// The agent's character (docs/design.md §7, paper §3.2): the x0, dx, y0, dy, w of every contribution type,
 // read from a readable INI file (workload/agent/default_character.ini is the shipped default).
 #pragma once
 

@@ -9,13 +9,13 @@
 #include <string>
 #include <vector>
 
+#include "core/digest.hpp"
+#include "golden/emotion_model.hpp"
+#include "host/stream_scheduler.hpp"
 #include "workload/agent/agent_simulator.hpp"
 #include "workload/trace/binary_trace.hpp"
 #include "workload/trace/csv_trace.hpp"
-#include "core/digest.hpp"
 #include "workload/trace/number_text.hpp"
-#include "host/stream_scheduler.hpp"
-#include "golden/emotion_model.hpp"
 
 namespace po = boost::program_options;
 using namespace emo;
@@ -118,7 +118,7 @@ int command_scenarios(const std::vector<std::string>& args) {
     std::printf("%-22s %10llu %6d %9.3f ms %7.3f s  [%.2f, %.2f]\n", s.name().c_str(),
                 static_cast<unsigned long long>(s.contributions_per_cycle()), s.required_mops(),
                 s.budget_s() * 1e3, s.attention_cycle_s(), s.epsilon_low(), s.epsilon_high());
-  std::printf("Ta = budget / epsilon_high (the project's reading of Tables 3-4; see README).\n");
+  std::printf("Ta = budget / epsilon_high (the project's reading of Tables 3-4; see docs/design.md §7).\n");
   return 0;
 }
 

@@ -1,4 +1,4 @@
-// What a recorded trace says about where its cycles came from (SPEC §7).
+// What a recorded trace says about where its cycles came from (docs/design.md §7).
 #pragma once
 
 #include <cstdint>
