@@ -42,9 +42,9 @@ int main() {
   const paper::LinkPreset& link = paper::find_link(config.link);
 
   // The bare loop: the same beats, each offered once its last byte has crossed the link.
-  const Schedule schedule = make_schedule(cycle, config.replicas);
+  const host::Schedule schedule = host::make_schedule(cycle, config.replicas);
   // The beats are parsed from the stream the CC packs, to know where each one's bytes end.
-  const std::vector<std::uint8_t> stream = pack_stream(cycle, schedule, 1);
+  const std::vector<std::uint8_t> stream = host::pack_stream(cycle, schedule, 1);
   StreamParser parser(config.replicas);
   std::vector<ParsedBeat> parsed;
   if (!parser.feed(stream.data(), stream.size(), parsed)) {

@@ -22,9 +22,9 @@ const emo::AttentionCycle& complex_cycle() {
 void BM_ScheduleAssign2M(benchmark::State& state) {
   const emo::AttentionCycle& cycle = complex_cycle();
   const int replicas = static_cast<int>(state.range(0));
-  for (auto _ : state) benchmark::DoNotOptimize(emo::make_schedule(cycle, replicas));
+  for (auto _ : state) benchmark::DoNotOptimize(emo::host::make_schedule(cycle, replicas));
   state.counters["contributions"] = static_cast<double>(cycle.contribution_count());
-  state.counters["utilization_%"] = 100.0 * emo::make_schedule(cycle, replicas).utilization();
+  state.counters["utilization_%"] = 100.0 * emo::host::make_schedule(cycle, replicas).utilization();
 }
 
 // Assignment plus emitting every input beat, unpacked (the testbench's form, 512-byte Beats),
@@ -34,8 +34,8 @@ void BM_ScheduleAndEmitBeats2M(benchmark::State& state) {
   const int replicas = static_cast<int>(state.range(0));
   std::vector<emo::Beat> buffer(1024);
   for (auto _ : state) {
-    const emo::Schedule schedule = emo::make_schedule(cycle, replicas);
-    emo::BeatEmitter emitter(cycle, schedule);
+    const emo::host::Schedule schedule = emo::host::make_schedule(cycle, replicas);
+    emo::host::BeatEmitter emitter(cycle, schedule);
     std::size_t beats = 0;
     while (std::size_t n = emitter.emit(buffer.data(), buffer.size())) beats += n;
     benchmark::DoNotOptimize(buffer.data());
@@ -52,8 +52,8 @@ void BM_ScheduleAndPackStream2M(benchmark::State& state) {
   std::vector<std::uint8_t> buffer(256 * 1024);
   std::uint64_t bytes = 0;
   for (auto _ : state) {
-    const emo::Schedule schedule = emo::make_schedule(cycle, replicas);
-    emo::StreamPacker packer(cycle, schedule, 1);
+    const emo::host::Schedule schedule = emo::host::make_schedule(cycle, replicas);
+    emo::host::StreamPacker packer(cycle, schedule, 1);
     bytes = 0;
     while (std::size_t n = packer.pack(buffer.data(), buffer.size())) bytes += n;
     benchmark::DoNotOptimize(buffer.data());

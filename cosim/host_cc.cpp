@@ -176,7 +176,7 @@ void HostCc::run() {
 
 CycleRecord HostCc::run_cycle(std::size_t index, const AttentionCycle& cycle) {
   // The CC's work before the first byte: schedule, pack, checksum, descriptor.
-  CyclePlan plan = plan_cycle(cycle, config_.replicas, ++sequence_);
+  host::CyclePlan plan = host::plan_cycle(cycle, config_.replicas, ++sequence_);
   const std::vector<std::uint8_t>& stream = plan.stream;
   memory_.expect(cycle.emotion_count() * ResultRecordBytes);
   const auto descriptor = plan.descriptor(cycle.emotion_count(), HostResultBase);

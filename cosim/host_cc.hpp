@@ -33,7 +33,7 @@ inline constexpr std::uint64_t HostResultBase = 0x80000000u;
 // What the CC saw of one attention cycle.
 struct CycleRecord {
   std::size_t index = 0;
-  CyclePlan plan;
+  host::CyclePlan plan;
   sc_core::sc_time first_byte, end;  // its first byte, and its last result in host memory
   sc_core::sc_time link_busy;        // the downstream wire's busy time in between
   std::string error;                 // the firmware's answer or a timeout; empty when OK

@@ -3,7 +3,7 @@
 #include "core/crc32.hpp"
 #include "host/link_stream.hpp"
 
-namespace emo {
+namespace emo::host {
 
 CyclePlan plan_cycle(const AttentionCycle& cycle, int replicas, std::uint32_t sequence) {
   Schedule schedule = make_schedule(cycle, replicas);
@@ -27,4 +27,4 @@ std::array<std::uint32_t, EMO_DESC_WORDS> CyclePlan::descriptor(std::size_t emot
   return d;
 }
 
-}  // namespace emo
+}  // namespace emo::host

@@ -11,7 +11,7 @@
 #include "core/emo_regs.h"
 #include "host/stream_scheduler.hpp"
 
-namespace emo {
+namespace emo::host {
 
 struct CyclePlan {
   std::uint32_t sequence = 0;
@@ -27,4 +27,4 @@ struct CyclePlan {
 // Throws std::invalid_argument for a replica count outside 1..MaxReplicas.
 CyclePlan plan_cycle(const AttentionCycle& cycle, int replicas, std::uint32_t sequence);
 
-}  // namespace emo
+}  // namespace emo::host

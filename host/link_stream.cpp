@@ -7,7 +7,7 @@
 
 #include "core/byte_order.hpp"
 
-namespace emo {
+namespace emo::host {
 
 static_assert(sizeof(Contribution) == ContributionBytes, "a contribution is six packed u32");
 static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__,
@@ -180,4 +180,4 @@ std::vector<std::uint8_t> pack_stream(const AttentionCycle& cycle, const Schedul
   return stream;
 }
 
-}  // namespace emo
+}  // namespace emo::host

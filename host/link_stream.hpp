@@ -10,7 +10,7 @@
 #include "core/link_stream_layout.hpp"
 #include "host/stream_scheduler.hpp"
 
-namespace emo {
+namespace emo::host {
 
 // Packs a schedule's stream a piece at a time (the prefix, then whole blocks), so that the CC
 // can fill a DMA buffer that stays in cache. The cycle and the schedule must outlive the packer.
@@ -52,4 +52,4 @@ class StreamPacker {
 std::vector<std::uint8_t> pack_stream(const AttentionCycle& cycle, const Schedule& schedule,
                                       std::uint32_t sequence);
 
-}  // namespace emo
+}  // namespace emo::host

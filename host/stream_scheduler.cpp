@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace emo {
+namespace emo::host {
 
 namespace {
 
@@ -182,4 +182,4 @@ std::uint32_t ResultMapper::resolve(int replica, std::uint16_t tag) {
   return *e;
 }
 
-}  // namespace emo
+}  // namespace emo::host

@@ -22,7 +22,7 @@
 #include "core/attention_cycle.hpp"
 #include "core/beat.hpp"
 
-namespace emo {
+namespace emo::host {
 
 class Schedule {
  public:
@@ -144,4 +144,4 @@ class ResultMapper {
   std::size_t outstanding_ = 0;
 };
 
-}  // namespace emo
+}  // namespace emo::host

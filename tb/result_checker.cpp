@@ -17,7 +17,7 @@ std::vector<std::uint32_t> golden_batch(const AttentionCycle& cycle) {
 
 }  // namespace
 
-ResultChecker::ResultChecker(const AttentionCycle& cycle, ResultMapper mapper)
+ResultChecker::ResultChecker(const AttentionCycle& cycle, host::ResultMapper mapper)
     : mapper_(std::move(mapper)),
       board_(golden_batch(cycle),
              [this](int replica, std::uint16_t tag) {

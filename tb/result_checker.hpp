@@ -16,7 +16,7 @@ namespace emo::tb {
 class ResultChecker {
  public:
   // `mapper` is the plan's, unconsumed; the golden results are computed here.
-  ResultChecker(const AttentionCycle& cycle, ResultMapper mapper);
+  ResultChecker(const AttentionCycle& cycle, host::ResultMapper mapper);
   ResultChecker(const ResultChecker&) = delete;  // the scoreboard calls back into this one
   ResultChecker& operator=(const ResultChecker&) = delete;
 
@@ -28,7 +28,7 @@ class ResultChecker {
   const std::vector<std::uint32_t>& results() const { return results_; }
 
  private:
-  ResultMapper mapper_;
+  host::ResultMapper mapper_;
   EmotionScoreboard board_;
   std::vector<std::uint32_t> results_;
 };

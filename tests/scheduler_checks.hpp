@@ -99,7 +99,7 @@ inline StreamCheck check_stream(const AttentionCycle& cycle, const std::vector<B
 // accumulator from -0.0; a result leaves 131 beats after its last contribution with its tag.
 // Results are then mapped back with ResultMapper in output order and compared with the golden
 // emotional state of the emotion they name.
-inline void check_results_map_back(const AttentionCycle& cycle, const Schedule& schedule,
+inline void check_results_map_back(const AttentionCycle& cycle, const host::Schedule& schedule,
                                    const std::vector<Beat>& beats) {
   struct Result {
     std::uint64_t time;
@@ -120,7 +120,7 @@ inline void check_results_map_back(const AttentionCycle& cycle, const Schedule& 
     }
   std::stable_sort(results.begin(), results.end(),
                    [](const Result& a, const Result& b) { return a.time < b.time; });
-  ResultMapper mapper(cycle, schedule);
+  host::ResultMapper mapper(cycle, schedule);
   std::vector<int> mapped(cycle.emotion_count(), 0);
   for (const Result& r : results) {
     const std::uint32_t e = mapper.resolve(r.replica, r.tag);

@@ -70,8 +70,8 @@ TEST(LinkStream, ParsesBackToTheSchedulersBeatsInAnySplitForEveryReplicaCount) {
   const AttentionCycle cycle = random_cycle(3000, seed);
   for (int r : {1, 2, 3, 4, 5, 7, 8, 13, 16}) {
     SCOPED_TRACE("R=" + std::to_string(r));
-    const Schedule schedule = make_schedule(cycle, r);
-    const std::vector<std::uint8_t> stream = pack_stream(cycle, schedule, 42);
+    const host::Schedule schedule = host::make_schedule(cycle, r);
+    const std::vector<std::uint8_t> stream = host::pack_stream(cycle, schedule, 42);
     StreamParser parser(MaxReplicas);
     const std::vector<ParsedBeat> parsed = parse_in_pieces(stream, seed + r, parser);
     ASSERT_EQ(parser.error(), StreamParser::Error::None) << parser.error_text();
@@ -80,7 +80,7 @@ TEST(LinkStream, ParsesBackToTheSchedulersBeatsInAnySplitForEveryReplicaCount) {
     EXPECT_EQ(parser.header()->replicas, r);
     EXPECT_EQ(parser.header()->beats, schedule.beat_count());
     EXPECT_EQ(parser.bytes_consumed(), stream.size());
-    expect_same_beats(emit_all_beats(cycle, schedule), parsed, r);
+    expect_same_beats(host::emit_all_beats(cycle, schedule), parsed, r);
     // Every byte after the prefix is some beat's.
     const std::size_t beat_bytes = std::accumulate(parsed.begin(), parsed.end(), std::size_t{0},
                                                    [](std::size_t s, const ParsedBeat& b) { return s + b.bytes; });
@@ -90,12 +90,12 @@ TEST(LinkStream, ParsesBackToTheSchedulersBeatsInAnySplitForEveryReplicaCount) {
 
 TEST(LinkStream, TagsWrapAt65536AsTheEmotionIndex) {
   const AttentionCycle cycle = random_cycle(70000, 5, 1, 2);
-  const Schedule schedule = make_schedule(cycle, 1);
+  const host::Schedule schedule = host::make_schedule(cycle, 1);
   StreamParser parser(1);
   std::vector<ParsedBeat> parsed;
-  const std::vector<std::uint8_t> stream = pack_stream(cycle, schedule, 1);
+  const std::vector<std::uint8_t> stream = host::pack_stream(cycle, schedule, 1);
   ASSERT_TRUE(parser.feed(stream.data(), stream.size(), parsed)) << parser.error_text();
-  expect_same_beats(emit_all_beats(cycle, schedule), parsed, 1);
+  expect_same_beats(host::emit_all_beats(cycle, schedule), parsed, 1);
   // Some emotion above 65535 was seen with its index mod 65536.
   const std::uint64_t b = schedule.last_beat_of(cycle, 69999);
   EXPECT_EQ(parsed.at(b).beat.slots[0].tag, 69999 % 65536);
@@ -104,26 +104,26 @@ TEST(LinkStream, TagsWrapAt65536AsTheEmotionIndex) {
 TEST(LinkStream, CostsAtMostOneBitPerSlotOverTheBareContributions) {
   const AttentionCycle cycle = random_cycle(20000, 9);
   for (int r : {1, 2, 8, 16}) {
-    const Schedule schedule = make_schedule(cycle, r);
-    StreamPacker packer(cycle, schedule, 1);
+    const host::Schedule schedule = host::make_schedule(cycle, r);
+    host::StreamPacker packer(cycle, schedule, 1);
     const std::uint64_t framing = packer.stream_bytes() - stream_prefix_bytes(r) - ContributionBytes * cycle.contribution_count();
     const std::uint64_t blocks = (schedule.beat_count() + BlockBeats - 1) / BlockBeats;
     EXPECT_LE(framing, schedule.beat_count() * static_cast<std::uint64_t>(r) / 8 + blocks) << "R=" << r;
-    EXPECT_EQ(packer.stream_bytes(), pack_stream(cycle, schedule, 1).size()) << "R=" << r;
+    EXPECT_EQ(packer.stream_bytes(), host::pack_stream(cycle, schedule, 1).size()) << "R=" << r;
   }
 }
 
 TEST(LinkStream, ChunkedPackingEqualsPackingAtOnce) {
   const AttentionCycle cycle = random_cycle(2500, 13);
   for (int r : {1, 6, 8}) {
-    const Schedule schedule = make_schedule(cycle, r);
-    const std::vector<std::uint8_t> whole = pack_stream(cycle, schedule, 3);
-    StreamPacker packer(cycle, schedule, 3);
+    const host::Schedule schedule = host::make_schedule(cycle, r);
+    const std::vector<std::uint8_t> whole = host::pack_stream(cycle, schedule, 3);
+    host::StreamPacker packer(cycle, schedule, 3);
     std::vector<std::uint8_t> buffer(packer.largest_piece_bytes() + 1000), joined;
     while (std::size_t n = packer.pack(buffer.data(), buffer.size())) joined.insert(joined.end(), buffer.begin(), buffer.begin() + n);
     EXPECT_TRUE(packer.done());
     EXPECT_EQ(joined, whole) << "R=" << r;
-    StreamPacker tiny(cycle, schedule, 3);
+    host::StreamPacker tiny(cycle, schedule, 3);
     EXPECT_THROW(tiny.pack(buffer.data(), StreamHeaderBytes), std::invalid_argument);
   }
 }
@@ -161,8 +161,8 @@ class LinkStreamErrors : public ::testing::Test {
   // Every emotion has 6 contributions, so merging two is always too long.
   const AttentionCycle cycle = random_cycle(400, 21, 6, 6);
   const int replicas = 3;
-  const Schedule schedule = make_schedule(cycle, replicas);
-  const std::vector<std::uint8_t> stream = pack_stream(cycle, schedule, 7);
+  const host::Schedule schedule = host::make_schedule(cycle, replicas);
+  const std::vector<std::uint8_t> stream = host::pack_stream(cycle, schedule, 7);
   std::vector<ParsedBeat> parsed = [this] {
     StreamParser parser(replicas);
     std::vector<ParsedBeat> beats;
@@ -223,8 +223,8 @@ TEST(LinkStreamQueueEnd, AQueueEndingInsideAnEmotion) {
   // Emotions of 2 contributions: queue 0's final one loses its last flag and the queue ends.
   const AttentionCycle cycle = random_cycle(300, 23, 2, 2);
   const int replicas = 2;
-  const Schedule schedule = make_schedule(cycle, replicas);
-  const std::vector<std::uint8_t> stream = pack_stream(cycle, schedule, 1);
+  const host::Schedule schedule = host::make_schedule(cycle, replicas);
+  const std::vector<std::uint8_t> stream = host::pack_stream(cycle, schedule, 1);
   StreamParser clean(replicas);
   std::vector<ParsedBeat> parsed;
   ASSERT_TRUE(clean.feed(stream.data(), stream.size(), parsed)) << clean.error_text();

@@ -33,8 +33,8 @@ TEST(SchedulerStream, RandomCycleTimingCompletenessAndFlagsForEveryReplicaCount)
   const AttentionCycle cycle = random_cycle(3000, test::test_seed("scheduler random cycle"));
   for (int r = 1; r <= 8; ++r) {
     SCOPED_TRACE("R=" + std::to_string(r));
-    const Schedule schedule = make_schedule(cycle, r);
-    const std::vector<Beat> beats = emit_all_beats(cycle, schedule);
+    const host::Schedule schedule = host::make_schedule(cycle, r);
+    const std::vector<Beat> beats = host::emit_all_beats(cycle, schedule);
     ASSERT_EQ(beats.size(), schedule.beat_count());
     const test::StreamCheck check = test::check_stream(cycle, beats, r);
     EXPECT_EQ(check.emotions_seen, cycle.emotion_count());
@@ -44,8 +44,8 @@ TEST(SchedulerStream, RandomCycleTimingCompletenessAndFlagsForEveryReplicaCount)
 
 TEST(SchedulerStream, ScheduleAgreesWithTheBeats) {
   const AttentionCycle cycle = random_cycle(500, 7);
-  const Schedule schedule = make_schedule(cycle, 3);
-  const std::vector<Beat> beats = emit_all_beats(cycle, schedule);
+  const host::Schedule schedule = host::make_schedule(cycle, 3);
+  const std::vector<Beat> beats = host::emit_all_beats(cycle, schedule);
   for (std::size_t e = 0; e < cycle.emotion_count(); ++e) {
     const std::uint64_t first = schedule.first_beat_of(cycle, e);
     const Slot& s = beats.at(first).slots[schedule.replica_of(e)];
@@ -58,9 +58,9 @@ TEST(SchedulerStream, ScheduleAgreesWithTheBeats) {
 
 TEST(SchedulerStream, ChunkedEmissionEqualsEmittingAllAtOnce) {
   const AttentionCycle cycle = random_cycle(2000, 11);
-  const Schedule schedule = make_schedule(cycle, 5);
-  const std::vector<Beat> all = emit_all_beats(cycle, schedule);
-  BeatEmitter emitter(cycle, schedule);
+  const host::Schedule schedule = host::make_schedule(cycle, 5);
+  const std::vector<Beat> all = host::emit_all_beats(cycle, schedule);
+  host::BeatEmitter emitter(cycle, schedule);
   std::vector<Beat> buffer(37);  // not a multiple of 14
   std::size_t n = 0;
   while (std::size_t k = emitter.emit(buffer.data(), buffer.size())) {
@@ -85,9 +85,9 @@ TEST(SchedulerStream, TagsWrapAt65536AndStillMapBack) {
     c.a = 0x3e000000u + e;
     cycle.add_emotion(e, &c, 1);
   }
-  const Schedule schedule = make_schedule(cycle, 1);
-  const std::vector<Beat> beats = emit_all_beats(cycle, schedule);
-  ResultMapper mapper(cycle, schedule);
+  const host::Schedule schedule = host::make_schedule(cycle, 1);
+  const std::vector<Beat> beats = host::emit_all_beats(cycle, schedule);
+  host::ResultMapper mapper(cycle, schedule);
   std::size_t n_results = 0;
   for (std::size_t n = 0; n < beats.size(); ++n) {
     const Slot& s = beats[n].slots[0];
@@ -103,26 +103,26 @@ TEST(SchedulerStream, TagsWrapAt65536AndStillMapBack) {
 
 TEST(SchedulerStream, EdgeCases) {
   AttentionCycle empty;
-  const Schedule s = make_schedule(empty, 4);
+  const host::Schedule s = host::make_schedule(empty, 4);
   EXPECT_EQ(s.beat_count(), 0u);
-  EXPECT_TRUE(emit_all_beats(empty, s).empty());
-  EXPECT_THROW(make_schedule(empty, 0), std::invalid_argument);
-  EXPECT_THROW(make_schedule(empty, MaxReplicas + 1), std::invalid_argument);
+  EXPECT_TRUE(host::emit_all_beats(empty, s).empty());
+  EXPECT_THROW(host::make_schedule(empty, 0), std::invalid_argument);
+  EXPECT_THROW(host::make_schedule(empty, MaxReplicas + 1), std::invalid_argument);
   AttentionCycle bad;
   bad.add_emotion(1, std::vector<Contribution>(7));
-  EXPECT_THROW(make_schedule(bad, 1), std::invalid_argument);
+  EXPECT_THROW(host::make_schedule(bad, 1), std::invalid_argument);
   AttentionCycle one;
   one.add_emotion(9, std::vector<Contribution>(3));
-  const Schedule s1 = make_schedule(one, 8);
+  const host::Schedule s1 = host::make_schedule(one, 8);
   EXPECT_EQ(s1.beat_count(), 29u);  // beats 0, 14, 28 of lane 0
-  test::check_stream(one, emit_all_beats(one, s1), 8);
+  test::check_stream(one, host::emit_all_beats(one, s1), 8);
 }
 
 // The largest queue is at most one emotion above the ideal share.
 TEST(SchedulerStream, BalanceBound) {
   const AttentionCycle cycle = random_cycle(20000, 3);
   for (int r = 1; r <= 16; ++r) {
-    const Schedule s = make_schedule(cycle, r);
+    const host::Schedule s = host::make_schedule(cycle, r);
     const std::uint64_t queues = static_cast<std::uint64_t>(r) * Lanes;
     const std::uint64_t share = (cycle.contribution_count() + queues - 1) / queues;
     EXPECT_LE(s.largest_queue(), share + MaxContributionsPerEmotion - 1) << "R=" << r;
@@ -132,7 +132,7 @@ TEST(SchedulerStream, BalanceBound) {
 
 void expect_utilization(const AttentionCycle& cycle, double bound, const std::string& what) {
   for (int r = 1; r <= 8; ++r) {
-    const Schedule s = make_schedule(cycle, r);
+    const host::Schedule s = host::make_schedule(cycle, r);
     // Independent of the schedule's own figure: contributions / (beats x R).
     const double u = static_cast<double>(cycle.contribution_count()) /
                      (static_cast<double>(s.beat_count()) * r);

@@ -101,8 +101,8 @@ TEST(TraceReplay, StreamIsRightOnEveryCommittedCycleForOneToEightReplicas) {
     for (std::size_t k = 0; k < cycles.size(); ++k)
       for (int r = 1; r <= 8; ++r) {
         SCOPED_TRACE(t.file + " cycle " + std::to_string(k) + " R=" + std::to_string(r));
-        const Schedule schedule = make_schedule(cycles[k], r);
-        const std::vector<Beat> beats = emit_all_beats(cycles[k], schedule);
+        const host::Schedule schedule = host::make_schedule(cycles[k], r);
+        const std::vector<Beat> beats = host::emit_all_beats(cycles[k], schedule);
         const test::StreamCheck check = test::check_stream(cycles[k], beats, r);
         EXPECT_EQ(check.emotions_seen, cycles[k].emotion_count());
         test::check_results_map_back(cycles[k], schedule, beats);

@@ -288,7 +288,7 @@ int command_utilization(const std::vector<std::string>& args) {
   auto row = [&](const std::string& label, const AttentionCycle& c) {
     std::printf("%-34s %10zu", label.c_str(), c.contribution_count());
     for (int r : replicas) {
-      const double u = make_schedule(c, r).utilization();
+      const double u = host::make_schedule(c, r).utilization();
       worst = std::min(worst, u);
       std::printf(" %8.4f%%", 100.0 * u);
     }
