@@ -20,7 +20,7 @@ int main() {
   const paper::Scenario scenario = paper::parse_scenario(scenario_name);
   std::printf("bench_multicore: %u closed-loop cycles of %s (seed %llu, full size), released every Ta = %.1f ms\n",
               cycles, scenario_name, static_cast<unsigned long long>(seed), scenario.attention_cycle_s() * 1e3);
-  AgentSimulator agent(scenario, default_character(), seed);
+  workload::AgentSimulator agent(scenario, workload::default_character(), seed);
   const std::vector<AttentionCycle> all = agent.record_cycles(cycles);
   const std::size_t cpus = multicore::allowed_cpus().size();
   struct PaperFigure {

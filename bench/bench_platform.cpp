@@ -34,7 +34,7 @@ int sc_main(int, char**) { return 0; }
 
 int main() {
   const paper::Scenario scenario = paper::parse_scenario("complex/relaxed/2.0");
-  AgentSimulator agent(scenario, default_character(), 1);
+  workload::AgentSimulator agent(scenario, workload::default_character(), 1);
   const AttentionCycle& cycle = agent.cycle();
   PlatformConfig config;  // stratix4 / pcie-paper
   config.replicas = 8;

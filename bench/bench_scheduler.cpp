@@ -13,8 +13,8 @@ namespace {
 
 const emo::AttentionCycle& complex_cycle() {
   // Built once for all scheduler benchmarks: complex/relaxed/2.0, seed 1, 2 M contributions.
-  static const auto agent = std::make_unique<emo::AgentSimulator>(
-      emo::paper::parse_scenario("complex/relaxed/2.0"), emo::default_character(), 1);
+  static const auto agent = std::make_unique<emo::workload::AgentSimulator>(
+      emo::paper::parse_scenario("complex/relaxed/2.0"), emo::workload::default_character(), 1);
   return agent->cycle();
 }
 
@@ -65,7 +65,7 @@ void BM_ScheduleAndPackStream2M(benchmark::State& state) {
 // The agent: bootstrap and build cycle 0 of complex/relaxed/2.0 (2 M contributions).
 void BM_AgentFirstComplexCycle(benchmark::State& state) {
   for (auto _ : state) {
-    emo::AgentSimulator agent(emo::paper::parse_scenario("complex/relaxed/2.0"), emo::default_character(), 1);
+    emo::workload::AgentSimulator agent(emo::paper::parse_scenario("complex/relaxed/2.0"), emo::workload::default_character(), 1);
     benchmark::DoNotOptimize(agent.cycle().contribution_count());
   }
 }
@@ -73,7 +73,7 @@ void BM_AgentFirstComplexCycle(benchmark::State& state) {
 // The agent: one closed-loop step on a full complex cycle (golden evaluation of 2 M
 // contributions, decisions, appraisal moves, building the next cycle).
 void BM_AgentNextComplexCycle(benchmark::State& state) {
-  emo::AgentSimulator agent(emo::paper::parse_scenario("complex/relaxed/2.0"), emo::default_character(), 1);
+  emo::workload::AgentSimulator agent(emo::paper::parse_scenario("complex/relaxed/2.0"), emo::workload::default_character(), 1);
   for (auto _ : state) {
     agent.advance();
     benchmark::DoNotOptimize(agent.cycle().contribution_count());

@@ -234,7 +234,7 @@ int cmd_run(int argc, char** argv) {
       ids.insert(ids.end(), all[k].emotion_ids().begin(), all[k].emotion_ids().end());
       es.insert(es.end(), report.cycles[k].results.begin(), report.cycles[k].results.end());
     }
-    write_results_csv(results_path, ids, es);
+    workload::write_results_csv(results_path, ids, es);
   }
   return report.ok() ? 0 : ExitFail;
 }
@@ -253,7 +253,7 @@ int sc_main(int argc, char** argv) {
     if (command == "list") return cmd_list(std::vector<std::string>(argv + 2, argv + argc));
     std::cerr << "emocosim: unknown command '" << command << "' (run, list; --help)\n";
     return ExitUsage;
-  } catch (const TraceError& e) {
+  } catch (const workload::TraceError& e) {
     std::cerr << "emocosim: " << e.what() << "\n";
     return ExitUsage;
   } catch (const po::error& e) {

@@ -29,7 +29,7 @@ std::vector<MulticoreMeasurement> measure_multicore(const std::vector<paper::Sce
   std::vector<MulticoreMeasurement> out;
   for (const paper::Scenario& scenario : scenarios) {
     // The agent runs before the measurement, never beside it: it would compete for the cores.
-    AgentSimulator agent(scenario, default_character(), seed, contributions);
+    workload::AgentSimulator agent(scenario, workload::default_character(), seed, contributions);
     const std::vector<AttentionCycle> all = agent.record_cycles(std::max(1u, cycles));
     std::vector<std::vector<std::uint32_t>> golden;
     for (const AttentionCycle& cycle : all) golden.push_back(golden_results(cycle));

@@ -104,7 +104,7 @@ int run(int argc, char** argv) {
       ids.insert(ids.end(), all[k].emotion_ids().begin(), all[k].emotion_ids().end());
       es.insert(es.end(), run.states[k].begin(), run.states[k].end());
     }
-    write_results_csv(results_path, ids, es);
+    workload::write_results_csv(results_path, ids, es);
   }
   return all_equal ? 0 : ExitFail;
 }
@@ -117,7 +117,7 @@ int main(int argc, char** argv) {
   } catch (const po::error& e) {
     std::cerr << "emomulticore: " << e.what() << " (emomulticore --help)\n";
     return ExitUsage;
-  } catch (const TraceError& e) {
+  } catch (const workload::TraceError& e) {
     std::cerr << "emomulticore: " << e.what() << "\n";
     return ExitUsage;
   } catch (const std::invalid_argument& e) {

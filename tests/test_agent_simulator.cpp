@@ -49,19 +49,19 @@ std::string read_text(const std::string& path) {
 
 TEST(AgentCharacter, ShippedFileIsTheCompiledInDefaultAndParses) {
   const std::string path = std::string(EMOCOSIM_SOURCE_DIR) + "/workload/agent/default_character.ini";
-  EXPECT_EQ(read_text(path), default_character_text());
-  const Character c = load_character(path);
-  EXPECT_EQ(c.of(Appraisal::Importance).w, bits_of(0.30f));
-  EXPECT_EQ(c.of(Appraisal::CollisionRisk).dx, bits_of(10.0f));
+  EXPECT_EQ(read_text(path), workload::default_character_text());
+  const workload::Character c = workload::load_character(path);
+  EXPECT_EQ(c.of(workload::Appraisal::Importance).w, bits_of(0.30f));
+  EXPECT_EQ(c.of(workload::Appraisal::CollisionRisk).dx, bits_of(10.0f));
   // Round trip through the exact INI form and through a trace header's entries.
-  const Character again = parse_character(c.to_ini(), "to_ini");
+  const workload::Character again = workload::parse_character(c.to_ini(), "to_ini");
   EXPECT_EQ(again.entries(), c.entries());
-  EXPECT_EQ(Character::from_entries(c.entries()).entries(), c.entries());
+  EXPECT_EQ(workload::Character::from_entries(c.entries()).entries(), c.entries());
 }
 
 std::string character_error(const std::string& text) {
   try {
-    parse_character(text, "my.ini");
+    workload::parse_character(text, "my.ini");
   } catch (const std::runtime_error& e) {
     return e.what();
   }
@@ -69,7 +69,7 @@ std::string character_error(const std::string& text) {
 }
 
 TEST(AgentCharacter, ErrorsNameTheFileAndLine) {
-  std::string text = default_character_text();
+  std::string text = workload::default_character_text();
   std::string e = character_error(text + "\n[importance]\n");
   EXPECT_NE(e.find("my.ini: line "), std::string::npos) << e;
   EXPECT_NE(e.find("appears twice"), std::string::npos) << e;
@@ -87,9 +87,9 @@ TEST(AgentCharacter, ErrorsNameTheFileAndLine) {
 
 TEST(AgentSimulator, SameSeedSameCyclesOtherSeedOtherCycles) {
   const paper::Scenario s = paper::parse_scenario("normal/relaxed/1.0");
-  AgentSimulator a(s, default_character(), 77, 20000);
-  AgentSimulator b(s, default_character(), 77, 20000);
-  AgentSimulator c(s, default_character(), 78, 20000);
+  workload::AgentSimulator a(s, workload::default_character(), 77, 20000);
+  workload::AgentSimulator b(s, workload::default_character(), 77, 20000);
+  workload::AgentSimulator c(s, workload::default_character(), 78, 20000);
   for (int k = 0; k < 4; ++k) {
     EXPECT_TRUE(a.cycle() == b.cycle()) << "cycle " << k;
     EXPECT_FALSE(a.cycle() == c.cycle()) << "cycle " << k;
@@ -114,21 +114,21 @@ void expect_size(const AttentionCycle& cycle, std::uint64_t target, const std::s
 TEST(AgentSimulator, FullSizeCyclesHoldTheirMopcWithinTwoPercent) {
   const std::uint64_t seed = test::test_seed("agent full-size cycles");
   for (const char* name : {"simple/normal/0.1", "normal/stressed/2.0"}) {
-    AgentSimulator agent(paper::parse_scenario(name), default_character(), seed);
+    workload::AgentSimulator agent(paper::parse_scenario(name), workload::default_character(), seed);
     const std::uint64_t target = paper::parse_scenario(name).contributions_per_cycle();
     for (int k = 0; k < 3; ++k) {
       expect_size(agent.cycle(), target, std::string(name) + " cycle " + std::to_string(k));
       agent.advance();
     }
   }
-  AgentSimulator complex(paper::parse_scenario("complex/normal/1.0"), default_character(), seed);
+  workload::AgentSimulator complex(paper::parse_scenario("complex/normal/1.0"), workload::default_character(), seed);
   expect_size(complex.cycle(), 2000000, "complex/normal/1.0 cycle 0");
   complex.advance();
   expect_size(complex.cycle(), 2000000, "complex/normal/1.0 cycle 1");
 }
 
 TEST(AgentSimulator, EvaluatesEachCycleWithTheGoldenModel) {
-  AgentSimulator agent(paper::parse_scenario("simple/relaxed/1.0"), default_character(), 3, 5000);
+  workload::AgentSimulator agent(paper::parse_scenario("simple/relaxed/1.0"), workload::default_character(), 3, 5000);
   const AttentionCycle before = agent.cycle();
   agent.advance();
   EXPECT_EQ(agent.last_results(), golden_results(before));
@@ -136,42 +136,42 @@ TEST(AgentSimulator, EvaluatesEachCycleWithTheGoldenModel) {
 
 TEST(AgentSimulator, TheAgendaGrowsAndShrinksThroughTheLoop) {
   const std::uint64_t seed = test::test_seed("agent loop");
-  AgentSimulator agent(paper::parse_scenario("normal/normal/1.0"), default_character(), seed, 60000);
+  workload::AgentSimulator agent(paper::parse_scenario("normal/normal/1.0"), workload::default_character(), seed, 60000);
   std::uint64_t fired = 0, spawned = 0, solved = 0, abandoned = 0;
   std::uint32_t depth = 0;
-  std::uint64_t types_seen[ProblemTypeCount] = {};
+  std::uint64_t types_seen[workload::ProblemTypeCount] = {};
   for (int k = 0; k < 30; ++k) {
     agent.advance();
-    const AgentStatistics& s = agent.statistics();
+    const workload::AgentStatistics& s = agent.statistics();
     fired += s.decisions_fired;
     spawned += s.spawned;
     solved += s.solved;
     abandoned += s.abandoned;
     depth = std::max(depth, s.max_depth);
     EXPECT_GT(s.attended, 0u);
-    for (int t = 0; t < ProblemTypeCount; ++t) types_seen[t] += s.problems_by_type[t];
+    for (int t = 0; t < workload::ProblemTypeCount; ++t) types_seen[t] += s.problems_by_type[t];
   }
   EXPECT_GT(fired, 0u);
   EXPECT_GT(spawned, 0u);
   EXPECT_GT(solved, 0u);
   EXPECT_GT(abandoned, 0u);
   EXPECT_GE(depth, 5u);  // service -> displacement -> path planning (x2) -> trajectory -> motor
-  for (int t = 0; t < ProblemTypeCount; ++t)
-    EXPECT_GT(types_seen[t], 0u) << problem_name(static_cast<ProblemType>(t));
+  for (int t = 0; t < workload::ProblemTypeCount; ++t)
+    EXPECT_GT(types_seen[t], 0u) << workload::problem_name(static_cast<workload::ProblemType>(t));
 }
 
 // The loop is closed: a character whose decision points can never reach half their range (all
 // non-intrinsic weights zero) fires nothing and builds no sub-problem, with the same seed.
 TEST(AgentSimulator, EmotionalStatesDecideWhatHappens) {
-  Character numb = default_character();
-  for (int a = IntrinsicContributions; a < AppraisalCount; ++a) {
-    ContributionParameters p = numb.of(static_cast<Appraisal>(a));
+  workload::Character numb = workload::default_character();
+  for (int a = workload::IntrinsicContributions; a < workload::AppraisalCount; ++a) {
+    workload::ContributionParameters p = numb.of(static_cast<workload::Appraisal>(a));
     p.w = 0;
-    numb.set(static_cast<Appraisal>(a), p);
+    numb.set(static_cast<workload::Appraisal>(a), p);
   }
   const paper::Scenario s = paper::parse_scenario("normal/normal/1.0");
-  AgentSimulator normal(s, default_character(), 9, 20000);
-  AgentSimulator unmoved(s, numb, 9, 20000);
+  workload::AgentSimulator normal(s, workload::default_character(), 9, 20000);
+  workload::AgentSimulator unmoved(s, numb, 9, 20000);
   std::uint64_t fired_normal = 0, fired_unmoved = 0, spawned_unmoved = 0;
   for (int k = 0; k < 10; ++k) {
     normal.advance();
@@ -189,7 +189,7 @@ TEST(AgentSimulator, EmotionalStatesDecideWhatHappens) {
 // intrinsic emotions (confidence on observations and opportunity, contributions 1 and 5, which
 // change with the distance travelled) change more at 2 m/s than at 0.1 m/s.
 double mean_appraisal_change(const char* scenario) {
-  AgentSimulator agent(paper::parse_scenario(scenario), default_character(), 21, 30000);
+  workload::AgentSimulator agent(paper::parse_scenario(scenario), workload::default_character(), 21, 30000);
   const AttentionCycle before = agent.cycle();
   agent.advance();
   const AttentionCycle& after = agent.cycle();
@@ -216,14 +216,14 @@ TEST(AgentSimulator, AppraisalsMoveWithTheRobotsSpeed) {
 }
 
 TEST(AgentSimulator, TraceHeaderDescribesTheRun) {
-  AgentSimulator agent(paper::parse_scenario("complex/relaxed/2.0"), default_character(), 5, 1000);
-  const TraceHeader h = agent.trace_header();
+  workload::AgentSimulator agent(paper::parse_scenario("complex/relaxed/2.0"), workload::default_character(), 5, 1000);
+  const workload::TraceHeader h = agent.trace_header();
   EXPECT_EQ(h.scenario, "complex/relaxed/2.0");
   EXPECT_EQ(h.seed, 5u);
   EXPECT_DOUBLE_EQ(h.budget_s, 0.01);
   EXPECT_DOUBLE_EQ(h.attention_cycle_s, 0.1);
   EXPECT_EQ(h.target_contributions, 1000u);
-  EXPECT_EQ(h.character.size(), static_cast<std::size_t>(AppraisalCount));
+  EXPECT_EQ(h.character.size(), static_cast<std::size_t>(workload::AppraisalCount));
 }
 
 }  // namespace

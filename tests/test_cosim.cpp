@@ -101,10 +101,10 @@ std::string summarize(const PlatformReport& r) {
 }
 
 std::vector<AttentionCycle> load(const std::string& name) {
-  if (is_csv_path(name)) {
-    return {read_csv_trace(Traces + name, ReadOptions{true})};
+  if (workload::is_csv_path(name)) {
+    return {workload::read_csv_trace(Traces + name, workload::ReadOptions{true})};
   }
-  return read_binary_trace(Traces + name);
+  return workload::read_binary_trace(Traces + name);
 }
 
 Summary run_in_child(const PlatformConfig& config, const std::vector<AttentionCycle>& cycles) {
@@ -304,7 +304,7 @@ TEST(CosimFaults, UnknownCommandGetsAnErrorStatus) {
 }
 
 std::vector<AttentionCycle> full_complex_cycle() {
-  AgentSimulator agent(paper::parse_scenario("complex/relaxed/2.0"), default_character(), 1);
+  workload::AgentSimulator agent(paper::parse_scenario("complex/relaxed/2.0"), workload::default_character(), 1);
   return {agent.cycle()};
 }
 

@@ -21,7 +21,7 @@ using cosim::StreamParser;
 // Emotions of `min_n` to `max_n` contributions with random bit patterns (the stream carries bits,
 // not numbers).
 AttentionCycle random_cycle(std::size_t emotions, std::uint64_t seed, std::size_t min_n = 1, std::size_t max_n = 6) {
-  SeededRandom random(seed);
+  workload::SeededRandom random(seed);
   AttentionCycle cycle;
   std::vector<Contribution> cs;
   for (std::size_t e = 0; e < emotions; ++e) {
@@ -39,7 +39,7 @@ AttentionCycle random_cycle(std::size_t emotions, std::uint64_t seed, std::size_
 // Feeds the stream in pieces of random size (1 byte to 3 KB).
 std::vector<ParsedBeat> parse_in_pieces(const std::vector<std::uint8_t>& stream, std::uint64_t seed,
                                         StreamParser& parser) {
-  SeededRandom random(seed);
+  workload::SeededRandom random(seed);
   std::vector<ParsedBeat> beats;
   for (std::size_t at = 0; at < stream.size();) {
     const std::size_t n = std::min<std::size_t>(stream.size() - at, 1 + random.below(3000));

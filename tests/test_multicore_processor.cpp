@@ -66,7 +66,7 @@ TEST(MulticoreWorstFit, TiesGoToTheLowestCoreAndOneCoreTakesAll) {
 }
 
 TEST(MulticoreWorstFit, AnAgentCycleIsBalancedWithinOneProcess) {
-  const auto cycles = read_binary_trace(Traces + "agent_complex_relaxed_2.0.bin");
+  const auto cycles = workload::read_binary_trace(Traces + "agent_complex_relaxed_2.0.bin");
   for (std::size_t cores : {2u, 3u, 4u}) {
     const CycleBlackboard board(cycles.front(), cores);
     std::uint64_t lo = ~0ull, hi = 0, total = 0;
@@ -109,7 +109,7 @@ TEST(MulticoreAffinity, AWorkerIsPinnedToTheCpuItAskedFor) {
 
 TEST(MulticoreProcessor, StatesEqualTheGoldenModelOnEveryCommittedTrace) {
   for (const char* name : {"agent_simple_stressed_0.1.bin", "agent_normal_normal_1.0.bin", "agent_complex_relaxed_2.0.bin"}) {
-    const auto cycles = read_binary_trace(Traces + name);
+    const auto cycles = workload::read_binary_trace(Traces + name);
     for (std::size_t cores : {1u, 2u, 3u}) {
       const MulticoreRun run = run_periodic(test_config(cores), cycles);
       ASSERT_EQ(run.states.size(), cycles.size());
@@ -128,9 +128,9 @@ TEST(MulticoreProcessor, StatesEqualTheGoldenModelOnEveryCommittedTrace) {
 
 TEST(MulticoreProcessor, StatesEqualTheGoldenModelOnEdgeCasesAndAGeneratedCycle) {
   std::vector<AttentionCycle> cycles;
-  cycles.push_back(read_csv_trace(Traces + "handmade_edge_cases.csv"));
+  cycles.push_back(workload::read_csv_trace(Traces + "handmade_edge_cases.csv"));
   const std::uint64_t seed = test::test_seed("multicore generated cycle");
-  AgentSimulator agent(paper::parse_scenario("normal/relaxed/1.0"), default_character(), seed, 30000);
+  workload::AgentSimulator agent(paper::parse_scenario("normal/relaxed/1.0"), workload::default_character(), seed, 30000);
   cycles.push_back(agent.cycle());
   agent.advance();
   cycles.push_back(agent.cycle());
@@ -141,7 +141,7 @@ TEST(MulticoreProcessor, StatesEqualTheGoldenModelOnEdgeCasesAndAGeneratedCycle)
 }
 
 TEST(MulticoreProcessor, ReleasesArePeriodic) {
-  const auto cycles = read_binary_trace(Traces + "agent_normal_normal_1.0.bin");
+  const auto cycles = workload::read_binary_trace(Traces + "agent_normal_normal_1.0.bin");
   MulticoreConfig config = test_config(2);
   config.period_s = 0.02;
   const MulticoreRun run = run_periodic(config, cycles);
@@ -161,7 +161,7 @@ TEST(MulticoreProcessor, ReleasesArePeriodic) {
 // unchanged. A forked child gives up the right first: as root it becomes nobody (which drops
 // CAP_SYS_NICE), and with RLIMIT_RTPRIO 0 no unprivileged thread may ask for a real-time policy.
 TEST(MulticoreProcessor, RefusedRealtimePriorityFallsBackToNormalAndSaysSo) {
-  const auto cycles = read_binary_trace(Traces + "agent_simple_stressed_0.1.bin");
+  const auto cycles = workload::read_binary_trace(Traces + "agent_simple_stressed_0.1.bin");
   const auto expected = golden_results(cycles.front());
   const pid_t child = fork();
   ASSERT_GE(child, 0);

@@ -11,7 +11,7 @@ namespace emo {
 namespace {
 
 AttentionCycle random_cycle(std::size_t emotions, std::uint64_t seed) {
-  SeededRandom random(seed);
+  workload::SeededRandom random(seed);
   AttentionCycle cycle;
   std::vector<Contribution> cs;
   for (std::size_t e = 0; e < emotions; ++e) {
@@ -143,7 +143,7 @@ void expect_utilization(const AttentionCycle& cycle, double bound, const std::st
 
 TEST(SchedulerUtilization, FullSizeComplexRelaxedFastCycle) {
   const std::uint64_t seed = test::test_seed("utilization complex/relaxed/2.0");
-  AgentSimulator agent(paper::parse_scenario("complex/relaxed/2.0"), default_character(), seed);
+  workload::AgentSimulator agent(paper::parse_scenario("complex/relaxed/2.0"), workload::default_character(), seed);
   expect_utilization(agent.cycle(), 0.99, "complex/relaxed/2.0 cycle 0");
   agent.advance();
   expect_utilization(agent.cycle(), 0.99, "complex/relaxed/2.0 cycle 1");
@@ -151,13 +151,13 @@ TEST(SchedulerUtilization, FullSizeComplexRelaxedFastCycle) {
 
 TEST(SchedulerUtilization, FullSizeSimpleStressedSlowCycle) {
   const std::uint64_t seed = test::test_seed("utilization simple/stressed/0.1");
-  AgentSimulator agent(paper::parse_scenario("simple/stressed/0.1"), default_character(), seed);
+  workload::AgentSimulator agent(paper::parse_scenario("simple/stressed/0.1"), workload::default_character(), seed);
   expect_utilization(agent.cycle(), 0.99, "simple/stressed/0.1 cycle 0");
 }
 
 TEST(SchedulerUtilization, SmallerCyclesForEveryReplicaCount) {
   // 100 k contributions, a twentieth of a complex cycle: still at least 99 % for R = 1..8.
-  AgentSimulator agent(paper::parse_scenario("normal/normal/1.0"), default_character(), 5, 100000);
+  workload::AgentSimulator agent(paper::parse_scenario("normal/normal/1.0"), workload::default_character(), 5, 100000);
   expect_utilization(agent.cycle(), 0.99, "normal/normal/1.0 at 100k");
   expect_utilization(random_cycle(40000, 9), 0.99, "random 40000 emotions");
 }

@@ -48,8 +48,8 @@ AttentionCycle sample_cycle(std::size_t emotions) {
   return cycle;
 }
 
-TraceHeader sample_header() {
-  TraceHeader h;
+workload::TraceHeader sample_header() {
+  workload::TraceHeader h;
   h.scenario = "normal/normal/1.0";
   h.seed = 12345;
   h.attention_cycle_s = 0.235;
@@ -57,7 +57,7 @@ TraceHeader sample_header() {
   h.epsilon_low = 0.1;
   h.epsilon_high = 0.25;
   h.target_contributions = 1000000;
-  h.character = {CharacterEntry{"importance", 1, 2, 3, 4, 5}, CharacterEntry{"urgency", 6, 7, 8, 9, 10}};
+  h.character = {workload::CharacterEntry{"importance", 1, 2, 3, 4, 5}, workload::CharacterEntry{"urgency", 6, 7, 8, 9, 10}};
   return h;
 }
 
@@ -65,7 +65,7 @@ template <typename F>
 std::string error_of(F f) {
   try {
     f();
-  } catch (const TraceError& e) {
+  } catch (const workload::TraceError& e) {
     return e.what();
   }
   return "(no TraceError)";
@@ -77,10 +77,10 @@ std::string error_of(F f) {
 TEST(TraceBinary, RoundTripIsBitExactWithHeader) {
   const std::string path = scratch_path("roundtrip.bin");
   const std::vector<AttentionCycle> cycles = {sample_cycle(10000), sample_cycle(1), AttentionCycle{}};
-  write_binary_trace(path, sample_header(), cycles);
-  TraceHeader header;
-  const std::vector<AttentionCycle> back = read_binary_trace(path, &header);
-  TraceHeader expected = sample_header();
+  workload::write_binary_trace(path, sample_header(), cycles);
+  workload::TraceHeader header;
+  const std::vector<AttentionCycle> back = workload::read_binary_trace(path, &header);
+  workload::TraceHeader expected = sample_header();
   expected.cycle_count = 3;
   EXPECT_EQ(header, expected);
   ASSERT_EQ(back.size(), cycles.size());
@@ -91,9 +91,9 @@ TEST(TraceBinary, RoundTripIsBitExactWithHeader) {
 TEST(TraceBinary, StreamsInChunksOfAtMost4096Emotions) {
   const std::string path = scratch_path("chunks.bin");
   const AttentionCycle cycle = sample_cycle(10000);
-  write_binary_trace(path, sample_header(), {cycle});
-  BinaryTraceReader reader(path);
-  CycleInfo info;
+  workload::write_binary_trace(path, sample_header(), {cycle});
+  workload::BinaryTraceReader reader(path);
+  workload::CycleInfo info;
   ASSERT_TRUE(reader.next_cycle(info));
   EXPECT_EQ(info.emotion_count, 10000u);
   EXPECT_EQ(info.contribution_count, cycle.contribution_count());
@@ -111,8 +111,8 @@ TEST(TraceBinary, StreamsInChunksOfAtMost4096Emotions) {
 
 TEST(TraceBinary, SameInputSameBytes) {
   const std::string a = scratch_path("same_a.bin"), b = scratch_path("same_b.bin");
-  write_binary_trace(a, sample_header(), {sample_cycle(300)});
-  write_binary_trace(b, sample_header(), {sample_cycle(300)});
+  workload::write_binary_trace(a, sample_header(), {sample_cycle(300)});
+  workload::write_binary_trace(b, sample_header(), {sample_cycle(300)});
   EXPECT_EQ(read_file(a), read_file(b));
   std::remove(a.c_str());
   std::remove(b.c_str());
@@ -121,9 +121,9 @@ TEST(TraceBinary, SameInputSameBytes) {
 TEST(TraceCsv, RoundTripIsBitExact) {
   const std::string path = scratch_path("roundtrip.csv");
   const AttentionCycle cycle = sample_cycle(600);
-  write_csv_trace(path, cycle);
+  workload::write_csv_trace(path, cycle);
   EXPECT_EQ(read_file(path).substr(0, 24), "emotion,a,x0,dx,y0,dy,w\n");
-  EXPECT_TRUE(read_csv_trace(path) == cycle);
+  EXPECT_TRUE(workload::read_csv_trace(path) == cycle);
   std::remove(path.c_str());
 }
 
@@ -134,7 +134,7 @@ TEST(TraceCsv, ParsesDecimalAndHexFloatsExactly) {
              "7,0x1.8p-1,0.1,-0,1e-45,0x1.fffffep+127,3.4028235e38\r\n"
              "7,0x1p-149,0.30000001192092896,+2,-1.5,1E2,0.5\n"
              "0,1,2,3,4,5,6\n\n");
-  const AttentionCycle c = read_csv_trace(path);
+  const AttentionCycle c = workload::read_csv_trace(path);
   ASSERT_EQ(c.emotion_count(), 2u);
   EXPECT_EQ(c.emotion_id(0), 7u);
   ASSERT_EQ(c.contribution_count(0), 2u);
@@ -157,18 +157,18 @@ TEST(TraceResults, CsvRoundTripAndLowercaseHex) {
   const std::string path = scratch_path("results.csv");
   const std::vector<std::uint64_t> ids = {5, 6, 9};
   const std::vector<std::uint32_t> es = {0x3f000000u, 0xBEEF0001u, 0x00000001u};
-  write_results_csv(path, ids, es);
+  workload::write_results_csv(path, ids, es);
   const std::string text = read_file(path);
   EXPECT_EQ(text.substr(0, 18), "emotion,es,es_hex\n");
   EXPECT_NE(text.find(",beef0001\n"), std::string::npos) << text;
-  const std::vector<EmotionResult> back = read_results_csv(path);
+  const std::vector<workload::EmotionResult> back = workload::read_results_csv(path);
   ASSERT_EQ(back.size(), 3u);
   for (std::size_t i = 0; i < 3; ++i) {
     EXPECT_EQ(back[i].emotion, ids[i]);
     EXPECT_EQ(back[i].es, es[i]);
   }
   write_file(path, "emotion,es,es_hex\n1,0.5,3f000001\n");
-  const std::string message = error_of([&] { read_results_csv(path); });
+  const std::string message = error_of([&] { workload::read_results_csv(path); });
   EXPECT_NE(message.find(path + ": line 2:"), std::string::npos) << message;
   EXPECT_NE(message.find("disagree"), std::string::npos) << message;
   std::remove(path.c_str());
@@ -191,29 +191,29 @@ TEST(TraceWriter, NothingAppearsUntilFinishedAndNoTemporaryIsLeft) {
   const std::string path = scratch_path("atomic.bin");
   std::remove(path.c_str());
   {
-    BinaryTraceWriter writer(path, sample_header());
+    workload::BinaryTraceWriter writer(path, sample_header());
     writer.write_cycle(sample_cycle(10));
     EXPECT_FALSE(file_exists(path));
   }  // destroyed without finish(): as if the program had failed
   EXPECT_FALSE(file_exists(path));
   EXPECT_FALSE(file_exists(path + "." + std::to_string(::getpid()) + ".tmp"));
   // An existing trace stays whole until the new one is complete.
-  write_binary_trace(path, sample_header(), {sample_cycle(3)});
+  workload::write_binary_trace(path, sample_header(), {sample_cycle(3)});
   const std::string before = read_file(path);
   {
-    BinaryTraceWriter writer(path, sample_header());
+    workload::BinaryTraceWriter writer(path, sample_header());
     writer.write_cycle(sample_cycle(50));
     EXPECT_EQ(read_file(path), before);
     writer.finish();
   }
   EXPECT_NE(read_file(path), before);
-  EXPECT_EQ(read_binary_trace(path).at(0).emotion_count(), 50u);
+  EXPECT_EQ(workload::read_binary_trace(path).at(0).emotion_count(), 50u);
   std::remove(path.c_str());
 }
 
 TEST(TraceWriter, RefusesEmotionsWithoutOneToSixContributions) {
   const std::string path = scratch_path("refuse.bin");
-  BinaryTraceWriter writer(path, sample_header());
+  workload::BinaryTraceWriter writer(path, sample_header());
   AttentionCycle seven;
   seven.add_emotion(1, std::vector<Contribution>(7));
   EXPECT_THROW(writer.write_cycle(seven), std::invalid_argument);
@@ -227,9 +227,9 @@ class BadBinaryTrace : public ::testing::Test {
   void SetUp() override { path_ = scratch_path("bad.bin"); }
   void TearDown() override { std::remove(path_.c_str()); }
   // Reads the whole trace and returns the TraceError message.
-  std::string read_error(const TraceBytes& bytes, ReadOptions options = {}) {
+  std::string read_error(const TraceBytes& bytes, workload::ReadOptions options = {}) {
     write_file(path_, const_cast<TraceBytes&>(bytes).bytes());
-    return error_of([&] { read_binary_trace(path_, nullptr, options); });
+    return error_of([&] { workload::read_binary_trace(path_, nullptr, options); });
   }
   void expect(const std::string& message, const std::string& record, const std::string& what) {
     EXPECT_EQ(message.rfind(path_ + ": ", 0), 0u) << message;
@@ -246,8 +246,8 @@ TEST_F(BadBinaryTrace, ValidBuilderFileReads) {
   b.cycle(0, 3, 6);
   b.chunk({1, 2, 3});
   write_file(path_, b.bytes());
-  TraceHeader h;
-  const auto cycles = read_binary_trace(path_, &h);
+  workload::TraceHeader h;
+  const auto cycles = workload::read_binary_trace(path_, &h);
   ASSERT_EQ(cycles.size(), 1u);
   EXPECT_EQ(cycles[0].contribution_count(), 6u);
   EXPECT_EQ(h.scenario, "complex/relaxed/2.0");
@@ -385,7 +385,7 @@ TEST_F(BadBinaryTrace, NonFiniteRefusedUnlessAllowed) {
   b.chunk({2}, -1, 0, 9, 0x7f800000u);  // a = +inf
   expect(read_error(b), "cycle 0, chunk 0, emotion 0 (id 9), contribution 0", "non-finite a = inf");
   write_file(path_, b.bytes());
-  const auto cycles = read_binary_trace(path_, nullptr, ReadOptions{true});
+  const auto cycles = workload::read_binary_trace(path_, nullptr, workload::ReadOptions{true});
   EXPECT_EQ(cycles.at(0).contributions_of(0)[0].a, 0x7f800000u);
 }
 
@@ -393,7 +393,7 @@ TEST_F(BadBinaryTrace, EmptyFileAndMissingFile) {
   TraceBytes empty;
   expect(read_error(empty), "header", "truncated");
   const std::string missing = scratch_path("does_not_exist.bin");
-  const std::string message = error_of([&] { BinaryTraceReader r(missing); });
+  const std::string message = error_of([&] { workload::BinaryTraceReader r(missing); });
   EXPECT_EQ(message, missing + ": file: cannot open for reading");
 }
 
@@ -404,9 +404,9 @@ class BadCsvTrace : public ::testing::Test {
  protected:
   void SetUp() override { path_ = scratch_path("bad.csv"); }
   void TearDown() override { std::remove(path_.c_str()); }
-  std::string read_error(const std::string& text, ReadOptions options = {}) {
+  std::string read_error(const std::string& text, workload::ReadOptions options = {}) {
     write_file(path_, text);
-    return error_of([&] { read_csv_trace(path_, options); });
+    return error_of([&] { workload::read_csv_trace(path_, options); });
   }
   void expect(const std::string& message, int line, const std::string& what) {
     EXPECT_EQ(message.rfind(path_ + ": line " + std::to_string(line) + ": ", 0), 0u) << message;
@@ -460,7 +460,7 @@ TEST_F(BadCsvTrace, NonFiniteRefusedUnlessAllowed) {
   const std::string text = header_ + "1,0.5,inf,3,-1,0.5,0.3\n2,nan,0.5,3,-1,0.5,0.3\n";
   expect(read_error(text), 2, "field x0: non-finite value 'inf'");
   write_file(path_, text);
-  const AttentionCycle c = read_csv_trace(path_, ReadOptions{true});
+  const AttentionCycle c = workload::read_csv_trace(path_, workload::ReadOptions{true});
   EXPECT_EQ(c.contributions_of(0)[0].x0, 0x7f800000u);
   EXPECT_TRUE(is_nan_bits(c.contributions_of(1)[0].a));
 }
@@ -471,7 +471,7 @@ TEST_F(BadCsvTrace, BlankLineBetweenRows) {
 
 TEST_F(BadCsvTrace, StreamedReaderReportsTheSameLine) {
   write_file(path_, header_ + "1" + row_ + "1" + row_ + "2,0.5,0.5,3,-1,0.5,oops\n");
-  CsvTraceReader reader(path_);
+  workload::CsvTraceReader reader(path_);
   std::uint64_t id;
   std::vector<Contribution> cs;
   // The bad row is read ahead while finishing emotion 1.
@@ -486,7 +486,7 @@ TEST_F(BadCsvTrace, StreamedReaderReportsTheSameLine) {
 TEST(TraceReaders, InMemoryInputUsesTheGivenName) {
   auto input = std::make_unique<std::istringstream>("emotion,a,x0,dx,y0,dy,w\n1,a,2,3,4,5,6\n");
   const std::string message = error_of([&] {
-    CsvTraceReader reader(std::move(input), "memory.csv");
+    workload::CsvTraceReader reader(std::move(input), "memory.csv");
     std::uint64_t id;
     std::vector<Contribution> cs;
     reader.next_emotion(id, cs);

@@ -45,9 +45,9 @@ std::vector<CommittedTrace> committed_traces() {
   return out;
 }
 
-std::vector<AttentionCycle> load(const std::string& path, TraceHeader* header = nullptr) {
-  if (is_csv_path(path)) return {read_csv_trace(path)};
-  return read_binary_trace(path, header);
+std::vector<AttentionCycle> load(const std::string& path, workload::TraceHeader* header = nullptr) {
+  if (workload::is_csv_path(path)) return {workload::read_csv_trace(path)};
+  return workload::read_binary_trace(path, header);
 }
 
 std::string hex64(std::uint64_t v) {
@@ -60,7 +60,7 @@ TEST(TraceReplay, CommittedTracesAreListed) {
   const auto traces = committed_traces();
   EXPECT_GE(traces.size(), 4u);
   std::size_t binary = 0, csv = 0;
-  for (const auto& t : traces) (is_csv_path(t.file) ? csv : binary) += 1;
+  for (const auto& t : traces) (workload::is_csv_path(t.file) ? csv : binary) += 1;
   EXPECT_GE(binary, 3u);
   EXPECT_GE(csv, 1u);
 }
@@ -77,13 +77,13 @@ TEST(TraceReplay, GoldenResultsMatchTheCommittedDigests) {
 
 TEST(TraceReplay, TheAgentRegeneratesEachCommittedTraceByteForByte) {
   for (const CommittedTrace& t : committed_traces()) {
-    if (is_csv_path(t.file)) continue;
+    if (workload::is_csv_path(t.file)) continue;
     const std::string path = Root + "/workload/traces/" + t.file;
-    const TraceHeader h = BinaryTraceReader(path).header();
-    AgentSimulator agent(paper::parse_scenario(h.scenario), Character::from_entries(h.character), h.seed,
+    const workload::TraceHeader h = workload::BinaryTraceReader(path).header();
+    workload::AgentSimulator agent(paper::parse_scenario(h.scenario), workload::Character::from_entries(h.character), h.seed,
                          h.target_contributions);
     const std::string again = test::scratch_path("regenerated.bin");
-    BinaryTraceWriter writer(again, agent.trace_header());
+    workload::BinaryTraceWriter writer(again, agent.trace_header());
     for (std::uint32_t k = 0; k < h.cycle_count; ++k) {
       if (k > 0) agent.advance();
       writer.write_cycle(agent.cycle());
@@ -142,7 +142,7 @@ TEST(TraceFuzzCorpus, GoodFilesReadAndBadFilesAreRefused) {
     try {
       load(path);
       EXPECT_TRUE(good) << f << " was accepted";
-    } catch (const TraceError& e) {
+    } catch (const workload::TraceError& e) {
       EXPECT_FALSE(good) << f << ": " << e.what();
       EXPECT_EQ(std::string(e.what()).rfind(path + ": ", 0), 0u) << e.what();
     }
@@ -182,9 +182,9 @@ TEST(EmotraceTool, GoldenWritesResultsWhoseDigestIsTheCommittedOne) {
   const std::string results = test::scratch_path("results.csv");
   const RunResult r = run_emotrace("golden --trace " + Root + "/workload/traces/agent_normal_normal_1.0.bin --results " + results);
   EXPECT_EQ(r.status, 0) << r.err;
-  const std::vector<EmotionResult> rows = read_results_csv(results);
+  const std::vector<workload::EmotionResult> rows = workload::read_results_csv(results);
   ResultsDigest digest;
-  for (const EmotionResult& row : rows) digest.add(row.es);
+  for (const workload::EmotionResult& row : rows) digest.add(row.es);
   std::string expected;
   for (const CommittedTrace& t : committed_traces())
     if (t.file == "agent_normal_normal_1.0.bin") expected = t.digest;
@@ -203,7 +203,7 @@ TEST(EmotraceTool, GenerateIsDeterministicAndPrintsItsSeed) {
   const std::string csv = test::scratch_path("gen.csv"), back = test::scratch_path("back.bin");
   EXPECT_EQ(run_emotrace("convert --in " + a + " --out " + csv + " --cycle 1").status, 0);
   EXPECT_EQ(run_emotrace("convert --in " + csv + " --out " + back).status, 0);
-  EXPECT_TRUE(read_binary_trace(back).at(0) == read_binary_trace(a).at(1));
+  EXPECT_TRUE(workload::read_binary_trace(back).at(0) == workload::read_binary_trace(a).at(1));
   for (const std::string& f : {a, b, csv, back}) std::remove(f.c_str());
   EXPECT_EQ(run_emotrace("--help").status, 0);
 }

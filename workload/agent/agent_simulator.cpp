@@ -5,7 +5,7 @@
 #include "golden/emotion_model.hpp"
 #include "golden/fp_bits.hpp"
 
-namespace emo {
+namespace emo::workload {
 
 namespace {
 
@@ -483,4 +483,4 @@ void AgentSimulator::advance() {
   ++stats_.cycle;
 }
 
-}  // namespace emo
+}  // namespace emo::workload

@@ -24,7 +24,7 @@
 #include "workload/agent/random.hpp"
 #include "workload/trace/trace_header.hpp"
 
-namespace emo {
+namespace emo::workload {
 
 struct AgentStatistics {
   std::uint64_t cycle = 0;  // index of the current cycle
@@ -128,4 +128,4 @@ class AgentSimulator {
   AgentStatistics stats_;
 };
 
-}  // namespace emo
+}  // namespace emo::workload

@@ -8,7 +8,7 @@
 #include "golden/fp_bits.hpp"
 #include "workload/trace/number_text.hpp"
 
-namespace emo {
+namespace emo::workload {
 
 namespace {
 
@@ -186,4 +186,4 @@ Character default_character() {
   return parse_character(default_character_text(), "workload/agent/default_character.ini (built in)");
 }
 
-}  // namespace emo
+}  // namespace emo::workload

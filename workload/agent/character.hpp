@@ -9,7 +9,7 @@
 
 #include "workload/trace/trace_header.hpp"
 
-namespace emo {
+namespace emo::workload {
 
 // The appraisals that contribute to emotions. The first six make every problem's intrinsic
 // emotion; the rest appear in the non-intrinsic emotions of the methods' decision points.
@@ -74,4 +74,4 @@ Character load_character(const std::string& path);
 Character default_character();
 const std::string& default_character_text();
 
-}  // namespace emo
+}  // namespace emo::workload

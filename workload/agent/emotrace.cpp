@@ -19,6 +19,7 @@
 
 namespace po = boost::program_options;
 using namespace emo;
+using namespace emo::workload;
 
 namespace {
 

@@ -1,6 +1,6 @@
 #include "workload/agent/problem_methods.hpp"
 
-namespace emo {
+namespace emo::workload {
 
 namespace {
 
@@ -84,4 +84,4 @@ constexpr Method Methods[ProblemTypeCount] = {
 const Method& method_of(ProblemType type) { return Methods[static_cast<int>(type)]; }
 const char* problem_name(ProblemType type) { return Methods[static_cast<int>(type)].problem; }
 
-}  // namespace emo
+}  // namespace emo::workload

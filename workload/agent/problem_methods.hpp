@@ -7,7 +7,7 @@
 
 #include "workload/agent/character.hpp"
 
-namespace emo {
+namespace emo::workload {
 
 enum class ProblemType : std::uint8_t {
   // The four services: the roots of the agenda tree.
@@ -68,4 +68,4 @@ const char* problem_name(ProblemType type);
 // objects); at the last level "Generate New Path" is no longer a decision point.
 inline constexpr std::uint8_t PathRefinementLevels = 3;
 
-}  // namespace emo
+}  // namespace emo::workload

@@ -5,7 +5,7 @@
 
 #include <cstdint>
 
-namespace emo {
+namespace emo::workload {
 
 class SeededRandom {
  public:
@@ -46,4 +46,4 @@ class SeededRandom {
   std::uint64_t state_[4];
 };
 
-}  // namespace emo
+}  // namespace emo::workload

@@ -11,7 +11,7 @@
 #include "core/byte_order.hpp"
 #include "workload/trace/number_text.hpp"
 
-namespace emo {
+namespace emo::workload {
 
 namespace {
 
@@ -469,4 +469,4 @@ std::vector<AttentionCycle> read_binary_trace(const std::string& path, TraceHead
   return cycles;
 }
 
-}  // namespace emo
+}  // namespace emo::workload

@@ -17,7 +17,7 @@
 #include "workload/trace/trace_error.hpp"
 #include "workload/trace/trace_header.hpp"
 
-namespace emo {
+namespace emo::workload {
 
 inline constexpr std::uint32_t TraceFormatVersion = 1;
 inline constexpr std::size_t ChunkEmotions = 4096;
@@ -93,4 +93,4 @@ void write_binary_trace(const std::string& path, const TraceHeader& header,
 std::vector<AttentionCycle> read_binary_trace(const std::string& path, TraceHeader* header = nullptr,
                                               ReadOptions options = {});
 
-}  // namespace emo
+}  // namespace emo::workload

@@ -8,7 +8,7 @@
 #include "golden/fp_bits.hpp"
 #include "workload/trace/number_text.hpp"
 
-namespace emo {
+namespace emo::workload {
 
 namespace {
 
@@ -214,4 +214,4 @@ std::vector<EmotionResult> read_results_csv(const std::string& path) {
   return results;
 }
 
-}  // namespace emo
+}  // namespace emo::workload

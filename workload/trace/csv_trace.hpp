@@ -14,7 +14,7 @@
 #include "core/attention_cycle.hpp"
 #include "workload/trace/trace_error.hpp"
 
-namespace emo {
+namespace emo::workload {
 
 // Reads a CSV trace emotion by emotion, so that a large hand-converted file streams too.
 class CsvTraceReader {
@@ -63,4 +63,4 @@ void write_results_csv(const std::string& path, const std::vector<std::uint64_t>
 // Accepts es_hex in either case; refuses rows whose es and es_hex disagree.
 std::vector<EmotionResult> read_results_csv(const std::string& path);
 
-}  // namespace emo
+}  // namespace emo::workload

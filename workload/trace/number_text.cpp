@@ -7,7 +7,7 @@
 
 #include "golden/fp_bits.hpp"
 
-namespace emo {
+namespace emo::workload {
 
 namespace {
 bool is_infinity_literal(std::string_view text) {
@@ -82,4 +82,4 @@ std::string format_hex32(std::uint32_t bits) {
 
 bool is_finite_bits(std::uint32_t bits) { return (bits & 0x7F800000u) != 0x7F800000u; }
 
-}  // namespace emo
+}  // namespace emo::workload

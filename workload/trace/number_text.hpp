@@ -5,7 +5,7 @@
 #include <string>
 #include <string_view>
 
-namespace emo {
+namespace emo::workload {
 
 // Parses a decimal or C99 hex-float number (also inf/nan) into binary32 bits. Decimal input is
 // correctly rounded (glibc's strtof), hex floats with at most 24 significant bits are exact.
@@ -24,4 +24,4 @@ std::string format_hex32(std::uint32_t bits);
 
 bool is_finite_bits(std::uint32_t bits);
 
-}  // namespace emo
+}  // namespace emo::workload

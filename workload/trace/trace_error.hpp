@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace emo {
+namespace emo::workload {
 
 class TraceError : public std::runtime_error {
  public:
@@ -27,4 +27,4 @@ struct ReadOptions {
   bool allow_non_finite = false;
 };
 
-}  // namespace emo
+}  // namespace emo::workload

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-namespace emo {
+namespace emo::workload {
 
 // The parameters of one contribution type of the agent's character, as binary32 bit patterns.
 struct CharacterEntry {
@@ -34,4 +34,4 @@ struct TraceHeader {
   }
 };
 
-}  // namespace emo
+}  // namespace emo::workload

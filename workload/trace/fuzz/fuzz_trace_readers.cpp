@@ -14,21 +14,21 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string bytes(reinterpret_cast<const char*>(data), size);
   for (const bool allow_non_finite : {false, true}) {
-    const emo::ReadOptions options{allow_non_finite};
+    const emo::workload::ReadOptions options{allow_non_finite};
     try {
-      emo::BinaryTraceReader reader(std::make_unique<std::istringstream>(bytes), "fuzz.bin", options);
+      emo::workload::BinaryTraceReader reader(std::make_unique<std::istringstream>(bytes), "fuzz.bin", options);
       emo::AttentionCycle cycle;
       while (reader.read_cycle(cycle)) {
       }
-    } catch (const emo::TraceError&) {
+    } catch (const emo::workload::TraceError&) {
     }
     try {
-      emo::CsvTraceReader reader(std::make_unique<std::istringstream>(bytes), "fuzz.csv", options);
+      emo::workload::CsvTraceReader reader(std::make_unique<std::istringstream>(bytes), "fuzz.csv", options);
       std::uint64_t id;
       std::vector<emo::Contribution> contributions;
       while (reader.next_emotion(id, contributions)) {
       }
-    } catch (const emo::TraceError&) {
+    } catch (const emo::workload::TraceError&) {
     }
   }
   return 0;
