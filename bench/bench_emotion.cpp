@@ -15,10 +15,10 @@
 namespace emo::tb {
 namespace {
 
-ContributionBatch make_batch(std::size_t contributions) {
+golden::ContributionBatch make_batch(std::size_t contributions) {
   std::mt19937_64 rng(1);
   std::uniform_int_distribution<int> size(1, 6);
-  ContributionBatch batch;
+  golden::ContributionBatch batch;
   std::vector<Contribution> e;
   while (batch.contributions() < contributions) {
     e.resize(static_cast<std::size_t>(size(rng)));
@@ -29,9 +29,9 @@ ContributionBatch make_batch(std::size_t contributions) {
 }
 
 void BM_GoldenBatchEmotions(benchmark::State& state) {
-  const ContributionBatch batch = make_batch(1u << 20);
+  const golden::ContributionBatch batch = make_batch(1u << 20);
   for (auto _ : state) {
-    auto out = batch_emotion_values(batch);
+    auto out = golden::batch_emotion_values(batch);
     benchmark::DoNotOptimize(out.data());
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * batch.contributions()));
@@ -40,7 +40,7 @@ void BM_GoldenBatchEmotions(benchmark::State& state) {
 BENCHMARK(BM_GoldenBatchEmotions)->Unit(benchmark::kMillisecond);
 
 void BM_GoldenScalarEmotions(benchmark::State& state) {
-  const ContributionBatch batch = make_batch(1u << 18);
+  const golden::ContributionBatch batch = make_batch(1u << 18);
   std::vector<Contribution> e;
   for (auto _ : state) {
     std::uint32_t acc = 0;
@@ -49,7 +49,7 @@ void BM_GoldenScalarEmotions(benchmark::State& state) {
       for (std::size_t i = batch.offsets[k]; i < batch.offsets[k + 1]; ++i) {
         e.push_back({batch.a[i], batch.x0[i], batch.dx[i], batch.y0[i], batch.dy[i], batch.w[i]});
       }
-      acc ^= emotion_value(e);
+      acc ^= golden::emotion_value(e);
     }
     benchmark::DoNotOptimize(acc);
   }

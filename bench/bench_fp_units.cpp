@@ -49,7 +49,7 @@ void BM_GoldenExp(benchmark::State& state) {
   const auto ops = bench_operands(true);
   for (auto _ : state) {
     std::uint32_t acc = 0;
-    for (const auto& op : ops) acc ^= fp_exp(op.a);
+    for (const auto& op : ops) acc ^= golden::fp_exp(op.a);
     benchmark::DoNotOptimize(acc);
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * ops.size()));
@@ -59,7 +59,7 @@ BENCHMARK(BM_GoldenExp)->Unit(benchmark::kMillisecond);
 void BM_ExpExhaustiveCheck(benchmark::State& state) {
   const unsigned threads = std::max(1u, std::thread::hardware_concurrency());
   for (auto _ : state) {
-    const auto r = check_exp_range(0, std::uint64_t{1} << 32, threads);
+    const auto r = golden::check_exp_range(0, std::uint64_t{1} << 32, threads);
     if (r.mismatches != 0) state.SkipWithError("exp model mismatches MPFR");
     state.counters["mpfr_calls"] = static_cast<double>(r.mpfr_calls);
   }

@@ -40,7 +40,7 @@ int main() {
     config.period_s = scenario.attention_cycle_s();
     const multicore::MulticoreRun run = multicore::run_periodic(config, all);
     bool equal = true;
-    for (std::size_t k = 0; k < all.size(); ++k) equal = equal && run.states[k] == golden_results(all[k]);
+    for (std::size_t k = 0; k < all.size(); ++k) equal = equal && run.states[k] == golden::golden_results(all[k]);
     if (p.cores == 1) single = run.median_mops();
     char here[64];
     std::snprintf(here, sizeof here, "%.1f (x%.2f)", run.median_mops(), single > 0 ? run.median_mops() / single : 1.0);

@@ -32,7 +32,7 @@ std::vector<MulticoreMeasurement> measure_multicore(const std::vector<paper::Sce
     workload::AgentSimulator agent(scenario, workload::default_character(), seed, contributions);
     const std::vector<AttentionCycle> all = agent.record_cycles(std::max(1u, cycles));
     std::vector<std::vector<std::uint32_t>> golden;
-    for (const AttentionCycle& cycle : all) golden.push_back(golden_results(cycle));
+    for (const AttentionCycle& cycle : all) golden.push_back(golden::golden_results(cycle));
     std::string line = scenario.name() + ":";
     for (std::size_t cores : core_counts) {
       multicore::MulticoreConfig config;

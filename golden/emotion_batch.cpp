@@ -5,7 +5,7 @@
 #include "golden/fp_bits.hpp"
 #include "golden/fp_ops.hpp"
 
-namespace emo {
+namespace emo::golden {
 
 namespace {
 
@@ -70,4 +70,4 @@ std::vector<std::uint32_t> batch_emotion_values(const ContributionBatch& batch) 
   return out;
 }
 
-}  // namespace emo
+}  // namespace emo::golden

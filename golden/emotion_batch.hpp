@@ -13,7 +13,7 @@
 
 #include "golden/emotion_model.hpp"
 
-namespace emo {
+namespace emo::golden {
 
 // Contributions of consecutive emotions, structure of arrays; emotion e owns contributions
 // [offsets[e], offsets[e+1]).
@@ -32,4 +32,4 @@ std::vector<std::uint32_t> batch_contribution_values(const ContributionBatch& ba
 // Every emotion's s, in order.
 std::vector<std::uint32_t> batch_emotion_values(const ContributionBatch& batch);
 
-}  // namespace emo
+}  // namespace emo::golden

@@ -3,7 +3,7 @@
 #include "golden/fp_bits.hpp"
 #include "golden/fp_ops.hpp"
 
-namespace emo {
+namespace emo::golden {
 
 namespace {
 constexpr std::uint32_t Two = 0x40000000u;
@@ -44,4 +44,4 @@ std::vector<std::uint32_t> golden_results(const AttentionCycle& cycle) {
   return results;
 }
 
-}  // namespace emo
+}  // namespace emo::golden

@@ -10,7 +10,7 @@
 #include "core/attention_cycle.hpp"
 #include "core/contribution.hpp"
 
-namespace emo {
+namespace emo::golden {
 
 // The accumulator's start value: -0.0 is the exact additive identity, so an emotion of one
 // contribution returns that contribution bit for bit.
@@ -35,4 +35,4 @@ inline std::uint32_t emotion_value(const std::vector<Contribution>& contribution
 // The bit-exact emotional state of every emotion of a cycle, in order.
 std::vector<std::uint32_t> golden_results(const AttentionCycle& cycle);
 
-}  // namespace emo
+}  // namespace emo::golden

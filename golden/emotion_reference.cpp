@@ -4,7 +4,7 @@
 
 #include "golden/fp_bits.hpp"
 
-namespace emo {
+namespace emo::golden {
 
 namespace {
 double value(std::uint32_t bits) { return static_cast<double>(float_of(bits)); }
@@ -22,4 +22,4 @@ double reference_emotion(const Contribution* contributions, std::size_t count) {
   return sum;
 }
 
-}  // namespace emo
+}  // namespace emo::golden

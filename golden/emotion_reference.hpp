@@ -6,10 +6,10 @@
 
 #include "golden/emotion_model.hpp"
 
-namespace emo {
+namespace emo::golden {
 
 double reference_tanh_param(const Contribution& c);
 double reference_contribution(const Contribution& c);
 double reference_emotion(const Contribution* contributions, std::size_t count);
 
-}  // namespace emo
+}  // namespace emo::golden

@@ -8,7 +8,7 @@
 #include "golden/fp_ops.hpp"
 #include "golden/fp_reference.hpp"
 
-namespace emo {
+namespace emo::golden {
 
 namespace {
 
@@ -84,4 +84,4 @@ ExpExhaustiveResult check_exp_range(std::uint64_t begin, std::uint64_t end, unsi
   return total;
 }
 
-}  // namespace emo
+}  // namespace emo::golden

@@ -10,7 +10,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace emo {
+namespace emo::golden {
 
 struct ExpMismatch {
   std::uint32_t input, model, reference;
@@ -29,4 +29,4 @@ inline constexpr std::size_t MaxReportedMismatches = 16;
 // threads.
 ExpExhaustiveResult check_exp_range(std::uint64_t begin, std::uint64_t end, unsigned threads);
 
-}  // namespace emo
+}  // namespace emo::golden

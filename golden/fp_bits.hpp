@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <cstring>
 
-namespace emo {
+namespace emo::golden {
 
 inline constexpr std::uint32_t CanonicalNan = 0x7FC00000u;
 inline constexpr std::uint32_t PosInf = 0x7F800000u;
@@ -57,4 +57,4 @@ inline std::uint32_t round_pack(bool sign, int exp, std::uint32_t sig, bool stic
   return sign_bit | exp_field << ManWidth | (rounded & ((1u << ManWidth) - 1u));
 }
 
-}  // namespace emo
+}  // namespace emo::golden

@@ -13,7 +13,7 @@
 #include "golden/fp_exp_tables.hpp"
 #include "golden/fp_ops.hpp"
 
-namespace emo {
+namespace emo::golden {
 
 namespace {
 
@@ -84,4 +84,4 @@ std::uint32_t fp_exp(std::uint32_t a) {
   return round_pack(false, exp_biased, sig, sticky);
 }
 
-}  // namespace emo
+}  // namespace emo::golden

@@ -9,7 +9,7 @@
 
 #include "golden/fp_bits.hpp"
 
-namespace emo {
+namespace emo::golden {
 
 inline std::uint32_t fp_add(std::uint32_t a, std::uint32_t b) {
   return canonical(float_of(a) + float_of(b));
@@ -30,4 +30,4 @@ inline std::uint32_t fp_div(std::uint32_t a, std::uint32_t b) {
 // e^a, correctly rounded for every input (checked exhaustively against MPFR by the suite).
 std::uint32_t fp_exp(std::uint32_t a);
 
-}  // namespace emo
+}  // namespace emo::golden

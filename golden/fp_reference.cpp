@@ -2,7 +2,7 @@
 
 #include "golden/fp_bits.hpp"
 
-namespace emo {
+namespace emo::golden {
 
 namespace {
 // MPFR's exponent convention is a significand in [1/2, 1): binary32's normal range 2^-126 ..
@@ -49,4 +49,4 @@ std::uint32_t Binary32Reference::exp(std::uint32_t a) {
   return finish(mpfr_exp(r_, a_, MPFR_RNDN));
 }
 
-}  // namespace emo
+}  // namespace emo::golden

@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <mpfr.h>
 
-namespace emo {
+namespace emo::golden {
 
 class Binary32Reference {
  public:
@@ -30,4 +30,4 @@ class Binary32Reference {
   mpfr_t a_, b_, r_;
 };
 
-}  // namespace emo
+}  // namespace emo::golden

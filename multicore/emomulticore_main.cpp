@@ -82,7 +82,7 @@ int run(int argc, char** argv) {
   bool all_equal = true;
   for (std::size_t k = 0; k < run.cycles.size(); ++k) {
     const auto& c = run.cycles[k];
-    const bool equal = run.states[k] == golden_results(all[k]);
+    const bool equal = run.states[k] == golden::golden_results(all[k]);
     all_equal = all_equal && equal;
     std::printf("  cycle %zu: %llu emotions, %llu contributions, t_e %.3f ms", k,
                 static_cast<unsigned long long>(c.emotions), static_cast<unsigned long long>(c.contributions),

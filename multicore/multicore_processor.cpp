@@ -67,7 +67,7 @@ class StartGate {
 // Evaluates core `core`'s processes of one cycle, in their Worst Fit order (RM with one period:
 // all equal priority, each to completion), a batch at a time into the core's own region.
 void run_core_processes(CycleBlackboard& board, std::size_t core, std::size_t batch_emotions,
-                        ContributionBatch& batch) {
+                        golden::ContributionBatch& batch) {
   const AttentionCycle& cycle = board.cycle();
   const std::vector<std::uint32_t>& processes = board.partition().processes_of_core[core];
   std::vector<std::uint32_t>& states = board.states_of_core(core);
@@ -79,7 +79,7 @@ void run_core_processes(CycleBlackboard& board, std::size_t core, std::size_t ba
       const std::uint32_t e = processes[i];
       batch.add_emotion(cycle.contributions_of(e), cycle.contribution_count(e));
     }
-    const std::vector<std::uint32_t> values = batch_emotion_values(batch);
+    const std::vector<std::uint32_t> values = golden::batch_emotion_values(batch);
     std::copy(values.begin(), values.end(), states.begin() + static_cast<std::ptrdiff_t>(first));
   }
 }
@@ -88,7 +88,7 @@ void run_core_processes(CycleBlackboard& board, std::size_t core, std::size_t ba
 struct alignas(64) CoreWorker {
   CoreSetup setup;
   std::vector<CoreCycleTiming> timings;
-  ContributionBatch batch;
+  golden::ContributionBatch batch;
 };
 
 double seconds(Nanoseconds ns) { return static_cast<double>(ns) * 1e-9; }

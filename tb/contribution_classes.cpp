@@ -7,7 +7,7 @@ namespace emo::tb {
 namespace {
 
 std::uint32_t uniform_float(std::mt19937_64& rng, float lo, float hi) {
-  return bits_of(std::uniform_real_distribution<float>(lo, hi)(rng));
+  return golden::bits_of(std::uniform_real_distribution<float>(lo, hi)(rng));
 }
 
 std::uint32_t pick(std::mt19937_64& rng, std::initializer_list<std::uint32_t> choices) {
@@ -59,13 +59,13 @@ Contribution random_contribution(std::mt19937_64& rng, const ContributionMix& mi
       }
       break;
     default:  // random exponents near 1 for the arguments: the tanh block's whole range
-      c.dx = bits_of(std::uniform_real_distribution<float>(-60.0f, 60.0f)(rng));
+      c.dx = golden::bits_of(std::uniform_real_distribution<float>(-60.0f, 60.0f)(rng));
       break;
   }
   if (non_finite(rng)) {
     std::uint32_t* fields[] = {&c.a, &c.x0, &c.dx, &c.y0, &c.dy, &c.w};
     *fields[std::uniform_int_distribution<int>(0, 5)(rng)] =
-        pick(rng, {PosInf, NegInf, QuietNan, OtherNan});
+        pick(rng, {golden::PosInf, NegInf, QuietNan, OtherNan});
   }
   return c;
 }

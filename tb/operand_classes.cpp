@@ -95,7 +95,7 @@ std::pair<std::uint32_t, std::uint32_t> random_operand_pair(UnitKind unit, std::
       if (uniform(rng, 0, 3) == 0) {  // exact quotient: a = b * q with a short q
         const std::uint32_t q = pack(0, uniform(rng, 120, 134), few_bit_fraction(rng));
         const std::uint32_t b = random_operand(OperandClass::FewBits, rng);
-        return {bits_of(float_of(b) * float_of(q)), b};
+        return {golden::bits_of(golden::float_of(b) * golden::float_of(q)), b};
       }
       const int target = (rng() & 1u) ? static_cast<int>(uniform(rng, 0, 30)) - 25
                                       : static_cast<int>(uniform(rng, 250, 258));
@@ -116,7 +116,7 @@ std::uint32_t random_exp_input(std::mt19937_64& rng) {
     case 2: {  // the overflow (88.72), subnormal (-87.34) and underflow (-103.97) thresholds
       static constexpr float Thresholds[] = {88.72283935546875f, -87.33654022216797f,
                                              -103.27892303466797f, -103.97207641601562f};
-      const std::uint32_t t = bits_of(Thresholds[uniform(rng, 0, 3)]);
+      const std::uint32_t t = golden::bits_of(Thresholds[uniform(rng, 0, 3)]);
       return t + uniform(rng, 0, 2048) - 1024;
     }
     case 3: {  // around +-2^-24 and +-2^-25, where the result leaves 1

@@ -8,11 +8,11 @@ namespace emo::tb {
 namespace {
 
 std::vector<std::uint32_t> golden_batch(const AttentionCycle& cycle) {
-  ContributionBatch batch;
+  golden::ContributionBatch batch;
   for (std::size_t e = 0; e < cycle.emotion_count(); ++e) {
     batch.add_emotion(cycle.contributions_of(e), cycle.contribution_count(e));
   }
-  return batch_emotion_values(batch);
+  return golden::batch_emotion_values(batch);
 }
 
 }  // namespace

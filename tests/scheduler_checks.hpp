@@ -108,14 +108,14 @@ inline void check_results_map_back(const AttentionCycle& cycle, const host::Sche
     std::uint32_t es;
   };
   const int replicas = schedule.replicas();
-  std::vector<std::uint32_t> sums(static_cast<std::size_t>(replicas) * Lanes, AccumulatorStart);
+  std::vector<std::uint32_t> sums(static_cast<std::size_t>(replicas) * Lanes, golden::AccumulatorStart);
   std::vector<Result> results;
   for (std::size_t n = 0; n < beats.size(); ++n)
     for (int r = 0; r < replicas; ++r) {
       const Slot& s = beats[n].slots[r];
       if (!s.valid) continue;
       std::uint32_t& sum = sums[static_cast<std::size_t>(r) * Lanes + n % Lanes];
-      sum = fp_add(s.first ? AccumulatorStart : sum, contribution_value(s.c));
+      sum = golden::fp_add(s.first ? golden::AccumulatorStart : sum, golden::contribution_value(s.c));
       if (s.last) results.push_back(Result{n + 131, r, s.tag, sum});
     }
   std::stable_sort(results.begin(), results.end(),
@@ -126,7 +126,7 @@ inline void check_results_map_back(const AttentionCycle& cycle, const host::Sche
     const std::uint32_t e = mapper.resolve(r.replica, r.tag);
     ASSERT_LT(e, cycle.emotion_count());
     ++mapped[e];
-    ASSERT_EQ(r.es, emotion_value(cycle.contributions_of(e), cycle.contribution_count(e)))
+    ASSERT_EQ(r.es, golden::emotion_value(cycle.contributions_of(e), cycle.contribution_count(e)))
         << "result of replica " << r.replica << " tag " << r.tag << " mapped to emotion " << e;
   }
   EXPECT_EQ(mapper.outstanding(), 0u);

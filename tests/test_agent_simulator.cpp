@@ -51,8 +51,8 @@ TEST(AgentCharacter, ShippedFileIsTheCompiledInDefaultAndParses) {
   const std::string path = std::string(EMOCOSIM_SOURCE_DIR) + "/workload/agent/default_character.ini";
   EXPECT_EQ(read_text(path), workload::default_character_text());
   const workload::Character c = workload::load_character(path);
-  EXPECT_EQ(c.of(workload::Appraisal::Importance).w, bits_of(0.30f));
-  EXPECT_EQ(c.of(workload::Appraisal::CollisionRisk).dx, bits_of(10.0f));
+  EXPECT_EQ(c.of(workload::Appraisal::Importance).w, golden::bits_of(0.30f));
+  EXPECT_EQ(c.of(workload::Appraisal::CollisionRisk).dx, golden::bits_of(10.0f));
   // Round trip through the exact INI form and through a trace header's entries.
   const workload::Character again = workload::parse_character(c.to_ini(), "to_ini");
   EXPECT_EQ(again.entries(), c.entries());
@@ -131,7 +131,7 @@ TEST(AgentSimulator, EvaluatesEachCycleWithTheGoldenModel) {
   workload::AgentSimulator agent(paper::parse_scenario("simple/relaxed/1.0"), workload::default_character(), 3, 5000);
   const AttentionCycle before = agent.cycle();
   agent.advance();
-  EXPECT_EQ(agent.last_results(), golden_results(before));
+  EXPECT_EQ(agent.last_results(), golden::golden_results(before));
 }
 
 TEST(AgentSimulator, TheAgendaGrowsAndShrinksThroughTheLoop) {
@@ -201,8 +201,8 @@ double mean_appraisal_change(const char* scenario) {
     const auto it = index.find(before.emotion_id(e));
     if (before.emotion_id(e) % 4 != 0 || it == index.end()) continue;  // intrinsic emotions only
     for (std::size_t i : {1, 5}) {
-      change += std::fabs(float_of(after.contributions_of(it->second)[i].a) -
-                          float_of(before.contributions_of(e)[i].a));
+      change += std::fabs(golden::float_of(after.contributions_of(it->second)[i].a) -
+                          golden::float_of(before.contributions_of(e)[i].a));
       ++n;
     }
   }

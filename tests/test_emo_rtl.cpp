@@ -79,7 +79,7 @@ TEST(EmoRtlLatency, OperatorResultFollowsTheLastContribution) {
       first_result_edge = edge;
       EXPECT_EQ(m.tag_o, 7);
       const std::vector<Contribution> three(3, ProbeContribution);
-      EXPECT_EQ(hex(m.es_o), hex(emotion_value(three)));
+      EXPECT_EQ(hex(m.es_o), hex(golden::emotion_value(three)));
     }
   }
   EXPECT_EQ(first_result_edge, 2 * Lanes + PaperOperatorLatency);
@@ -94,7 +94,7 @@ TEST(EmoRtlLatency, ProcessorEndToEndForEveryReplicaCount) {
       EXPECT_EQ(r.cycle - 1, static_cast<std::uint64_t>(PaperOperatorLatency + ProcessorFifoStages))
           << replicas << " replicas, replica " << r.replica;
       EXPECT_EQ(r.tag, r.replica);
-      EXPECT_EQ(hex(r.es), hex(contribution_value(ProbeContribution)));
+      EXPECT_EQ(hex(r.es), hex(golden::contribution_value(ProbeContribution)));
     }
   }
 }
@@ -114,7 +114,7 @@ TEST(EmoRtlBitExact, ContributionOnAMillionInputs) {
     h.tick();
     if (!m.valid_o) continue;
     const Contribution& c = inputs[got++];
-    const std::uint32_t expected = contribution_value(c);
+    const std::uint32_t expected = golden::contribution_value(c);
     if (m.c_o != expected && ++mismatches <= 10) {
       ADD_FAILURE() << "contribution a=" << hex(c.a) << " x0=" << hex(c.x0) << " dx=" << hex(c.dx)
                     << " y0=" << hex(c.y0) << " dy=" << hex(c.dy) << " w=" << hex(c.w)
@@ -140,7 +140,7 @@ EmotionSet random_emotions(std::size_t count, double single_share, std::uint64_t
   for (std::size_t e = 0; e < count; ++e) {
     const int n = single(rng) ? 1 : size(rng);
     for (int i = 0; i < n; ++i) set.emotions[e].push_back(random_contribution(rng));
-    set.golden[e] = emotion_value(set.emotions[e]);
+    set.golden[e] = golden::emotion_value(set.emotions[e]);
   }
   return set;
 }

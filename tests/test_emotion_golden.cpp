@@ -20,22 +20,22 @@ namespace {
 using emo::test::hex;
 
 TEST(EmotionGolden, TanhSaturatesToExactlyOneInsteadOfNan) {
-  EXPECT_EQ(hex(tanh_block(bits_of(100.0f))), "0x3F800000");
-  EXPECT_EQ(hex(tanh_block(bits_of(-100.0f))), "0xBF800000");
-  EXPECT_EQ(hex(tanh_block(PosInf)), "0x3F800000");
-  EXPECT_EQ(hex(tanh_block(0xFF800000u)), "0xBF800000");
-  EXPECT_EQ(hex(tanh_block(0x7FA00000u)), "0x7FC00000");
-  EXPECT_EQ(hex(tanh_block(0u)), "0x00000000");
+  EXPECT_EQ(hex(golden::tanh_block(golden::bits_of(100.0f))), "0x3F800000");
+  EXPECT_EQ(hex(golden::tanh_block(golden::bits_of(-100.0f))), "0xBF800000");
+  EXPECT_EQ(hex(golden::tanh_block(golden::PosInf)), "0x3F800000");
+  EXPECT_EQ(hex(golden::tanh_block(0xFF800000u)), "0xBF800000");
+  EXPECT_EQ(hex(golden::tanh_block(0x7FA00000u)), "0x7FC00000");
+  EXPECT_EQ(hex(golden::tanh_block(0u)), "0x00000000");
   // Below the clamp the plain formula already rounds to +-1.
-  EXPECT_EQ(hex(tanh_block(bits_of(9.0f))), "0x3F800000");
-  EXPECT_EQ(hex(tanh_block(bits_of(-9.0f))), "0xBF800000");
+  EXPECT_EQ(hex(golden::tanh_block(golden::bits_of(9.0f))), "0x3F800000");
+  EXPECT_EQ(hex(golden::tanh_block(golden::bits_of(-9.0f))), "0xBF800000");
 }
 
 TEST(EmotionGolden, AppraisalAtThresholdGivesMinusY0TimesDy) {
-  const Contribution c{bits_of(0.5f), bits_of(0.5f), bits_of(7.0f), bits_of(0.25f), bits_of(2.0f),
-                       bits_of(0.75f)};
-  EXPECT_EQ(float_of(tanh_param(c)), -0.5f);
-  EXPECT_EQ(float_of(contribution_value(c)), -0.375f);
+  const Contribution c{golden::bits_of(0.5f), golden::bits_of(0.5f), golden::bits_of(7.0f), golden::bits_of(0.25f), golden::bits_of(2.0f),
+                       golden::bits_of(0.75f)};
+  EXPECT_EQ(golden::float_of(golden::tanh_param(c)), -0.5f);
+  EXPECT_EQ(golden::float_of(golden::contribution_value(c)), -0.375f);
 }
 
 TEST(EmotionGolden, OneContributionEmotionIsItsContributionBitForBit) {
@@ -44,9 +44,9 @@ TEST(EmotionGolden, OneContributionEmotionIsItsContributionBitForBit) {
   for (int i = 0; i < 100000; ++i) {
     Contribution c = tb::random_contribution(rng);
     if (i % 100 == 0) c.w = 0x80000000u;  // a -0 contribution must stay -0
-    const std::uint32_t value = contribution_value(c);
+    const std::uint32_t value = golden::contribution_value(c);
     if (value == 0x80000000u) ++checked_negative_zero;
-    ASSERT_EQ(hex(emotion_value(&c, 1)), hex(value));
+    ASSERT_EQ(hex(golden::emotion_value(&c, 1)), hex(value));
   }
   EXPECT_GT(checked_negative_zero, 0);
 }
@@ -54,16 +54,16 @@ TEST(EmotionGolden, OneContributionEmotionIsItsContributionBitForBit) {
 TEST(EmotionGolden, EigenBatchEqualsScalarModel) {
   std::mt19937_64 rng(test::test_seed("batch emotions"));
   std::uniform_int_distribution<int> size(1, 6);
-  ContributionBatch batch;
+  golden::ContributionBatch batch;
   std::vector<std::uint32_t> scalar;
   std::vector<Contribution> e;
   while (batch.contributions() < 1'000'000) {
     e.resize(static_cast<std::size_t>(size(rng)));
     for (auto& c : e) c = tb::random_contribution(rng, {0.3, 0.05});
     batch.add_emotion(e.data(), e.size());
-    scalar.push_back(emotion_value(e));
+    scalar.push_back(golden::emotion_value(e));
   }
-  const auto batched = batch_emotion_values(batch);
+  const auto batched = golden::batch_emotion_values(batch);
   ASSERT_EQ(batched.size(), scalar.size());
   int mismatches = 0;
   for (std::size_t i = 0; i < scalar.size(); ++i) {
@@ -80,7 +80,7 @@ TEST(EmotionGolden, TanhBlockIsCloseToTanhInAbsoluteTerms) {
   double worst = 0.0;
   for (int i = -200000; i <= 200000; ++i) {
     const float u = static_cast<float>(i) / 20000.0f;
-    worst = std::max(worst, std::fabs(static_cast<double>(float_of(tanh_block(bits_of(u)))) -
+    worst = std::max(worst, std::fabs(static_cast<double>(golden::float_of(golden::tanh_block(golden::bits_of(u)))) -
                                       std::tanh(static_cast<double>(u))));
   }
   EXPECT_LT(worst, 3 * 0x1p-24);

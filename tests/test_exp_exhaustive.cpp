@@ -13,7 +13,7 @@ namespace {
 TEST(FpExpExhaustive, ModelEqualsMpfrOnAllInputs) {
   const unsigned threads = std::max(2u, std::thread::hardware_concurrency());
   const auto start = std::chrono::steady_clock::now();
-  const ExpExhaustiveResult r = check_exp_range(0, std::uint64_t{1} << 32, threads);
+  const golden::ExpExhaustiveResult r = golden::check_exp_range(0, std::uint64_t{1} << 32, threads);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf("exp exhaustive: %llu inputs, %llu mismatches, %llu MPFR calls, %u threads, %.1f s\n",

@@ -21,16 +21,16 @@ using emo::test::hex;
 
 std::uint32_t golden(test::Op op, std::uint32_t a, std::uint32_t b) {
   switch (op) {
-    case test::Op::Add: return fp_add(a, b);
-    case test::Op::Sub: return fp_sub(a, b);
-    case test::Op::Mul: return fp_mul(a, b);
-    case test::Op::Div: return fp_div(a, b);
-    case test::Op::Exp: return fp_exp(a);
+    case test::Op::Add: return golden::fp_add(a, b);
+    case test::Op::Sub: return golden::fp_sub(a, b);
+    case test::Op::Mul: return golden::fp_mul(a, b);
+    case test::Op::Div: return golden::fp_div(a, b);
+    case test::Op::Exp: return golden::fp_exp(a);
   }
   return 0;
 }
 
-std::uint32_t reference(Binary32Reference& ref, test::Op op, std::uint32_t a, std::uint32_t b) {
+std::uint32_t reference(golden::Binary32Reference& ref, test::Op op, std::uint32_t a, std::uint32_t b) {
   switch (op) {
     case test::Op::Add: return ref.add(a, b);
     case test::Op::Sub: return ref.sub(a, b);
@@ -42,7 +42,7 @@ std::uint32_t reference(Binary32Reference& ref, test::Op op, std::uint32_t a, st
 }
 
 TEST(FpGolden, DirectedCasesMatchIeee) {
-  Binary32Reference ref;
+  golden::Binary32Reference ref;
   for (const auto& c : test::directed_cases()) {
     EXPECT_EQ(hex(golden(c.op, c.a, c.b)), hex(c.expected)) << "golden: " << c.what;
     EXPECT_EQ(hex(reference(ref, c.op, c.a, c.b)), hex(c.expected)) << "MPFR: " << c.what;
@@ -50,7 +50,7 @@ TEST(FpGolden, DirectedCasesMatchIeee) {
 }
 
 void expect_golden_equals_mpfr(test::Op op, tb::UnitKind kind, const char* name) {
-  Binary32Reference ref;
+  golden::Binary32Reference ref;
   std::mt19937_64 rng(test::test_seed(name));
   int mismatches = 0;
   for (int i = 0; i < OperandsPerUnit; ++i) {

@@ -116,7 +116,7 @@ TEST(MulticoreProcessor, StatesEqualTheGoldenModelOnEveryCommittedTrace) {
       ASSERT_EQ(run.cycles.size(), cycles.size());
       EXPECT_TRUE(run.all_pinned());
       for (std::size_t k = 0; k < cycles.size(); ++k) {
-        EXPECT_EQ(run.states[k], golden_results(cycles[k])) << name << " cycle " << k << ", " << cores << " cores";
+        EXPECT_EQ(run.states[k], golden::golden_results(cycles[k])) << name << " cycle " << k << ", " << cores << " cores";
         std::uint64_t contributions = 0;
         for (const auto& c : run.cycles[k].cores) contributions += c.contributions;
         EXPECT_EQ(contributions, cycles[k].contribution_count());
@@ -136,7 +136,7 @@ TEST(MulticoreProcessor, StatesEqualTheGoldenModelOnEdgeCasesAndAGeneratedCycle)
   cycles.push_back(agent.cycle());
   for (std::size_t cores : {1u, 2u}) {
     const MulticoreRun run = run_periodic(test_config(cores), cycles);
-    for (std::size_t k = 0; k < cycles.size(); ++k) EXPECT_EQ(run.states[k], golden_results(cycles[k])) << k;
+    for (std::size_t k = 0; k < cycles.size(); ++k) EXPECT_EQ(run.states[k], golden::golden_results(cycles[k])) << k;
   }
 }
 
@@ -162,7 +162,7 @@ TEST(MulticoreProcessor, ReleasesArePeriodic) {
 // CAP_SYS_NICE), and with RLIMIT_RTPRIO 0 no unprivileged thread may ask for a real-time policy.
 TEST(MulticoreProcessor, RefusedRealtimePriorityFallsBackToNormalAndSaysSo) {
   const auto cycles = workload::read_binary_trace(Traces + "agent_simple_stressed_0.1.bin");
-  const auto expected = golden_results(cycles.front());
+  const auto expected = golden::golden_results(cycles.front());
   const pid_t child = fork();
   ASSERT_GE(child, 0);
   if (child == 0) {

@@ -23,7 +23,7 @@ using test::TraceBytes;
 using test::write_file;
 
 Contribution contribution(float a, float x0, float dx, float y0, float dy, float w) {
-  return Contribution{bits_of(a), bits_of(x0), bits_of(dx), bits_of(y0), bits_of(dy), bits_of(w)};
+  return Contribution{golden::bits_of(a), golden::bits_of(x0), golden::bits_of(dx), golden::bits_of(y0), golden::bits_of(dy), golden::bits_of(w)};
 }
 
 // A cycle with every emotion size and values that stress exact text round trips.
@@ -462,7 +462,7 @@ TEST_F(BadCsvTrace, NonFiniteRefusedUnlessAllowed) {
   write_file(path_, text);
   const AttentionCycle c = workload::read_csv_trace(path_, workload::ReadOptions{true});
   EXPECT_EQ(c.contributions_of(0)[0].x0, 0x7f800000u);
-  EXPECT_TRUE(is_nan_bits(c.contributions_of(1)[0].a));
+  EXPECT_TRUE(golden::is_nan_bits(c.contributions_of(1)[0].a));
 }
 
 TEST_F(BadCsvTrace, BlankLineBetweenRows) {

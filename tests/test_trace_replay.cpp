@@ -70,7 +70,7 @@ TEST(TraceReplay, GoldenResultsMatchTheCommittedDigests) {
     const auto cycles = load(Root + "/workload/traces/" + t.file);
     EXPECT_EQ(cycles.size(), t.cycles) << t.file;
     ResultsDigest digest;
-    for (const AttentionCycle& c : cycles) digest.add(golden_results(c));
+    for (const AttentionCycle& c : cycles) digest.add(golden::golden_results(c));
     EXPECT_EQ(hex64(digest.value()), t.digest) << t.file;
   }
 }

@@ -36,7 +36,7 @@ struct AddSubUnit {
     m.sub_i = op.sub;
   }
   static std::uint32_t golden(const FpOperands& op) {
-    return op.sub ? fp_sub(op.a, op.b) : fp_add(op.a, op.b);
+    return op.sub ? golden::fp_sub(op.a, op.b) : golden::fp_add(op.a, op.b);
   }
 };
 
@@ -48,7 +48,7 @@ struct MulUnit {
     m.a_i = op.a;
     m.b_i = op.b;
   }
-  static std::uint32_t golden(const FpOperands& op) { return fp_mul(op.a, op.b); }
+  static std::uint32_t golden(const FpOperands& op) { return golden::fp_mul(op.a, op.b); }
 };
 
 struct DivUnit {
@@ -59,7 +59,7 @@ struct DivUnit {
     m.a_i = op.a;
     m.b_i = op.b;
   }
-  static std::uint32_t golden(const FpOperands& op) { return fp_div(op.a, op.b); }
+  static std::uint32_t golden(const FpOperands& op) { return golden::fp_div(op.a, op.b); }
 };
 
 struct ExpUnit {
@@ -67,7 +67,7 @@ struct ExpUnit {
   static constexpr const char* Name = "fp_exp";
   static constexpr int PaperLatency = paper::PaperExpLatency;
   static void drive(Model& m, const FpOperands& op) { m.a_i = op.a; }
-  static std::uint32_t golden(const FpOperands& op) { return fp_exp(op.a); }
+  static std::uint32_t golden(const FpOperands& op) { return golden::fp_exp(op.a); }
 };
 
 template <class Unit>

@@ -17,8 +17,8 @@
 namespace {
 
 using emo::Contribution;
-using emo::bits_of;
-using emo::float_of;
+using emo::golden::bits_of;
+using emo::golden::float_of;
 
 struct WorstCase {
   double error = 0.0;
@@ -49,7 +49,7 @@ void tanh_bands() {
       for (double u : {mag, -mag}) {
         const std::uint32_t ub = bits_of(static_cast<float>(u));
         const double exact = std::tanh(static_cast<double>(float_of(ub)));
-        const double hw = float_of(emo::tanh_block(ub));
+        const double hw = float_of(emo::golden::tanh_block(ub));
         band.max_abs = std::max(band.max_abs, std::fabs(hw - exact));
         if (exact != 0.0) band.max_rel = std::max(band.max_rel, std::fabs(hw - exact) / std::fabs(exact));
       }
@@ -73,8 +73,8 @@ void tanh_param_sweep() {
             const float a = -1.0f + static_cast<float>(i) / 4096.0f;
             const Contribution c{bits_of(a), bits_of(x0), bits_of(dx), bits_of(y0), bits_of(dy),
                                  bits_of(1.0f)};
-            const double err = std::fabs(static_cast<double>(float_of(emo::tanh_param(c))) -
-                                         emo::reference_tanh_param(c));
+            const double err = std::fabs(static_cast<double>(float_of(emo::golden::tanh_param(c))) -
+                                         emo::golden::reference_tanh_param(c));
             worst.update(err, (static_cast<double>(a) - x0) * dx, c);
             ++points;
           }
@@ -102,8 +102,8 @@ void emotion_sweep(std::uint64_t seed, std::size_t emotions) {
       c = {bits_of(unit(rng)), bits_of(unit(rng)), bits_of(dxs(rng)), bits_of(y0s(rng)),
            bits_of(dys(rng)), bits_of(ws(rng))};
     }
-    const double exact = emo::reference_emotion(e.data(), e.size());
-    const double err = std::fabs(static_cast<double>(float_of(emo::emotion_value(e))) - exact);
+    const double exact = emo::golden::reference_emotion(e.data(), e.size());
+    const double err = std::fabs(static_cast<double>(float_of(emo::golden::emotion_value(e))) - exact);
     worst = std::max(worst, err);
     if (std::fabs(exact) > 1e-3) worst_rel = std::max(worst_rel, err / std::fabs(exact));
   }

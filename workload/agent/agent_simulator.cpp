@@ -118,7 +118,7 @@ std::uint32_t AgentSimulator::new_problem_load(ProblemType type, std::uint8_t le
 
 float AgentSimulator::fire_threshold(const Decision& d) const {
   float full_scale = 0.f;
-  for (int k = 0; k < d.size; ++k) full_scale += float_of(character_.of(d.appraisals[k]).w);
+  for (int k = 0; k < d.size; ++k) full_scale += golden::float_of(character_.of(d.appraisals[k]).w);
   return FireFraction * full_scale;
 }
 
@@ -253,7 +253,7 @@ void AgentSimulator::bootstrap() {
 }
 
 void AgentSimulator::evaluate() {
-  results_ = golden_results(cycle_);
+  results_ = golden::golden_results(cycle_);
   std::size_t e = 0;
   for (Problem& p : problems_) {
     if (!p.alive) continue;
@@ -296,7 +296,7 @@ void AgentSimulator::decide() {
     Problem& p = problems_[i];
     if (!p.alive) continue;
     const auto index = static_cast<std::int32_t>(i);
-    const float motivation = float_of(p.intrinsic_es);
+    const float motivation = golden::float_of(p.intrinsic_es);
     p.low_cycles = motivation < abandon_level ? static_cast<std::uint8_t>(p.low_cycles + 1) : 0;
     if (!p.attended) {
       if (p.low_cycles >= AbandonPatience) {
@@ -313,7 +313,7 @@ void AgentSimulator::decide() {
     bool asked = false;
     for (int j = 0; j < n; ++j) {
       const Decision& d = registered_decision(p, j);
-      if (!(float_of(p.decision_es[j]) > fire_threshold(d))) continue;
+      if (!(golden::float_of(p.decision_es[j]) > fire_threshold(d))) continue;
       if (d.response == Response::Monitor) {
         // The robot reacts: the situation that worried it eases, a leaf loses some progress.
         ++stats_.decisions_fired;
@@ -448,7 +448,7 @@ void AgentSimulator::build_cycle() {
     depth = std::max<std::uint32_t>(depth, p.depth);
     for (int k = 0; k < IntrinsicContributions; ++k) {
       const ContributionParameters& c = character_.of(static_cast<Appraisal>(k));
-      buffer[k] = Contribution{bits_of(p.intrinsic[k]), c.x0, c.dx, c.y0, c.dy, c.w};
+      buffer[k] = Contribution{golden::bits_of(p.intrinsic[k]), c.x0, c.dx, c.y0, c.dy, c.w};
     }
     cycle_.add_emotion(p.id * 4, buffer, IntrinsicContributions);
     const int n = registered_alternatives(p);
@@ -456,7 +456,7 @@ void AgentSimulator::build_cycle() {
       const Decision& d = registered_decision(p, j);
       for (int k = 0; k < d.size; ++k) {
         const ContributionParameters& c = character_.of(d.appraisals[k]);
-        buffer[k] = Contribution{bits_of(p.decision[j][k]), c.x0, c.dx, c.y0, c.dy, c.w};
+        buffer[k] = Contribution{golden::bits_of(p.decision[j][k]), c.x0, c.dx, c.y0, c.dy, c.w};
       }
       cycle_.add_emotion(p.id * 4 + 1 + static_cast<std::uint64_t>(j), buffer, d.size);
     }

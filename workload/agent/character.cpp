@@ -101,7 +101,7 @@ std::string Character::to_ini() const {
     ContributionParameters p = parameters_[i];
     for (int k = 0; k < 5; ++k) {
       char text[64];
-      const float v = float_of(field(p, k));
+      const float v = golden::float_of(field(p, k));
       std::snprintf(text, sizeof text, "%s = %a  # %.9g\n", KeyNames[k], static_cast<double>(v),
                     static_cast<double>(v));
       out << text;

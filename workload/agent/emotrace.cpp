@@ -251,7 +251,7 @@ int command_golden(const std::vector<std::string>& args) {
   std::size_t cycles = 0;
   for_each_cycle(trace, ReadOptions{allow_non_finite}, [&](std::uint32_t index, const AttentionCycle& c) {
     if (cycle_index >= 0 && index != static_cast<std::uint32_t>(cycle_index)) return;
-    const std::vector<std::uint32_t> r = golden_results(c);
+    const std::vector<std::uint32_t> r = golden::golden_results(c);
     digest.add(r);
     ++cycles;
     if (!results.empty()) {

@@ -203,7 +203,7 @@ std::vector<EmotionResult> read_results_csv(const std::string& path) {
     if (!hex_ok)
       throw TraceError(path, line_record(number),
                        "field es_hex: '" + std::string(hex) + "' is not eight hex digits");
-    const bool both_nan = is_nan_bits(es) && is_nan_bits(bits);
+    const bool both_nan = golden::is_nan_bits(es) && golden::is_nan_bits(bits);
     if (es != bits && !both_nan)
       throw TraceError(path, line_record(number),
                        "es " + std::string(fields[1]) + " and es_hex " + std::string(hex) +

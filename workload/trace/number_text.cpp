@@ -40,7 +40,7 @@ bool parse_binary32(std::string_view text, std::uint32_t& bits, std::string& rea
     reason = "'" + copy + "' overflows binary32";
     return false;
   }
-  bits = bits_of(value);
+  bits = golden::bits_of(value);
   return true;
 }
 
@@ -67,7 +67,7 @@ bool parse_emotion_id(std::string_view text, std::uint64_t& id, std::string& rea
 }
 
 std::string format_binary32(std::uint32_t bits) {
-  const float value = float_of(bits);
+  const float value = golden::float_of(bits);
   if (std::isnan(value)) return (bits >> 31) ? "-nan" : "nan";
   char text[32];
   std::snprintf(text, sizeof text, "%.9g", static_cast<double>(value));
