@@ -1,9 +1,11 @@
 # Verilated models of the RTL: each top is its own class (V<module>, or V<module>_r<R> for the
 # processor with R replicas), all in one library so the Verilator runtime is linked once.
-set(RTL_SOURCES
-  fp_pkg.sv fp_exp_tables_pkg.sv emo_pkg.sv fp_pipe.sv fp_addsub.sv fp_mul.sv fp_div.sv fp_exp.sv
-  emo_tanh.sv emo_tanh_param.sv emo_contribution.sv emo_operator.sv emo_fifo.sv emo_processor.sv)
-list(TRANSFORM RTL_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+# The RTL file list is hdl/files.f (paths relative to the repository root), shared with
+# hdl/lint.sh and any other tool; a line that is blank or starts with // is not a path.
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/files.f RTL_SOURCES REGEX "^[ \t]*[^/ \t]")
+list(TRANSFORM RTL_SOURCES STRIP)
+list(TRANSFORM RTL_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/files.f)
 set(EMO_VERILATOR_ARGS -O3 --x-assign fast --x-initial fast -Wall -Wno-UNUSEDPARAM
     -Wno-UNUSEDSIGNAL -Wno-PINCONNECTEMPTY)
 
