@@ -6,8 +6,10 @@ file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/files.f RTL_SOURCES REGEX "^[ \t]*[^/ \
 list(TRANSFORM RTL_SOURCES STRIP)
 list(TRANSFORM RTL_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/files.f)
-set(EMO_VERILATOR_ARGS -O3 --x-assign fast --x-initial fast -Wall -Wno-UNUSEDPARAM
-    -Wno-UNUSEDSIGNAL -Wno-PINCONNECTEMPTY)
+# Every model is verilated with -Wall and the lint waivers (before the sources, as Verilator needs
+# them), so a new warning fails the build; hdl/lint.sh lints the same tops the same way.
+set(EMO_LINT_WAIVERS ${CMAKE_CURRENT_SOURCE_DIR}/lint_waivers.vlt)
+set(EMO_VERILATOR_ARGS -O3 --x-assign fast --x-initial fast -Wall ${EMO_LINT_WAIVERS})
 
 # Replica counts built as processor models: every count up to the largest device (8), and the
 # what-if points beyond it up to 16 that the sweep visits. The suite tests 1, 2, 4, 7, 8 and 16.
@@ -29,3 +31,7 @@ foreach(replicas ${EMO_PROCESSOR_REPLICAS})
     VERILATOR_ARGS ${EMO_VERILATOR_ARGS} -GReplicas=${replicas})
 endforeach()
 target_link_libraries(emo_rtl PUBLIC Threads::Threads)
+
+# `cmake --build <dir> --target rtl_lint` lints every built top (CTest runs it as rtl_lint too).
+add_custom_target(rtl_lint COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lint.sh ${EMO_PROCESSOR_REPLICAS}
+  COMMENT "Linting the RTL with -Wall and hdl/lint_waivers.vlt" VERBATIM)

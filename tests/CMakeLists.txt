@@ -1,5 +1,9 @@
 include(GoogleTest)
 
+# The RTL lints clean with -Wall and its waivers, every built top (a few seconds, no build needed).
+add_test(NAME rtl_lint COMMAND ${PROJECT_SOURCE_DIR}/hdl/lint.sh ${EMO_PROCESSOR_REPLICAS})
+set_tests_properties(rtl_lint PROPERTIES LABELS rtl TIMEOUT 300)
+
 add_executable(test_fp_golden test_fp_golden.cpp)
 target_link_libraries(test_fp_golden PRIVATE emo_reference emo_tb GTest::gtest_main)
 gtest_discover_tests(test_fp_golden DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,45 @@
+#!/bin/sh
+# Lints every top that the build verilates with Verilator's -Wall, the waivers in
+# hdl/lint_waivers.vlt and --assert (so the assertions are linted as the build compiles them),
+# and fails if any of them gives a warning or an error.
+#
+#   hdl/lint.sh [REPLICA_COUNT...]
+#
+# The processor is linted inside tb/sv/emo_processor_probe, once per replica count given
+# (default: 1 8 16, the smallest, the largest device and the largest built). CTest runs it as
+# the test rtl_lint with the build's EMO_PROCESSOR_REPLICAS. VERILATOR names the binary.
+set -u
+
+root=$(cd "$(dirname "$0")/.." && pwd)
+cd "$root" || exit 2
+verilator=${VERILATOR:-verilator}
+[ $# -gt 0 ] || set -- 1 8 16
+
+units="fp_addsub fp_mul fp_div fp_exp emo_tanh emo_tanh_param emo_contribution emo_operator emo_fifo
+       emo_processor"
+failed=0
+clean=0
+
+lint() {
+  name=$1
+  shift
+  if out=$("$verilator" --lint-only -Wall --assert hdl/lint_waivers.vlt -f hdl/files.f "$@" 2>&1) &&
+     [ -z "$out" ]; then
+    clean=$((clean + 1))
+  else
+    printf '%s\n' "$out"
+    echo "rtl lint: $name FAILED"
+    failed=$((failed + 1))
+  fi
+}
+
+for top in $units; do
+  lint "$top" --top-module "$top"
+done
+for replicas in "$@"; do
+  lint "emo_processor_probe Replicas=$replicas" tb/sv/emo_processor_probe.sv \
+    --top-module emo_processor_probe "-GReplicas=$replicas"
+done
+
+echo "rtl lint: $clean clean, $failed failed"
+[ "$failed" -eq 0 ]
