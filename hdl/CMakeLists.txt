@@ -9,7 +9,15 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_S
 # Every model is verilated with -Wall and the lint waivers (before the sources, as Verilator needs
 # them), so a new warning fails the build; hdl/lint.sh lints the same tops the same way.
 set(EMO_LINT_WAIVERS ${CMAKE_CURRENT_SOURCE_DIR}/lint_waivers.vlt)
+set(EMO_ASSERT_ARGS --assert ${CMAKE_CURRENT_SOURCE_DIR}/lint_waivers_assert.vlt)
 set(EMO_VERILATOR_ARGS -O3 --x-assign fast --x-initial fast -Wall ${EMO_LINT_WAIVERS})
+# The RTL's assertions (emo_fifo, emo_operator, emo_processor) are checked in every simulation;
+# a failing one prints its name and aborts the run. Measured cost: a few per cent of simulation
+# time at most (README, "Lint and assertions"). --assert also checks unique/priority cases.
+option(EMO_RTL_ASSERT "Verilate the RTL's SystemVerilog assertions into the models (--assert)" ON)
+if(EMO_RTL_ASSERT)
+  list(APPEND EMO_VERILATOR_ARGS ${EMO_ASSERT_ARGS})
+endif()
 
 # Replica counts built as processor models: every count up to the largest device (8), and the
 # what-if points beyond it up to 16 that the sweep visits. The suite tests 1, 2, 4, 7, 8 and 16.

@@ -52,4 +52,16 @@ module emo_fifo #(
     if (push) mem_q[wr_ptr_q] <= data_i;
   end
 
+  // The handshakes never overflow or underflow the FIFO: a push that no pop matches finds a
+  // free entry, a pop finds a stored one, the level stays within Depth, and it agrees with the
+  // pointers (so the head on data_o is the oldest entry).
+  PushNotFull: assert property (@(posedge clk_i) disable iff (!rst_ni)
+    push && !pop |-> level_q < LevelWidth'(Depth));
+  PopNotEmpty: assert property (@(posedge clk_i) disable iff (!rst_ni)
+    pop |-> level_q != '0);
+  LevelInRange: assert property (@(posedge clk_i) disable iff (!rst_ni)
+    level_q <= LevelWidth'(Depth));
+  LevelMatchesPointers: assert property (@(posedge clk_i) disable iff (!rst_ni)
+    (int'(wr_ptr_q) - int'(rd_ptr_q) + int'(Depth)) % int'(Depth) == int'(level_q) % int'(Depth));
+
 endmodule

@@ -107,4 +107,32 @@ module emo_operator
     if (en_i) lane_sums_q[lane_q] <= lane_sum;
   end
 
+  // The contract the interleaved accumulator relies on (the scheduler's lane placement, SPEC §5):
+  // each lane holds one emotion at a time. A first contribution finds its lane free (otherwise
+  // the unfinished emotion's sum would be dropped), and any other continues the emotion open in
+  // its lane (otherwise it would be added to a stale sum). in_lane_q is the input's lane, the
+  // enabled-cycle count mod Lanes; lane_open_q marks the lanes with an emotion begun and not
+  // ended. Only the assertions read them, so synthesis removes them.
+  logic [LaneWidth-1:0] in_lane_q;
+  logic [Lanes-1:0]     lane_open_q;
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      in_lane_q   <= '0;
+      lane_open_q <= '0;
+    end else if (en_i) begin
+      in_lane_q <= (in_lane_q == LaneWidth'(Lanes - 1)) ? '0 : in_lane_q + 1'b1;
+      if (valid_i) lane_open_q[in_lane_q] <= !last_i;
+    end
+  end
+
+  FirstFindsItsLaneFree: assert property (@(posedge clk_i) disable iff (!rst_ni)
+    en_i && valid_i && first_i |-> !lane_open_q[in_lane_q]);
+  ContinuesTheOpenEmotion: assert property (@(posedge clk_i) disable iff (!rst_ni)
+    en_i && valid_i && !first_i |-> lane_open_q[in_lane_q]);
+  // en_i low holds the operator: its outputs change only at enabled edges, which emo_processor
+  // relies on to push each result exactly once.
+  HeldWhileDisabled: assert property (@(posedge clk_i) disable iff (!rst_ni)
+    !en_i |=> $stable({valid_o, es_o, tag_o}));
+
 endmodule

@@ -180,4 +180,22 @@ module emo_processor
     end
   end
 
+  // Elaboration: the replica counts the package, the stream format and the platform are sized for.
+  if (Replicas < 1 || Replicas > MaxReplicas) begin : gen_replicas_check
+    $fatal(1, "emo_processor: Replicas is %0d, must be 1 to %0d", Replicas, MaxReplicas);
+  end
+
+  // The lane lock (see the top): a beat is taken out of its lane's phase only while no emotion
+  // is open, and the count that says so stays within one open emotion per (replica, lane), so
+  // lanes_free never reads true while one is open. The lanes stay within 0..Lanes-1.
+  LockedBeatTakenInPhase: assert property (@(posedge clk_i) disable iff (!rst_ni)
+    take_beat && beat_lane_q != phase_q |-> lanes_free);
+  OpenWithinLanes: assert property (@(posedge clk_i) disable iff (!rst_ni)
+    open_q <= OpenWidth'(Replicas * Lanes));
+  LanesInRange: assert property (@(posedge clk_i) disable iff (!rst_ni)
+    phase_q < LaneWidth'(Lanes) && beat_lane_q < LaneWidth'(Lanes));
+  // Backpressure: a result leaves the replicas only into a FIFO-out that takes it.
+  ResultsTaken: assert property (@(posedge clk_i) disable iff (!rst_ni)
+    out_push |-> out_fifo_ready);
+
 endmodule

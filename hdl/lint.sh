@@ -1,7 +1,8 @@
 #!/bin/sh
-# Lints every top that the build verilates with Verilator's -Wall, the waivers in
-# hdl/lint_waivers.vlt and --assert (so the assertions are linted as the build compiles them),
-# and fails if any of them gives a warning or an error.
+# Lints every top that the build verilates with Verilator's -Wall and the waivers in
+# hdl/lint_waivers.vlt, twice: without --assert, and with --assert and the few waivers that only
+# the assertions need (hdl/lint_waivers_assert.vlt), as the build compiles them by default.
+# Fails if any run gives a warning or an error.
 #
 #   hdl/lint.sh [REPLICA_COUNT...]
 #
@@ -20,17 +21,25 @@ units="fp_addsub fp_mul fp_div fp_exp emo_tanh emo_tanh_param emo_contribution e
 failed=0
 clean=0
 
-lint() {
+lint_once() {
   name=$1
   shift
-  if out=$("$verilator" --lint-only -Wall --assert hdl/lint_waivers.vlt -f hdl/files.f "$@" 2>&1) &&
-     [ -z "$out" ]; then
+  if out=$("$verilator" --lint-only -Wall hdl/lint_waivers.vlt "$@" 2>&1) && [ -z "$out" ]; then
     clean=$((clean + 1))
   else
     printf '%s\n' "$out"
     echo "rtl lint: $name FAILED"
     failed=$((failed + 1))
   fi
+}
+
+# The waiver files come before the sources: Verilator applies a file's waivers only to files
+# read after it.
+lint() {
+  name=$1
+  shift
+  lint_once "$name" -f hdl/files.f "$@"
+  lint_once "$name (--assert)" --assert hdl/lint_waivers_assert.vlt -f hdl/files.f "$@"
 }
 
 for top in $units; do
