@@ -40,6 +40,41 @@ foreach(replicas ${EMO_PROCESSOR_REPLICAS})
 endforeach()
 target_link_libraries(emo_rtl PUBLIC Threads::Threads)
 
+# The assertion tests (tests/test_rtl_assertions.cpp) drive emo_fifo alone, and a copy of it
+# whose ready_o and valid_o ignore the level: the overflow and underflow its assertions are there
+# to catch. They live in a library of their own, so that the test builds without the processor
+# models; the copy is always verilated with --assert (it exists to make the assertions fire).
+set(fifo_source ${CMAKE_CURRENT_SOURCE_DIR}/emo_fifo.sv)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${fifo_source})
+file(READ ${fifo_source} fifo_text)
+set(unguarded_text "${fifo_text}")
+foreach(guard "ready_o = en_i && (level_q != LevelWidth'(Depth))"
+              "valid_o = en_i && (level_q != '0)")
+  string(FIND "${unguarded_text}" "assign ${guard}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "hdl/emo_fifo.sv no longer has `assign ${guard}`: update the unguarded "
+                        "copy in hdl/CMakeLists.txt")
+  endif()
+  string(REGEX REPLACE " &&.*" "" unguarded "${guard}")
+  string(REPLACE "assign ${guard}" "assign ${unguarded}" unguarded_text "${unguarded_text}")
+endforeach()
+# Same file name as the original (Verilator wants module and file names to match).
+set(unguarded_fifo ${CMAKE_CURRENT_BINARY_DIR}/unguarded_fifo/emo_fifo.sv)
+set(old_text "")
+if(EXISTS ${unguarded_fifo})
+  file(READ ${unguarded_fifo} old_text)
+endif()
+if(NOT old_text STREQUAL unguarded_text)
+  file(WRITE ${unguarded_fifo} "${unguarded_text}")
+endif()
+
+add_library(emo_rtl_fifo STATIC)
+verilate(emo_rtl_fifo PREFIX Vemo_fifo TOP_MODULE emo_fifo SOURCES ${RTL_SOURCES}
+  VERILATOR_ARGS ${EMO_VERILATOR_ARGS})
+verilate(emo_rtl_fifo PREFIX Vemo_fifo_unguarded TOP_MODULE emo_fifo SOURCES ${unguarded_fifo}
+  VERILATOR_ARGS -O3 --x-assign fast --x-initial fast -Wall ${EMO_LINT_WAIVERS} ${EMO_ASSERT_ARGS})
+target_link_libraries(emo_rtl_fifo PUBLIC Threads::Threads)
+
 # `cmake --build <dir> --target rtl_lint` lints every built top (CTest runs it as rtl_lint too).
 add_custom_target(rtl_lint COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lint.sh ${EMO_PROCESSOR_REPLICAS}
   COMMENT "Linting the RTL with -Wall and hdl/lint_waivers.vlt" VERBATIM)

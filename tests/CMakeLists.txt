@@ -21,6 +21,13 @@ add_test(NAME exp_tables_up_to_date
   COMMAND sh -c "$<TARGET_FILE:gen_exp_tables> fp_exp_tables_pkg.sv fp_exp_tables.inc && cmp fp_exp_tables_pkg.sv ${PROJECT_SOURCE_DIR}/hdl/fp_exp_tables_pkg.sv && cmp fp_exp_tables.inc ${PROJECT_SOURCE_DIR}/golden/fp_exp_tables.inc"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
+# The RTL's assertions fire on an overflowing and an underflowing FIFO and stay quiet on legal
+# traffic; links only the two FIFO models, not the processors.
+add_executable(test_rtl_assertions test_rtl_assertions.cpp)
+target_link_libraries(test_rtl_assertions PRIVATE emo_rtl_fifo GTest::gtest_main)
+target_compile_options(test_rtl_assertions PRIVATE -Wall)
+gtest_discover_tests(test_rtl_assertions DISCOVERY_TIMEOUT 60 PROPERTIES LABELS rtl)
+
 add_executable(test_emo_rtl test_emo_rtl.cpp)
 target_link_libraries(test_emo_rtl PRIVATE emo_tb GTest::gtest_main)
 gtest_discover_tests(test_emo_rtl DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200)
