@@ -1,11 +1,23 @@
 # Verilated models of the RTL: each top is its own class (V<module>, or V<module>_r<R> for the
 # processor with R replicas), all in one library so the Verilator runtime is linked once.
-set(RTL_SOURCES
-  fp_pkg.sv fp_exp_tables_pkg.sv emo_pkg.sv fp_pipe.sv fp_addsub.sv fp_mul.sv fp_div.sv fp_exp.sv
-  emo_tanh.sv emo_tanh_param.sv emo_contribution.sv emo_operator.sv emo_fifo.sv emo_processor.sv)
-list(TRANSFORM RTL_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
-set(EMO_VERILATOR_ARGS -O3 --x-assign fast --x-initial fast -Wall -Wno-UNUSEDPARAM
-    -Wno-UNUSEDSIGNAL -Wno-PINCONNECTEMPTY)
+# The RTL file list is hdl/files.f (paths relative to the repository root), shared with
+# hdl/lint.sh and any other tool; a line that is blank or starts with // is not a path.
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/files.f RTL_SOURCES REGEX "^[ \t]*[^/ \t]")
+list(TRANSFORM RTL_SOURCES STRIP)
+list(TRANSFORM RTL_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/files.f)
+# Every model is verilated with -Wall and the lint waivers (before the sources, as Verilator needs
+# them), so a new warning fails the build; hdl/lint.sh lints the same tops the same way.
+set(EMO_LINT_WAIVERS ${CMAKE_CURRENT_SOURCE_DIR}/lint_waivers.vlt)
+set(EMO_ASSERT_ARGS --assert ${CMAKE_CURRENT_SOURCE_DIR}/lint_waivers_assert.vlt)
+set(EMO_VERILATOR_ARGS -O3 --x-assign fast --x-initial fast -Wall ${EMO_LINT_WAIVERS})
+# The RTL's assertions (emo_fifo, emo_operator, emo_processor) are checked in every simulation;
+# a failing one prints its name and aborts the run. Measured cost: a few per cent of simulation
+# time at most (docs/design.md §10, "Lint and assertions"). --assert also checks unique/priority cases.
+option(EMO_RTL_ASSERT "Verilate the RTL's SystemVerilog assertions into the models (--assert)" ON)
+if(EMO_RTL_ASSERT)
+  list(APPEND EMO_VERILATOR_ARGS ${EMO_ASSERT_ARGS})
+endif()
 
 # Replica counts built as processor models: every count up to the largest device (8), and the
 # what-if points beyond it up to 16 that the sweep visits. The suite tests 1, 2, 4, 7, 8 and 16.
@@ -31,3 +43,44 @@ target_link_libraries(emo_rtl PUBLIC Threads::Threads)
 # headers, so that our targets' warnings (emo_warnings) speak only of our code.
 get_target_property(emo_rtl_includes emo_rtl INTERFACE_INCLUDE_DIRECTORIES)
 set_property(TARGET emo_rtl PROPERTY INTERFACE_SYSTEM_INCLUDE_DIRECTORIES ${emo_rtl_includes})
+
+# The assertion tests (tests/test_rtl_assertions.cpp) drive emo_fifo alone, and a copy of it
+# whose ready_o and valid_o ignore the level: the overflow and underflow its assertions are there
+# to catch. They live in a library of their own, so that the test builds without the processor
+# models; the copy is always verilated with --assert (it exists to make the assertions fire).
+set(fifo_source ${CMAKE_CURRENT_SOURCE_DIR}/emo_fifo.sv)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${fifo_source})
+file(READ ${fifo_source} fifo_text)
+set(unguarded_text "${fifo_text}")
+foreach(guard "ready_o = en_i && (level_q != LevelWidth'(Depth))"
+              "valid_o = en_i && (level_q != '0)")
+  string(FIND "${unguarded_text}" "assign ${guard}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "hdl/emo_fifo.sv no longer has `assign ${guard}`: update the unguarded "
+                        "copy in hdl/CMakeLists.txt")
+  endif()
+  string(REGEX REPLACE " &&.*" "" unguarded "${guard}")
+  string(REPLACE "assign ${guard}" "assign ${unguarded}" unguarded_text "${unguarded_text}")
+endforeach()
+# Same file name as the original (Verilator wants module and file names to match).
+set(unguarded_fifo ${CMAKE_CURRENT_BINARY_DIR}/unguarded_fifo/emo_fifo.sv)
+set(old_text "")
+if(EXISTS ${unguarded_fifo})
+  file(READ ${unguarded_fifo} old_text)
+endif()
+if(NOT old_text STREQUAL unguarded_text)
+  file(WRITE ${unguarded_fifo} "${unguarded_text}")
+endif()
+
+add_library(emo_rtl_fifo STATIC)
+verilate(emo_rtl_fifo PREFIX Vemo_fifo TOP_MODULE emo_fifo SOURCES ${RTL_SOURCES}
+  VERILATOR_ARGS ${EMO_VERILATOR_ARGS})
+verilate(emo_rtl_fifo PREFIX Vemo_fifo_unguarded TOP_MODULE emo_fifo SOURCES ${unguarded_fifo}
+  VERILATOR_ARGS -O3 --x-assign fast --x-initial fast -Wall ${EMO_LINT_WAIVERS} ${EMO_ASSERT_ARGS})
+target_link_libraries(emo_rtl_fifo PUBLIC Threads::Threads)
+get_target_property(emo_rtl_fifo_includes emo_rtl_fifo INTERFACE_INCLUDE_DIRECTORIES)
+set_property(TARGET emo_rtl_fifo PROPERTY INTERFACE_SYSTEM_INCLUDE_DIRECTORIES ${emo_rtl_fifo_includes})
+
+# `cmake --build <dir> --target rtl_lint` lints every built top (CTest runs it as rtl_lint too).
+add_custom_target(rtl_lint COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lint.sh ${EMO_PROCESSOR_REPLICAS}
+  COMMENT "Linting the RTL with -Wall and hdl/lint_waivers.vlt" VERBATIM)

@@ -29,6 +29,10 @@ function(emo_test name label)
   endif()
 endfunction()
 
+# The RTL lints clean with -Wall and its waivers, every built top (a few seconds, no build needed).
+add_test(NAME rtl_lint COMMAND ${PROJECT_SOURCE_DIR}/hdl/lint.sh ${EMO_PROCESSOR_REPLICAS})
+set_tests_properties(rtl_lint PROPERTIES LABELS rtl TIMEOUT 300)
+
 # The bit-exact unit models against MPFR, and the exhaustive exp check (all 2^32 inputs).
 emo_test(test_fp_golden unit LIBS emo_reference emo_tb)
 emo_test(test_exp_exhaustive unit LIBS emo_reference SLOW "*" TIMEOUT 1800)
@@ -42,6 +46,9 @@ emo_test(test_emotion_golden unit LIBS emo_tb)
 # The Verilated units and emotion modules: latencies cycle by cycle, bit-exact results, stalls.
 emo_test(test_fp_units_rtl rtl LIBS emo_tb)
 emo_test(test_emo_rtl rtl LIBS emo_tb TIMEOUT 1200)
+# The RTL's assertions fire on an overflowing and an underflowing FIFO and stay quiet on legal
+# traffic; links only the two FIFO models, not the processors.
+emo_test(test_rtl_assertions rtl LIBS emo_rtl_fifo)
 
 # Traces, the stream scheduler and the agent simulator. The replay tests read the committed
 # workload/traces/ and workload/trace/fuzz/corpus/ and run build/emotrace.
