@@ -26,7 +26,7 @@ module emo_contribution
     .th_o   (th)
   );
 
-  fp_pipe #(.Width(32), .Depth(TanhParamLatency)) u_w_delay (
+  fp_pipe #(.Width(32), .Depth(TanhParamLatency), .CarryValid(1'b0)) u_w_delay (
     .clk_i, .rst_ni, .en_i,
     .valid_i(1'b0), .data_i(w_i), .valid_o(), .data_o(w_at_i)
   );

@@ -48,7 +48,7 @@ module emo_operator
     .c_o    (c)
   );
 
-  fp_pipe #(.Width($bits(marks_t)), .Depth(ContributionLatency)) u_marks_delay (
+  fp_pipe #(.Width($bits(marks_t)), .Depth(ContributionLatency), .CarryValid(1'b0)) u_marks_delay (
     .clk_i, .rst_ni, .en_i,
     .valid_i(1'b0),
     .data_i (marks_t'{first: first_i, last: last_i, tag: tag_i}),

@@ -29,7 +29,7 @@ module emo_tanh_param
     .res_o  (d)
   );
 
-  fp_pipe #(.Width(32), .Depth(DxDelay)) u_dx_delay (
+  fp_pipe #(.Width(32), .Depth(DxDelay), .CarryValid(1'b0)) u_dx_delay (
     .clk_i, .rst_ni, .en_i,
     .valid_i(1'b0), .data_i(dx_i), .valid_o(), .data_o(dx_at_b)
   );
@@ -51,7 +51,7 @@ module emo_tanh_param
     .t_o    (t)
   );
 
-  fp_pipe #(.Width(32), .Depth(Y0Delay)) u_y0_delay (
+  fp_pipe #(.Width(32), .Depth(Y0Delay), .CarryValid(1'b0)) u_y0_delay (
     .clk_i, .rst_ni, .en_i,
     .valid_i(1'b0), .data_i(y0_i), .valid_o(), .data_o(y0_at_g)
   );
@@ -66,7 +66,7 @@ module emo_tanh_param
     .res_o  (tp)
   );
 
-  fp_pipe #(.Width(32), .Depth(DyDelay)) u_dy_delay (
+  fp_pipe #(.Width(32), .Depth(DyDelay), .CarryValid(1'b0)) u_dy_delay (
     .clk_i, .rst_ni, .en_i,
     .valid_i(1'b0), .data_i(dy_i), .valid_o(), .data_o(dy_at_h)
   );

@@ -40,43 +40,53 @@ module fp_addsub
     int unsigned  align_dist;
     logic [AlignWidth-1:0] small_sig;
 
-    a      = fp_unpack(a_i);
-    b      = fp_unpack(b_i);
-    b_sign = b.sign ^ sub_i;
-    b.sign = b_sign;
+    aligned_d = '0;
+    a          = '0;
+    b          = '0;
+    op_big     = '0;
+    op_small   = '0;
+    b_sign     = 1'b0;
+    align_dist = 0;
+    small_sig  = '0;
+    if (stage_active(valid_i)) begin
+      a      = fp_unpack(a_i);
+      b      = fp_unpack(b_i);
+      b_sign = b.sign ^ sub_i;
+      b.sign = b_sign;
 
-    aligned_d.special     = 1'b0;
-    aligned_d.special_res = PosZero;
-    if (a.is_nan || b.is_nan || (a.is_inf && b.is_inf && (a.sign != b.sign))) begin
-      aligned_d.special     = 1'b1;
-      aligned_d.special_res = CanonicalNan;
-    end else if (a.is_inf) begin
-      aligned_d.special     = 1'b1;
-      aligned_d.special_res = {a.sign, ExpAllOnes, {ManWidth{1'b0}}};
-    end else if (b.is_inf) begin
-      aligned_d.special     = 1'b1;
-      aligned_d.special_res = {b.sign, ExpAllOnes, {ManWidth{1'b0}}};
-    end
+      aligned_d.special     = 1'b0;
+      aligned_d.special_res = PosZero;
+      if (a.is_nan || b.is_nan || (a.is_inf && b.is_inf && (a.sign != b.sign))) begin
+        aligned_d.special     = 1'b1;
+        aligned_d.special_res = CanonicalNan;
+      end else if (a.is_inf) begin
+        aligned_d.special     = 1'b1;
+        aligned_d.special_res = {a.sign, ExpAllOnes, {ManWidth{1'b0}}};
+      end else if (b.is_inf) begin
+        aligned_d.special     = 1'b1;
+        aligned_d.special_res = {b.sign, ExpAllOnes, {ManWidth{1'b0}}};
+      end
 
-    if ({a.exp, a.sig} >= {b.exp, b.sig}) begin
-      op_big   = a;
-      op_small = b;
-    end else begin
-      op_big   = b;
-      op_small = a;
+      if ({a.exp, a.sig} >= {b.exp, b.sig}) begin
+        op_big   = a;
+        op_small = b;
+      end else begin
+        op_big   = b;
+        op_small = a;
+      end
+      align_dist      = int'(op_big.exp) - int'(op_small.exp);
+      small_sig = {op_small.sig, {ExtraBits{1'b0}}};
+      if (align_dist >= AlignWidth) begin
+        aligned_d.sig_small = {{(AlignWidth-1){1'b0}}, small_sig != '0};
+      end else begin
+        aligned_d.sig_small = (small_sig >> align_dist) |
+                              AlignWidth'(|(small_sig & ~({AlignWidth{1'b1}} << align_dist)));
+      end
+      aligned_d.sig_big  = {op_big.sig, {ExtraBits{1'b0}}};
+      aligned_d.exp_big  = op_big.exp;
+      aligned_d.sign_big = op_big.sign;
+      aligned_d.eff_sub  = op_big.sign != op_small.sign;
     end
-    align_dist      = int'(op_big.exp) - int'(op_small.exp);
-    small_sig = {op_small.sig, {ExtraBits{1'b0}}};
-    if (align_dist >= AlignWidth) begin
-      aligned_d.sig_small = {{(AlignWidth-1){1'b0}}, small_sig != '0};
-    end else begin
-      aligned_d.sig_small = (small_sig >> align_dist) |
-                            AlignWidth'(|(small_sig & ~({AlignWidth{1'b1}} << align_dist)));
-    end
-    aligned_d.sig_big  = {op_big.sig, {ExtraBits{1'b0}}};
-    aligned_d.exp_big  = op_big.exp;
-    aligned_d.sign_big = op_big.sign;
-    aligned_d.eff_sub  = op_big.sign != op_small.sign;
   end
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
@@ -88,7 +98,7 @@ module fp_addsub
   end
 
   always_ff @(posedge clk_i) begin
-    if (en_i) aligned_q <= aligned_d;
+    if (en_i && stage_active(valid_i)) aligned_q <= aligned_d;
   end
 
   logic [31:0] sum_res;
@@ -99,31 +109,39 @@ module fp_addsub
     int unsigned         lz, shift;
     logic                sticky;
 
-    sum = aligned_q.eff_sub ? {1'b0, aligned_q.sig_big} - {1'b0, aligned_q.sig_small}
-                            : {1'b0, aligned_q.sig_big} + {1'b0, aligned_q.sig_small};
-    exp = wide_exp_t'(aligned_q.exp_big);
-    lz    = 0;
-    shift = 0;
-    if (sum[AlignWidth]) begin
-      sum = (sum >> 1) | (AlignWidth+1)'(sum[0]);
-      exp = exp + 1;
-    end else begin
-      lz    = int'(fp_lzc64({sum[AlignWidth-1:0], {(64-AlignWidth){1'b0}}}));
-      // Normalize no further than the subnormal exponent: such a sum is exact.
-      shift = (lz < int'(exp) - 1) ? lz : int'(exp) - 1;
-      sum   = sum << shift;
-      exp   = exp - wide_exp_t'(shift);
-    end
-    sticky = |sum[ExtraBits-2:0];
+    sum_res = '0;
+    sum     = '0;
+    exp     = '0;
+    lz      = 0;
+    shift   = 0;
+    sticky  = 1'b0;
+    if (stage_active(valid_q)) begin
+      sum = aligned_q.eff_sub ? {1'b0, aligned_q.sig_big} - {1'b0, aligned_q.sig_small}
+                              : {1'b0, aligned_q.sig_big} + {1'b0, aligned_q.sig_small};
+      exp = wide_exp_t'(aligned_q.exp_big);
+      lz    = 0;
+      shift = 0;
+      if (sum[AlignWidth]) begin
+        sum = (sum >> 1) | (AlignWidth+1)'(sum[0]);
+        exp = exp + 1;
+      end else begin
+        lz    = int'(fp_lzc64({sum[AlignWidth-1:0], {(64-AlignWidth){1'b0}}}));
+        // Normalize no further than the subnormal exponent: such a sum is exact.
+        shift = (lz < int'(exp) - 1) ? lz : int'(exp) - 1;
+        sum   = sum << shift;
+        exp   = exp - wide_exp_t'(shift);
+      end
+      sticky = |sum[ExtraBits-2:0];
 
-    if (aligned_q.special) begin
-      sum_res = aligned_q.special_res;
-    end else if (sum == '0) begin
-      // An exact zero is +0 in round-to-nearest, unless both operands were -0.
-      sum_res = {aligned_q.sign_big & ~aligned_q.eff_sub, 31'b0};
-    end else begin
-      sum_res = fp_round_pack(aligned_q.sign_big, exp,
-                              sum[AlignWidth-1:ExtraBits-1], sticky);
+      if (aligned_q.special) begin
+        sum_res = aligned_q.special_res;
+      end else if (sum == '0) begin
+        // An exact zero is +0 in round-to-nearest, unless both operands were -0.
+        sum_res = {aligned_q.sign_big & ~aligned_q.eff_sub, 31'b0};
+      end else begin
+        sum_res = fp_round_pack(aligned_q.sign_big, exp,
+                                sum[AlignWidth-1:ExtraBits-1], sticky);
+      end
     end
   end
 

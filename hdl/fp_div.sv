@@ -46,28 +46,35 @@ module fp_div
   always_comb begin
     fp_unpacked_t a, b;
     logic [6:0]   lz_a, lz_b;
-    a    = fp_unpack(a_i);
-    b    = fp_unpack(b_i);
-    lz_a = fp_lzc64({a.sig, {(64-SigWidth){1'b0}}});
-    lz_b = fp_lzc64({b.sig, {(64-SigWidth){1'b0}}});
+    state_d[0] = '0;
+    a          = '0;
+    b          = '0;
+    lz_a       = '0;
+    lz_b       = '0;
+    if (stage_active(valid_i)) begin
+      a    = fp_unpack(a_i);
+      b    = fp_unpack(b_i);
+      lz_a = fp_lzc64({a.sig, {(64-SigWidth){1'b0}}});
+      lz_b = fp_lzc64({b.sig, {(64-SigWidth){1'b0}}});
 
-    state_d[0].sign    = a.sign ^ b.sign;
-    state_d[0].special = 1'b1;
-    if (a.is_nan || b.is_nan || (a.is_zero && b.is_zero) || (a.is_inf && b.is_inf)) begin
-      state_d[0].special_res = CanonicalNan;
-    end else if (a.is_inf || b.is_zero) begin
-      state_d[0].special_res = {state_d[0].sign, ExpAllOnes, {ManWidth{1'b0}}};
-    end else if (a.is_zero || b.is_inf) begin
-      state_d[0].special_res = {state_d[0].sign, 31'b0};
-    end else begin
-      state_d[0].special     = 1'b0;
-      state_d[0].special_res = PosZero;
+      state_d[0].sign    = a.sign ^ b.sign;
+      state_d[0].special = 1'b1;
+      if (a.is_nan || b.is_nan || (a.is_zero && b.is_zero) || (a.is_inf && b.is_inf)) begin
+        state_d[0].special_res = CanonicalNan;
+      end else if (a.is_inf || b.is_zero) begin
+        state_d[0].special_res = {state_d[0].sign, ExpAllOnes, {ManWidth{1'b0}}};
+      end else if (a.is_zero || b.is_inf) begin
+        state_d[0].special_res = {state_d[0].sign, 31'b0};
+      end else begin
+        state_d[0].special     = 1'b0;
+        state_d[0].special_res = PosZero;
+      end
+      state_d[0].exp     = wide_exp_t'(a.exp) - wide_exp_t'(lz_a) - wide_exp_t'(b.exp)
+                           + wide_exp_t'(lz_b) + wide_exp_t'(Bias);
+      state_d[0].divisor = b.sig << lz_b;
+      state_d[0].rem     = {1'b0, a.sig << lz_a};
+      state_d[0].quo     = '0;
     end
-    state_d[0].exp     = wide_exp_t'(a.exp) - wide_exp_t'(lz_a) - wide_exp_t'(b.exp)
-                         + wide_exp_t'(lz_b) + wide_exp_t'(Bias);
-    state_d[0].divisor = b.sig << lz_b;
-    state_d[0].rem     = {1'b0, a.sig << lz_a};
-    state_d[0].quo     = '0;
   end
 
   for (genvar s = 0; s <= IterStages; s++) begin : gen_stage
@@ -80,21 +87,24 @@ module fp_div
     end
 
     always_ff @(posedge clk_i) begin
-      if (en_i) state_q[s] <= state_d[s];
+      if (en_i && stage_active((s == 0) ? valid_i : valid_q[s-1])) state_q[s] <= state_d[s];
     end
 
     if (s < IterStages) begin : gen_iterate
       always_comb begin
         div_state_t st;
-        st = state_q[s];
-        for (int unsigned i = 0; i < iters_in_stage(s); i++) begin
-          if (st.rem >= {1'b0, st.divisor}) begin
-            st.rem = st.rem - {1'b0, st.divisor};
-            st.quo = {st.quo[QuoBits-2:0], 1'b1};
-          end else begin
-            st.quo = {st.quo[QuoBits-2:0], 1'b0};
+        st = '0;
+        if (stage_active(valid_q[s])) begin
+          st = state_q[s];
+          for (int unsigned i = 0; i < iters_in_stage(s); i++) begin
+            if (st.rem >= {1'b0, st.divisor}) begin
+              st.rem = st.rem - {1'b0, st.divisor};
+              st.quo = {st.quo[QuoBits-2:0], 1'b1};
+            end else begin
+              st.quo = {st.quo[QuoBits-2:0], 1'b0};
+            end
+            st.rem = st.rem << 1;
           end
-          st.rem = st.rem << 1;
         end
         state_d[s+1] = st;
       end
@@ -106,9 +116,12 @@ module fp_div
   always_comb begin
     div_state_t last;
     logic       sticky;
-    last   = state_q[IterStages];
-    sticky = last.rem != '0;
-    if (last.special) begin
+    last    = state_q[IterStages];
+    sticky  = last.rem != '0;
+    div_res = '0;
+    if (!stage_active(valid_q[IterStages])) begin
+      div_res = '0;
+    end else if (last.special) begin
       div_res = last.special_res;
     end else if (last.quo[QuoBits-1]) begin
       div_res = fp_round_pack(last.sign, last.exp, last.quo[QuoBits-1:1], last.quo[0] | sticky);

@@ -5,10 +5,13 @@
 //
 // Short lines are shift registers. Long ones keep the payload in a ring of Depth-1 entries
 // read into an output register, as an FPGA would in block RAM: the same timing, and a
-// simulation cost that does not grow with Depth. Valid bits always shift, and are reset.
+// simulation cost that does not grow with Depth. Valid bits shift and are reset; a data-only
+// line (CarryValid 0: the operator's parameter and mark delay lines, whose valid nothing reads)
+// has no valid chain, and its valid_o is low.
 module fp_pipe #(
-  parameter int unsigned Width = 32,
-  parameter int unsigned Depth = 1
+  parameter int unsigned Width      = 32,
+  parameter int unsigned Depth      = 1,
+  parameter bit          CarryValid = 1'b1
 ) (
   input  logic             clk_i,
   input  logic             rst_ni,
@@ -25,20 +28,26 @@ module fp_pipe #(
     assign valid_o = valid_i;
     assign data_o  = data_i;
   end else begin : gen_regs
-    // Packed: Verilator cannot unroll non-blocking assignments to long unpacked arrays.
-    logic [Depth-1:0] valid_q;
+    if (CarryValid) begin : gen_valid
+      // Packed: Verilator cannot unroll non-blocking assignments to long unpacked arrays.
+      logic [Depth-1:0] valid_q;
 
-    always_ff @(posedge clk_i or negedge rst_ni) begin
-      if (!rst_ni) begin
-        valid_q <= '0;
-      end else if (en_i) begin
-        valid_q[0] <= valid_i;
-        for (int unsigned i = 1; i < Depth; i++) begin
-          valid_q[i] <= valid_q[i-1];
+      always_ff @(posedge clk_i or negedge rst_ni) begin
+        if (!rst_ni) begin
+          valid_q <= '0;
+        end else if (en_i) begin
+          valid_q[0] <= valid_i;
+          for (int unsigned i = 1; i < Depth; i++) begin
+            valid_q[i] <= valid_q[i-1];
+          end
         end
       end
+      assign valid_o = valid_q[Depth-1];
+    end else begin : gen_data_only
+      logic unused_valid;
+      assign unused_valid = valid_i;
+      assign valid_o      = 1'b0;
     end
-    assign valid_o = valid_q[Depth-1];
 
     // Payload registers need no reset: a stage's data means something only where valid is set.
     if (Depth < RingMinDepth) begin : gen_shift

@@ -10,6 +10,17 @@ package fp_pkg;
   localparam int unsigned DivLatency    = 14;
   localparam int unsigned ExpLatency    = 17;
 
+  // A unit's stage computes and loads only while the operation in it is valid (as power-aware RTL
+  // gates its registers), so that a simulator skips its logic on bubbles; what a stage holds
+  // while invalid is never read. Verilated with +define+EMO_UNGATED_STAGES every stage computes
+  // and loads on every enabled cycle instead: the suite checks that both give the same results on
+  // the same cycles (docs/design.md §3).
+`ifdef EMO_UNGATED_STAGES
+  localparam bit GateIdleStages = 1'b0;
+`else
+  localparam bit GateIdleStages = 1'b1;
+`endif
+
   localparam int unsigned ExpWidth = 8;
   localparam int unsigned ManWidth = 23;
   localparam int unsigned Bias     = 127;
@@ -109,6 +120,11 @@ package fp_pkg;
     if (x[63:62] == '0) begin n = n + 7'd2;  x = x << 2;  end
     if (!x[63]) n = n + 7'd1;
     return n;
+  endfunction
+
+  // Whether a stage whose operation is `valid` computes and loads this cycle.
+  function automatic logic stage_active(logic valid);
+    return valid || !GateIdleStages;
   endfunction
 
 endpackage
