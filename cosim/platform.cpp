@@ -14,6 +14,7 @@
 #include "nios_cpu.hpp"
 #include "onchip_ram.hpp"
 #include "platform_presets.hpp"
+#include "platform_probe.hpp"
 #include "processor_model.hpp"
 #include "result_engine.hpp"
 #include "stream_engine.hpp"
@@ -25,6 +26,9 @@ using sc_core::sc_time;
 using sc_core::SC_PS;
 
 namespace {
+
+static_assert(probe_index(PlatformProbe::Count) == tb::ProbeWords,
+              "every probe word of the processor's dump has a meaning on the platform");
 
 constexpr std::uint64_t RegisterBlockSize = 0x100;
 constexpr std::uint64_t MailboxSize = 0x20;
@@ -79,21 +83,24 @@ class Platform : public sc_core::sc_module {
       processor.driver().open_wave(config.wave, static_cast<std::uint64_t>(clock_period(config).value()));
     }
     processor.probe_platform([this](const sc_time& t) {
-      tb::PlatformProbe p;
+      tb::ProbeVector p{};
+      auto set = [&p](PlatformProbe word, std::uint64_t value) {
+        p[probe_index(word)] = static_cast<std::uint32_t>(value);
+      };
       const Link::Activity a = link.downstream_activity(t);
-      p.attention_cycle = host.current_cycle();
-      p.cycle_active = host.cycle_active();
-      p.link_busy = a.busy;
-      p.link_in_flight = static_cast<std::uint32_t>(a.in_flight_bytes);
-      p.rx_level = static_cast<std::uint32_t>(stream.rx_level());
-      p.beats_delivered = static_cast<std::uint32_t>(stream.beats_delivered());
-      p.results_written = static_cast<std::uint32_t>(results.results_written());
-      p.mbox_cmd_status = command_mailbox.status();
-      p.mbox_cmd_command = command_mailbox.command();
-      p.mbox_resp_status = response_mailbox.status();
-      p.mbox_resp_command = response_mailbox.command();
-      p.fw_state = sys.firmware_state();
-      p.fw_command = sys.firmware_command();
+      set(PlatformProbe::AttentionCycle, host.current_cycle());
+      set(PlatformProbe::CycleActive, host.cycle_active());
+      set(PlatformProbe::LinkBusy, a.busy);
+      set(PlatformProbe::LinkInFlight, a.in_flight_bytes);
+      set(PlatformProbe::RxLevel, stream.rx_level());
+      set(PlatformProbe::BeatsDelivered, stream.beats_delivered());
+      set(PlatformProbe::ResultsWritten, results.results_written());
+      set(PlatformProbe::MboxCmdStatus, command_mailbox.status());
+      set(PlatformProbe::MboxCmdCommand, command_mailbox.command());
+      set(PlatformProbe::MboxRespStatus, response_mailbox.status());
+      set(PlatformProbe::MboxRespCommand, response_mailbox.command());
+      set(PlatformProbe::FwState, sys.firmware_state());
+      set(PlatformProbe::FwCommand, sys.firmware_command());
       return p;
     });
     host.on_cycle_done([this](CycleReport& rep) {

@@ -49,8 +49,9 @@ class ProcessorModel : public sc_core::sc_module {
   // Fault injection: after `cycles` cycles of a run the clock stops (a hung processor).
   void inject_hang_after(std::uint64_t cycles) { hang_after_ = cycles; }
   tb::ProcessorDriver& driver() { return *dut_; }
-  // While a waveform dump is open, the platform's activity at each cycle's time goes into it.
-  void probe_platform(std::function<tb::PlatformProbe(const sc_core::sc_time&)> source) {
+  // While a waveform dump is open, the platform's activity at each cycle's time goes into it, as
+  // the probe words that `source` fills (their meaning: platform_probe.hpp).
+  void probe_platform(std::function<tb::ProbeVector(const sc_core::sc_time&)> source) {
     probe_ = std::move(source);
   }
 
@@ -69,7 +70,7 @@ class ProcessorModel : public sc_core::sc_module {
   std::uint64_t hang_after_ = 0;
   std::function<void(std::uint64_t)> progress_;
   std::uint64_t progress_every_ = 0;
-  std::function<tb::PlatformProbe(const sc_core::sc_time&)> probe_;
+  std::function<tb::ProbeVector(const sc_core::sc_time&)> probe_;
   tb::ResultBeat out_;
 };
 

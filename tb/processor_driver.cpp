@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 #include "port_fields.hpp"
 #include "processor_models.inc"  // generated: includes and EMO_FOR_EACH_PROCESSOR_MODEL(X)
@@ -104,21 +105,10 @@ class VerilatedProcessor final : public ProcessorDriver {
   bool wave_open() const override { return wave_.is_open(); }
   void close_wave() override { wave_.close(); }
 
-  void set_probe(const PlatformProbe& p) override {
-    Model& m = *model_;
-    m.platform_attention_cycle_i = p.attention_cycle;
-    m.platform_cycle_active_i = p.cycle_active;
-    m.platform_link_busy_i = p.link_busy;
-    m.platform_link_in_flight_i = p.link_in_flight;
-    m.platform_rx_level_i = p.rx_level;
-    m.platform_beats_delivered_i = p.beats_delivered;
-    m.platform_results_written_i = p.results_written;
-    m.platform_mbox_cmd_status_i = static_cast<std::uint8_t>(p.mbox_cmd_status);
-    m.platform_mbox_cmd_command_i = p.mbox_cmd_command;
-    m.platform_mbox_resp_status_i = static_cast<std::uint8_t>(p.mbox_resp_status);
-    m.platform_mbox_resp_command_i = p.mbox_resp_command;
-    m.platform_fw_state_i = static_cast<std::uint8_t>(p.fw_state);
-    m.platform_fw_command_i = p.fw_command;
+  void set_probe(const ProbeVector& probe) override {
+    static_assert(std::extent_v<std::remove_reference_t<decltype(model_->probe_i)>> == ProbeWords,
+                  "tb/sv/emo_processor_probe's ProbeWords and tb::ProbeWords differ");
+    for (std::size_t i = 0; i < ProbeWords; ++i) model_->probe_i[i] = probe[i];
   }
 
  private:

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -32,15 +33,12 @@ struct ProcessorObservation {
   unsigned phase = 0;        // the lane the replicas take next
 };
 
-// The platform's activity, carried into the processor's waveform dump (tb/sv/emo_processor_probe).
-struct PlatformProbe {
-  std::uint32_t attention_cycle = 0;
-  bool cycle_active = false;
-  bool link_busy = false;
-  std::uint32_t link_in_flight = 0, rx_level = 0, beats_delivered = 0, results_written = 0;
-  std::uint32_t mbox_cmd_status = 0, mbox_cmd_command = 0, mbox_resp_status = 0, mbox_resp_command = 0;
-  std::uint32_t fw_state = 0, fw_command = 0;
-};
+// Words that the simulation around the processor carries into its waveform dump, beside the
+// processor's own signals: tb/sv/emo_processor_probe's probe_i, one 32-bit signal a word
+// (probe_i[0] ... probe_i[ProbeWords-1]). What each word means is the caller's to say; the
+// platform's words are named in cosim/platform_probe.hpp.
+inline constexpr std::size_t ProbeWords = 13;  // emo_processor_probe's ProbeWords
+using ProbeVector = std::array<std::uint32_t, ProbeWords>;
 
 class ProcessorDriver {
  public:
@@ -64,7 +62,7 @@ class ProcessorDriver {
   virtual void open_wave(const WaveOptions& options, std::uint64_t period_ps) = 0;
   virtual bool wave_open() const = 0;
   virtual void close_wave() = 0;
-  virtual void set_probe(const PlatformProbe& probe) = 0;
+  virtual void set_probe(const ProbeVector& probe) = 0;
 
  protected:
   std::uint64_t cycles_ = 0;

@@ -78,6 +78,8 @@ gtest_discover_tests(test_cosim DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200)
 # Waveform dumps read back: the shipped views, the 131-cycle latency, windows (issue 6).
 add_executable(test_waves test_waves.cpp)
 target_link_libraries(test_waves PRIVATE emo_tb GTest::gtest_main)
+# cosim/platform_probe.hpp names the platform's probe words in the dump.
+target_include_directories(test_waves PRIVATE ${PROJECT_SOURCE_DIR}/cosim)
 target_compile_definitions(test_waves PRIVATE EMO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   EMOCOSIM_BINARY="$<TARGET_FILE:emocosim>")
 add_dependencies(test_waves emocosim)

@@ -14,6 +14,7 @@
 
 #include "Vfp_mul.h"
 #include "clocked_model.hpp"
+#include "platform_probe.hpp"
 #include "vcd_reader.hpp"
 
 namespace emo::tb {
@@ -107,16 +108,35 @@ TEST(Waves, AContributionsResultLeavesItsReplica131CyclesLater) {
   EXPECT_EQ(checked, 25);
 }
 
+// The dump's signal for one of the platform's probe words (tb/sv/emo_processor_probe's probe_i).
+std::string probe_word(const VcdDump& d, cosim::PlatformProbe word) {
+  return find_suffix(d, "emo_processor_probe.probe_i[" + std::to_string(cosim::probe_index(word)) + "]");
+}
+
 TEST(Waves, PlatformActivityIsInTheDump) {
   const VcdDump& d = platform_dump();
-  const std::string fw = find_suffix(d, "platform_fw_state_i");
+  const std::string fw = probe_word(d, cosim::PlatformProbe::FwState);
   ASSERT_FALSE(fw.empty());
   bool waited_for_stream = false;
-  for (const auto& c : d.changes(fw)) waited_for_stream |= c.value == "100" || c.value == "00000100";
+  for (const auto& c : d.changes(fw)) {
+    const auto one = c.value.find_first_not_of('0');
+    waited_for_stream |= one != std::string::npos && c.value.substr(one) == "100";
+  }
   EXPECT_TRUE(waited_for_stream) << "the firmware's WAIT_STREAM state shows";
-  const std::string busy = find_suffix(d, "platform_link_busy_i");
+  const std::string busy = probe_word(d, cosim::PlatformProbe::LinkBusy);
   ASSERT_FALSE(busy.empty());
   EXPECT_GT(d.changes(busy).size(), 2u) << "the link's activity shows";
+}
+
+// Every probe word the platform fills is in the dump and shown, once, by the platform view.
+TEST(Waves, ThePlatformViewShowsEveryProbeWord) {
+  const VcdDump& d = platform_dump();
+  const auto signals = gtkw_signals(Source + "/waves/platform.gtkw");
+  for (std::size_t i = 0; i < cosim::probe_index(cosim::PlatformProbe::Count); ++i) {
+    const std::string word = probe_word(d, static_cast<cosim::PlatformProbe>(i));
+    ASSERT_FALSE(word.empty()) << "probe word " << i << " is not in the dump";
+    EXPECT_EQ(std::count(signals.begin(), signals.end(), word), 1) << word;
+  }
 }
 
 TEST(Waves, WindowAndDepthLimitTheDump) {

@@ -1,14 +1,17 @@
 // The processor as the platform and the testbenches simulate it: emo_processor unchanged, plus
-// input ports that carry the platform's activity (link, mailboxes, firmware, attention cycles)
-// into the same waveform dump, so a verification engineer sees both on one time axis. The
-// probe inputs drive nothing.
+// a vector of ProbeWords 32-bit words that the simulation around it fills with whatever it wants
+// to see on the same time axis, so that it lands in the same waveform dump. The words drive
+// nothing, and their meaning is the caller's: the platform's is cosim/platform_probe.hpp (index
+// -> name), which waves/platform.gtkw follows. Unpacked, so that the dump has one signal a word
+// (probe_i[7] and so on).
 module emo_processor_probe
   import emo_pkg::*;
 #(
   parameter int unsigned Replicas     = 8,
   parameter int unsigned TagW         = 16,
   parameter int unsigned InFifoDepth  = 4,
-  parameter int unsigned OutFifoDepth = 4
+  parameter int unsigned OutFifoDepth = 4,
+  parameter int unsigned ProbeWords   = 13  // tb::ProbeWords (tb/processor_driver.hpp)
 ) (
   input  logic                           clk_i,
   input  logic                           rst_ni,
@@ -34,22 +37,8 @@ module emo_processor_probe
   output logic [$clog2(InFifoDepth+1)-1:0]  in_level_o,
   output logic [$clog2(OutFifoDepth+1)-1:0] out_level_o,
   output logic [$clog2(Lanes)-1:0]       phase_o,
-  /* verilator lint_off UNUSEDSIGNAL */
-  // Platform activity, for the dump only.
-  input  logic [31:0]                    platform_attention_cycle_i,  // index of the cycle in flight
-  input  logic                           platform_cycle_active_i,     // between first byte and last result
-  input  logic                           platform_link_busy_i,        // downstream wire carrying bits
-  input  logic [31:0]                    platform_link_in_flight_i,   // bytes sent, not yet arrived
-  input  logic [31:0]                    platform_rx_level_i,         // stream engine buffer, bytes
-  input  logic [31:0]                    platform_beats_delivered_i,
-  input  logic [31:0]                    platform_results_written_i,
-  input  logic [1:0]                     platform_mbox_cmd_status_i,
-  input  logic [31:0]                    platform_mbox_cmd_command_i,
-  input  logic [1:0]                     platform_mbox_resp_status_i,
-  input  logic [31:0]                    platform_mbox_resp_command_i,
-  input  logic [7:0]                     platform_fw_state_i,
-  input  logic [31:0]                    platform_fw_command_i
-  /* verilator lint_on UNUSEDSIGNAL */
+  // Observation only, for the dump (hdl/lint_waivers.vlt).
+  input  logic [31:0]                    probe_i [ProbeWords]
 );
 
   emo_processor #(
