@@ -1,6 +1,7 @@
 include(GoogleTest)
 
-# The RTL lints clean with -Wall and its waivers, every built top (a few seconds, no build needed).
+# The RTL lints clean with -Wall and its waivers, every built top with and without --assert
+# (lint only: no build needed; under a minute for the 12 default replica counts).
 add_test(NAME rtl_lint COMMAND ${PROJECT_SOURCE_DIR}/hdl/lint.sh ${EMO_PROCESSOR_REPLICAS})
 set_tests_properties(rtl_lint PROPERTIES LABELS rtl TIMEOUT 300)
 
