@@ -15,4 +15,8 @@ target_link_libraries(bench_waves PRIVATE emo_tb emo_warnings)
 
 # The multicore emotional processor beside the paper's i7-980X figures.
 add_executable(bench_multicore bench_multicore.cpp)
-target_link_libraries(bench_multicore PRIVATE emo_multicore emo_agent emo_warnings)
+target_link_libraries(bench_multicore PRIVATE emo_multicore emo_workload emo_warnings)
+
+# The Verilated processor's cost per replica-cycle, busy and bubble, beside the golden model's.
+add_executable(bench_processor bench_processor.cpp)
+target_link_libraries(bench_processor PRIVATE emo_tb emo_warnings)

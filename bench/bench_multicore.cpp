@@ -9,7 +9,8 @@
 #include "golden/emotion_model.hpp"
 #include "multicore/core_affinity.hpp"
 #include "multicore/multicore_processor.hpp"
-#include "workload/agent/agent_simulator.hpp"
+#include "paper/scenario.hpp"
+#include "workload/workload_source.hpp"
 
 using namespace emo;
 
@@ -20,8 +21,7 @@ int main() {
   const paper::Scenario scenario = paper::parse_scenario(scenario_name);
   std::printf("bench_multicore: %u closed-loop cycles of %s (seed %llu, full size), released every Ta = %.1f ms\n",
               cycles, scenario_name, static_cast<unsigned long long>(seed), scenario.attention_cycle_s() * 1e3);
-  workload::AgentSimulator agent(scenario, workload::default_character(), seed);
-  const std::vector<AttentionCycle> all = agent.record_cycles(cycles);
+  const std::vector<AttentionCycle> all = workload::load_workload(workload::WorkloadRequest::from_scenario(scenario_name, seed, cycles)).cycles;
   const std::size_t cpus = multicore::allowed_cpus().size();
   struct PaperFigure {
     std::size_t cores;

@@ -131,7 +131,7 @@ int cmd_run(int argc, char** argv) {
   std::uint64_t seed = 1, contributions = 0;
   unsigned cycles = 1;
   int replicas = 0;
-  bool allow_non_finite = false, no_progress = false;
+  bool allow_non_finite = false, no_progress = false, no_idle_skip = false, ungated_stages = false;
   std::string fault, wave, wave_from, wave_to, wave_scope;
   int wave_depth = 0;
   opts.add_options()("help,h", "this help")
@@ -149,6 +149,10 @@ int cmd_run(int argc, char** argv) {
       ("json", po::value(&json_path), "also write the report as JSON")
       ("allow-non-finite", po::bool_switch(&allow_non_finite), "accept NaN/inf parameters in the trace")
       ("no-progress", po::bool_switch(&no_progress), "no progress bar")
+      ("no-idle-skip", po::bool_switch(&no_idle_skip), "evaluate every processor cycle, idle rounds too "
+       "(the idle-round skip off: same results, cycles and t_e, slower)")
+      ("ungated-stages", po::bool_switch(&ungated_stages), "run the reference processor model whose stages compute "
+       "on every cycle (built for one replica count, EMO_UNGATED_REPLICAS; same results, cycles and t_e, slower)")
       ("wave", po::value(&wave), "dump the processor and the platform's activity: FILE.fst (or FILE.vcd); "
        "open it with the views in waves/ (make waves)")
       ("wave-from", po::value(&wave_from), "start the dump at a cycle (5000) or a time (20us, 1.5ms)")
@@ -178,7 +182,9 @@ int cmd_run(int argc, char** argv) {
   if (config.replicas < 1 || config.replicas > MaxReplicas) {
     throw po::error("--replicas must be 1 to " + std::to_string(MaxReplicas) + ", got " + std::to_string(config.replicas));
   }
-  verilated::make_processor(config.replicas);  // fails early, naming the built counts
+  config.skip_idle_rounds = !no_idle_skip;
+  config.stage_gating = ungated_stages ? verilated::StageGating::Ungated : verilated::StageGating::Gated;
+  verilated::make_processor(config.replicas, config.stage_gating);  // fails early, naming the built models
 
   if (!fault.empty()) {
     const auto colon = fault.find(':');

@@ -4,7 +4,7 @@
 #include "Vemo_operator.h"
 #include "Vemo_tanh.h"
 #include "Vemo_tanh_param.h"
-#include "cosim/emo_pkg_constants.hpp"
+#include "cosim/processor_timing.hpp"
 #include "tb/latency_probe.hpp"
 #include "tb/stall_pattern.hpp"
 #include "verilated/clocked_model.hpp"
@@ -37,7 +37,7 @@ std::vector<LatencyCheck> measure_latencies(int replicas) {
                                                            },
                                                            always_enabled)});
   out.push_back({"emo_processor (R=" + std::to_string(replicas) + ")",
-                 static_cast<int>(ProcessorLatencyCycles), processor_latency(replicas)});
+                 static_cast<int>(verilated::processor_latency_cycles()), processor_latency(replicas)});
   return out;
 }
 

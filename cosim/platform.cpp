@@ -53,7 +53,8 @@ class Platform : public sc_core::sc_module {
         stream("stream_engine", stream_irq_, config.replicas, config.rx_buffer_bytes),
         results("result_engine", result_irq_, config.result_burst_records),
         sys("sys_regs", config.replicas),
-        processor("processor", verilated::make_processor(config.replicas), clock_period(config), link.latency(), stream,
+        processor("processor", verilated::make_processor(config.replicas, config.stage_gating), clock_period(config),
+                  link.latency(), stream,
                   results),
         nios("nios", nios_period_, {&command_irq_, &stream_irq_, &result_irq_}),
         memory("host_memory", HostResultBase),
@@ -76,6 +77,7 @@ class Platform : public sc_core::sc_module {
     if (f.flip_stream_byte) link.inject_bit_flip(RxWindowBase, *f.flip_stream_byte);
     if (f.nios_hang_after_commands != 0) nios.inject_hang_after_commands(f.nios_hang_after_commands);
     if (f.processor_hang_after_cycles != 0) processor.inject_hang_after(f.processor_hang_after_cycles);
+    processor.skip_idle_rounds(config.skip_idle_rounds);
 
     std::uint64_t total = 0;
     for (const auto& c : cycles) total += c.contribution_count();

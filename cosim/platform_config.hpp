@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "verilated/processor_driver.hpp"
 #include "verilated/wave_dump.hpp"
 
 namespace emo::cosim {
@@ -31,6 +32,10 @@ struct PlatformConfig {
   double budget_s = 0;                     // the scenario's t_e budget; 0 when none applies
   FaultInjection faults;
   verilated::WaveOptions wave;                    // dump the processor and the platform's activity
+  // The simulation's shortcuts, each with a switch that turns it off; the suite requires the same
+  // results, cycle counts and t_e both ways (docs/design.md §6).
+  bool skip_idle_rounds = true;  // clock no whole 14-cycle round in which nothing is in flight
+  verilated::StageGating stage_gating = verilated::StageGating::Gated;  // Ungated: the reference model
   std::function<void(std::uint64_t done, std::uint64_t total)> progress;  // contributions
 };
 

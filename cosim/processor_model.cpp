@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "cosim/emo_pkg_constants.hpp"
+#include "cosim/processor_timing.hpp"
 
 namespace emo::cosim {
 
@@ -28,7 +28,7 @@ void ProcessorModel::on_progress(std::function<void(std::uint64_t)> callback, st
 
 bool ProcessorModel::pipeline_idle() const {
   const auto o = dut_->observe();
-  return quiet_cycles_ > ProcessorIdleCycles && o.in_level == 0 && o.out_level == 0;
+  return quiet_cycles_ > processor_idle_cycles() && o.in_level == 0 && o.out_level == 0;
 }
 
 void ProcessorModel::cycle(const sc_time& t) {
@@ -90,7 +90,8 @@ void ProcessorModel::run() {
         break;
       }
       if (pipeline_idle() && !stream_.has_queued_beats()) {
-        // Nothing to do until data arrives: sleep, then skip whole 14-cycle rounds.
+        // Nothing to do until data arrives: sleep, then skip whole 14-cycle rounds (or, with the
+        // skip off, evaluate those same rounds: the same cycles either way).
         const sc_time now = sc_core::sc_time_stamp();
         if (t > now) sc_core::wait(t - now);
         if (!stream_.has_queued_beats() && !stream_.finished()) {
@@ -102,9 +103,17 @@ void ProcessorModel::run() {
         if (wake > t) {
           const auto idle = static_cast<std::uint64_t>((wake - t) / period_);
           const std::uint64_t skipped = idle - idle % static_cast<std::uint64_t>(Lanes);
-          t += period_ * static_cast<double>(skipped);
-          stats_.cycles += skipped;
-          run_cycles_ += skipped;
+          if (skip_idle_rounds_) {
+            t += period_ * static_cast<double>(skipped);
+            stats_.cycles += skipped;
+            run_cycles_ += skipped;
+          } else {
+            for (std::uint64_t k = 0; k < skipped; ++k) {
+              cycle(t);
+              t += period_;
+              ++run_cycles_;
+            }
+          }
         }
         continue;
       }

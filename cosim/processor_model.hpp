@@ -48,6 +48,8 @@ class ProcessorModel : public sc_core::sc_module {
   void on_progress(std::function<void(std::uint64_t)> callback, std::uint64_t every_cycles);
   // Fault injection: after `cycles` cycles of a run the clock stops (a hung processor).
   void inject_hang_after(std::uint64_t cycles) { hang_after_ = cycles; }
+  // Off: every cycle is evaluated, idle ones too (the idle-round skip's switch).
+  void skip_idle_rounds(bool skip) { skip_idle_rounds_ = skip; }
   verilated::ProcessorDriver& driver() { return *dut_; }
   // While a waveform dump is open, the platform's activity at each cycle's time goes into it, as
   // the probe words that `source` fills (their meaning: platform_probe.hpp).
@@ -68,6 +70,7 @@ class ProcessorModel : public sc_core::sc_module {
   std::uint64_t quiet_cycles_ = 0;  // cycles since a contribution last entered or waited in FIFO-in
   std::uint64_t run_cycles_ = 0;
   std::uint64_t hang_after_ = 0;
+  bool skip_idle_rounds_ = true;
   std::function<void(std::uint64_t)> progress_;
   std::uint64_t progress_every_ = 0;
   std::function<verilated::ProbeVector(const sc_core::sc_time&)> probe_;

@@ -2,7 +2,7 @@
 
 #include "core/emo_regs.h"
 #include "cosim/register_target.hpp"
-#include "workload/trace/binary_trace.hpp"
+#include "core/crc32.hpp"
 
 namespace emo::cosim {
 

@@ -8,7 +8,7 @@ find_package(Boost REQUIRED COMPONENTS program_options)
 add_library(emo_comparison STATIC
   job_pool.cpp cosim_json.cpp machine_info.cpp scenario_verdict.cpp comparison_table.cpp
   comparison_figure.cpp multicore_capacity.cpp)
-target_link_libraries(emo_comparison PUBLIC emo_agent emo_paper emo_multicore Boost::boost PRIVATE emo_warnings)
+target_link_libraries(emo_comparison PUBLIC emo_workload emo_paper emo_multicore Boost::boost PRIVATE emo_warnings)
 
 # The sweep's ceilings and plan read the paper's device and link tables (emo_paper), not the platform.
 add_library(emo_sweep STATIC sweep_ceilings.cpp sweep_plan.cpp sweep_results.cpp)

@@ -8,7 +8,7 @@
 
 #include "golden/emotion_model.hpp"
 #include "multicore/multicore_processor.hpp"
-#include "workload/agent/agent_simulator.hpp"
+#include "workload/workload_source.hpp"
 
 namespace emo::evaluation {
 
@@ -29,8 +29,9 @@ std::vector<MulticoreMeasurement> measure_multicore(const std::vector<paper::Sce
   std::vector<MulticoreMeasurement> out;
   for (const paper::Scenario& scenario : scenarios) {
     // The agent runs before the measurement, never beside it: it would compete for the cores.
-    workload::AgentSimulator agent(scenario, workload::default_character(), seed, contributions);
-    const std::vector<AttentionCycle> all = agent.record_cycles(std::max(1u, cycles));
+    const std::vector<AttentionCycle> all =
+        workload::load_workload(
+        workload::WorkloadRequest::from_scenario(scenario.name(), seed, std::max(1u, cycles), contributions)).cycles;
     std::vector<std::vector<std::uint32_t>> golden;
     for (const AttentionCycle& cycle : all) golden.push_back(golden::golden_results(cycle));
     std::string line = scenario.name() + ":";

@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "cosim/stream_format.hpp"
+#include "core/link_stream_layout.hpp"
 
 namespace emo::evaluation {
 

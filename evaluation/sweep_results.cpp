@@ -5,7 +5,7 @@
 #include <map>
 #include <sstream>
 
-#include "cosim/stream_format.hpp"
+#include "core/link_stream_layout.hpp"
 #include "evaluation/printf_text.hpp"
 #include "paper/platform_presets.hpp"
 

@@ -10,7 +10,10 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_S
 # them), so a new warning fails the build; hdl/lint.sh lints the same tops the same way.
 set(EMO_LINT_WAIVERS ${CMAKE_CURRENT_SOURCE_DIR}/lint_waivers.vlt)
 set(EMO_ASSERT_ARGS --assert ${CMAKE_CURRENT_SOURCE_DIR}/lint_waivers_assert.vlt)
-set(EMO_VERILATOR_ARGS -O3 --x-assign fast --x-initial fast -Wall ${EMO_LINT_WAIVERS})
+# -fno-reloop: Verilator 5.006's loop rerolling drops the declaration of its loop variable in the
+# sampled-value copies that --assert adds to a processor of 6 or more replicas (the C++ does not
+# compile); without rerolling the copies are plain assignments.
+set(EMO_VERILATOR_ARGS -O3 --x-assign fast --x-initial fast -fno-reloop -Wall ${EMO_LINT_WAIVERS})
 # The RTL's assertions (emo_fifo, emo_operator, emo_processor) are checked in every simulation;
 # a failing one prints its name and aborts the run. Measured cost: a few per cent of simulation
 # time at most (docs/design.md §10, "Lint and assertions"). --assert also checks unique/priority cases.
@@ -38,6 +41,14 @@ foreach(replicas ${EMO_PROCESSOR_REPLICAS})
     SOURCES ${RTL_SOURCES} ${PROJECT_SOURCE_DIR}/verilated/sv/emo_processor_probe.sv TRACE_FST
     VERILATOR_ARGS ${EMO_VERILATOR_ARGS} -GReplicas=${replicas})
 endforeach()
+# The same processor with every stage of the units computing on every enabled cycle
+# (+define+EMO_UNGATED_STAGES, hdl/fp_pkg.sv): the suite runs it beside the gated model of the same
+# replica count and requires the same results on the same cycles, and bench_processor measures
+# what the gating saves.
+set(EMO_UNGATED_REPLICAS 4 CACHE STRING "Replica count of the ungated reference processor model")
+verilate(emo_rtl PREFIX Vemo_processor_ungated_r${EMO_UNGATED_REPLICAS} TOP_MODULE emo_processor_probe
+  SOURCES ${RTL_SOURCES} ${PROJECT_SOURCE_DIR}/verilated/sv/emo_processor_probe.sv TRACE_FST
+  VERILATOR_ARGS ${EMO_VERILATOR_ARGS} -GReplicas=${EMO_UNGATED_REPLICAS} +define+EMO_UNGATED_STAGES)
 target_link_libraries(emo_rtl PUBLIC Threads::Threads)
 # The Verilator runtime's and the generated models' headers are not ours: included as system
 # headers, so that our targets' warnings (emo_warnings) speak only of our code.
@@ -76,7 +87,7 @@ add_library(emo_rtl_fifo STATIC)
 verilate(emo_rtl_fifo PREFIX Vemo_fifo TOP_MODULE emo_fifo SOURCES ${RTL_SOURCES}
   VERILATOR_ARGS ${EMO_VERILATOR_ARGS})
 verilate(emo_rtl_fifo PREFIX Vemo_fifo_unguarded TOP_MODULE emo_fifo SOURCES ${unguarded_fifo}
-  VERILATOR_ARGS -O3 --x-assign fast --x-initial fast -Wall ${EMO_LINT_WAIVERS} ${EMO_ASSERT_ARGS})
+  VERILATOR_ARGS -O3 --x-assign fast --x-initial fast -fno-reloop -Wall ${EMO_LINT_WAIVERS} ${EMO_ASSERT_ARGS})
 target_link_libraries(emo_rtl_fifo PUBLIC Threads::Threads)
 get_target_property(emo_rtl_fifo_includes emo_rtl_fifo INTERFACE_INCLUDE_DIRECTORIES)
 set_property(TARGET emo_rtl_fifo PROPERTY INTERFACE_SYSTEM_INCLUDE_DIRECTORIES ${emo_rtl_fifo_includes})

@@ -1,3 +1,6 @@
+// The figures marked public reach C++ through Verilator (V<model>_emo_pkg.h): the platform and the
+// host's contract (core/beat.hpp) are checked against them at compile time, not copied by hand.
+//
 // Latencies and constants of the emotion operator (docs/design.md §2-§4), derived from the unit latencies
 // in the order the datapath composes them.
 package emo_pkg;
@@ -15,7 +18,7 @@ package emo_pkg;
 
   // The adder's pipeline is the accumulator's storage: a sum re-enters it AddSubLatency cycles
   // after it left, so that many emotions interleave, one per lane.
-  localparam int unsigned Lanes = AddSubLatency;
+  localparam int unsigned Lanes /* verilator public */ = AddSubLatency;
 
   // Where parameters must arrive, counted from the contribution's input.
   localparam int unsigned DxDelay = AddSubLatency;                               // step B
@@ -29,8 +32,8 @@ package emo_pkg;
   // other result is unchanged since |v| >= 17.4 already gives exactly +-1.
   localparam logic [30:0] TanhClampMagnitude = 31'h4200_0000;
 
-  localparam int unsigned MaxReplicas = 16;
+  localparam int unsigned MaxReplicas /* verilator public */ = 16;
   // emo_processor, from the edge that takes a beat into FIFO-in to the edge after which its
   // results are at FIFO-out's head: one register stage in each FIFO around the operator.
-  localparam int unsigned ProcessorLatency = OperatorLatency + 2;
+  localparam int unsigned ProcessorLatency /* verilator public */ = OperatorLatency + 2;
 endpackage

@@ -68,7 +68,7 @@ emo_test(test_firmware unit LIBS emo_firmware)
 emo_test(test_link_stream unit LIBS emo_cosim emo_agent)
 
 # The platform end to end, the link timing, fault reports and emocosim's command line.
-emo_test(test_cosim system LIBS emo_cosim emo_agent SLOW "CosimFullSize.*" TIMEOUT 1200
+emo_test(test_cosim system LIBS emo_cosim emo_workload SLOW "CosimFullSize.*" TIMEOUT 1200
   DEFS EMO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" EMOCOSIM_BINARY="$<TARGET_FILE:emocosim>"
        EMOTRACE_BINARY="$<TARGET_FILE:emotrace>"
   DEPENDS emocosim emotrace)
@@ -84,7 +84,11 @@ emo_test(test_report_verdicts unit LIBS emo_comparison)
 emo_test(test_sweep_ceilings unit LIBS emo_sweep)
 emo_test(test_sweep_points system LIBS emo_sweep TIMEOUT 600
   DEFS EMOCOSIM_BINARY="$<TARGET_FILE:emocosim>" DEPENDS emocosim)
-emo_test(test_multicore_processor system LIBS emo_multicore emo_agent TIMEOUT 600
+emo_test(test_multicore_processor system LIBS emo_multicore emo_workload TIMEOUT 600
   DEFS EMO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" EMOCOSIM_BINARY="$<TARGET_FILE:emocosim>"
        EMOMULTICORE_BINARY="$<TARGET_FILE:emomulticore>"
   DEPENDS emocosim emomulticore)
+
+# The include graph runs with the data flow: no folder reaches up for a contract.
+add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.cmake)
+set_tests_properties(layering PROPERTIES LABELS unit)

@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <systemc>
@@ -27,8 +28,8 @@
 #include "paper/scenario.hpp"
 #include "verilated/processor_driver.hpp"
 #include "workload/agent/agent_simulator.hpp"
-#include "workload/trace/binary_trace.hpp"
 #include "workload/trace/csv_trace.hpp"
+#include "workload/workload_source.hpp"
 
 namespace emo::cosim {
 namespace {
@@ -101,10 +102,8 @@ std::string summarize(const PlatformReport& r) {
 }
 
 std::vector<AttentionCycle> load(const std::string& name) {
-  if (workload::is_csv_path(name)) {
-    return {workload::read_csv_trace(Traces + name, workload::ReadOptions{true})};
-  }
-  return workload::read_binary_trace(Traces + name);
+  // The hand-made CSV trace holds NaN and infinite parameters on purpose.
+  return workload::load_workload(workload::WorkloadRequest::from_trace(Traces + name, workload::is_csv_path(name))).cycles;
 }
 
 Summary run_in_child(const PlatformConfig& config, const std::vector<AttentionCycle>& cycles) {
@@ -397,6 +396,81 @@ TEST(EmocosimCli, ResultsCsvEqualsTheGoldenResults) {
   const std::string sb((std::istreambuf_iterator<char>(b)), std::istreambuf_iterator<char>());
   EXPECT_GT(sa.size(), 100u);
   EXPECT_EQ(sa, sb) << "the hardware's results CSV differs from the golden model's";
+}
+
+// The simulation's shortcuts (the idle-round skip, the units' valid-gated stages) each have a
+// switch that turns them off; a mixed workload must give the same results, the same processor
+// cycles and the same t_e either way: link-bound with idle rounds between cycles, and compute-bound.
+std::string exact_summary(const PlatformReport& r) {
+  std::ostringstream o;
+  o << "ok=" << r.ok() << "\ncycles=" << r.cycles.size() << "\n";
+  for (std::size_t i = 0; i < r.cycles.size(); ++i) {
+    const auto& c = r.cycles[i];
+    std::uint64_t digest = 0xcbf29ce484222325ull;
+    for (std::uint32_t es : c.results) digest = (digest ^ es) * 0x100000001b3ull;
+    char t_e[64];
+    std::snprintf(t_e, sizeof t_e, "%a", c.t_e_s);
+    const std::string p = "c" + std::to_string(i) + ".";
+    o << p << "matched=" << c.matched << "\n" << p << "emotions=" << c.emotions << "\n"
+      << p << "results=" << digest << "\n" << p << "t_e=" << t_e << "\n"
+      << p << "processor_cycles=" << c.processor_cycles << "\n" << p << "evaluated=" << c.evaluated_cycles << "\n"
+      << p << "stalls=" << c.stall_cycles << "\n" << p << "error=" << c.error << "\n";
+  }
+  return o.str();
+}
+
+struct ShortcutCase {
+  std::string platform, link;
+  int replicas;
+  std::optional<std::uint64_t> keep_stream_bytes;  // the link loses the rest: an idle processor
+};
+
+TEST(CosimShortcuts, OffGiveTheSameResultsCyclesAndTe) {
+  const auto cycles = load("agent_simple_stressed_0.1.bin");
+  ASSERT_GE(cycles.size(), 2u);
+  const int ungated = verilated::ungated_replica_count();
+  const std::vector<ShortcutCase> cases = {
+      {"stratix3-ethernet", "", 1, {}},
+      {"stratix4-pcie", "", ungated, {}},
+      {"stratix4-pcie", "pcie-gen4-x16", ungated, {}},  // compute-bound
+      {"stratix4-pcie", "", 8, {}},
+      {"stratix4-pcie", "", ungated, 20'000}};  // idle until the firmware's timeout
+  std::uint64_t skipped = 0;
+  for (const auto& k : cases) {
+    PlatformConfig config = config_for(k.platform, k.replicas);
+    if (!k.link.empty()) config.link = k.link;
+    config.faults.keep_stream_bytes = k.keep_stream_bytes;
+    const std::string what = k.platform + (k.link.empty() ? "" : "/" + k.link) + " R=" +
+                             std::to_string(k.replicas) + (k.keep_stream_bytes ? " (stream cut)" : "");
+    const Summary fast = parse(in_child([&] { return exact_summary(run_platform(config, cycles)); }));
+    PlatformConfig no_skip = config;
+    no_skip.skip_idle_rounds = false;
+    const Summary every = parse(in_child([&] { return exact_summary(run_platform(no_skip, cycles)); }));
+    ASSERT_EQ(fast.at("ok"), k.keep_stream_bytes ? "0" : "1") << what;
+    ASSERT_EQ(every.at("ok"), fast.at("ok")) << what << " without the idle-round skip";
+    ASSERT_EQ(every.at("cycles"), fast.at("cycles")) << what;
+    const std::size_t ran = std::stoul(fast.at("cycles"));
+    ASSERT_GE(ran, 1u) << what;
+    for (std::size_t i = 0; i < ran; ++i) {
+      const std::string p = "c" + std::to_string(i) + ".";
+      for (const char* key : {"matched", "results", "t_e", "processor_cycles", "stalls", "error"})
+        EXPECT_EQ(fast.at(p + key), every.at(p + key)) << what << " cycle " << i << ": " << key;
+      EXPECT_EQ(every.at(p + "evaluated"), every.at(p + "processor_cycles")) << what << ": every cycle evaluated";
+      skipped += std::stoull(fast.at(p + "processor_cycles")) - std::stoull(fast.at(p + "evaluated"));
+    }
+    if (k.replicas == ungated) {
+      PlatformConfig reference_config = config;
+      reference_config.stage_gating = verilated::StageGating::Ungated;
+      const Summary reference = parse(in_child([&] { return exact_summary(run_platform(reference_config, cycles)); }));
+      ASSERT_EQ(reference.at("cycles"), fast.at("cycles")) << what << " ungated";
+      for (std::size_t i = 0; i < ran; ++i) {
+        const std::string p = "c" + std::to_string(i) + ".";
+        for (const char* key : {"matched", "results", "t_e", "processor_cycles", "evaluated", "stalls", "error"})
+          EXPECT_EQ(fast.at(p + key), reference.at(p + key)) << what << " ungated, cycle " << i << ": " << key;
+      }
+    }
+  }
+  EXPECT_GT(skipped, 0u) << "the skip did skip idle rounds somewhere (it would otherwise be untested)";
 }
 
 }  // namespace

@@ -209,8 +209,9 @@ TEST(EmoRtlBitExact, OperatorLongRunsOnOneLane) {
 std::vector<verilated::ProcessorResult> run_processor(int replicas, const EmotionSet& set,
                                            const EmotionStream& stream, double offer_probability,
                                            double ready_probability, std::uint64_t seed,
-                                           verilated::ProcessorRunStats& stats) {
-  auto dut = verilated::make_processor(replicas);
+                                           verilated::ProcessorRunStats& stats,
+                                           verilated::StageGating gating = verilated::StageGating::Gated) {
+  auto dut = verilated::make_processor(replicas, gating);
   std::mt19937_64 rng(seed);
   // Bursts: the source offers for a random run of cycles, then pauses.
   std::bernoulli_distribution burst_on(offer_probability), ready(ready_probability);
@@ -268,6 +269,39 @@ TEST_P(EmoProcessorRtl, BackpressureChangesNothing) {
   EmotionScoreboard board = scoreboard_for(set, stream);
   for (const auto& r : rough) board.check(r.replica, r.tag, r.es);
   expect_all_matched(board, std::to_string(replicas) + " replicas under backpressure");
+}
+
+// The units' stages skip their logic on bubbles (hdl/fp_pkg.sv); the reference model computes every
+// stage on every enabled cycle. Both must hand over the same results at the same edges, on a
+// stream with bubbles, same-lane runs, bursts and FIFO-out backpressure (stalls).
+TEST(EmoProcessorStageGating, GatedAndUngatedGiveTheSameResultsOnTheSameCycles) {
+  const int replicas = verilated::ungated_replica_count();
+  const auto set = random_emotions(20'000, 0.3, test::test_seed("stage gating emotions"));
+  const auto stream = build_emotion_stream(set.emotions, replicas, {0.2, 0.3}, 8);
+  for (const double ready : {1.0, 0.6}) {
+    const std::uint64_t pattern = test::test_seed("stage gating pattern");
+    verilated::ProcessorRunStats gated_stats, ungated_stats;
+    const auto gated = run_processor(replicas, set, stream, 0.5, ready, pattern, gated_stats);
+    const auto ungated = run_processor(replicas, set, stream, 0.5, ready, pattern, ungated_stats,
+                                       verilated::StageGating::Ungated);
+    const std::string what = "out_ready " + std::to_string(ready);
+    EXPECT_FALSE(gated_stats.timed_out) << what;
+    EXPECT_EQ(gated_stats.cycles, ungated_stats.cycles) << what;
+    EXPECT_EQ(gated_stats.stall_cycles, ungated_stats.stall_cycles) << what;
+    if (ready < 1.0) {
+      EXPECT_GT(gated_stats.stall_cycles, 0u) << what << ": FIFO-out did stall the replicas";
+    }
+    ASSERT_EQ(gated.size(), ungated.size()) << what;
+    for (std::size_t i = 0; i < gated.size(); ++i) {
+      ASSERT_EQ(gated[i].cycle, ungated[i].cycle) << what << ", result " << i;
+      ASSERT_EQ(gated[i].replica, ungated[i].replica) << what << ", result " << i;
+      ASSERT_EQ(gated[i].tag, ungated[i].tag) << what << ", result " << i;
+      ASSERT_EQ(hex(gated[i].es), hex(ungated[i].es)) << what << ", result " << i;
+    }
+    EmotionScoreboard board = scoreboard_for(set, stream);
+    for (const auto& r : gated) board.check(r.replica, r.tag, r.es);
+    expect_all_matched(board, what);
+  }
 }
 
 // The replica counts the issue names, and the largest.

@@ -22,7 +22,7 @@
 #include "tests/test_seed.hpp"
 #include "tests/trace_test_files.hpp"
 #include "workload/agent/agent_simulator.hpp"
-#include "workload/trace/binary_trace.hpp"
+#include "workload/workload_source.hpp"
 #include "workload/trace/csv_trace.hpp"
 
 using namespace emo;
@@ -66,7 +66,7 @@ TEST(MulticoreWorstFit, TiesGoToTheLowestCoreAndOneCoreTakesAll) {
 }
 
 TEST(MulticoreWorstFit, AnAgentCycleIsBalancedWithinOneProcess) {
-  const auto cycles = workload::read_binary_trace(Traces + "agent_complex_relaxed_2.0.bin");
+  const auto cycles = workload::load_workload(workload::WorkloadRequest::from_trace(Traces + "agent_complex_relaxed_2.0.bin")).cycles;
   for (std::size_t cores : {2u, 3u, 4u}) {
     const CycleBlackboard board(cycles.front(), cores);
     std::uint64_t lo = ~0ull, hi = 0, total = 0;
@@ -109,7 +109,7 @@ TEST(MulticoreAffinity, AWorkerIsPinnedToTheCpuItAskedFor) {
 
 TEST(MulticoreProcessor, StatesEqualTheGoldenModelOnEveryCommittedTrace) {
   for (const char* name : {"agent_simple_stressed_0.1.bin", "agent_normal_normal_1.0.bin", "agent_complex_relaxed_2.0.bin"}) {
-    const auto cycles = workload::read_binary_trace(Traces + name);
+    const auto cycles = workload::load_workload(workload::WorkloadRequest::from_trace(Traces + name)).cycles;
     for (std::size_t cores : {1u, 2u, 3u}) {
       const MulticoreRun run = run_periodic(test_config(cores), cycles);
       ASSERT_EQ(run.states.size(), cycles.size());
@@ -141,7 +141,7 @@ TEST(MulticoreProcessor, StatesEqualTheGoldenModelOnEdgeCasesAndAGeneratedCycle)
 }
 
 TEST(MulticoreProcessor, ReleasesArePeriodic) {
-  const auto cycles = workload::read_binary_trace(Traces + "agent_normal_normal_1.0.bin");
+  const auto cycles = workload::load_workload(workload::WorkloadRequest::from_trace(Traces + "agent_normal_normal_1.0.bin")).cycles;
   MulticoreConfig config = test_config(2);
   config.period_s = 0.02;
   const MulticoreRun run = run_periodic(config, cycles);
@@ -161,7 +161,7 @@ TEST(MulticoreProcessor, ReleasesArePeriodic) {
 // unchanged. A forked child gives up the right first: as root it becomes nobody (which drops
 // CAP_SYS_NICE), and with RLIMIT_RTPRIO 0 no unprivileged thread may ask for a real-time policy.
 TEST(MulticoreProcessor, RefusedRealtimePriorityFallsBackToNormalAndSaysSo) {
-  const auto cycles = workload::read_binary_trace(Traces + "agent_simple_stressed_0.1.bin");
+  const auto cycles = workload::load_workload(workload::WorkloadRequest::from_trace(Traces + "agent_simple_stressed_0.1.bin")).cycles;
   const auto expected = golden::golden_results(cycles.front());
   const pid_t child = fork();
   ASSERT_GE(child, 0);

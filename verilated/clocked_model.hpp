@@ -29,6 +29,13 @@ class ClockedModel {
     model_->eval();
   }
 
+  // Verilator 5.006 erases a model's scopes (the names its assertions report) from the thread's
+  // current context, which is the context made last, not necessarily this model's: point it at
+  // ours first, or two models alive at once leave one erasing from a context already gone.
+  ~ClockedModel() { Verilated::threadContextp(context_.get()); }
+  ClockedModel(const ClockedModel&) = delete;
+  ClockedModel& operator=(const ClockedModel&) = delete;
+
   Model& model() { return *model_; }
   const Model& model() const { return *model_; }
 

@@ -23,7 +23,12 @@ class VerilatedProcessor final : public ProcessorDriver {
   // is asked for (Verilator needs traceEverOn before the model exists).
   explicit VerilatedProcessor(bool traced) { build(traced); }
 
+  // See ClockedModel: a model's scopes are erased from the thread's current context, so it must be
+  // this model's own when the model goes.
+  ~VerilatedProcessor() override { Verilated::threadContextp(context_.get()); }
+
   void build(bool traced) {
+    if (context_) Verilated::threadContextp(context_.get());
     model_.reset();
     context_ = std::make_unique<VerilatedContext>();
     context_->traceEverOn(traced);
@@ -129,15 +134,30 @@ const std::vector<int>& built_replica_counts() {
   return counts;
 }
 
-std::unique_ptr<ProcessorDriver> make_processor(int replicas) {
-#define EMO_MAKE_PROCESSOR(R)                                                           \
-  if (replicas == R) {                                                                  \
-    const WaveOptions wave = WaveOptions::from_environment("emo_processor_r" #R);       \
-    auto dut = std::make_unique<VerilatedProcessor<Vemo_processor_r##R, R>>(wave.enabled()); \
-    if (wave.enabled()) dut->open_wave(wave, 1000);                                     \
-    return dut;                                                                         \
+int ungated_replica_count() {
+#define EMO_UNGATED_COUNT(R) return R;
+  EMO_UNGATED_PROCESSOR_MODEL(EMO_UNGATED_COUNT)
+#undef EMO_UNGATED_COUNT
+}
+
+std::unique_ptr<ProcessorDriver> make_processor(int replicas, StageGating gating) {
+#define EMO_MAKE_PROCESSOR(R, Model, name)                                         \
+  if (replicas == R) {                                                            \
+    const WaveOptions wave = WaveOptions::from_environment(name);                 \
+    auto dut = std::make_unique<VerilatedProcessor<Model, R>>(wave.enabled());    \
+    if (wave.enabled()) dut->open_wave(wave, 1000);                               \
+    return dut;                                                                   \
   }
-  EMO_FOR_EACH_PROCESSOR_MODEL(EMO_MAKE_PROCESSOR)
+#define EMO_MAKE_GATED(R) EMO_MAKE_PROCESSOR(R, Vemo_processor_r##R, "emo_processor_r" #R)
+#define EMO_MAKE_UNGATED(R) EMO_MAKE_PROCESSOR(R, Vemo_processor_ungated_r##R, "emo_processor_ungated_r" #R)
+  if (gating == StageGating::Ungated) {
+    EMO_UNGATED_PROCESSOR_MODEL(EMO_MAKE_UNGATED)
+    throw std::invalid_argument("the ungated emo_processor model has " + std::to_string(ungated_replica_count()) +
+                                " replicas, not " + std::to_string(replicas) + " (set EMO_UNGATED_REPLICAS)");
+  }
+  EMO_FOR_EACH_PROCESSOR_MODEL(EMO_MAKE_GATED)
+#undef EMO_MAKE_UNGATED
+#undef EMO_MAKE_GATED
 #undef EMO_MAKE_PROCESSOR
   std::string built;
   for (int r : built_replica_counts()) built += (built.empty() ? "" : ", ") + std::to_string(r);

@@ -72,8 +72,14 @@ class ProcessorDriver {
 // The replica counts this build has models for (CMake's EMO_PROCESSOR_REPLICAS).
 const std::vector<int>& built_replica_counts();
 
+// Whether the units' stages skip their logic on bubbles (the RTL as built, hdl/fp_pkg.sv) or
+// compute on every enabled cycle (the reference model the suite compares it with).
+enum class StageGating { Gated, Ungated };
+
 // A processor with `replicas` replicas, out of reset. Throws std::invalid_argument naming the
 // built counts when there is no model for it. With EMOCOSIM_WAVE set it dumps its waves.
-std::unique_ptr<ProcessorDriver> make_processor(int replicas);
+std::unique_ptr<ProcessorDriver> make_processor(int replicas, StageGating gating = StageGating::Gated);
+// The replica count of the one ungated model in the build.
+int ungated_replica_count();
 
 }  // namespace emo::verilated

@@ -17,6 +17,22 @@ struct WorkloadRequest {
   unsigned cycles = 1;               // cycles to generate (with a scenario)
   std::uint64_t contributions = 0;   // per generated cycle; 0: the scenario's Mopc
   bool allow_non_finite = false;     // accept NaN/inf parameters in a trace
+
+  static WorkloadRequest from_trace(std::string path, bool allow_non_finite = false) {
+    WorkloadRequest r;
+    r.trace = std::move(path);
+    r.allow_non_finite = allow_non_finite;
+    return r;
+  }
+  static WorkloadRequest from_scenario(std::string name, std::uint64_t seed = 1, unsigned cycles = 1,
+                                       std::uint64_t contributions = 0) {
+    WorkloadRequest r;
+    r.scenario = std::move(name);
+    r.seed = seed;
+    r.cycles = cycles;
+    r.contributions = contributions;
+    return r;
+  }
 };
 
 struct Workload {
