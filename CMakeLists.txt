@@ -35,10 +35,12 @@ include_directories(${PROJECT_SOURCE_DIR})
 add_library(emo_warnings INTERFACE)
 target_compile_options(emo_warnings INTERFACE -Wall -Wextra)
 
-# In the order data flows: the ground floor and the paper's facts, the golden model, the RTL and
-# its C++ face, the workload, the host, the firmware, the platform, and what measures them.
+# In the order data flows: the ground floor and the paper's facts, the command-line tools' shared
+# helper, the golden model, the RTL and its C++ face, the workload, the host, the firmware, the
+# platform, and what measures them.
 add_subdirectory(core)
 add_subdirectory(paper)
+add_subdirectory(cli)
 add_subdirectory(golden)
 add_subdirectory(hdl)
 add_subdirectory(verilated)

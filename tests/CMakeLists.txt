@@ -29,6 +29,9 @@ function(emo_test name label)
   endif()
 endfunction()
 
+# The command-line tools' shared helper: exit codes, error lines, --help, the replica list.
+emo_test(test_command_line unit LIBS emo_cli)
+
 # The bit-exact unit models against MPFR, and the exhaustive exp check (all 2^32 inputs).
 emo_test(test_fp_golden unit LIBS emo_reference emo_tb)
 emo_test(test_exp_exhaustive unit LIBS emo_reference SLOW "*" TIMEOUT 1800)
