@@ -10,5 +10,5 @@ target_link_libraries(emo_cosim PUBLIC emo_tb emo_verilated emo_host emo_trace e
                       ${SYSTEMC_LIBRARY} Boost::boost PRIVATE emo_warnings)
 
 add_executable(emocosim emocosim_main.cpp)
-target_link_libraries(emocosim PRIVATE emo_cosim emo_workload Boost::program_options emo_warnings)
+target_link_libraries(emocosim PRIVATE emo_cosim emo_workload emo_cli emo_warnings)
 set_target_properties(emocosim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -3,7 +3,6 @@
 
 #include <cstdlib>
 
-#include <boost/program_options.hpp>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -12,6 +11,7 @@
 #include <systemc>
 #include <vector>
 
+#include "cli/command_line.hpp"
 #include "core/atomic_file.hpp"
 #include "cosim/platform.hpp"
 #include "cosim/report.hpp"
@@ -21,7 +21,6 @@
 #include "verilated/processor_driver.hpp"
 #include "verilated/wave_dump.hpp"
 #include "workload/trace/csv_trace.hpp"
-#include "workload/trace/trace_error.hpp"
 #include "workload/workload_source.hpp"
 
 namespace po = boost::program_options;
@@ -29,9 +28,6 @@ using namespace emo;
 using namespace emo::cosim;
 
 namespace {
-
-constexpr int ExitFail = 1;   // a mismatch, a failed latency check, a platform fault
-constexpr int ExitUsage = 2;  // bad options or bad input
 
 const char* Usage = R"(emocosim: the emotion co-processor's co-simulation (SystemC TLM-2.0 platform
 around the Verilated RTL, checked against the golden model).
@@ -84,7 +80,7 @@ int cmd_list(const std::vector<std::string>& args) {
   const bool all = what == "all";
   if (!all && what != "platforms" && what != "devices" && what != "links" && what != "scenarios") {
     std::cerr << "emocosim list: unknown list '" << what << "' (platforms, devices, links, scenarios)\n";
-    return ExitUsage;
+    return cli::ExitUsage;
   }
   if (all || what == "platforms") {
     std::printf("platforms (--platform):\n");
@@ -127,6 +123,7 @@ int cmd_list(const std::vector<std::string>& args) {
 
 int cmd_run(int argc, char** argv) {
   po::options_description opts("emocosim run options");
+  cli::add_help(opts);
   std::string trace, scenario_name, platform_name, device, link, results_path, json_path;
   std::uint64_t seed = 1, contributions = 0;
   unsigned cycles = 1;
@@ -134,7 +131,7 @@ int cmd_run(int argc, char** argv) {
   bool allow_non_finite = false, no_progress = false;
   std::string fault, wave, wave_from, wave_to, wave_scope;
   int wave_depth = 0;
-  opts.add_options()("help,h", "this help")
+  opts.add_options()
       ("trace", po::value(&trace), "replay a recorded trace (.bin or .csv)")
       ("scenario", po::value(&scenario_name), "or generate cycles of a Table 4 scenario, e.g. complex/relaxed/2.0")
       ("seed", po::value(&seed)->default_value(1), "the agent simulator's seed (with --scenario)")
@@ -158,13 +155,7 @@ int cmd_run(int argc, char** argv) {
       ("inject-fault", po::value(&fault),
        "for testing the platform: keep:N (the link loses stream bytes after N), flip:N (a bit of stream byte N), "
        "nios-hang, processor-hang:N (after N cycles), unknown-command");
-  po::variables_map vm;
-  po::store(po::parse_command_line(argc, argv, opts), vm);
-  if (vm.count("help")) {
-    std::cout << opts;
-    return 0;
-  }
-  po::notify(vm);
+  if (!cli::parse(opts, argc, argv)) return cli::ExitOk;
   const workload::WorkloadRequest request{trace, scenario_name, seed, cycles, contributions, allow_non_finite};
   if (trace.empty() == scenario_name.empty()) throw po::error("give exactly one of --trace FILE and --scenario NAME");
 
@@ -236,36 +227,24 @@ int cmd_run(int argc, char** argv) {
     }
     workload::write_results_csv(results_path, ids, es);
   }
-  return report.ok() ? 0 : ExitFail;
+  return report.ok() ? cli::ExitOk : cli::ExitFail;
 }
 
 }  // namespace
 
 int sc_main(int argc, char** argv) {
-  try {
+  return cli::run_tool({"emocosim"}, [&] {
     if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h" ||
         std::string(argv[1]) == "help") {
       std::cout << Usage;
-      return argc < 2 ? ExitUsage : 0;
+      return argc < 2 ? cli::ExitUsage : cli::ExitOk;
     }
     const std::string command = argv[1];
     if (command == "run") return cmd_run(argc - 1, argv + 1);
     if (command == "list") return cmd_list(std::vector<std::string>(argv + 2, argv + argc));
     std::cerr << "emocosim: unknown command '" << command << "' (run, list; --help)\n";
-    return ExitUsage;
-  } catch (const workload::TraceError& e) {
-    std::cerr << "emocosim: " << e.what() << "\n";
-    return ExitUsage;
-  } catch (const po::error& e) {
-    std::cerr << "emocosim: " << e.what() << " (--help for the options)\n";
-    return ExitUsage;
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "emocosim: " << e.what() << "\n";
-    return ExitUsage;
-  } catch (const std::exception& e) {
-    std::cerr << "emocosim: " << e.what() << "\n";
-    return ExitFail;
-  }
+    return cli::ExitUsage;
+  });
 }
 
 // Our own main, ahead of SystemC's: the kernel's banner would otherwise open every report.

@@ -15,9 +15,9 @@ add_library(emo_sweep STATIC sweep_ceilings.cpp sweep_plan.cpp sweep_results.cpp
 target_link_libraries(emo_sweep PUBLIC emo_comparison emo_paper PRIVATE emo_warnings)
 
 add_executable(emoreport emoreport_main.cpp)
-target_link_libraries(emoreport PRIVATE emo_comparison Boost::program_options emo_warnings)
+target_link_libraries(emoreport PRIVATE emo_comparison emo_cli emo_warnings)
 
 add_executable(emosweep emosweep_main.cpp)
-target_link_libraries(emosweep PRIVATE emo_sweep Boost::program_options emo_warnings)
+target_link_libraries(emosweep PRIVATE emo_sweep emo_cli emo_warnings)
 
 set_target_properties(emoreport emosweep PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -2,7 +2,6 @@
 // machine's multicore processor on every scenario, co-simulates Stratix III / Ethernet and
 // Stratix IV / PCIe (emocosim, two processes at a time), and writes the Markdown and CSV tables
 // and the figure.
-#include <boost/program_options.hpp>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -13,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/command_line.hpp"
 #include "core/atomic_file.hpp"
 #include "evaluation/comparison_figure.hpp"
 #include "evaluation/comparison_table.hpp"
@@ -89,7 +89,8 @@ int run(int argc, char** argv) {
   unsigned jobs = 2, multicore_cycles = 0;
   std::uint64_t seed = 1;
   po::options_description opts("emoreport: the platform comparison of the paper's §5, measured. Options");
-  opts.add_options()("help,h", "this help")
+  cli::add_help(opts);
+  opts.add_options()
       ("out", po::value(&out_dir)->default_value(out_dir), "output folder")
       ("quick", po::bool_switch(&quick),
        "co-simulate one scenario per complexity and platform on an eighth-size cycle and apply its throughput to "
@@ -101,13 +102,7 @@ int run(int argc, char** argv) {
       ("emocosim", po::value(&emocosim), "the emocosim binary (default: beside emoreport)")
       ("reuse", po::bool_switch(&reuse), "reuse co-simulation JSON reports already in OUT/cosim")
       ("command", po::value(&command_label), "how the report says it was made (default: this command line)");
-  po::variables_map vm;
-  po::store(po::parse_command_line(argc, argv, opts), vm);
-  if (vm.count("help")) {
-    std::cout << opts;
-    return 0;
-  }
-  po::notify(vm);
+  if (!cli::parse(opts, argc, argv)) return cli::ExitOk;
   if (jobs < 1) throw po::error("--jobs must be at least 1");
   if (multicore_cycles == 0) multicore_cycles = quick ? 2 : 3;
   if (emocosim.empty()) emocosim = executable_directory() + "/emocosim";
@@ -195,7 +190,7 @@ int run(int argc, char** argv) {
       cosim_ok = false;
     }
   }
-  if (!cosim_ok) return 1;
+  if (!cosim_ok) return cli::ExitFail;
 
   // 3. The columns.
   ComparisonReport report;
@@ -221,7 +216,7 @@ int run(int argc, char** argv) {
       const CosimPoint point = read_cosim_json(pr.json);
       if (!point.ok || point.mismatched != 0) {
         std::fprintf(stderr, "emoreport: %s reports a failure (%s)\n", pr.json.c_str(), point.error.c_str());
-        return 1;
+        return cli::ExitFail;
       }
       const std::string on = cp.preset + " R=" + std::to_string(cp.replicas) + " " + scenarios[pr.scenario].name() +
                              " seed " + std::to_string(seed) +
@@ -299,7 +294,7 @@ int run(int argc, char** argv) {
   const auto plot = run_jobs({{"gnuplot", {"gnuplot", gp}, out_dir + "/comparison_figure.log"}}, 1);
   if (plot[0].exit_status != 0) {
     std::fprintf(stderr, "emoreport: gnuplot failed; see %s/comparison_figure.log\n", out_dir.c_str());
-    return 1;
+    return cli::ExitFail;
   }
   fs::rename(png + ".tmp", png);
   fs::rename(svg + ".tmp", svg);
@@ -312,19 +307,11 @@ int run(int argc, char** argv) {
   std::printf("disagreements with the paper's text: %zu (listed in comparison.md)\n", find_disagreements(report).size());
   std::printf("wrote %s/comparison.md, comparison.csv, comparison.png, comparison.svg\n", out_dir.c_str());
   std::printf("emoreport: run time %s\n", run_time_text(elapsed).c_str());
-  return multicore_equal ? 0 : 1;
+  return multicore_equal ? cli::ExitOk : cli::ExitFail;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const po::error& e) {
-    std::cerr << "emoreport: " << e.what() << " (emoreport --help)\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "emoreport: " << e.what() << "\n";
-    return 1;
-  }
+  return cli::run_tool({"emoreport", "emoreport --help"}, [&] { return run(argc, argv); });
 }

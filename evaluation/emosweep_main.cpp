@@ -1,7 +1,6 @@
 // emosweep: the replica sweep. For each device and link preset and each replica count,
 // one co-simulated attention cycle of complex/relaxed/2.0 (emocosim, two processes at a time),
 // beside the compute and link ceilings; writes a CSV and the figure.
-#include <boost/program_options.hpp>
 #include <chrono>
 #include <cstdio>
 #include <algorithm>
@@ -13,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/command_line.hpp"
 #include "core/atomic_file.hpp"
 #include "evaluation/job_pool.hpp"
 #include "evaluation/machine_info.hpp"
@@ -46,21 +46,6 @@ std::vector<int> built_replica_counts(const std::string& emocosim, const std::st
   return counts;
 }
 
-std::vector<int> parse_replicas(const std::string& text) {
-  std::vector<int> out;
-  std::stringstream ss(text);
-  std::string part;
-  while (std::getline(ss, part, ',')) {
-    const auto dots = part.find("..");
-    if (dots == std::string::npos) {
-      out.push_back(std::stoi(part));
-    } else {
-      for (int r = std::stoi(part.substr(0, dots)); r <= std::stoi(part.substr(dots + 2)); ++r) out.push_back(r);
-    }
-  }
-  return out;
-}
-
 int run(int argc, char** argv) {
   std::string out_dir = "build/sweep", emocosim, command_label, replicas_text;
   bool quick = false, reuse = false, plan_only = false;
@@ -68,7 +53,8 @@ int run(int argc, char** argv) {
   std::uint64_t seed = 1;
   double cap = 0;
   po::options_description opts("emosweep: the replica sweep. Options");
-  opts.add_options()("help,h", "this help")
+  cli::add_help(opts);
+  opts.add_options()
       ("out", po::value(&out_dir)->default_value(out_dir), "output folder")
       ("quick", po::bool_switch(&quick), "R = 1, 2, 4, 7, 8, 12, 16 and a lower cost cap (a few minutes)")
       ("replicas", po::value(&replicas_text), "replica counts, e.g. 1..16 or 1,4,8 (default 1..16)")
@@ -80,13 +66,7 @@ int run(int argc, char** argv) {
       ("reuse", po::bool_switch(&reuse), "reuse JSON reports already in OUT/points")
       ("plan-only", po::bool_switch(&plan_only), "print the points, their sizes and estimated costs, and stop")
       ("command", po::value(&command_label), "how the outputs say they were made");
-  po::variables_map vm;
-  po::store(po::parse_command_line(argc, argv, opts), vm);
-  if (vm.count("help")) {
-    std::cout << opts;
-    return 0;
-  }
-  po::notify(vm);
+  if (!cli::parse(opts, argc, argv)) return cli::ExitOk;
   if (jobs < 1) throw po::error("--jobs must be at least 1");
   if (emocosim.empty()) emocosim = executable_directory() + "/emocosim";
   if (command_label.empty()) {
@@ -98,8 +78,8 @@ int run(int argc, char** argv) {
   SweepPlanRule rule;
   rule.devices = {"stratix3", "stratix4"};
   for (const auto& l : paper::link_presets()) rule.links.push_back(l.name);
-  rule.replica_counts = replicas_text.empty() ? (quick ? std::vector<int>{1, 2, 4, 7, 8, 12, 16} : parse_replicas("1..16"))
-                                              : parse_replicas(replicas_text);
+  if (replicas_text.empty()) replicas_text = quick ? "1,2,4,7,8,12,16" : "1..16";
+  rule.replica_counts = cli::parse_replica_list("--replicas", replicas_text);
   // The cost of a point is about 2 us of this machine's time per simulated replica-cycle. Full
   // size: the paper's PCIe figure up to each device's capacity and the paper's Stratix III /
   // Ethernet at 7 replicas, and every point that costs no more than 5e6 replica-cycles (every
@@ -137,7 +117,7 @@ int run(int argc, char** argv) {
                   p.replicas, static_cast<unsigned long long>(p.contributions), p.full_size ? " (full)" : "         ",
                   p.estimated_replica_cycles);
     }
-    return 0;
+    return cli::ExitOk;
   }
   std::fflush(stdout);
 
@@ -170,7 +150,7 @@ int run(int argc, char** argv) {
       failed = true;
     }
   }
-  if (failed) return 1;
+  if (failed) return cli::ExitFail;
 
   std::vector<SweepResult> sweep;
   for (std::size_t i = 0; i < plan.size(); ++i) {
@@ -187,7 +167,7 @@ int run(int argc, char** argv) {
   const auto plot = run_jobs({{"gnuplot", {"gnuplot", gp}, out_dir + "/sweep_figure.log"}}, 1);
   if (plot[0].exit_status != 0) {
     std::fprintf(stderr, "emosweep: gnuplot failed; see %s/sweep_figure.log\n", out_dir.c_str());
-    return 1;
+    return cli::ExitFail;
   }
   fs::rename(png + ".tmp", png);
   fs::rename(svg + ".tmp", svg);
@@ -224,19 +204,11 @@ int run(int argc, char** argv) {
   std::printf("every point under both ceilings: %s\n", all_under ? "yes" : "NO");
   std::printf("wrote %s/sweep.csv, sweep.png, sweep.svg (%s)\n", out_dir.c_str(), command_label.c_str());
   std::printf("emosweep: run time %s\n", run_time_text(elapsed).c_str());
-  return all_under ? 0 : 1;
+  return all_under ? cli::ExitOk : cli::ExitFail;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const po::error& e) {
-    std::cerr << "emosweep: " << e.what() << " (emosweep --help)\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "emosweep: " << e.what() << "\n";
-    return 1;
-  }
+  return cli::run_tool({"emosweep", "emosweep --help"}, [&] { return run(argc, argv); });
 }

@@ -7,5 +7,5 @@ add_library(emo_multicore STATIC worst_fit.cpp rate_monotonic.cpp core_affinity.
 target_link_libraries(emo_multicore PUBLIC emo_trace emo_golden Threads::Threads PRIVATE emo_warnings)
 
 add_executable(emomulticore emomulticore_main.cpp)
-target_link_libraries(emomulticore PRIVATE emo_multicore emo_workload Boost::program_options emo_warnings)
+target_link_libraries(emomulticore PRIVATE emo_multicore emo_workload emo_cli emo_warnings)
 set_target_properties(emomulticore PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,25 +1,21 @@
 // emomulticore: the multicore emotional processor on this machine. Replays a trace or generates
 // agent cycles, runs them periodically on N pinned cores and prints t_e and MOPS per cycle.
-#include <boost/program_options.hpp>
 #include <cstdio>
 #include <iostream>
 #include <string>
 #include <vector>
 
+#include "cli/command_line.hpp"
 #include "golden/emotion_model.hpp"
 #include "multicore/multicore_processor.hpp"
 #include "paper/scenario.hpp"
 #include "workload/trace/csv_trace.hpp"
-#include "workload/trace/trace_error.hpp"
 #include "workload/workload_source.hpp"
 
 namespace po = boost::program_options;
 using namespace emo;
 
 namespace {
-
-constexpr int ExitFail = 1;
-constexpr int ExitUsage = 2;
 
 int run(int argc, char** argv) {
   std::string trace, scenario_name, results_path;
@@ -32,7 +28,8 @@ int run(int argc, char** argv) {
       "emomulticore: the emotional processes of each attention cycle partitioned over N cores by Worst Fit,\n"
       "each worker pinned (sched_setaffinity) at SCHED_FIFO when granted, released every period;\n"
       "bit-exact golden model. Options");
-  opts.add_options()("help,h", "this help")
+  cli::add_help(opts);
+  opts.add_options()
       ("trace", po::value(&trace), "replay a recorded trace (.bin or .csv)")
       ("scenario", po::value(&scenario_name), "or generate cycles of a Table 4 scenario, e.g. complex/relaxed/2.0")
       ("seed", po::value(&seed)->default_value(1), "the agent simulator's seed (with --scenario)")
@@ -43,13 +40,7 @@ int run(int argc, char** argv) {
       ("batch-emotions", po::value(&batch)->default_value(2048), "emotions per golden batch")
       ("no-realtime", po::bool_switch(&no_realtime), "do not ask for SCHED_FIFO")
       ("results", po::value(&results_path), "write the states as CSV (emotion,es,es_hex), cycles one after another");
-  po::variables_map vm;
-  po::store(po::parse_command_line(argc, argv, opts), vm);
-  if (vm.count("help")) {
-    std::cout << opts;
-    return 0;
-  }
-  po::notify(vm);
+  if (!cli::parse(opts, argc, argv)) return cli::ExitOk;
   if (trace.empty() == scenario_name.empty()) throw po::error("give exactly one of --trace FILE and --scenario NAME");
 
   double budget = 0, ta = 0.1;
@@ -106,26 +97,11 @@ int run(int argc, char** argv) {
     }
     workload::write_results_csv(results_path, ids, es);
   }
-  return all_equal ? 0 : ExitFail;
+  return all_equal ? cli::ExitOk : cli::ExitFail;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const po::error& e) {
-    std::cerr << "emomulticore: " << e.what() << " (emomulticore --help)\n";
-    return ExitUsage;
-  } catch (const workload::TraceError& e) {
-    std::cerr << "emomulticore: " << e.what() << "\n";
-    return ExitUsage;
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "emomulticore: " << e.what() << "\n";
-    return ExitUsage;
-  } catch (const std::exception& e) {
-    // A results file that cannot be written, a thread that cannot start: one line, not an abort.
-    std::cerr << "emomulticore: " << e.what() << "\n";
-    return ExitFail;
-  }
+  return cli::run_tool({"emomulticore", "emomulticore --help"}, [&] { return run(argc, argv); });
 }

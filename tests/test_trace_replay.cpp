@@ -1,7 +1,7 @@
 // The committed traces (workload/traces/): their golden results match the committed digests, the agent
 // regenerates them byte for byte, and the scheduler's stream is right on every cycle for every
 // replica count. The fuzz corpus (workload/trace/fuzz/corpus/) replayed through the fuzz target and the
-// readers. The emotrace tool's one-line errors and exit status.
+// readers. The emotrace tool's one-line errors and exit status (2 for bad input, cli/).
 #include <gtest/gtest.h>
 
 #include <dirent.h>
@@ -164,18 +164,18 @@ RunResult run_emotrace(const std::string& args) {
   return r;
 }
 
-TEST(EmotraceTool, BadTraceGivesOneLineNamingFileAndRecordAndExitOne) {
+TEST(EmotraceTool, BadTraceGivesOneLineNamingFileAndRecordAndExitTwo) {
   const std::string bad = Root + "/workload/trace/fuzz/corpus/bad_zero_contributions.bin";
   const RunResult r = run_emotrace("golden --trace " + bad);
-  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.status, 2);
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_NE(r.err.find(bad + ": cycle 0, chunk 0, emotion 1 (id 101): 0 contributions"), std::string::npos) << r.err;
   const std::string bad_csv = Root + "/workload/trace/fuzz/corpus/bad_number.csv";
   const RunResult c = run_emotrace("info --trace " + bad_csv);
-  EXPECT_EQ(c.status, 1);
+  EXPECT_EQ(c.status, 2);
   EXPECT_NE(c.err.find(bad_csv + ": line 2: field dy"), std::string::npos) << c.err;
-  EXPECT_EQ(run_emotrace("generate --scenario complex/tense/2.0 --out /dev/null").status, 1);
-  EXPECT_EQ(run_emotrace("frobnicate").status, 1);
+  EXPECT_EQ(run_emotrace("generate --scenario complex/tense/2.0 --out /dev/null").status, 2);
+  EXPECT_EQ(run_emotrace("frobnicate").status, 2);
 }
 
 TEST(EmotraceTool, GoldenWritesResultsWhoseDigestIsTheCommittedOne) {

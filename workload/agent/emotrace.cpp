@@ -1,7 +1,5 @@
 // emotrace: generate, inspect, convert and replay agent traces; measure the stream scheduler.
-// Every failure is one line on stderr and exit status 1.
-#include <boost/program_options.hpp>
-
+// Every failure is one line on stderr; the exit codes are cli/'s.
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -9,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/command_line.hpp"
 #include "core/digest.hpp"
 #include "golden/emotion_model.hpp"
 #include "host/stream_scheduler.hpp"
@@ -60,50 +59,10 @@ TraceHeader for_each_cycle(const std::string& path, ReadOptions options, Visit v
   return reader.header();
 }
 
-std::vector<int> parse_replicas(const std::string& text) {
-  std::vector<int> out;
-  const std::size_t dots = text.find("..");
-  try {
-    if (dots != std::string::npos) {
-      const int lo = std::stoi(text.substr(0, dots));
-      const int hi = std::stoi(text.substr(dots + 2));
-      for (int r = lo; r <= hi; ++r) out.push_back(r);
-    } else {
-      std::size_t start = 0;
-      while (start <= text.size()) {
-        const std::size_t comma = text.find(',', start);
-        out.push_back(std::stoi(text.substr(start, comma - start)));
-        if (comma == std::string::npos) break;
-        start = comma + 1;
-      }
-    }
-  } catch (const std::exception&) {
-    throw std::invalid_argument("--replicas '" + text + "': expected N, A..B or A,B,C");
-  }
-  for (int r : out)
-    if (r < 1 || r > MaxReplicas)
-      throw std::invalid_argument("--replicas: " + std::to_string(r) + " is not in 1.." +
-                                  std::to_string(MaxReplicas));
-  if (out.empty()) throw std::invalid_argument("--replicas: no replica count given");
-  return out;
-}
-
-struct CommandLine {
-  po::options_description options{"options"};
-  po::variables_map values;
-  bool help = false;
-};
-
-bool parse(const std::string& command, const std::vector<std::string>& args, CommandLine& cl,
-           const char* summary) {
-  cl.options.add_options()("help,h", "this help");
-  po::store(po::command_line_parser(args).options(cl.options).run(), cl.values);
-  if (cl.values.count("help")) {
-    std::cout << "emotrace " << command << ": " << summary << "\n\n" << cl.options << "\n";
-    return false;
-  }
-  po::notify(cl.values);
-  return true;
+// Every command's --help: "emotrace <command>: <summary>", then its options.
+bool parse(const std::string& command, po::options_description& options, const std::vector<std::string>& args,
+           const std::string& summary) {
+  return cli::parse(options, args, cli::subcommand_help("emotrace " + command, summary));
 }
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
@@ -111,8 +70,8 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 }
 
 int command_scenarios(const std::vector<std::string>& args) {
-  CommandLine cl;
-  if (!parse("scenarios", args, cl, "the 27 scenarios of Table 4")) return 0;
+  po::options_description opts("options");
+  if (!parse("scenarios", opts, args, "the 27 scenarios of Table 4")) return cli::ExitOk;
   std::printf("%-22s %10s %6s %12s %9s %14s\n", "scenario", "Mopc", "MOPS", "t_e budget", "Ta",
               "epsilon band");
   for (const paper::Scenario& s : paper::all_scenarios())
@@ -120,22 +79,22 @@ int command_scenarios(const std::vector<std::string>& args) {
                 static_cast<unsigned long long>(s.contributions_per_cycle()), s.required_mops(),
                 s.budget_s() * 1e3, s.attention_cycle_s(), s.epsilon_low(), s.epsilon_high());
   std::printf("Ta = budget / epsilon_high (the project's reading of Tables 3-4; see docs/design.md §7).\n");
-  return 0;
+  return cli::ExitOk;
 }
 
 int command_generate(const std::vector<std::string>& args) {
-  CommandLine cl;
+  po::options_description opts("options");
   std::string scenario_name, out, character_path;
   std::uint64_t seed = 0, contributions = 0;
   unsigned cycles = 1;
-  cl.options.add_options()
+  opts.add_options()
       ("scenario", po::value(&scenario_name)->required(), "complexity/state/speed, e.g. complex/relaxed/2.0 (see 'emotrace scenarios')")
       ("seed", po::value(&seed)->default_value(1), "the simulator's seed: same seed, same bytes")
       ("cycles", po::value(&cycles)->default_value(1), "attention cycles to record")
       ("contributions", po::value(&contributions)->default_value(0), "contributions per cycle; 0 = the scenario's Mopc (use less for small test traces)")
       ("character", po::value(&character_path), "character INI file (default: the shipped workload/agent/default_character.ini)")
       ("out", po::value(&out)->required(), "output trace: FILE.bin (any cycles) or FILE.csv (one cycle)");
-  if (!parse("generate", args, cl, "run the agent simulator and record its attention cycles")) return 0;
+  if (!parse("generate", opts, args, "run the agent simulator and record its attention cycles")) return cli::ExitOk;
   if (cycles == 0) throw std::invalid_argument("--cycles must be at least 1");
   if (is_csv_path(out) && cycles != 1)
     throw std::invalid_argument("--out " + out + ": a CSV trace holds one cycle (use .bin for " +
@@ -166,17 +125,17 @@ int command_generate(const std::vector<std::string>& args) {
   }
   if (writer) writer->finish();
   std::printf("wrote %s in %.2f s\n", out.c_str(), seconds_since(start));
-  return 0;
+  return cli::ExitOk;
 }
 
 int command_info(const std::vector<std::string>& args) {
-  CommandLine cl;
+  po::options_description opts("options");
   std::string trace;
   bool allow_non_finite = false;
-  cl.options.add_options()
+  opts.add_options()
       ("trace", po::value(&trace)->required(), "trace file (.bin or .csv)")
       ("allow-non-finite", po::bool_switch(&allow_non_finite), "accept inf/NaN appraisals and parameters");
-  if (!parse("info", args, cl, "print a trace's header and per-cycle counts")) return 0;
+  if (!parse("info", opts, args, "print a trace's header and per-cycle counts")) return cli::ExitOk;
   std::vector<std::string> lines;
   const TraceHeader h = for_each_cycle(trace, ReadOptions{allow_non_finite}, [&](std::uint32_t index, const AttentionCycle& c) {
     std::size_t by_size[7] = {};
@@ -198,20 +157,20 @@ int command_info(const std::vector<std::string>& args) {
                 static_cast<unsigned long long>(h.target_contributions), h.cycle_count, h.character.size());
   }
   for (const std::string& l : lines) std::printf("%s\n", l.c_str());
-  return 0;
+  return cli::ExitOk;
 }
 
 int command_convert(const std::vector<std::string>& args) {
-  CommandLine cl;
+  po::options_description opts("options");
   std::string in, out;
   unsigned cycle_index = 0;
   bool allow_non_finite = false;
-  cl.options.add_options()
+  opts.add_options()
       ("in", po::value(&in)->required(), "input trace (.bin or .csv)")
       ("out", po::value(&out)->required(), "output trace (.bin or .csv)")
       ("cycle", po::value(&cycle_index)->default_value(0), "for .bin -> .csv: which cycle (a CSV holds one)")
       ("allow-non-finite", po::bool_switch(&allow_non_finite), "accept inf/NaN appraisals and parameters");
-  if (!parse("convert", args, cl, "convert a trace between the binary and CSV forms")) return 0;
+  if (!parse("convert", opts, args, "convert a trace between the binary and CSV forms")) return cli::ExitOk;
   const ReadOptions options{allow_non_finite};
   if (is_csv_path(out)) {
     bool found = false;
@@ -231,20 +190,20 @@ int command_convert(const std::vector<std::string>& args) {
     writer->finish();
   }
   std::printf("wrote %s\n", out.c_str());
-  return 0;
+  return cli::ExitOk;
 }
 
 int command_golden(const std::vector<std::string>& args) {
-  CommandLine cl;
+  po::options_description opts("options");
   std::string trace, results;
   int cycle_index = -1;
   bool allow_non_finite = false;
-  cl.options.add_options()
+  opts.add_options()
       ("trace", po::value(&trace)->required(), "trace file (.bin or .csv)")
       ("results", po::value(&results), "write the results CSV (emotion,es,es_hex) here")
       ("cycle", po::value(&cycle_index)->default_value(-1), "only this cycle (default: all, one after another)")
       ("allow-non-finite", po::bool_switch(&allow_non_finite), "accept inf/NaN appraisals and parameters");
-  if (!parse("golden", args, cl, "bit-exact golden results of a trace, and their digest (64-bit FNV-1a, workload/trace/FORMAT.md)")) return 0;
+  if (!parse("golden", opts, args, "bit-exact golden results of a trace, and their digest (64-bit FNV-1a, workload/trace/FORMAT.md)")) return cli::ExitOk;
   std::vector<std::uint64_t> ids;
   std::vector<std::uint32_t> values;
   ResultsDigest digest;
@@ -264,22 +223,22 @@ int command_golden(const std::vector<std::string>& args) {
   if (!results.empty()) write_results_csv(results, ids, values);
   std::printf("%s: %zu cycle(s), results digest fnv1a64 %016llx\n", trace.c_str(), cycles,
               static_cast<unsigned long long>(digest.value()));
-  return 0;
+  return cli::ExitOk;
 }
 
 int command_utilization(const std::vector<std::string>& args) {
-  CommandLine cl;
+  po::options_description opts("options");
   std::vector<std::string> traces;
   std::string scenario_name, replicas_text;
   std::uint64_t seed = 0, contributions = 0;
-  cl.options.add_options()
+  opts.add_options()
       ("trace", po::value(&traces)->multitoken(), "trace file(s): every cycle is scheduled")
       ("scenario", po::value(&scenario_name), "generate cycle 0 of this scenario instead, or 'all' for the 27")
       ("seed", po::value(&seed)->default_value(1), "seed for --scenario")
       ("contributions", po::value(&contributions)->default_value(0), "contributions per generated cycle; 0 = the scenario's Mopc")
       ("replicas", po::value(&replicas_text)->default_value("1..8"), "replica counts: N, A..B or A,B,C");
-  if (!parse("utilization", args, cl, "slot utilization = contributions / (beats x R) of the stream scheduler")) return 0;
-  const std::vector<int> replicas = parse_replicas(replicas_text);
+  if (!parse("utilization", opts, args, "slot utilization = contributions / (beats x R) of the stream scheduler")) return cli::ExitOk;
+  const std::vector<int> replicas = cli::parse_replica_list("--replicas", replicas_text);
   if (traces.empty() == scenario_name.empty())
     throw std::invalid_argument("give either --trace or --scenario");
   std::printf("%-34s %10s", "cycle", "contribs");
@@ -311,42 +270,30 @@ int command_utilization(const std::vector<std::string>& args) {
       row(t.substr(t.find_last_of('/') + 1) + " #" + std::to_string(index), c);
     });
   std::printf("worst: %.4f%%\n", 100.0 * worst);
-  return 0;
+  return cli::ExitOk;
 }
 
 int command_character(const std::vector<std::string>& args) {
-  CommandLine cl;
+  po::options_description opts("options");
   std::string trace;
-  cl.options.add_options()("trace", po::value(&trace), "print this binary trace's character instead");
-  if (!parse("character", args, cl, "print a character as INI (exact hex floats)")) return 0;
+  opts.add_options()("trace", po::value(&trace), "print this binary trace's character instead");
+  if (!parse("character", opts, args, "print a character as INI (exact hex floats)")) return cli::ExitOk;
   const Character c = trace.empty() ? default_character()
                                     : Character::from_entries(BinaryTraceReader(trace).header().character);
   std::cout << c.to_ini();
-  return 0;
+  return cli::ExitOk;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h" ||
-      std::string(argv[1]) == "help") {
-    std::cout << Overview;
-    return argc < 2 ? 1 : 0;
-  }
-  const std::string command = argv[1];
-  const std::vector<std::string> args(argv + 2, argv + argc);
-  try {
-    if (command == "scenarios") return command_scenarios(args);
-    if (command == "generate") return command_generate(args);
-    if (command == "info") return command_info(args);
-    if (command == "convert") return command_convert(args);
-    if (command == "golden") return command_golden(args);
-    if (command == "utilization") return command_utilization(args);
-    if (command == "character") return command_character(args);
-    std::cerr << "emotrace: unknown command '" << command << "' (emotrace --help lists them)\n";
-    return 1;
-  } catch (const std::exception& e) {
-    std::cerr << "emotrace " << command << ": " << e.what() << "\n";
-    return 1;
-  }
+  return cli::run_subcommand("emotrace", Overview,
+                             {{"scenarios", command_scenarios},
+                              {"generate", command_generate},
+                              {"info", command_info},
+                              {"convert", command_convert},
+                              {"golden", command_golden},
+                              {"utilization", command_utilization},
+                              {"character", command_character}},
+                             argc, argv);
 }
