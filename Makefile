@@ -70,7 +70,7 @@ clean:
 	rm -rf $(BUILD_DIR)
 
 # Full-size traces of all 27 scenarios (cycle 0 of each, not committed), then the scheduler's
-# slot utilization on them for 1..8 replicas.
+# slot utilization on them for 1..8 replicas (emosched, the host's tool).
 TRACE_SEED ?= 1
 TRACE_DIR  ?= workload/traces/generated
 .PHONY: traces fuzz
@@ -82,7 +82,7 @@ traces: build
 	    || { cat $$f.log; exit 1; }; \
 	  tail -1 $$f.log; \
 	done
-	$(BUILD_DIR)/emotrace utilization --trace $(TRACE_DIR)/*.bin --replicas 1..8
+	$(BUILD_DIR)/emosched utilization --trace $(TRACE_DIR)/*.bin --replicas 1..8
 
 # The trace readers' libFuzzer target, built with clang in build-fuzz/ and run for FUZZ_SECONDS
 # from the committed corpus (new inputs go to build-fuzz/corpus).

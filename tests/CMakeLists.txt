@@ -47,12 +47,13 @@ emo_test(test_fp_units_rtl rtl LIBS emo_tb)
 emo_test(test_emo_rtl rtl LIBS emo_tb TIMEOUT 1200)
 
 # Traces, the stream scheduler and the agent simulator. The replay tests read the committed
-# workload/traces/ and workload/trace/fuzz/corpus/ and run build/emotrace.
+# workload/traces/ and workload/trace/fuzz/corpus/ and run build/emotrace and build/emosched.
 emo_test(test_trace_formats unit LIBS emo_trace)
 emo_test(test_trace_replay unit LIBS emo_agent emo_host
   SOURCES ${PROJECT_SOURCE_DIR}/workload/trace/fuzz/fuzz_trace_readers.cpp
   DEFS EMOCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" EMOTRACE_PATH="$<TARGET_FILE:emotrace>"
-  DEPENDS emotrace)
+       EMOSCHED_PATH="$<TARGET_FILE:emosched>"
+  DEPENDS emotrace emosched)
 emo_test(test_scheduler_stream unit LIBS emo_agent emo_host DEFS EMOCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 emo_test(test_agent_simulator unit LIBS emo_agent DEFS EMOCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

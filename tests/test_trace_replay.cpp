@@ -1,12 +1,15 @@
 // The committed traces (workload/traces/): their golden results match the committed digests, the agent
 // regenerates them byte for byte, and the scheduler's stream is right on every cycle for every
 // replica count. The fuzz corpus (workload/trace/fuzz/corpus/) replayed through the fuzz target and the
-// readers. The emotrace tool's one-line errors and exit status (2 for bad input, cli/).
+// readers. The emotrace and emosched tools' output, one-line errors and exit status (2 for bad
+// input, cli/).
 #include <gtest/gtest.h>
 
 #include <dirent.h>
 #include <sys/wait.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -154,15 +157,18 @@ struct RunResult {
   std::string out, err;
 };
 
-RunResult run_emotrace(const std::string& args) {
+RunResult run_tool(const std::string& binary, const std::string& args) {
   const std::string out = test::scratch_path("cli.out"), err = test::scratch_path("cli.err");
-  const std::string command = std::string(EMOTRACE_PATH) + " " + args + " >" + out + " 2>" + err;
+  const std::string command = binary + " " + args + " >" + out + " 2>" + err;
   const int raw = std::system(command.c_str());
   RunResult r{WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, test::read_file(out), test::read_file(err)};
   std::remove(out.c_str());
   std::remove(err.c_str());
   return r;
 }
+
+RunResult run_emotrace(const std::string& args) { return run_tool(EMOTRACE_PATH, args); }
+RunResult run_emosched(const std::string& args) { return run_tool(EMOSCHED_PATH, args); }
 
 TEST(EmotraceTool, BadTraceGivesOneLineNamingFileAndRecordAndExitTwo) {
   const std::string bad = Root + "/workload/trace/fuzz/corpus/bad_zero_contributions.bin";
@@ -206,6 +212,39 @@ TEST(EmotraceTool, GenerateIsDeterministicAndPrintsItsSeed) {
   EXPECT_TRUE(workload::read_binary_trace(back).at(0) == workload::read_binary_trace(a).at(1));
   for (const std::string& f : {a, b, csv, back}) std::remove(f.c_str());
   EXPECT_EQ(run_emotrace("--help").status, 0);
+}
+
+TEST(EmoschedTool, UtilizationNamesEachReplicaCountAndTheWorst) {
+  const std::string trace = Root + "/workload/traces/agent_normal_normal_1.0.bin";
+  const RunResult r = run_emosched("utilization --trace " + trace + " --replicas 1,4..5,8");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  const std::string header = r.out.substr(0, r.out.find('\n'));
+  for (const char* column : {"R=1 ", "R=4 ", "R=5 ", "R=8 "}) EXPECT_NE(header.find(column), std::string::npos) << header;
+  EXPECT_EQ(header.find("R=2 "), std::string::npos) << header;
+  const std::vector<AttentionCycle> cycles = workload::read_binary_trace(trace);
+  double worst = 1;
+  for (std::size_t k = 0; k < cycles.size(); ++k) {
+    EXPECT_NE(r.out.find("\nagent_normal_normal_1.0.bin #" + std::to_string(k) + " "), std::string::npos) << r.out;
+    for (int replicas : {1, 4, 5, 8}) worst = std::min(worst, host::make_schedule(cycles[k], replicas).utilization());
+  }
+  char worst_line[64];
+  std::snprintf(worst_line, sizeof worst_line, "\nworst: %.4f%%\n", 100 * worst);
+  const std::string tail = r.out.substr(r.out.rfind('\n', r.out.size() - 2));
+  EXPECT_EQ(tail, worst_line) << r.out;
+}
+
+TEST(EmoschedTool, BadReplicasGiveOneLineAndExitTwo) {
+  const std::string trace = Root + "/workload/traces/agent_normal_normal_1.0.bin";
+  const RunResult r = run_emosched("utilization --trace " + trace + " --replicas 0..4");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "emosched utilization: --replicas '0..4': 0 is not in 1..16\n");
+  EXPECT_EQ(r.out, "");
+  const RunResult bad = run_emosched("utilization --trace " + trace + " --replicas 1-8");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_EQ(bad.err, "emosched utilization: --replicas '1-8': expected N, A..B or A,B,C\n");
+  EXPECT_EQ(run_emosched("frobnicate").status, 2);
+  EXPECT_EQ(run_emotrace("utilization --scenario all").status, 2) << "utilization is emosched's";
 }
 
 }  // namespace

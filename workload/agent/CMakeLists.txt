@@ -11,6 +11,6 @@ target_include_directories(emo_agent PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(emo_agent PUBLIC emo_trace emo_paper PRIVATE emo_warnings)
 
 add_executable(emotrace emotrace.cpp)
-target_link_libraries(emotrace PRIVATE emo_agent emo_host emo_cli emo_warnings)
+target_link_libraries(emotrace PRIVATE emo_agent emo_cli emo_warnings)
 # build/emotrace, where the README and `make traces` call it.
 set_target_properties(emotrace PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

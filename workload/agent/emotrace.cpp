@@ -1,5 +1,5 @@
-// emotrace: generate, inspect, convert and replay agent traces; measure the stream scheduler.
-// Every failure is one line on stderr; the exit codes are cli/'s.
+// emotrace: generate, inspect, convert and replay agent traces (build/emosched measures the
+// stream scheduler on them). Every failure is one line on stderr; the exit codes are cli/'s.
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -10,11 +10,11 @@
 #include "cli/command_line.hpp"
 #include "core/digest.hpp"
 #include "golden/emotion_model.hpp"
-#include "host/stream_scheduler.hpp"
 #include "workload/agent/agent_simulator.hpp"
 #include "workload/trace/binary_trace.hpp"
 #include "workload/trace/csv_trace.hpp"
 #include "workload/trace/number_text.hpp"
+#include "workload/trace/trace_cycles.hpp"
 
 namespace po = boost::program_options;
 using namespace emo;
@@ -32,32 +32,13 @@ commands:
   info          print a trace's header and per-cycle counts
   convert       binary <-> CSV (the format follows each file's extension)
   golden        bit-exact golden results of a trace: results CSV and their digest
-  utilization   the stream scheduler's slot utilization for 1..8 replicas
   character     print the shipped default character (or a trace's) as INI
 
 examples:
   emotrace generate --scenario complex/relaxed/2.0 --seed 1 --out workload/traces/generated/c.bin
   emotrace golden --trace workload/traces/agent_complex_relaxed_2.0.bin --results /tmp/r.csv
-  emotrace utilization --scenario all --replicas 1..8
-Formats: workload/trace/FORMAT.md.
+Formats: workload/trace/FORMAT.md. The stream scheduler's slot utilization on traces: emosched utilization.
 )";
-
-// Visits every cycle of a trace, streaming binary traces one cycle at a time.
-template <typename Visit>
-TraceHeader for_each_cycle(const std::string& path, ReadOptions options, Visit visit) {
-  if (is_csv_path(path)) {
-    AttentionCycle cycle = read_csv_trace(path, options);
-    TraceHeader header;
-    header.cycle_count = 1;
-    visit(0u, cycle);
-    return header;
-  }
-  BinaryTraceReader reader(path, options);
-  AttentionCycle cycle;
-  CycleInfo info;
-  while (reader.read_cycle(cycle, &info)) visit(info.index, cycle);
-  return reader.header();
-}
 
 // Every command's --help: "emotrace <command>: <summary>", then its options.
 bool parse(const std::string& command, po::options_description& options, const std::vector<std::string>& args,
@@ -137,7 +118,7 @@ int command_info(const std::vector<std::string>& args) {
       ("allow-non-finite", po::bool_switch(&allow_non_finite), "accept inf/NaN appraisals and parameters");
   if (!parse("info", opts, args, "print a trace's header and per-cycle counts")) return cli::ExitOk;
   std::vector<std::string> lines;
-  const TraceHeader h = for_each_cycle(trace, ReadOptions{allow_non_finite}, [&](std::uint32_t index, const AttentionCycle& c) {
+  const TraceHeader h = for_each_trace_cycle(trace, ReadOptions{allow_non_finite}, [&](std::uint32_t index, const AttentionCycle& c) {
     std::size_t by_size[7] = {};
     for (std::size_t e = 0; e < c.emotion_count(); ++e) ++by_size[c.contribution_count(e)];
     char line[256];
@@ -174,7 +155,7 @@ int command_convert(const std::vector<std::string>& args) {
   const ReadOptions options{allow_non_finite};
   if (is_csv_path(out)) {
     bool found = false;
-    for_each_cycle(in, options, [&](std::uint32_t index, const AttentionCycle& c) {
+    for_each_trace_cycle(in, options, [&](std::uint32_t index, const AttentionCycle& c) {
       if (index == cycle_index) {
         write_csv_trace(out, c);
         found = true;
@@ -186,7 +167,7 @@ int command_convert(const std::vector<std::string>& args) {
     TraceHeader header;
     if (!is_csv_path(in)) header = BinaryTraceReader(in, options).header();
     writer = std::make_unique<BinaryTraceWriter>(out, header);
-    for_each_cycle(in, options, [&](std::uint32_t, const AttentionCycle& c) { writer->write_cycle(c); });
+    for_each_trace_cycle(in, options, [&](std::uint32_t, const AttentionCycle& c) { writer->write_cycle(c); });
     writer->finish();
   }
   std::printf("wrote %s\n", out.c_str());
@@ -208,7 +189,7 @@ int command_golden(const std::vector<std::string>& args) {
   std::vector<std::uint32_t> values;
   ResultsDigest digest;
   std::size_t cycles = 0;
-  for_each_cycle(trace, ReadOptions{allow_non_finite}, [&](std::uint32_t index, const AttentionCycle& c) {
+  for_each_trace_cycle(trace, ReadOptions{allow_non_finite}, [&](std::uint32_t index, const AttentionCycle& c) {
     if (cycle_index >= 0 && index != static_cast<std::uint32_t>(cycle_index)) return;
     const std::vector<std::uint32_t> r = golden::golden_results(c);
     digest.add(r);
@@ -223,53 +204,6 @@ int command_golden(const std::vector<std::string>& args) {
   if (!results.empty()) write_results_csv(results, ids, values);
   std::printf("%s: %zu cycle(s), results digest fnv1a64 %016llx\n", trace.c_str(), cycles,
               static_cast<unsigned long long>(digest.value()));
-  return cli::ExitOk;
-}
-
-int command_utilization(const std::vector<std::string>& args) {
-  po::options_description opts("options");
-  std::vector<std::string> traces;
-  std::string scenario_name, replicas_text;
-  std::uint64_t seed = 0, contributions = 0;
-  opts.add_options()
-      ("trace", po::value(&traces)->multitoken(), "trace file(s): every cycle is scheduled")
-      ("scenario", po::value(&scenario_name), "generate cycle 0 of this scenario instead, or 'all' for the 27")
-      ("seed", po::value(&seed)->default_value(1), "seed for --scenario")
-      ("contributions", po::value(&contributions)->default_value(0), "contributions per generated cycle; 0 = the scenario's Mopc")
-      ("replicas", po::value(&replicas_text)->default_value("1..8"), "replica counts: N, A..B or A,B,C");
-  if (!parse("utilization", opts, args, "slot utilization = contributions / (beats x R) of the stream scheduler")) return cli::ExitOk;
-  const std::vector<int> replicas = cli::parse_replica_list("--replicas", replicas_text);
-  if (traces.empty() == scenario_name.empty())
-    throw std::invalid_argument("give either --trace or --scenario");
-  std::printf("%-34s %10s", "cycle", "contribs");
-  for (int r : replicas) std::printf("   R=%-4d", r);
-  std::printf("\n");
-  double worst = 1.0;
-  auto row = [&](const std::string& label, const AttentionCycle& c) {
-    std::printf("%-34s %10zu", label.c_str(), c.contribution_count());
-    for (int r : replicas) {
-      const double u = host::make_schedule(c, r).utilization();
-      worst = std::min(worst, u);
-      std::printf(" %8.4f%%", 100.0 * u);
-    }
-    std::printf("\n");
-    std::fflush(stdout);
-  };
-  if (!scenario_name.empty()) {
-    std::printf("(seed %llu)\n", static_cast<unsigned long long>(seed));
-    std::vector<paper::Scenario> scenarios;
-    if (scenario_name == "all") scenarios = paper::all_scenarios();
-    else scenarios.push_back(paper::parse_scenario(scenario_name));
-    for (const paper::Scenario& s : scenarios) {
-      AgentSimulator agent(s, default_character(), seed, contributions);
-      row(s.name(), agent.cycle());
-    }
-  }
-  for (const std::string& t : traces)
-    for_each_cycle(t, ReadOptions{}, [&](std::uint32_t index, const AttentionCycle& c) {
-      row(t.substr(t.find_last_of('/') + 1) + " #" + std::to_string(index), c);
-    });
-  std::printf("worst: %.4f%%\n", 100.0 * worst);
   return cli::ExitOk;
 }
 
@@ -293,7 +227,6 @@ int main(int argc, char** argv) {
                               {"info", command_info},
                               {"convert", command_convert},
                               {"golden", command_golden},
-                              {"utilization", command_utilization},
                               {"character", command_character}},
                              argc, argv);
 }
