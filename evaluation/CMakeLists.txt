@@ -4,10 +4,10 @@
 find_package(Boost REQUIRED COMPONENTS program_options)
 
 # The comparison: verdicts, the paper's claims, tables, figure, the multicore column, and the
-# child-process pool and emocosim JSON reader both tools share. No SystemC in it.
+# child-process pool, gnuplot figure and emocosim JSON reader both tools share. No SystemC in it.
 add_library(emo_comparison STATIC
   job_pool.cpp cosim_json.cpp machine_info.cpp scenario_verdict.cpp comparison_table.cpp
-  comparison_figure.cpp multicore_capacity.cpp)
+  comparison_figure.cpp gnuplot_figure.cpp multicore_capacity.cpp)
 target_link_libraries(emo_comparison PUBLIC emo_agent emo_paper emo_multicore Boost::boost PRIVATE emo_warnings)
 
 # The sweep's ceilings and plan read the paper's device and link tables (emo_paper), not the platform.

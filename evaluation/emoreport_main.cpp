@@ -6,9 +6,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <iostream>
 #include <map>
-#include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -17,6 +16,7 @@
 #include "evaluation/comparison_figure.hpp"
 #include "evaluation/comparison_table.hpp"
 #include "evaluation/cosim_json.hpp"
+#include "evaluation/gnuplot_figure.hpp"
 #include "evaluation/job_pool.hpp"
 #include "evaluation/machine_info.hpp"
 #include "evaluation/multicore_capacity.hpp"
@@ -83,203 +83,230 @@ double relative_cost(const CosimPlatform& p, const paper::Scenario& s) {
   return static_cast<double>(s.contributions_per_cycle()) * slow_link;
 }
 
-int run(int argc, char** argv) {
+struct ReportOptions {
   std::string out_dir = "build/report", emocosim, command_label;
   bool quick = false, reuse = false, no_realtime = false;
   unsigned jobs = 2, multicore_cycles = 0;
   std::uint64_t seed = 1;
+};
+
+// False when --help was asked for (it is printed).
+bool read_options(int argc, char** argv, ReportOptions& o) {
   po::options_description opts("emoreport: the platform comparison of the paper's §5, measured. Options");
   cli::add_help(opts);
   opts.add_options()
-      ("out", po::value(&out_dir)->default_value(out_dir), "output folder")
-      ("quick", po::bool_switch(&quick),
+      ("out", po::value(&o.out_dir)->default_value(o.out_dir), "output folder")
+      ("quick", po::bool_switch(&o.quick),
        "co-simulate one scenario per complexity and platform on an eighth-size cycle and apply its throughput to "
        "the other 8; 2 multicore cycles per scenario")
-      ("jobs", po::value(&jobs)->default_value(2), "co-simulations at a time (at most 2 on this machine)")
-      ("seed", po::value(&seed)->default_value(1), "the agent simulator's seed for every scenario")
-      ("multicore-cycles", po::value(&multicore_cycles)->default_value(0), "periodic cycles per scenario (0: 3, quick 2)")
-      ("no-realtime", po::bool_switch(&no_realtime), "do not ask SCHED_FIFO for the multicore workers")
-      ("emocosim", po::value(&emocosim), "the emocosim binary (default: beside emoreport)")
-      ("reuse", po::bool_switch(&reuse), "reuse co-simulation JSON reports already in OUT/cosim")
-      ("command", po::value(&command_label), "how the report says it was made (default: this command line)");
-  if (!cli::parse(opts, argc, argv)) return cli::ExitOk;
-  if (jobs < 1) throw po::error("--jobs must be at least 1");
-  if (multicore_cycles == 0) multicore_cycles = quick ? 2 : 3;
-  if (emocosim.empty()) emocosim = executable_directory() + "/emocosim";
-  if (command_label.empty()) {
-    for (int i = 0; i < argc; ++i) command_label += (i ? " " : "") + std::string(argv[i]);
-  }
-  const auto start = std::chrono::steady_clock::now();
-  fs::create_directories(out_dir + "/cosim");
-  const std::vector<paper::Scenario> scenarios = paper::all_scenarios();
-  const std::string machine = machine_description();
-  std::printf("emoreport: %s, seed %llu, %s; output in %s\n", quick ? "QUICK" : "full size", static_cast<unsigned long long>(seed),
-              machine.c_str(), out_dir.c_str());
+      ("jobs", po::value(&o.jobs)->default_value(2), "co-simulations at a time (at most 2 on this machine)")
+      ("seed", po::value(&o.seed)->default_value(1), "the agent simulator's seed for every scenario")
+      ("multicore-cycles", po::value(&o.multicore_cycles)->default_value(0), "periodic cycles per scenario (0: 3, quick 2)")
+      ("no-realtime", po::bool_switch(&o.no_realtime), "do not ask SCHED_FIFO for the multicore workers")
+      ("emocosim", po::value(&o.emocosim), "the emocosim binary (default: beside emoreport)")
+      ("reuse", po::bool_switch(&o.reuse), "reuse co-simulation JSON reports already in OUT/cosim")
+      ("command", po::value(&o.command_label), "how the report says it was made (default: this command line)");
+  if (!cli::parse(opts, argc, argv)) return false;
+  if (o.jobs < 1) throw po::error("--jobs must be at least 1");
+  if (o.multicore_cycles == 0) o.multicore_cycles = o.quick ? 2 : 3;
+  if (o.emocosim.empty()) o.emocosim = executable_directory() + "/emocosim";
+  if (o.command_label.empty()) o.command_label = command_line_text(argc, argv);
+  return true;
+}
 
-  // 1. The multicore processor, alone on the machine (the co-simulations come after it).
-  const std::vector<std::size_t> core_counts = {1, 2};
-  const std::string multicore_csv = out_dir + "/multicore.csv";
-  std::vector<MulticoreMeasurement> multicore;
-  bool reused_any = false;
-  if (reuse && fs::exists(multicore_csv)) {
-    std::printf("multicore: reusing %s\n", multicore_csv.c_str());
-    multicore = read_multicore_measurements_csv(multicore_csv);
-    reused_any = true;
-    if (multicore.size() != scenarios.size() * core_counts.size()) {
-      throw std::runtime_error(multicore_csv + ": " + std::to_string(multicore.size()) + " rows, expected " +
-                               std::to_string(scenarios.size() * core_counts.size()));
-    }
-  } else {
-    std::printf("multicore: %u periodic cycle(s) of each scenario at its Ta on 1 and 2 pinned cores\n",
-                multicore_cycles);
-    std::fflush(stdout);
-    multicore = measure_multicore(scenarios, core_counts, seed, multicore_cycles, 0, !no_realtime, print_line);
-    write_text_file(multicore_csv, multicore_measurements_csv(multicore));
-  }
-  bool multicore_equal = true;
-  for (const auto& m : multicore) multicore_equal = multicore_equal && m.states_equal_golden;
+// One co-simulated point: a platform on a scenario, and the JSON report its run leaves.
+struct CosimRun {
+  std::size_t platform, scenario;
+  std::string json;
+};
 
-  // 2. The co-simulated FPGA platforms.
-  struct PointRef {
-    std::size_t platform, scenario;
-    std::string json;
-  };
-  std::vector<PointRef> points;
-  std::vector<Job> job_list;
+// What the report will measure, settled before anything runs, so that the measuring steps only
+// run and the assembling step knows which point stands for which scenarios.
+struct ReportPlan {
+  std::vector<paper::Scenario> scenarios = paper::all_scenarios();
+  std::vector<std::size_t> core_counts = {1, 2};
+  std::string multicore_csv;
+  bool reuse_multicore = false;  // --reuse and an earlier run's multicore.csv is there
+  std::vector<CosimRun> points;  // every point a co-simulated column reads
+  std::vector<Job> jobs;         // the runs that make the points' JSON (--reuse leaves out those there)
+
+  bool reuses_any() const { return reuse_multicore || jobs.size() < points.size(); }
+};
+
+ReportPlan plan_report(const ReportOptions& o) {
+  ReportPlan plan;
+  plan.multicore_csv = o.out_dir + "/multicore.csv";
+  plan.reuse_multicore = o.reuse && fs::exists(plan.multicore_csv);
   for (std::size_t p = 0; p < cosim_platforms().size(); ++p) {
-    for (std::size_t s = 0; s < scenarios.size(); ++s) {
-      const paper::Scenario& sc = scenarios[s];
+    for (std::size_t s = 0; s < plan.scenarios.size(); ++s) {
+      const paper::Scenario& sc = plan.scenarios[s];
       const CosimPlatform& cp = cosim_platforms()[p];
-      const bool every = cp.every_scenario && !quick;
-      if (!every && s != representative_scenario(scenarios, sc.complexity, cp.stands_for)) continue;
-      const std::uint64_t contributions = quick ? sc.contributions_per_cycle() / QuickFraction : 0;
-      std::string stem = cp.preset + "_" + sc.name() + (quick ? "_quick" : "");
+      const bool every = cp.every_scenario && !o.quick;
+      if (!every && s != representative_scenario(plan.scenarios, sc.complexity, cp.stands_for)) continue;
+      const std::uint64_t contributions = o.quick ? sc.contributions_per_cycle() / QuickFraction : 0;
+      std::string stem = cp.preset + "_" + sc.name() + (o.quick ? "_quick" : "");
       for (char& c : stem) c = c == '/' ? '_' : c;
-      const std::string json = out_dir + "/cosim/" + stem + ".json";
-      points.push_back({p, s, json});
-      if (reuse && fs::exists(json)) {
-        reused_any = true;
-        continue;
-      }
-      job_list.push_back({cp.preset + " " + sc.name(),
-                          {emocosim, "run", "--scenario", sc.name(), "--seed", std::to_string(seed), "--contributions",
-                           std::to_string(contributions), "--platform", cp.preset, "--replicas",
-                           std::to_string(cp.replicas), "--json", json, "--no-progress"},
-                          out_dir + "/cosim/" + stem + ".log", relative_cost(cp, sc)});
+      const std::string json = o.out_dir + "/cosim/" + stem + ".json";
+      plan.points.push_back({p, s, json});
+      if (o.reuse && fs::exists(json)) continue;
+      plan.jobs.push_back({cp.preset + " " + sc.name(),
+                           {o.emocosim, "run", "--scenario", sc.name(), "--seed", std::to_string(o.seed),
+                            "--contributions", std::to_string(contributions), "--platform", cp.preset, "--replicas",
+                            std::to_string(cp.replicas), "--json", json, "--no-progress"},
+                           o.out_dir + "/cosim/" + stem + ".log", relative_cost(cp, sc)});
     }
   }
-  std::printf("co-simulation: %zu run(s) of one %s cycle, %u at a time (%s)\n", job_list.size(),
-              quick ? "eighth-size" : "full-size", jobs, emocosim.c_str());
+  return plan;
+}
+
+// The multicore processor runs first, alone on the machine: the co-simulations would take its cores.
+std::vector<MulticoreMeasurement> measure_multicore_columns(const ReportOptions& o, const ReportPlan& plan) {
+  if (plan.reuse_multicore) {
+    std::printf("multicore: reusing %s\n", plan.multicore_csv.c_str());
+    std::vector<MulticoreMeasurement> multicore = read_multicore_measurements_csv(plan.multicore_csv);
+    const std::size_t expected = plan.scenarios.size() * plan.core_counts.size();
+    if (multicore.size() != expected) {
+      throw std::runtime_error(plan.multicore_csv + ": " + std::to_string(multicore.size()) + " rows, expected " +
+                               std::to_string(expected));
+    }
+    return multicore;
+  }
+  std::printf("multicore: %u periodic cycle(s) of each scenario at its Ta on 1 and 2 pinned cores\n",
+              o.multicore_cycles);
+  std::fflush(stdout);
+  std::vector<MulticoreMeasurement> multicore =
+      measure_multicore(plan.scenarios, plan.core_counts, o.seed, o.multicore_cycles, 0, !o.no_realtime, print_line);
+  write_text_file(plan.multicore_csv, multicore_measurements_csv(multicore));
+  return multicore;
+}
+
+// False when a run failed; each failure has had its line on stderr.
+bool run_cosimulations(const ReportOptions& o, const ReportPlan& plan) {
+  std::printf("co-simulation: %zu run(s) of one %s cycle, %u at a time (%s)\n", plan.jobs.size(),
+              o.quick ? "eighth-size" : "full-size", o.jobs, o.emocosim.c_str());
   std::fflush(stdout);
   std::size_t finished = 0;
-  const auto results = run_jobs(job_list, jobs, [&](std::size_t i, const JobResult& r) {
-    std::printf("  [%zu/%zu] %s: %s in %.1f s\n", ++finished, job_list.size(), r.name.c_str(),
+  const auto results = run_jobs(plan.jobs, o.jobs, [&](std::size_t, const JobResult& r) {
+    std::printf("  [%zu/%zu] %s: %s in %.1f s\n", ++finished, plan.jobs.size(), r.name.c_str(),
                 r.failure.empty() ? (r.exit_status == 0 ? "ok" : ("exit " + std::to_string(r.exit_status)).c_str())
                                   : r.failure.c_str(),
                 r.wall_s);
-    (void)i;
     std::fflush(stdout);
   });
-  bool cosim_ok = true;
+  bool ok = true;
   for (std::size_t i = 0; i < results.size(); ++i) {
     if (results[i].exit_status != 0) {
       std::fprintf(stderr, "emoreport: %s failed (%s); see %s\n", results[i].name.c_str(),
                    results[i].failure.empty() ? ("exit " + std::to_string(results[i].exit_status)).c_str()
                                               : results[i].failure.c_str(),
-                   job_list[i].log_path.c_str());
-      cosim_ok = false;
+                   plan.jobs[i].log_path.c_str());
+      ok = false;
     }
   }
-  if (!cosim_ok) return cli::ExitFail;
+  return ok;
+}
 
-  // 3. The columns.
+// A co-simulated platform's column from its points' JSON; a scenario without a point of its own
+// takes the point of its complexity (QUICK, and Stratix III always).
+CapacityColumn cosim_column(const ReportOptions& o, const ReportPlan& plan, std::size_t platform) {
+  const std::vector<paper::Scenario>& scenarios = plan.scenarios;
+  const CosimPlatform& cp = cosim_platforms()[platform];
+  CapacityColumn c;
+  c.key = cp.key;
+  c.label = cp.label;
+  c.measured = true;
+  c.stands_for = cp.stands_for;
+  c.capacity_mops.assign(scenarios.size(), 0);
+  c.t_e_s.assign(scenarios.size(), 0);
+  c.measured_on.assign(scenarios.size(), "");
+  std::map<paper::Complexity, std::pair<CosimPoint, std::string>> by_complexity;
+  for (const auto& pr : plan.points) {
+    if (pr.platform != platform) continue;
+    const CosimPoint point = read_cosim_json(pr.json);
+    if (!point.ok || point.mismatched != 0)
+      throw std::runtime_error(pr.json + " reports a failure (" + point.error + ")");
+    const std::string on = cp.preset + " R=" + std::to_string(cp.replicas) + " " + scenarios[pr.scenario].name() +
+                           " seed " + std::to_string(o.seed) +
+                           (o.quick ? " (" + std::to_string(point.contributions) + " contributions)" : "");
+    c.capacity_mops[pr.scenario] = point.mops;
+    // A reduced cycle's t_e says nothing against the full cycle's budget.
+    c.t_e_s[pr.scenario] = o.quick ? 0.0 : point.t_e_s;
+    c.measured_on[pr.scenario] = on;
+    by_complexity[scenarios[pr.scenario].complexity] = {point, on};
+  }
+  for (std::size_t s = 0; s < scenarios.size(); ++s) {
+    if (!c.measured_on[s].empty()) continue;
+    const auto& [point, on] = by_complexity.at(scenarios[s].complexity);
+    c.capacity_mops[s] = point.mops;
+    c.t_e_s[s] = o.quick ? 0.0 : point.t_e_s;
+    c.measured_on[s] = on + " (same complexity, applied)";
+  }
+  const bool every = cp.every_scenario && !o.quick;
+  c.source = "co-simulated by `emocosim run --scenario S --seed " + std::to_string(o.seed) + " --platform " + cp.preset +
+             " --replicas " + std::to_string(cp.replicas) + "`: one attention cycle (cycle 0" +
+             (o.quick ? ", an eighth of the scenario's Mopc: QUICK" : ", full size") + ") of " +
+             (every ? std::string("every scenario")
+                    : std::string("one scenario per complexity, the one whose requirement is nearest the paper's ") +
+                          std::to_string(static_cast<int>(paper::paper_platform(cp.stands_for).capacity_mops)) +
+                          " MOPS, its MOPS applied to the 9 scenarios of that complexity (a link-bound t_e depends on "
+                          "the cycle's size, not on its appraisals; the Stratix IV column, run on all 27 in the "
+                          "full report, shows how little it varies within a complexity)") +
+             "; capacity = contributions / t_e, every result checked bit for bit against the golden model.";
+  return c;
+}
+
+bool states_equal_golden(const std::vector<MulticoreMeasurement>& multicore) {
+  bool equal = true;
+  for (const auto& m : multicore) equal = equal && m.states_equal_golden;
+  return equal;
+}
+
+CapacityColumn multicore_column(const ReportOptions& o, const std::vector<MulticoreMeasurement>& multicore,
+                                std::size_t cores) {
+  CapacityColumn c;
+  c.key = "multicore-" + std::to_string(cores);
+  c.label = "this machine, " + std::to_string(cores) + " core" + (cores == 1 ? "" : "s") + " (measured)";
+  c.measured = true;
+  std::string note;
+  for (const auto& m : multicore) {
+    if (m.cores != cores) continue;
+    c.capacity_mops.push_back(m.median_mops);
+    c.t_e_s.push_back(m.median_t_e_s);
+    c.measured_on.push_back("emomulticore --scenario " + m.scenario + " --seed " + std::to_string(o.seed) +
+                            " --cycles " + std::to_string(o.multicore_cycles) + " --cores " + std::to_string(cores));
+    note = m.setup_note;
+  }
+  c.source = "this machine's multicore emotional processor (multicore/): each scenario's first " +
+             std::to_string(o.multicore_cycles) + " agent cycles (seed " + std::to_string(o.seed) +
+             ", full size) released every Ta, Worst Fit over " + std::to_string(cores) +
+             " worker(s) (" + note + "); capacity = contributions / t_e, the median over the cycles; "
+             "states " + (states_equal_golden(multicore) ? "equal" : "NOT equal") + " to the golden model's bit for bit.";
+  return c;
+}
+
+// The columns in the order of the paper's figures: each paper platform's bar, its co-simulation
+// beside it, and this machine's multicore processor last.
+ComparisonReport assemble_report(const ReportOptions& o, const ReportPlan& plan, const std::string& machine,
+                                 const std::vector<MulticoreMeasurement>& multicore) {
   ComparisonReport report;
-  report.scenarios = scenarios;
+  report.scenarios = plan.scenarios;
   report.machine = machine;
-  report.command = command_label;
-  if (reused_any) report.provenance = "redrawn with --reuse from measurements an earlier run left in " + out_dir;
-  auto paper = [&](paper::PaperPlatform p) { return paper_column(paper::paper_platform(p), scenarios.size()); };
+  report.command = o.command_label;
+  if (plan.reuses_any()) report.provenance = "redrawn with --reuse from measurements an earlier run left in " + o.out_dir;
+  auto paper = [&](paper::PaperPlatform p) { return paper_column(paper::paper_platform(p), plan.scenarios.size()); };
   std::vector<CapacityColumn> cosim_columns;
-  for (std::size_t p = 0; p < cosim_platforms().size(); ++p) {
-    const CosimPlatform& cp = cosim_platforms()[p];
-    CapacityColumn c;
-    c.key = cp.key;
-    c.label = cp.label;
-    c.measured = true;
-    c.stands_for = cp.stands_for;
-    c.capacity_mops.assign(scenarios.size(), 0);
-    c.t_e_s.assign(scenarios.size(), 0);
-    c.measured_on.assign(scenarios.size(), "");
-    std::map<paper::Complexity, std::pair<CosimPoint, std::string>> by_complexity;
-    for (const auto& pr : points) {
-      if (pr.platform != p) continue;
-      const CosimPoint point = read_cosim_json(pr.json);
-      if (!point.ok || point.mismatched != 0) {
-        std::fprintf(stderr, "emoreport: %s reports a failure (%s)\n", pr.json.c_str(), point.error.c_str());
-        return cli::ExitFail;
-      }
-      const std::string on = cp.preset + " R=" + std::to_string(cp.replicas) + " " + scenarios[pr.scenario].name() +
-                             " seed " + std::to_string(seed) +
-                             (quick ? " (" + std::to_string(point.contributions) + " contributions)" : "");
-      c.capacity_mops[pr.scenario] = point.mops;
-      // A reduced cycle's t_e says nothing against the full cycle's budget.
-      c.t_e_s[pr.scenario] = quick ? 0.0 : point.t_e_s;
-      c.measured_on[pr.scenario] = on;
-      by_complexity[scenarios[pr.scenario].complexity] = {point, on};
-    }
-    {
-      for (std::size_t s = 0; s < scenarios.size(); ++s) {
-        if (!c.measured_on[s].empty()) continue;
-        const auto& [point, on] = by_complexity.at(scenarios[s].complexity);
-        c.capacity_mops[s] = point.mops;
-        c.t_e_s[s] = quick ? 0.0 : point.t_e_s;
-        c.measured_on[s] = on + " (same complexity, applied)";
-      }
-    }
-    const bool every = cp.every_scenario && !quick;
-    c.source = "co-simulated by `emocosim run --scenario S --seed " + std::to_string(seed) + " --platform " + cp.preset +
-               " --replicas " + std::to_string(cp.replicas) + "`: one attention cycle (cycle 0" +
-               (quick ? ", an eighth of the scenario's Mopc: QUICK" : ", full size") + ") of " +
-               (every ? std::string("every scenario")
-                      : std::string("one scenario per complexity, the one whose requirement is nearest the paper's ") +
-                            std::to_string(static_cast<int>(paper::paper_platform(cp.stands_for).capacity_mops)) +
-                            " MOPS, its MOPS applied to the 9 scenarios of that complexity (a link-bound t_e depends on "
-                            "the cycle's size, not on its appraisals; the Stratix IV column, run on all 27 in the "
-                            "full report, shows how little it varies within a complexity)") +
-               "; capacity = contributions / t_e, every result checked bit for bit against the golden model.";
-    cosim_columns.push_back(std::move(c));
-  }
+  for (std::size_t p = 0; p < cosim_platforms().size(); ++p) cosim_columns.push_back(cosim_column(o, plan, p));
   std::vector<CapacityColumn> multicore_columns;
-  for (std::size_t cores : core_counts) {
-    CapacityColumn c;
-    c.key = "multicore-" + std::to_string(cores);
-    c.label = "this machine, " + std::to_string(cores) + " core" + (cores == 1 ? "" : "s") + " (measured)";
-    c.measured = true;
-    std::string note;
-    for (const auto& m : multicore) {
-      if (m.cores != cores) continue;
-      c.capacity_mops.push_back(m.median_mops);
-      c.t_e_s.push_back(m.median_t_e_s);
-      c.measured_on.push_back("emomulticore --scenario " + m.scenario + " --seed " + std::to_string(seed) +
-                              " --cycles " + std::to_string(multicore_cycles) + " --cores " + std::to_string(cores));
-      note = m.setup_note;
-    }
-    c.source = "this machine's multicore emotional processor (multicore/): each scenario's first " +
-               std::to_string(multicore_cycles) + " agent cycles (seed " + std::to_string(seed) +
-               ", full size) released every Ta, Worst Fit over " + std::to_string(cores) +
-               " worker(s) (" + note + "); capacity = contributions / t_e, the median over the cycles; "
-               "states " + (multicore_equal ? "equal" : "NOT equal") + " to the golden model's bit for bit.";
-    multicore_columns.push_back(std::move(c));
-  }
+  for (std::size_t cores : plan.core_counts) multicore_columns.push_back(multicore_column(o, multicore, cores));
   report.columns = {paper(paper::PaperPlatform::SingleCore), paper(paper::PaperPlatform::StratixIII), cosim_columns[0],
                     paper(paper::PaperPlatform::DualCore),   paper(paper::PaperPlatform::QuadCore),   paper(paper::PaperPlatform::StratixIV),
                     cosim_columns[1],                 multicore_columns[0],             multicore_columns[1]};
   report.method.push_back("Multicore: SCHED_FIFO is asked for and used when granted (the note above says which); "
                           "the machine was shared with other work, so its figures are those of a busy 2-core host.");
-  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  report.run_time_s = elapsed;
+  return report;
+}
 
-  // 4. The outputs.
+void write_report(const std::string& out_dir, const ComparisonReport& report) {
   write_text_file(out_dir + "/comparison.md", comparison_markdown(report, "comparison.png"));
   write_text_file(out_dir + "/comparison.csv", comparison_csv(report));
   const std::vector<FigureBar> bars = {
@@ -288,17 +315,12 @@ int run(int argc, char** argv) {
       {"quad", "Quad (paper)", "#8c564b"},             {"stratix4", "S IV (paper)", "#1f77b4"},
       {"stratix4-cosim", "S IV (co-sim)", "#1f77b4"},  {"multicore-1", "here, 1 core", "#ff7f0e"},
       {"multicore-2", "here, 2 cores", "#e377c2"}};
-  const std::string png = out_dir + "/comparison.png", svg = out_dir + "/comparison.svg";
-  const std::string gp = out_dir + "/comparison_figure.gp";
-  write_text_file(gp, comparison_figure_gnuplot(report, bars, png + ".tmp", svg + ".tmp"));
-  const auto plot = run_jobs({{"gnuplot", {"gnuplot", gp}, out_dir + "/comparison_figure.log"}}, 1);
-  if (plot[0].exit_status != 0) {
-    std::fprintf(stderr, "emoreport: gnuplot failed; see %s/comparison_figure.log\n", out_dir.c_str());
-    return cli::ExitFail;
-  }
-  fs::rename(png + ".tmp", png);
-  fs::rename(svg + ".tmp", svg);
+  draw_figure(out_dir, "comparison", [&](const std::string& png, const std::string& svg) {
+    return comparison_figure_gnuplot(report, bars, png, svg);
+  });
+}
 
+void print_summary(const std::string& out_dir, const ComparisonReport& report) {
   std::printf("summary (solved of 27, strict rule):\n");
   for (const auto& c : report.columns) {
     const SolvedCount n = report.solved(c);
@@ -306,8 +328,27 @@ int run(int argc, char** argv) {
   }
   std::printf("disagreements with the paper's text: %zu (listed in comparison.md)\n", find_disagreements(report).size());
   std::printf("wrote %s/comparison.md, comparison.csv, comparison.png, comparison.svg\n", out_dir.c_str());
-  std::printf("emoreport: run time %s\n", run_time_text(elapsed).c_str());
-  return multicore_equal ? cli::ExitOk : cli::ExitFail;
+  std::printf("emoreport: run time %s\n", run_time_text(report.run_time_s).c_str());
+}
+
+int run(int argc, char** argv) {
+  ReportOptions o;
+  if (!read_options(argc, argv, o)) return cli::ExitOk;
+  const auto start = std::chrono::steady_clock::now();
+  fs::create_directories(o.out_dir + "/cosim");
+  const ReportPlan plan = plan_report(o);
+  const std::string machine = machine_description();
+  std::printf("emoreport: %s, seed %llu, %s; output in %s\n", o.quick ? "QUICK" : "full size",
+              static_cast<unsigned long long>(o.seed), machine.c_str(), o.out_dir.c_str());
+
+  const std::vector<MulticoreMeasurement> multicore = measure_multicore_columns(o, plan);
+  if (!run_cosimulations(o, plan)) return cli::ExitFail;
+
+  ComparisonReport report = assemble_report(o, plan, machine, multicore);
+  report.run_time_s = seconds_since(start);
+  write_report(o.out_dir, report);
+  print_summary(o.out_dir, report);
+  return states_equal_golden(multicore) ? cli::ExitOk : cli::ExitFail;
 }
 
 }  // namespace

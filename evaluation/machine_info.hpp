@@ -1,6 +1,8 @@
-// A line describing the machine a measurement ran on, and where this program's siblings are.
+// A line describing the machine a measurement ran on, where this program's siblings are, and
+// how long and by which command line a run was made: what a report says about itself.
 #pragma once
 
+#include <chrono>
 #include <string>
 
 namespace emo::evaluation {
@@ -9,7 +11,11 @@ namespace emo::evaluation {
 std::string machine_description();
 // The directory holding the running executable (build/, where emocosim sits beside emoreport).
 std::string executable_directory();
-// Seconds since `start` on the steady clock, as "123.4 s (2 min 3 s)".
+// A duration in seconds as "123.4 s (2 min 3 s)".
 std::string run_time_text(double seconds);
+// The seconds since `start` on the steady clock.
+double seconds_since(std::chrono::steady_clock::time_point start);
+// main's arguments joined by spaces, the program's path first.
+std::string command_line_text(int argc, char** argv);
 
 }  // namespace emo::evaluation
