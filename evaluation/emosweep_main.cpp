@@ -1,19 +1,19 @@
 // emosweep: the replica sweep. For each device and link preset and each replica count,
 // one co-simulated attention cycle of complex/relaxed/2.0 (emocosim, two processes at a time),
 // beside the compute and link ceilings; writes a CSV and the figure.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <iostream>
-#include <map>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "cli/command_line.hpp"
 #include "core/atomic_file.hpp"
+#include "evaluation/gnuplot_figure.hpp"
 #include "evaluation/job_pool.hpp"
 #include "evaluation/machine_info.hpp"
 #include "evaluation/sweep_plan.hpp"
@@ -46,165 +46,206 @@ std::vector<int> built_replica_counts(const std::string& emocosim, const std::st
   return counts;
 }
 
-int run(int argc, char** argv) {
+struct SweepOptions {
   std::string out_dir = "build/sweep", emocosim, command_label, replicas_text;
+  std::vector<int> replicas;  // --replicas, or the default for the run's size
   bool quick = false, reuse = false, plan_only = false;
   unsigned jobs = 2;
   std::uint64_t seed = 1;
   double cap = 0;
+};
+
+// False when --help was asked for (it is printed).
+bool read_options(int argc, char** argv, SweepOptions& o) {
   po::options_description opts("emosweep: the replica sweep. Options");
   cli::add_help(opts);
   opts.add_options()
-      ("out", po::value(&out_dir)->default_value(out_dir), "output folder")
-      ("quick", po::bool_switch(&quick), "R = 1, 2, 4, 7, 8, 12, 16 and a lower cost cap (a few minutes)")
-      ("replicas", po::value(&replicas_text), "replica counts, e.g. 1..16 or 1,4,8 (default 1..16)")
-      ("cap", po::value(&cap)->default_value(0),
+      ("out", po::value(&o.out_dir)->default_value(o.out_dir), "output folder")
+      ("quick", po::bool_switch(&o.quick), "R = 1, 2, 4, 7, 8, 12, 16 and a lower cost cap (a few minutes)")
+      ("replicas", po::value(&o.replicas_text), "replica counts, e.g. 1..16 or 1,4,8 (default 1..16)")
+      ("cap", po::value(&o.cap)->default_value(0),
        "replica-cycles a point may simulate before its cycle is scaled down (0: 5e6, quick 1e6)")
-      ("jobs", po::value(&jobs)->default_value(2), "co-simulations at a time (at most 2 on this machine)")
-      ("seed", po::value(&seed)->default_value(1), "the agent simulator's seed")
-      ("emocosim", po::value(&emocosim), "the emocosim binary (default: beside emosweep)")
-      ("reuse", po::bool_switch(&reuse), "reuse JSON reports already in OUT/points")
-      ("plan-only", po::bool_switch(&plan_only), "print the points, their sizes and estimated costs, and stop")
-      ("command", po::value(&command_label), "how the outputs say they were made");
-  if (!cli::parse(opts, argc, argv)) return cli::ExitOk;
-  if (jobs < 1) throw po::error("--jobs must be at least 1");
-  if (emocosim.empty()) emocosim = executable_directory() + "/emocosim";
-  if (command_label.empty()) {
-    for (int i = 0; i < argc; ++i) command_label += (i ? " " : "") + std::string(argv[i]);
-  }
-  const auto start = std::chrono::steady_clock::now();
-  fs::create_directories(out_dir + "/points");
+      ("jobs", po::value(&o.jobs)->default_value(2), "co-simulations at a time (at most 2 on this machine)")
+      ("seed", po::value(&o.seed)->default_value(1), "the agent simulator's seed")
+      ("emocosim", po::value(&o.emocosim), "the emocosim binary (default: beside emosweep)")
+      ("reuse", po::bool_switch(&o.reuse), "reuse JSON reports already in OUT/points")
+      ("plan-only", po::bool_switch(&o.plan_only), "print the points, their sizes and estimated costs, and stop")
+      ("command", po::value(&o.command_label), "how the outputs say they were made");
+  if (!cli::parse(opts, argc, argv)) return false;
+  if (o.jobs < 1) throw po::error("--jobs must be at least 1");
+  if (o.emocosim.empty()) o.emocosim = executable_directory() + "/emocosim";
+  if (o.command_label.empty()) o.command_label = command_line_text(argc, argv);
+  if (o.replicas_text.empty()) o.replicas_text = o.quick ? "1,2,4,7,8,12,16" : "1..16";
+  o.replicas = cli::parse_replica_list("--replicas", o.replicas_text);
+  return true;
+}
 
+// The sweep's points, settled before anything runs: the measuring step only runs them, and the
+// assembling step reads each point's JSON where the plan put it.
+struct SweepPlan {
   SweepPlanRule rule;
+  std::vector<int> skipped;        // replica counts asked for that emocosim was not built with
+  std::vector<SweepPoint> points;
+  std::vector<std::string> json;   // each point's report
+  std::vector<Job> jobs;           // the runs that make them (--reuse leaves out those there)
+};
+
+SweepPlan plan_points(const SweepOptions& o) {
+  SweepPlan plan;
+  SweepPlanRule& rule = plan.rule;
   rule.devices = {"stratix3", "stratix4"};
   for (const auto& l : paper::link_presets()) rule.links.push_back(l.name);
-  if (replicas_text.empty()) replicas_text = quick ? "1,2,4,7,8,12,16" : "1..16";
-  rule.replica_counts = cli::parse_replica_list("--replicas", replicas_text);
   // The cost of a point is about 2 us of this machine's time per simulated replica-cycle. Full
   // size: the paper's PCIe figure up to each device's capacity and the paper's Stratix III /
   // Ethernet at 7 replicas, and every point that costs no more than 5e6 replica-cycles (every
   // compute-bound point costs 2e6); the other link-bound points run a cycle scaled to that cost.
-  rule.replica_cycle_cap = cap > 0 ? cap : (quick ? 1e6 : 5e6);
-  if (!quick) rule.always_full = {{"", "pcie-paper", 0, 1}, {"stratix3", "ethernet-10g", 7, 7}};
-  rule.min_contributions = quick ? 30'000 : 100'000;
+  rule.replica_cycle_cap = o.cap > 0 ? o.cap : (o.quick ? 1e6 : 5e6);
+  if (!o.quick) rule.always_full = {{"", "pcie-paper", 0, 1}, {"stratix3", "ethernet-10g", 7, 7}};
+  rule.min_contributions = o.quick ? 30'000 : 100'000;
 
-  const std::vector<int> built = built_replica_counts(emocosim, out_dir + "/points/list.log");
-  std::vector<int> skipped;
-  std::vector<int> kept;
-  for (int r : rule.replica_counts) {
-    (std::find(built.begin(), built.end(), r) == built.end() ? skipped : kept).push_back(r);
+  const std::vector<int> built = built_replica_counts(o.emocosim, o.out_dir + "/points/list.log");
+  for (int r : o.replicas) {
+    (std::find(built.begin(), built.end(), r) == built.end() ? plan.skipped : rule.replica_counts).push_back(r);
   }
-  rule.replica_counts = kept;
-  const std::vector<SweepPoint> plan = plan_sweep(rule);
+  plan.points = plan_sweep(rule);
 
+  for (const SweepPoint& p : plan.points) {
+    const std::string stem = p.device + "_" + p.link + "_r" + std::to_string(p.replicas) + "_n" +
+                             std::to_string(p.contributions);
+    const std::string json = o.out_dir + "/points/" + stem + ".json";
+    plan.json.push_back(json);
+    if (o.reuse && fs::exists(json)) continue;
+    plan.jobs.push_back({p.device + " + " + p.link + " R=" + std::to_string(p.replicas) +
+                             (p.full_size ? "" : " (" + std::to_string(p.contributions / 1000) + " k contributions)"),
+                         {o.emocosim, "run", "--scenario", SweepScenario, "--seed", std::to_string(o.seed),
+                          "--contributions", p.full_size ? "0" : std::to_string(p.contributions), "--device", p.device,
+                          "--link", p.link, "--replicas", std::to_string(p.replicas), "--json", json, "--no-progress"},
+                         o.out_dir + "/points/" + stem + ".log", p.estimated_replica_cycles});
+  }
+  return plan;
+}
+
+void print_plan(const SweepOptions& o, const SweepPlan& plan) {
   double full = 0, reduced = 0, cost = 0;
-  for (const auto& p : plan) {
+  for (const auto& p : plan.points) {
     (p.full_size ? full : reduced) += 1;
     cost += p.estimated_replica_cycles;
   }
   std::printf("emosweep: %s of %s, seed %llu, %zu points (%g full size, %g on reduced cycles; cap %.3g "
               "replica-cycles), %.3g replica-cycles in all, %u at a time on %s\n",
-              quick ? "QUICK sweep" : "sweep", SweepScenario, static_cast<unsigned long long>(seed), plan.size(), full,
-              reduced, rule.replica_cycle_cap, cost, jobs, machine_description().c_str());
-  if (!skipped.empty()) {
-    std::printf("  not built into %s, skipped: R =", emocosim.c_str());
-    for (int r : skipped) std::printf(" %d", r);
+              o.quick ? "QUICK sweep" : "sweep", SweepScenario, static_cast<unsigned long long>(o.seed),
+              plan.points.size(), full, reduced, plan.rule.replica_cycle_cap, cost, o.jobs,
+              machine_description().c_str());
+  if (!plan.skipped.empty()) {
+    std::printf("  not built into %s, skipped: R =", o.emocosim.c_str());
+    for (int r : plan.skipped) std::printf(" %d", r);
     std::printf(" (EMO_PROCESSOR_REPLICAS)\n");
   }
-  if (plan_only) {
-    for (const auto& p : plan) {
-      std::printf("  %-9s %-14s R=%-2d %8llu contributions%s  %.3g replica-cycles\n", p.device.c_str(), p.link.c_str(),
-                  p.replicas, static_cast<unsigned long long>(p.contributions), p.full_size ? " (full)" : "         ",
-                  p.estimated_replica_cycles);
-    }
-    return cli::ExitOk;
+  if (!o.plan_only) return;
+  for (const auto& p : plan.points) {
+    std::printf("  %-9s %-14s R=%-2d %8llu contributions%s  %.3g replica-cycles\n", p.device.c_str(), p.link.c_str(),
+                p.replicas, static_cast<unsigned long long>(p.contributions), p.full_size ? " (full)" : "         ",
+                p.estimated_replica_cycles);
   }
-  std::fflush(stdout);
+}
 
-  std::vector<Job> job_list;
-  std::vector<std::string> json_of(plan.size());
-  for (std::size_t i = 0; i < plan.size(); ++i) {
-    const SweepPoint& p = plan[i];
-    const std::string stem = p.device + "_" + p.link + "_r" + std::to_string(p.replicas) + "_n" +
-                             std::to_string(p.contributions);
-    json_of[i] = out_dir + "/points/" + stem + ".json";
-    if (reuse && fs::exists(json_of[i])) continue;
-    job_list.push_back({p.device + " + " + p.link + " R=" + std::to_string(p.replicas) +
-                            (p.full_size ? "" : " (" + std::to_string(p.contributions / 1000) + " k contributions)"),
-                        {emocosim, "run", "--scenario", SweepScenario, "--seed", std::to_string(seed), "--contributions",
-                         p.full_size ? "0" : std::to_string(p.contributions), "--device", p.device, "--link", p.link,
-                         "--replicas", std::to_string(p.replicas), "--json", json_of[i], "--no-progress"},
-                        out_dir + "/points/" + stem + ".log", p.estimated_replica_cycles});
-  }
+// False when a run failed; each failure has had its line on stderr.
+bool run_points(const SweepOptions& o, const SweepPlan& plan, std::chrono::steady_clock::time_point start) {
   std::size_t finished = 0;
-  const auto results = run_jobs(job_list, jobs, [&](std::size_t, const JobResult& r) {
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::printf("  [%zu/%zu %5.0f s] %s: %s, %.1f s\n", ++finished, job_list.size(), elapsed, r.name.c_str(),
-                r.failure.empty() && r.exit_status == 0 ? "ok" : "FAILED", r.wall_s);
+  const auto results = run_jobs(plan.jobs, o.jobs, [&](std::size_t, const JobResult& r) {
+    std::printf("  [%zu/%zu %5.0f s] %s: %s, %.1f s\n", ++finished, plan.jobs.size(), seconds_since(start),
+                r.name.c_str(), r.failure.empty() && r.exit_status == 0 ? "ok" : "FAILED", r.wall_s);
     std::fflush(stdout);
   });
-  bool failed = false;
+  bool ok = true;
   for (std::size_t j = 0; j < results.size(); ++j) {
     if (results[j].exit_status != 0) {
-      std::fprintf(stderr, "emosweep: %s failed; see %s\n", results[j].name.c_str(), job_list[j].log_path.c_str());
-      failed = true;
+      std::fprintf(stderr, "emosweep: %s failed; see %s\n", results[j].name.c_str(), plan.jobs[j].log_path.c_str());
+      ok = false;
     }
   }
-  if (failed) return cli::ExitFail;
+  return ok;
+}
 
+std::vector<SweepResult> assemble_sweep(const SweepPlan& plan) {
   std::vector<SweepResult> sweep;
-  for (std::size_t i = 0; i < plan.size(); ++i) {
-    const CosimPoint measured = read_cosim_json(json_of[i]);
-    if (!measured.ok) throw std::runtime_error(json_of[i] + ": the run reports a failure: " + measured.error);
-    sweep.push_back(evaluate_sweep_point(plan[i], measured));
+  for (std::size_t i = 0; i < plan.points.size(); ++i) {
+    const CosimPoint measured = read_cosim_json(plan.json[i]);
+    if (!measured.ok) throw std::runtime_error(plan.json[i] + ": the run reports a failure: " + measured.error);
+    sweep.push_back(evaluate_sweep_point(plan.points[i], measured));
   }
-  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  write_text_file(out_dir + "/sweep.csv", sweep_csv(sweep));
-  const std::string png = out_dir + "/sweep.png", svg = out_dir + "/sweep.svg", gp = out_dir + "/sweep_figure.gp";
-  write_text_file(gp, sweep_figure_gnuplot(sweep, png + ".tmp", svg + ".tmp",
-                                      std::string(quick ? "QUICK: " : "") + "one cycle of " + SweepScenario + ", seed " +
-                                          std::to_string(seed)));
-  const auto plot = run_jobs({{"gnuplot", {"gnuplot", gp}, out_dir + "/sweep_figure.log"}}, 1);
-  if (plot[0].exit_status != 0) {
-    std::fprintf(stderr, "emosweep: gnuplot failed; see %s/sweep_figure.log\n", out_dir.c_str());
-    return cli::ExitFail;
-  }
-  fs::rename(png + ".tmp", png);
-  fs::rename(svg + ".tmp", svg);
+  return sweep;
+}
 
-  // The summary: where each configuration turns link-bound, and how close the points come.
+void write_sweep(const SweepOptions& o, const std::vector<SweepResult>& sweep) {
+  write_text_file(o.out_dir + "/sweep.csv", sweep_csv(sweep));
+  const std::string subtitle =
+      std::string(o.quick ? "QUICK: " : "") + "one cycle of " + SweepScenario + ", seed " + std::to_string(o.seed);
+  draw_figure(o.out_dir, "sweep", [&](const std::string& png, const std::string& svg) {
+    return sweep_figure_gnuplot(sweep, png, svg, subtitle);
+  });
+}
+
+// "12.3 to 45.6 %", or "-" when no point had a fraction.
+std::string percent_range(double lo, double hi) {
+  char text[64] = "-";
+  if (hi > 0) std::snprintf(text, sizeof text, "%.1f to %.1f %%", lo * 100, hi * 100);
+  return text;
+}
+
+// Where a device + link configuration turns link-bound, and how close its points come to the
+// lower ceiling: the question the sweep is for, in one line.
+void print_configuration(const std::string& device, const std::string& link, const std::vector<SweepResult>& sweep) {
+  int first = 0;
+  double lo = 2, hi = 0, all_lo = 2, all_hi = 0, framed_lo = 2, framed_hi = 0;
+  for (const auto& r : sweep) {
+    if (r.point.device != device || r.point.link != link) continue;
+    if (!first && r.ceilings.bound() == Bound::Link) first = r.point.replicas;
+    framed_lo = std::min(framed_lo, r.fraction_of_framed_lower());
+    framed_hi = std::max(framed_hi, r.fraction_of_framed_lower());
+    all_lo = std::min(all_lo, r.fraction_of_lower());
+    all_hi = std::max(all_hi, r.fraction_of_lower());
+    if (r.point.full_size) {
+      lo = std::min(lo, r.fraction_of_lower());
+      hi = std::max(hi, r.fraction_of_lower());
+    }
+  }
+  std::printf("  %-27s %-17s %-20s %-20s %s\n", (device + " + " + link).c_str(),
+              first ? ("R=" + std::to_string(first)).c_str() : "never", percent_range(lo, hi).c_str(),
+              percent_range(all_lo, all_hi).c_str(), percent_range(framed_lo, framed_hi).c_str());
+}
+
+bool every_point_under_both(const std::vector<SweepResult>& sweep) {
+  return std::all_of(sweep.begin(), sweep.end(), [](const SweepResult& r) { return r.under_both(); });
+}
+
+void print_summary(const SweepOptions& o, const SweepPlanRule& rule, const std::vector<SweepResult>& sweep,
+                   double elapsed_s) {
   std::printf("configuration                 link-bound from   MOPS / lower ceiling: full-size points; all points;"
               " / min(compute, the link at the stream's bytes per contribution)\n");
-  bool all_under = true;
-  for (const auto& device : rule.devices) {
-    for (const auto& link : rule.links) {
-      int first = 0;
-      double lo = 2, hi = 0, all_lo = 2, all_hi = 0, framed_lo = 2, framed_hi = 0;
-      for (const auto& r : sweep) {
-        if (r.point.device != device || r.point.link != link) continue;
-        all_under = all_under && r.under_both();
-        if (!first && r.ceilings.bound() == Bound::Link) first = r.point.replicas;
-        framed_lo = std::min(framed_lo, r.fraction_of_framed_lower());
-        framed_hi = std::max(framed_hi, r.fraction_of_framed_lower());
-        all_lo = std::min(all_lo, r.fraction_of_lower());
-        all_hi = std::max(all_hi, r.fraction_of_lower());
-        if (r.point.full_size) {
-          lo = std::min(lo, r.fraction_of_lower());
-          hi = std::max(hi, r.fraction_of_lower());
-        }
-      }
-      char full_range[64] = "-", all_range[64] = "-", framed_range[64] = "-";
-      if (framed_hi > 0) std::snprintf(framed_range, sizeof framed_range, "%.1f to %.1f %%", framed_lo * 100, framed_hi * 100);
-      if (hi > 0) std::snprintf(full_range, sizeof full_range, "%.1f to %.1f %%", lo * 100, hi * 100);
-      if (all_hi > 0) std::snprintf(all_range, sizeof all_range, "%.1f to %.1f %%", all_lo * 100, all_hi * 100);
-      std::printf("  %-27s %-17s %-20s %-20s %s\n", (device + " + " + link).c_str(),
-                  first ? ("R=" + std::to_string(first)).c_str() : "never", full_range, all_range, framed_range);
-    }
-  }
-  std::printf("every point under both ceilings: %s\n", all_under ? "yes" : "NO");
-  std::printf("wrote %s/sweep.csv, sweep.png, sweep.svg (%s)\n", out_dir.c_str(), command_label.c_str());
-  std::printf("emosweep: run time %s\n", run_time_text(elapsed).c_str());
-  return all_under ? cli::ExitOk : cli::ExitFail;
+  for (const auto& device : rule.devices)
+    for (const auto& link : rule.links) print_configuration(device, link, sweep);
+  std::printf("every point under both ceilings: %s\n", every_point_under_both(sweep) ? "yes" : "NO");
+  std::printf("wrote %s/sweep.csv, sweep.png, sweep.svg (%s)\n", o.out_dir.c_str(), o.command_label.c_str());
+  std::printf("emosweep: run time %s\n", run_time_text(elapsed_s).c_str());
+}
+
+int run(int argc, char** argv) {
+  SweepOptions o;
+  if (!read_options(argc, argv, o)) return cli::ExitOk;
+  const auto start = std::chrono::steady_clock::now();
+  fs::create_directories(o.out_dir + "/points");
+  const SweepPlan plan = plan_points(o);
+  print_plan(o, plan);
+  if (o.plan_only) return cli::ExitOk;
+  std::fflush(stdout);
+
+  if (!run_points(o, plan, start)) return cli::ExitFail;
+  const std::vector<SweepResult> sweep = assemble_sweep(plan);
+  const double elapsed_s = seconds_since(start);
+  write_sweep(o, sweep);
+  print_summary(o, plan.rule, sweep, elapsed_s);
+  return every_point_under_both(sweep) ? cli::ExitOk : cli::ExitFail;
 }
 
 }  // namespace
