@@ -29,10 +29,14 @@ function(emo_test name label)
   endif()
 endfunction()
 
-# The RTL lints clean with -Wall and its waivers, every built top with and without --assert
-# (lint only: no build needed; under a minute for the 12 default replica counts).
-add_test(NAME rtl_lint COMMAND ${PROJECT_SOURCE_DIR}/hdl/lint.sh ${EMO_PROCESSOR_REPLICAS})
+# The RTL lints clean with -Wall and its waivers, every top with and without --assert; the
+# processor at 1, 8 and 16 replicas (Replicas sets only widths; `make -C build rtl_lint` lints every
+# built count). Lint only, no build: about 15 s.
+add_test(NAME rtl_lint COMMAND ${PROJECT_SOURCE_DIR}/hdl/lint.sh 1 8 16)
 set_tests_properties(rtl_lint PROPERTIES LABELS rtl TIMEOUT 300)
+
+# The command-line tools' shared helper: exit codes, error lines, --help, the replica list.
+emo_test(test_command_line unit LIBS emo_cli)
 
 # The bit-exact unit models against MPFR, and the exhaustive exp check (all 2^32 inputs).
 emo_test(test_fp_golden unit LIBS emo_reference emo_tb)
@@ -52,12 +56,13 @@ emo_test(test_emo_rtl rtl LIBS emo_tb TIMEOUT 1200)
 emo_test(test_rtl_assertions rtl LIBS emo_rtl_fifo)
 
 # Traces, the stream scheduler and the agent simulator. The replay tests read the committed
-# workload/traces/ and workload/trace/fuzz/corpus/ and run build/emotrace.
+# workload/traces/ and workload/trace/fuzz/corpus/ and run build/emotrace and build/emosched.
 emo_test(test_trace_formats unit LIBS emo_trace)
 emo_test(test_trace_replay unit LIBS emo_agent emo_host
   SOURCES ${PROJECT_SOURCE_DIR}/workload/trace/fuzz/fuzz_trace_readers.cpp
   DEFS EMOCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" EMOTRACE_PATH="$<TARGET_FILE:emotrace>"
-  DEPENDS emotrace)
+       EMOSCHED_PATH="$<TARGET_FILE:emosched>"
+  DEPENDS emotrace emosched)
 emo_test(test_scheduler_stream unit LIBS emo_agent emo_host DEFS EMOCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 emo_test(test_agent_simulator unit LIBS emo_agent DEFS EMOCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
