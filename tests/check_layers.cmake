@@ -1,5 +1,7 @@
-# The include graph runs one way: each folder may include only the folders below it in the data
-# flow (docs/design.md §1). Run by CTest as `layering`: cmake -DROOT=<source dir> -P this file.
+# The include graph runs one way: each folder's library code may include only the folders below it
+# in the data flow (docs/design.md §1). A tool's main (emotrace, emosched, emocosim...) composes
+# the layers and is not held to its folder's rule. Run by CTest as `layering`:
+# cmake -DROOT=<source dir> -P this file.
 set(allowed_core "")
 set(allowed_paper "")
 set(allowed_golden core)
@@ -19,6 +21,10 @@ foreach(layer ${layers})
   file(GLOB_RECURSE sources ${ROOT}/${layer}/*.hpp ${ROOT}/${layer}/*.cpp ${ROOT}/${layer}/*.h
        ${ROOT}/${layer}/*.c)
   foreach(source ${sources})
+    file(STRINGS ${source} mains REGEX "^int (sc_)?main\\(")
+    if(mains)
+      continue()
+    endif()
     file(STRINGS ${source} includes REGEX "^[ \t]*#[ \t]*include[ \t]+\"[a-z_]+/")
     foreach(line ${includes})
       string(REGEX REPLACE "^[ \t]*#[ \t]*include[ \t]+\"([a-z_]+)/.*" "\\1" target "${line}")
