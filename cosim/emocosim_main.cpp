@@ -117,6 +117,8 @@ int cmd_list(const std::vector<std::string>& args) {
   }
   std::printf("replica counts built into this binary:");
   for (int r : verilated::built_replica_counts()) std::printf(" %d", r);
+  std::printf("\nreplica counts this binary runs (a count without its own model on the next larger one):");
+  for (int r : verilated::runnable_replica_counts()) std::printf(" %d", r);
   std::printf("\n");
   return 0;
 }

@@ -30,13 +30,14 @@ namespace {
 const char* SweepScenario = "complex/relaxed/2.0";
 
 // The replica counts emocosim was built with, from `emocosim list`'s last line.
-std::vector<int> built_replica_counts(const std::string& emocosim, const std::string& scratch) {
+// The replica counts emocosim runs (its own models and the counts run on a larger one).
+std::vector<int> runnable_replica_counts(const std::string& emocosim, const std::string& scratch) {
   const auto r = run_jobs({{"emocosim list", {emocosim, "list", "devices"}, scratch}}, 1);
   if (r[0].exit_status != 0) throw std::runtime_error("cannot run " + emocosim + " list");
   std::ifstream in(scratch);
   std::string line;
   std::vector<int> counts;
-  const std::string tag = "replica counts built into this binary:";
+  const std::string tag = "replica counts this binary runs (a count without its own model on the next larger one):";
   while (std::getline(in, line)) {
     if (line.rfind(tag, 0) != 0) continue;
     std::istringstream nums(line.substr(tag.size()));
@@ -84,7 +85,7 @@ bool read_options(int argc, char** argv, SweepOptions& o) {
 // assembling step reads each point's JSON where the plan put it.
 struct SweepPlan {
   SweepPlanRule rule;
-  std::vector<int> skipped;        // replica counts asked for that emocosim was not built with
+  std::vector<int> skipped;        // replica counts asked for that emocosim cannot run
   std::vector<SweepPoint> points;
   std::vector<std::string> json;   // each point's report
   std::vector<Job> jobs;           // the runs that make them (--reuse leaves out those there)
@@ -103,7 +104,7 @@ SweepPlan plan_points(const SweepOptions& o) {
   if (!o.quick) rule.always_full = {{"", "pcie-paper", 0, 1}, {"stratix3", "ethernet-10g", 7, 7}};
   rule.min_contributions = o.quick ? 30'000 : 100'000;
 
-  const std::vector<int> built = built_replica_counts(o.emocosim, o.out_dir + "/points/list.log");
+  const std::vector<int> built = runnable_replica_counts(o.emocosim, o.out_dir + "/points/list.log");
   for (int r : o.replicas) {
     (std::find(built.begin(), built.end(), r) == built.end() ? plan.skipped : rule.replica_counts).push_back(r);
   }
@@ -137,7 +138,7 @@ void print_plan(const SweepOptions& o, const SweepPlan& plan) {
               plan.points.size(), full, reduced, plan.rule.replica_cycle_cap, cost, o.jobs,
               machine_description().c_str());
   if (!plan.skipped.empty()) {
-    std::printf("  not built into %s, skipped: R =", o.emocosim.c_str());
+    std::printf("  not run by %s, skipped: R =", o.emocosim.c_str());
     for (int r : plan.skipped) std::printf(" %d", r);
     std::printf(" (EMO_PROCESSOR_REPLICAS)\n");
   }

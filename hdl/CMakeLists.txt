@@ -22,11 +22,15 @@ if(EMO_RTL_ASSERT)
   list(APPEND EMO_VERILATOR_ARGS ${EMO_ASSERT_ARGS})
 endif()
 
-# Replica counts built as processor models: every count up to the largest device (8), and the
-# what-if points beyond it up to 16 that the sweep visits. The suite tests 1, 2, 4, 7, 8 and 16.
-# Each model takes about a minute to compile on one core; add counts here if you need them.
-set(EMO_PROCESSOR_REPLICAS 1 2 3 4 5 6 7 8 10 12 14 16 CACHE STRING
-    "Replica counts to build emo_processor for")
+# Replica counts built as processor models: the devices' own (Stratix III 7, Stratix IV 8), the
+# size classes 1, 2, 4 and 16, so that every count from 1 to 16 runs: a count without a model of
+# its own runs on the smallest larger one with the replicas beyond it idle, which the suite proves
+# gives the same results on the same cycles (verilated/processor_driver.hpp). A model's C++ grows
+# with its replica count, so fewer, well-chosen models are most of what a fresh build saves; add
+# counts here if you want a model of their own.
+set(EMO_PROCESSOR_REPLICAS 1 2 4 7 8 16 CACHE STRING
+    "Replica counts to build emo_processor models for (any count up to the largest runs)")
+list(SORT EMO_PROCESSOR_REPLICAS COMPARE NATURAL)
 
 add_library(emo_rtl STATIC)
 # Every model can dump FST waveforms on request (verilated/wave_dump.hpp); it costs nothing until opened.

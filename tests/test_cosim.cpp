@@ -353,13 +353,12 @@ void expect_one_line_error(const std::string& args, const std::string& must_say)
 TEST(EmocosimCli, BadInputGetsOneLineAndExitTwo) {
   expect_one_line_error("run --trace /nonexistent/t.bin --no-progress", "/nonexistent/t.bin");
   expect_one_line_error("run --trace " + Traces + "agent_simple_stressed_0.1.bin --replicas 17", "--replicas");
-  // A count this build has no model for (EMO_PROCESSOR_REPLICAS): named, with the built ones.
-  const auto& built = verilated::built_replica_counts();
-  for (int r = 1; r <= MaxReplicas; ++r) {
-    if (std::find(built.begin(), built.end(), r) != built.end()) continue;
-    expect_one_line_error("run --trace " + Traces + "agent_simple_stressed_0.1.bin --replicas " + std::to_string(r),
-                          std::to_string(r) + " replicas");
-    break;
+  // A count beyond the largest model this build has (EMO_PROCESSOR_REPLICAS): named, with the built ones.
+  const int largest = verilated::built_replica_counts().back();
+  if (largest < MaxReplicas) {
+    expect_one_line_error("run --trace " + Traces + "agent_simple_stressed_0.1.bin --replicas " +
+                              std::to_string(largest + 1),
+                          std::to_string(largest + 1) + " replicas");
   }
   expect_one_line_error("run --trace " + Traces + "agent_simple_stressed_0.1.bin --platform nope", "unknown platform 'nope'");
   expect_one_line_error("run --scenario complex/angry/2.0", "complex/angry/2.0");

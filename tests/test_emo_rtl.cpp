@@ -86,7 +86,7 @@ TEST(EmoRtlLatency, OperatorResultFollowsTheLastContribution) {
 }
 
 TEST(EmoRtlLatency, ProcessorEndToEndForEveryReplicaCount) {
-  for (int replicas : verilated::built_replica_counts()) {
+  for (int replicas : verilated::runnable_replica_counts()) {
     const auto results = run_probe_beat(replicas, ProbeContribution);
     ASSERT_EQ(results.size(), static_cast<std::size_t>(replicas)) << replicas << " replicas";
     for (const auto& r : results) {
@@ -210,8 +210,9 @@ std::vector<verilated::ProcessorResult> run_processor(int replicas, const Emotio
                                            const EmotionStream& stream, double offer_probability,
                                            double ready_probability, std::uint64_t seed,
                                            verilated::ProcessorRunStats& stats,
-                                           verilated::StageGating gating = verilated::StageGating::Gated) {
-  auto dut = verilated::make_processor(replicas, gating);
+                                           verilated::StageGating gating = verilated::StageGating::Gated,
+                                           int model_replicas = 0) {
+  auto dut = verilated::make_processor(replicas, gating, model_replicas);
   std::mt19937_64 rng(seed);
   // Bursts: the source offers for a random run of cycles, then pauses.
   std::bernoulli_distribution burst_on(offer_probability), ready(ready_probability);
@@ -301,6 +302,45 @@ TEST(EmoProcessorStageGating, GatedAndUngatedGiveTheSameResultsOnTheSameCycles) 
     EmotionScoreboard board = scoreboard_for(set, stream);
     for (const auto& r : gated) board.check(r.replica, r.tag, r.es);
     expect_all_matched(board, what);
+  }
+}
+
+// A count without a model of its own runs on a larger model, the replicas beyond it idle: it must
+// hand over the same results at the same edges as the count's own model would, with bubbles,
+// bursts and backpressure. Each built count is checked on every larger built model.
+TEST(EmoProcessorSizeClass, ACountOnALargerModelEqualsItsOwnModel) {
+  const auto& built = verilated::built_replica_counts();
+  int pairs = 0;
+  for (std::size_t small = 1; small < built.size(); ++small) {
+    const int replicas = built[small - 1];
+    const int model = built[small];
+    const auto set = random_emotions(5'000, 0.3, test::test_seed("size class R=" + std::to_string(replicas)));
+    const auto stream = build_emotion_stream(set.emotions, replicas, {0.2, 0.3}, 9);
+    const std::uint64_t pattern = test::test_seed("size class pattern");
+    verilated::ProcessorRunStats own_stats, larger_stats;
+    const auto own = run_processor(replicas, set, stream, 0.6, 0.7, pattern, own_stats);
+    const auto larger = run_processor(replicas, set, stream, 0.6, 0.7, pattern, larger_stats,
+                                      verilated::StageGating::Gated, model);
+    const std::string what = std::to_string(replicas) + " replicas on the " + std::to_string(model) + "-replica model";
+    EXPECT_FALSE(own_stats.timed_out) << what;
+    EXPECT_GT(own_stats.stall_cycles, 0u) << what << ": backpressure did stall";
+    EXPECT_EQ(own_stats.cycles, larger_stats.cycles) << what;
+    EXPECT_EQ(own_stats.stall_cycles, larger_stats.stall_cycles) << what;
+    ASSERT_EQ(own.size(), larger.size()) << what;
+    for (std::size_t i = 0; i < own.size(); ++i) {
+      ASSERT_EQ(own[i].cycle, larger[i].cycle) << what << ", result " << i;
+      ASSERT_EQ(own[i].replica, larger[i].replica) << what << ", result " << i;
+      ASSERT_EQ(own[i].tag, larger[i].tag) << what << ", result " << i;
+      ASSERT_EQ(hex(own[i].es), hex(larger[i].es)) << what << ", result " << i;
+    }
+    ++pairs;
+  }
+  EXPECT_GE(pairs, 1) << "the build has at least two models";
+  // A count without a model of its own is made on the next larger one.
+  for (int r : verilated::runnable_replica_counts()) {
+    auto dut = verilated::make_processor(r);
+    EXPECT_EQ(dut->replicas(), r);
+    EXPECT_GE(dut->model_replicas(), r);
   }
 }
 

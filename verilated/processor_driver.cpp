@@ -21,7 +21,7 @@ class VerilatedProcessor final : public ProcessorDriver {
  public:
   // Tracing costs eval time even with no dump open, so a model is built traced only when a dump
   // is asked for (Verilator needs traceEverOn before the model exists).
-  explicit VerilatedProcessor(bool traced) { build(traced); }
+  VerilatedProcessor(bool traced, int active) : active_(active) { build(traced); }
 
   // See ClockedModel: a model's scopes are erased from the thread's current context, so it must be
   // this model's own when the model goes.
@@ -45,13 +45,14 @@ class VerilatedProcessor final : public ProcessorDriver {
     model_->eval();
   }
 
-  int replicas() const override { return Replicas; }
+  int replicas() const override { return active_; }
+  int model_replicas() const override { return Replicas; }
 
   void present(const Beat* beat) override {
     Model& m = *model_;
     m.in_valid_i = beat != nullptr;
     if (beat == nullptr) return;
-    for (int r = 0; r < Replicas; ++r) {
+    for (int r = 0; r < active_; ++r) {
       const Slot& s = beat->slots[r];
       const unsigned bit = static_cast<unsigned>(r);
       const unsigned word = bit * WordWidth;
@@ -75,7 +76,7 @@ class VerilatedProcessor final : public ProcessorDriver {
 
   void read_results(ResultBeat& beat) const override {
     const Model& m = *model_;
-    for (int r = 0; r < Replicas; ++r) {
+    for (int r = 0; r < active_; ++r) {
       const unsigned bit = static_cast<unsigned>(r);
       ResultSlot& s = beat.slots[r];
       s.valid = get_field(m.out_slot_valid_o, bit, 1);
@@ -93,9 +94,13 @@ class VerilatedProcessor final : public ProcessorDriver {
     model_->eval();
     const std::uint64_t cycle = rise_time_ps / period_ps_;  // the clock's cycle since time 0
     wave_.sample(cycle, rise_time_ps);
+    // Nothing in the RTL acts on the falling edge, so its evaluation can wait for the next
+    // settle(), which sees the clock low with the next inputs; a dump needs it now, for its sample.
     model_->clk_i = 0;
-    model_->eval();
-    wave_.sample(cycle, rise_time_ps + period_ps_ / 2);
+    if (wave_.is_open()) {
+      model_->eval();
+      wave_.sample(cycle, rise_time_ps + period_ps_ / 2);
+    }
     ++cycles_;
   }
 
@@ -117,6 +122,7 @@ class VerilatedProcessor final : public ProcessorDriver {
   }
 
  private:
+  int active_;
   std::unique_ptr<VerilatedContext> context_;
   std::unique_ptr<Model> model_;
   WaveDump wave_;
@@ -140,30 +146,61 @@ int ungated_replica_count() {
 #undef EMO_UNGATED_COUNT
 }
 
-std::unique_ptr<ProcessorDriver> make_processor(int replicas, StageGating gating) {
-#define EMO_MAKE_PROCESSOR(R, Model, name)                                         \
-  if (replicas == R) {                                                            \
-    const WaveOptions wave = WaveOptions::from_environment(name);                 \
-    auto dut = std::make_unique<VerilatedProcessor<Model, R>>(wave.enabled());    \
-    if (wave.enabled()) dut->open_wave(wave, 1000);                               \
-    return dut;                                                                   \
-  }
-#define EMO_MAKE_GATED(R) EMO_MAKE_PROCESSOR(R, Vemo_processor_r##R, "emo_processor_r" #R)
-#define EMO_MAKE_UNGATED(R) EMO_MAKE_PROCESSOR(R, Vemo_processor_ungated_r##R, "emo_processor_ungated_r" #R)
-  if (gating == StageGating::Ungated) {
-    EMO_UNGATED_PROCESSOR_MODEL(EMO_MAKE_UNGATED)
-    throw std::invalid_argument("the ungated emo_processor model has " + std::to_string(ungated_replica_count()) +
-                                " replicas, not " + std::to_string(replicas) + " (set EMO_UNGATED_REPLICAS)");
-  }
-  EMO_FOR_EACH_PROCESSOR_MODEL(EMO_MAKE_GATED)
-#undef EMO_MAKE_UNGATED
-#undef EMO_MAKE_GATED
-#undef EMO_MAKE_PROCESSOR
+std::vector<int> runnable_replica_counts() {
+  std::vector<int> counts;
+  const int largest = built_replica_counts().empty() ? 0 : built_replica_counts().back();
+  for (int r = 1; r <= largest; ++r) counts.push_back(r);
+  return counts;
+}
+
+namespace {
+
+std::string built_list() {
   std::string built;
   for (int r : built_replica_counts()) built += (built.empty() ? "" : ", ") + std::to_string(r);
-  throw std::invalid_argument("no emo_processor model with " + std::to_string(replicas) +
-                              " replicas in this build (built: " + built +
-                              "; set EMO_PROCESSOR_REPLICAS)");
+  return built;
+}
+
+template <class Model, int R>
+std::unique_ptr<ProcessorDriver> make_model(int replicas, const char* name) {
+  const WaveOptions wave = WaveOptions::from_environment(name);
+  auto dut = std::make_unique<VerilatedProcessor<Model, R>>(wave.enabled(), replicas);
+  if (wave.enabled()) dut->open_wave(wave, 1000);
+  return dut;
+}
+
+}  // namespace
+
+std::unique_ptr<ProcessorDriver> make_processor(int replicas, StageGating gating, int model_replicas) {
+  if (gating == StageGating::Ungated) {
+    const int model = ungated_replica_count();
+    if (replicas < 1 || replicas > model || (model_replicas != 0 && model_replicas != model)) {
+      throw std::invalid_argument("the ungated emo_processor model has " + std::to_string(model) +
+                                  " replicas, which cannot run " + std::to_string(replicas) +
+                                  " (set EMO_UNGATED_REPLICAS)");
+    }
+#define EMO_MAKE_UNGATED(R) return make_model<Vemo_processor_ungated_r##R, R>(replicas, "emo_processor_ungated_r" #R);
+    EMO_UNGATED_PROCESSOR_MODEL(EMO_MAKE_UNGATED)
+#undef EMO_MAKE_UNGATED
+  }
+  int model = model_replicas;
+  if (model == 0) {
+    for (int r : built_replica_counts()) {
+      if (r >= replicas) {
+        model = r;
+        break;
+      }
+    }
+  }
+  if (replicas >= 1 && model >= replicas) {
+#define EMO_MAKE_GATED(R) \
+  if (model == R) return make_model<Vemo_processor_r##R, R>(replicas, "emo_processor_r" #R);
+    EMO_FOR_EACH_PROCESSOR_MODEL(EMO_MAKE_GATED)
+#undef EMO_MAKE_GATED
+  }
+  throw std::invalid_argument("no emo_processor model can run " + std::to_string(replicas) + " replicas" +
+                              (model_replicas != 0 ? " on a model of " + std::to_string(model_replicas) : "") +
+                              " in this build (built: " + built_list() + "; set EMO_PROCESSOR_REPLICAS)");
 }
 
 }  // namespace emo::verilated

@@ -43,7 +43,10 @@ using ProbeVector = std::array<std::uint32_t, ProbeWords>;
 class ProcessorDriver {
  public:
   virtual ~ProcessorDriver() = default;
+  // The replicas in use, and the model's own count: a count without a model of its own runs on a
+  // larger model whose other replicas are held idle (their slots are never valid).
   virtual int replicas() const = 0;
+  virtual int model_replicas() const = 0;
   virtual void present(const Beat* beat) = 0;   // nullptr: in_valid low
   virtual void set_out_ready(bool ready) = 0;
   virtual void settle() = 0;                    // evaluate combinational outputs
@@ -71,14 +74,21 @@ class ProcessorDriver {
 
 // The replica counts this build has models for (CMake's EMO_PROCESSOR_REPLICAS).
 const std::vector<int>& built_replica_counts();
+// Every count a processor can be made with: 1 to the largest built. One without a model of its own
+// runs on the smallest larger model, the replicas beyond it idle, which gives the same results on
+// the same cycles as a model of its own (tests/test_emo_rtl.cpp, EmoProcessorSizeClass).
+std::vector<int> runnable_replica_counts();
 
 // Whether the units' stages skip their logic on bubbles (the RTL as built, hdl/fp_pkg.sv) or
 // compute on every enabled cycle (the reference model the suite compares it with).
 enum class StageGating { Gated, Ungated };
 
-// A processor with `replicas` replicas, out of reset. Throws std::invalid_argument naming the
-// built counts when there is no model for it. With EMOCOSIM_WAVE set it dumps its waves.
-std::unique_ptr<ProcessorDriver> make_processor(int replicas, StageGating gating = StageGating::Gated);
+// A processor with `replicas` replicas in use, out of reset, on the model with `model_replicas`
+// replicas (0: the count's own model, or else the smallest larger one). Throws
+// std::invalid_argument naming the built counts when no model can run it. With EMOCOSIM_WAVE set
+// it dumps its waves.
+std::unique_ptr<ProcessorDriver> make_processor(int replicas, StageGating gating = StageGating::Gated,
+                                                int model_replicas = 0);
 // The replica count of the one ungated model in the build.
 int ungated_replica_count();
 
