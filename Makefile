@@ -96,7 +96,7 @@ fuzz: deps
 # The paper's platform comparison (27 scenarios x single/dual/quad core, the co-simulated Stratix
 # III / Ethernet and Stratix IV / PCIe, this machine's multicore processor) and the replica sweep
 # (every device x link preset, R = 1..16), measured here; each prints its run time. QUICK=1 is the
-# CI variant (a few minutes): reduced cycles, fewer points. Outputs in build/report, build/sweep.
+# short variant (about 30 s each): reduced cycles, fewer points. Outputs in build/report, build/sweep.
 REPORT_DIR ?= $(BUILD_DIR)/report
 SWEEP_DIR  ?= $(BUILD_DIR)/sweep
 QUICK_FLAG  = $(if $(filter 1,$(QUICK)),--quick,)
