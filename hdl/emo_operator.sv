@@ -107,7 +107,7 @@ module emo_operator
     if (en_i) lane_sums_q[lane_q] <= lane_sum;
   end
 
-  // The contract the interleaved accumulator relies on (the scheduler's lane placement, docs/design.md §5):
+  // The contract the interleaved accumulator relies on (the lane placement, docs/design.md §5):
   // each lane holds one emotion at a time. A first contribution finds its lane free (otherwise
   // the unfinished emotion's sum would be dropped), and any other continues the emotion open in
   // its lane (otherwise it would be added to a stale sum). in_lane_q is the input's lane, the
