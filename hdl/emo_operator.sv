@@ -1,6 +1,6 @@
-// The emotion operator: contributions in, emotions out (docs/design.md §3). es_o leaves with valid_o (the
-// paper's new_es) and the emotion's tag emo_pkg::OperatorLatency (131) enabled cycles after the
-// contribution marked last_i.
+// The emotion operator: contributions in, emotions out (docs/design.md §3). es_o leaves with
+// valid_o (the paper's new_es) and the emotion's tag emo_pkg::OperatorLatency (131) enabled cycles
+// after the contribution marked last_i.
 //
 // The interleaved accumulator keeps its 14 lane sums inside the adder's own pipeline: the adder
 // runs every enabled cycle, and what leaves it re-enters at once, AddSubLatency cycles after it

@@ -1,8 +1,8 @@
 // The figures marked public reach C++ through Verilator (V<model>_emo_pkg.h): the platform and the
 // host's contract (core/beat.hpp) are checked against them at compile time, not copied by hand.
 //
-// Latencies and constants of the emotion operator (docs/design.md §2-§4), derived from the unit latencies
-// in the order the datapath composes them.
+// Latencies and constants of the emotion operator (docs/design.md §2-§4), derived from the unit
+// latencies in the order the datapath composes them.
 package emo_pkg;
   import fp_pkg::*;
 

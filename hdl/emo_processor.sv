@@ -1,14 +1,14 @@
-// The emotion processor (docs/design.md §4, paper Fig. 14): Replicas emotion operators side by side behind
-// FIFO-in and FIFO-out. One input beat carries up to Replicas contribution slots (slot r goes to
-// replica r); one output beat carries the results that left the replicas in the same cycle.
+// The emotion processor (docs/design.md §4, paper Fig. 14): Replicas emotion operators side by side
+// behind FIFO-in and FIFO-out. One input beat carries up to Replicas contribution slots (slot r
+// goes to replica r); one output beat carries the results that left the replicas in the same cycle.
 //
-// Lane alignment: the host scheduler (docs/design.md §5) places consecutive contributions of an emotion 14
-// beats apart, and beat n belongs to lane n mod 14. The replicas' lane is their enabled-cycle
-// count mod 14 (phase_q). A beat is taken from FIFO-in only in a cycle whose phase equals its
-// lane (beat_lane_q); when FIFO-in runs dry the replicas go on with bubbles, so results drain,
-// and the next beat waits for its phase. Beat spacing is thereby kept whatever the link does.
-// While no emotion is open (first taken, last not yet) in any lane, lane numbering is free, so
-// the next beat is taken at once and its lane becomes the current phase: an idle processor
+// Lane alignment: the host scheduler (docs/design.md §5) places consecutive contributions of an
+// emotion 14 beats apart, and beat n belongs to lane n mod 14. The replicas' lane is their
+// enabled-cycle count mod 14 (phase_q). A beat is taken from FIFO-in only in a cycle whose phase
+// equals its lane (beat_lane_q); when FIFO-in runs dry the replicas go on with bubbles, so results
+// drain, and the next beat waits for its phase. Beat spacing is thereby kept whatever the link
+// does. While no emotion is open (first taken, last not yet) in any lane, lane numbering is free,
+// so the next beat is taken at once and its lane becomes the current phase: an idle processor
 // answers a new stream in exactly ProcessorLatency cycles.
 //
 // Backpressure: all replicas advance together (en of every unit) only when FIFO-out has room for

@@ -1,4 +1,5 @@
-// th(u) = (e^(2u) - 1) / (e^(2u) + 1), steps C-F of docs/design.md §2, emo_pkg::TanhLatency (56) stages.
+// th(u) = (e^(2u) - 1) / (e^(2u) + 1), steps C-F of docs/design.md §2, emo_pkg::TanhLatency (56)
+// stages.
 module emo_tanh
   import emo_pkg::*;
 (

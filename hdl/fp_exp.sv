@@ -105,7 +105,8 @@ module fp_exp
         s1_d.c.special = 1'b0;
       end
       // For non-special inputs shift is 15 .. 47; others are masked by `special`.
-      shift  = s1_d.c.special ? 0 : int'(x.exponent) - int'(Bias) - int'(ManWidth) + int'(FixedFrac);
+      shift  = s1_d.c.special ? 0
+             : int'(x.exponent) - int'(Bias) - int'(ManWidth) + int'(FixedFrac);
       x_mag  = XWidth'({1'b1, x.mantissa}) << shift;
       s1_d.x = x.sign ? -$signed(x_mag) : $signed(x_mag);
       x_view = s1_d.x[XWidth-1:KViewShift];
