@@ -4,7 +4,7 @@
 #   make build   configure and build everything under build/
 #   make test    build, then run the whole suite (CTest; ends with its summary line)
 #   make run     build, then run the main job on the default scenario
-#   make bench   build, then print the benchmark figures
+#   make bench   build, then print the benchmark figures (and one processor model's build time)
 #   make clean   remove build/
 
 BUILD_DIR ?= build
@@ -65,6 +65,7 @@ waves: build
 
 bench: build
 	@for b in $(BUILD_DIR)/bench/bench_*; do echo "== $$b"; $$b || exit 1; done
+	@echo "== bench/model_build_time.sh"; bench/model_build_time.sh $(BUILD_DIR) 1 8 16
 
 clean:
 	rm -rf $(BUILD_DIR)

@@ -40,6 +40,16 @@ foreach(top fp_addsub fp_mul fp_div fp_exp emo_tanh emo_tanh_param emo_contribut
 endforeach()
 # The processor is simulated inside verilated/sv/emo_processor_probe, which adds the platform's activity
 # to the dump and leaves emo_processor itself untouched.
+# What a processor model is verilated and compiled with, for bench/model_build_time.sh (make bench),
+# which times one model's build outside the project's.
+string(REPLACE ";" " " emo_verilator_args_text "${EMO_VERILATOR_ARGS}")
+string(REPLACE ";" " " emo_rtl_sources_text "${RTL_SOURCES}")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/processor_model_build.sh
+  "VERILATOR_ARGS='${emo_verilator_args_text} --trace-fst'\n"
+  "RTL_SOURCES='${emo_rtl_sources_text} ${PROJECT_SOURCE_DIR}/verilated/sv/emo_processor_probe.sv'\n"
+  "CXX='${CMAKE_CXX_COMPILER}'\n"
+  "CXXFLAGS='${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE} -ffp-contract=off -fno-fast-math -std=c++17'\n")
+
 foreach(replicas ${EMO_PROCESSOR_REPLICAS})
   verilate(emo_rtl PREFIX Vemo_processor_r${replicas} TOP_MODULE emo_processor_probe
     SOURCES ${RTL_SOURCES} ${PROJECT_SOURCE_DIR}/verilated/sv/emo_processor_probe.sv TRACE_FST
