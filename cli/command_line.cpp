@@ -6,6 +6,7 @@
 
 #include "core/beat.hpp"
 #include "workload/trace/trace_error.hpp"
+#include "workload/workload_source.hpp"
 
 namespace emo::cli {
 
@@ -38,6 +39,10 @@ int run_tool(const Tool& tool, const std::function<int()>& body) {
   try {
     return body();
   } catch (const po::error& e) {
+    std::cerr << tool.name << ": " << e.what() << (tool.usage_hint.empty() ? "" : " (" + tool.usage_hint + ")")
+              << "\n";
+    return ExitUsage;
+  } catch (const workload::RequestError& e) {
     std::cerr << tool.name << ": " << e.what() << (tool.usage_hint.empty() ? "" : " (" + tool.usage_hint + ")")
               << "\n";
     return ExitUsage;

@@ -163,7 +163,7 @@ int cmd_run(int argc, char** argv) {
        "nios-hang, processor-hang:N (after N cycles), unknown-command");
   if (!cli::parse(opts, argc, argv)) return cli::ExitOk;
   const workload::WorkloadRequest request{trace, scenario_name, seed, cycles, contributions, allow_non_finite};
-  if (trace.empty() == scenario_name.empty()) throw po::error("give exactly one of --trace FILE and --scenario NAME");
+  workload::check_request(request);
 
   PlatformConfig config;
   const paper::PlatformPreset& preset = paper::find_platform(platform_name);
@@ -205,7 +205,6 @@ int cmd_run(int argc, char** argv) {
   RunContext context;
   context.platform = platform_name + (device.empty() && link.empty() ? "" : " (" + config.device + "/" + config.link + ")");
   if (!scenario_name.empty()) {
-    if (cycles == 0) throw po::error("--cycles must be at least 1");
     std::fprintf(stderr, "emocosim: generating %u cycle(s) of %s with seed %llu\n", cycles,
                  paper::parse_scenario(scenario_name).name().c_str(), static_cast<unsigned long long>(seed));
   }

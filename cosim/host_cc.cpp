@@ -159,7 +159,6 @@ void HostCc::run() {
     for (std::size_t i = 0; i < cycles_.size() && (fatal_.empty() || config_.faults.send_unknown_command); ++i) {
       CycleRecord record = run_cycle(i, cycles_[i]);
       last_ok = record.error.empty();
-      ++cycles_done_;
       if (done_) done_(cycles_[i], record);
       if (!last_ok) break;
     }

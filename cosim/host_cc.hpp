@@ -49,7 +49,6 @@ class HostCc : public sc_core::sc_module {
 
   // Called at the end of each cycle, while host memory still holds its results.
   void on_cycle_done(std::function<void(const AttentionCycle&, CycleRecord&)> done) { done_ = std::move(done); }
-  std::size_t cycles_done() const { return cycles_done_; }
   const std::string& fatal_error() const { return fatal_; }
   bool finished() const { return finished_; }
   // The attention cycle in flight (for waveforms): its index, and whether it is between its
@@ -81,7 +80,6 @@ class HostCc : public sc_core::sc_module {
   const IrqLine& response_irq_;
   const StreamEngine& stream_view_;  // read only for fault reports, as a JTAG probe would
   const SysRegs& sys_view_;
-  std::size_t cycles_done_ = 0;
   std::string fatal_;
   bool finished_ = false;
   std::uint32_t sequence_ = 0;

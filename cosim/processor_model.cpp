@@ -16,7 +16,8 @@ ProcessorModel::ProcessorModel(sc_core::sc_module_name name, std::unique_ptr<ver
       period_(clock_period),
       lookahead_(lookahead),
       stream_(stream),
-      results_(results) {
+      results_(results),
+      idle_cycles_(processor_idle_cycles()) {
   SC_HAS_PROCESS(ProcessorModel);
   SC_THREAD(run);
 }
@@ -28,7 +29,7 @@ void ProcessorModel::on_progress(std::function<void(std::uint64_t)> callback, st
 
 bool ProcessorModel::pipeline_idle() const {
   const auto o = dut_->observe();
-  return quiet_cycles_ > processor_idle_cycles() && o.in_level == 0 && o.out_level == 0;
+  return quiet_cycles_ > idle_cycles_ && o.in_level == 0 && o.out_level == 0;
 }
 
 void ProcessorModel::cycle(const sc_time& t) {

@@ -71,6 +71,7 @@ class ProcessorModel : public sc_core::sc_module {
   std::uint64_t run_cycles_ = 0;
   std::uint64_t hang_after_ = 0;
   bool skip_idle_rounds_ = true;
+  std::uint64_t idle_cycles_;  // processor_idle_cycles(), asked once, not every cycle
   std::function<void(std::uint64_t)> progress_;
   std::uint64_t progress_every_ = 0;
   std::function<verilated::ProbeVector(const sc_core::sc_time&)> probe_;

@@ -41,16 +41,16 @@ int run(int argc, char** argv) {
       ("no-realtime", po::bool_switch(&no_realtime), "do not ask for SCHED_FIFO")
       ("results", po::value(&results_path), "write the states as CSV (emotion,es,es_hex), cycles one after another");
   if (!cli::parse(opts, argc, argv)) return cli::ExitOk;
-  if (trace.empty() == scenario_name.empty()) throw po::error("give exactly one of --trace FILE and --scenario NAME");
+  const workload::WorkloadRequest request{trace, scenario_name, seed, cycles, contributions};
+  workload::check_request(request);
 
   double budget = 0, ta = 0.1;
   if (!scenario_name.empty()) {
-    if (cycles == 0) throw po::error("--cycles must be at least 1");
     std::printf("emomulticore: generating %u cycle(s) of %s with seed %llu\n", cycles,
                 paper::parse_scenario(scenario_name).name().c_str(), static_cast<unsigned long long>(seed));
     std::fflush(stdout);
   }
-  const workload::Workload work = workload::load_workload({trace, scenario_name, seed, cycles, contributions});
+  const workload::Workload work = workload::load_workload(request);
   const std::vector<AttentionCycle>& all = work.cycles;
   budget = work.budget_s;
   if (work.attention_cycle_s > 0) ta = work.attention_cycle_s;

@@ -231,6 +231,25 @@ std::vector<verilated::ProcessorResult> run_processor(int replicas, const Emotio
   return verilated::run_beats(*dut, stream.beats, set.emotions.size(), offer, out_ready, stats, limit);
 }
 
+// Two runs' results, one by one: the same replica, tag and bits, and with `same_cycles` the same
+// edge; the first difference named.
+::testing::AssertionResult same_results(const std::vector<verilated::ProcessorResult>& a,
+                                        const std::vector<verilated::ProcessorResult>& b, bool same_cycles) {
+  if (a.size() != b.size()) {
+    return ::testing::AssertionFailure() << a.size() << " results against " << b.size();
+  }
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (a[i].replica != b[i].replica || a[i].tag != b[i].tag || a[i].es != b[i].es ||
+        (same_cycles && a[i].cycle != b[i].cycle)) {
+      return ::testing::AssertionFailure()
+             << "result " << i << ": replica " << a[i].replica << " tag " << a[i].tag << " es " << hex(a[i].es)
+             << " at edge " << a[i].cycle << " against replica " << b[i].replica << " tag " << b[i].tag << " es "
+             << hex(b[i].es) << " at edge " << b[i].cycle;
+    }
+  }
+  return ::testing::AssertionSuccess();
+}
+
 class EmoProcessorRtl : public ::testing::TestWithParam<int> {};
 
 TEST_P(EmoProcessorRtl, HundredThousandEmotionsBitExact) {
@@ -261,12 +280,7 @@ TEST_P(EmoProcessorRtl, BackpressureChangesNothing) {
   EXPECT_FALSE(rough_stats.timed_out);
   EXPECT_GT(rough_stats.stall_cycles, 0u) << "FIFO-out did fill and stall the replicas";
   EXPECT_EQ(rough_stats.beats_taken, stream.beats.size()) << "every beat was taken once";
-  ASSERT_EQ(rough.size(), smooth.size());
-  for (std::size_t i = 0; i < smooth.size(); ++i) {
-    ASSERT_EQ(rough[i].replica, smooth[i].replica) << "result " << i;
-    ASSERT_EQ(rough[i].tag, smooth[i].tag) << "result " << i;
-    ASSERT_EQ(hex(rough[i].es), hex(smooth[i].es)) << "result " << i;
-  }
+  ASSERT_TRUE(same_results(rough, smooth, false));
   EmotionScoreboard board = scoreboard_for(set, stream);
   for (const auto& r : rough) board.check(r.replica, r.tag, r.es);
   expect_all_matched(board, std::to_string(replicas) + " replicas under backpressure");
@@ -292,13 +306,7 @@ TEST(EmoProcessorStageGating, GatedAndUngatedGiveTheSameResultsOnTheSameCycles) 
     if (ready < 1.0) {
       EXPECT_GT(gated_stats.stall_cycles, 0u) << what << ": FIFO-out did stall the replicas";
     }
-    ASSERT_EQ(gated.size(), ungated.size()) << what;
-    for (std::size_t i = 0; i < gated.size(); ++i) {
-      ASSERT_EQ(gated[i].cycle, ungated[i].cycle) << what << ", result " << i;
-      ASSERT_EQ(gated[i].replica, ungated[i].replica) << what << ", result " << i;
-      ASSERT_EQ(gated[i].tag, ungated[i].tag) << what << ", result " << i;
-      ASSERT_EQ(hex(gated[i].es), hex(ungated[i].es)) << what << ", result " << i;
-    }
+    ASSERT_TRUE(same_results(gated, ungated, true)) << what;
     EmotionScoreboard board = scoreboard_for(set, stream);
     for (const auto& r : gated) board.check(r.replica, r.tag, r.es);
     expect_all_matched(board, what);
@@ -326,13 +334,7 @@ TEST(EmoProcessorSizeClass, ACountOnALargerModelEqualsItsOwnModel) {
     EXPECT_GT(own_stats.stall_cycles, 0u) << what << ": backpressure did stall";
     EXPECT_EQ(own_stats.cycles, larger_stats.cycles) << what;
     EXPECT_EQ(own_stats.stall_cycles, larger_stats.stall_cycles) << what;
-    ASSERT_EQ(own.size(), larger.size()) << what;
-    for (std::size_t i = 0; i < own.size(); ++i) {
-      ASSERT_EQ(own[i].cycle, larger[i].cycle) << what << ", result " << i;
-      ASSERT_EQ(own[i].replica, larger[i].replica) << what << ", result " << i;
-      ASSERT_EQ(own[i].tag, larger[i].tag) << what << ", result " << i;
-      ASSERT_EQ(hex(own[i].es), hex(larger[i].es)) << what << ", result " << i;
-    }
+    ASSERT_TRUE(same_results(own, larger, true)) << what;
     ++pairs;
   }
   EXPECT_GE(pairs, 1) << "the build has at least two models";

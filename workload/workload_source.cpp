@@ -11,9 +11,9 @@ namespace emo::workload {
 
 void check_request(const WorkloadRequest& request) {
   if (request.trace.empty() == request.scenario.empty())
-    throw std::invalid_argument("give exactly one of --trace FILE and --scenario NAME");
+    throw RequestError("give exactly one of --trace FILE and --scenario NAME");
   if (!request.scenario.empty()) {
-    if (request.cycles == 0) throw std::invalid_argument("--cycles must be at least 1");
+    if (request.cycles == 0) throw RequestError("--cycles must be at least 1");
   }
 }
 

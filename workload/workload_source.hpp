@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -45,7 +46,14 @@ struct Workload {
   double attention_cycle_s = 0;  // Ta; 0 when the source does not say
 };
 
-// Throws std::invalid_argument for a request that names neither or both sources, or no cycles.
+// A request that names neither or both sources, or no cycles: a usage error of the tool that made it
+// (the command-line helper adds its --help hint, as for any option error).
+class RequestError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+// Throws RequestError for a request that names neither or both sources, or no cycles.
 void check_request(const WorkloadRequest& request);
 // check_request, then the cycles; throws std::invalid_argument for an unknown scenario and
 // TraceError for a trace that cannot be read.
