@@ -34,7 +34,7 @@ StreamPacker::StreamPacker(const AttentionCycle& cycle, const Schedule& schedule
   // past any queue's end.
   std::uint64_t full_beats = beat_count();
   for (int q = 0; q < schedule.queue_count(); ++q)
-    full_beats = std::min(full_beats, Schedule::beat_of(q, schedule.queue_contributions(q)));
+    full_beats = std::min(full_beats, queue_beat(q, schedule.queue_contributions(q)));
   full_blocks_ = full_beats / BlockBeats;
   stream_bytes_ = stream_prefix_bytes(replicas()) + ContributionBytes * cycle.contribution_count();
   if (block_count() > 0)
@@ -54,7 +54,7 @@ std::size_t StreamPacker::block_bytes(std::uint64_t block) const {
   for (int j = 0; j < n; ++j) {
     const std::uint64_t beat = first + static_cast<std::uint64_t>(j);
     for (int r = 0; r < replicas(); ++r) {
-      const int q = Schedule::queue_of(r, static_cast<int>(beat % Lanes));
+      const int q = queue_index(r, static_cast<int>(beat % Lanes));
       if (beat / Lanes < schedule_.queue_contributions(q)) bytes += ContributionBytes;
     }
   }
@@ -92,7 +92,7 @@ void StreamPacker::pack_full_blocks(std::uint8_t* out, std::uint64_t first, std:
   const std::uint64_t first_beat = first * BlockBeats, end_beat = end * BlockBeats;
   for (int r = 0; r < replicas(); ++r) {
     for (int lane = 0; lane < Lanes; ++lane) {
-      QueueCursor c = cursors_[Schedule::queue_of(r, lane)];
+      QueueCursor c = cursors_[queue_index(r, lane)];
       for (std::uint64_t beat = next_beat_of_lane(first_beat, lane); beat < end_beat; beat += Lanes) {
         const std::uint64_t local = beat - first_beat;
         std::uint8_t* block = out + (local / BlockBeats) * block_size;
@@ -105,7 +105,7 @@ void StreamPacker::pack_full_blocks(std::uint8_t* out, std::uint64_t first, std:
         block[slot / 8] = static_cast<std::uint8_t>(block[slot / 8] | static_cast<unsigned>(last) << (slot % 8));
         c.advance(last);
       }
-      cursors_[Schedule::queue_of(r, lane)] = c;
+      cursors_[queue_index(r, lane)] = c;
     }
   }
 }
@@ -120,7 +120,7 @@ void StreamPacker::pack_tail_block(std::uint8_t* out, std::uint64_t block) {
   for (int j = 0; j < n; ++j) {
     const int lane = static_cast<int>((first + static_cast<std::uint64_t>(j)) % Lanes);
     for (int r = 0; r < replicas(); ++r) {
-      QueueCursor& c = cursors_[Schedule::queue_of(r, lane)];
+      QueueCursor& c = cursors_[queue_index(r, lane)];
       if (c.done()) continue;
       const std::size_t slot = static_cast<std::size_t>(j * replicas() + r);
       const bool last = c.last();

@@ -55,7 +55,7 @@ Schedule make_schedule(const AttentionCycle& cycle, int replicas) {
   s.queue_contribution_begin_.resize(queues + 1);
   for (int q = 0; q <= queues; ++q) s.queue_contribution_begin_[q] = offsets[s.queue_emotion_begin_[q]];
   s.beat_count_ = 0;
-  for (int q = 0; q < queues; ++q) s.beat_count_ = std::max(s.beat_count_, Schedule::end_beat(q, s.queue_contributions(q)));
+  for (int q = 0; q < queues; ++q) s.beat_count_ = std::max(s.beat_count_, queue_end_beat(q, s.queue_contributions(q)));
   return s;
 }
 
@@ -74,7 +74,7 @@ int Schedule::queue_of_emotion(std::size_t emotion) const {
 
 std::uint64_t Schedule::first_beat_of(const AttentionCycle& cycle, std::size_t emotion) const {
   const int q = queue_of_emotion(emotion);
-  return beat_of(q, cycle.first_contribution(emotion) - queue_contribution_begin_[q]);
+  return queue_beat(q, cycle.first_contribution(emotion) - queue_contribution_begin_[q]);
 }
 
 std::vector<QueueCursor> queue_cursors(const AttentionCycle& cycle, const Schedule& schedule) {
@@ -109,7 +109,7 @@ std::size_t BeatEmitter::emit(Beat* out, std::size_t capacity) {
       const std::uint64_t beat = next_beat_of_lane(first_beat, lane);
       if (beat >= end_beat) continue;
       const std::uint64_t visits = (end_beat - beat + Lanes - 1) / Lanes;
-      QueueCursor c = cursors_[Schedule::queue_of(r, lane)];
+      QueueCursor c = cursors_[queue_index(r, lane)];
       const std::uint64_t sending = std::min<std::uint64_t>(visits, c.end - c.next);
       Slot* slot = &out[beat - first_beat].slots[r];
       for (std::uint64_t i = 0; i < sending; ++i, slot += SlotsPerLaneStep) {
@@ -124,7 +124,7 @@ std::size_t BeatEmitter::emit(Beat* out, std::size_t capacity) {
         c.advance(last);
       }
       for (std::uint64_t i = sending; i < visits; ++i, slot += SlotsPerLaneStep) *slot = Slot{};
-      cursors_[Schedule::queue_of(r, lane)] = c;
+      cursors_[queue_index(r, lane)] = c;
     }
   }
   next_beat_ = end_beat;

@@ -28,11 +28,7 @@ class Schedule {
  public:
   int replicas() const { return replicas_; }
   int queue_count() const { return replicas_ * Lanes; }
-  static int queue_of(int replica, int lane) { return queue_index(replica, lane); }
-  // The beat carrying contribution k (from 0) of queue q, and one past a queue of `load`
-  // contributions' last beat (0 for an empty queue).
-  static std::uint64_t beat_of(int q, std::uint64_t k) { return queue_beat(q, k); }
-  static std::uint64_t end_beat(int q, std::uint64_t load) { return queue_end_beat(q, load); }
+  // Queue q is core/beat.hpp's queue_index(replica, lane); its beats are queue_beat(q, k).
 
   // Queue q sends emotions [queue_first_emotion(q), queue_first_emotion(q + 1)) in order.
   std::uint32_t queue_first_emotion(int q) const { return queue_emotion_begin_[q]; }
