@@ -36,10 +36,8 @@ module fp_pipe #(
         if (!rst_ni) begin
           valid_q <= '0;
         end else if (en_i) begin
-          valid_q[0] <= valid_i;
-          for (int unsigned i = 1; i < Depth; i++) begin
-            valid_q[i] <= valid_q[i-1];
-          end
+          // One shift of the whole vector: a simulator then moves every bit at once.
+          valid_q <= (valid_q << 1) | Depth'(valid_i);
         end
       end
       assign valid_o = valid_q[Depth-1];
