@@ -31,63 +31,80 @@ module fp_addsub
     logic [AlignWidth-1:0] sig_small;    // aligned, sticky jammed into bit 0
   } aligned_t;
 
-  aligned_t aligned_d, aligned_q;
+  aligned_t aligned_q;
   logic     valid_q;
 
-  always_comb begin
-    fp_unpacked_t a, b, op_big, op_small;
-    logic         b_sign;
-    int unsigned  align_dist;
+  // Each stage is a function of the stage before it, computed only where its register loads or
+  // its valid is set, so an idle stage costs a simulator one test of its valid bit.
+  function automatic aligned_t align(input logic [31:0] a_bits, input logic [31:0] b_bits, input logic sub);
+    fp_unpacked_t          a, b, op_big, op_small;
+    int unsigned           align_dist;
     logic [AlignWidth-1:0] small_sig;
+    aligned_t              al;
+    a      = fp_unpack(a_bits);
+    b      = fp_unpack(b_bits);
+    b.sign = b.sign ^ sub;
 
-    aligned_d = '0;
-    a          = '0;
-    b          = '0;
-    op_big     = '0;
-    op_small   = '0;
-    b_sign     = 1'b0;
-    align_dist = 0;
-    small_sig  = '0;
-    if (stage_active(valid_i)) begin
-      a      = fp_unpack(a_i);
-      b      = fp_unpack(b_i);
-      b_sign = b.sign ^ sub_i;
-      b.sign = b_sign;
-
-      aligned_d.special     = 1'b0;
-      aligned_d.special_res = PosZero;
-      if (a.is_nan || b.is_nan || (a.is_inf && b.is_inf && (a.sign != b.sign))) begin
-        aligned_d.special     = 1'b1;
-        aligned_d.special_res = CanonicalNan;
-      end else if (a.is_inf) begin
-        aligned_d.special     = 1'b1;
-        aligned_d.special_res = {a.sign, ExpAllOnes, {ManWidth{1'b0}}};
-      end else if (b.is_inf) begin
-        aligned_d.special     = 1'b1;
-        aligned_d.special_res = {b.sign, ExpAllOnes, {ManWidth{1'b0}}};
-      end
-
-      if ({a.exp, a.sig} >= {b.exp, b.sig}) begin
-        op_big   = a;
-        op_small = b;
-      end else begin
-        op_big   = b;
-        op_small = a;
-      end
-      align_dist      = int'(op_big.exp) - int'(op_small.exp);
-      small_sig = {op_small.sig, {ExtraBits{1'b0}}};
-      if (align_dist >= AlignWidth) begin
-        aligned_d.sig_small = {{(AlignWidth-1){1'b0}}, small_sig != '0};
-      end else begin
-        aligned_d.sig_small = (small_sig >> align_dist) |
-                              AlignWidth'(|(small_sig & ~({AlignWidth{1'b1}} << align_dist)));
-      end
-      aligned_d.sig_big  = {op_big.sig, {ExtraBits{1'b0}}};
-      aligned_d.exp_big  = op_big.exp;
-      aligned_d.sign_big = op_big.sign;
-      aligned_d.eff_sub  = op_big.sign != op_small.sign;
+    al.special     = 1'b0;
+    al.special_res = PosZero;
+    if (a.is_nan || b.is_nan || (a.is_inf && b.is_inf && (a.sign != b.sign))) begin
+      al.special     = 1'b1;
+      al.special_res = CanonicalNan;
+    end else if (a.is_inf) begin
+      al.special     = 1'b1;
+      al.special_res = {a.sign, ExpAllOnes, {ManWidth{1'b0}}};
+    end else if (b.is_inf) begin
+      al.special     = 1'b1;
+      al.special_res = {b.sign, ExpAllOnes, {ManWidth{1'b0}}};
     end
-  end
+
+    if ({a.exp, a.sig} >= {b.exp, b.sig}) begin
+      op_big   = a;
+      op_small = b;
+    end else begin
+      op_big   = b;
+      op_small = a;
+    end
+    align_dist = int'(op_big.exp) - int'(op_small.exp);
+    small_sig  = {op_small.sig, {ExtraBits{1'b0}}};
+    if (align_dist >= AlignWidth) begin
+      al.sig_small = {{(AlignWidth-1){1'b0}}, small_sig != '0};
+    end else begin
+      al.sig_small = (small_sig >> align_dist) |
+                     AlignWidth'(|(small_sig & ~({AlignWidth{1'b1}} << align_dist)));
+    end
+    al.sig_big  = {op_big.sig, {ExtraBits{1'b0}}};
+    al.exp_big  = op_big.exp;
+    al.sign_big = op_big.sign;
+    al.eff_sub  = op_big.sign != op_small.sign;
+    return al;
+  endfunction
+
+  function automatic logic [31:0] add_round(input aligned_t al);
+    logic [AlignWidth:0] sum;      // one carry bit above the aligned width
+    wide_exp_t           exp;
+    int unsigned         lz, shift;
+    logic                sticky;
+    sum = al.eff_sub ? {1'b0, al.sig_big} - {1'b0, al.sig_small}
+                     : {1'b0, al.sig_big} + {1'b0, al.sig_small};
+    exp = wide_exp_t'(al.exp_big);
+    if (sum[AlignWidth]) begin
+      sum = (sum >> 1) | (AlignWidth+1)'(sum[0]);
+      exp = exp + 1;
+    end else begin
+      lz    = int'(fp_lzc64({sum[AlignWidth-1:0], {(64-AlignWidth){1'b0}}}));
+      // Normalize no further than the subnormal exponent: such a sum is exact.
+      shift = (lz < int'(exp) - 1) ? lz : int'(exp) - 1;
+      sum   = sum << shift;
+      exp   = exp - wide_exp_t'(shift);
+    end
+    sticky = |sum[ExtraBits-2:0];
+
+    if (al.special) return al.special_res;
+    // An exact zero is +0 in round-to-nearest, unless both operands were -0.
+    if (sum == '0) return {al.sign_big & ~al.eff_sub, 31'b0};
+    return fp_round_pack(al.sign_big, exp, sum[AlignWidth-1:ExtraBits-1], sticky);
+  endfunction
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
@@ -98,51 +115,14 @@ module fp_addsub
   end
 
   always_ff @(posedge clk_i) begin
-    if (en_i && stage_active(valid_i)) aligned_q <= aligned_d;
+    if (en_i && stage_active(valid_i)) aligned_q <= align(a_i, b_i, sub_i);
   end
 
   logic [31:0] sum_res;
-
+  // An if, not a ?: , so that a simulator evaluates the function only when the stage is valid.
   always_comb begin
-    logic [AlignWidth:0] sum;      // one carry bit above the aligned width
-    wide_exp_t           exp;
-    int unsigned         lz, shift;
-    logic                sticky;
-
     sum_res = '0;
-    sum     = '0;
-    exp     = '0;
-    lz      = 0;
-    shift   = 0;
-    sticky  = 1'b0;
-    if (stage_active(valid_q)) begin
-      sum = aligned_q.eff_sub ? {1'b0, aligned_q.sig_big} - {1'b0, aligned_q.sig_small}
-                              : {1'b0, aligned_q.sig_big} + {1'b0, aligned_q.sig_small};
-      exp = wide_exp_t'(aligned_q.exp_big);
-      lz    = 0;
-      shift = 0;
-      if (sum[AlignWidth]) begin
-        sum = (sum >> 1) | (AlignWidth+1)'(sum[0]);
-        exp = exp + 1;
-      end else begin
-        lz    = int'(fp_lzc64({sum[AlignWidth-1:0], {(64-AlignWidth){1'b0}}}));
-        // Normalize no further than the subnormal exponent: such a sum is exact.
-        shift = (lz < int'(exp) - 1) ? lz : int'(exp) - 1;
-        sum   = sum << shift;
-        exp   = exp - wide_exp_t'(shift);
-      end
-      sticky = |sum[ExtraBits-2:0];
-
-      if (aligned_q.special) begin
-        sum_res = aligned_q.special_res;
-      end else if (sum == '0) begin
-        // An exact zero is +0 in round-to-nearest, unless both operands were -0.
-        sum_res = {aligned_q.sign_big & ~aligned_q.eff_sub, 31'b0};
-      end else begin
-        sum_res = fp_round_pack(aligned_q.sign_big, exp,
-                                sum[AlignWidth-1:ExtraBits-1], sticky);
-      end
-    end
+    if (stage_active(valid_q)) sum_res = add_round(aligned_q);
   end
 
   fp_pipe #(

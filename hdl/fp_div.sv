@@ -39,43 +39,64 @@ module fp_div
     return BaseIters + ((stage < ExtraIterStgs) ? 1 : 0);
   endfunction
 
-  div_state_t  state_d [IterStages+1];
   div_state_t  state_q [IterStages+1];
   logic [IterStages:0] valid_q;
 
-  always_comb begin
+  // Each stage is a function of the stage before it, computed only where its register loads or
+  // its valid is set, so an idle stage costs a simulator one test of its valid bit.
+  function automatic div_state_t unpack_normalize(input logic [31:0] a_bits, input logic [31:0] b_bits);
     fp_unpacked_t a, b;
     logic [6:0]   lz_a, lz_b;
-    state_d[0] = '0;
-    a          = '0;
-    b          = '0;
-    lz_a       = '0;
-    lz_b       = '0;
-    if (stage_active(valid_i)) begin
-      a    = fp_unpack(a_i);
-      b    = fp_unpack(b_i);
-      lz_a = fp_lzc64({a.sig, {(64-SigWidth){1'b0}}});
-      lz_b = fp_lzc64({b.sig, {(64-SigWidth){1'b0}}});
+    div_state_t   st;
+    a    = fp_unpack(a_bits);
+    b    = fp_unpack(b_bits);
+    lz_a = fp_lzc64({a.sig, {(64-SigWidth){1'b0}}});
+    lz_b = fp_lzc64({b.sig, {(64-SigWidth){1'b0}}});
 
-      state_d[0].sign    = a.sign ^ b.sign;
-      state_d[0].special = 1'b1;
-      if (a.is_nan || b.is_nan || (a.is_zero && b.is_zero) || (a.is_inf && b.is_inf)) begin
-        state_d[0].special_res = CanonicalNan;
-      end else if (a.is_inf || b.is_zero) begin
-        state_d[0].special_res = {state_d[0].sign, ExpAllOnes, {ManWidth{1'b0}}};
-      end else if (a.is_zero || b.is_inf) begin
-        state_d[0].special_res = {state_d[0].sign, 31'b0};
-      end else begin
-        state_d[0].special     = 1'b0;
-        state_d[0].special_res = PosZero;
-      end
-      state_d[0].exp     = wide_exp_t'(a.exp) - wide_exp_t'(lz_a) - wide_exp_t'(b.exp)
-                           + wide_exp_t'(lz_b) + wide_exp_t'(Bias);
-      state_d[0].divisor = b.sig << lz_b;
-      state_d[0].rem     = {1'b0, a.sig << lz_a};
-      state_d[0].quo     = '0;
+    st.sign    = a.sign ^ b.sign;
+    st.special = 1'b1;
+    if (a.is_nan || b.is_nan || (a.is_zero && b.is_zero) || (a.is_inf && b.is_inf)) begin
+      st.special_res = CanonicalNan;
+    end else if (a.is_inf || b.is_zero) begin
+      st.special_res = {st.sign, ExpAllOnes, {ManWidth{1'b0}}};
+    end else if (a.is_zero || b.is_inf) begin
+      st.special_res = {st.sign, 31'b0};
+    end else begin
+      st.special     = 1'b0;
+      st.special_res = PosZero;
     end
-  end
+    st.exp     = wide_exp_t'(a.exp) - wide_exp_t'(lz_a) - wide_exp_t'(b.exp) + wide_exp_t'(lz_b)
+               + wide_exp_t'(Bias);
+    st.divisor = b.sig << lz_b;
+    st.rem     = {1'b0, a.sig << lz_a};
+    st.quo     = '0;
+    return st;
+  endfunction
+
+  function automatic div_state_t iterate(input div_state_t prev, input int unsigned iters);
+    div_state_t st;
+    st = prev;
+    for (int unsigned i = 0; i < iters; i++) begin
+      if (st.rem >= {1'b0, st.divisor}) begin
+        st.rem = st.rem - {1'b0, st.divisor};
+        st.quo = {st.quo[QuoBits-2:0], 1'b1};
+      end else begin
+        st.quo = {st.quo[QuoBits-2:0], 1'b0};
+      end
+      st.rem = st.rem << 1;
+    end
+    return st;
+  endfunction
+
+  function automatic logic [31:0] round_quotient(input div_state_t last);
+    logic sticky;
+    sticky = last.rem != '0;
+    if (last.special) return last.special_res;
+    if (last.quo[QuoBits-1]) begin
+      return fp_round_pack(last.sign, last.exp, last.quo[QuoBits-1:1], last.quo[0] | sticky);
+    end
+    return fp_round_pack(last.sign, last.exp - 1, last.quo[QuoBits-2:0], sticky);
+  endfunction
 
   for (genvar s = 0; s <= IterStages; s++) begin : gen_stage
     always_ff @(posedge clk_i or negedge rst_ni) begin
@@ -86,48 +107,22 @@ module fp_div
       end
     end
 
-    always_ff @(posedge clk_i) begin
-      if (en_i && stage_active((s == 0) ? valid_i : valid_q[s-1])) state_q[s] <= state_d[s];
-    end
-
-    if (s < IterStages) begin : gen_iterate
-      always_comb begin
-        div_state_t st;
-        st = '0;
-        if (stage_active(valid_q[s])) begin
-          st = state_q[s];
-          for (int unsigned i = 0; i < iters_in_stage(s); i++) begin
-            if (st.rem >= {1'b0, st.divisor}) begin
-              st.rem = st.rem - {1'b0, st.divisor};
-              st.quo = {st.quo[QuoBits-2:0], 1'b1};
-            end else begin
-              st.quo = {st.quo[QuoBits-2:0], 1'b0};
-            end
-            st.rem = st.rem << 1;
-          end
-        end
-        state_d[s+1] = st;
+    if (s == 0) begin : gen_unpack
+      always_ff @(posedge clk_i) begin
+        if (en_i && stage_active(valid_i)) state_q[0] <= unpack_normalize(a_i, b_i);
+      end
+    end else begin : gen_iterate
+      always_ff @(posedge clk_i) begin
+        if (en_i && stage_active(valid_q[s-1])) state_q[s] <= iterate(state_q[s-1], iters_in_stage(s-1));
       end
     end
   end
 
   logic [31:0] div_res;
-
+  // An if, not a ?: , so that a simulator evaluates the function only when the stage is valid.
   always_comb begin
-    div_state_t last;
-    logic       sticky;
-    last    = state_q[IterStages];
-    sticky  = last.rem != '0;
     div_res = '0;
-    if (!stage_active(valid_q[IterStages])) begin
-      div_res = '0;
-    end else if (last.special) begin
-      div_res = last.special_res;
-    end else if (last.quo[QuoBits-1]) begin
-      div_res = fp_round_pack(last.sign, last.exp, last.quo[QuoBits-1:1], last.quo[0] | sticky);
-    end else begin
-      div_res = fp_round_pack(last.sign, last.exp - 1, last.quo[QuoBits-2:0], sticky);
-    end
+    if (stage_active(valid_q[IterStages])) div_res = round_quotient(state_q[IterStages]);
   end
 
   fp_pipe #(

@@ -26,34 +26,45 @@ module fp_mul
     logic [ProdWidth-1:0] prod;
   } product_t;
 
-  product_t prod_d, prod_q;
+  product_t prod_q;
   logic     valid_q;
 
-  always_comb begin
+  // Each stage is a function of the stage before it, computed only where its register loads or
+  // its valid is set, so an idle stage costs a simulator one test of its valid bit.
+  function automatic product_t multiply(input logic [31:0] a_bits, input logic [31:0] b_bits);
     fp_unpacked_t a, b;
-    prod_d = '0;
-    a      = '0;
-    b      = '0;
-    if (stage_active(valid_i)) begin
-      a = fp_unpack(a_i);
-      b = fp_unpack(b_i);
-
-      prod_d.sign        = a.sign ^ b.sign;
-      prod_d.special     = 1'b1;
-      if (a.is_nan || b.is_nan || (a.is_inf && b.is_zero) || (a.is_zero && b.is_inf)) begin
-        prod_d.special_res = CanonicalNan;
-      end else if (a.is_inf || b.is_inf) begin
-        prod_d.special_res = {prod_d.sign, ExpAllOnes, {ManWidth{1'b0}}};
-      end else if (a.is_zero || b.is_zero) begin
-        prod_d.special_res = {prod_d.sign, 31'b0};
-      end else begin
-        prod_d.special     = 1'b0;
-        prod_d.special_res = PosZero;
-      end
-      prod_d.exp  = wide_exp_t'(a.exp) + wide_exp_t'(b.exp) - wide_exp_t'(Bias);
-      prod_d.prod = ProdWidth'(a.sig) * ProdWidth'(b.sig);
+    product_t     p;
+    a = fp_unpack(a_bits);
+    b = fp_unpack(b_bits);
+    p.sign    = a.sign ^ b.sign;
+    p.special = 1'b1;
+    if (a.is_nan || b.is_nan || (a.is_inf && b.is_zero) || (a.is_zero && b.is_inf)) begin
+      p.special_res = CanonicalNan;
+    end else if (a.is_inf || b.is_inf) begin
+      p.special_res = {p.sign, ExpAllOnes, {ManWidth{1'b0}}};
+    end else if (a.is_zero || b.is_zero) begin
+      p.special_res = {p.sign, 31'b0};
+    end else begin
+      p.special     = 1'b0;
+      p.special_res = PosZero;
     end
-  end
+    p.exp  = wide_exp_t'(a.exp) + wide_exp_t'(b.exp) - wide_exp_t'(Bias);
+    p.prod = ProdWidth'(a.sig) * ProdWidth'(b.sig);
+    return p;
+  endfunction
+
+  function automatic logic [31:0] normalize_round(input product_t p);
+    logic [ProdWidth-1:0] norm;
+    logic [6:0]           lz;
+    wide_exp_t            exp;
+    lz   = fp_lzc64({p.prod, {(64-ProdWidth){1'b0}}});
+    norm = p.prod << lz;
+    // Bit ProdWidth-2 of the raw product has the weight 2^(exp - Bias); after the shift the
+    // leading one sits at ProdWidth-1.
+    exp  = p.exp + 1 - wide_exp_t'(lz);
+    if (p.special) return p.special_res;
+    return fp_round_pack(p.sign, exp, norm[ProdWidth-1 -: RoundSigWidth], |norm[ProdWidth-RoundSigWidth-1:0]);
+  endfunction
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
@@ -64,32 +75,14 @@ module fp_mul
   end
 
   always_ff @(posedge clk_i) begin
-    if (en_i && stage_active(valid_i)) prod_q <= prod_d;
+    if (en_i && stage_active(valid_i)) prod_q <= multiply(a_i, b_i);
   end
 
   logic [31:0] mul_res;
-
+  // An if, not a ?: , so that a simulator evaluates the function only when the stage is valid.
   always_comb begin
-    logic [ProdWidth-1:0] norm;
-    logic [6:0]           lz;
-    wide_exp_t            exp;
     mul_res = '0;
-    lz      = '0;
-    norm    = '0;
-    exp     = '0;
-    if (stage_active(valid_q)) begin
-      lz   = fp_lzc64({prod_q.prod, {(64-ProdWidth){1'b0}}});
-      norm = prod_q.prod << lz;
-      // Bit ProdWidth-2 of the raw product has the weight 2^(exp - Bias); after the shift the
-      // leading one sits at ProdWidth-1.
-      exp  = prod_q.exp + 1 - wide_exp_t'(lz);
-      if (prod_q.special) begin
-        mul_res = prod_q.special_res;
-      end else begin
-        mul_res = fp_round_pack(prod_q.sign, exp, norm[ProdWidth-1 -: RoundSigWidth],
-                                |norm[ProdWidth-RoundSigWidth-1:0]);
-      end
-    end
+    if (stage_active(valid_q)) mul_res = normalize_round(prod_q);
   end
 
   fp_pipe #(
