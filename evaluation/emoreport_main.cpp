@@ -33,24 +33,20 @@ struct CosimPlatform {
   std::string key, label, preset;
   paper::PaperPlatform stands_for;
   int replicas;
-  // Full-size runs of all 27 scenarios, or of one per complexity applied to its 9. Stratix III
-  // behind 10 GbE simulates 11 M processor cycles of 7 replicas for a 2 M cycle (about 150 s
-  // here), so all 27 would take it past 20 minutes on its own.
-  bool every_scenario;
 };
 
 // The paper's two FPGA platforms, at the replica counts the paper synthesized.
 const std::vector<CosimPlatform>& cosim_platforms() {
   static const std::vector<CosimPlatform> platforms = {
-      {"stratix3-cosim", "Stratix III / 10GbE (co-sim, R=7)", "stratix3-ethernet", paper::PaperPlatform::StratixIII, 7, false},
-      {"stratix4-cosim", "Stratix IV / PCIe (co-sim, R=8)", "stratix4-pcie", paper::PaperPlatform::StratixIV, 8, true},
+      {"stratix3-cosim", "Stratix III / 10GbE (co-sim, R=7)", "stratix3-ethernet", paper::PaperPlatform::StratixIII, 7},
+      {"stratix4-cosim", "Stratix IV / PCIe (co-sim, R=8)", "stratix4-pcie", paper::PaperPlatform::StratixIV, 8},
   };
   return platforms;
 }
 
 // The scenario of `complexity` whose requirement is nearest the platform's Table 9 capacity:
-// where a measured capacity a few percent off the paper's could turn the verdict, so the one
-// worth a full-size run (Stratix III: simple/relaxed/2.0's 51, normal/normal/2.0's 33,
+// where a measured capacity a few percent off the paper's could turn the verdict, so the one a
+// QUICK report runs (Stratix III: simple/relaxed/2.0's 51, normal/normal/2.0's 33,
 // complex/stressed/2.0's 39).
 std::size_t representative_scenario(const std::vector<paper::Scenario>& scenarios, paper::Complexity complexity,
                                     paper::PaperPlatform platform) {
@@ -141,8 +137,8 @@ ReportPlan plan_report(const ReportOptions& o) {
     for (std::size_t s = 0; s < plan.scenarios.size(); ++s) {
       const paper::Scenario& sc = plan.scenarios[s];
       const CosimPlatform& cp = cosim_platforms()[p];
-      const bool every = cp.every_scenario && !o.quick;
-      if (!every && s != representative_scenario(plan.scenarios, sc.complexity, cp.stands_for)) continue;
+      // The full report co-simulates every platform on all 27 scenarios; QUICK one per complexity.
+      if (o.quick && s != representative_scenario(plan.scenarios, sc.complexity, cp.stands_for)) continue;
       const std::uint64_t contributions = o.quick ? sc.contributions_per_cycle() / QuickFraction : 0;
       std::string stem = cp.preset + "_" + sc.name() + (o.quick ? "_quick" : "");
       for (char& c : stem) c = c == '/' ? '_' : c;
@@ -207,7 +203,7 @@ bool run_cosimulations(const ReportOptions& o, const ReportPlan& plan) {
 }
 
 // A co-simulated platform's column from its points' JSON; a scenario without a point of its own
-// takes the point of its complexity (QUICK, and Stratix III always).
+// (QUICK) takes the point of its complexity.
 CapacityColumn cosim_column(const ReportOptions& o, const ReportPlan& plan, std::size_t platform) {
   const std::vector<paper::Scenario>& scenarios = plan.scenarios;
   const CosimPlatform& cp = cosim_platforms()[platform];
@@ -241,7 +237,7 @@ CapacityColumn cosim_column(const ReportOptions& o, const ReportPlan& plan, std:
     c.t_e_s[s] = o.quick ? 0.0 : point.t_e_s;
     c.measured_on[s] = on + " (same complexity, applied)";
   }
-  const bool every = cp.every_scenario && !o.quick;
+  const bool every = !o.quick;
   c.source = "co-simulated by `emocosim run --scenario S --seed " + std::to_string(o.seed) + " --platform " + cp.preset +
              " --replicas " + std::to_string(cp.replicas) + "`: one attention cycle (cycle 0" +
              (o.quick ? ", an eighth of the scenario's Mopc: QUICK" : ", full size") + ") of " +
@@ -249,8 +245,7 @@ CapacityColumn cosim_column(const ReportOptions& o, const ReportPlan& plan, std:
                     : std::string("one scenario per complexity, the one whose requirement is nearest the paper's ") +
                           std::to_string(static_cast<int>(paper::paper_platform(cp.stands_for).capacity_mops)) +
                           " MOPS, its MOPS applied to the 9 scenarios of that complexity (a link-bound t_e depends on "
-                          "the cycle's size, not on its appraisals; the Stratix IV column, run on all 27 in the "
-                          "full report, shows how little it varies within a complexity)") +
+                          "the cycle's size, not on its appraisals; the full report runs all 27)") +
              "; capacity = contributions / t_e, every result checked bit for bit against the golden model.";
   return c;
 }

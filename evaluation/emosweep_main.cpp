@@ -28,23 +28,40 @@ using namespace emo::evaluation;
 namespace {
 
 const char* SweepScenario = "complex/relaxed/2.0";
+const char* DefaultReplicas = "1..8,10,12,14,16";
 
-// The replica counts emocosim was built with, from `emocosim list`'s last line.
-// The replica counts emocosim runs (its own models and the counts run on a larger one).
-std::vector<int> runnable_replica_counts(const std::string& emocosim, const std::string& scratch) {
+// What `emocosim list` says of its processor models: the replica counts built, and those it runs
+// (a count without a model of its own runs on the next larger one, its spare replicas idle).
+struct EmocosimModels {
+  std::vector<int> built, runs;
+
+  // The model a count runs on, whose every replica costs simulation time.
+  int model_for(int replicas) const {
+    for (int b : built) {
+      if (b >= replicas) return b;
+    }
+    return replicas;
+  }
+};
+
+EmocosimModels emocosim_models(const std::string& emocosim, const std::string& scratch) {
   const auto r = run_jobs({{"emocosim list", {emocosim, "list", "devices"}, scratch}}, 1);
   if (r[0].exit_status != 0) throw std::runtime_error("cannot run " + emocosim + " list");
   std::ifstream in(scratch);
   std::string line;
-  std::vector<int> counts;
-  const std::string tag = "replica counts this binary runs (a count without its own model on the next larger one):";
+  EmocosimModels models;
+  const std::string built_tag = "replica counts built into this binary:";
+  const std::string runs_tag = "replica counts this binary runs (a count without its own model on the next larger one):";
   while (std::getline(in, line)) {
-    if (line.rfind(tag, 0) != 0) continue;
-    std::istringstream nums(line.substr(tag.size()));
-    int n;
-    while (nums >> n) counts.push_back(n);
+    for (auto [tag, counts] : {std::pair{&built_tag, &models.built}, std::pair{&runs_tag, &models.runs}}) {
+      if (line.rfind(*tag, 0) != 0) continue;
+      std::istringstream nums(line.substr(tag->size()));
+      int n;
+      while (nums >> n) counts->push_back(n);
+    }
   }
-  return counts;
+  std::sort(models.built.begin(), models.built.end());
+  return models;
 }
 
 struct SweepOptions {
@@ -53,8 +70,12 @@ struct SweepOptions {
   bool quick = false, reuse = false, plan_only = false;
   unsigned jobs = 2;
   std::uint64_t seed = 1;
-  double cap = 0;
+  std::uint64_t contributions = 0;  // --contributions: every point's cycle (0: full, quick QuickContributions)
 };
+
+// The QUICK sweep runs every point on an eighth of the full cycle: the link-bound throughput is
+// already there (t_e is milliseconds against microseconds of fixed latency), in a few minutes.
+constexpr std::uint64_t QuickContributions = 250'000;
 
 // False when --help was asked for (it is printed).
 bool read_options(int argc, char** argv, SweepOptions& o) {
@@ -62,10 +83,10 @@ bool read_options(int argc, char** argv, SweepOptions& o) {
   cli::add_help(opts);
   opts.add_options()
       ("out", po::value(&o.out_dir)->default_value(o.out_dir), "output folder")
-      ("quick", po::bool_switch(&o.quick), "R = 1, 2, 4, 7, 8, 12, 16 and a lower cost cap (a few minutes)")
-      ("replicas", po::value(&o.replicas_text), "replica counts, e.g. 1..16 or 1,4,8 (default 1..16)")
-      ("cap", po::value(&o.cap)->default_value(0),
-       "replica-cycles a point may simulate before its cycle is scaled down (0: 5e6, quick 1e6)")
+      ("quick", po::bool_switch(&o.quick), "R = 1, 2, 4, 7, 8, 12, 16 on an eighth-size cycle (a few minutes)")
+      ("replicas", po::value(&o.replicas_text), "replica counts, e.g. 1..16 or 1,4,8 (default 1..8,10,12,14,16)")
+      ("contributions", po::value(&o.contributions)->default_value(0),
+       "contributions in every point's cycle (0: the full 2 M, quick 250 k)")
       ("jobs", po::value(&o.jobs)->default_value(2), "co-simulations at a time (at most 2 on this machine)")
       ("seed", po::value(&o.seed)->default_value(1), "the agent simulator's seed")
       ("emocosim", po::value(&o.emocosim), "the emocosim binary (default: beside emosweep)")
@@ -76,7 +97,10 @@ bool read_options(int argc, char** argv, SweepOptions& o) {
   if (o.jobs < 1) throw po::error("--jobs must be at least 1");
   if (o.emocosim.empty()) o.emocosim = executable_directory() + "/emocosim";
   if (o.command_label.empty()) o.command_label = command_line_text(argc, argv);
-  if (o.replicas_text.empty()) o.replicas_text = o.quick ? "1,2,4,7,8,12,16" : "1..16";
+  // Every count up to the devices' capacities (7 and 8), then every other one to the largest:
+  // the odd counts above 8 run on the 16-replica model and would cost a third of the sweep.
+  if (o.replicas_text.empty()) o.replicas_text = o.quick ? "1,2,4,7,8,12,16" : DefaultReplicas;
+  if (o.contributions == 0 && o.quick) o.contributions = QuickContributions;
   o.replicas = cli::parse_replica_list("--replicas", o.replicas_text);
   return true;
 }
@@ -96,17 +120,12 @@ SweepPlan plan_points(const SweepOptions& o) {
   SweepPlanRule& rule = plan.rule;
   rule.devices = {"stratix3", "stratix4"};
   for (const auto& l : paper::link_presets()) rule.links.push_back(l.name);
-  // The cost of a point is about 2 us of this machine's time per simulated replica-cycle. Full
-  // size: the paper's PCIe figure up to each device's capacity and the paper's Stratix III /
-  // Ethernet at 7 replicas, and every point that costs no more than 5e6 replica-cycles (every
-  // compute-bound point costs 2e6); the other link-bound points run a cycle scaled to that cost.
-  rule.replica_cycle_cap = o.cap > 0 ? o.cap : (o.quick ? 1e6 : 5e6);
-  if (!o.quick) rule.always_full = {{"", "pcie-paper", 0, 1}, {"stratix3", "ethernet-10g", 7, 7}};
-  rule.min_contributions = o.quick ? 30'000 : 100'000;
+  rule.contributions = o.contributions;
 
-  const std::vector<int> built = runnable_replica_counts(o.emocosim, o.out_dir + "/points/list.log");
+  const EmocosimModels models = emocosim_models(o.emocosim, o.out_dir + "/points/list.log");
   for (int r : o.replicas) {
-    (std::find(built.begin(), built.end(), r) == built.end() ? plan.skipped : rule.replica_counts).push_back(r);
+    const bool runs = std::find(models.runs.begin(), models.runs.end(), r) != models.runs.end();
+    (runs ? rule.replica_counts : plan.skipped).push_back(r);
   }
   plan.points = plan_sweep(rule);
 
@@ -121,21 +140,24 @@ SweepPlan plan_points(const SweepOptions& o) {
                          {o.emocosim, "run", "--scenario", SweepScenario, "--seed", std::to_string(o.seed),
                           "--contributions", p.full_size ? "0" : std::to_string(p.contributions), "--device", p.device,
                           "--link", p.link, "--replicas", std::to_string(p.replicas), "--json", json, "--no-progress"},
-                         o.out_dir + "/points/" + stem + ".log", p.estimated_replica_cycles});
+                         o.out_dir + "/points/" + stem + ".log",
+                         p.estimated_replica_cycles / p.replicas * models.model_for(p.replicas)});
   }
   return plan;
 }
 
 void print_plan(const SweepOptions& o, const SweepPlan& plan) {
-  double full = 0, reduced = 0, cost = 0;
+  double reduced = 0, cost = 0;
   for (const auto& p : plan.points) {
-    (p.full_size ? full : reduced) += 1;
+    if (!p.full_size) reduced += 1;
     cost += p.estimated_replica_cycles;
   }
-  std::printf("emosweep: %s of %s, seed %llu, %zu points (%g full size, %g on reduced cycles; cap %.3g "
-              "replica-cycles), %.3g replica-cycles in all, %u at a time on %s\n",
+  const auto contributions = static_cast<unsigned long long>(
+      plan.points.empty() ? plan.rule.full_contributions : plan.points.front().contributions);
+  std::printf("emosweep: %s of %s, seed %llu, %zu points, each on a %s cycle of %llu contributions, "
+              "%.3g replica-cycles in all, %u at a time on %s\n",
               o.quick ? "QUICK sweep" : "sweep", SweepScenario, static_cast<unsigned long long>(o.seed),
-              plan.points.size(), full, reduced, plan.rule.replica_cycle_cap, cost, o.jobs,
+              plan.points.size(), reduced == 0 ? "full-size" : "reduced", contributions, cost, o.jobs,
               machine_description().c_str());
   if (!plan.skipped.empty()) {
     std::printf("  not run by %s, skipped: R =", o.emocosim.c_str());

@@ -79,6 +79,8 @@ std::string sweep_figure_gnuplot(const std::vector<SweepResult>& results, const 
   gp << "# Made by emosweep: the replica sweep. Run: gnuplot THIS_FILE\n";
   int max_r = 1;
   double y_max = 10, y_min = 1e9;
+  const bool any_reduced =
+      std::any_of(results.begin(), results.end(), [](const SweepResult& r) { return !r.point.full_size; });
   for (const auto& r : results) {
     max_r = std::max(max_r, r.point.replicas);
     y_max = std::max({y_max, r.ceilings.compute_mops, r.ceilings.link_mops});
@@ -88,7 +90,8 @@ std::string sweep_figure_gnuplot(const std::vector<SweepResult>& results, const 
   draw << "set multiplot layout " << devices.size() << "," << links.size()
        << " title \"Replica sweep: co-simulated MOPS (points) under the compute ceiling R x Fmax(R) x utilization "
           "(solid) and the link ceiling at 24 B per contribution (dashed; dotted: at the bytes the stream really spent). " << subtitle
-       << "\\ncircle: full-size cycle, triangle: reduced cycle; filled: Fmax from the paper's Tables 7/8 "
+       << "\\n" << (any_reduced ? "circle: full-size cycle, triangle: reduced cycle" : "every point on a full-size cycle")
+       << "; filled: Fmax from the paper's Tables 7/8 "
           "(measured or interpolated), open: extrapolated; grey dotted: the device's capacity; arrow: first "
           "link-bound R\" font \",11\"\n";
   for (const auto& device : devices) {
@@ -127,8 +130,9 @@ std::string sweep_figure_gnuplot(const std::vector<SweepResult>& results, const 
            << "     $S" << panel << " using 1:3 with lines lw 2 dt 2 lc rgb \"#d62728\" title \"link\", \\\n"
            << "     $S" << panel << " using 1:6 with lines lw 1 dt 3 lc rgb \"#ff7f0e\" title \"link, stream's bytes\", \\\n"
            << "     $S" << panel << " using 1:4:5 with points pt variable ps 1.1 lc rgb \"#000000\" notitle, \\\n"
-           << "     NaN with points pt 7 lc rgb \"#000000\" title \"co-sim, full size\", \\\n"
-           << "     NaN with points pt 9 lc rgb \"#000000\" title \"co-sim, reduced cycle\"\n";
+           << "     NaN with points pt 7 lc rgb \"#000000\" title \"co-sim, full size\""
+           << (any_reduced ? ", \\\n     NaN with points pt 9 lc rgb \"#000000\" title \"co-sim, reduced cycle\"" : "")
+           << "\n";
       ++panel;
     }
   }

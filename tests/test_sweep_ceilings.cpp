@@ -65,31 +65,35 @@ TEST(SweepCeilings, TheLowerCeilingSaysWhereAConfigurationTurnsLinkBound) {
   EXPECT_DOUBLE_EQ(c.lower_mops(), c.compute_mops);
 }
 
-TEST(SweepPlan, PointsRunFullSizeUnderTheCapAndScaleDownAboveIt) {
+TEST(SweepPlan, EveryPointRunsTheRulesCycleSize) {
   SweepPlanRule rule;
   rule.devices = {"stratix3", "stratix4"};
   rule.links = {"pcie-paper", "ethernet-10g", "pcie-gen4-x16"};
   rule.replica_counts = {1, 4, 8, 16};
-  rule.replica_cycle_cap = 2e7;
-  rule.always_full = {{"", "ethernet-10g", 0, 1}, {"stratix4", "pcie-paper", 16, 16}};
-  const auto plan = plan_sweep(rule);
-  ASSERT_EQ(plan.size(), 2u * 3u * 4u);
-  for (const auto& p : plan) {
-    const double full_cost = estimated_replica_cycles(p.device, p.link, p.replicas, rule.full_contributions);
-    const int capacity = paper::find_device(p.device).max_replicas;
-    const bool always_full = (p.link == "ethernet-10g" && p.replicas <= capacity) ||
-                             (p.device == "stratix4" && p.link == "pcie-paper" && p.replicas == 16);
-    if (full_cost <= rule.replica_cycle_cap || always_full) {
-      EXPECT_TRUE(p.full_size) << p.device << " " << p.link << " " << p.replicas;
-      EXPECT_EQ(p.contributions, rule.full_contributions);
-    } else {
-      EXPECT_FALSE(p.full_size);
-      EXPECT_LE(p.estimated_replica_cycles, rule.replica_cycle_cap * 1.0001);
-      EXPECT_GE(p.contributions, rule.min_contributions);
-      EXPECT_EQ(p.contributions % 1000, 0u);
-    }
+  const auto full = plan_sweep(rule);
+  ASSERT_EQ(full.size(), 2u * 3u * 4u);
+  for (const auto& p : full) {
+    EXPECT_TRUE(p.full_size) << p.device << " " << p.link << " " << p.replicas;
+    EXPECT_EQ(p.contributions, rule.full_contributions);
+    EXPECT_DOUBLE_EQ(p.estimated_replica_cycles,
+                     estimated_replica_cycles(p.device, p.link, p.replicas, rule.full_contributions));
   }
-  // A compute-bound point costs N replica-cycles whatever R: full size under a 2e7 cap.
+  // Device-major, then link, then replica count.
+  EXPECT_EQ(full[0].device, "stratix3");
+  EXPECT_EQ(full[0].link, "pcie-paper");
+  EXPECT_EQ(full[5].link, "ethernet-10g");
+  EXPECT_EQ(full[5].replicas, 4);
+  EXPECT_EQ(full[12].device, "stratix4");
+
+  rule.contributions = 250'000;
+  for (const auto& p : plan_sweep(rule)) {
+    EXPECT_FALSE(p.full_size);
+    EXPECT_EQ(p.contributions, 250'000u);
+  }
+  rule.contributions = rule.full_contributions + 1;
+  EXPECT_THROW(plan_sweep(rule), std::invalid_argument);
+
+  // A compute-bound point costs N replica-cycles whatever R.
   EXPECT_DOUBLE_EQ(estimated_replica_cycles("stratix3", "pcie-gen4-x16", 4, 2'000'000), 2e6);
   // A link-bound one N x Fmax / link rate cycles of R replicas.
   EXPECT_NEAR(estimated_replica_cycles("stratix4", "pcie-paper", 8, 2'000'000),
@@ -101,7 +105,6 @@ TEST(SweepPlan, UnknownPresetsAreNamed) {
   rule.devices = {"stratix5"};
   rule.links = {"pcie-paper"};
   rule.replica_counts = {1};
-  rule.replica_cycle_cap = 1e6;
   try {
     plan_sweep(rule);
     FAIL() << "no exception";
