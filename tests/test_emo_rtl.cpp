@@ -2,6 +2,7 @@
 // agreement with the golden emotion model, and the processor under backpressure.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <random>
 #include <string>
@@ -22,6 +23,7 @@
 #include "verilated/clocked_model.hpp"
 #include "verilated/processor_driver.hpp"
 #include "verilated/processor_run.hpp"
+#include "verilated/rtl_constants.hpp"
 
 namespace emo::tb {
 namespace {
@@ -252,9 +254,30 @@ std::vector<verilated::ProcessorResult> run_processor(int replicas, const Emotio
 
 class EmoProcessorRtl : public ::testing::TestWithParam<int> {};
 
+// A count with a model of its own gets the full streams; a count run on a larger model (its
+// equality with the own model is proven by EmoProcessorSizeClass) a smaller one, to keep the
+// suite's time.
+bool has_own_model(int replicas) {
+  const auto& built = verilated::built_replica_counts();
+  return std::find(built.begin(), built.end(), replicas) != built.end();
+}
+
+// The edge that takes the stream's last beat holding a last contribution, counting from 1 when
+// the processor takes a beat on every edge.
+std::uint64_t edge_of_last_emotion_end(const std::vector<Beat>& beats) {
+  std::uint64_t edge = 0;
+  for (std::size_t b = 0; b < beats.size(); ++b) {
+    for (const auto& slot : beats[b].slots) {
+      if (slot.valid && slot.last) edge = b + 1;
+    }
+  }
+  return edge;
+}
+
 TEST_P(EmoProcessorRtl, HundredThousandEmotionsBitExact) {
   const int replicas = GetParam();
-  const auto set = random_emotions(100'000, 0.15,
+  const std::size_t emotions = has_own_model(replicas) ? 100'000 : 20'000;
+  const auto set = random_emotions(emotions, 0.15,
                                    test::test_seed("processor emotions R=" + std::to_string(replicas)));
   const auto stream = build_emotion_stream(set.emotions, replicas, {0.05, 0.1}, 4);
   verilated::ProcessorRunStats stats;
@@ -262,6 +285,11 @@ TEST_P(EmoProcessorRtl, HundredThousandEmotionsBitExact) {
   EXPECT_FALSE(stats.timed_out);
   EXPECT_EQ(stats.beats_taken, stream.beats.size());
   EXPECT_EQ(stats.stall_cycles, 0u);
+  // Throughput, not only correctness: offered a beat on every edge, the processor takes one on
+  // every edge (the scheduler put the beats in lane order), so the last emotion leaves exactly the
+  // processor's latency after the edge that took its last contribution. A processor that took a
+  // beat only every other phase, or paused between emotions, would take more edges.
+  EXPECT_EQ(stats.cycles, edge_of_last_emotion_end(stream.beats) + verilated::processor_latency_cycles());
   EmotionScoreboard board = scoreboard_for(set, stream);
   for (const auto& r : results) board.check(r.replica, r.tag, r.es);
   expect_all_matched(board, std::to_string(replicas) + " replicas");
@@ -269,7 +297,7 @@ TEST_P(EmoProcessorRtl, HundredThousandEmotionsBitExact) {
 
 TEST_P(EmoProcessorRtl, BackpressureChangesNothing) {
   const int replicas = GetParam();
-  const auto set = random_emotions(20'000, 0.15,
+  const auto set = random_emotions(has_own_model(replicas) ? 20'000 : 5'000, 0.15,
                                    test::test_seed("backpressure emotions R=" + std::to_string(replicas)));
   const auto stream = build_emotion_stream(set.emotions, replicas, {0.05, 0.1}, 6);
   verilated::ProcessorRunStats smooth_stats, rough_stats;
@@ -346,16 +374,8 @@ TEST(EmoProcessorSizeClass, ACountOnALargerModelEqualsItsOwnModel) {
   }
 }
 
-// The replica counts the issue names, and the largest.
-std::vector<int> tested_replica_counts() {
-  std::vector<int> out;
-  for (int r : verilated::built_replica_counts()) {
-    if (r == 1 || r == 2 || r == 4 || r == 7 || r == 8 || r == MaxReplicas) out.push_back(r);
-  }
-  return out;
-}
-
-INSTANTIATE_TEST_SUITE_P(Replicas, EmoProcessorRtl, ::testing::ValuesIn(tested_replica_counts()),
+// Every count the binary runs, 1 to 16: those with a model of their own and those run on a larger one.
+INSTANTIATE_TEST_SUITE_P(Replicas, EmoProcessorRtl, ::testing::ValuesIn(verilated::runnable_replica_counts()),
                          [](const auto& info) { return "R" + std::to_string(info.param); });
 
 }  // namespace

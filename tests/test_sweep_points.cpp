@@ -74,6 +74,39 @@ TEST(SweepPoints, CosimulatedPointsLieUnderBothCeilings) {
   EXPECT_EQ(evaluate_sweep_point(plan[0], read_cosim_json(jobs[0].name + ".json")).ceilings.bound(), Bound::Compute);
 }
 
+// Throughput where the processor is the limit: a compute-bound configuration must reach its
+// compute ceiling R x Fmax(R) x slot utilization, less only the fixed latency of the link and the
+// pipeline (a fixed few hundred cycles against the N / R = 100 000 of the cycle: under 1 % here).
+// A processor that took a beat only every other cycle would reach half of it.
+TEST(SweepPoints, ComputeBoundPointsReachTheComputeCeiling) {
+  const std::vector<SmallPoint> points = {{"stratix3", "pcie-gen4-x16", 1}, {"stratix4", "pcie-gen4-x16", 4}};
+  const std::string dir = ::testing::TempDir();
+  for (const auto& p : points) {
+    const std::string stem = dir + "/compute_point_" + p.device + "_" + std::to_string(p.replicas);
+    const std::uint64_t contributions = 100'000 * static_cast<std::uint64_t>(p.replicas);
+    const auto r = run_jobs({{stem,
+                              {EMOCOSIM_BINARY, "run", "--scenario", "complex/relaxed/2.0", "--seed", "1",
+                               "--contributions", std::to_string(contributions), "--device", p.device, "--link",
+                               p.link, "--replicas", std::to_string(p.replicas), "--json", stem + ".json",
+                               "--no-progress"},
+                              stem + ".log"}},
+                            1);
+    ASSERT_EQ(r[0].exit_status, 0) << stem << ": " << r[0].failure << " (log " << stem << ".log)";
+    const CosimPoint measured = read_cosim_json(stem + ".json");
+    ASSERT_TRUE(measured.ok) << measured.error;
+    SweepPoint sp;
+    sp.device = p.device;
+    sp.link = p.link;
+    sp.replicas = p.replicas;
+    sp.contributions = contributions;
+    const SweepResult result = evaluate_sweep_point(sp, measured);
+    ASSERT_EQ(result.ceilings.bound(), Bound::Compute) << stem;
+    EXPECT_GT(result.fraction_of_lower(), 0.99) << stem << ": " << measured.mops << " MOPS against a compute ceiling of "
+                                                << result.ceilings.compute_mops;
+    EXPECT_LE(result.fraction_of_lower(), 1.0) << stem;
+  }
+}
+
 // One slot: the jobs start costliest first (ties in the given order), and the results still
 // come back in the given order.
 TEST(SweepJobPool, StartsTheCostliestFirst) {
