@@ -6,7 +6,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/link_stream_layout.hpp"
 #include "evaluation/printf_text.hpp"
+#include "paper/platform_presets.hpp"
 
 namespace emo::evaluation {
 
@@ -31,6 +33,24 @@ const CapacityColumn* measured_column_for(const ComparisonReport& report, paper:
   return nullptr;
 }
 
+// The paper's Stratix III platform as the presets define it: what its 10 GbE link carries at
+// the paper's 24 B per contribution, in which datagrams, and what its replicas could compute.
+struct EthernetPlatformFacts {
+  double link_rate_m;   // M contributions/s
+  int payload_bytes, overhead_bytes;
+  int replicas;
+  double compute_mops;  // R x Fmax(R)
+};
+
+EthernetPlatformFacts stratix3_ethernet_facts() {
+  const paper::PlatformPreset& platform = paper::find_platform("stratix3-ethernet");
+  const paper::LinkPreset& link = paper::find_link(platform.link);
+  const paper::DevicePreset& device = paper::find_device(platform.device);
+  const int replicas = device.max_replicas;
+  return {paper::link_contribution_rate(link, static_cast<double>(ContributionBytes)) / 1e6, link.max_payload_bytes,
+          link.overhead_bytes, replicas, replicas * paper::fmax_for(device, replicas).mhz};
+}
+
 // Why a column's verdict differs from the text's: the two cases docs/design.md §8 and the text itself
 // raise, explained; anything else gets the arithmetic, so that a surprise is never silent.
 std::string disagreement_reason(const ComparisonReport& report, const CapacityColumn& column, std::size_t s,
@@ -47,18 +67,21 @@ std::string disagreement_reason(const ComparisonReport& report, const CapacityCo
     if (measured_s3) {
       const double measured = measured_s3->capacity_mops[s];
       const bool solves = capacity_solves(measured, required);
+      const EthernetPlatformFacts eth = stratix3_ethernet_facts();
       why << "The co-simulation sides with " << (solves ? "Table 9" : "the text")
           << ": Stratix III behind 10 Gb/s Ethernet is link-bound at " << mops_text(measured)
-          << " MOPS, the link carrying at most 39.9 M contributions/s (24 B each in 216 B UDP datagrams paying 66 B "
-             "of Ethernet/IP/UDP framing and gap) less the stream's own framing; its 7 replicas could do 1467 MOPS. ";
+          << " MOPS, the link carrying at most " << format("%.1f", eth.link_rate_m) << " M contributions/s ("
+          << ContributionBytes << " B each in " << eth.payload_bytes << " B UDP datagrams paying "
+          << eth.overhead_bytes << " B of Ethernet/IP/UDP framing and gap) less the stream's own framing; its "
+          << eth.replicas << " replicas could do " << format("%.0f", std::floor(eth.compute_mops)) << " MOPS. ";
       if (solves) {
-        why << "That is " << format("%.1f", (measured / required - 1) * 100)
-            << " % above 39, so it solves the scenario; the text's verdict needs a platform that loses more than "
-            << format("%.1f", (1 - required / 39.9) * 100)
+        why << "That is " << format("%.1f", (measured / required - 1) * 100) << " % above " << required
+            << ", so it solves the scenario; the text's verdict needs a platform that loses more than "
+            << format("%.1f", (1 - required / eth.link_rate_m) * 100)
             << " % of the link's rate (to framing, DMA gaps or a slower clock), which this one does not.";
       } else {
         why << "Table 9's 40 is the link's rate rounded up; a platform that delivers what the link allows is under "
-               "39, which is the text's verdict (and the '38 MOPS' the text quotes for Stratix III elsewhere).";
+            << required << ", which is the text's verdict (and the '38 MOPS' the text quotes for Stratix III elsewhere).";
       }
     }
     return why.str();
@@ -112,6 +135,46 @@ std::vector<std::string> verdict_changes(const ComparisonReport& report) {
     }
   }
   return out;
+}
+
+// The paper's summary counts recomputed from its own capacities under the report's strict rule,
+// each beside the count the paper states, and the scenarios where the strictness decides.
+std::string paper_counts_sentence(const ComparisonReport& report) {
+  std::ostringstream out;
+  bool all_equal = true;
+  std::vector<std::string> counts, ties;
+  for (const auto& stated : paper::paper_summary()) {
+    const CapacityColumn* column = nullptr;
+    for (const auto& c : report.columns) {
+      if (!c.measured && c.stands_for && *c.stands_for == stated.platform) column = &c;
+    }
+    const std::string label = paper::paper_platform(stated.platform).label;
+    if (column == nullptr) {
+      counts.push_back(label + ": no column in this report");
+      all_equal = false;
+      continue;
+    }
+    const SolvedCount n = report.solved(*column);
+    all_equal = all_equal && n.solved == stated.solved;
+    counts.push_back(label + " " + std::to_string(n.solved) + "/" + std::to_string(n.total) +
+                     (n.solved == stated.solved ? "" : " (the paper says " + std::to_string(stated.solved) + ")"));
+    for (std::size_t s = 0; s < report.scenarios.size(); ++s) {
+      if (column->capacity_mops[s] == report.scenarios[s].required_mops()) {
+        ties.push_back(label + "'s " + mops_text(column->capacity_mops[s]) + " MOPS does not solve " +
+                       report.scenarios[s].name() + "'s " + std::to_string(report.scenarios[s].required_mops()));
+      }
+    }
+  }
+  out << "The paper's counts " << (all_equal ? "are reproduced" : "are not all reproduced")
+      << " from its own capacities: ";
+  for (std::size_t i = 0; i < counts.size(); ++i) out << (i ? ", " : "") << counts[i];
+  out << ".";
+  if (!ties.empty()) {
+    out << " The rule is strict: ";
+    for (std::size_t i = 0; i < ties.size(); ++i) out << (i ? "; " : "") << ties[i];
+    out << ".";
+  }
+  return out.str();
 }
 
 }  // namespace
@@ -211,8 +274,7 @@ std::string comparison_markdown(const ComparisonReport& report, const std::strin
        << (hi - lo < 0.05 ? mops_text(lo) : mops_text(lo) + " to " + mops_text(hi)) << " | " << n.solved << "/"
        << n.total << " (" << format("%.1f", n.percent()) << " %) | " << (paper.empty() ? "-" : paper) << " |\n";
   }
-  md << "\nThe paper's counts are reproduced from its own capacities: quad core 24/27, single core 15/27 (its "
-        "25 MOPS does not solve simple/relaxed/1.0's 25: the rule is strict), Stratix IV 27/27.\n\n";
+  md << "\n" << paper_counts_sentence(report) << "\n\n";
 
   md << "## Scenario by scenario\n\nEach cell: capacity in MOPS, and whether it solves the scenario.\n\n"
      << "| scenario | Mopc | required MOPS | t_e budget (ms) |";
@@ -241,10 +303,15 @@ std::string comparison_markdown(const ComparisonReport& report, const std::strin
        << "\n";
   }
   for (const auto& q : quoted_requirement_mismatches(report.scenarios)) md << "- " << q << "\n";
-  md << "- Capacities: the paper's Stratix III and Stratix IV bars are Table 9's link rates (40 and 208 MOPS); the "
-        "co-simulated platforms deliver what the summary above shows, just under them: 10 Gb/s Ethernet carries 39.9 M "
-        "contributions/s, not 40, and the stream adds one flag bit per slot and a queue table to the 24 B per "
-        "contribution (docs/design.md §6).\n";
+  md << "- Capacities: the paper's Stratix III and Stratix IV bars are Table 9's link rates ("
+     << mops_text(paper::paper_platform(paper::PaperPlatform::StratixIII).capacity_mops) << " and "
+     << mops_text(paper::paper_platform(paper::PaperPlatform::StratixIV).capacity_mops)
+     << " MOPS); the co-simulated platforms deliver what the summary above shows, just under them: 10 Gb/s Ethernet "
+        "carries "
+     << format("%.1f", stratix3_ethernet_facts().link_rate_m) << " M contributions/s, not "
+     << mops_text(paper::paper_platform(paper::PaperPlatform::StratixIII).capacity_mops)
+     << ", and the stream adds one flag bit per slot and a queue table to the " << ContributionBytes
+     << " B per contribution (docs/design.md §6).\n";
   for (const auto& d : verdict_changes(report)) md << "- " << d << "\n";
 
   md << "\n## Marginal verdicts\n\nMeasured capacities within 5 % of a scenario's requirement, where a small "

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -11,6 +13,7 @@
 #include "evaluation/multicore_capacity.hpp"
 #include "evaluation/scenario_verdict.hpp"
 #include "paper/paper_claims.hpp"
+#include "paper/platform_presets.hpp"
 #include "paper/scenario.hpp"
 
 using namespace emo;
@@ -154,10 +157,55 @@ TEST(ReportVerdicts, TheTablesHaveARowPerScenario) {
   EXPECT_EQ(csv.rfind("scenario,complexity,state,", 0), 0u);
   const std::string md = comparison_markdown(report, "figure.png");
   for (const auto& s : report.scenarios) EXPECT_NE(md.find("| " + s.name() + " |"), std::string::npos) << s.name();
-  EXPECT_NE(md.find("24/27"), std::string::npos);
-  EXPECT_NE(md.find("15/27"), std::string::npos);
-  EXPECT_NE(md.find("27/27"), std::string::npos);
   EXPECT_NE(md.find("![capacity bars"), std::string::npos);
+}
+
+// The sentence that gives the paper's counts is computed from the columns, not written out: on the
+// paper's own capacities it reproduces 24, 15 and 27, and with another single-core capacity it
+// says what that capacity solves and that the paper's count is not reproduced.
+TEST(ReportVerdicts, ThePapersCountsAreComputedFromTheColumns) {
+  ComparisonReport report = paper_only_report();
+  const std::string md = comparison_markdown(report, "figure.png");
+  EXPECT_NE(md.find("The paper's counts are reproduced from its own capacities: Quad core 24/27, Single core "
+                    "15/27, Stratix IV 27/27. The rule is strict: Single core's 25.0 MOPS does not solve "
+                    "simple/relaxed/1.0's 25."),
+            std::string::npos)
+      << md.substr(0, 2000);
+
+  for (auto& c : report.columns) {
+    if (!c.measured && c.stands_for == paper::PaperPlatform::SingleCore) c.capacity_mops.assign(c.capacity_mops.size(), 30.5);
+  }
+  int solved_at_30_5 = 0;
+  for (const auto& s : report.scenarios) solved_at_30_5 += 30.5 > s.required_mops() ? 1 : 0;
+  ASSERT_NE(solved_at_30_5, 15);
+  const std::string changed = comparison_markdown(report, "figure.png");
+  EXPECT_NE(changed.find("are not all reproduced"), std::string::npos);
+  EXPECT_NE(changed.find("Single core " + std::to_string(solved_at_30_5) + "/27 (the paper says 15)"),
+            std::string::npos);
+  EXPECT_EQ(changed.find("The rule is strict"), std::string::npos) << "no capacity equals a requirement now";
+}
+
+// The figures in the report's prose come from the presets: the Ethernet link's contribution rate
+// and datagram, the Stratix III replicas' compute ceiling.
+TEST(ReportVerdicts, TheProsesFiguresComeFromThePresets) {
+  ComparisonReport report = paper_only_report();
+  report.columns.push_back(measured_column("s3", paper::PaperPlatform::StratixIII, 39.66, report.scenarios.size()));
+  const std::string md = comparison_markdown(report, "figure.png");
+  const auto& platform = paper::find_platform("stratix3-ethernet");
+  const auto& link = paper::find_link(platform.link);
+  const auto& device = paper::find_device(platform.device);
+  char rate[32], compute[32];
+  std::snprintf(rate, sizeof rate, "%.1f M contributions/s", paper::link_contribution_rate(link, 24) / 1e6);
+  std::snprintf(compute, sizeof compute, "%d replicas could do %.0f MOPS", device.max_replicas,
+                std::floor(device.max_replicas * paper::fmax_for(device, device.max_replicas).mhz));
+  EXPECT_NE(md.find(rate), std::string::npos) << rate;
+  EXPECT_NE(md.find(compute), std::string::npos) << compute;
+  EXPECT_NE(md.find(std::to_string(link.max_payload_bytes) + " B UDP datagrams paying " +
+                    std::to_string(link.overhead_bytes) + " B"),
+            std::string::npos);
+  // The paper's figures for the same platform, which the presets must agree with.
+  EXPECT_STREQ(rate, "39.9 M contributions/s");
+  EXPECT_STREQ(compute, "7 replicas could do 1467 MOPS");
 }
 
 TEST(ReportVerdicts, EveryClaimNamesARealScenario) {
