@@ -22,6 +22,10 @@ CosimPoint read_cosim_json(const std::string& path) {
     p.device = root.get<std::string>("device");
     p.link = root.get<std::string>("link");
     p.replicas = root.get<int>("replicas");
+    // null for a run of a trace file, which has no seed of its own.
+    const std::string seed_text = root.get<std::string>("seed", "null");
+    p.seeded = seed_text != "null";
+    p.seed = p.seeded ? root.get<std::uint64_t>("seed") : 0;
     p.fmax_mhz = root.get<double>("fmax_mhz");
     p.fmax_extrapolated = root.get<bool>("fmax_extrapolated");
     p.link_ceiling_mops = root.get<double>("link_ceiling_mops");
@@ -50,6 +54,21 @@ CosimPoint read_cosim_json(const std::string& path) {
   } catch (const pt::ptree_error& e) {
     throw std::runtime_error(path + ": " + e.what());
   }
+}
+
+CosimPoint read_reused_cosim_json(const std::string& path, const CosimSettings& expected) {
+  const CosimPoint p = read_cosim_json(path);
+  auto refuse = [&](const std::string& what, const std::string& has, const std::string& wanted) {
+    throw std::invalid_argument(path + ": reused report made with " + what + " " + has + ", this run asks for " +
+                                wanted + " (delete it, or run without --reuse)");
+  };
+  if (p.scenario != expected.scenario) refuse("scenario", p.scenario, expected.scenario);
+  if (p.device != expected.device) refuse("device", p.device, expected.device);
+  if (p.link != expected.link) refuse("link", p.link, expected.link);
+  if (p.replicas != expected.replicas) refuse("replicas", std::to_string(p.replicas), std::to_string(expected.replicas));
+  if (!p.seeded) refuse("a trace file", "(no seed)", "seed " + std::to_string(expected.seed));
+  if (p.seed != expected.seed) refuse("seed", std::to_string(p.seed), std::to_string(expected.seed));
+  return p;
 }
 
 }  // namespace emo::evaluation

@@ -9,6 +9,8 @@ namespace emo::evaluation {
 struct CosimPoint {
   std::string scenario, device, link;
   int replicas = 0;
+  bool seeded = false;           // a generated workload (false: a trace file's run)
+  std::uint64_t seed = 0;        // the agent simulator's, when seeded
   double fmax_mhz = 0;
   bool fmax_extrapolated = false;
   double link_ceiling_mops = 0;  // the link preset's contribution rate at 24 B
@@ -25,5 +27,15 @@ struct CosimPoint {
 
 // Throws std::runtime_error naming the file when it is missing, not JSON, or has no cycle.
 CosimPoint read_cosim_json(const std::string& path);
+
+// What a reused report must have been made with: it is refused (std::invalid_argument naming the
+// file, the setting, what it has and what the run asks for) when any differs, so that --reuse
+// never mixes measurements of other settings into a table.
+struct CosimSettings {
+  std::string scenario, device, link;
+  int replicas = 0;
+  std::uint64_t seed = 0;
+};
+CosimPoint read_reused_cosim_json(const std::string& path, const CosimSettings& expected);
 
 }  // namespace emo::evaluation

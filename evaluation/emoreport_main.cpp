@@ -20,6 +20,7 @@
 #include "evaluation/job_pool.hpp"
 #include "evaluation/machine_info.hpp"
 #include "evaluation/multicore_capacity.hpp"
+#include "paper/platform_presets.hpp"
 #include "paper/scenario.hpp"
 
 namespace po = boost::program_options;
@@ -144,7 +145,12 @@ ReportPlan plan_report(const ReportOptions& o) {
       for (char& c : stem) c = c == '/' ? '_' : c;
       const std::string json = o.out_dir + "/cosim/" + stem + ".json";
       plan.points.push_back({p, s, json});
-      if (o.reuse && fs::exists(json)) continue;
+      if (o.reuse && fs::exists(json)) {
+        // Checked now, before anything runs: a report of other settings is refused, not mixed in.
+        const paper::PlatformPreset& preset = paper::find_platform(cp.preset);
+        read_reused_cosim_json(json, {sc.name(), preset.device, preset.link, cp.replicas, o.seed});
+        continue;
+      }
       plan.jobs.push_back({cp.preset + " " + sc.name(),
                            {o.emocosim, "run", "--scenario", sc.name(), "--seed", std::to_string(o.seed),
                             "--contributions", std::to_string(contributions), "--platform", cp.preset, "--replicas",
@@ -160,6 +166,14 @@ std::vector<MulticoreMeasurement> measure_multicore_columns(const ReportOptions&
   if (plan.reuse_multicore) {
     std::printf("multicore: reusing %s\n", plan.multicore_csv.c_str());
     std::vector<MulticoreMeasurement> multicore = read_multicore_measurements_csv(plan.multicore_csv);
+    for (const auto& m : multicore) {
+      if (m.seed != o.seed || m.cycles != o.multicore_cycles) {
+        throw std::invalid_argument(plan.multicore_csv + ": reused measurements made with seed " +
+                                    std::to_string(m.seed) + " and " + std::to_string(m.cycles) +
+                                    " cycles, this run asks for seed " + std::to_string(o.seed) + " and " +
+                                    std::to_string(o.multicore_cycles) + " (delete it, or run without --reuse)");
+      }
+    }
     const std::size_t expected = plan.scenarios.size() * plan.core_counts.size();
     if (multicore.size() != expected) {
       throw std::runtime_error(plan.multicore_csv + ": " + std::to_string(multicore.size()) + " rows, expected " +
@@ -222,7 +236,7 @@ CapacityColumn cosim_column(const ReportOptions& o, const ReportPlan& plan, std:
     if (!point.ok || point.mismatched != 0)
       throw std::runtime_error(pr.json + " reports a failure (" + point.error + ")");
     const std::string on = cp.preset + " R=" + std::to_string(cp.replicas) + " " + scenarios[pr.scenario].name() +
-                           " seed " + std::to_string(o.seed) +
+                           " seed " + std::to_string(point.seed) +
                            (o.quick ? " (" + std::to_string(point.contributions) + " contributions)" : "");
     c.capacity_mops[pr.scenario] = point.mops;
     // A reduced cycle's t_e says nothing against the full cycle's budget.
@@ -267,7 +281,7 @@ CapacityColumn multicore_column(const ReportOptions& o, const std::vector<Multic
     if (m.cores != cores) continue;
     c.capacity_mops.push_back(m.median_mops);
     c.t_e_s.push_back(m.median_t_e_s);
-    c.measured_on.push_back("emomulticore --scenario " + m.scenario + " --seed " + std::to_string(o.seed) +
+    c.measured_on.push_back("emomulticore --scenario " + m.scenario + " --seed " + std::to_string(m.seed) +
                             " --cycles " + std::to_string(o.multicore_cycles) + " --cores " + std::to_string(cores));
     note = m.setup_note;
   }

@@ -13,6 +13,7 @@
 
 #include "cli/command_line.hpp"
 #include "core/atomic_file.hpp"
+#include "evaluation/cosim_json.hpp"
 #include "evaluation/gnuplot_figure.hpp"
 #include "evaluation/job_pool.hpp"
 #include "evaluation/machine_info.hpp"
@@ -134,7 +135,11 @@ SweepPlan plan_points(const SweepOptions& o) {
                              std::to_string(p.contributions);
     const std::string json = o.out_dir + "/points/" + stem + ".json";
     plan.json.push_back(json);
-    if (o.reuse && fs::exists(json)) continue;
+    if (o.reuse && fs::exists(json)) {
+      // Checked before anything runs: a point of other settings is refused, not mixed in.
+      read_reused_cosim_json(json, {SweepScenario, p.device, p.link, p.replicas, o.seed});
+      continue;
+    }
     plan.jobs.push_back({p.device + " + " + p.link + " R=" + std::to_string(p.replicas) +
                              (p.full_size ? "" : " (" + std::to_string(p.contributions / 1000) + " k contributions)"),
                          {o.emocosim, "run", "--scenario", SweepScenario, "--seed", std::to_string(o.seed),

@@ -44,6 +44,8 @@ std::vector<MulticoreMeasurement> measure_multicore(const std::vector<paper::Sce
       MulticoreMeasurement m;
       m.scenario = scenario.name();
       m.cores = cores;
+      m.seed = seed;
+      m.cycles = static_cast<unsigned>(all.size());
       std::vector<double> t_e;
       for (const auto& c : run.cycles) t_e.push_back(c.t_e_s);
       m.median_t_e_s = median(t_e);
@@ -69,14 +71,14 @@ std::vector<MulticoreMeasurement> measure_multicore(const std::vector<paper::Sce
 
 std::string multicore_measurements_csv(const std::vector<MulticoreMeasurement>& measurements) {
   std::ostringstream csv;
-  csv << "scenario,cores,median_t_e_s,median_mops,min_mops,states_equal_golden,pinned,realtime,setup_note\n";
+  csv << "scenario,cores,median_t_e_s,median_mops,min_mops,states_equal_golden,pinned,realtime,setup_note,seed,cycles\n";
   for (const auto& m : measurements) {
     char buf[128];
     std::snprintf(buf, sizeof buf, "%.9g,%.9g,%.9g", m.median_t_e_s, m.median_mops, m.min_mops);
     std::string note = m.setup_note;
     for (char& c : note) c = c == ',' ? ';' : c;  // one field, no quoting needed
     csv << m.scenario << "," << m.cores << "," << buf << "," << m.states_equal_golden << "," << m.pinned << ","
-        << m.realtime << "," << note << "\n";
+        << m.realtime << "," << note << "," << m.seed << "," << m.cycles << "\n";
   }
   return csv.str();
 }
@@ -97,7 +99,10 @@ std::vector<MulticoreMeasurement> read_multicore_measurements_csv(const std::str
       if (c == ',') f.emplace_back();
       else f.back() += c;
     }
-    if (f.size() != 9) throw std::runtime_error(path + ": line " + std::to_string(number) + ": expected 9 fields");
+    if (f.size() != 11) {
+      throw std::runtime_error(path + ": line " + std::to_string(number) + ": expected 11 fields, found " +
+                               std::to_string(f.size()) + " (a file from an older emoreport has no seed and cycles)");
+    }
     MulticoreMeasurement m;
     try {
       m.scenario = f[0];
@@ -109,6 +114,8 @@ std::vector<MulticoreMeasurement> read_multicore_measurements_csv(const std::str
       m.pinned = f[6] == "1";
       m.realtime = f[7] == "1";
       m.setup_note = f[8];
+      m.seed = std::stoull(f[9]);
+      m.cycles = static_cast<unsigned>(std::stoul(f[10]));
     } catch (const std::logic_error&) {
       throw std::runtime_error(path + ": line " + std::to_string(number) + ": not a number");
     }

@@ -19,6 +19,8 @@ struct MulticoreMeasurement {
   bool states_equal_golden = false;  // every cycle's states equal emo::golden_results bit for bit
   bool pinned = false, realtime = false;
   std::string setup_note;  // core 0's pinning and priority, as granted
+  std::uint64_t seed = 0;  // the agent simulator's, which made the cycles
+  unsigned cycles = 0;     // periodic cycles measured
 };
 
 // Generates `cycles` closed-loop agent cycles of each scenario (seed, full size unless
@@ -31,7 +33,7 @@ std::vector<MulticoreMeasurement> measure_multicore(const std::vector<paper::Sce
                                                     void (*progress)(const std::string&));
 
 // The measurements as CSV (scenario,cores,median_t_e_s,median_mops,min_mops,states_equal_golden,
-// pinned,realtime,setup_note), so that a report can be redrawn without measuring again.
+// pinned,realtime,setup_note,seed,cycles), so that a report can be redrawn without measuring again.
 std::string multicore_measurements_csv(const std::vector<MulticoreMeasurement>& measurements);
 // Throws std::runtime_error naming the file and line on a malformed row.
 std::vector<MulticoreMeasurement> read_multicore_measurements_csv(const std::string& path);

@@ -87,8 +87,10 @@ emo_test(test_waves system LIBS emo_tb TIMEOUT 600
 # multicore emotional processor.
 emo_test(test_report_verdicts unit LIBS emo_comparison)
 emo_test(test_sweep_ceilings unit LIBS emo_sweep)
-emo_test(test_sweep_points system LIBS emo_sweep TIMEOUT 600
-  DEFS EMOCOSIM_BINARY="$<TARGET_FILE:emocosim>" DEPENDS emocosim)
+emo_test(test_sweep_points system LIBS emo_sweep emo_comparison TIMEOUT 600
+  DEFS EMOCOSIM_BINARY="$<TARGET_FILE:emocosim>" EMOSWEEP_BINARY="$<TARGET_FILE:emosweep>"
+       EMOREPORT_BINARY="$<TARGET_FILE:emoreport>"
+  DEPENDS emocosim emosweep emoreport)
 emo_test(test_multicore_processor system LIBS emo_multicore emo_workload TIMEOUT 600
   DEFS EMO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" EMOCOSIM_BINARY="$<TARGET_FILE:emocosim>"
        EMOMULTICORE_BINARY="$<TARGET_FILE:emomulticore>"

@@ -5,13 +5,18 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "evaluation/cosim_json.hpp"
 #include "evaluation/job_pool.hpp"
+#include "evaluation/multicore_capacity.hpp"
 #include "evaluation/sweep_results.hpp"
+#include "paper/scenario.hpp"
 
 using namespace emo::evaluation;
 
@@ -105,6 +110,84 @@ TEST(SweepPoints, ComputeBoundPointsReachTheComputeCeiling) {
                                                 << result.ceilings.compute_mops;
     EXPECT_LE(result.fraction_of_lower(), 1.0) << stem;
   }
+}
+
+// --reuse: a reused point made with other settings is refused before anything runs, naming the
+// file and the setting; one made with the run's settings is taken.
+TEST(SweepReuse, APointOfAnotherSeedIsRefusedBeforeAnythingRuns) {
+  const std::string dir = ::testing::TempDir() + "/sweep_reuse";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir + "/points");
+  const std::string point = dir + "/points/stratix3_pcie-paper_r1_n20000.json";
+  const auto made = run_jobs({{"seed 2 point",
+                               {EMOCOSIM_BINARY, "run", "--scenario", "complex/relaxed/2.0", "--seed", "2",
+                                "--contributions", "20000", "--device", "stratix3", "--link", "pcie-paper",
+                                "--replicas", "1", "--json", point, "--no-progress"},
+                               dir + "/made.log"}},
+                             1);
+  ASSERT_EQ(made[0].exit_status, 0);
+  EXPECT_EQ(read_reused_cosim_json(point, {"complex/relaxed/2.0", "stratix3", "pcie-paper", 1, 2}).seed, 2u);
+  try {
+    read_reused_cosim_json(point, {"complex/relaxed/2.0", "stratix3", "pcie-paper", 1, 1});
+    FAIL() << "a seed-2 report was taken for seed 1";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find(point), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("seed 2"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(read_reused_cosim_json(point, {"complex/relaxed/2.0", "stratix3", "pcie-paper", 2, 2}),
+               std::invalid_argument);
+
+  // The tool: exit 2 and one line, and no point run (the log of the first job would be there).
+  const std::string log = dir + "/emosweep.log";
+  const auto r = run_jobs({{"emosweep --reuse",
+                            {EMOSWEEP_BINARY, "--quick", "--replicas", "1", "--contributions", "20000", "--seed", "1",
+                             "--reuse", "--out", dir, "--emocosim", EMOCOSIM_BINARY},
+                            log}},
+                          1);
+  EXPECT_EQ(r[0].exit_status, 2);
+  std::ifstream in(log);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find(point + ": reused report made with seed 2, this run asks for 1"), std::string::npos) << text;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/points/stratix4_pcie-paper_r1_n20000.log")) << "a point ran";
+}
+
+// emoreport --reuse: multicore measurements made with another seed are refused, naming the file.
+TEST(ReportReuse, MulticoreMeasurementsOfAnotherSeedAreRefused) {
+  const std::string dir = ::testing::TempDir() + "/report_reuse";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::vector<MulticoreMeasurement> rows;
+  for (const auto& s : emo::paper::all_scenarios()) {
+    for (std::size_t cores : {1, 2}) {
+      MulticoreMeasurement m;
+      m.scenario = s.name();
+      m.cores = cores;
+      m.median_t_e_s = 0.01;
+      m.median_mops = 30;
+      m.min_mops = 29;
+      m.states_equal_golden = true;
+      m.seed = 2;
+      m.cycles = 2;
+      rows.push_back(m);
+    }
+  }
+  const std::string csv = dir + "/multicore.csv";
+  std::ofstream(csv) << multicore_measurements_csv(rows);
+  ASSERT_EQ(read_multicore_measurements_csv(csv).front().seed, 2u);
+  const std::string log = dir + "/emoreport.log";
+  const auto r = run_jobs({{"emoreport --reuse",
+                            {EMOREPORT_BINARY, "--quick", "--seed", "1", "--reuse", "--out", dir, "--emocosim",
+                             EMOCOSIM_BINARY},
+                            log}},
+                          1);
+  EXPECT_EQ(r[0].exit_status, 2);
+  std::ifstream in(log);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find(csv + ": reused measurements made with seed 2 and 2 cycles, this run asks for seed 1"),
+            std::string::npos)
+      << text;
+  EXPECT_TRUE(!std::filesystem::exists(dir + "/cosim") || std::filesystem::is_empty(dir + "/cosim"))
+      << "a co-simulation ran";
 }
 
 // One slot: the jobs start costliest first (ties in the given order), and the results still
