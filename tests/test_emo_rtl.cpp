@@ -194,18 +194,18 @@ void run_operator(const EmotionSet& set, const StreamShape& shape, std::uint64_t
 
 TEST(EmoRtlBitExact, OperatorAllLanesBusy) {
   const auto set = random_emotions(100'000, 0.0, test::test_seed("operator dense emotions"));
-  run_operator(set, {}, 1, always_enabled, "dense");
+  run_operator(set, {}, test::test_seed("operator stream"), always_enabled, "dense");
 }
 
 TEST(EmoRtlBitExact, OperatorBubblesRunsAndSingles) {
   const auto set = random_emotions(100'000, 0.4, test::test_seed("operator shaped emotions"));
   RandomStalls stalls(test::test_seed("operator stalls"), 60, 9);
-  run_operator(set, {0.15, 0.3}, 2, stalls, "bubbles, same-lane runs, singles, stalls");
+  run_operator(set, {0.15, 0.3}, test::test_seed("operator stream"), stalls, "bubbles, same-lane runs, singles, stalls");
 }
 
 TEST(EmoRtlBitExact, OperatorLongRunsOnOneLane) {
   const auto set = random_emotions(20'000, 0.2, test::test_seed("operator one-lane emotions"));
-  run_operator(set, {0.05, 0.95}, 3, always_enabled, "long runs on one lane");
+  run_operator(set, {0.05, 0.95}, test::test_seed("operator stream"), always_enabled, "long runs on one lane");
 }
 
 std::vector<verilated::ProcessorResult> run_processor(int replicas, const EmotionSet& set,
@@ -279,9 +279,9 @@ TEST_P(EmoProcessorRtl, HundredThousandEmotionsBitExact) {
   const std::size_t emotions = has_own_model(replicas) ? 100'000 : 20'000;
   const auto set = random_emotions(emotions, 0.15,
                                    test::test_seed("processor emotions R=" + std::to_string(replicas)));
-  const auto stream = build_emotion_stream(set.emotions, replicas, {0.05, 0.1}, 4);
+  const auto stream = build_emotion_stream(set.emotions, replicas, {0.05, 0.1}, test::test_seed("processor stream"));
   verilated::ProcessorRunStats stats;
-  const auto results = run_processor(replicas, set, stream, 1.0, 1.0, 5, stats);
+  const auto results = run_processor(replicas, set, stream, 1.0, 1.0, test::test_seed("processor pattern"), stats);
   EXPECT_FALSE(stats.timed_out);
   EXPECT_EQ(stats.beats_taken, stream.beats.size());
   EXPECT_EQ(stats.stall_cycles, 0u);
@@ -299,9 +299,9 @@ TEST_P(EmoProcessorRtl, BackpressureChangesNothing) {
   const int replicas = GetParam();
   const auto set = random_emotions(has_own_model(replicas) ? 20'000 : 5'000, 0.15,
                                    test::test_seed("backpressure emotions R=" + std::to_string(replicas)));
-  const auto stream = build_emotion_stream(set.emotions, replicas, {0.05, 0.1}, 6);
+  const auto stream = build_emotion_stream(set.emotions, replicas, {0.05, 0.1}, test::test_seed("backpressure stream"));
   verilated::ProcessorRunStats smooth_stats, rough_stats;
-  const auto smooth = run_processor(replicas, set, stream, 1.0, 1.0, 7, smooth_stats);
+  const auto smooth = run_processor(replicas, set, stream, 1.0, 1.0, test::test_seed("smooth pattern"), smooth_stats);
   // FIFO-out refuses 35 % of cycles; FIFO-in is fed in random bursts.
   const auto rough = run_processor(replicas, set, stream, 0.7, 0.65,
                                    test::test_seed("backpressure pattern"), rough_stats);
@@ -320,7 +320,7 @@ TEST_P(EmoProcessorRtl, BackpressureChangesNothing) {
 TEST(EmoProcessorStageGating, GatedAndUngatedGiveTheSameResultsOnTheSameCycles) {
   const int replicas = verilated::ungated_replica_count();
   const auto set = random_emotions(20'000, 0.3, test::test_seed("stage gating emotions"));
-  const auto stream = build_emotion_stream(set.emotions, replicas, {0.2, 0.3}, 8);
+  const auto stream = build_emotion_stream(set.emotions, replicas, {0.2, 0.3}, test::test_seed("stage gating stream"));
   for (const double ready : {1.0, 0.6}) {
     const std::uint64_t pattern = test::test_seed("stage gating pattern");
     verilated::ProcessorRunStats gated_stats, ungated_stats;
@@ -351,7 +351,7 @@ TEST(EmoProcessorSizeClass, ACountOnALargerModelEqualsItsOwnModel) {
     const int replicas = built[small - 1];
     const int model = built[small];
     const auto set = random_emotions(5'000, 0.3, test::test_seed("size class R=" + std::to_string(replicas)));
-    const auto stream = build_emotion_stream(set.emotions, replicas, {0.2, 0.3}, 9);
+    const auto stream = build_emotion_stream(set.emotions, replicas, {0.2, 0.3}, test::test_seed("size class stream"));
     const std::uint64_t pattern = test::test_seed("size class pattern");
     verilated::ProcessorRunStats own_stats, larger_stats;
     const auto own = run_processor(replicas, set, stream, 0.6, 0.7, pattern, own_stats);

@@ -89,7 +89,7 @@ TEST(LinkStream, ParsesBackToTheSchedulersBeatsInAnySplitForEveryReplicaCount) {
 }
 
 TEST(LinkStream, TagsWrapAt65536AsTheEmotionIndex) {
-  const AttentionCycle cycle = random_cycle(70000, 5, 1, 2);
+  const AttentionCycle cycle = random_cycle(70000, test::test_seed("two-contribution emotions"), 1, 2);
   const host::Schedule schedule = host::make_schedule(cycle, 1);
   StreamParser parser(1);
   std::vector<ParsedBeat> parsed;
@@ -102,7 +102,7 @@ TEST(LinkStream, TagsWrapAt65536AsTheEmotionIndex) {
 }
 
 TEST(LinkStream, CostsAtMostOneBitPerSlotOverTheBareContributions) {
-  const AttentionCycle cycle = random_cycle(20000, 9);
+  const AttentionCycle cycle = random_cycle(20000, test::test_seed("chunked packing cycle"));
   for (int r : {1, 2, 8, 16}) {
     const host::Schedule schedule = host::make_schedule(cycle, r);
     host::StreamPacker packer(cycle, schedule, 1);
@@ -114,7 +114,7 @@ TEST(LinkStream, CostsAtMostOneBitPerSlotOverTheBareContributions) {
 }
 
 TEST(LinkStream, ChunkedPackingEqualsPackingAtOnce) {
-  const AttentionCycle cycle = random_cycle(2500, 13);
+  const AttentionCycle cycle = random_cycle(2500, test::test_seed("stream cycle"));
   for (int r : {1, 6, 8}) {
     const host::Schedule schedule = host::make_schedule(cycle, r);
     const std::vector<std::uint8_t> whole = host::pack_stream(cycle, schedule, 3);
@@ -159,7 +159,7 @@ Damaged parse(const std::vector<std::uint8_t>& stream, int max_replicas = MaxRep
 class LinkStreamErrors : public ::testing::Test {
  protected:
   // Every emotion has 6 contributions, so merging two is always too long.
-  const AttentionCycle cycle = random_cycle(400, 21, 6, 6);
+  const AttentionCycle cycle = random_cycle(400, test::test_seed("six-contribution emotions"), 6, 6);
   const int replicas = 3;
   const host::Schedule schedule = host::make_schedule(cycle, replicas);
   const std::vector<std::uint8_t> stream = host::pack_stream(cycle, schedule, 7);
@@ -221,7 +221,7 @@ TEST_F(LinkStreamErrors, AnEmotionOfMoreThanSixContributions) {
 
 TEST(LinkStreamQueueEnd, AQueueEndingInsideAnEmotion) {
   // Emotions of 2 contributions: queue 0's final one loses its last flag and the queue ends.
-  const AttentionCycle cycle = random_cycle(300, 23, 2, 2);
+  const AttentionCycle cycle = random_cycle(300, test::test_seed("two-contribution emotions"), 2, 2);
   const int replicas = 2;
   const host::Schedule schedule = host::make_schedule(cycle, replicas);
   const std::vector<std::uint8_t> stream = host::pack_stream(cycle, schedule, 1);

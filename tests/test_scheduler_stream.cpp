@@ -43,7 +43,7 @@ TEST(SchedulerStream, RandomCycleTimingCompletenessAndFlagsForEveryReplicaCount)
 }
 
 TEST(SchedulerStream, ScheduleAgreesWithTheBeats) {
-  const AttentionCycle cycle = random_cycle(500, 7);
+  const AttentionCycle cycle = random_cycle(500, test::test_seed("scheduler cycle"));
   const host::Schedule schedule = host::make_schedule(cycle, 3);
   const std::vector<Beat> beats = host::emit_all_beats(cycle, schedule);
   for (std::size_t e = 0; e < cycle.emotion_count(); ++e) {
@@ -57,7 +57,7 @@ TEST(SchedulerStream, ScheduleAgreesWithTheBeats) {
 }
 
 TEST(SchedulerStream, ChunkedEmissionEqualsEmittingAllAtOnce) {
-  const AttentionCycle cycle = random_cycle(2000, 11);
+  const AttentionCycle cycle = random_cycle(2000, test::test_seed("scheduler cycle"));
   const host::Schedule schedule = host::make_schedule(cycle, 5);
   const std::vector<Beat> all = host::emit_all_beats(cycle, schedule);
   host::BeatEmitter emitter(cycle, schedule);
@@ -120,7 +120,7 @@ TEST(SchedulerStream, EdgeCases) {
 
 // The largest queue is at most one emotion above the ideal share.
 TEST(SchedulerStream, BalanceBound) {
-  const AttentionCycle cycle = random_cycle(20000, 3);
+  const AttentionCycle cycle = random_cycle(20000, test::test_seed("scheduler cycle"));
   for (int r = 1; r <= 16; ++r) {
     const host::Schedule s = host::make_schedule(cycle, r);
     const std::uint64_t queues = static_cast<std::uint64_t>(r) * Lanes;
@@ -157,10 +157,21 @@ TEST(SchedulerUtilization, FullSizeSimpleStressedSlowCycle) {
 
 TEST(SchedulerUtilization, SmallerCyclesForEveryReplicaCount) {
   // 100 k contributions, a twentieth of a complex cycle: still at least 99 % for R = 1..8.
-  workload::AgentSimulator agent(paper::parse_scenario("normal/normal/1.0"), workload::default_character(), 5, 100000);
+  workload::AgentSimulator agent(paper::parse_scenario("normal/normal/1.0"), workload::default_character(),
+                                 test::test_seed("utilization normal/normal/1.0 at 100 k"), 100000);
   expect_utilization(agent.cycle(), 0.99, "normal/normal/1.0 at 100k");
-  expect_utilization(random_cycle(40000, 9), 0.99, "random 40000 emotions");
+  expect_utilization(random_cycle(40000, test::test_seed("utilization random cycle")), 0.99, "random 40000 emotions");
 }
 
 }  // namespace
 }  // namespace emo
+
+// EMOCOSIM_SEED's text: a whole unsigned 64-bit number, decimal or 0x hex; anything else refused.
+TEST(TestSeed, EmocosimSeedIsAWholeNumberOrRefused) {
+  EXPECT_EQ(emo::test::parse_seed("42"), 42u);
+  EXPECT_EQ(emo::test::parse_seed("0x10"), 16u);
+  EXPECT_EQ(emo::test::parse_seed("18446744073709551615"), 18446744073709551615ull);
+  for (const char* bad : {"", "-1", "+3", "12abc", "abc", "18446744073709551616", " 7"}) {
+    EXPECT_THROW(emo::test::parse_seed(bad), std::invalid_argument) << "'" << bad << "'";
+  }
+}
