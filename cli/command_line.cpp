@@ -1,9 +1,12 @@
 #include "cli/command_line.hpp"
 
 #include <charconv>
+#include <filesystem>
 #include <iostream>
+#include <limits>
 #include <stdexcept>
 
+#include "core/atomic_file.hpp"
 #include "core/beat.hpp"
 #include "workload/trace/trace_error.hpp"
 #include "workload/workload_source.hpp"
@@ -88,6 +91,29 @@ int replica_count(const std::string& option, const std::string& text, const std:
 }
 
 }  // namespace
+
+std::uint64_t parse_unsigned(const std::string& option, const std::string& text, const std::string& number) {
+  std::uint64_t value = 0;
+  // Digits only: std::stoull would take "12x" as 12 and "-1" as 2^64 - 1.
+  if (number.empty() || number.find_first_not_of("0123456789") != std::string::npos ||
+      std::from_chars(number.data(), number.data() + number.size(), value).ec != std::errc())
+    throw std::invalid_argument(option + " '" + text + "': '" + number + "' is not a whole number in 0.." +
+                                std::to_string(std::numeric_limits<std::uint64_t>::max()));
+  return value;
+}
+
+void check_output_path(const std::string& option, const std::string& path) {
+  if (path.empty()) throw std::invalid_argument(option + ": an empty path");
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error))
+    throw std::invalid_argument(option + " " + path + ": is a folder, not a file");
+  try {
+    // The same temporary file the real writer makes beside the target, removed unused.
+    AtomicOutputFile probe(path);
+  } catch (const std::runtime_error& e) {
+    throw std::invalid_argument(option + " " + e.what());
+  }
+}
 
 std::vector<int> parse_replica_list(const std::string& option, const std::string& text) {
   std::vector<int> counts;

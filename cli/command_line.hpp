@@ -1,9 +1,11 @@
 // What the project's command-line tools (emocosim, emotrace, emosched, emomulticore, emoreport,
 // emosweep) share: their exit codes, parsing with --help, the one place that turns an exception
-// into one line on stderr and an exit code, and the replica-list option.
+// into one line on stderr and an exit code, the replica-list option, numbers in option text, and
+// the check that an output path can be written.
 #pragma once
 
 #include <boost/program_options.hpp>
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
@@ -67,5 +69,15 @@ int run_subcommand(const std::string& tool, const std::string& overview, const s
 // 1..MaxReplicas (core/beat.hpp). Throws std::invalid_argument with one line naming `option` and
 // `text`, e.g. "--replicas '0..8': 0 is not in 1..16".
 std::vector<int> parse_replica_list(const std::string& option, const std::string& text);
+
+// A whole decimal number in 0..2^64-1, nothing else: no sign, blank or suffix. Throws
+// std::invalid_argument with one line naming `option` and `text`, e.g.
+// "--inject-fault 'keep:12x': '12x' is not a whole number in 0..18446744073709551615".
+std::uint64_t parse_unsigned(const std::string& option, const std::string& text, const std::string& number);
+
+// Throws std::invalid_argument naming `option`, `path` and the reason when a file cannot be
+// written there (a missing or read-only folder, a folder under that name), so that a long run is
+// refused before it starts instead of failing at its end. Leaves nothing behind.
+void check_output_path(const std::string& option, const std::string& path);
 
 }  // namespace emo::cli

@@ -2,6 +2,8 @@
 // failure gets, and --help.
 #include <gtest/gtest.h>
 
+#include <cstdint>
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -42,7 +44,43 @@ TEST(ReplicaList, RefusesWithOneLineNamingTheOptionAndTheText) {
   EXPECT_EQ(refusal("1..17"), "--replicas '1..17': 17 is not in 1..16");
   EXPECT_EQ(refusal("4,99999999999"), "--replicas '4,99999999999': 99999999999 is not in 1..16");
   EXPECT_EQ(refusal("8..2"), "--replicas '8..2': 8..2 is empty");
+  // Refused from its bounds: expanded first, this range would be 2^31 counts.
+  EXPECT_EQ(refusal("1..2147483647"), "--replicas '1..2147483647': 2147483647 is not in 1..16");
   EXPECT_EQ(refusal("x", "--counts"), "--counts 'x': expected N, A..B or A,B,C");
+}
+
+TEST(Unsigned, TakesOnlyAWholeNumberThatFits) {
+  EXPECT_EQ(cli::parse_unsigned("--n", "keep:0", "0"), 0u);
+  EXPECT_EQ(cli::parse_unsigned("--n", "keep:18446744073709551615", "18446744073709551615"), ~std::uint64_t{0});
+  for (const std::string number : {"", "-1", "+1", " 1", "1 ", "12x", "0x10", "1e3", "18446744073709551616"}) {
+    try {
+      cli::parse_unsigned("--n", "keep:" + number, number);
+      ADD_FAILURE() << "accepted '" << number << "'";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_EQ(std::string(e.what()),
+                "--n 'keep:" + number + "': '" + number + "' is not a whole number in 0..18446744073709551615");
+    }
+  }
+}
+
+TEST(OutputPath, RefusesAFolderOrAnUnwritablePlaceAndLeavesNothing) {
+  const std::string dir = ::testing::TempDir() + "output_path_check";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  EXPECT_NO_THROW(cli::check_output_path("--out", dir + "/fine.csv"));
+  EXPECT_TRUE(std::filesystem::is_empty(dir)) << "the probe is removed, the target not made";
+  const auto refusal = [](const std::string& path) -> std::string {
+    try {
+      cli::check_output_path("--out", path);
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_EQ(refusal(dir), "--out " + dir + ": is a folder, not a file");
+  EXPECT_EQ(refusal(dir + "/missing/x.csv").rfind("--out " + dir + "/missing/x.csv: cannot create ", 0), 0u)
+      << refusal(dir + "/missing/x.csv");
+  EXPECT_EQ(refusal(""), "--out: an empty path");
 }
 
 // What run_tool wrote on stderr and returned for a body that throws `thrown`.
