@@ -3,11 +3,19 @@
 #include <verilated.h>
 #include <verilated_fst_c.h>
 
+#include <fcntl.h>
+#include <spawn.h>
+#include <unistd.h>
+#include <sys/wait.h>
+
+#include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
+#include <vector>
 
 namespace emo::verilated {
 
@@ -20,6 +28,27 @@ bool ends_with(const std::string& s, const std::string& suffix) {
 std::string env(const char* name) {
   const char* v = std::getenv(name);
   return v ? v : "";
+}
+
+// Runs `argv` (found on PATH) with its output discarded; true when it exits 0. No shell: a file
+// name is one argument whatever quotes or blanks it holds.
+bool run_quietly(const std::vector<std::string>& argv) {
+  std::vector<char*> args;
+  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
+  pid_t pid = 0;
+  const int spawned = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (spawned != 0) return false;
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) return false;
+  }
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0;
 }
 
 }  // namespace
@@ -38,9 +67,21 @@ WaveBound WaveBound::parse(const std::string& text, const std::string& what) {
   if (used == 0 || value < 0 || !std::isfinite(value)) {
     throw std::invalid_argument(what + " '" + text + "' is not a cycle count or a time such as 20us");
   }
+  // 2^64, exact as a double: a value at or past it has no uint64 to be cast to.
+  constexpr double Beyond = 18446744073709551616.0;
+  const auto too_large = [&](const std::string& limit) {
+    return std::invalid_argument(what + " '" + text + "' is beyond " + limit);
+  };
   b.set = true;
   if (unit.empty()) {
-    if (value != static_cast<double>(static_cast<std::uint64_t>(value))) {
+    const std::string largest = "the largest cycle count, " + std::to_string(~std::uint64_t{0});
+    // Plain digits are read as an integer, not through the double: 2^64 - 1 has no exact double.
+    if (text.find_first_not_of("0123456789") == std::string::npos) {
+      if (std::from_chars(text.data(), text.data() + text.size(), b.cycles).ec != std::errc()) throw too_large(largest);
+      return b;
+    }
+    if (!(value < Beyond)) throw too_large(largest);
+    if (value != std::floor(value)) {
       throw std::invalid_argument(what + " '" + text + "': a cycle count is a whole number");
     }
     b.cycles = static_cast<std::uint64_t>(value);
@@ -53,8 +94,10 @@ WaveBound WaveBound::parse(const std::string& text, const std::string& what) {
   else if (unit == "ms") scale = 1e9;
   else if (unit == "s") scale = 1e12;
   else throw std::invalid_argument(what + " '" + text + "': unit must be ps, ns, us, ms or s");
+  const double ps = value * scale + 0.5;
+  if (!(ps < Beyond)) throw too_large("the longest time, just under 2^64 ps (213 days)");
   b.is_time = true;
-  b.time_ps = static_cast<std::uint64_t>(value * scale + 0.5);
+  b.time_ps = static_cast<std::uint64_t>(ps);
   return b;
 }
 
@@ -109,8 +152,9 @@ void WaveDump::close() {
   namespace fs = std::filesystem;
   if (ends_with(options_.path, ".vcd")) {
     const std::string vcd_tmp = options_.path + ".partial";
-    const std::string cmd = "fst2vcd -f '" + fst_path_ + "' -o '" + vcd_tmp + "' > /dev/null 2>&1";
-    if (std::system(cmd.c_str()) != 0) {
+    if (!run_quietly({"fst2vcd", "-f", fst_path_, "-o", vcd_tmp})) {
+      std::error_code ignored;
+      fs::remove(vcd_tmp, ignored);
       throw std::runtime_error("fst2vcd could not convert " + fst_path_ + " to " + options_.path);
     }
     fs::remove(fst_path_);
