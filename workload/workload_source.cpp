@@ -9,6 +9,21 @@
 
 namespace emo::workload {
 
+namespace {
+
+// The readers take an empty trace or cycle, as the format allows, but nothing can be run on one:
+// the firmware would refuse the descriptor of an empty cycle, and no cycles is no run at all.
+void refuse_empty(const std::vector<AttentionCycle>& cycles, const std::string& path) {
+  if (cycles.empty()) throw TraceError(path, "header", "no attention cycles: nothing to run");
+  for (std::size_t k = 0; k < cycles.size(); ++k) {
+    if (cycles[k].emotion_count() != 0) continue;
+    if (is_csv_path(path)) throw TraceError(path, "line 2", "no emotions: the header is the only line");
+    throw TraceError(path, "cycle " + std::to_string(k), "no emotions: nothing to run");
+  }
+}
+
+}  // namespace
+
 void check_request(const WorkloadRequest& request) {
   if (request.trace.empty() == request.scenario.empty())
     throw RequestError("give exactly one of --trace FILE and --scenario NAME");
@@ -34,6 +49,7 @@ Workload load_workload(const WorkloadRequest& request) {
       w.budget_s = header.budget_s;
       w.attention_cycle_s = header.attention_cycle_s;
     }
+    refuse_empty(w.cycles, request.trace);
     return w;
   }
   const paper::Scenario scenario = paper::parse_scenario(request.scenario);

@@ -56,7 +56,8 @@ class RequestError : public std::invalid_argument {
 // Throws RequestError for a request that names neither or both sources, or no cycles.
 void check_request(const WorkloadRequest& request);
 // check_request, then the cycles; throws std::invalid_argument for an unknown scenario and
-// TraceError for a trace that cannot be read.
+// TraceError for a trace that cannot be read or has nothing to run (no cycles, a cycle of no
+// emotions).
 Workload load_workload(const WorkloadRequest& request);
 
 }  // namespace emo::workload

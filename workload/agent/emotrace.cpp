@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -154,14 +155,14 @@ int command_convert(const std::vector<std::string>& args) {
   if (!parse("convert", opts, args, "convert a trace between the binary and CSV forms")) return cli::ExitOk;
   const ReadOptions options{allow_non_finite};
   if (is_csv_path(out)) {
-    bool found = false;
+    // Written only once the whole input has been read: a bad cycle after the one asked for must
+    // not leave a CSV behind as if the conversion had succeeded.
+    std::optional<AttentionCycle> wanted;
     for_each_trace_cycle(in, options, [&](std::uint32_t index, const AttentionCycle& c) {
-      if (index == cycle_index) {
-        write_csv_trace(out, c);
-        found = true;
-      }
+      if (index == cycle_index) wanted = c;
     });
-    if (!found) throw std::invalid_argument(in + ": has no cycle " + std::to_string(cycle_index));
+    if (!wanted) throw std::invalid_argument(in + ": has no cycle " + std::to_string(cycle_index));
+    write_csv_trace(out, *wanted);
   } else {
     std::unique_ptr<BinaryTraceWriter> writer;
     TraceHeader header;
