@@ -75,6 +75,68 @@ class ProgressBar {
   bool drawn_ = false;
 };
 
+bool show_systemc_info = false;  // --verbose
+std::string systemc_error_shown;  // the last error line the handler wrote, before it threw
+
+// SystemC's reports as one line each on stderr, like the tool's own messages: warnings and errors
+// always, info only with --verbose (whatever actions the platform set to keep SystemC's default
+// handler quiet). An error is thrown as SystemC would throw it, and a fatal error too: it ends the
+// run, which fails, instead of aborting the process.
+void handle_systemc_report(const sc_core::sc_report& report, const sc_core::sc_actions& actions) {
+  const sc_core::sc_severity severity = report.get_severity();
+  const bool shown = severity == sc_core::SC_INFO
+                         ? show_systemc_info
+                         : (severity >= sc_core::SC_ERROR || (actions & sc_core::SC_DISPLAY) != 0);
+  const std::string line = cosim::systemc_report_line(report);
+  if (shown) std::cerr << "emocosim: " << line << "\n";
+  if (severity == sc_core::SC_FATAL || (actions & (sc_core::SC_THROW | sc_core::SC_ABORT))) {
+    if (shown) systemc_error_shown = line;
+    sc_core::sc_report_handler::default_handler(report, sc_core::SC_THROW);
+  }
+  if (actions & sc_core::SC_STOP) sc_core::sc_stop();
+}
+
+// --inject-fault KIND or KIND:N.
+FaultInjection parse_fault(const std::string& text) {
+  const std::size_t colon = text.find(':');
+  const std::string kind = text.substr(0, colon);
+  const bool counted = kind == "keep" || kind == "flip" || kind == "processor-hang";
+  if (counted != (colon != std::string::npos)) {
+    throw po::error("--inject-fault '" + text + "': " +
+                    (counted ? kind + " takes a count, " + kind + ":N" : kind + " takes no count"));
+  }
+  const std::uint64_t n = counted ? cli::parse_unsigned("--inject-fault", text, text.substr(colon + 1)) : 0;
+  using Report = FaultInjection::SystemcReport;
+  FaultInjection faults;
+  if (kind == "keep") faults.keep_stream_bytes = n;
+  else if (kind == "flip") faults.flip_stream_byte = n;
+  else if (kind == "nios-hang") faults.nios_hang_after_commands = 2;  // after PING, at RUN1
+  else if (kind == "processor-hang") faults.processor_hang_after_cycles = std::max<std::uint64_t>(n, 1);
+  else if (kind == "unknown-command") faults.send_unknown_command = true;
+  else if (kind == "systemc-info") faults.systemc_report = Report::Info;
+  else if (kind == "systemc-warning") faults.systemc_report = Report::Warning;
+  else if (kind == "systemc-error") faults.systemc_report = Report::Error;
+  else if (kind == "systemc-fatal") faults.systemc_report = Report::Fatal;
+  else throw po::error("unknown --inject-fault '" + text + "'");
+  return faults;
+}
+
+// Why the results file cannot be written, or "": every emotion's result must have arrived, since
+// one that did not would be written as a result the hardware never gave.
+std::string results_incomplete(const PlatformReport& report, std::size_t cycles) {
+  for (const CycleReport& c : report.cycles) {
+    if (c.missing != 0 || c.results.size() != c.emotions) {
+      return "cycle " + std::to_string(c.index) + " is missing " + std::to_string(c.missing) + " of " +
+             std::to_string(c.emotions) + " results";
+    }
+  }
+  if (report.cycles.size() < cycles) {
+    return "the run stopped after " + std::to_string(report.cycles.size()) + " of " + std::to_string(cycles) +
+           " cycles";
+  }
+  return "";
+}
+
 int cmd_list(const std::vector<std::string>& args) {
   const std::string what = args.empty() ? "all" : args.front();
   const bool all = what == "all";
@@ -130,7 +192,7 @@ int cmd_run(int argc, char** argv) {
   std::uint64_t seed = 1, contributions = 0;
   unsigned cycles = 1;
   int replicas = 0;
-  bool allow_non_finite = false, no_progress = false, no_idle_skip = false, ungated_stages = false;
+  bool allow_non_finite = false, no_progress = false, no_idle_skip = false, ungated_stages = false, verbose = false;
   std::string fault, wave, wave_from, wave_to, wave_scope;
   int wave_depth = 0;
   opts.add_options()
@@ -148,6 +210,7 @@ int cmd_run(int argc, char** argv) {
       ("json", po::value(&json_path), "also write the report as JSON")
       ("allow-non-finite", po::bool_switch(&allow_non_finite), "accept NaN/inf parameters in the trace")
       ("no-progress", po::bool_switch(&no_progress), "no progress bar")
+      ("verbose", po::bool_switch(&verbose), "also print SystemC's info messages (its warnings and errors always are)")
       ("no-idle-skip", po::bool_switch(&no_idle_skip), "evaluate every processor cycle, idle rounds too "
        "(the idle-round skip off: same results, cycles and t_e, slower)")
       ("ungated-stages", po::bool_switch(&ungated_stages), "run the reference processor model whose stages compute "
@@ -160,7 +223,8 @@ int cmd_run(int argc, char** argv) {
       ("wave-scope", po::value(&wave_scope), "dump only this hierarchy, e.g. TOP.emo_processor_probe.u_processor")
       ("inject-fault", po::value(&fault),
        "for testing the platform: keep:N (the link loses stream bytes after N), flip:N (a bit of stream byte N), "
-       "nios-hang, processor-hang:N (after N cycles), unknown-command");
+       "nios-hang, processor-hang:N (after N cycles), unknown-command, systemc-info, systemc-warning, "
+       "systemc-error, systemc-fatal (a SystemC report mid-run)");
   if (!cli::parse(opts, argc, argv)) return cli::ExitOk;
   const workload::WorkloadRequest request{trace, scenario_name, seed, cycles, contributions, allow_non_finite};
   workload::check_request(request);
@@ -179,17 +243,7 @@ int cmd_run(int argc, char** argv) {
   config.stage_gating = ungated_stages ? verilated::StageGating::Ungated : verilated::StageGating::Gated;
   verilated::make_processor(config.replicas, config.stage_gating);  // fails early, naming the built models
 
-  if (!fault.empty()) {
-    const auto colon = fault.find(':');
-    const std::string kind = fault.substr(0, colon);
-    const std::uint64_t n = colon == std::string::npos ? 0 : std::stoull(fault.substr(colon + 1));
-    if (kind == "keep") config.faults.keep_stream_bytes = n;
-    else if (kind == "flip") config.faults.flip_stream_byte = n;
-    else if (kind == "nios-hang") config.faults.nios_hang_after_commands = 2;  // after PING, at RUN1
-    else if (kind == "processor-hang") config.faults.processor_hang_after_cycles = std::max<std::uint64_t>(n, 1);
-    else if (kind == "unknown-command") config.faults.send_unknown_command = true;
-    else throw po::error("unknown --inject-fault '" + fault + "'");
-  }
+  if (!fault.empty()) config.faults = parse_fault(fault);
 
   if (!wave.empty()) {
     if (wave_depth < 0) throw po::error("--wave-depth must be 0 or more");
@@ -201,6 +255,10 @@ int cmd_run(int argc, char** argv) {
   } else if (!wave_from.empty() || !wave_to.empty() || !wave_scope.empty()) {
     throw po::error("--wave-from, --wave-to and --wave-scope need --wave FILE");
   }
+  // A run can take minutes: an output it could not write at its end is refused now.
+  if (!results_path.empty()) cli::check_output_path("--results", results_path);
+  if (!json_path.empty()) cli::check_output_path("--json", json_path);
+  if (!wave.empty()) cli::check_output_path("--wave", wave);
 
   RunContext context;
   context.platform = platform_name + (device.empty() && link.empty() ? "" : " (" + config.device + "/" + config.link + ")");
@@ -218,7 +276,18 @@ int cmd_run(int argc, char** argv) {
 
   ProgressBar bar(!no_progress);
   config.progress = [&bar](std::uint64_t done, std::uint64_t total) { bar.update(done, total); };
-  const PlatformReport report = run_platform(config, all);
+  show_systemc_info = verbose;
+  sc_core::sc_report_handler::set_handler(handle_systemc_report);
+  PlatformReport report;
+  try {
+    report = run_platform(config, all);
+  } catch (const sc_core::sc_report& e) {
+    // Thrown before the simulation ran (while the platform was built): no report to print.
+    bar.finish();
+    const std::string line = cosim::systemc_report_line(e);
+    if (line == systemc_error_shown) return cli::ExitFail;
+    throw std::runtime_error(line);
+  }
   bar.finish();
 
   print_report(std::cout, context, report);
@@ -226,6 +295,11 @@ int cmd_run(int argc, char** argv) {
     write_text_file(json_path, report_json(context, report));
   }
   if (!results_path.empty()) {
+    const std::string gap = results_incomplete(report, all.size());
+    if (!gap.empty()) {
+      std::cerr << "emocosim: --results " << results_path << " not written: " << gap << "\n";
+      return cli::ExitFail;
+    }
     std::vector<std::uint64_t> ids;
     std::vector<std::uint32_t> es;
     for (std::size_t k = 0; k < report.cycles.size(); ++k) {

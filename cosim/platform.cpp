@@ -41,6 +41,7 @@ constexpr std::uint64_t ProgressEveryCycles = 1u << 16;
 
 class Platform : public sc_core::sc_module {
  public:
+  SC_HAS_PROCESS(Platform);
   Platform(sc_core::sc_module_name name, const PlatformConfig& config, const std::vector<AttentionCycle>& cycles)
       : sc_module(name),
         config_(config),
@@ -77,6 +78,7 @@ class Platform : public sc_core::sc_module {
     if (f.flip_stream_byte) link.inject_bit_flip(RxWindowBase, *f.flip_stream_byte);
     if (f.nios_hang_after_commands != 0) nios.inject_hang_after_commands(f.nios_hang_after_commands);
     if (f.processor_hang_after_cycles != 0) processor.inject_hang_after(f.processor_hang_after_cycles);
+    if (f.systemc_report != FaultInjection::SystemcReport::None) SC_THREAD(issue_injected_report);
     processor.skip_idle_rounds(config.skip_idle_rounds);
 
     std::uint64_t total = 0;
@@ -121,6 +123,19 @@ class Platform : public sc_core::sc_module {
     });
   }
 
+  // Mid-run, from inside a process: where a report of SystemC's own would come from.
+  void issue_injected_report() {
+    wait(sc_time(1, sc_core::SC_NS));
+    constexpr const char* Type = "/emocosim/inject-fault";
+    switch (config_.faults.systemc_report) {
+      case FaultInjection::SystemcReport::Info: SC_REPORT_INFO(Type, "an injected info report"); break;
+      case FaultInjection::SystemcReport::Warning: SC_REPORT_WARNING(Type, "an injected warning"); break;
+      case FaultInjection::SystemcReport::Error: SC_REPORT_ERROR(Type, "an injected error"); break;
+      case FaultInjection::SystemcReport::Fatal: SC_REPORT_FATAL(Type, "an injected fatal error"); break;
+      case FaultInjection::SystemcReport::None: break;
+    }
+  }
+
   static sc_time clock_period(const PlatformConfig& config) {
     return sc_time(1e6 / paper::fmax_for(paper::find_device(config.device), config.replicas).mhz, SC_PS);
   }
@@ -149,7 +164,7 @@ class Platform : public sc_core::sc_module {
 }  // namespace
 
 bool PlatformReport::ok() const {
-  if (!firmware_error.empty() || cycles.empty()) return false;
+  if (!firmware_error.empty() || cycles.empty() || systemc_errors > 0) return false;
   for (const auto& l : latencies) {
     if (!l.ok()) return false;
   }
@@ -173,20 +188,34 @@ PlatformReport run_platform(const PlatformConfig& config, const std::vector<Atte
 
   sc_core::sc_report_handler::set_actions("/IEEE_Std_1666/deprecated", sc_core::SC_DO_NOTHING);
   sc_core::sc_report_handler::set_actions(sc_core::SC_INFO, sc_core::SC_DO_NOTHING);  // "stopped by user"
+  const auto errors = [] {
+    return sc_core::sc_report_handler::get_count(sc_core::SC_ERROR) +
+           sc_core::sc_report_handler::get_count(sc_core::SC_FATAL);
+  };
+  const int warnings_before = sc_core::sc_report_handler::get_count(sc_core::SC_WARNING);
+  const int errors_before = errors();
   auto platform = std::make_unique<Platform>("platform", config, cycles);
-  sc_core::sc_start();
+  std::string systemc_error;
+  try {
+    sc_core::sc_start();
+  } catch (const sc_core::sc_report& e) {
+    // The kernel hands on what a process threw; the cycles reported so far still stand.
+    systemc_error = systemc_report_line(e);
+  }
+  report.systemc_warnings = sc_core::sc_report_handler::get_count(sc_core::SC_WARNING) - warnings_before;
+  report.systemc_errors = errors() - errors_before;
   report.cycles = std::move(platform->reports);
+  report.firmware_error = !systemc_error.empty() ? systemc_error : platform->host.fatal_error();
+  if (report.firmware_error.empty() && !platform->host.finished()) {
+    report.firmware_error = "the simulation stopped before the CC finished (deadlock)";
+  }
   if (platform->processor.driver().wave_open()) {
     try {
       platform->processor.driver().close_wave();
       report.wave_path = config.wave.path;
     } catch (const std::exception& e) {
-      if (report.firmware_error.empty()) report.firmware_error = e.what();
+      report.firmware_error += (report.firmware_error.empty() ? "" : "; ") + std::string(e.what());
     }
-  }
-  report.firmware_error = platform->host.fatal_error();
-  if (report.firmware_error.empty() && !platform->host.finished()) {
-    report.firmware_error = "the simulation stopped before the CC finished (deadlock)";
   }
   report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return report;

@@ -19,6 +19,9 @@ struct FaultInjection {
   std::uint32_t nios_hang_after_commands = 0;      // the Nios II stops after reading n commands
   std::uint64_t processor_hang_after_cycles = 0;   // the processor's clock stops
   bool send_unknown_command = false;               // the CC sends a command the firmware lacks
+  // SystemC's report handler gets one report of this kind at the first nanosecond of the run.
+  enum class SystemcReport { None, Info, Warning, Error, Fatal };
+  SystemcReport systemc_report = SystemcReport::None;
 };
 
 struct PlatformConfig {
@@ -73,6 +76,8 @@ struct PlatformReport {
   std::vector<CycleReport> cycles;
   std::string firmware_error;  // the firmware or platform stopped answering
   std::string wave_path;       // the dump written, if one was asked for
+  // What SystemC's report handler counted during the run; an error fails it.
+  int systemc_warnings = 0, systemc_errors = 0;
   double wall_s = 0;
 
   bool ok() const;

@@ -72,6 +72,19 @@ std::string json_number(double v) {
 
 }  // namespace
 
+std::string systemc_report_line(const sc_core::sc_report& report) {
+  const sc_core::sc_severity s = report.get_severity();
+  const char* severity = s == sc_core::SC_INFO      ? "info"
+                         : s == sc_core::SC_WARNING ? "warning"
+                         : s == sc_core::SC_ERROR   ? "error"
+                                                    : "fatal error";
+  std::string line = std::string("SystemC ") + severity + " (" + report.get_msg_type() + "): " + report.get_msg();
+  for (char& c : line) {
+    if (c == '\n' || c == '\r') c = ' ';
+  }
+  return line;
+}
+
 void print_report(std::ostream& out, const RunContext& context, const PlatformReport& report) {
   out << "emocosim report\n";
   out << "  input     " << context.source;
@@ -106,6 +119,10 @@ void print_report(std::ostream& out, const RunContext& context, const PlatformRe
     if (!c.error.empty()) out << "    ERROR: " << c.error << "\n";
   }
   if (!report.wave_path.empty()) out << "  waves     " << report.wave_path << "\n";
+  if (report.systemc_warnings || report.systemc_errors) {
+    out << "  systemc   " << report.systemc_warnings << " warning" << (report.systemc_warnings == 1 ? "" : "s") << ", "
+        << report.systemc_errors << " error" << (report.systemc_errors == 1 ? "" : "s") << " reported\n";
+  }
   if (!report.firmware_error.empty()) out << "  ERROR: " << report.firmware_error << "\n";
   out << "  verdict   " << (report.ok() ? "PASS" : "FAIL") << " (wall time " << fixed(report.wall_s, 2) << " s)\n";
 }
@@ -141,7 +158,8 @@ std::string report_json(const RunContext& context, const PlatformReport& report)
       << ", \"mismatched\": " << c.mismatched << ", \"missing\": " << c.missing << ", \"unexpected\": " << c.unexpected
       << ", \"error\": " << json_string(c.error) << "}";
   }
-  j << "\n  ],\n  \"error\": " << json_string(report.firmware_error) << ",\n  \"ok\": " << (report.ok() ? "true" : "false")
+  j << "\n  ],\n  \"error\": " << json_string(report.firmware_error) << ",\n  \"systemc_warnings\": "
+    << report.systemc_warnings << ",\n  \"systemc_errors\": " << report.systemc_errors << ",\n  \"ok\": " << (report.ok() ? "true" : "false")
     << ",\n  \"wall_s\": " << json_number(report.wall_s) << "\n}\n";
   return j.str();
 }

@@ -3,6 +3,7 @@
 
 #include <ostream>
 #include <string>
+#include <systemc>
 
 #include "cosim/host_cc.hpp"
 #include "cosim/platform_config.hpp"
@@ -23,6 +24,9 @@ struct RunContext {
 // did: t_e (first byte to last result), MOPS, the budget, slot and link utilization.
 CycleReport account_cycle(const AttentionCycle& cycle, const CycleRecord& record, const tb::ResultChecker& checker,
                           const ProcessorStats& processor, int replicas, double budget_s);
+
+// A SystemC report as one line: "SystemC error (<message type>): <message>".
+std::string systemc_report_line(const sc_core::sc_report& report);
 
 void print_report(std::ostream& out, const RunContext& context, const PlatformReport& report);
 std::string report_json(const RunContext& context, const PlatformReport& report);
