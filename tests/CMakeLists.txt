@@ -78,6 +78,13 @@ emo_test(test_cosim system LIBS emo_cosim emo_workload SLOW "CosimFullSize.*" TI
        EMOTRACE_BINARY="$<TARGET_FILE:emotrace>"
   DEPENDS emocosim emotrace)
 
+# The tools on bad input and failed runs: one line, exit 2 or 1, no output left behind.
+emo_test(test_bad_input system LIBS emo_trace
+  DEFS EMO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" EMOCOSIM_BINARY="$<TARGET_FILE:emocosim>"
+       EMOTRACE_BINARY="$<TARGET_FILE:emotrace>" EMOSCHED_BINARY="$<TARGET_FILE:emosched>"
+       EMOSWEEP_BINARY="$<TARGET_FILE:emosweep>"
+  DEPENDS emocosim emotrace emosched emosweep)
+
 # Waveform dumps read back: the shipped views, the 131-cycle latency, windows.
 emo_test(test_waves system LIBS emo_tb TIMEOUT 600
   DEFS EMO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" EMOCOSIM_BINARY="$<TARGET_FILE:emocosim>"
