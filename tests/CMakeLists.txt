@@ -47,6 +47,9 @@ add_test(NAME exp_tables_up_to_date
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(exp_tables_up_to_date PROPERTIES LABELS unit)
 emo_test(test_emotion_golden unit LIBS emo_tb)
+# The golden emotion model against eqs. 2-4 in double precision, written in the test from
+# docs/design.md, within a rounding-error bound, on sweeps that tell the formula from its slips.
+emo_test(test_emotion_formula unit LIBS emo_golden)
 
 # The Verilated units and emotion modules: latencies cycle by cycle, bit-exact results, stalls.
 emo_test(test_fp_units_rtl rtl LIBS emo_tb)

@@ -1,0 +1,240 @@
+// The golden emotion model against the mathematics of docs/design.md §2 (eqs. 2-4), computed in
+// double precision by tests/emotion_formula.hpp, which is written from the document and shares
+// no code with golden/. The other tests hold the RTL to the golden model bit for bit (test_emo_rtl:
+// emo_contribution on 10^6 contributions, emo_operator and emo_processor on 10^5-emotion streams),
+// so what is checked here of the golden model holds for the RTL too; without it, a slip made in
+// both (the wrong order of operations, (a - x0) / dx, y0 and dy swapped) would pass everything.
+//
+// Each sweep varies dx, y0, dy and w away from the values that hide a slip (dx = 1, y0 = dy,
+// w = 1), and each test shows that its sweep would catch the slips of emotion_formula.hpp's list:
+// the same check, run against the formula with the slip, must fail on a large share of the points.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "golden/emotion_model.hpp"
+#include "golden/fp_bits.hpp"
+#include "tests/emotion_formula.hpp"
+#include "tests/hex_text.hpp"
+#include "tests/test_seed.hpp"
+
+namespace emo {
+namespace {
+
+using test::Formula;
+
+std::string describe(const Contribution& c) {
+  std::ostringstream o;
+  o.precision(9);
+  o << "a=" << test::real_of(c.a) << " x0=" << test::real_of(c.x0) << " dx=" << test::real_of(c.dx)
+    << " y0=" << test::real_of(c.y0) << " dy=" << test::real_of(c.dy) << " w=" << test::real_of(c.w);
+  return o.str();
+}
+
+// How a sweep's binary32 values lie against one formula: the points outside their bound, the
+// largest distance, and the largest distance as a share of its bound.
+struct Distance {
+  std::size_t points = 0, outside = 0;
+  double worst = 0.0, worst_share = 0.0;
+  std::string first_outside;
+
+  // `where` names the point, asked only for the first point outside.
+  template <class Where>
+  void add(std::uint32_t binary32, double exact, double bound, const Where& where) {
+    const double distance = std::fabs(static_cast<double>(golden::float_of(binary32)) - exact);
+    ++points;
+    worst = std::max(worst, distance);
+    worst_share = std::max(worst_share, distance / bound);
+    if (distance > bound + test::ReferenceSlack && outside++ == 0) {
+      std::ostringstream o;
+      o.precision(9);
+      o << where() << ": " << test::hex(binary32) << " = " << golden::float_of(binary32) << ", exact "
+        << exact << ", distance " << distance << " over the bound " << bound;
+      first_outside = o.str();
+    }
+  }
+  double outside_share() const { return static_cast<double>(outside) / static_cast<double>(points); }
+};
+
+void expect_within(const Distance& d, const std::string& what) {
+  std::printf("%s: %zu points, largest distance %.4e, at most %.3f of its bound\n", what.c_str(),
+              d.points, d.worst, d.worst_share);
+  EXPECT_EQ(d.outside, 0u) << what << ": first " << d.first_outside;
+}
+
+// Had the model and the reference both made the slip, the model's values would lie as far from
+// the formula as the correct values lie from the slip, so the check must reject the correct values
+// against the slip: the sweep then catches the slip whichever side makes it.
+void expect_caught(const Distance& d, Formula slip, double at_least, const std::string& what) {
+  std::printf("  against %s: outside the bound at %.3f of the points\n", test::formula_name(slip),
+              d.outside_share());
+  EXPECT_GE(d.outside_share(), at_least) << what << " does not tell " << test::formula_name(slip);
+}
+
+Contribution contribution(float a, float x0, float dx, float y0, float dy, float w) {
+  return {golden::bits_of(a), golden::bits_of(x0), golden::bits_of(dx),
+          golden::bits_of(y0), golden::bits_of(dy), golden::bits_of(w)};
+}
+
+// Draws a, x0, dx, y0, dy, w in that order (a function's arguments have no order of evaluation,
+// so drawing them there would make the sample depend on the compiler).
+template <class A, class X0, class Dx, class Y0, class Dy, class W>
+Contribution draw(std::mt19937_64& rng, A& a, X0& x0, Dx& dx, Y0& y0, Dy& dy, W& w) {
+  return Contribution{golden::bits_of(a(rng)), golden::bits_of(x0(rng)), golden::bits_of(dx(rng)),
+                      golden::bits_of(y0(rng)), golden::bits_of(dy(rng)), golden::bits_of(w(rng))};
+}
+
+// The reference's tanh is eq. 3 in its expm1 form; it must be the function tanh to the precision
+// of double, or it measures nothing.
+TEST(EmotionFormula, ReferenceTanhIsTanh) {
+  double worst = 0.0;
+  for (int i = -400000; i <= 400000; ++i) {
+    const double u = std::ldexp(static_cast<double>(i), -14) * (1.0 + 1e-7 * (i % 7));
+    const double exact = std::tanh(u);
+    if (exact != 0.0) worst = std::max(worst, std::fabs(test::th(u) - exact) / std::fabs(exact));
+  }
+  EXPECT_LT(worst, 1e-15);
+  EXPECT_EQ(test::th(1e-300), 1e-300);
+  EXPECT_EQ(test::th(-50.0), -1.0);
+}
+
+// The grid docs/results.md's th* figure was measured on (build/emo_accuracy): a in [-1, 2] by
+// 2^-12, x0 in {0, 0.25, 0.5, 0.75}, dx in {0.5 .. 50}, y0 in {-0.5, 0, 0.5}, dy in {0.5, 1, 2}.
+// Its dy are powers of two, whose product with t' is exact, which is why the figure is below what
+// other dy reach (the contribution sweeps below).
+TEST(EmotionFormula, ThStarWithinTheDocumentedFigureOnItsGrid) {
+  constexpr double DocumentedThStar = 3.3e-7;
+  Distance correct;
+  std::vector<Distance> slips(std::size(test::WrongFormulas));
+  for (float x0 : {0.0f, 0.25f, 0.5f, 0.75f}) {
+    for (float dx : {0.5f, 1.0f, 2.0f, 5.0f, 10.0f, 25.0f, 50.0f}) {
+      for (float y0 : {-0.5f, 0.0f, 0.5f}) {
+        for (float dy : {0.5f, 1.0f, 2.0f}) {
+          for (int i = 0; i <= 3 * 4096; ++i) {
+            const float a = -1.0f + static_cast<float>(i) / 4096.0f;
+            const Contribution c = contribution(a, x0, dx, y0, dy, 1.0f);
+            const auto where = [&] { return describe(c); };
+            const std::uint32_t th_star = golden::tanh_param(c);
+            const double bound = test::contribution_bound(c).th_star;
+            correct.add(th_star, test::formula(c).th_star, bound, where);
+            for (std::size_t s = 0; s < slips.size(); ++s)
+              slips[s].add(th_star, test::formula(c, test::WrongFormulas[s]).th_star, bound, where);
+          }
+        }
+      }
+    }
+  }
+  expect_within(correct, "th* on the documented grid");
+  EXPECT_LE(correct.worst, DocumentedThStar);
+  // The weight is not part of th*; OmitsW changes nothing here.
+  for (std::size_t s = 0; s < slips.size(); ++s) {
+    if (test::WrongFormulas[s] == Formula::OmitsW) continue;
+    expect_caught(slips[s], test::WrongFormulas[s], 0.4, "the documented grid");
+  }
+}
+
+// th* and c = w th* on a grid whose dx, y0, dy and w are none of them neutral, and on random
+// contributions over the documented grid's ranges with any dy between them.
+TEST(EmotionFormula, ContributionsWithinTheirBound) {
+  Distance th_star, c_value;
+  std::vector<Distance> slips(std::size(test::WrongFormulas));
+  for (float x0 : {0.0f, 0.3f, 0.75f}) {
+    for (float dx : {0.5f, 1.7f, 5.0f, 13.0f, 50.0f}) {
+      for (float y0 : {-0.5f, -0.2f, 0.3f}) {
+        for (float dy : {0.5f, 0.8f, 1.3f, 2.0f}) {
+          for (float w : {-1.0f, -0.45f, 0.3f, 1.0f}) {
+            for (int i = 0; i <= 3 * 512; ++i) {
+              const float a = -1.0f + static_cast<float>(i) / 512.0f;
+              const Contribution c = contribution(a, x0, dx, y0, dy, w);
+              const auto where = [&] { return describe(c); };
+              const test::ContributionBound bound = test::contribution_bound(c);
+              const test::ContributionMath exact = test::formula(c);
+              const std::uint32_t value = golden::contribution_value(c);
+              th_star.add(golden::tanh_param(c), exact.th_star, bound.th_star, where);
+              c_value.add(value, exact.c, bound.c, where);
+              for (std::size_t s = 0; s < slips.size(); ++s)
+                slips[s].add(value, test::formula(c, test::WrongFormulas[s]).c, bound.c, where);
+            }
+          }
+        }
+      }
+    }
+  }
+  expect_within(th_star, "th* on the contribution grid");
+  expect_within(c_value, "c on the contribution grid");
+  for (std::size_t s = 0; s < slips.size(); ++s)
+    expect_caught(slips[s], test::WrongFormulas[s], 0.5, "the contribution grid");
+
+  std::mt19937_64 rng(test::test_seed("random contributions against the formula"));
+  std::uniform_real_distribution<float> a(-1.0f, 2.0f), x0(0.0f, 0.75f), dx(0.5f, 50.0f),
+      y0(-0.5f, 0.5f), dy(0.5f, 2.0f), w(-1.0f, 1.0f);
+  Distance random_th_star, random_c;
+  for (int i = 0; i < 500000; ++i) {
+    const Contribution c = draw(rng, a, x0, dx, y0, dy, w);
+    const test::ContributionBound bound = test::contribution_bound(c);
+    const test::ContributionMath exact = test::formula(c);
+    random_th_star.add(golden::tanh_param(c), exact.th_star, bound.th_star, [&] { return describe(c); });
+    random_c.add(golden::contribution_value(c), exact.c, bound.c, [&] { return describe(c); });
+  }
+  expect_within(random_th_star, "th* on random contributions");
+  expect_within(random_c, "c on random contributions");
+}
+
+// Random emotions of 1 to 6 contributions over emo_accuracy's ranges (a, x0 in [0, 1], dx in
+// [0.5, 25], y0 in [-1, 1], dy in [0.25, 2], w in [-1, 1]). The largest distance is printed beside
+// the documented 1.1e-6, which is the largest such distance on one seed's sample, not a bound:
+// other samples go past it, so each emotion is held to its own bound instead.
+TEST(EmotionFormula, EmotionsWithinTheirBound) {
+  std::mt19937_64 rng(test::test_seed("random emotions against the formula"));
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f), dx(0.5f, 25.0f), y0(-1.0f, 1.0f),
+      dy(0.25f, 2.0f), w(-1.0f, 1.0f);
+  std::uniform_int_distribution<int> size(1, static_cast<int>(MaxContributionsPerEmotion));
+  Distance correct;
+  std::vector<Distance> slips(std::size(test::WrongFormulas));
+  std::vector<Contribution> e;
+  for (int n = 0; n < 300000; ++n) {
+    e.resize(static_cast<std::size_t>(size(rng)));
+    for (Contribution& c : e) c = draw(rng, unit, unit, dx, y0, dy, w);
+    const std::uint32_t s = golden::emotion_value(e);
+    const double bound = test::emotion_bound(e.data(), e.size());
+    const auto where = [&] {
+      return "emotion " + std::to_string(n) + " (first contribution " + describe(e[0]) + ")";
+    };
+    correct.add(s, test::emotion_formula(e.data(), e.size()), bound, where);
+    for (std::size_t k = 0; k < slips.size(); ++k)
+      slips[k].add(s, test::emotion_formula(e.data(), e.size(), test::WrongFormulas[k]), bound, where);
+  }
+  expect_within(correct, "random emotions");
+  std::printf("  (docs quote 1.1e-6 for whole emotions)\n");
+  for (std::size_t k = 0; k < slips.size(); ++k)
+    expect_caught(slips[k], test::WrongFormulas[k], 0.9, "the random emotions");
+}
+
+// The bound is not a tolerance that any answer near the right one passes: the model's value
+// moved one ulp further from the formula falls outside it on part of the documented grid.
+TEST(EmotionFormula, OneUlpFurtherIsOutsideTheBound) {
+  Distance moved;
+  for (float dx : {0.5f, 5.0f, 50.0f}) {
+    for (float dy : {0.5f, 2.0f}) {
+      for (int i = 0; i <= 3 * 4096; ++i) {
+        const float a = -1.0f + static_cast<float>(i) / 4096.0f;
+        const Contribution c = contribution(a, 0.25f, dx, -0.5f, dy, 1.0f);
+        const double exact = test::formula(c).th_star;
+        const float th_star = golden::float_of(golden::tanh_param(c));
+        const float further = std::nextafter(th_star, th_star >= exact ? INFINITY : -INFINITY);
+        moved.add(golden::bits_of(further), exact, test::contribution_bound(c).th_star,
+                  [&] { return describe(c); });
+      }
+    }
+  }
+  std::printf("one ulp further: outside the bound at %.3f of the points\n", moved.outside_share());
+  EXPECT_GT(moved.outside, 0u);
+}
+
+}  // namespace
+}  // namespace emo
