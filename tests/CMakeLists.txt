@@ -66,6 +66,11 @@ emo_test(test_trace_replay unit LIBS emo_agent emo_host
   DEFS EMOCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" EMOTRACE_PATH="$<TARGET_FILE:emotrace>"
        EMOSCHED_PATH="$<TARGET_FILE:emosched>"
   DEPENDS emotrace emosched)
+# The committed results of the hand-made edge cases recomputed by the golden model and emotrace,
+# byte for byte, and held to eqs. 2-4.
+emo_test(test_committed_results unit LIBS emo_trace emo_golden
+  DEFS EMOCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" EMOTRACE_PATH="$<TARGET_FILE:emotrace>"
+  DEPENDS emotrace)
 emo_test(test_scheduler_stream unit LIBS emo_agent emo_host DEFS EMOCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 emo_test(test_agent_simulator unit LIBS emo_agent DEFS EMOCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

@@ -397,6 +397,24 @@ TEST(EmocosimCli, ResultsCsvEqualsTheGoldenResults) {
   EXPECT_EQ(sa, sb) << "the hardware's results CSV differs from the golden model's";
 }
 
+// The committed results of the hand-made edge cases are the co-simulated RTL's too, on one replica
+// and on several (test_committed_results holds the golden model and emotrace to the same file).
+TEST(EmocosimCli, HandmadeResultsCsvIsTheCommittedFile) {
+  std::ifstream committed_in(Traces + "handmade_edge_cases.results.csv");
+  const std::string committed((std::istreambuf_iterator<char>(committed_in)), std::istreambuf_iterator<char>());
+  ASSERT_GT(committed.size(), 100u);
+  for (int replicas : {1, 8}) {
+    const std::string out = ::testing::TempDir() + "emocosim_handmade_R" + std::to_string(replicas) + ".csv";
+    const CliResult run = emocosim("run --trace " + Traces + "handmade_edge_cases.csv --replicas " +
+                                   std::to_string(replicas) + " --no-progress --results " + out);
+    ASSERT_EQ(run.status, 0) << run.err;
+    std::ifstream in(out);
+    const std::string written((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(written, committed) << "R=" << replicas;
+    std::remove(out.c_str());
+  }
+}
+
 // The simulation's shortcuts (the idle-round skip, the units' valid-gated stages) each have a
 // switch that turns them off; a mixed workload must give the same results, the same processor
 // cycles and the same t_e either way: link-bound with idle rounds between cycles, and compute-bound.
