@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -99,19 +100,26 @@ TEST(AgentSimulator, SameSeedSameCyclesOtherSeedOtherCycles) {
   }
 }
 
+// docs/design.md §7: growth is admitted only while the cycle stays within its Mopc, which it then
+// holds within 0.01 %, at about 3.98 contributions per emotion (3.974 to 3.989 over the 27
+// scenarios, three cycles each, five seeds).
 void expect_size(const AttentionCycle& cycle, std::uint64_t target, const std::string& what) {
-  const double contributions = static_cast<double>(cycle.contribution_count());
-  EXPECT_NEAR(contributions, static_cast<double>(target), 0.02 * target) << what;
-  const double per_emotion = contributions / static_cast<double>(cycle.emotion_count());
-  EXPECT_GT(per_emotion, 3.6) << what;
-  EXPECT_LT(per_emotion, 4.4) << what;
+  const std::uint64_t contributions = cycle.contribution_count();
+  EXPECT_LE(contributions, target) << what;
+  EXPECT_GE(static_cast<double>(contributions), 0.9999 * static_cast<double>(target)) << what;
+  const double per_emotion =
+      static_cast<double>(contributions) / static_cast<double>(cycle.emotion_count());
+  std::printf("%s: %llu contributions (Mopc %llu), %.4f per emotion\n", what.c_str(),
+              static_cast<unsigned long long>(contributions), static_cast<unsigned long long>(target),
+              per_emotion);
+  EXPECT_NEAR(per_emotion, 3.98, 0.01) << what;
   for (std::size_t e = 0; e < cycle.emotion_count(); ++e) {
     const std::size_t n = cycle.contribution_count(e);
     ASSERT_TRUE(n >= 1 && n <= 6) << what << " emotion " << e;
   }
 }
 
-TEST(AgentSimulator, FullSizeCyclesHoldTheirMopcWithinTwoPercent) {
+TEST(AgentSimulator, FullSizeCyclesHoldTheirMopcWithinAHundredthOfAPercent) {
   const std::uint64_t seed = test::test_seed("agent full-size cycles");
   for (const char* name : {"simple/normal/0.1", "normal/stressed/2.0"}) {
     workload::AgentSimulator agent(paper::parse_scenario(name), workload::default_character(), seed);
