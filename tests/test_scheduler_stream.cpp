@@ -2,6 +2,10 @@
 // chunked emitter, and slot utilization on full-size and smaller cycles.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
+#include <string>
+
 #include "host/stream_scheduler.hpp"
 #include "tests/scheduler_checks.hpp"
 #include "tests/test_seed.hpp"
@@ -130,7 +134,9 @@ TEST(SchedulerStream, BalanceBound) {
   }
 }
 
-void expect_utilization(const AttentionCycle& cycle, double bound, const std::string& what) {
+// Returns the worst utilization over R = 1..8.
+double expect_utilization(const AttentionCycle& cycle, double bound, const std::string& what) {
+  double worst = 1.0;
   for (int r = 1; r <= 8; ++r) {
     const host::Schedule s = host::make_schedule(cycle, r);
     // Independent of the schedule's own figure: contributions / (beats x R).
@@ -138,22 +144,46 @@ void expect_utilization(const AttentionCycle& cycle, double bound, const std::st
                      (static_cast<double>(s.beat_count()) * r);
     EXPECT_DOUBLE_EQ(u, s.utilization());
     EXPECT_GE(u, bound) << what << " R=" << r;
+    worst = std::min(worst, u);
   }
+  return worst;
 }
+
+// README and docs/results.md: 99.938 % at worst over cycle 0 of the 27 scenarios, full size, R = 1
+// to 8, on seed 1; other seeds give 99.937 to 99.938 %, so a seed's sample is held to 99.93 %.
+constexpr double FullSizeWorstUtilization = 0.9993;
 
 TEST(SchedulerUtilization, FullSizeComplexRelaxedFastCycle) {
   const std::uint64_t seed = test::test_seed("utilization complex/relaxed/2.0");
   workload::AgentSimulator agent(paper::parse_scenario("complex/relaxed/2.0"), workload::default_character(), seed);
-  expect_utilization(agent.cycle(), 0.99, "complex/relaxed/2.0 cycle 0");
+  expect_utilization(agent.cycle(), FullSizeWorstUtilization, "complex/relaxed/2.0 cycle 0");
   agent.advance();
-  expect_utilization(agent.cycle(), 0.99, "complex/relaxed/2.0 cycle 1");
+  expect_utilization(agent.cycle(), FullSizeWorstUtilization, "complex/relaxed/2.0 cycle 1");
 }
 
-TEST(SchedulerUtilization, FullSizeSimpleStressedSlowCycle) {
-  const std::uint64_t seed = test::test_seed("utilization simple/stressed/0.1");
-  workload::AgentSimulator agent(paper::parse_scenario("simple/stressed/0.1"), workload::default_character(), seed);
-  expect_utilization(agent.cycle(), 0.99, "simple/stressed/0.1 cycle 0");
+// Cycle 0 of every scenario of one complexity, as `make traces` and `emosched utilization
+// --scenario all` measure them; one test per complexity keeps each within a few seconds.
+class SchedulerUtilizationEveryScenario : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(SchedulerUtilizationEveryScenario, FullSizeCycleZeroForOneToEightReplicas) {
+  const std::uint64_t seed = test::test_seed("utilization of every " + GetParam() + " scenario");
+  double worst = 1.0;
+  int scenarios = 0;
+  for (const paper::Scenario& scenario : paper::all_scenarios()) {
+    if (scenario.name().rfind(GetParam() + "/", 0) != 0) continue;
+    ++scenarios;
+    workload::AgentSimulator agent(scenario, workload::default_character(), seed);
+    worst = std::min(worst, expect_utilization(agent.cycle(), FullSizeWorstUtilization,
+                                               scenario.name() + " cycle 0"));
+  }
+  EXPECT_EQ(scenarios, 9);
+  std::printf("%s scenarios, cycle 0, R = 1..8: worst slot utilization %.4f %%\n",
+              GetParam().c_str(), 100 * worst);
 }
+
+INSTANTIATE_TEST_SUITE_P(Complexities, SchedulerUtilizationEveryScenario,
+                         ::testing::Values("simple", "normal", "complex"),
+                         [](const auto& info) { return info.param; });
 
 TEST(SchedulerUtilization, SmallerCyclesForEveryReplicaCount) {
   // 100 k contributions, a twentieth of a complex cycle: still at least 99 % for R = 1..8.
