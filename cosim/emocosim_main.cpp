@@ -194,6 +194,7 @@ int cmd_run(int argc, char** argv) {
   int replicas = 0;
   bool allow_non_finite = false, no_progress = false, no_idle_skip = false, ungated_stages = false, verbose = false;
   std::string fault, wave, wave_from, wave_to, wave_scope;
+  double host_prep_ms = 0;
   int wave_depth = 0;
   opts.add_options()
       ("trace", po::value(&trace), "replay a recorded trace (.bin or .csv)")
@@ -211,6 +212,9 @@ int cmd_run(int argc, char** argv) {
       ("allow-non-finite", po::bool_switch(&allow_non_finite), "accept NaN/inf parameters in the trace")
       ("no-progress", po::bool_switch(&no_progress), "no progress bar")
       ("verbose", po::bool_switch(&verbose), "also print SystemC's info messages (its warnings and errors always are)")
+      ("host-prep-ms", po::value(&host_prep_ms)->default_value(0),
+       "count this much host preparation (schedule, pack) into each cycle's t_e, which then runs from the "
+       "moment the trace is available (0: the host prepares a cycle during the previous one)")
       ("no-idle-skip", po::bool_switch(&no_idle_skip), "evaluate every processor cycle, idle rounds too "
        "(the idle-round skip off: same results, cycles and t_e, slower)")
       ("ungated-stages", po::bool_switch(&ungated_stages), "run the reference processor model whose stages compute "
@@ -240,6 +244,10 @@ int cmd_run(int argc, char** argv) {
     throw po::error("--replicas must be 1 to " + std::to_string(MaxReplicas) + ", got " + std::to_string(config.replicas));
   }
   config.skip_idle_rounds = !no_idle_skip;
+  if (!(host_prep_ms >= 0 && host_prep_ms <= 1e6)) {
+    throw po::error("--host-prep-ms must be 0 to 1000000, got " + std::to_string(host_prep_ms));
+  }
+  config.host_prep_s = host_prep_ms / 1e3;
   config.stage_gating = ungated_stages ? verilated::StageGating::Ungated : verilated::StageGating::Gated;
   verilated::make_processor(config.replicas, config.stage_gating);  // fails early, naming the built models
 
@@ -273,6 +281,7 @@ int cmd_run(int argc, char** argv) {
   context.seed = work.seed;
   context.seeded = work.seeded;
   config.budget_s = work.budget_s;
+  config.required_mops = work.reduced ? work.required_mops : 0;
 
   ProgressBar bar(!no_progress);
   config.progress = [&bar](std::uint64_t done, std::uint64_t total) { bar.update(done, total); };

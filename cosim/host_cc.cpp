@@ -1,6 +1,7 @@
 #include "cosim/host_cc.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <stdexcept>
 
@@ -174,8 +175,15 @@ void HostCc::run() {
 }
 
 CycleRecord HostCc::run_cycle(std::size_t index, const AttentionCycle& cycle) {
-  // The CC's work before the first byte: schedule, pack, checksum, descriptor.
+  // The CC's work before the first byte: schedule, pack, checksum, descriptor. It takes no
+  // simulated time unless the run counts a preparation time in (config_.host_prep_s); its wall
+  // time on this machine is reported beside t_e either way.
+  const sc_time available = sc_core::sc_time_stamp();
+  const auto prep_started = std::chrono::steady_clock::now();
   host::CyclePlan plan = host::plan_cycle(cycle, config_.replicas, ++sequence_);
+  const double prep_wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - prep_started).count();
+  if (config_.host_prep_s > 0) wait(sc_time(config_.host_prep_s, sc_core::SC_SEC));
   const std::vector<std::uint8_t>& stream = plan.stream;
   memory_.expect(cycle.emotion_count() * ResultRecordBytes);
   const auto descriptor = plan.descriptor(cycle.emotion_count(), HostResultBase);
@@ -209,7 +217,8 @@ CycleRecord HostCc::run_cycle(std::size_t index, const AttentionCycle& cycle) {
     error = describe_response(r) + " in cycle " + std::to_string(index) + " (" + firmware_situation() + ")";
   }
   const sc_time busy = link_.downstream().busy - link_before.busy;
-  return {index, std::move(plan), first_byte, end, busy, std::move(error)};
+  return {index, std::move(plan), config_.host_prep_s > 0 ? available : first_byte, first_byte, end, prep_wall_s, busy,
+          std::move(error)};
 }
 
 }  // namespace emo::cosim

@@ -34,7 +34,10 @@ inline constexpr std::uint64_t HostResultBase = 0x80000000u;
 struct CycleRecord {
   std::size_t index = 0;
   host::CyclePlan plan;
-  sc_core::sc_time first_byte, end;  // its first byte, and its last result in host memory
+  // t_e runs from `start` to `end`: the cycle's first stream byte, or, when the host's
+  // preparation is counted (PlatformConfig::host_prep_s), the moment its trace was available.
+  sc_core::sc_time start, first_byte, end;  // end: its last result in host memory
+  double host_prep_wall_s = 0;        // the CC's schedule + pack + CRC, in this machine's wall time
   sc_core::sc_time link_busy;        // the downstream wire's busy time in between
   std::string error;                 // the firmware's answer or a timeout; empty when OK
 };

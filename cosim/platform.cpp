@@ -117,7 +117,8 @@ class Platform : public sc_core::sc_module {
           std::min<std::size_t>(memory.bytes_written() / ResultRecordBytes, cycle.emotion_count());
       checker.check_records(memory.bytes().data(), records);
       const ProcessorStats& s = processor.stats();
-      reports.push_back(account_cycle(cycle, record, checker, s, config_.replicas, config_.budget_s));
+      reports.push_back(account_cycle(cycle, record, checker, s, config_.replicas, config_.budget_s,
+                                      config_.required_mops));
       done_before_ += s.slots_used;
       processor.reset_stats();
     });

@@ -33,6 +33,13 @@ struct PlatformConfig {
   std::size_t host_chunk_bytes = 64 * 1024;  // the CC's DMA write size
   std::size_t result_burst_records = 32;
   double budget_s = 0;                     // the scenario's t_e budget; 0 when none applies
+  // A reduced cycle (fewer contributions than the scenario's Mopc) is held against the scenario's
+  // required MOPS instead of the full cycle's budget; 0 when none applies.
+  double required_mops = 0;
+  // The CC schedules and packs a cycle in zero simulated time: as if it overlapped the previous
+  // cycle. This many seconds of preparation are counted into t_e instead (its start moves back to
+  // the moment the cycle's trace is available); 0 keeps the overlap.
+  double host_prep_s = 0;
   FaultInjection faults;
   verilated::WaveOptions wave;                    // dump the processor and the platform's activity
   // The simulation's shortcuts, each with a switch that turns it off; the suite requires the same
@@ -46,9 +53,12 @@ struct CycleReport {
   std::size_t index = 0;
   std::uint64_t emotions = 0, contributions = 0;
   std::uint64_t stream_bytes = 0, beats = 0;
-  double t_e_s = 0;                  // CC's first byte to its last result
-  double budget_s = 0;
-  bool budget_met = false;
+  double t_e_s = 0;                  // CC's first byte (or trace available, host_prep_s) to its last result
+  double budget_s = 0;               // what t_e is held against; 0 when it is not (a reduced cycle)
+  double required_mops = 0;          // what a reduced cycle's MOPS is held against; 0 when not
+  bool budget_met = false;           // t_e <= budget_s, or for a reduced cycle MOPS >= required_mops
+  double host_prep_wall_s = 0;       // the CC's schedule and pack, this machine's wall time
+  double host_prep_counted_s = 0;    // the part of t_e that is host preparation (host_prep_s)
   double mops = 0;                   // contributions / t_e, in millions per second
   std::uint64_t processor_cycles = 0, evaluated_cycles = 0, stall_cycles = 0;
   double slot_utilization = 0;       // contributions / (beats x R)

@@ -6,12 +6,13 @@
 namespace emo::cosim {
 
 CycleReport account_cycle(const AttentionCycle& cycle, const CycleRecord& record, const tb::ResultChecker& checker,
-                          const ProcessorStats& processor, int replicas, double budget_s) {
+                          const ProcessorStats& processor, int replicas, double budget_s, double required_mops) {
   CycleReport rep;
   rep.index = record.index;
   rep.emotions = cycle.emotion_count();
   rep.contributions = cycle.contribution_count();
-  rep.budget_s = budget_s;
+  rep.budget_s = required_mops > 0 ? 0 : budget_s;
+  rep.required_mops = required_mops;
   rep.beats = record.plan.schedule.beat_count();
   rep.scheduler_utilization = record.plan.schedule.utilization();
   rep.stream_bytes = record.plan.stream.size();
@@ -25,9 +26,14 @@ CycleReport account_cycle(const AttentionCycle& cycle, const CycleRecord& record
   rep.unexpected = board.unexpected();
   rep.problems = board.problems();
 
-  rep.t_e_s = (record.end - record.first_byte).to_seconds();
+  rep.t_e_s = (record.end - record.start).to_seconds();
+  rep.host_prep_wall_s = record.host_prep_wall_s;
+  rep.host_prep_counted_s = (record.first_byte - record.start).to_seconds();
   rep.mops = rep.t_e_s > 0 ? static_cast<double>(rep.contributions) / rep.t_e_s / 1e6 : 0;
-  rep.budget_met = rep.error.empty() && rep.budget_s > 0 && rep.t_e_s <= rep.budget_s;
+  // A full cycle is held against its budget; a reduced one against the throughput the budget
+  // stands for (Mopc / budget), since its t_e says nothing about the full cycle's.
+  rep.budget_met = rep.error.empty() && (rep.required_mops > 0 ? rep.mops >= rep.required_mops
+                                                               : rep.budget_s > 0 && rep.t_e_s <= rep.budget_s);
   rep.link_utilization = rep.t_e_s > 0 ? record.link_busy.to_seconds() / rep.t_e_s : 0;
 
   rep.processor_cycles = processor.cycles;
@@ -109,7 +115,18 @@ void print_report(std::ostream& out, const RunContext& context, const PlatformRe
     if (c.budget_s > 0) {
       out << " against a budget of " << fixed(c.budget_s * 1e3, 3) << " ms: " << (c.budget_met ? "met" : "MISSED");
     }
-    out << "\n    throughput " << fixed(c.mops, 1) << " MOPS (contributions / t_e)\n";
+    out << "\n    throughput " << fixed(c.mops, 1) << " MOPS (contributions / t_e)";
+    if (c.required_mops > 0) {
+      out << " against the scenario's required " << fixed(c.required_mops, 0) << " MOPS: "
+          << (c.budget_met ? "met" : "MISSED") << " (a reduced cycle: its t_e is not held against the budget)";
+    }
+    out << "\n    host      preparation (schedule, pack, CRC) " << fixed(c.host_prep_wall_s * 1e3, 2)
+        << " ms of this machine's time, ";
+    if (c.host_prep_counted_s > 0) {
+      out << fixed(c.host_prep_counted_s * 1e3, 3) << " ms counted into t_e (from the trace's availability)\n";
+    } else {
+      out << "not in t_e (t_e runs from the stream's first byte: the host prepares a cycle during the previous one)\n";
+    }
     out << "    processor " << c.processor_cycles << " cycles (" << c.evaluated_cycles << " evaluated), "
         << c.stall_cycles << " stalled, slot utilization " << fixed(100 * c.slot_utilization, 2) << " % (schedule "
         << fixed(100 * c.scheduler_utilization, 2) << " %)\n";
@@ -150,6 +167,9 @@ std::string report_json(const RunContext& context, const PlatformReport& report)
       << ", \"contributions\": " << c.contributions << ", \"beats\": " << c.beats
       << ", \"stream_bytes\": " << c.stream_bytes << ", \"t_e_s\": " << json_number(c.t_e_s)
       << ", \"budget_s\": " << json_number(c.budget_s) << ", \"budget_met\": " << (c.budget_met ? "true" : "false")
+      << ", \"required_mops\": " << json_number(c.required_mops)
+      << ", \"host_prep_wall_s\": " << json_number(c.host_prep_wall_s)
+      << ", \"host_prep_counted_s\": " << json_number(c.host_prep_counted_s)
       << ", \"mops\": " << json_number(c.mops) << ", \"processor_cycles\": " << c.processor_cycles
       << ", \"evaluated_cycles\": " << c.evaluated_cycles << ", \"stall_cycles\": " << c.stall_cycles
       << ", \"slot_utilization\": " << json_number(c.slot_utilization)

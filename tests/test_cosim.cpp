@@ -15,6 +15,7 @@
 #include <map>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <systemc>
 #include <tlm>
@@ -379,6 +380,51 @@ TEST(EmocosimCli, BadInputGetsOneLineAndExitTwo) {
   const std::string with_nan = ::testing::TempDir() + "with_nan.csv";
   std::ofstream(with_nan) << "emotion,a,x0,dx,y0,dy,w\n0,0.5,0.5,3,-1,0.5,0.3\n1,nan,0.5,3,-1,0.5,0.3\n";
   expect_one_line_error("run --trace " + with_nan + " --no-progress", "with_nan.csv");
+}
+
+// A number field of the first cycle in emocosim's JSON report.
+double json_cycle_field(const std::string& path, const std::string& field) {
+  std::ifstream in(path);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string key = "\"" + field + "\": ";
+  const auto at = text.find(key, text.find("\"cycles\""));
+  if (at == std::string::npos) throw std::runtime_error(path + ": no " + field);
+  return std::stod(text.substr(at + key.size()));
+}
+
+// What t_e covers: by default the stream's first byte to the last result, the host's preparation
+// reported beside it but not counted; --host-prep-ms counts it in, moving t_e's start back by
+// exactly that much simulated time. A reduced cycle is held against the scenario's required MOPS,
+// not against the full cycle's budget.
+TEST(EmocosimCli, TheHostsPreparationIsReportedAndCountedOnlyWhenAsked) {
+  const std::string plain = ::testing::TempDir() + "prep_plain.json";
+  const std::string counted = ::testing::TempDir() + "prep_counted.json";
+  const std::string base = "run --scenario complex/relaxed/2.0 --contributions 20000 --no-progress --json ";
+  const CliResult a = emocosim(base + plain);
+  ASSERT_EQ(a.status, 0) << a.err;
+  const CliResult b = emocosim(base + counted + " --host-prep-ms 2.5");
+  ASSERT_EQ(b.status, 0) << b.err;
+  EXPECT_EQ(json_cycle_field(plain, "host_prep_counted_s"), 0.0);
+  EXPECT_GT(json_cycle_field(plain, "host_prep_wall_s"), 0.0);
+  EXPECT_NEAR(json_cycle_field(counted, "host_prep_counted_s"), 0.0025, 1e-12);
+  // Later by the preparation, give or take where the delayed start falls in the processor's and
+  // the Nios's clock periods (4.3 and 10 ns): the same cycle otherwise.
+  EXPECT_NEAR(json_cycle_field(counted, "t_e_s") - json_cycle_field(plain, "t_e_s"), 0.0025, 20e-9);
+  EXPECT_EQ(json_cycle_field(counted, "processor_cycles"), json_cycle_field(plain, "processor_cycles"));
+
+  // 20 000 contributions of a 2 M scenario: no t_e budget, the required 200 MOPS instead.
+  EXPECT_EQ(json_cycle_field(plain, "budget_s"), 0.0);
+  EXPECT_EQ(json_cycle_field(plain, "required_mops"), 200.0);
+  const double mops = json_cycle_field(plain, "mops");
+  std::ifstream in(plain);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find(mops >= 200.0 ? "\"budget_met\": true" : "\"budget_met\": false"), std::string::npos);
+  // With 2.5 ms of preparation counted in, 20 000 contributions cannot reach 200 MOPS (8 M/s at most).
+  std::ifstream in2(counted);
+  const std::string text2((std::istreambuf_iterator<char>(in2)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text2.find("\"budget_met\": false"), std::string::npos);
+
+  expect_one_line_error(base + plain + " --host-prep-ms -1", "--host-prep-ms");
 }
 
 TEST(EmocosimCli, ResultsCsvEqualsTheGoldenResults) {

@@ -59,6 +59,8 @@ Workload load_workload(const WorkloadRequest& request) {
   w.seeded = true;
   w.budget_s = scenario.budget_s();
   w.attention_cycle_s = scenario.attention_cycle_s();
+  w.required_mops = scenario.required_mops();
+  w.reduced = request.contributions > 0 && request.contributions < scenario.contributions_per_cycle();
   AgentSimulator agent(scenario, default_character(), request.seed, request.contributions);
   w.cycles = agent.record_cycles(request.cycles);
   return w;

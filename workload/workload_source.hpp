@@ -43,6 +43,10 @@ struct Workload {
   std::uint64_t seed = 0;
   bool seeded = false;         // a generated workload or a binary trace, which records its seed
   double budget_s = 0;         // the t_e budget; 0 when the source does not say
+  // A generated cycle smaller than the scenario's Mopc (--contributions): its t_e says nothing
+  // against the budget; what the budget stands for is the scenario's required MOPS.
+  bool reduced = false;
+  double required_mops = 0;
   double attention_cycle_s = 0;  // Ta; 0 when the source does not say
 };
 
