@@ -164,10 +164,23 @@ void expect_all_matched(const EmotionScoreboard& board, const std::string& what)
   for (const auto& p : board.problems()) ADD_FAILURE() << what << ": " << p;
 }
 
-// Drives emo_operator directly: beat n at enabled cycle n, en_i from `enable`.
+// The most consecutive emotions of the stream that share one (replica, lane).
+std::size_t longest_same_lane_run(const EmotionStream& stream) {
+  std::size_t longest = 0, run = 0;
+  for (std::size_t e = 0; e < stream.placement.size(); ++e) {
+    const bool same = e > 0 && stream.placement[e].replica == stream.placement[e - 1].replica &&
+                      stream.placement[e].lane == stream.placement[e - 1].lane;
+    run = same ? run + 1 : 1;
+    longest = std::max(longest, run);
+  }
+  return longest;
+}
+
+// Drives emo_operator directly: beat n at enabled cycle n, en_i from `enable`. Returns the
+// stream's longest same-lane run.
 template <class EnableSource>
-void run_operator(const EmotionSet& set, const StreamShape& shape, std::uint64_t seed,
-                  EnableSource&& enable, const std::string& what) {
+std::size_t run_operator(const EmotionSet& set, const StreamShape& shape, std::uint64_t seed,
+                         EnableSource&& enable, const std::string& what) {
   const EmotionStream stream = build_emotion_stream(set.emotions, 1, shape, seed);
   EmotionScoreboard board = scoreboard_for(set, stream);
   verilated::ClockedModel<Vemo_operator> h("operator");
@@ -190,6 +203,7 @@ void run_operator(const EmotionSet& set, const StreamShape& shape, std::uint64_t
     if (m.valid_o) board.check(0, m.tag_o, m.es_o);
   }
   expect_all_matched(board, what);
+  return longest_same_lane_run(stream);
 }
 
 TEST(EmoRtlBitExact, OperatorAllLanesBusy) {
@@ -203,9 +217,15 @@ TEST(EmoRtlBitExact, OperatorBubblesRunsAndSingles) {
   run_operator(set, {0.15, 0.3}, test::test_seed("operator stream"), stalls, "bubbles, same-lane runs, singles, stalls");
 }
 
+// A 10^5-emotion stream like the others (docs/design.md §9), in runs of emotions on one lane, 20
+// on average: the lane's accumulator starts each emotion one lane slot after the previous one's
+// last contribution, run after run, while the other lanes mostly idle.
 TEST(EmoRtlBitExact, OperatorLongRunsOnOneLane) {
-  const auto set = random_emotions(20'000, 0.2, test::test_seed("operator one-lane emotions"));
-  run_operator(set, {0.05, 0.95}, test::test_seed("operator stream"), always_enabled, "long runs on one lane");
+  const auto set = random_emotions(100'000, 0.2, test::test_seed("operator one-lane emotions"));
+  const std::size_t longest = run_operator(set, {0.05, 0.95}, test::test_seed("operator stream"),
+                                           always_enabled, "long runs on one lane");
+  std::printf("longest run on one lane: %zu emotions\n", longest);
+  EXPECT_GE(longest, 100u);
 }
 
 std::vector<verilated::ProcessorResult> run_processor(int replicas, const EmotionSet& set,
