@@ -43,8 +43,9 @@ $(BUILD_DIR)/CMakeCache.txt: | deps
 build: deps $(BUILD_DIR)/CMakeCache.txt
 	cmake --build $(BUILD_DIR) -j $(JOBS)
 
+# Also writes $(BUILD_DIR)/junit.xml (CTest's JUnit report, one testcase per test) for CI dashboards.
 test: build
-	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
+	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS) --output-junit junit.xml
 
 # The default scenario: one attention cycle of complex/relaxed/2.0 (2 M contributions, a 10 ms
 # t_e budget) on the paper's Stratix IV over PCIe with 8 replicas.
