@@ -20,7 +20,7 @@ DEBIAN_PACKAGES += gnuplot-nox
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: all deps build test run bench waves clean
+.PHONY: all deps build test run bench waves clean regress
 
 all: build
 
@@ -63,6 +63,13 @@ waves: build
 	@echo "  gtkwave $(WAVE_FILE) waves/processor.gtkw"
 	@echo "  gtkwave $(WAVE_FILE) waves/platform.gtkw"
 	@if [ "$(VIEW)" = 1 ] && [ -n "$$DISPLAY" ]; then gtkwave $(WAVE_FILE) waves/processor.gtkw & fi
+
+# The randomized suites (every test whose streams take EMOCOSIM_SEED) over SEEDS seeds, in
+# parallel: a suite x seed table, build/regress/junit.xml with each testcase's seed, and the
+# command that replays each failure.
+SEEDS ?= 4
+regress: build
+	$(BUILD_DIR)/emoregress --seeds $(SEEDS) --build $(BUILD_DIR) $(REGRESS_ARGS)
 
 bench: build
 	@for b in $(BUILD_DIR)/bench/bench_*; do echo "== $$b"; $$b || exit 1; done

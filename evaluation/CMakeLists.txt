@@ -20,4 +20,8 @@ target_link_libraries(emoreport PRIVATE emo_comparison emo_cli emo_warnings)
 add_executable(emosweep emosweep_main.cpp)
 target_link_libraries(emosweep PRIVATE emo_sweep emo_cli emo_warnings)
 
-set_target_properties(emoreport emosweep PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# The randomized suites over many seeds (make regress): the same child-process pool.
+add_executable(emoregress emoregress_main.cpp)
+target_link_libraries(emoregress PRIVATE emo_comparison emo_cli emo_warnings)
+
+set_target_properties(emoreport emosweep emoregress PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -9,6 +9,12 @@ include(GoogleTest)
 function(emo_test name label)
   cmake_parse_arguments(T "" "SLOW;TIMEOUT" "LIBS;SOURCES;DEFS;DEPENDS" ${ARGN})
   add_executable(${name} ${name}.cpp ${T_SOURCES})
+  # A suite whose streams take EMOCOSIM_SEED (tests/test_seed.hpp) is one `make regress` runs
+  # over many seeds; its slow tests stay out of it.
+  file(READ ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp source)
+  if(source MATCHES "#include \"tests/test_seed.hpp\"" AND NOT T_SLOW)
+    set_property(GLOBAL APPEND PROPERTY EMO_RANDOMIZED_SUITES "${name} $<TARGET_FILE:${name}>")
+  endif()
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main emo_warnings)
   if(T_DEFS)
     target_compile_definitions(${name} PRIVATE ${T_DEFS})
@@ -111,6 +117,14 @@ emo_test(test_multicore_processor system LIBS emo_multicore emo_workload TIMEOUT
        EMOMULTICORE_BINARY="$<TARGET_FILE:emomulticore>"
   DEPENDS emocosim emomulticore)
 
+# make regress's tool on a stand-in suite.
+emo_test(test_regress system LIBS emo_warnings DEFS EMOREGRESS_BINARY="$<TARGET_FILE:emoregress>" DEPENDS emoregress)
+
 # The include graph runs with the data flow: no folder reaches up for a contract.
 add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.cmake)
 set_tests_properties(layering PROPERTIES LABELS unit)
+
+# The randomized suites, one "name path" a line, for emoregress (make regress).
+get_property(randomized GLOBAL PROPERTY EMO_RANDOMIZED_SUITES)
+list(JOIN randomized "\n" randomized_text)
+file(GENERATE OUTPUT ${PROJECT_BINARY_DIR}/randomized_suites.txt CONTENT "${randomized_text}\n")
