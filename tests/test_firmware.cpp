@@ -71,6 +71,7 @@ struct EngineScript {
   bool stuck_line = false;         // the interrupt line is asserted even while busy
   bool count_done_set = false;     // result engine: report count_done instead of COUNT
   std::uint32_t count_done = 0;
+  bool error_with_done = false;    // Error: DONE is set beside ERROR
 };
 
 // A stream or result engine: CONTROL, W1C STATUS, configuration registers.
@@ -103,7 +104,8 @@ struct Engine {
         finish_index = now;
         break;
       case Outcome::Error:
-        status = (status & ~EMO_STATUS_BUSY) | EMO_STATUS_ERROR | (running.error_code << 8);
+        status = (status & ~EMO_STATUS_BUSY) | EMO_STATUS_ERROR | (running.error_code << 8) |
+                 (running.error_with_done ? EMO_STATUS_DONE : 0u);
         finish_index = now;
         break;
       case Outcome::Never:
@@ -129,6 +131,7 @@ class FakePlatform {
   std::uint32_t sys_replicas = 8;
   int resp_full_ticks = 0;  // the response mailbox is full for this many more ticks
   int resp_hold_ticks = 0;  // after each response the CC takes this many ticks to read it
+  int idle_false_wakeups = 0;  // waits on the command line that return with no message pending
 
   // ---- observations ----
   std::vector<Access> log;
@@ -360,6 +363,11 @@ class FakePlatform {
   std::uint32_t wait_irq(std::uint32_t mask, std::uint32_t timeout) {
     guard();
     tick();
+    if ((mask & kCmdLine) != 0 && !cmd_pending_ && idle_false_wakeups > 0) {
+      --idle_false_wakeups;
+      log.push_back({Op::Wait, 0, kCmdLine, mask, timeout});
+      return kCmdLine;
+    }
     if ((mask & kCmdLine) != 0) deliver_next();
     std::uint32_t asserted = lines() & mask;
     // A scripted engine finishes within any timeout: sleep on until it does.
@@ -491,6 +499,17 @@ TEST_F(Firmware, AMessageAlreadyPendingAtBootIsServedWithoutWaiting) {
   run();
   for (const Access& a : fake.log) EXPECT_NE(a.op, Op::Wait);
   EXPECT_EQ(fake.responses, (std::vector<Message>{ok(0)}));
+}
+
+// The line says a message may be there, STATUS says it is: a wake-up without one (a glitch, an
+// interrupt another handler took) must send the firmware back to sleep, not to read COMMAND.
+TEST_F(Firmware, AnIdleWakeUpWithNoMessagePendingIsSleptThrough) {
+  fake.idle_false_wakeups = 2;
+  fake.send(EMO_CMD_PING, 7);
+  fake.send(EMO_CMD_SHUTDOWN);
+  run();
+  EXPECT_EQ(fake.responses, (std::vector<Message>{ok(7), ok(0)}));
+  EXPECT_EQ(fake.waits_on(kCmdLine).size(), 4u);
 }
 
 TEST_F(Firmware, PingIsAnsweredOkWithThePointerEchoed) {
@@ -672,6 +691,8 @@ TEST_F(Firmware, StreamErrorAbortsBothEnginesAndReportsTheStreamStatus) {
   EXPECT_EQ(fake.stream.aborts, 1);
   EXPECT_EQ(fake.result.aborts, 1);
   EXPECT_GT(fake.stream.abort_indices.at(0), fake.stream.finish_index);
+  // The stream first, so the processor is no longer fed when its reader goes.
+  EXPECT_LT(fake.stream.abort_indices.at(0), fake.result.abort_indices.at(0));
   EXPECT_TRUE(fake.waits_on(kResultLine).empty());
   for (std::uint32_t s : fake.states) EXPECT_NE(s, EMO_FW_STATE_WAIT_RESULTS);
 }
@@ -686,6 +707,22 @@ TEST_F(Firmware, ResultErrorAbortsBothEnginesAndReportsTheResultStatus) {
             (std::vector<Message>{{EMO_RESP_ERR_RESULT, EMO_STATUS_ERROR | (0x5Au << 8)}, ok(0)}));
   EXPECT_EQ(fake.stream.aborts, 1);
   EXPECT_EQ(fake.result.aborts, 1);
+}
+
+// ERROR is read before DONE: an engine that reports both has failed, and the run with it.
+TEST_F(Firmware, AnErrorBesideDoneEndsTheRunAsAnError) {
+  send_run(Descriptor{});
+  fake.send(EMO_CMD_SHUTDOWN);
+  fake.stream.scripts.push_back({Outcome::Done, 1});
+  EngineScript failed{Outcome::Error, 2, 0x21u};
+  failed.error_with_done = true;
+  fake.result.scripts.push_back(failed);
+  run();
+  const std::uint32_t status = EMO_STATUS_ERROR | EMO_STATUS_DONE | (0x21u << 8);
+  EXPECT_EQ(fake.responses, (std::vector<Message>{{EMO_RESP_ERR_RESULT, status}, ok(0)}));
+  EXPECT_EQ(fake.stream.aborts, 1);
+  EXPECT_EQ(fake.result.aborts, 1);
+  EXPECT_LT(fake.stream.abort_indices.at(0), fake.result.abort_indices.at(0));
 }
 
 TEST_F(Firmware, AStreamThatNeverFinishesTimesOutNamingWaitStream) {
