@@ -6,9 +6,10 @@ find_package(Boost REQUIRED COMPONENTS program_options)
 # The comparison: verdicts, the paper's claims, tables, figure, the multicore column, and the
 # child-process pool, gnuplot figure and emocosim JSON reader both tools share. No SystemC in it.
 add_library(emo_comparison STATIC
-  job_pool.cpp cosim_json.cpp machine_info.cpp scenario_verdict.cpp comparison_table.cpp
+  job_pool.cpp launcher.cpp cosim_json.cpp machine_info.cpp scenario_verdict.cpp comparison_table.cpp
   comparison_figure.cpp gnuplot_figure.cpp multicore_capacity.cpp)
-target_link_libraries(emo_comparison PUBLIC emo_workload emo_paper emo_multicore Boost::boost PRIVATE emo_warnings)
+target_link_libraries(emo_comparison PUBLIC emo_workload emo_paper emo_multicore Boost::boost Boost::program_options
+  PRIVATE emo_warnings)
 
 # The sweep's ceilings and plan read the paper's device and link tables (emo_paper), not the platform.
 add_library(emo_sweep STATIC sweep_ceilings.cpp sweep_plan.cpp sweep_results.cpp)

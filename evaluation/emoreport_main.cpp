@@ -18,6 +18,7 @@
 #include "evaluation/cosim_json.hpp"
 #include "evaluation/gnuplot_figure.hpp"
 #include "evaluation/job_pool.hpp"
+#include "evaluation/launcher.hpp"
 #include "evaluation/machine_info.hpp"
 #include "evaluation/multicore_capacity.hpp"
 #include "paper/platform_presets.hpp"
@@ -85,6 +86,7 @@ struct ReportOptions {
   bool quick = false, reuse = false, no_realtime = false;
   unsigned jobs = 2, multicore_cycles = 0;
   std::uint64_t seed = 1;
+  LauncherOptions launcher;
 };
 
 // False when --help was asked for (it is printed).
@@ -103,8 +105,10 @@ bool read_options(int argc, char** argv, ReportOptions& o) {
       ("emocosim", po::value(&o.emocosim), "the emocosim binary (default: beside emoreport)")
       ("reuse", po::bool_switch(&o.reuse), "reuse co-simulation JSON reports already in OUT/cosim")
       ("command", po::value(&o.command_label), "how the report says it was made (default: this command line)");
+  add_launcher_options(opts, o.launcher);
   if (!cli::parse(opts, argc, argv)) return false;
   if (o.jobs < 1) throw po::error("--jobs must be at least 1");
+  check_launcher_options(o.launcher);
   if (o.multicore_cycles == 0) o.multicore_cycles = o.quick ? 2 : 3;
   if (o.emocosim.empty()) o.emocosim = executable_directory() + "/emocosim";
   if (o.command_label.empty()) o.command_label = command_line_text(argc, argv);
@@ -190,30 +194,20 @@ std::vector<MulticoreMeasurement> measure_multicore_columns(const ReportOptions&
   return multicore;
 }
 
-// False when a run failed; each failure has had its line on stderr.
-bool run_cosimulations(const ReportOptions& o, const ReportPlan& plan) {
-  std::printf("co-simulation: %zu run(s) of one %s cycle, %u at a time (%s)\n", plan.jobs.size(),
-              o.quick ? "eighth-size" : "full-size", o.jobs, o.emocosim.c_str());
+// False when a run failed; each failure has had its line on stderr, and the points that finished
+// are left in OUT/cosim for --reuse.
+bool run_cosimulations(const ReportOptions& o, const ReportPlan& plan, Launcher& launcher) {
+  std::printf("co-simulation: %zu run(s) of one %s cycle, %s (%s)\n", plan.jobs.size(),
+              o.quick ? "eighth-size" : "full-size", launcher.description().c_str(), o.emocosim.c_str());
   std::fflush(stdout);
   std::size_t finished = 0;
-  const auto results = run_jobs(plan.jobs, o.jobs, [&](std::size_t, const JobResult& r) {
+  const auto results = launcher.run(plan.jobs, [&](std::size_t, const JobResult& r) {
+    const std::string why = failure_text(r);
     std::printf("  [%zu/%zu] %s: %s in %.1f s\n", ++finished, plan.jobs.size(), r.name.c_str(),
-                r.failure.empty() ? (r.exit_status == 0 ? "ok" : ("exit " + std::to_string(r.exit_status)).c_str())
-                                  : r.failure.c_str(),
-                r.wall_s);
+                why.empty() ? "ok" : why.c_str(), r.wall_s);
     std::fflush(stdout);
   });
-  bool ok = true;
-  for (std::size_t i = 0; i < results.size(); ++i) {
-    if (results[i].exit_status != 0) {
-      std::fprintf(stderr, "emoreport: %s failed (%s); see %s\n", results[i].name.c_str(),
-                   results[i].failure.empty() ? ("exit " + std::to_string(results[i].exit_status)).c_str()
-                                              : results[i].failure.c_str(),
-                   plan.jobs[i].log_path.c_str());
-      ok = false;
-    }
-  }
-  return ok;
+  return report_failures("emoreport", plan.jobs, results);
 }
 
 // A co-simulated platform's column from its points' JSON; a scenario without a point of its own
@@ -346,12 +340,14 @@ int run(int argc, char** argv) {
   const auto start = std::chrono::steady_clock::now();
   fs::create_directories(o.out_dir + "/cosim");
   const ReportPlan plan = plan_report(o);
+  // Made before the multicore step, so that a missing sbatch refuses the run before its minutes.
+  const auto launcher = make_launcher(o.launcher, o.jobs, o.out_dir + "/cosim/slurm", "emoreport");
   const std::string machine = machine_description();
   std::printf("emoreport: %s, seed %llu, %s; output in %s\n", o.quick ? "QUICK" : "full size",
               static_cast<unsigned long long>(o.seed), machine.c_str(), o.out_dir.c_str());
 
   const std::vector<MulticoreMeasurement> multicore = measure_multicore_columns(o, plan);
-  if (!run_cosimulations(o, plan)) return cli::ExitFail;
+  if (!run_cosimulations(o, plan, *launcher)) return cli::ExitFail;
 
   ComparisonReport report = assemble_report(o, plan, machine, multicore);
   report.run_time_s = seconds_since(start);

@@ -16,6 +16,7 @@
 #include "evaluation/cosim_json.hpp"
 #include "evaluation/gnuplot_figure.hpp"
 #include "evaluation/job_pool.hpp"
+#include "evaluation/launcher.hpp"
 #include "evaluation/machine_info.hpp"
 #include "evaluation/sweep_plan.hpp"
 #include "evaluation/sweep_results.hpp"
@@ -72,6 +73,7 @@ struct SweepOptions {
   unsigned jobs = 2;
   std::uint64_t seed = 1;
   std::uint64_t contributions = 0;  // --contributions: every point's cycle (0: full, quick QuickContributions)
+  LauncherOptions launcher;
 };
 
 // The QUICK sweep runs every point on an eighth of the full cycle: the link-bound throughput is
@@ -94,8 +96,10 @@ bool read_options(int argc, char** argv, SweepOptions& o) {
       ("reuse", po::bool_switch(&o.reuse), "reuse JSON reports already in OUT/points")
       ("plan-only", po::bool_switch(&o.plan_only), "print the points, their sizes and estimated costs, and stop")
       ("command", po::value(&o.command_label), "how the outputs say they were made");
+  add_launcher_options(opts, o.launcher);
   if (!cli::parse(opts, argc, argv)) return false;
   if (o.jobs < 1) throw po::error("--jobs must be at least 1");
+  check_launcher_options(o.launcher);
   if (o.emocosim.empty()) o.emocosim = executable_directory() + "/emocosim";
   if (o.command_label.empty()) o.command_label = command_line_text(argc, argv);
   // Every count up to the devices' capacities (7 and 8), then every other one to the largest:
@@ -151,7 +155,7 @@ SweepPlan plan_points(const SweepOptions& o) {
   return plan;
 }
 
-void print_plan(const SweepOptions& o, const SweepPlan& plan) {
+void print_plan(const SweepOptions& o, const SweepPlan& plan, const Launcher& launcher) {
   double reduced = 0, cost = 0;
   for (const auto& p : plan.points) {
     if (!p.full_size) reduced += 1;
@@ -160,10 +164,10 @@ void print_plan(const SweepOptions& o, const SweepPlan& plan) {
   const auto contributions = static_cast<unsigned long long>(
       plan.points.empty() ? plan.rule.full_contributions : plan.points.front().contributions);
   std::printf("emosweep: %s of %s, seed %llu, %zu points, each on a %s cycle of %llu contributions, "
-              "%.3g replica-cycles in all, %u at a time on %s\n",
+              "%.3g replica-cycles in all, %s (%s)\n",
               o.quick ? "QUICK sweep" : "sweep", SweepScenario, static_cast<unsigned long long>(o.seed),
-              plan.points.size(), reduced == 0 ? "full-size" : "reduced", contributions, cost, o.jobs,
-              machine_description().c_str());
+              plan.points.size(), reduced == 0 ? "full-size" : "reduced", contributions, cost,
+              launcher.description().c_str(), machine_description().c_str());
   if (!plan.skipped.empty()) {
     std::printf("  not run by %s, skipped: R =", o.emocosim.c_str());
     for (int r : plan.skipped) std::printf(" %d", r);
@@ -178,21 +182,15 @@ void print_plan(const SweepOptions& o, const SweepPlan& plan) {
 }
 
 // False when a run failed; each failure has had its line on stderr.
-bool run_points(const SweepOptions& o, const SweepPlan& plan, std::chrono::steady_clock::time_point start) {
+// A failed point leaves the others' JSON in OUT/points, which --reuse takes up.
+bool run_points(const SweepPlan& plan, Launcher& launcher, std::chrono::steady_clock::time_point start) {
   std::size_t finished = 0;
-  const auto results = run_jobs(plan.jobs, o.jobs, [&](std::size_t, const JobResult& r) {
+  const auto results = launcher.run(plan.jobs, [&](std::size_t, const JobResult& r) {
     std::printf("  [%zu/%zu %5.0f s] %s: %s, %.1f s\n", ++finished, plan.jobs.size(), seconds_since(start),
-                r.name.c_str(), r.failure.empty() && r.exit_status == 0 ? "ok" : "FAILED", r.wall_s);
+                r.name.c_str(), failure_text(r).empty() ? "ok" : "FAILED", r.wall_s);
     std::fflush(stdout);
   });
-  bool ok = true;
-  for (std::size_t j = 0; j < results.size(); ++j) {
-    if (results[j].exit_status != 0) {
-      std::fprintf(stderr, "emosweep: %s failed; see %s\n", results[j].name.c_str(), plan.jobs[j].log_path.c_str());
-      ok = false;
-    }
-  }
-  return ok;
+  return report_failures("emosweep", plan.jobs, results);
 }
 
 std::vector<SweepResult> assemble_sweep(const SweepPlan& plan) {
@@ -264,11 +262,12 @@ int run(int argc, char** argv) {
   const auto start = std::chrono::steady_clock::now();
   fs::create_directories(o.out_dir + "/points");
   const SweepPlan plan = plan_points(o);
-  print_plan(o, plan);
+  const auto launcher = make_launcher(o.launcher, o.jobs, o.out_dir + "/points/slurm", "emosweep");
+  print_plan(o, plan, *launcher);
   if (o.plan_only) return cli::ExitOk;
   std::fflush(stdout);
 
-  if (!run_points(o, plan, start)) return cli::ExitFail;
+  if (!run_points(plan, *launcher, start)) return cli::ExitFail;
   const std::vector<SweepResult> sweep = assemble_sweep(plan);
   const double elapsed_s = seconds_since(start);
   write_sweep(o, sweep);

@@ -19,7 +19,22 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// Forks and execs one job with its output redirected; returns the child's pid or -1.
+}  // namespace
+
+std::string failure_text(const JobResult& r) {
+  if (!r.failure.empty()) return r.failure;
+  return r.exit_status == 0 ? "" : "exit " + std::to_string(r.exit_status);
+}
+
+void record_exit(int wait_status, const Job& job, JobResult& r) {
+  if (WIFEXITED(wait_status)) {
+    r.exit_status = WEXITSTATUS(wait_status);
+    if (r.exit_status == 127) r.failure = "cannot start " + job.argv[0];
+  } else if (WIFSIGNALED(wait_status)) {
+    r.failure = "killed by signal " + std::to_string(WTERMSIG(wait_status));
+  }
+}
+
 pid_t start_job(const Job& job, std::string& failure) {
   if (job.argv.empty()) {
     failure = "cannot start: empty command";
@@ -50,8 +65,6 @@ pid_t start_job(const Job& job, std::string& failure) {
   }
   return pid;
 }
-
-}  // namespace
 
 std::vector<JobResult> run_jobs(const std::vector<Job>& jobs, unsigned parallel,
                                 const std::function<void(std::size_t, const JobResult&)>& on_done) {
@@ -85,12 +98,7 @@ std::vector<JobResult> run_jobs(const std::vector<Job>& jobs, unsigned parallel,
     if (it == running.end()) continue;  // a child this pool did not start
     JobResult& r = results[it->second.first];
     r.wall_s = std::chrono::duration<double>(Clock::now() - it->second.second).count();
-    if (WIFEXITED(status)) {
-      r.exit_status = WEXITSTATUS(status);
-      if (r.exit_status == 127) r.failure = "cannot start " + jobs[it->second.first].argv[0];
-    } else if (WIFSIGNALED(status)) {
-      r.failure = "killed by signal " + std::to_string(WTERMSIG(status));
-    }
+    record_exit(status, jobs[it->second.first], r);
     const std::size_t index = it->second.first;
     running.erase(it);
     if (on_done) on_done(index, r);
