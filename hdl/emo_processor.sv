@@ -198,4 +198,16 @@ module emo_processor
   ResultsTaken: assert property (@(posedge clk_i) disable iff (!rst_ni)
     out_push |-> out_fifo_ready);
 
+  // Where the processor's scheduling would go wrong: replicas held by a full FIFO-out (for one
+  // cycle and for a run), held with an emotion open, a beat kept waiting for its lane's phase, a
+  // beat taken out of phase on free lanes, and FIFO-in running dry inside an open emotion.
+  Stall: cover property (@(posedge clk_i) stall_o);
+  StallRun: cover property (@(posedge clk_i) stall_o && $past(stall_o));
+  StallWithEmotionOpen: cover property (@(posedge clk_i) stall_o && !lanes_free);
+  BeatWaitsForItsPhase: cover property (@(posedge clk_i) replicas_en && head_valid && !take_beat);
+  BeatTakenOutOfPhase: cover property (@(posedge clk_i) take_beat && lanes_free &&
+                                       beat_lane_q != phase_q);
+  FifoInDryWithEmotionOpen: cover property (@(posedge clk_i) replicas_en && !head_valid &&
+                                            !lanes_free);
+
 endmodule

@@ -8,6 +8,8 @@ hdl/fp_pkg.sv
 hdl/fp_exp_tables_pkg.sv
 hdl/emo_pkg.sv
 hdl/fp_pipe.sv
+hdl/fp_class_cover.sv
+hdl/fp_round_cover.sv
 hdl/fp_addsub.sv
 hdl/fp_mul.sv
 hdl/fp_div.sv

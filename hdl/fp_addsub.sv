@@ -138,4 +138,45 @@ module fp_addsub
     .data_o (res_o)
   );
 
+`ifdef EMO_COVER_UNITS
+  // Cover points only (verilated for coverage): the operand and result classes, and add_round's
+  // rounding decision, recomputed beside it so that add_round itself is untouched.
+  function automatic round_kind_t add_round_kind(input aligned_t al);
+    logic [AlignWidth:0] sum;
+    wide_exp_t           exp;
+    int unsigned         lz, shift;
+    sum = al.eff_sub ? {1'b0, al.sig_big} - {1'b0, al.sig_small}
+                     : {1'b0, al.sig_big} + {1'b0, al.sig_small};
+    exp = wide_exp_t'(al.exp_big);
+    if (sum[AlignWidth]) begin
+      sum = (sum >> 1) | (AlignWidth+1)'(sum[0]);
+      exp = exp + 1;
+    end else begin
+      lz    = int'(fp_lzc64({sum[AlignWidth-1:0], {(64-AlignWidth){1'b0}}}));
+      shift = (lz < int'(exp) - 1) ? lz : int'(exp) - 1;
+      sum   = sum << shift;
+      exp   = exp - wide_exp_t'(shift);
+    end
+    if (al.special || sum == '0) return '0;
+    return fp_round_kind(exp, sum[AlignWidth-1:ExtraBits-1], |sum[ExtraBits-2:0]);
+  endfunction
+
+  round_kind_t round_kind;
+  always_comb begin
+    round_kind = '0;
+    if (valid_q) round_kind = add_round_kind(aligned_q);
+  end
+
+  fp_class_cover u_cover_a (.clk_i, .valid_i(en_i && valid_i), .bits_i(a_i));
+  fp_class_cover u_cover_b (.clk_i, .valid_i(en_i && valid_i), .bits_i(b_i));
+  fp_class_cover u_cover_res (.clk_i, .valid_i(en_i && valid_o), .bits_i(res_o));
+  fp_round_cover u_cover_round (.clk_i, .en_i, .kind_i(round_kind));
+
+  // Cancellation: an effective subtraction of close operands, whose sum normalizes far left.
+  EffectiveSubtraction: cover property (@(posedge clk_i) en_i && valid_q && !aligned_q.special &&
+                                        aligned_q.eff_sub);
+  ExactCancellation: cover property (@(posedge clk_i) en_i && valid_q && !aligned_q.special &&
+                                     aligned_q.eff_sub && aligned_q.sig_big == aligned_q.sig_small);
+`endif
+
 endmodule

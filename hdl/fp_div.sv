@@ -138,4 +138,28 @@ module fp_div
     .data_o (res_o)
   );
 
+`ifdef EMO_COVER_UNITS
+  // Cover points only (verilated for coverage): the operand and result classes, and
+  // round_quotient's rounding decision, recomputed beside it so that it is untouched. Halfway
+  // quotients exist only below the normal range (a normal one would need 25 significant bits).
+  function automatic round_kind_t div_round_kind(input div_state_t last);
+    logic sticky;
+    sticky = last.rem != '0;
+    if (last.special) return '0;
+    if (last.quo[QuoBits-1]) return fp_round_kind(last.exp, last.quo[QuoBits-1:1], last.quo[0] | sticky);
+    return fp_round_kind(last.exp - 1, last.quo[QuoBits-2:0], sticky);
+  endfunction
+
+  round_kind_t round_kind;
+  always_comb begin
+    round_kind = '0;
+    if (valid_q[IterStages]) round_kind = div_round_kind(state_q[IterStages]);
+  end
+
+  fp_class_cover u_cover_a (.clk_i, .valid_i(en_i && valid_i), .bits_i(a_i));
+  fp_class_cover u_cover_b (.clk_i, .valid_i(en_i && valid_i), .bits_i(b_i));
+  fp_class_cover u_cover_res (.clk_i, .valid_i(en_i && valid_o), .bits_i(res_o));
+  fp_round_cover u_cover_round (.clk_i, .en_i, .kind_i(round_kind));
+`endif
+
 endmodule

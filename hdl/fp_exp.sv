@@ -223,4 +223,48 @@ module fp_exp
     .data_o (res_o)
   );
 
+`ifdef EMO_COVER_UNITS
+  // Cover points only (verilated for coverage): the operand and result classes, stage6's rounding
+  // decision (recomputed beside it, which stays untouched; exp is never halfway, so no ties), and
+  // the clamp: the input ranges stage1 settles without computing, and the exponents just inside.
+  function automatic round_kind_t exp_round_kind(input s5_t p);
+    logic [63:0] e_r;
+    wide_exp_t   exp;
+    e_r = p.e_r;
+    exp = wide_exp_t'($signed(p.c.k)) + wide_exp_t'(Bias);
+    if (!e_r[63]) begin
+      e_r = e_r << 1;
+      exp = exp - 1;
+    end
+    if (p.c.special) return '0;
+    return fp_round_kind(exp, e_r[63:StickyBits], |e_r[StickyBits-1:0]);
+  endfunction
+
+  round_kind_t round_kind;
+  always_comb begin
+    round_kind = '0;
+    if (valid_q[Stages-1]) round_kind = exp_round_kind(s5_q);
+  end
+
+  fp_class_cover u_cover_a (.clk_i, .valid_i(en_i && valid_i), .bits_i(a_i));
+  fp_class_cover u_cover_res (.clk_i, .valid_i(en_i && valid_o), .bits_i(res_o));
+  fp_round_cover #(.CoverTies(1'b0)) u_cover_round (.clk_i, .en_i, .kind_i(round_kind));
+
+  logic       cover_in;
+  logic [7:0] cover_exponent;
+  assign cover_in       = en_i && valid_i && (a_i[30:23] != ExpAllOnes);
+  assign cover_exponent = a_i[30:23];
+
+  ClampToInf: cover property (@(posedge clk_i) cover_in && !a_i[31] &&
+                              int'(cover_exponent) >= int'(MaxExpField));
+  ClampToZero: cover property (@(posedge clk_i) cover_in && a_i[31] &&
+                               int'(cover_exponent) >= int'(MaxExpField));
+  ClampToOne: cover property (@(posedge clk_i) cover_in && a_i[30:0] != '0 &&
+                              int'(cover_exponent) < int'(MinExpField));
+  ComputedBelowClamp: cover property (@(posedge clk_i) cover_in &&
+                                      int'(cover_exponent) == int'(MaxExpField) - 1);
+  ComputedAboveOne: cover property (@(posedge clk_i) cover_in &&
+                                    int'(cover_exponent) == int'(MinExpField));
+`endif
+
 endmodule

@@ -98,4 +98,29 @@ module fp_mul
     .data_o (res_o)
   );
 
+`ifdef EMO_COVER_UNITS
+  // Cover points only (verilated for coverage): the operand and result classes, and
+  // normalize_round's rounding decision, recomputed beside it so that it is untouched.
+  function automatic round_kind_t mul_round_kind(input product_t p);
+    logic [ProdWidth-1:0] norm;
+    logic [6:0]           lz;
+    lz   = fp_lzc64({p.prod, {(64-ProdWidth){1'b0}}});
+    norm = p.prod << lz;
+    if (p.special) return '0;
+    return fp_round_kind(p.exp + 1 - wide_exp_t'(lz), norm[ProdWidth-1 -: RoundSigWidth],
+                         |norm[ProdWidth-RoundSigWidth-1:0]);
+  endfunction
+
+  round_kind_t round_kind;
+  always_comb begin
+    round_kind = '0;
+    if (valid_q) round_kind = mul_round_kind(prod_q);
+  end
+
+  fp_class_cover u_cover_a (.clk_i, .valid_i(en_i && valid_i), .bits_i(a_i));
+  fp_class_cover u_cover_b (.clk_i, .valid_i(en_i && valid_i), .bits_i(b_i));
+  fp_class_cover u_cover_res (.clk_i, .valid_i(en_i && valid_o), .bits_i(res_o));
+  fp_round_cover u_cover_round (.clk_i, .en_i, .kind_i(round_kind));
+`endif
+
 endmodule

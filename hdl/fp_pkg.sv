@@ -105,6 +105,46 @@ package fp_pkg;
     return {sign, rounded[ManWidth] ? e[ExpWidth-1:0] : {ExpWidth{1'b0}}, rounded[ManWidth-1:0]};
   endfunction
 
+  // What fp_round_pack decides, for the units' rounding cover points (hdl/fp_round_cover.sv). It
+  // repeats fp_round_pack's denormalization and rounding rather than exporting them, so that the
+  // rounding step the results come from stays exactly as it is.
+  typedef struct packed {
+    logic valid;     // the rounding step ran (the result was not fixed by the operand classes)
+    logic inexact;   // something nonzero lay below the kept bits
+    logic tie;       // exactly halfway between two neighbours
+    logic up;        // the magnitude was rounded up
+    logic overflow;  // rounded past the largest finite, to +-inf
+    logic tiny;      // below the normal range before rounding: a subnormal or zero result
+  } round_kind_t;
+
+  function automatic round_kind_t fp_round_kind(input wide_exp_t exp, input round_sig_t sig,
+                                                input logic sticky);
+    round_sig_t          s;
+    logic                st;
+    wide_exp_t           e;
+    int unsigned         shift;
+    logic [ManWidth+1:0] rounded;
+    round_kind_t         k;
+    s      = sig;
+    st     = sticky;
+    e      = exp;
+    k.tiny = (e < 1) || !s[RoundSigWidth-1];
+    if (e < 1) begin
+      shift = (1 - int'(e) > int'(RoundSigWidth)) ? RoundSigWidth : int'(1 - int'(e));
+      st    = st | (|(s & ~({RoundSigWidth{1'b1}} << shift)));
+      s     = s >> shift;
+      e     = 1;
+    end
+    k.valid    = 1'b1;
+    k.inexact  = s[0] | st;
+    k.tie      = s[0] & ~st;
+    k.up       = s[0] & (st | s[1]);
+    rounded    = {1'b0, s[RoundSigWidth-1:1]} + (ManWidth+2)'(k.up);
+    if (rounded[ManWidth+1]) e = e + 1;
+    k.overflow = e >= wide_exp_t'(ExpAllOnes);
+    return k;
+  endfunction
+
   // Number of leading zeros of a 64-bit vector (64 for zero); narrower vectors are left-aligned
   // by the caller. A six-level binary search, as a synthesized priority encoder would be built.
   function automatic logic [6:0] fp_lzc64(input logic [63:0] v);

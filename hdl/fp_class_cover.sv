@@ -1,0 +1,29 @@
+// Cover points for the class of one binary32 value at a unit's port: a unit's special cases are
+// decided by its operands' classes, so each class must reach each port at least once. Holds only
+// cover properties; instantiated by the units when verilated for coverage (+define+EMO_COVER_UNITS).
+module fp_class_cover
+  import fp_pkg::*;
+(
+  input logic        clk_i,
+  input logic        valid_i,
+  input logic [31:0] bits_i
+);
+
+  fp32_t x;
+  logic  exp_zero, exp_ones, man_zero;
+
+  assign x        = fp32_t'(bits_i);
+  assign exp_zero = x.exponent == '0;
+  assign exp_ones = x.exponent == ExpAllOnes;
+  assign man_zero = x.mantissa == '0;
+
+  Zero: cover property (@(posedge clk_i) valid_i && exp_zero && man_zero);
+  Subnormal: cover property (@(posedge clk_i) valid_i && exp_zero && !man_zero);
+  Normal: cover property (@(posedge clk_i) valid_i && !exp_zero && !exp_ones);
+  Inf: cover property (@(posedge clk_i) valid_i && exp_ones && man_zero);
+  Nan: cover property (@(posedge clk_i) valid_i && exp_ones && !man_zero);
+  // Signs are where a unit's zero and infinity results go wrong.
+  NegativeZero: cover property (@(posedge clk_i) valid_i && x.sign && exp_zero && man_zero);
+  NegativeInf: cover property (@(posedge clk_i) valid_i && x.sign && exp_ones && man_zero);
+
+endmodule
