@@ -28,6 +28,16 @@ endif()
 
 enable_testing()
 
+# `make coverage` (tests/coverage.sh) configures a build of its own with EMO_COVERAGE: the Verilated
+# models with Verilator's line, toggle and cover-point coverage (hdl/CMakeLists.txt), each model
+# writing its counts when it goes (verilated/coverage.hpp), and gcov on firmware/ and cosim/.
+# Every executable links gcov's runtime, since any of them may pull in an instrumented library.
+option(EMO_COVERAGE "Build for coverage: Verilated models with --coverage, gcov on firmware/ and cosim/" OFF)
+if(EMO_COVERAGE)
+  add_compile_definitions(EMO_COVERAGE)
+  add_link_options(--coverage)
+endif()
+
 # One include root: every project header is included by where it lives ("core/beat.hpp").
 include_directories(${PROJECT_SOURCE_DIR})
 
@@ -53,3 +63,9 @@ add_subdirectory(multicore)
 add_subdirectory(evaluation)
 add_subdirectory(tests)
 add_subdirectory(bench)
+
+if(EMO_COVERAGE)
+  foreach(target emo_firmware emo_cosim emocosim)
+    target_compile_options(${target} PRIVATE --coverage)
+  endforeach()
+endif()

@@ -22,6 +22,16 @@ if(EMO_RTL_ASSERT)
   list(APPEND EMO_VERILATOR_ARGS ${EMO_ASSERT_ARGS})
 endif()
 
+# A coverage build (EMO_COVERAGE, `make coverage`) adds line, toggle and cover-point coverage to every
+# model. The units' own cover points (operand classes, rounding, the exp clamp) go only into the
+# units verilated alone: inside the processor each unit would bring them once per instance, and
+# most of them cannot be reached there (the accumulator never sees a NaN, say).
+set(EMO_UNIT_COVER_ARGS "")
+if(EMO_COVERAGE)
+  list(APPEND EMO_VERILATOR_ARGS --coverage)
+  set(EMO_UNIT_COVER_ARGS +define+EMO_COVER_UNITS)
+endif()
+
 # Replica counts built as processor models: the devices' own (Stratix III 7, Stratix IV 8), the
 # size classes 1, 2, 4 and 16, so that every count from 1 to 16 runs: a count without a model of
 # its own runs on the smallest larger one with the replicas beyond it idle, which the suite proves
@@ -35,8 +45,12 @@ list(SORT EMO_PROCESSOR_REPLICAS COMPARE NATURAL)
 add_library(emo_rtl STATIC)
 # Every model can dump FST waveforms on request (verilated/wave_dump.hpp); it costs nothing until opened.
 foreach(top fp_addsub fp_mul fp_div fp_exp emo_tanh emo_tanh_param emo_contribution emo_operator)
+  set(cover_args "")
+  if(top MATCHES "^fp_")
+    set(cover_args ${EMO_UNIT_COVER_ARGS})
+  endif()
   verilate(emo_rtl PREFIX V${top} TOP_MODULE ${top} SOURCES ${RTL_SOURCES} TRACE_FST
-    VERILATOR_ARGS ${EMO_VERILATOR_ARGS})
+    VERILATOR_ARGS ${EMO_VERILATOR_ARGS} ${cover_args})
 endforeach()
 # The processor is simulated inside verilated/sv/emo_processor_probe, which adds the platform's activity
 # to the dump and leaves emo_processor itself untouched.

@@ -22,6 +22,7 @@
 #include "Vemo_fifo.h"
 #include "Vemo_fifo_unguarded.h"
 #include "tests/test_seed.hpp"
+#include "verilated/coverage.hpp"
 
 namespace {
 
@@ -52,6 +53,7 @@ class FifoHarness {
   // one used last: with two harnesses alive it must be this one's again.
   ~FifoHarness() {
     Verilated::threadContextp(context_.get());
+    emo::verilated::write_coverage(*context_);
     model_.reset();
   }
   FifoHarness(const FifoHarness&) = delete;

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <memory>
 
+#include "verilated/coverage.hpp"
 #include "verilated/wave_dump.hpp"
 
 namespace emo::verilated {
@@ -32,7 +33,10 @@ class ClockedModel {
   // Verilator 5.006 erases a model's scopes (the names its assertions report) from the thread's
   // current context, which is the context made last, not necessarily this model's: point it at
   // ours first, or two models alive at once leave one erasing from a context already gone.
-  ~ClockedModel() { Verilated::threadContextp(context_.get()); }
+  ~ClockedModel() {
+    Verilated::threadContextp(context_.get());
+    write_coverage(*context_);
+  }
   ClockedModel(const ClockedModel&) = delete;
   ClockedModel& operator=(const ClockedModel&) = delete;
 

@@ -7,6 +7,7 @@
 #include <type_traits>
 
 #include "processor_models.inc"  // generated: includes and EMO_FOR_EACH_PROCESSOR_MODEL(X)
+#include "verilated/coverage.hpp"
 #include "verilated/port_fields.hpp"
 
 namespace emo::verilated {
@@ -25,10 +26,16 @@ class VerilatedProcessor final : public ProcessorDriver {
 
   // See ClockedModel: a model's scopes are erased from the thread's current context, so it must be
   // this model's own when the model goes.
-  ~VerilatedProcessor() override { Verilated::threadContextp(context_.get()); }
+  ~VerilatedProcessor() override {
+    Verilated::threadContextp(context_.get());
+    write_coverage(*context_);
+  }
 
   void build(bool traced) {
-    if (context_) Verilated::threadContextp(context_.get());
+    if (context_) {
+      Verilated::threadContextp(context_.get());
+      write_coverage(*context_);
+    }
     model_.reset();
     context_ = std::make_unique<VerilatedContext>();
     context_->traceEverOn(traced);
