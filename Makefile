@@ -5,6 +5,7 @@
 #   make test    build, then run the whole suite (CTest; ends with its summary line)
 #   make run     build, then run the main job on the default scenario
 #   make bench   build, then print the benchmark figures (and one processor model's build time)
+#   make coverage  RTL and C++ coverage through the RTL, firmware and platform tests, into build/coverage/
 #   make clean   remove build/
 
 BUILD_DIR ?= build
@@ -17,6 +18,8 @@ DEBIAN_PACKAGES := build-essential cmake pkg-config verilator libsystemc-dev lib
                    clang-14 libclang-rt-14-dev ccache
 # make report and make sweep draw their figures with gnuplot.
 DEBIAN_PACKAGES += gnuplot-nox
+# make coverage writes its HTML report with lcov's genhtml (and reads gcov's counts with lcov).
+DEBIAN_PACKAGES += lcov
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
@@ -114,3 +117,12 @@ report: build
 	$(BUILD_DIR)/emoreport --out $(REPORT_DIR) $(QUICK_FLAG) --command "make report$(if $(QUICK_FLAG), QUICK=1,)"
 sweep: build
 	$(BUILD_DIR)/emosweep --out $(SWEEP_DIR) $(QUICK_FLAG) --command "make sweep$(if $(QUICK_FLAG), QUICK=1,)"
+
+# RTL coverage (line, branch, toggle, the cover properties in hdl/) of the Verilated models and gcov
+# line coverage of firmware/ and cosim/, through the RTL tests and the firmware, link-stream and
+# platform tests, built in a separate build (instrumented) and reported in build/coverage/html;
+# prints a summary. COVERAGE_REPLICAS: the processor models it builds.
+COVERAGE_REPLICAS ?= 1;2;8
+.PHONY: coverage
+coverage: deps
+	JOBS=$(JOBS) EMO_PROCESSOR_REPLICAS="$(COVERAGE_REPLICAS)" tests/coverage.sh $(BUILD_DIR)/coverage-build $(BUILD_DIR)/coverage
