@@ -1,9 +1,12 @@
 // Cover points for the class of one binary32 value at a unit's port: a unit's special cases are
 // decided by its operands' classes, so each class must reach each port at least once. Holds only
 // cover properties; instantiated by the units when verilated for coverage (+define+EMO_COVER_UNITS).
+// Negative is off for a port that never carries a negative value (exp's result).
 module fp_class_cover
   import fp_pkg::*;
-(
+#(
+  parameter bit Negative = 1'b1
+) (
   input logic        clk_i,
   input logic        valid_i,
   input logic [31:0] bits_i
@@ -23,7 +26,12 @@ module fp_class_cover
   Inf: cover property (@(posedge clk_i) valid_i && exp_ones && man_zero);
   Nan: cover property (@(posedge clk_i) valid_i && exp_ones && !man_zero);
   // Signs are where a unit's zero and infinity results go wrong.
-  NegativeZero: cover property (@(posedge clk_i) valid_i && x.sign && exp_zero && man_zero);
-  NegativeInf: cover property (@(posedge clk_i) valid_i && x.sign && exp_ones && man_zero);
+  if (Negative) begin : gen_negative
+    NegativeZero: cover property (@(posedge clk_i) valid_i && x.sign && exp_zero && man_zero);
+    NegativeInf: cover property (@(posedge clk_i) valid_i && x.sign && exp_ones && man_zero);
+  end else begin : gen_positive
+    logic unused_sign;
+    assign unused_sign = x.sign;
+  end
 
 endmodule

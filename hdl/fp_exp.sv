@@ -225,7 +225,7 @@ module fp_exp
 
 `ifdef EMO_COVER_UNITS
   // Cover points only (verilated for coverage): the operand and result classes, stage6's rounding
-  // decision (recomputed beside it, which stays untouched; exp is never halfway, so no ties), and
+  // decision (recomputed beside it, which stays untouched; never exact, so no ties), and
   // the clamp: the input ranges stage1 settles without computing, and the exponents just inside.
   function automatic round_kind_t exp_round_kind(input s5_t p);
     logic [63:0] e_r;
@@ -247,8 +247,8 @@ module fp_exp
   end
 
   fp_class_cover u_cover_a (.clk_i, .valid_i(en_i && valid_i), .bits_i(a_i));
-  fp_class_cover u_cover_res (.clk_i, .valid_i(en_i && valid_o), .bits_i(res_o));
-  fp_round_cover #(.CoverTies(1'b0)) u_cover_round (.clk_i, .en_i, .kind_i(round_kind));
+  fp_class_cover #(.Negative(1'b0)) u_cover_res (.clk_i, .valid_i(en_i && valid_o), .bits_i(res_o));
+  fp_round_cover #(.ExactResults(1'b0)) u_cover_round (.clk_i, .en_i, .kind_i(round_kind));
 
   logic       cover_in;
   logic [7:0] cover_exponent;
