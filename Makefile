@@ -1,6 +1,7 @@
 # emocosim: the two commands are `make run` and `make test`; both set up what they need.
 #
 #   make deps    install the missing Debian packages with apt-get (nothing when all are there)
+#   make deps-test  the same for what only make test needs (slurm-wlm, munge)
 #   make build   configure and build everything under build/
 #   make test    build, then run the whole suite (CTest; ends with its summary line)
 #   make run     build, then run the main job on the default scenario
@@ -21,24 +22,35 @@ DEBIAN_PACKAGES += gnuplot-nox
 # make coverage writes its HTML report with lcov's genhtml (and reads gcov's counts with lcov).
 DEBIAN_PACKAGES += lcov
 
+# Only make test needs these: the Slurm launcher's test starts a single-node Slurm of its own.
+TEST_DEBIAN_PACKAGES := slurm-wlm munge
+
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: all deps build test run bench waves clean regress
+.PHONY: all deps deps-test build test run bench waves clean regress
 
 all: build
 
-deps:
+# $(call apt_install_missing,<step>,<packages>): apt-get only what is not installed yet.
+define apt_install_missing
 	@missing=""; \
-	for p in $(DEBIAN_PACKAGES); do \
+	for p in $(2); do \
 	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
 	done; \
 	if [ -n "$$missing" ]; then \
-	  echo "deps: installing$$missing"; \
+	  echo "$(1): installing$$missing"; \
 	  $(SUDO) apt-get update -q && \
 	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -q --no-install-recommends $$missing; \
 	else \
-	  echo "deps: all Debian packages present"; \
+	  echo "$(1): all Debian packages present"; \
 	fi
+endef
+
+deps:
+	$(call apt_install_missing,deps,$(DEBIAN_PACKAGES))
+
+deps-test: deps
+	$(call apt_install_missing,deps-test,$(TEST_DEBIAN_PACKAGES))
 
 $(BUILD_DIR)/CMakeCache.txt: | deps
 	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=$(CMAKE_BUILD_TYPE)
@@ -47,7 +59,7 @@ build: deps $(BUILD_DIR)/CMakeCache.txt
 	cmake --build $(BUILD_DIR) -j $(JOBS)
 
 # Also writes $(BUILD_DIR)/junit.xml (CTest's JUnit report, one testcase per test) for CI dashboards.
-test: build
+test: deps-test build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS) --output-junit junit.xml
 
 # The default scenario: one attention cycle of complex/relaxed/2.0 (2 M contributions, a 10 ms

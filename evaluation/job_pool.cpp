@@ -19,13 +19,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-}  // namespace
-
-std::string failure_text(const JobResult& r) {
-  if (!r.failure.empty()) return r.failure;
-  return r.exit_status == 0 ? "" : "exit " + std::to_string(r.exit_status);
-}
-
 void record_exit(int wait_status, const Job& job, JobResult& r) {
   if (WIFEXITED(wait_status)) {
     r.exit_status = WEXITSTATUS(wait_status);
@@ -35,6 +28,7 @@ void record_exit(int wait_status, const Job& job, JobResult& r) {
   }
 }
 
+// Forks and execs one job with its output redirected; returns the child's pid or -1.
 pid_t start_job(const Job& job, std::string& failure) {
   if (job.argv.empty()) {
     failure = "cannot start: empty command";
@@ -64,6 +58,13 @@ pid_t start_job(const Job& job, std::string& failure) {
     _exit(127);
   }
   return pid;
+}
+
+}  // namespace
+
+std::string failure_text(const JobResult& r) {
+  if (!r.failure.empty()) return r.failure;
+  return r.exit_status == 0 ? "" : "exit " + std::to_string(r.exit_status);
 }
 
 std::vector<JobResult> run_jobs(const std::vector<Job>& jobs, unsigned parallel,

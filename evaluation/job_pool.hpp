@@ -3,8 +3,6 @@
 // so separate processes are the only way to run them side by side).
 #pragma once
 
-#include <sys/types.h>
-
 #include <functional>
 #include <string>
 #include <vector>
@@ -34,12 +32,5 @@ std::string failure_text(const JobResult& r);
 // `on_done` (optional) is called in the parent as each job ends, with its index.
 std::vector<JobResult> run_jobs(const std::vector<Job>& jobs, unsigned parallel,
                                 const std::function<void(std::size_t, const JobResult&)>& on_done = {});
-
-// One job as a child process with its output in its log; its pid, or -1 with `failure` set. For a
-// launcher that waits on its own child (sbatch) while it watches for other things.
-pid_t start_job(const Job& job, std::string& failure);
-
-// A child's wait status as the result's exit_status and failure.
-void record_exit(int wait_status, const Job& job, JobResult& r);
 
 }  // namespace emo::evaluation

@@ -1,14 +1,11 @@
 #include "evaluation/launcher.hpp"
 
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -136,34 +133,48 @@ class SlurmLauncher : public Launcher {
     write_text_file(dir_ + "/task.sh", TaskScript);
 
     const Job sbatch = submission(jobs.size());
-    std::string failure;
-    const pid_t pid = start_job(sbatch, failure);
-    if (pid < 0) throw std::runtime_error("slurm: job array " + name_ + ": " + failure);
-
-    std::vector<bool> done(jobs.size(), false);
-    std::string job_id;
-    int wait_status = 0;
-    for (bool sbatch_running = true; sbatch_running;) {
-      const pid_t r = waitpid(pid, &wait_status, WNOHANG);
-      if (r < 0 && errno != EINTR) throw std::runtime_error(std::string("slurm: waitpid: ") + std::strerror(errno));
-      sbatch_running = r != pid;
-      // The id is sbatch's first line (--parsable), printed at submission, long before --wait ends.
-      if (job_id.empty()) job_id = parse_job_id(read_file(sbatch.log_path));
-      collect(jobs, job_of_task, job_id, done, results, on_done);
-      if (sbatch_running) std::this_thread::sleep_for(std::chrono::milliseconds(500));
-    }
-    if (job_id.empty()) {
-      JobResult r;
-      record_exit(wait_status, sbatch, r);
+    const JobResult submitted = run_jobs({sbatch}, 1)[0];
+    const std::string job_id = parse_job_id(read_file(sbatch.log_path));
+    if (!failure_text(submitted).empty() || job_id.empty()) {
       throw std::runtime_error("slurm: sbatch refused job array " + name_ + " (" + std::to_string(jobs.size()) +
-                               " tasks, " + failure_text(r) + "): " + one_line(read_file(sbatch.log_path)));
+                               " tasks, " + failure_text(submitted) + "): " + one_line(read_file(sbatch.log_path)));
+    }
+
+    // Not sbatch --wait: it polls the controller at intervals that grow to tens of seconds, longer
+    // than a QUICK point takes. A task is done when its status file is there; squeue says when no
+    // task is left to write one.
+    using Clock = std::chrono::steady_clock;
+    std::vector<bool> done(jobs.size(), false);
+    bool none_left = false;
+    Clock::time_point none_left_since;
+    unsigned squeue_failures = 0;
+    for (;;) {
+      collect(jobs, job_of_task, job_id, done, results, on_done);
+      if (std::all_of(done.begin(), done.end(), [](bool d) { return d; })) break;
+      std::string squeue_error;
+      const TasksLeft left = tasks_left(job_id, squeue_error);
+      squeue_failures = left == TasksLeft::Unknown ? squeue_failures + 1 : 0;
+      if (squeue_failures > MaxSqueueFailures) {
+        throw std::runtime_error("slurm: job " + job_id + " (" + name_ + "): squeue fails (" + squeue_error + "); " +
+                                 std::to_string(std::count(done.begin(), done.end(), true)) + " of " +
+                                 std::to_string(jobs.size()) + " tasks finished, their outputs kept");
+      }
+      if (left != TasksLeft::None) {
+        none_left = false;
+      } else if (!none_left) {
+        none_left = true;
+        none_left_since = Clock::now();
+      } else if (Clock::now() - none_left_since > StatusGrace) {
+        break;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(500));
     }
     for (std::size_t t = 0; t < jobs.size(); ++t) {
       if (done[t]) continue;
       JobResult& r = results[job_of_task[t]];
       r.where = where(job_id, t);
-      r.failure = "ended without an exit status (cancelled, out of time or its node lost; see " + dir_ + "/slurm-" +
-                  job_id + "_" + std::to_string(t) + ".out)";
+      // Cancelled, out of time or its node lost: Slurm's own output of the task says which.
+      r.failure = "ended without an exit status, see " + dir_ + "/slurm-" + job_id + "_" + std::to_string(t) + ".out";
       on_done(job_of_task[t], r);
     }
     return results;
@@ -179,6 +190,24 @@ class SlurmLauncher : public Launcher {
     return dir_ + "/task_" + std::to_string(task) + "." + what;
   }
 
+  // A status written on another node may show here a little after its task has left squeue (a
+  // shared folder's attribute cache), and squeue may be unreachable a while (controller restarts).
+  static constexpr auto StatusGrace = std::chrono::seconds(10);
+  static constexpr unsigned MaxSqueueFailures = 240;
+
+  enum class TasksLeft { Some, None, Unknown };
+
+  TasksLeft tasks_left(const std::string& job_id, std::string& error) const {
+    const Job squeue{"squeue", {"squeue", "-h", "-j", job_id, "-o", "%i %T"}, dir_ + "/squeue.log"};
+    const JobResult r = run_jobs({squeue}, 1)[0];
+    const std::string out = read_file(squeue.log_path);
+    if (failure_text(r).empty()) return out.find_first_not_of(" \n") == std::string::npos ? TasksLeft::None : TasksLeft::Some;
+    // The controller forgets a job MinJobAge after its end.
+    if (out.find("Invalid job id") != std::string::npos) return TasksLeft::None;
+    error = failure_text(r) + ": " + one_line(out);
+    return TasksLeft::Unknown;
+  }
+
   static std::string where(const std::string& job_id, std::size_t task) {
     return "slurm job " + job_id + ", task " + std::to_string(task);
   }
@@ -186,7 +215,6 @@ class SlurmLauncher : public Launcher {
   static std::string parse_job_id(const std::string& out) {
     std::size_t n = 0;
     while (n < out.size() && out[n] >= '0' && out[n] <= '9') ++n;
-    // A digit run not yet ended by the newline may be half of the id.
     return n > 0 && n < out.size() && (out[n] == '\n' || out[n] == ';') ? out.substr(0, n) : "";
   }
 
@@ -196,7 +224,7 @@ class SlurmLauncher : public Launcher {
     j.log_path = dir_ + "/sbatch.log";
     std::string array = "--array=0-" + std::to_string(tasks - 1);
     if (o_.slurm_max_tasks) array += "%" + std::to_string(o_.slurm_max_tasks);
-    j.argv = {"sbatch", "--parsable", "--wait", "--job-name=" + name_, array, "--cpus-per-task=1",
+    j.argv = {"sbatch", "--parsable", "--job-name=" + name_, array, "--cpus-per-task=1",
               "--chdir=" + fs::current_path().string(), "--output=" + dir_ + "/slurm-%A_%a.out"};
     if (!o_.slurm_partition.empty()) j.argv.push_back("--partition=" + o_.slurm_partition);
     std::istringstream extra(o_.slurm_args);

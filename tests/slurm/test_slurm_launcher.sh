@@ -1,0 +1,137 @@
+#!/bin/bash
+# The Slurm launcher for real: a single-node Slurm on this machine (single_node.sh), the QUICK
+# sweep (small) through it against the local launcher's run of the same points, a task that
+# fails, a refused submission, no sbatch, and the launcher options' bad values. Every daemon
+# started here is stopped by pid when the script ends, however it ends.
+#
+#   test_slurm_launcher.sh EMOSWEEP EMOREPORT EMOCOSIM
+set -u
+[ $# -eq 3 ] || { echo "usage: $0 EMOSWEEP EMOREPORT EMOCOSIM" >&2; exit 2; }
+emosweep=$1
+emoreport=$2
+emocosim=$3
+here=$(cd "$(dirname "$0")" && pwd)
+work=$(mktemp -d /tmp/emo_slurm_test.XXXXXX)
+# munged runs as the munge user and must reach its folder below this one.
+chmod 0755 "$work"
+cluster=$work/cluster
+begin=$(date +%s)
+
+cleanup() {
+  local status=$? name pid
+  "$here/single_node.sh" stop "$cluster"
+  while read -r name pid; do
+    if kill -0 "$pid" 2>/dev/null; then
+      echo "FAIL: $name (pid $pid) still runs after single_node.sh stop" >&2
+      status=1
+    fi
+  done < <(cat "$cluster/daemons" 2>/dev/null)
+  if [ $status -eq 0 ]; then rm -rf "$work"; else echo "kept $work for its logs" >&2; fi
+  echo "test_slurm_launcher: $([ $status -eq 0 ] && echo passed || echo FAILED) in $(( $(date +%s) - begin )) s"
+  exit $status
+}
+trap cleanup EXIT
+trap 'exit 1' INT TERM HUP
+
+fail() {
+  echo "FAIL: $*" >&2
+  exit 1
+}
+
+# The whole of a run's stderr must be one line matching the pattern, and its exit status `rc`.
+expect_one_line() {
+  local what=$1 rc=$2 want_rc=$3 err=$4 pattern=$5
+  [ "$rc" -eq "$want_rc" ] || { cat "$err" >&2; fail "$what: exit $rc, expected $want_rc"; }
+  [ "$(wc -l < "$err")" -eq 1 ] || { cat "$err" >&2; fail "$what: $(wc -l < "$err") lines on stderr, expected one"; }
+  grep -Eq "$pattern" "$err" || fail "$what: stderr '$(cat "$err")' does not match '$pattern'"
+  echo "ok: $what: $(cat "$err")"
+}
+
+# A sweep CSV without its wall-time column, which is this machine's, not the simulation's.
+simulated_figures() {
+  awk -F, -v rows="${2:-}" '
+    NR == 1 { for (i = 1; i <= NF; i++) if ($i == "wall_s") w = i; if (!w) { print "no wall_s column" > "/dev/stderr"; exit 1 } }
+    NR == 1 || rows == "" || $3 == rows {
+      line = ""; for (i = 1; i <= NF; i++) if (i != w) line = line (line == "" ? "" : ",") $i; print line }' "$1"
+}
+
+same_figures() {
+  local what=$1 got=$2 rows=${3:-}
+  simulated_figures "$work/local/sweep.csv" "$rows" > "$work/expected.csv" || fail "$what: local CSV unreadable"
+  simulated_figures "$got" "$rows" > "$work/got.csv" || fail "$what: $got unreadable"
+  [ "$(wc -l < "$work/expected.csv")" -gt 1 ] || fail "$what: the local run has no points"
+  diff "$work/expected.csv" "$work/got.csv" >&2 || fail "$what: simulated figures differ from the local launcher's"
+  echo "ok: $what: $(( $(wc -l < "$work/got.csv") - 1 )) points, the same simulated figures as the local launcher's"
+}
+
+sweep=(--quick --replicas 1,2 --contributions 20000)
+slurm=(--launcher slurm --slurm-partition emo --slurm-max-tasks 2)
+
+"$here/single_node.sh" start "$cluster" || fail "the single-node Slurm did not start (its logs are above)"
+[ "$(wc -l < "$cluster/daemons")" -eq 3 ] || fail "single_node.sh start recorded $(wc -l < "$cluster/daemons") daemons, not 3"
+export SLURM_CONF=$cluster/slurm.conf
+
+"$emosweep" "${sweep[@]}" --launcher local --out "$work/local" > "$work/local.out" 2>&1 \
+  || { cat "$work/local.out" >&2; fail "the local sweep failed"; }
+
+"$emosweep" "${sweep[@]}" "${slurm[@]}" --out "$work/slurm" > "$work/slurm.out" 2>&1 \
+  || { cat "$work/slurm.out" >&2; fail "the sweep through Slurm failed"; }
+grep -q "a Slurm job array on partition emo, at most 2 at a time" "$work/slurm.out" \
+  || fail "the sweep does not say it ran as a Slurm job array"
+points=$(ls "$work"/local/points/*.json | wc -l)
+statuses=$(ls "$work"/slurm/points/slurm/task_*.status 2>/dev/null | wc -l)
+[ "$statuses" -eq "$points" ] || fail "$statuses array tasks left a status, expected one for each of the $points points"
+same_figures "sweep through Slurm" "$work/slurm/sweep.csv"
+
+# Two points' tasks fail (a stand-in emocosim): one exits 3, one is cancelled before it can leave
+# a status. A line each naming the point, the job and the task, exit 1, and the other points'
+# JSON kept for --reuse, which then runs only the two.
+cat > "$work/flaky_emocosim" <<FLAKY
+#!/bin/bash
+case " \$* " in
+  *" --device stratix4 --link pcie-paper --replicas 2 "*) echo "flaky_emocosim: refused" >&2; exit 3 ;;
+  *" --device stratix3 --link pcie-paper --replicas 2 "*)
+    scancel "\${SLURM_ARRAY_JOB_ID}_\${SLURM_ARRAY_TASK_ID}"; sleep 60; exit 0 ;;
+esac
+exec "$emocosim" "\$@"
+FLAKY
+chmod +x "$work/flaky_emocosim"
+"$emosweep" --quick --replicas 2 --contributions 20000 "${slurm[@]}" --emocosim "$work/flaky_emocosim" \
+  --out "$work/flaky" > "$work/flaky.out" 2> "$work/flaky.err"
+rc=$?
+[ $rc -eq 1 ] || { cat "$work/flaky.err" >&2; fail "failing tasks: exit $rc, expected 1"; }
+[ "$(wc -l < "$work/flaky.err")" -eq 2 ] || { cat "$work/flaky.err" >&2; fail "failing tasks: not one line each"; }
+grep -Eq '^emosweep: stratix4 \+ pcie-paper R=2 .* failed \(exit 3; slurm job [0-9]+, task [0-9]+\); see .*stratix4_pcie-paper_r2_n20000\.log$' \
+  "$work/flaky.err" || { cat "$work/flaky.err" >&2; fail "no line for the task that exits 3"; }
+grep -Eq '^emosweep: stratix3 \+ pcie-paper R=2 .* failed \(ended without an exit status, see .*/slurm-[0-9]+_[0-9]+\.out; slurm job [0-9]+, task [0-9]+\); see ' \
+  "$work/flaky.err" || { cat "$work/flaky.err" >&2; fail "no line for the cancelled task"; }
+echo "ok: failing tasks:"; cat "$work/flaky.err"
+kept=$(ls "$work"/flaky/points/*.json | wc -l)
+[ "$kept" -eq 8 ] || fail "failing tasks: $kept points' JSON kept, expected the 8 that finished"
+[ ! -e "$work/flaky/sweep.csv" ] || fail "failing tasks: a sweep.csv was written beside failed points"
+"$emosweep" --quick --replicas 2 --contributions 20000 "${slurm[@]}" --reuse --out "$work/flaky" \
+  > "$work/reuse.out" 2>&1 || { cat "$work/reuse.out" >&2; fail "the --reuse run after the failing tasks failed"; }
+grep -q '\[2/2 ' "$work/reuse.out" && ! grep -q '\[3/' "$work/reuse.out" \
+  || fail "--reuse ran other than the two points that had failed"
+same_figures "--reuse after failing tasks" "$work/flaky/sweep.csv" 2
+
+"$emosweep" --quick --replicas 1 --contributions 20000 --launcher slurm --slurm-partition nopartition \
+  --out "$work/refused" > /dev/null 2> "$work/refused.err"
+expect_one_line "a refused submission" "$?" 1 "$work/refused.err" \
+  '^emosweep: slurm: sbatch refused job array emosweep \(10 tasks, exit 1\): .*[Ii]nvalid partition'
+
+mkdir -p "$work/no_slurm_path"
+# (The exit status is taken at once: a $(...) among the arguments would reset $? first.)
+for tool in "$emosweep" "$emoreport"; do
+  name=$(basename "$tool")
+  PATH=$work/no_slurm_path "$tool" --quick --launcher slurm --out "$work/nosbatch" > /dev/null 2> "$work/nosbatch.err"
+  rc=$?
+  expect_one_line "$name without sbatch" $rc 1 "$work/nosbatch.err" "^$name: --launcher slurm: sbatch is not on PATH"
+  "$tool" --launcher pbs --out "$work/bad" > /dev/null 2> "$work/bad.err"
+  rc=$?
+  expect_one_line "$name --launcher pbs" $rc 2 "$work/bad.err" "^$name: --launcher 'pbs': not local or slurm"
+  "$tool" --slurm-partition emo --out "$work/bad" > /dev/null 2> "$work/bad.err"
+  rc=$?
+  expect_one_line "$name --slurm-partition without slurm" $rc 2 "$work/bad.err" \
+    "^$name: --slurm-partition needs --launcher slurm"
+done
