@@ -23,6 +23,7 @@
 #include "cli/command_line.hpp"
 #include "core/atomic_file.hpp"
 #include "evaluation/job_pool.hpp"
+#include "evaluation/launcher.hpp"
 #include "evaluation/machine_info.hpp"
 
 namespace po = boost::program_options;
@@ -37,6 +38,7 @@ struct RegressOptions {
   std::string build_dir = "build", out_dir, suites_file, only;
   unsigned seeds = 4, jobs = 0;
   std::uint64_t first_seed = 1;
+  LauncherOptions launcher;
 };
 
 bool read_options(int argc, char** argv, RegressOptions& o) {
@@ -51,7 +53,9 @@ bool read_options(int argc, char** argv, RegressOptions& o) {
       ("out", po::value(&o.out_dir), "output folder (default BUILD/regress)")
       ("suites", po::value(&o.suites_file), "the list of randomized suites (default BUILD/randomized_suites.txt)")
       ("only", po::value(&o.only), "run only the suites whose name contains this text");
+  add_launcher_options(opts, o.launcher);
   if (!cli::parse(opts, argc, argv)) return false;
+  check_launcher_options(o.launcher);
   const std::uint64_t seeds = cli::parse_unsigned("--seeds", seeds_text, seeds_text);
   if (seeds < 1 || seeds > 10000) throw po::error("--seeds must be 1 to 10000, got " + seeds_text);
   o.seeds = static_cast<unsigned>(seeds);
@@ -210,14 +214,17 @@ int run(int argc, char** argv) {
       runs.push_back(std::move(r));
     }
   }
-  std::printf("emoregress: %zu randomized suite(s) x %u seed(s) (%llu to %llu), %u at a time on %s\n", suites.size(),
+  // Each suite x seed is one job (with --launcher slurm one array task), read back from its XML.
+  const auto launcher = make_launcher(o.launcher, o.jobs, o.out_dir + "/slurm", "emoregress");
+  std::printf("emoregress: %zu randomized suite(s) x %u seed(s) (%llu to %llu), %s (%s)\n", suites.size(),
               o.seeds, static_cast<unsigned long long>(o.first_seed),
-              static_cast<unsigned long long>(o.first_seed + o.seeds - 1), o.jobs, machine_description().c_str());
+              static_cast<unsigned long long>(o.first_seed + o.seeds - 1), launcher->description().c_str(),
+              machine_description().c_str());
   std::fflush(stdout);
   std::size_t done = 0;
-  const auto results = run_jobs(jobs, o.jobs, [&](std::size_t, const JobResult& r) {
+  const auto results = launcher->run(jobs, [&](std::size_t, const JobResult& r) {
     std::printf("  [%zu/%zu %5.0f s] %s: %s, %.1f s\n", ++done, jobs.size(), seconds_since(start), r.name.c_str(),
-                r.failure.empty() && r.exit_status == 0 ? "passed" : "FAILED", r.wall_s);
+                failure_text(r).empty() ? "passed" : "FAILED", r.wall_s);
     std::fflush(stdout);
   });
 
@@ -230,7 +237,10 @@ int run(int argc, char** argv) {
     } catch (const std::exception& e) {
       r.error = e.what();
     }
-    if (!r.job.failure.empty()) r.error = r.job.failure + (r.error.empty() ? "" : "; " + r.error);
+    if (!r.job.failure.empty()) {
+      r.error = r.job.failure + (r.job.where.empty() ? "" : " (" + r.job.where + ")") +
+                (r.error.empty() ? "" : "; " + r.error);
+    }
     const bool any_failed = std::any_of(r.cases.begin(), r.cases.end(), [](const CaseResult& c) { return c.failed; });
     // A non-zero exit without a failing testcase is a run that ended badly (a crash after the report).
     if (r.job.exit_status != 0 && !any_failed && r.error.empty()) r.error = "exit " + std::to_string(r.job.exit_status);

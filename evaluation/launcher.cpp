@@ -22,7 +22,7 @@ namespace emo::evaluation {
 void add_launcher_options(po::options_description& options, LauncherOptions& o) {
   options.add_options()
       ("launcher", po::value(&o.kind)->default_value(o.kind),
-       "where the co-simulations run: local (this machine, --jobs at a time) or slurm (one sbatch job array; "
+       "where the runs go: local (this machine, --jobs at a time) or slurm (one sbatch job array, a task per run; "
        "the cluster's nodes must share the build and output folders)")
       ("slurm-partition", po::value(&o.slurm_partition), "with --launcher slurm: the partition (default: the cluster's)")
       ("slurm-max-tasks", po::value(&o.slurm_max_tasks)->default_value(0),

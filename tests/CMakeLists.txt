@@ -118,15 +118,18 @@ emo_test(test_multicore_processor system LIBS emo_multicore emo_workload TIMEOUT
   DEPENDS emocosim emomulticore)
 
 # make regress's tool on a stand-in suite.
-emo_test(test_regress system LIBS emo_warnings DEFS EMOREGRESS_BINARY="$<TARGET_FILE:emoregress>" DEPENDS emoregress)
+emo_test(test_regress system LIBS emo_warnings
+  DEFS EMOREGRESS_BINARY="$<TARGET_FILE:emoregress>" STAND_IN_SUITE="${CMAKE_CURRENT_SOURCE_DIR}/regress_stand_in_suite.sh"
+  DEPENDS emoregress)
 
 # The Slurm launcher for real: a single-node Slurm started on this machine (tests/slurm/
 # single_node.sh; as root, slurm-wlm and munge installed by make test's deps-test), the QUICK sweep
-# through it against the local launcher's figures, failing tasks, a refused submission; about 35 s.
+# through it against the local launcher's figures, failing tasks, a refused submission, emoregress's
+# seeds as array tasks; about 40 s.
 # Its own cluster's daemons are stopped by pid however it ends.
 add_test(NAME slurm_launcher
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/test_slurm_launcher.sh $<TARGET_FILE:emosweep> $<TARGET_FILE:emoreport>
-          $<TARGET_FILE:emocosim>)
+          $<TARGET_FILE:emoregress> $<TARGET_FILE:emocosim>)
 set_tests_properties(slurm_launcher PROPERTIES LABELS system-slurm TIMEOUT 300)
 
 # The include graph runs with the data flow: no folder reaches up for a contract.

@@ -35,23 +35,11 @@ ToolRun run_tool(const std::string& args) {
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
 }
 
-// A suite that passes Math.Adds always and fails Math.Flips when EMOCOSIM_SEED is 2.
+// A suite that passes Math.Adds always and fails Math.Flips when EMOCOSIM_SEED is 2
+// (tests/regress_stand_in_suite.sh, shared with the Slurm launcher's test).
 std::string write_stand_in_suite(const std::string& dir) {
   const std::string path = dir + "/fake_suite.sh";
-  std::ofstream(path) << R"(#!/bin/sh
-xml=""
-for a in "$@"; do case "$a" in --gtest_output=xml:*) xml="${a#--gtest_output=xml:}";; esac; done
-fail=""
-[ "$EMOCOSIM_SEED" = 2 ] && fail='<failure message="flipped under seed 2"/>'
-cat > "$xml" <<EOX
-<?xml version="1.0" encoding="UTF-8"?>
-<testsuites tests="2"><testsuite name="Math" tests="2">
-<testcase name="Adds" classname="Math" time="0.01" result="completed"/>
-<testcase name="Flips" classname="Math" time="0.02" result="completed">$fail</testcase>
-</testsuite></testsuites>
-EOX
-[ -z "$fail" ]
-)";
+  std::filesystem::copy_file(STAND_IN_SUITE, path, std::filesystem::copy_options::overwrite_existing);
   std::filesystem::permissions(path, std::filesystem::perms::owner_all);
   return path;
 }

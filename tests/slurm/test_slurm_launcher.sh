@@ -1,15 +1,17 @@
 #!/bin/bash
 # The Slurm launcher for real: a single-node Slurm on this machine (single_node.sh), the QUICK
-# sweep (small) through it against the local launcher's run of the same points, a task that
-# fails, a refused submission, no sbatch, and the launcher options' bad values. Every daemon
-# started here is stopped by pid when the script ends, however it ends.
+# sweep (small) through it against the local launcher's run of the same points, failing and
+# cancelled tasks, a refused submission, no sbatch, emoregress's seeds as array tasks, and the
+# launcher options' bad values. Every daemon started here is stopped by pid when the script ends,
+# however it ends.
 #
-#   test_slurm_launcher.sh EMOSWEEP EMOREPORT EMOCOSIM
+#   test_slurm_launcher.sh EMOSWEEP EMOREPORT EMOREGRESS EMOCOSIM
 set -u
-[ $# -eq 3 ] || { echo "usage: $0 EMOSWEEP EMOREPORT EMOCOSIM" >&2; exit 2; }
+[ $# -eq 4 ] || { echo "usage: $0 EMOSWEEP EMOREPORT EMOREGRESS EMOCOSIM" >&2; exit 2; }
 emosweep=$1
 emoreport=$2
-emocosim=$3
+emoregress=$3
+emocosim=$4
 here=$(cd "$(dirname "$0")" && pwd)
 work=$(mktemp -d /tmp/emo_slurm_test.XXXXXX)
 # munged runs as the munge user and must reach its folder below this one.
@@ -120,11 +122,32 @@ same_figures "--reuse after failing tasks" "$work/flaky/sweep.csv" 2
 expect_one_line "a refused submission" "$?" 1 "$work/refused.err" \
   '^emosweep: slurm: sbatch refused job array emosweep \(10 tasks, exit 1\): .*[Ii]nvalid partition'
 
+# make regress: each suite x seed an array task, its JUnit read back from its own file. A stand-in
+# suite that fails one testcase under seed 2 must give the same table and replay lines either way.
+echo "stand_in $here/../regress_stand_in_suite.sh" > "$work/suites.txt"
+for launcher in local slurm; do
+  args=(--launcher local)
+  [ $launcher = slurm ] && args=("${slurm[@]}")
+  "$emoregress" --seeds 3 --suites "$work/suites.txt" --out "$work/regress_$launcher" "${args[@]}" \
+    > "$work/regress_$launcher.out" 2>&1
+  rc=$?
+  [ $rc -eq 1 ] || { cat "$work/regress_$launcher.out" >&2; fail "emoregress --launcher $launcher: exit $rc, expected 1"; }
+  grep -E '^  stand_in |^FAILED ' "$work/regress_$launcher.out" > "$work/regress_$launcher.table"
+  grep -q '^  stand_in  *2/2  *1/2  *2/2$' "$work/regress_$launcher.table" \
+    || { cat "$work/regress_$launcher.out" >&2; fail "emoregress --launcher $launcher: not the stand-in's table"; }
+done
+grep -q "a Slurm job array on partition emo" "$work/regress_slurm.out" || fail "emoregress did not run as a Slurm job array"
+[ "$(ls "$work"/regress_slurm/slurm/task_*.status | wc -l)" -eq 3 ] || fail "emoregress: not one array task per seed"
+diff "$work/regress_local.table" "$work/regress_slurm.table" >&2 \
+  || fail "emoregress: the table and replay lines differ between the launchers"
+echo "ok: emoregress through Slurm: 3 seeds as 3 array tasks, the same table and replay line as local"
+
 mkdir -p "$work/no_slurm_path"
 # (The exit status is taken at once: a $(...) among the arguments would reset $? first.)
-for tool in "$emosweep" "$emoreport"; do
+for tool in "$emosweep" "$emoreport" "$emoregress"; do
   name=$(basename "$tool")
-  PATH=$work/no_slurm_path "$tool" --quick --launcher slurm --out "$work/nosbatch" > /dev/null 2> "$work/nosbatch.err"
+  PATH=$work/no_slurm_path "$tool" --launcher slurm --out "$work/nosbatch" \
+    $([ "$name" = emoregress ] && echo --suites "$work/suites.txt") > /dev/null 2> "$work/nosbatch.err"
   rc=$?
   expect_one_line "$name without sbatch" $rc 1 "$work/nosbatch.err" "^$name: --launcher slurm: sbatch is not on PATH"
   "$tool" --launcher pbs --out "$work/bad" > /dev/null 2> "$work/bad.err"
