@@ -146,11 +146,13 @@ class SlurmLauncher : public Launcher {
     using Clock = std::chrono::steady_clock;
     std::vector<bool> done(jobs.size(), false);
     bool none_left = false;
-    Clock::time_point none_left_since;
+    Clock::time_point none_left_since, last_squeue;
     unsigned squeue_failures = 0;
-    for (;;) {
+    for (;; std::this_thread::sleep_for(std::chrono::milliseconds(500))) {
       collect(jobs, job_of_task, job_id, done, results, on_done);
       if (std::all_of(done.begin(), done.end(), [](bool d) { return d; })) break;
+      if (Clock::now() - last_squeue < SqueueInterval) continue;
+      last_squeue = Clock::now();
       std::string squeue_error;
       const TasksLeft left = tasks_left(job_id, squeue_error);
       squeue_failures = left == TasksLeft::Unknown ? squeue_failures + 1 : 0;
@@ -167,7 +169,6 @@ class SlurmLauncher : public Launcher {
       } else if (Clock::now() - none_left_since > StatusGrace) {
         break;
       }
-      std::this_thread::sleep_for(std::chrono::milliseconds(500));
     }
     for (std::size_t t = 0; t < jobs.size(); ++t) {
       if (done[t]) continue;
@@ -175,7 +176,7 @@ class SlurmLauncher : public Launcher {
       r.where = where(job_id, t);
       // Cancelled, out of time or its node lost: Slurm's own output of the task says which.
       r.failure = "ended without an exit status, see " + dir_ + "/slurm-" + job_id + "_" + std::to_string(t) + ".out";
-      on_done(job_of_task[t], r);
+      if (on_done) on_done(job_of_task[t], r);
     }
     return results;
   }
@@ -193,7 +194,10 @@ class SlurmLauncher : public Launcher {
   // A status written on another node may show here a little after its task has left squeue (a
   // shared folder's attribute cache), and squeue may be unreachable a while (controller restarts).
   static constexpr auto StatusGrace = std::chrono::seconds(10);
-  static constexpr unsigned MaxSqueueFailures = 240;
+  // The status files are read every half second; the controller, shared with other users, asked
+  // less often, and given up on after five minutes without an answer.
+  static constexpr auto SqueueInterval = std::chrono::seconds(5);
+  static constexpr unsigned MaxSqueueFailures = 60;
 
   enum class TasksLeft { Some, None, Unknown };
 
@@ -247,7 +251,7 @@ class SlurmLauncher : public Launcher {
       JobResult& r = results[job_of_task[t]];
       r.exit_status = status;
       r.wall_s = end - start;
-      r.where = where(job_id.empty() ? "?" : job_id, t);
+      r.where = where(job_id, t);
       // bash's "command not found": the node does not see the program (a folder not shared?).
       if (status == 127) r.failure = "cannot start " + jobs[job_of_task[t]].argv[0] + " on the node";
       if (on_done) on_done(job_of_task[t], r);
