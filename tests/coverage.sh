@@ -15,6 +15,9 @@ set -eu
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$root/build/coverage-build}
 out=${2:-$root/build/coverage}
+mkdir -p "$build" "$out"
+build=$(cd "$build" && pwd)
+out=$(cd "$out" && pwd)
 jobs=${JOBS:-$(nproc)}
 replicas=${EMO_PROCESSOR_REPLICAS:-1;2;8}
 started=$(date +%s)
@@ -26,7 +29,9 @@ done
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DEMO_COVERAGE=ON \
   "-DEMO_PROCESSOR_REPLICAS=$replicas" >/dev/null
 cpp_tests="test_firmware test_link_stream test_cosim"
-cmake --build "$build" -j "$jobs" --target test_fp_units_rtl test_emo_rtl test_rtl_assertions $cpp_tests
+echo "coverage: building in $build (log: $build/coverage_build.log)"
+cmake --build "$build" -j "$jobs" --target test_fp_units_rtl test_emo_rtl test_rtl_assertions $cpp_tests \
+  >"$build/coverage_build.log" 2>&1 || { tail -40 "$build/coverage_build.log"; exit 1; }
 built=$(date +%s)
 
 # Counts from an earlier run would be summed into this one.
@@ -38,6 +43,7 @@ EMO_COVERAGE_DIR="$out/dat"
 export EMO_COVERAGE_DIR
 failed=""
 # The RTL tests as `ctest -L rtl` runs them, less the lint (no model runs there).
+echo "coverage: running the RTL tests, then the firmware, link-stream and platform tests"
 (cd "$build" && ctest -L rtl -E '^rtl_lint$' -j "$jobs" --output-on-failure >"$out/ctest_rtl.log" 2>&1) \
   || failed="$failed ctest-L-rtl"
 tail -3 "$out/ctest_rtl.log"
@@ -51,8 +57,17 @@ tested=$(date +%s)
 
 # RTL: the points summed over instances (line, branch, toggle, and the cover properties as one
 # source line each) for the report; the cover properties per instance for the summary's count.
-find "$out/dat" -name '*.dat' ! -name '*.user.dat' -print0 | xargs -0 verilator_coverage --write "$out/rtl.dat"
-find "$out/dat" -name '*.user.dat' -print0 | xargs -0 verilator_coverage --write "$out/cover_points.dat"
+# In batches: one command line does not hold every test process's files.
+merge() {
+  target=$1
+  shift
+  find "$out/dat" -name '*.dat' "$@" -print0 |
+    xargs -0 -n 400 sh -c 'verilator_coverage --write "$0.part.$$" "$@"' "$target"
+  verilator_coverage --write "$target" "$target".part.*
+  rm -f "$target".part.*
+}
+merge "$out/rtl.dat" ! -name '*.user.dat'
+merge "$out/cover_points.dat" -name '*.user.dat'
 verilator_coverage --write-info "$out/rtl.info" "$out/rtl.dat"
 
 # C++: gcov's counts of the instrumented folders only.
@@ -101,11 +116,14 @@ for f, n in points(f"{out}/rtl.dat"):
         if n == 0:
             missed.append(f"{rel(f['f'])}:{f.get('l')} {kind[2:]} {f.get('o', '')}")
 
-covers = []
+# A hierarchy starts with the name its owner gave the model (which differs between owners of the
+# same top): from the top module down, the same instance is the same cover point.
+cover_counts = collections.Counter()
 for f, n in points(f"{out}/cover_points.dat"):
     if "/hdl/" in f.get("f", ""):
-        covers.append((f.get("h", "?").lstrip("."), n))
-covers.sort()
+        h = f.get("h", "?").split(".", 1)[-1].replace("__BRA__", "[").replace("__KET__", "]")
+        cover_counts[h] += n
+covers = sorted(cover_counts.items())
 unhit = [h for h, n in covers if n == 0]
 
 cpp = collections.defaultdict(lambda: [0, 0])
