@@ -123,9 +123,9 @@ emo_test(test_regress system LIBS emo_warnings
   DEPENDS emoregress)
 
 # The Slurm launcher for real: a single-node Slurm started on this machine (tests/slurm/
-# single_node.sh; as root, slurm-wlm and munge installed by make test's deps-test), the QUICK sweep
-# through it against the local launcher's figures, failing tasks, a refused submission, emoregress's
-# seeds as array tasks; about 40 s.
+# single_node.sh; as root, slurm-wlm and munge installed by make test's deps-test), a QUICK sweep
+# and the QUICK report through it against the local launcher's figures, failing tasks, a refused
+# submission, emoregress's seeds as array tasks; about 70 s.
 # Its own cluster's daemons are stopped by pid however it ends.
 add_test(NAME slurm_launcher
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/test_slurm_launcher.sh $<TARGET_FILE:emosweep> $<TARGET_FILE:emoreport>

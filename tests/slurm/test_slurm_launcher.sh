@@ -1,6 +1,6 @@
 #!/bin/bash
 # The Slurm launcher for real: a single-node Slurm on this machine (single_node.sh), the QUICK
-# sweep (small) through it against the local launcher's run of the same points, failing and
+# sweep (small) and the QUICK report through it against the local launcher's runs, failing and
 # cancelled tasks, a refused submission, no sbatch, emoregress's seeds as array tasks, and the
 # launcher options' bad values. Every daemon started here is stopped by pid when the script ends,
 # however it ends.
@@ -121,6 +121,23 @@ same_figures "--reuse after failing tasks" "$work/flaky/sweep.csv" 2
   --out "$work/refused" > /dev/null 2> "$work/refused.err"
 expect_one_line "a refused submission" "$?" 1 "$work/refused.err" \
   '^emosweep: slurm: sbatch refused job array emosweep \(10 tasks, exit 1\): .*[Ii]nvalid partition'
+
+# The QUICK report: its co-simulations through Slurm, on the local run's multicore measurements
+# (--reuse takes multicore.csv; they are this machine's timings, not the launcher's business),
+# must give the same comparison.csv.
+report=(--quick --multicore-cycles 1 --no-realtime)
+"$emoreport" "${report[@]}" --launcher local --out "$work/report_local" > "$work/report_local.out" 2>&1 \
+  || { cat "$work/report_local.out" >&2; fail "the local QUICK report failed"; }
+mkdir -p "$work/report_slurm"
+cp "$work/report_local/multicore.csv" "$work/report_slurm/"
+"$emoreport" "${report[@]}" "${slurm[@]}" --reuse --out "$work/report_slurm" > "$work/report_slurm.out" 2>&1 \
+  || { cat "$work/report_slurm.out" >&2; fail "the QUICK report through Slurm failed"; }
+cosims=$(ls "$work"/report_local/cosim/*.json | wc -l)
+[ "$(ls "$work"/report_slurm/cosim/slurm/task_*.status 2>/dev/null | wc -l)" -eq "$cosims" ] \
+  || fail "the report's $cosims co-simulations did not each run as an array task"
+diff "$work/report_local/comparison.csv" "$work/report_slurm/comparison.csv" >&2 \
+  || fail "the report through Slurm differs from the local launcher's"
+echo "ok: QUICK report through Slurm: $cosims co-simulations as array tasks, the same comparison.csv as local"
 
 # make regress: each suite x seed an array task, its JUnit read back from its own file. A stand-in
 # suite that fails one testcase under seed 2 must give the same table and replay lines either way.
