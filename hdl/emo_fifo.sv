@@ -65,12 +65,9 @@ module emo_fifo #(
     (int'(wr_ptr_q) - int'(rd_ptr_q) + int'(Depth)) % int'(Depth) == int'(level_q) % int'(Depth));
 
   // Both ends of the range, where an off-by-one in the level or the pointers would show: full,
-  // empty, a push refused while full, and a push and a pop at one edge at either end.
+  // empty, and a push and a pop at one edge.
   Full: cover property (@(posedge clk_i) en_i && level_q == LevelWidth'(Depth));
   Empty: cover property (@(posedge clk_i) en_i && level_q == '0);
-  PushRefusedWhileFull: cover property (@(posedge clk_i) valid_i && en_i && !ready_o);
-  PushAndPopWhileFull: cover property (@(posedge clk_i) level_q == LevelWidth'(Depth) && pop &&
-                                       valid_i);
   PushAndPopAtOneEdge: cover property (@(posedge clk_i) push && pop);
 
 endmodule

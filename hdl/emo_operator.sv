@@ -135,9 +135,10 @@ module emo_operator
   HeldWhileDisabled: assert property (@(posedge clk_i) disable iff (!rst_ni)
     !en_i |=> $stable({valid_o, es_o, tag_o}));
 
-  // Every lane takes a first and a last (a processor's replicas count apart, one instance each),
-  // an emotion of one contribution, a bubble in a lane whose emotion is open (a gap between two
-  // of its contributions), and a stall while an emotion is open.
+  // Every lane takes a first and a last, an emotion of one contribution, a bubble in a lane whose
+  // emotion is open (a gap between two of its contributions), and a stall while an emotion is
+  // open. Verilator counts these once for all of a processor's replicas (the module is not
+  // inlined), so emo_processor covers each replica's lanes itself.
   for (genvar l = 0; l < Lanes; l++) begin : gen_lane_cover
     FirstInLane: cover property (@(posedge clk_i) en_i && valid_i && first_i &&
                                  in_lane_q == LaneWidth'(l));

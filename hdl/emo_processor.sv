@@ -209,5 +209,25 @@ module emo_processor
                                        beat_lane_q != phase_q);
   FifoInDryWithEmotionOpen: cover property (@(posedge clk_i) replicas_en && !head_valid &&
                                             !lanes_free);
+  // FIFO-in refusing the link while full, and full while a beat leaves with the link offering the
+  // next. (FIFO-out never refuses a push: the replicas stall instead.)
+  FifoInRefusesWhileFull: cover property (@(posedge clk_i) en_i && in_valid_i && !in_ready_o);
+  FifoInFullPushAndPop: cover property (@(posedge clk_i) !in_ready_o && en_i && take_beat &&
+                                        in_valid_i);
+
+  // Every lane of every replica takes a first and a last, and a bubble while the replica's
+  // emotion in that lane is open (a gap between two of its contributions). Here, not in
+  // emo_operator: Verilator counts a non-inlined module's cover points once for all its
+  // instances. A replica's lane is the processor's phase (both count the replicas' enabled cycles).
+  for (genvar r = 0; r < Replicas; r++) begin : gen_replica_cover
+    for (genvar l = 0; l < Lanes; l++) begin : gen_lane
+      FirstInLane: cover property (@(posedge clk_i) replicas_en && replica_in[r].valid &&
+                                   replica_in[r].first && phase_q == LaneWidth'(l));
+      LastInLane: cover property (@(posedge clk_i) replicas_en && replica_in[r].valid &&
+                                  replica_in[r].last && phase_q == LaneWidth'(l));
+    end
+    BubbleInOpenLane: cover property (@(posedge clk_i) replicas_en && !replica_in[r].valid &&
+                                      gen_replica[r].u_operator.lane_open_q[phase_q]);
+  end
 
 endmodule

@@ -170,7 +170,7 @@ module fp_addsub
   fp_class_cover u_cover_a (.clk_i, .valid_i(en_i && valid_i), .bits_i(a_i));
   fp_class_cover u_cover_b (.clk_i, .valid_i(en_i && valid_i), .bits_i(b_i));
   fp_class_cover u_cover_res (.clk_i, .valid_i(en_i && valid_o), .bits_i(res_o));
-  fp_round_cover u_cover_round (.clk_i, .en_i, .kind_i(round_kind));
+  fp_round_cover #(.TinyInexact(1'b0)) u_cover_round (.clk_i, .en_i, .kind_i(round_kind));
 
   // Cancellation: an effective subtraction of close operands, whose sum normalizes far left.
   EffectiveSubtraction: cover property (@(posedge clk_i) en_i && valid_q && !aligned_q.special &&

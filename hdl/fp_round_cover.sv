@@ -3,11 +3,13 @@
 // Holds only cover properties; instantiated by the units when verilated for coverage
 // (+define+EMO_COVER_UNITS). ExactResults is off for a unit whose rounded results are never exact,
 // and so never halfway: exp of a binary32 other than 0 is transcendental (exp(0) = 1 is settled
-// before the rounding step).
+// before the rounding step). TinyInexact is off for a unit whose results below the normal range
+// are always exact: a sum of binary32 values that is subnormal is exact.
 module fp_round_cover
   import fp_pkg::*;
 #(
-  parameter bit ExactResults = 1'b1
+  parameter bit ExactResults = 1'b1,
+  parameter bit TinyInexact  = 1'b1
 ) (
   input logic        clk_i,
   input logic        en_i,
@@ -20,7 +22,9 @@ module fp_round_cover
   RoundUp: cover property (@(posedge clk_i) rounds && kind_i.inexact && !kind_i.tie && kind_i.up);
   RoundDown: cover property (@(posedge clk_i) rounds && kind_i.inexact && !kind_i.tie && !kind_i.up);
   Overflow: cover property (@(posedge clk_i) rounds && kind_i.overflow);
-  Underflow: cover property (@(posedge clk_i) rounds && kind_i.tiny && kind_i.inexact);
+  if (TinyInexact) begin : gen_underflow
+    Underflow: cover property (@(posedge clk_i) rounds && kind_i.tiny && kind_i.inexact);
+  end
   if (ExactResults) begin : gen_exact
     Exact: cover property (@(posedge clk_i) rounds && !kind_i.inexact);
     ExactSubnormal: cover property (@(posedge clk_i) rounds && kind_i.tiny && !kind_i.inexact);
