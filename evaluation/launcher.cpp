@@ -1,9 +1,11 @@
 #include "evaluation/launcher.hpp"
 
+#include <signal.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -72,7 +74,9 @@ start=$(date +%s.%N)
 "${words[@]:1}" > "$log" 2>&1
 status=$?
 end=$(date +%s.%N)
-echo "$status $start $end" > "$dir/task_$task.status.tmp" && mv "$dir/task_$task.status.tmp" "$dir/task_$task.status"
+# Named by the array's id too: a task of an earlier, interrupted array must not pass for this one's.
+out=$dir/task_$task.status.$SLURM_ARRAY_JOB_ID
+echo "$status $start $end" > "$out.tmp" && mv "$out.tmp" "$out"
 exit $status
 )";
 
@@ -105,6 +109,32 @@ std::string one_line(const std::string& text) {
   }
   return joined.empty() ? "no message" : joined;
 }
+
+volatile std::sig_atomic_t interrupted = 0;
+
+extern "C" void note_interrupt(int signal) { interrupted = signal; }
+
+// SIGINT and SIGTERM, while an array runs, only note the signal: the wait cancels the array first.
+class InterruptGuard {
+ public:
+  InterruptGuard() {
+    interrupted = 0;
+    struct sigaction a {};
+    a.sa_handler = note_interrupt;
+    sigemptyset(&a.sa_mask);
+    sigaction(SIGINT, &a, &old_int_);
+    sigaction(SIGTERM, &a, &old_term_);
+  }
+  ~InterruptGuard() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  InterruptGuard(const InterruptGuard&) = delete;
+  InterruptGuard& operator=(const InterruptGuard&) = delete;
+
+ private:
+  struct sigaction old_int_ {}, old_term_ {};
+};
 
 class SlurmLauncher : public Launcher {
  public:
@@ -148,8 +178,15 @@ class SlurmLauncher : public Launcher {
     bool none_left = false;
     Clock::time_point none_left_since, last_squeue;
     unsigned squeue_failures = 0;
+    const InterruptGuard guard;
     for (;; std::this_thread::sleep_for(std::chrono::milliseconds(500))) {
       collect(jobs, job_of_task, job_id, done, results, on_done);
+      if (interrupted) {
+        // Left alone, the array would go on writing into the outputs after the tool has gone.
+        run_jobs({{"scancel", {"scancel", job_id}, dir_ + "/scancel.log"}}, 1);
+        throw std::runtime_error("slurm: interrupted by signal " + std::to_string(interrupted) + ": job " + job_id +
+                                 " (" + name_ + ") cancelled; " + finished_text(done) + ", their outputs kept");
+      }
       if (std::all_of(done.begin(), done.end(), [](bool d) { return d; })) break;
       if (Clock::now() - last_squeue < SqueueInterval) continue;
       last_squeue = Clock::now();
@@ -158,8 +195,7 @@ class SlurmLauncher : public Launcher {
       squeue_failures = left == TasksLeft::Unknown ? squeue_failures + 1 : 0;
       if (squeue_failures > MaxSqueueFailures) {
         throw std::runtime_error("slurm: job " + job_id + " (" + name_ + "): squeue fails (" + squeue_error + "); " +
-                                 std::to_string(std::count(done.begin(), done.end(), true)) + " of " +
-                                 std::to_string(jobs.size()) + " tasks finished, their outputs kept");
+                                 finished_text(done) + ", their outputs kept");
       }
       if (left != TasksLeft::None) {
         none_left = false;
@@ -187,7 +223,7 @@ class SlurmLauncher : public Launcher {
   }
 
  private:
-  std::string task_file(std::size_t task, const char* what) const {
+  std::string task_file(std::size_t task, const std::string& what) const {
     return dir_ + "/task_" + std::to_string(task) + "." + what;
   }
 
@@ -210,6 +246,11 @@ class SlurmLauncher : public Launcher {
     if (out.find("Invalid job id") != std::string::npos) return TasksLeft::None;
     error = failure_text(r) + ": " + one_line(out);
     return TasksLeft::Unknown;
+  }
+
+  static std::string finished_text(const std::vector<bool>& done) {
+    return std::to_string(std::count(done.begin(), done.end(), true)) + " of " + std::to_string(done.size()) +
+           " tasks finished";
   }
 
   static std::string where(const std::string& job_id, std::size_t task) {
@@ -243,7 +284,7 @@ class SlurmLauncher : public Launcher {
                const std::function<void(std::size_t, const JobResult&)>& on_done) const {
     for (std::size_t t = 0; t < done.size(); ++t) {
       if (done[t]) continue;
-      std::ifstream in(task_file(t, "status"));
+      std::ifstream in(task_file(t, "status." + job_id));
       int status;
       double start, end;
       if (!(in >> status >> start >> end)) continue;

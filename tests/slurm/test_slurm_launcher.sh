@@ -81,7 +81,7 @@ export SLURM_CONF=$cluster/slurm.conf
 grep -q "a Slurm job array on partition emo, at most 2 at a time" "$work/slurm.out" \
   || fail "the sweep does not say it ran as a Slurm job array"
 points=$(ls "$work"/local/points/*.json | wc -l)
-statuses=$(ls "$work"/slurm/points/slurm/task_*.status 2>/dev/null | wc -l)
+statuses=$(ls "$work"/slurm/points/slurm/task_*.status.* 2>/dev/null | wc -l)
 [ "$statuses" -eq "$points" ] || fail "$statuses array tasks left a status, expected one for each of the $points points"
 same_figures "sweep through Slurm" "$work/slurm/sweep.csv"
 
@@ -117,6 +117,33 @@ grep -q '\[2/2 ' "$work/reuse.out" && ! grep -q '\[3/' "$work/reuse.out" \
   || fail "--reuse ran other than the two points that had failed"
 same_figures "--reuse after failing tasks" "$work/flaky/sweep.csv" 2
 
+# Interrupted while its array runs (SIGTERM once a task has finished; the R = 1 points, started
+# last as the cheapest, never end): the array is cancelled, one line says so, exit 1, and what
+# finished is kept.
+cat > "$work/slow_emocosim" <<SLOW
+#!/bin/bash
+case " \$* " in *" --replicas 1 "*) sleep 60 ;; esac
+exec "$emocosim" "\$@"
+SLOW
+chmod +x "$work/slow_emocosim"
+"$emosweep" --quick --replicas 1,2 --contributions 20000 "${slurm[@]}" --emocosim "$work/slow_emocosim" \
+  --out "$work/interrupted" > "$work/interrupted.out" 2> "$work/interrupted.err" &
+sweep_pid=$!
+for _ in $(seq 150); do
+  grep -q '^  \[1/20 ' "$work/interrupted.out" 2>/dev/null && break
+  sleep 0.2
+done
+grep -q '^  \[1/20 ' "$work/interrupted.out" || fail "an interrupted sweep: no task finished within 30 s"
+kill -TERM $sweep_pid
+wait $sweep_pid
+rc=$?
+expect_one_line "an interrupted sweep" $rc 1 "$work/interrupted.err" \
+  '^emosweep: slurm: interrupted by signal 15: job [0-9]+ \(emosweep\) cancelled; ([1-9]|1[0-9]) of 20 tasks finished, their outputs kept$'
+for _ in $(seq 25); do [ -z "$(squeue -h)" ] && break; sleep 0.2; done
+[ -z "$(squeue -h)" ] || fail "an interrupted sweep: its array still runs: $(squeue -h | head -3)"
+[ "$(ls "$work"/interrupted/points/*.json 2>/dev/null | wc -l)" -ge 1 ] \
+  || fail "an interrupted sweep: the points that finished were not kept"
+
 "$emosweep" --quick --replicas 1 --contributions 20000 --launcher slurm --slurm-partition nopartition \
   --out "$work/refused" > /dev/null 2> "$work/refused.err"
 expect_one_line "a refused submission" "$?" 1 "$work/refused.err" \
@@ -133,7 +160,7 @@ cp "$work/report_local/multicore.csv" "$work/report_slurm/"
 "$emoreport" "${report[@]}" "${slurm[@]}" --reuse --out "$work/report_slurm" > "$work/report_slurm.out" 2>&1 \
   || { cat "$work/report_slurm.out" >&2; fail "the QUICK report through Slurm failed"; }
 cosims=$(ls "$work"/report_local/cosim/*.json | wc -l)
-[ "$(ls "$work"/report_slurm/cosim/slurm/task_*.status 2>/dev/null | wc -l)" -eq "$cosims" ] \
+[ "$(ls "$work"/report_slurm/cosim/slurm/task_*.status.* 2>/dev/null | wc -l)" -eq "$cosims" ] \
   || fail "the report's $cosims co-simulations did not each run as an array task"
 diff "$work/report_local/comparison.csv" "$work/report_slurm/comparison.csv" >&2 \
   || fail "the report through Slurm differs from the local launcher's"
@@ -154,7 +181,7 @@ for launcher in local slurm; do
     || { cat "$work/regress_$launcher.out" >&2; fail "emoregress --launcher $launcher: not the stand-in's table"; }
 done
 grep -q "a Slurm job array on partition emo" "$work/regress_slurm.out" || fail "emoregress did not run as a Slurm job array"
-[ "$(ls "$work"/regress_slurm/slurm/task_*.status | wc -l)" -eq 3 ] || fail "emoregress: not one array task per seed"
+[ "$(ls "$work"/regress_slurm/slurm/task_*.status.* | wc -l)" -eq 3 ] || fail "emoregress: not one array task per seed"
 diff "$work/regress_local.table" "$work/regress_slurm.table" >&2 \
   || fail "emoregress: the table and replay lines differ between the launchers"
 echo "ok: emoregress through Slurm: 3 seeds as 3 array tasks, the same table and replay line as local"
