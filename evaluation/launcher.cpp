@@ -35,7 +35,22 @@ void add_launcher_options(po::options_description& options, LauncherOptions& o) 
 
 void check_launcher_options(const LauncherOptions& o) {
   if (o.kind != "local" && o.kind != "slurm") throw po::error("--launcher '" + o.kind + "': not local or slurm");
-  if (o.kind == "slurm") return;
+  if (o.kind == "slurm") {
+    // These are how the launcher finds its tasks and their outputs; given again, sbatch would take
+    // the user's and the launcher would wait for files that never come.
+    std::istringstream words(o.slurm_args);
+    for (std::string w; words >> w;) {
+      for (const auto& [long_name, short_name] : {std::pair{"--array", "-a"}, std::pair{"--output", "-o"},
+                                                  std::pair{"--chdir", "-D"}, std::pair{"--wait", "-W"},
+                                                  std::pair{"--parsable", ""}}) {
+        const std::string l = long_name, sh = short_name;
+        if (w == l || w.rfind(l + "=", 0) == 0 || (!sh.empty() && w.rfind(sh, 0) == 0)) {
+          throw po::error("--slurm-args '" + o.slurm_args + "': " + l + " is the launcher's own");
+        }
+      }
+    }
+    return;
+  }
   for (const auto& [given, option] : {std::pair{!o.slurm_partition.empty(), "--slurm-partition"},
                                       std::pair{o.slurm_max_tasks != 0, "--slurm-max-tasks"},
                                       std::pair{!o.slurm_args.empty(), "--slurm-args"}}) {

@@ -197,6 +197,10 @@ for tool in "$emosweep" "$emoreport" "$emoregress"; do
   "$tool" --launcher pbs --out "$work/bad" > /dev/null 2> "$work/bad.err"
   rc=$?
   expect_one_line "$name --launcher pbs" $rc 2 "$work/bad.err" "^$name: --launcher 'pbs': not local or slurm"
+  "$tool" --launcher slurm --slurm-args "--time=5 --array=0-3" --out "$work/bad" > /dev/null 2> "$work/bad.err"
+  rc=$?
+  expect_one_line "$name --slurm-args with --array" $rc 2 "$work/bad.err" \
+    "^$name: --slurm-args '--time=5 --array=0-3': --array is the launcher's own"
   "$tool" --slurm-partition emo --out "$work/bad" > /dev/null 2> "$work/bad.err"
   rc=$?
   expect_one_line "$name --slurm-partition without slurm" $rc 2 "$work/bad.err" \
