@@ -78,7 +78,7 @@ class LocalLauncher : public Launcher {
 // to a status file by rename, so that the tool never reads half of one. Accounting may be off on
 // the cluster (it is on the test's), so the status files are the only word on completion.
 const char* TaskScript = R"(#!/bin/bash
-# One task of an emosweep/emoreport Slurm job array (written by the tool): $1 is the folder of the
+# One task of an emosweep, emoreport or emoregress Slurm job array (written by the tool): $1 is the folder of the
 # task files, SLURM_ARRAY_TASK_ID the task.
 set -u
 dir=$1

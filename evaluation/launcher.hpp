@@ -1,7 +1,8 @@
-// Where the sweep's and the report's co-simulation points run: on this machine (the job pool,
-// the default) or as one Slurm job array on a cluster whose nodes share the build and output
-// folders. Both tools plan their points as Jobs, hand them to a launcher and collect the JSON
-// each point leaves, the same way whichever launcher ran them.
+// Where the sweep's and the report's co-simulation points and the regression's suite x seed runs
+// go: on this machine (the job pool, the default) or as one Slurm job array on a cluster whose
+// nodes share the build and output folders. The tools plan their runs as Jobs, hand them to a
+// launcher and collect the file each run leaves (JSON, gtest XML), the same way whichever
+// launcher ran them.
 #pragma once
 
 #include <boost/program_options.hpp>
