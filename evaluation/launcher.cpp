@@ -256,7 +256,15 @@ class SlurmLauncher : public Launcher {
     const Job squeue{"squeue", {"squeue", "-h", "-j", job_id, "-o", "%i %T"}, dir_ + "/squeue.log"};
     const JobResult r = run_jobs({squeue}, 1)[0];
     const std::string out = read_file(squeue.log_path);
-    if (failure_text(r).empty()) return out.find_first_not_of(" \n") == std::string::npos ? TasksLeft::None : TasksLeft::Some;
+    if (failure_text(r).empty()) {
+      // Only the array's own lines ("812_3 RUNNING", "812_[4-9%2] PENDING") count: a warning
+      // squeue prints beside them must not keep the wait going forever.
+      std::istringstream lines(out);
+      for (std::string line; std::getline(lines, line);) {
+        if (line.rfind(job_id + "_", 0) == 0) return TasksLeft::Some;
+      }
+      return TasksLeft::None;
+    }
     // The controller forgets a job MinJobAge after its end.
     if (out.find("Invalid job id") != std::string::npos) return TasksLeft::None;
     error = failure_text(r) + ": " + one_line(out);

@@ -18,9 +18,18 @@ work=$(mktemp -d /tmp/emo_slurm_test.XXXXXX)
 chmod 0755 "$work"
 cluster=$work/cluster
 begin=$(date +%s)
+# The test's own stdout and stderr, for its verdict from inside a redirected tool run.
+exec 3>&1 4>&2
 
 cleanup() {
   local status=$? name pid
+  exec 1>&3 2>&4
+  if [ $status -ne 0 ] && [ -f "$cluster/slurm.conf" ]; then
+    echo "== the cluster as the test failed: squeue, sinfo -R, the daemons' logs" >&2
+    SLURM_CONF=$cluster/slurm.conf timeout 10 squeue >&2
+    SLURM_CONF=$cluster/slurm.conf timeout 10 sinfo -R >&2
+    tail -n 15 "$cluster/slurmctld.log" "$cluster/slurmd.log" >&2
+  fi
   "$here/single_node.sh" stop "$cluster"
   while read -r name pid; do
     if kill -0 "$pid" 2>/dev/null; then
@@ -36,8 +45,21 @@ trap cleanup EXIT
 trap 'exit 1' INT TERM HUP
 
 fail() {
-  echo "FAIL: $*" >&2
+  echo "FAIL: $*" >&4
   exit 1
+}
+
+# CTest kills a test past its TIMEOUT with SIGKILL, which no trap sees: the daemons would outlive
+# it. So every tool runs under timeout(1), all of them within 240 s of the start; a tool told to
+# stop cancels its array, and the test fails with the cluster's state printed and its daemons
+# stopped.
+limited() {
+  local left=$(( begin + 240 - $(date +%s) ))
+  [ $left -gt 0 ] || fail "over 240 s before: $*"
+  timeout --kill-after=15 $left "$@"
+  local rc=$?
+  [ $rc -ne 124 ] && [ $rc -ne 137 ] || fail "still running after 240 s from the start, stopped: $*"
+  return $rc
 }
 
 # The whole of a run's stderr must be one line matching the pattern, and its exit status `rc`.
@@ -73,10 +95,10 @@ slurm=(--launcher slurm --slurm-partition emo --slurm-max-tasks 2)
 [ "$(wc -l < "$cluster/daemons")" -eq 3 ] || fail "single_node.sh start recorded $(wc -l < "$cluster/daemons") daemons, not 3"
 export SLURM_CONF=$cluster/slurm.conf
 
-"$emosweep" "${sweep[@]}" --launcher local --out "$work/local" > "$work/local.out" 2>&1 \
+limited "$emosweep" "${sweep[@]}" --launcher local --out "$work/local" > "$work/local.out" 2>&1 \
   || { cat "$work/local.out" >&2; fail "the local sweep failed"; }
 
-"$emosweep" "${sweep[@]}" "${slurm[@]}" --out "$work/slurm" > "$work/slurm.out" 2>&1 \
+limited "$emosweep" "${sweep[@]}" "${slurm[@]}" --out "$work/slurm" > "$work/slurm.out" 2>&1 \
   || { cat "$work/slurm.out" >&2; fail "the sweep through Slurm failed"; }
 grep -q "a Slurm job array on partition emo, at most 2 at a time" "$work/slurm.out" \
   || fail "the sweep does not say it ran as a Slurm job array"
@@ -98,7 +120,7 @@ esac
 exec "$emocosim" "\$@"
 FLAKY
 chmod +x "$work/flaky_emocosim"
-"$emosweep" --quick --replicas 2 --contributions 20000 "${slurm[@]}" --emocosim "$work/flaky_emocosim" \
+limited "$emosweep" --quick --replicas 2 --contributions 20000 "${slurm[@]}" --emocosim "$work/flaky_emocosim" \
   --out "$work/flaky" > "$work/flaky.out" 2> "$work/flaky.err"
 rc=$?
 [ $rc -eq 1 ] || { cat "$work/flaky.err" >&2; fail "failing tasks: exit $rc, expected 1"; }
@@ -111,7 +133,7 @@ echo "ok: failing tasks:"; cat "$work/flaky.err"
 kept=$(ls "$work"/flaky/points/*.json | wc -l)
 [ "$kept" -eq 8 ] || fail "failing tasks: $kept points' JSON kept, expected the 8 that finished"
 [ ! -e "$work/flaky/sweep.csv" ] || fail "failing tasks: a sweep.csv was written beside failed points"
-"$emosweep" --quick --replicas 2 --contributions 20000 "${slurm[@]}" --reuse --out "$work/flaky" \
+limited "$emosweep" --quick --replicas 2 --contributions 20000 "${slurm[@]}" --reuse --out "$work/flaky" \
   > "$work/reuse.out" 2>&1 || { cat "$work/reuse.out" >&2; fail "the --reuse run after the failing tasks failed"; }
 grep -q '\[2/2 ' "$work/reuse.out" && ! grep -q '\[3/' "$work/reuse.out" \
   || fail "--reuse ran other than the two points that had failed"
@@ -126,7 +148,8 @@ case " \$* " in *" --replicas 1 "*) sleep 60 ;; esac
 exec "$emocosim" "\$@"
 SLOW
 chmod +x "$work/slow_emocosim"
-"$emosweep" --quick --replicas 1,2 --contributions 20000 "${slurm[@]}" --emocosim "$work/slow_emocosim" \
+# (timeout(1) passes the test's SIGTERM on to emosweep.)
+timeout --kill-after=15 100 "$emosweep" --quick --replicas 1,2 --contributions 20000 "${slurm[@]}" --emocosim "$work/slow_emocosim" \
   --out "$work/interrupted" > "$work/interrupted.out" 2> "$work/interrupted.err" &
 sweep_pid=$!
 for _ in $(seq 150); do
@@ -144,7 +167,7 @@ for _ in $(seq 25); do [ -z "$(squeue -h)" ] && break; sleep 0.2; done
 [ "$(ls "$work"/interrupted/points/*.json 2>/dev/null | wc -l)" -ge 1 ] \
   || fail "an interrupted sweep: the points that finished were not kept"
 
-"$emosweep" --quick --replicas 1 --contributions 20000 --launcher slurm --slurm-partition nopartition \
+limited "$emosweep" --quick --replicas 1 --contributions 20000 --launcher slurm --slurm-partition nopartition \
   --out "$work/refused" > /dev/null 2> "$work/refused.err"
 expect_one_line "a refused submission" "$?" 1 "$work/refused.err" \
   '^emosweep: slurm: sbatch refused job array emosweep \(10 tasks, exit 1\): .*[Ii]nvalid partition'
@@ -153,11 +176,11 @@ expect_one_line "a refused submission" "$?" 1 "$work/refused.err" \
 # (--reuse takes multicore.csv; they are this machine's timings, not the launcher's business),
 # must give the same comparison.csv.
 report=(--quick --multicore-cycles 1 --no-realtime)
-"$emoreport" "${report[@]}" --launcher local --out "$work/report_local" > "$work/report_local.out" 2>&1 \
+limited "$emoreport" "${report[@]}" --launcher local --out "$work/report_local" > "$work/report_local.out" 2>&1 \
   || { cat "$work/report_local.out" >&2; fail "the local QUICK report failed"; }
 mkdir -p "$work/report_slurm"
 cp "$work/report_local/multicore.csv" "$work/report_slurm/"
-"$emoreport" "${report[@]}" "${slurm[@]}" --reuse --out "$work/report_slurm" > "$work/report_slurm.out" 2>&1 \
+limited "$emoreport" "${report[@]}" "${slurm[@]}" --reuse --out "$work/report_slurm" > "$work/report_slurm.out" 2>&1 \
   || { cat "$work/report_slurm.out" >&2; fail "the QUICK report through Slurm failed"; }
 cosims=$(ls "$work"/report_local/cosim/*.json | wc -l)
 [ "$(ls "$work"/report_slurm/cosim/slurm/task_*.status.* 2>/dev/null | wc -l)" -eq "$cosims" ] \
@@ -172,7 +195,7 @@ echo "stand_in $here/../regress_stand_in_suite.sh" > "$work/suites.txt"
 for launcher in local slurm; do
   args=(--launcher local)
   [ $launcher = slurm ] && args=("${slurm[@]}")
-  "$emoregress" --seeds 3 --suites "$work/suites.txt" --out "$work/regress_$launcher" "${args[@]}" \
+  limited "$emoregress" --seeds 3 --suites "$work/suites.txt" --out "$work/regress_$launcher" "${args[@]}" \
     > "$work/regress_$launcher.out" 2>&1
   rc=$?
   [ $rc -eq 1 ] || { cat "$work/regress_$launcher.out" >&2; fail "emoregress --launcher $launcher: exit $rc, expected 1"; }
@@ -190,18 +213,18 @@ mkdir -p "$work/no_slurm_path"
 # (The exit status is taken at once: a $(...) among the arguments would reset $? first.)
 for tool in "$emosweep" "$emoreport" "$emoregress"; do
   name=$(basename "$tool")
-  PATH=$work/no_slurm_path "$tool" --launcher slurm --out "$work/nosbatch" \
+  limited env PATH="$work/no_slurm_path" "$tool" --launcher slurm --out "$work/nosbatch" \
     $([ "$name" = emoregress ] && echo --suites "$work/suites.txt") > /dev/null 2> "$work/nosbatch.err"
   rc=$?
   expect_one_line "$name without sbatch" $rc 1 "$work/nosbatch.err" "^$name: --launcher slurm: sbatch is not on PATH"
-  "$tool" --launcher pbs --out "$work/bad" > /dev/null 2> "$work/bad.err"
+  limited "$tool" --launcher pbs --out "$work/bad" > /dev/null 2> "$work/bad.err"
   rc=$?
   expect_one_line "$name --launcher pbs" $rc 2 "$work/bad.err" "^$name: --launcher 'pbs': not local or slurm"
-  "$tool" --launcher slurm --slurm-args "--time=5 --array=0-3" --out "$work/bad" > /dev/null 2> "$work/bad.err"
+  limited "$tool" --launcher slurm --slurm-args "--time=5 --array=0-3" --out "$work/bad" > /dev/null 2> "$work/bad.err"
   rc=$?
   expect_one_line "$name --slurm-args with --array" $rc 2 "$work/bad.err" \
     "^$name: --slurm-args '--time=5 --array=0-3': --array is the launcher's own"
-  "$tool" --slurm-partition emo --out "$work/bad" > /dev/null 2> "$work/bad.err"
+  limited "$tool" --slurm-partition emo --out "$work/bad" > /dev/null 2> "$work/bad.err"
   rc=$?
   expect_one_line "$name --slurm-partition without slurm" $rc 2 "$work/bad.err" \
     "^$name: --slurm-partition needs --launcher slurm"
