@@ -64,6 +64,8 @@ find "$out/dat" -name '*.user.dat' -print0 |
 verilator_coverage --write "$out/cover_points.dat" "$out/cover_points.dat".part.*
 rm -f "$out/cover_points.dat".part.*
 verilator_coverage --write-info "$out/rtl.info" "$out/rtl.dat"
+# Each test process's files (some 200 MB) are all in the two merged ones.
+rm -rf "$out/dat"
 
 # C++: gcov's counts of the instrumented folders only.
 lcov --quiet --capture --directory "$build" --output-file "$out/cpp_all.info" >/dev/null 2>&1
