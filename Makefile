@@ -121,14 +121,16 @@ fuzz: deps
 # III / Ethernet and Stratix IV / PCIe, this machine's multicore processor) and the replica sweep
 # (every device x link preset, R = 1..16), measured here; each prints its run time. QUICK=1 is the
 # short variant (about 30 s each): reduced cycles, fewer points. Outputs in build/report, build/sweep.
+# REPORT_ARGS / SWEEP_ARGS pass more options, e.g. SWEEP_ARGS="--launcher slurm --slurm-partition P"
+# to run the points as a Slurm job array on a cluster whose nodes share this folder.
 REPORT_DIR ?= $(BUILD_DIR)/report
 SWEEP_DIR  ?= $(BUILD_DIR)/sweep
 QUICK_FLAG  = $(if $(filter 1,$(QUICK)),--quick,)
 .PHONY: report sweep
 report: build
-	$(BUILD_DIR)/emoreport --out $(REPORT_DIR) $(QUICK_FLAG) --command "make report$(if $(QUICK_FLAG), QUICK=1,)"
+	$(BUILD_DIR)/emoreport --out $(REPORT_DIR) $(QUICK_FLAG) --command "make report$(if $(QUICK_FLAG), QUICK=1,)" $(REPORT_ARGS)
 sweep: build
-	$(BUILD_DIR)/emosweep --out $(SWEEP_DIR) $(QUICK_FLAG) --command "make sweep$(if $(QUICK_FLAG), QUICK=1,)"
+	$(BUILD_DIR)/emosweep --out $(SWEEP_DIR) $(QUICK_FLAG) --command "make sweep$(if $(QUICK_FLAG), QUICK=1,)" $(SWEEP_ARGS)
 
 # RTL coverage (line, branch, toggle, the cover properties in hdl/) of the Verilated models and gcov
 # line coverage of firmware/ and cosim/, through the RTL tests and the firmware, link-stream and
