@@ -119,8 +119,9 @@ fuzz: deps
 
 # The paper's platform comparison (27 scenarios x single/dual/quad core, the co-simulated Stratix
 # III / Ethernet and Stratix IV / PCIe, this machine's multicore processor) and the replica sweep
-# (every device x link preset, R = 1..16), measured here; each prints its run time. QUICK=1 is the
-# short variant (about 30 s each): reduced cycles, fewer points. Outputs in build/report, build/sweep.
+# (every device x link preset, R = 1..8, 10, 12, 14, 16, every point a full-size cycle), measured
+# here; each prints its run time. QUICK=1 is the short variant (under a minute each): eighth-size
+# cycles, fewer points. Outputs in build/report, build/sweep.
 # REPORT_ARGS / SWEEP_ARGS pass more options, e.g. SWEEP_ARGS="--launcher slurm --slurm-partition P"
 # to run the points as a Slurm job array on a cluster whose nodes share this folder.
 REPORT_DIR ?= $(BUILD_DIR)/report
