@@ -43,6 +43,10 @@ class FifoHarness {
     model_->valid_i = 0;
     model_->ready_i = 0;
     model_->data_i = 0;
+    // A reset edge, not a reset held from the first evaluation: the registers' asynchronous
+    // reset branches run, so every flop starts from its reset value, as on the FPGA.
+    model_->rst_ni = 1;
+    model_->eval();
     model_->rst_ni = 0;
     model_->eval();
     model_->rst_ni = 1;

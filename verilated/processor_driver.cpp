@@ -46,6 +46,10 @@ class VerilatedProcessor final : public ProcessorDriver {
     model_->en_i = 1;
     model_->in_valid_i = 0;
     model_->out_ready_i = 0;
+    // A reset edge, not a reset held from the first evaluation: the registers' asynchronous
+    // reset branches run, so every flop starts from its reset value, as on the FPGA.
+    model_->rst_ni = 1;
+    model_->eval();
     model_->rst_ni = 0;
     model_->eval();
     model_->rst_ni = 1;
