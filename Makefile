@@ -19,8 +19,9 @@ DEBIAN_PACKAGES := build-essential cmake pkg-config verilator libsystemc-dev lib
                    clang-14 libclang-rt-14-dev ccache
 # make report and make sweep draw their figures with gnuplot.
 DEBIAN_PACKAGES += gnuplot-nox
-# make coverage writes its HTML report with lcov's genhtml (and reads gcov's counts with lcov).
-DEBIAN_PACKAGES += lcov
+# make coverage writes its HTML report with lcov's genhtml (and reads gcov's counts with lcov);
+# its merge and summary script is Python.
+DEBIAN_PACKAGES += lcov python3
 
 # Only make test needs these: the Slurm launcher's test starts a single-node Slurm of its own.
 TEST_DEBIAN_PACKAGES := slurm-wlm munge
