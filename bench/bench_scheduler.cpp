@@ -5,6 +5,8 @@
 
 #include <memory>
 
+#include "core/crc32.hpp"
+#include "host/cycle_plan.hpp"
 #include "host/link_stream.hpp"
 #include "host/stream_scheduler.hpp"
 #include "workload/agent/agent_simulator.hpp"
@@ -62,6 +64,24 @@ void BM_ScheduleAndPackStream2M(benchmark::State& state) {
   state.counters["bytes_per_contribution"] = static_cast<double>(bytes) / static_cast<double>(cycle.contribution_count());
 }
 
+// What the co-simulated CC does before a cycle's first byte (host::plan_cycle): the schedule,
+// the whole stream in one buffer, its CRC-32 and the result map. More than the DMA-chunked
+// packing above, which is what a CC overlapping the previous cycle would do; the platform
+// reports this one's wall time beside t_e.
+void BM_PlanCycle2M(benchmark::State& state) {
+  const emo::AttentionCycle& cycle = complex_cycle();
+  const int replicas = static_cast<int>(state.range(0));
+  for (auto _ : state) benchmark::DoNotOptimize(emo::host::plan_cycle(cycle, replicas, 1));
+  state.counters["contributions"] = static_cast<double>(cycle.contribution_count());
+}
+
+// Its CRC-32 alone, over the 48 MB stream of that cycle at 8 replicas.
+void BM_StreamCrc2M(benchmark::State& state) {
+  const emo::host::CyclePlan plan = emo::host::plan_cycle(complex_cycle(), 8, 1);
+  for (auto _ : state) benchmark::DoNotOptimize(emo::crc32(plan.stream.data(), plan.stream.size()));
+  state.counters["MB"] = static_cast<double>(plan.stream.size()) / 1e6;
+}
+
 // The agent: bootstrap and build cycle 0 of complex/relaxed/2.0 (2 M contributions).
 void BM_AgentFirstComplexCycle(benchmark::State& state) {
   for (auto _ : state) {
@@ -84,6 +104,8 @@ void BM_AgentNextComplexCycle(benchmark::State& state) {
 
 BENCHMARK(BM_ScheduleAssign2M)->Arg(1)->Arg(4)->Arg(8)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ScheduleAndPackStream2M)->Arg(1)->Arg(2)->Arg(4)->Arg(7)->Arg(8)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PlanCycle2M)->Arg(8)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_StreamCrc2M)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ScheduleAndEmitBeats2M)->Arg(1)->Arg(4)->Arg(8)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AgentFirstComplexCycle)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_AgentNextComplexCycle)->Unit(benchmark::kMillisecond)->Iterations(5);
