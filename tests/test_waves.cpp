@@ -2,6 +2,8 @@
 // a contribution's result leaving its replica 131 cycles after it entered, honours the window and
 // the depth filter; testbenches dump on request too.
 #include <gtest/gtest.h>
+
+#include <unistd.h>
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -31,7 +33,9 @@ int run(const std::string& args) {
 // One small co-simulation dumped as VCD, shared by the tests below.
 const VcdDump& platform_dump() {
   static const VcdDump dump = [] {
-    const std::string path = ::testing::TempDir() + "emocosim_waves.vcd";
+    // CTest runs each test of this file as a process of its own, several at a time: a dump per
+    // process, or one test would read a file another is still writing.
+    const std::string path = ::testing::TempDir() + "emocosim_waves." + std::to_string(getpid()) + ".vcd";
     const int status = run("run --trace " + Source + "/workload/traces/agent_complex_relaxed_2.0.bin --platform stratix4-pcie "
                            "--replicas 2 --no-progress --wave " + path + " --wave-to 40us");
     if (status != 0) throw std::runtime_error("emocosim --wave failed with status " + std::to_string(status));
