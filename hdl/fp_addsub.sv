@@ -80,11 +80,11 @@ module fp_addsub
     return al;
   endfunction
 
-  function automatic logic [31:0] add_round(input aligned_t al);
+  // The sum, normalized into what fp_round_pack rounds.
+  function automatic round_in_t add_normalize(input aligned_t al);
     logic [AlignWidth:0] sum;      // one carry bit above the aligned width
     wide_exp_t           exp;
     int unsigned         lz, shift;
-    logic                sticky;
     sum = al.eff_sub ? {1'b0, al.sig_big} - {1'b0, al.sig_small}
                      : {1'b0, al.sig_big} + {1'b0, al.sig_small};
     exp = wide_exp_t'(al.exp_big);
@@ -98,12 +98,21 @@ module fp_addsub
       sum   = sum << shift;
       exp   = exp - wide_exp_t'(shift);
     end
-    sticky = |sum[ExtraBits-2:0];
+    // After normalization the carry bit is clear: the sum is zero exactly when sig and sticky are.
+    return '{sign: al.sign_big, mag: '{exp: exp, sig: sum[AlignWidth-1:ExtraBits-1], sticky: |sum[ExtraBits-2:0]}};
+  endfunction
 
+  function automatic logic exact_zero(input round_sig_t sig, input logic sticky);
+    return sig == '0 && !sticky;
+  endfunction
+
+  function automatic logic [31:0] add_round(input aligned_t al);
+    round_in_t r;
+    r = add_normalize(al);
     if (al.special) return al.special_res;
     // An exact zero is +0 in round-to-nearest, unless both operands were -0.
-    if (sum == '0) return {al.sign_big & ~al.eff_sub, 31'b0};
-    return fp_round_pack(al.sign_big, exp, sum[AlignWidth-1:ExtraBits-1], sticky);
+    if (exact_zero(r.mag.sig, r.mag.sticky)) return {al.sign_big & ~al.eff_sub, 31'b0};
+    return fp_round_pack(r);
   endfunction
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
@@ -139,26 +148,15 @@ module fp_addsub
   );
 
 `ifdef EMO_COVER_UNITS
-  // Cover points only (verilated for coverage): the operand and result classes, and add_round's
-  // rounding decision, recomputed beside it so that add_round itself is untouched.
+  // Cover points only (verilated for coverage): the operand and result classes, and the rounding
+  // decision on add_round's own normalization.
   function automatic round_kind_t add_round_kind(input aligned_t al);
-    logic [AlignWidth:0] sum;
-    wide_exp_t           exp;
-    int unsigned         lz, shift;
-    sum = al.eff_sub ? {1'b0, al.sig_big} - {1'b0, al.sig_small}
-                     : {1'b0, al.sig_big} + {1'b0, al.sig_small};
-    exp = wide_exp_t'(al.exp_big);
-    if (sum[AlignWidth]) begin
-      sum = (sum >> 1) | (AlignWidth+1)'(sum[0]);
-      exp = exp + 1;
-    end else begin
-      lz    = int'(fp_lzc64({sum[AlignWidth-1:0], {(64-AlignWidth){1'b0}}}));
-      shift = (lz < int'(exp) - 1) ? lz : int'(exp) - 1;
-      sum   = sum << shift;
-      exp   = exp - wide_exp_t'(shift);
-    end
-    if (al.special || sum == '0) return '0;
-    return fp_round_kind(exp, sum[AlignWidth-1:ExtraBits-1], |sum[ExtraBits-2:0]);
+    round_in_t r;
+    logic      unused_sign;  // the sign does not enter the rounding decision
+    r           = add_normalize(al);
+    unused_sign = r.sign;
+    if (al.special || exact_zero(r.mag.sig, r.mag.sticky)) return '0;
+    return fp_round_kind(r.mag);
   endfunction
 
   round_kind_t round_kind;

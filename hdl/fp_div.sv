@@ -88,14 +88,20 @@ module fp_div
     return st;
   endfunction
 
-  function automatic logic [31:0] round_quotient(input div_state_t last);
+  // The quotient, normalized into what fp_round_pack rounds: the final remainder is exact, so
+  // "remainder != 0" is the sticky bit.
+  function automatic round_in_t div_normalize(input div_state_t last);
     logic sticky;
     sticky = last.rem != '0;
-    if (last.special) return last.special_res;
     if (last.quo[QuoBits-1]) begin
-      return fp_round_pack(last.sign, last.exp, last.quo[QuoBits-1:1], last.quo[0] | sticky);
+      return '{sign: last.sign, mag: '{exp: last.exp, sig: last.quo[QuoBits-1:1], sticky: last.quo[0] | sticky}};
     end
-    return fp_round_pack(last.sign, last.exp - 1, last.quo[QuoBits-2:0], sticky);
+    return '{sign: last.sign, mag: '{exp: last.exp - 1, sig: last.quo[QuoBits-2:0], sticky: sticky}};
+  endfunction
+
+  function automatic logic [31:0] round_quotient(input div_state_t last);
+    if (last.special) return last.special_res;
+    return fp_round_pack(div_normalize(last));
   endfunction
 
   for (genvar s = 0; s <= IterStages; s++) begin : gen_stage
@@ -140,14 +146,15 @@ module fp_div
 
 `ifdef EMO_COVER_UNITS
   // Cover points only (verilated for coverage): the operand and result classes, and
-  // round_quotient's rounding decision, recomputed beside it so that it is untouched. Halfway
+  // the rounding decision on round_quotient's own normalization. Halfway
   // quotients exist only below the normal range (a normal one would need 25 significant bits).
   function automatic round_kind_t div_round_kind(input div_state_t last);
-    logic sticky;
-    sticky = last.rem != '0;
+    round_in_t r;
+    logic      unused_sign;  // the sign does not enter the rounding decision
     if (last.special) return '0;
-    if (last.quo[QuoBits-1]) return fp_round_kind(last.exp, last.quo[QuoBits-1:1], last.quo[0] | sticky);
-    return fp_round_kind(last.exp - 1, last.quo[QuoBits-2:0], sticky);
+    r           = div_normalize(last);
+    unused_sign = r.sign;
+    return fp_round_kind(r.mag);
   endfunction
 
   round_kind_t round_kind;

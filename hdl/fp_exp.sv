@@ -172,7 +172,7 @@ module fp_exp
   endfunction
 
   // Stage 6: normalize e^r into [1, 2), scale by 2^k and round.
-  function automatic logic [31:0] stage6(input s5_t p);
+  function automatic round_in_t exp_normalize(input s5_t p);
     logic [63:0] e_r;
     wide_exp_t   exp;
     e_r = p.e_r;
@@ -181,8 +181,12 @@ module fp_exp
       e_r = e_r << 1;
       exp = exp - 1;
     end
-    return p.c.special ? p.c.special_res
-                       : fp_round_pack(1'b0, exp, e_r[63:StickyBits], |e_r[StickyBits-1:0]);
+    return '{sign: 1'b0, mag: '{exp: exp, sig: e_r[63:StickyBits], sticky: |e_r[StickyBits-1:0]}};
+  endfunction
+
+  function automatic logic [31:0] stage6(input s5_t p);
+    if (p.c.special) return p.c.special_res;
+    return fp_round_pack(exp_normalize(p));
   endfunction
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
@@ -224,20 +228,16 @@ module fp_exp
   );
 
 `ifdef EMO_COVER_UNITS
-  // Cover points only (verilated for coverage): the operand and result classes, stage6's rounding
-  // decision (recomputed beside it, which stays untouched; never exact, so no ties), and
+  // Cover points only (verilated for coverage): the operand and result classes, the rounding
+  // decision on stage6's own normalization (never exact, so no ties), and
   // the clamp: the input ranges stage1 settles without computing, and the exponents just inside.
   function automatic round_kind_t exp_round_kind(input s5_t p);
-    logic [63:0] e_r;
-    wide_exp_t   exp;
-    e_r = p.e_r;
-    exp = wide_exp_t'($signed(p.c.k)) + wide_exp_t'(Bias);
-    if (!e_r[63]) begin
-      e_r = e_r << 1;
-      exp = exp - 1;
-    end
+    round_in_t r;
+    logic      unused_sign;  // the sign does not enter the rounding decision
     if (p.c.special) return '0;
-    return fp_round_kind(exp, e_r[63:StickyBits], |e_r[StickyBits-1:0]);
+    r           = exp_normalize(p);
+    unused_sign = r.sign;
+    return fp_round_kind(r.mag);
   endfunction
 
   round_kind_t round_kind;

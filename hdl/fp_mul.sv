@@ -53,17 +53,21 @@ module fp_mul
     return p;
   endfunction
 
-  function automatic logic [31:0] normalize_round(input product_t p);
+  // The product, normalized into what fp_round_pack rounds.
+  function automatic round_in_t mul_normalize(input product_t p);
     logic [ProdWidth-1:0] norm;
     logic [6:0]           lz;
-    wide_exp_t            exp;
     lz   = fp_lzc64({p.prod, {(64-ProdWidth){1'b0}}});
     norm = p.prod << lz;
     // Bit ProdWidth-2 of the raw product has the weight 2^(exp - Bias); after the shift the
     // leading one sits at ProdWidth-1.
-    exp  = p.exp + 1 - wide_exp_t'(lz);
+    return '{sign: p.sign, mag: '{exp: p.exp + 1 - wide_exp_t'(lz), sig: norm[ProdWidth-1 -: RoundSigWidth],
+             sticky: |norm[ProdWidth-RoundSigWidth-1:0]}};
+  endfunction
+
+  function automatic logic [31:0] normalize_round(input product_t p);
     if (p.special) return p.special_res;
-    return fp_round_pack(p.sign, exp, norm[ProdWidth-1 -: RoundSigWidth], |norm[ProdWidth-RoundSigWidth-1:0]);
+    return fp_round_pack(mul_normalize(p));
   endfunction
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
@@ -99,16 +103,15 @@ module fp_mul
   );
 
 `ifdef EMO_COVER_UNITS
-  // Cover points only (verilated for coverage): the operand and result classes, and
-  // normalize_round's rounding decision, recomputed beside it so that it is untouched.
+  // Cover points only (verilated for coverage): the operand and result classes, and the rounding
+  // decision on normalize_round's own normalization.
   function automatic round_kind_t mul_round_kind(input product_t p);
-    logic [ProdWidth-1:0] norm;
-    logic [6:0]           lz;
-    lz   = fp_lzc64({p.prod, {(64-ProdWidth){1'b0}}});
-    norm = p.prod << lz;
+    round_in_t r;
+    logic      unused_sign;  // the sign does not enter the rounding decision
     if (p.special) return '0;
-    return fp_round_kind(p.exp + 1 - wide_exp_t'(lz), norm[ProdWidth-1 -: RoundSigWidth],
-                         |norm[ProdWidth-RoundSigWidth-1:0]);
+    r           = mul_normalize(p);
+    unused_sign = r.sign;
+    return fp_round_kind(r.mag);
   endfunction
 
   round_kind_t round_kind;

@@ -70,44 +70,59 @@ package fp_pkg;
     return u;
   endfunction
 
-  // Round to nearest, ties to even, and pack. The value is
+  // What a unit's last stage hands the rounding: the value
   //   (-1)^sign * 2^(exp - Bias) * (sig / 2^(RoundSigWidth-2) + sticky epsilon)
   // i.e. sig[RoundSigWidth-1] has weight 2^(exp - Bias), sig[0] is the guard bit and `sticky`
-  // tells whether anything nonzero lies below it. An exponent below 1 denormalizes (shifting into
-  // the sticky bit) before rounding; a result that rounds past the largest finite is +-inf.
-  // Callers hand in a normalized sig (integer bit set) or exp == 1 for a subnormal.
-  function automatic logic [31:0] fp_round_pack(input logic sign, input wide_exp_t exp,
-                                                input round_sig_t sig, input logic sticky);
-    round_sig_t          s;
-    logic                st;
+  // tells whether anything nonzero lies below it. Units hand in a normalized sig (integer bit
+  // set) or exp == 1 for a subnormal. fp_round_pack rounds it; fp_round_kind classifies the same
+  // bits for the rounding cover points, so both see one normalization.
+  typedef struct packed {
+    wide_exp_t  exp;
+    round_sig_t sig;
+    logic       sticky;
+  } round_mag_t;
+
+  typedef struct packed {
+    logic       sign;
+    round_mag_t mag;
+  } round_in_t;
+
+  // An exponent below 1 denormalizes: the bits shifted out join the sticky bit, exp becomes 1.
+  function automatic round_mag_t fp_denormalize(input round_mag_t r);
+    round_mag_t  d;
+    int unsigned shift;
+    d = r;
+    if (d.exp < 1) begin
+      shift    = (1 - int'(d.exp) > int'(RoundSigWidth)) ? RoundSigWidth : int'(1 - int'(d.exp));
+      d.sticky = d.sticky | (|(d.sig & ~({RoundSigWidth{1'b1}} << shift)));
+      d.sig    = d.sig >> shift;
+      d.exp    = 1;
+    end
+    return d;
+  endfunction
+
+  // Round to nearest, ties to even, and pack; a result that rounds past the largest finite is
+  // +-inf.
+  function automatic logic [31:0] fp_round_pack(input round_in_t r);
+    round_mag_t          d;
     wide_exp_t           e;
-    int unsigned         shift;
     logic                round_up;
     logic [ManWidth+1:0] rounded;  // {carry, integer bit, fraction}
-    s  = sig;
-    st = sticky;
-    e  = exp;
-    if (e < 1) begin
-      shift = (1 - int'(e) > int'(RoundSigWidth)) ? RoundSigWidth : int'(1 - int'(e));
-      st    = st | (|(s & ~({RoundSigWidth{1'b1}} << shift)));
-      s     = s >> shift;
-      e     = 1;
-    end
-    round_up = s[0] & (st | s[1]);
-    rounded  = {1'b0, s[RoundSigWidth-1:1]} + (ManWidth+2)'(round_up);
+    d        = fp_denormalize(r.mag);
+    e        = d.exp;
+    round_up = d.sig[0] & (d.sticky | d.sig[1]);
+    rounded  = {1'b0, d.sig[RoundSigWidth-1:1]} + (ManWidth+2)'(round_up);
     if (rounded[ManWidth+1]) begin
       rounded = rounded >> 1;
       e       = e + 1;
     end
     if (e >= wide_exp_t'(ExpAllOnes)) begin
-      return {sign, ExpAllOnes, {ManWidth{1'b0}}};
+      return {r.sign, ExpAllOnes, {ManWidth{1'b0}}};
     end
-    return {sign, rounded[ManWidth] ? e[ExpWidth-1:0] : {ExpWidth{1'b0}}, rounded[ManWidth-1:0]};
+    return {r.sign, rounded[ManWidth] ? e[ExpWidth-1:0] : {ExpWidth{1'b0}}, rounded[ManWidth-1:0]};
   endfunction
 
-  // What fp_round_pack decides, for the units' rounding cover points (hdl/fp_round_cover.sv). It
-  // repeats fp_round_pack's denormalization and rounding rather than exporting them, so that the
-  // rounding step the results come from stays exactly as it is.
+  // What fp_round_pack decides, for the units' rounding cover points (hdl/fp_round_cover.sv).
   typedef struct packed {
     logic valid;     // the rounding step ran (the result was not fixed by the operand classes)
     logic inexact;   // something nonzero lay below the kept bits
@@ -117,29 +132,20 @@ package fp_pkg;
     logic tiny;      // below the normal range before rounding: a subnormal or zero result
   } round_kind_t;
 
-  function automatic round_kind_t fp_round_kind(input wide_exp_t exp, input round_sig_t sig,
-                                                input logic sticky);
-    round_sig_t          s;
-    logic                st;
+  // The sign does not enter the decision: it takes the magnitude only.
+  function automatic round_kind_t fp_round_kind(input round_mag_t r);
+    round_mag_t          d;
     wide_exp_t           e;
-    int unsigned         shift;
     logic [ManWidth+1:0] rounded;
     round_kind_t         k;
-    s      = sig;
-    st     = sticky;
-    e      = exp;
-    k.tiny = (e < 1) || !s[RoundSigWidth-1];
-    if (e < 1) begin
-      shift = (1 - int'(e) > int'(RoundSigWidth)) ? RoundSigWidth : int'(1 - int'(e));
-      st    = st | (|(s & ~({RoundSigWidth{1'b1}} << shift)));
-      s     = s >> shift;
-      e     = 1;
-    end
+    k.tiny     = (r.exp < 1) || !r.sig[RoundSigWidth-1];
+    d          = fp_denormalize(r);
+    e          = d.exp;
     k.valid    = 1'b1;
-    k.inexact  = s[0] | st;
-    k.tie      = s[0] & ~st;
-    k.up       = s[0] & (st | s[1]);
-    rounded    = {1'b0, s[RoundSigWidth-1:1]} + (ManWidth+2)'(k.up);
+    k.inexact  = d.sig[0] | d.sticky;
+    k.tie      = d.sig[0] & ~d.sticky;
+    k.up       = d.sig[0] & (d.sticky | d.sig[1]);
+    rounded    = {1'b0, d.sig[RoundSigWidth-1:1]} + (ManWidth+2)'(k.up);
     if (rounded[ManWidth+1]) e = e + 1;
     k.overflow = e >= wide_exp_t'(ExpAllOnes);
     return k;

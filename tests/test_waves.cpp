@@ -3,8 +3,8 @@
 // the depth filter; testbenches dump on request too.
 #include <gtest/gtest.h>
 
-#include <unistd.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
