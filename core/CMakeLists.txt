@@ -3,5 +3,5 @@
 # the link stream layout, the result record, the register map). It depends on nothing of ours.
 find_package(ZLIB REQUIRED)
 
-add_library(emo_core STATIC atomic_file.cpp crc32.cpp link_stream_layout.cpp result_record.cpp)
+add_library(emo_core STATIC atomic_file.cpp crc32.cpp link_stream_layout.cpp parameter_table.cpp result_record.cpp)
 target_link_libraries(emo_core PUBLIC ZLIB::ZLIB PRIVATE emo_warnings)

@@ -34,11 +34,13 @@ struct Slot {
   bool first = false;
   bool last = false;
   std::uint16_t tag = 0;
-  Contribution c;
+  Contribution c;           // in a compact beat only c.a is carried
+  std::uint16_t index = 0;  // a compact beat's parameter table entry
 };
 
 struct Beat {
   std::array<Slot, MaxReplicas> slots;  // only the first R slots are used
+  bool compact = false;                 // the compact form (core/link_stream_layout.hpp)
 };
 
 }  // namespace emo

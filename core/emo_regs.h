@@ -33,6 +33,10 @@
 #define EMO_STREAM_SEQUENCE    0x18u /* the attention cycle's sequence number, checked against the stream header */
 #define EMO_STREAM_BEATS_DONE  0x1Cu /* read: beats delivered to FIFO-in so far */
 #define EMO_STREAM_BYTES_DONE  0x20u /* read: stream bytes received so far */
+#define EMO_STREAM_FORM        0x24u /* EMO_STREAM_FORM_*: the beat form the stream is packed in */
+
+#define EMO_STREAM_FORM_PAPER   0u /* every operand in each slot, 24 bytes (the paper's) */
+#define EMO_STREAM_FORM_COMPACT 1u /* the appraisal and a parameter table index per slot */
 
 /* Result engine: drains FIFO-out and writes result records into host memory over the link. */
 #define EMO_RESULT_BASE        0x00010200u
@@ -63,6 +67,21 @@
 #define EMO_STREAM_ERR_SEQUENCE 2u /* the stream header's sequence is not EMO_STREAM_SEQUENCE */
 #define EMO_STREAM_ERR_FORMAT   3u /* a beat record is malformed or the beats overrun the length */
 #define EMO_STREAM_ERR_REPLICAS 4u /* the stream is packed for more slots than the processor has */
+#define EMO_STREAM_ERR_INDEX    5u /* a compact slot names an entry beyond the loaded parameter table */
+
+/* Parameter table port: the firmware writes the processor's parameter table through it, entry by
+ * entry, each EMO_TABLE_ENTRY_WORDS words x0, dx, y0, dy, w; the port counts the entries and
+ * keeps the CRC-32 of the bytes written (each word little-endian), which the firmware compares
+ * with the load's descriptor. */
+#define EMO_TABLE_BASE         0x00010400u
+#define EMO_TABLE_CONTROL      0x00u /* write: bit 0 clear (no entries, CRC restarted) */
+#define EMO_TABLE_DATA         0x04u /* write: the next word of the next entry */
+#define EMO_TABLE_ENTRIES      0x08u /* read: entries written since the last clear */
+#define EMO_TABLE_CRC          0x0Cu /* read: CRC-32 of the words written since the last clear */
+#define EMO_TABLE_DEPTH        0x10u /* read: the table's entries as built */
+#define EMO_TABLE_STATUS       0x14u /* read: bit 2 error (a word refused: table full or a stream running) */
+#define EMO_TABLE_CONTROL_CLEAR 0x1u
+#define EMO_TABLE_ENTRY_WORDS  5u
 
 /* Nios II interrupt lines. */
 #define EMO_IRQ_MBOX_CMD 0u
@@ -74,6 +93,7 @@
 #define EMO_CMD_RUN_CYCLE 0x52554E31u /* "RUN1": process one attention cycle */
 #define EMO_CMD_PING      0x50494E47u /* "PING": answer EMO_RESP_OK at once, POINTER echoed */
 #define EMO_CMD_SHUTDOWN  0x48414C54u /* "HALT": answer EMO_RESP_OK and stop */
+#define EMO_CMD_LOAD_TABLE 0x54424C31u /* "TBL1": load the parameter table; POINTER: a table descriptor */
 
 /* Command descriptor of EMO_CMD_RUN_CYCLE, words at POINTER + 4 * index. */
 #define EMO_DESC_SEQUENCE    0u
@@ -84,7 +104,15 @@
 #define EMO_DESC_RESULTS     5u
 #define EMO_DESC_HOST_LO     6u
 #define EMO_DESC_HOST_HI     7u
-#define EMO_DESC_WORDS       8u
+#define EMO_DESC_FORM        8u /* EMO_STREAM_FORM_* */
+#define EMO_DESC_WORDS       9u
+
+/* Table descriptor of EMO_CMD_LOAD_TABLE: the entries lie in on-chip RAM at ADDRESS, each
+ * EMO_TABLE_ENTRY_WORDS words; CRC is the CRC-32 of those bytes as the CC sent them. */
+#define EMO_TDESC_ENTRIES    0u
+#define EMO_TDESC_ADDRESS    1u
+#define EMO_TDESC_CRC        2u
+#define EMO_TDESC_WORDS      3u
 
 /* Responses (Nios II -> CC, EMO_MBOX_COMMAND); POINTER carries the detail word. */
 #define EMO_RESP_OK              0x4F4B0000u /* POINTER: results delivered (RUN) or the echo (PING) */
@@ -93,6 +121,12 @@
 #define EMO_RESP_ERR_RESULT      0x45520003u /* POINTER: result STATUS */
 #define EMO_RESP_ERR_TIMEOUT     0x45520004u /* POINTER: EMO_FW_STATE_* of the stage that timed out */
 #define EMO_RESP_ERR_DESCRIPTOR  0x45520005u /* POINTER: the descriptor word index that is invalid */
+#define EMO_RESP_ERR_TABLE       0x45520006u /* POINTER: EMO_TABLE_FAULT_*; the table is left empty */
+
+/* Why a table load failed. */
+#define EMO_TABLE_FAULT_CRC     1u /* the entries written do not match the descriptor's CRC-32 */
+#define EMO_TABLE_FAULT_SHORT   2u /* the port holds fewer entries than the descriptor names */
+#define EMO_TABLE_FAULT_REFUSED 3u /* the port refused a word (its STATUS error bit) */
 
 /* Firmware states, written to EMO_SYS_FW_STATE. */
 #define EMO_FW_STATE_BOOT         0u
@@ -103,5 +137,6 @@
 #define EMO_FW_STATE_WAIT_RESULTS 5u /* the result engine is draining FIFO-out */
 #define EMO_FW_STATE_REPORT       6u
 #define EMO_FW_STATE_HALTED       7u
+#define EMO_FW_STATE_LOAD_TABLE   8u /* copying a parameter table into the table port */
 
 #endif /* EMO_REGS_H */

@@ -3,14 +3,16 @@
 // docs/design.md §6.
 //
 // Layout, all little-endian:
-//   header       16 bytes: magic "EMOS" u32, version u16 (2), replicas R u16, sequence u32,
-//                beats u32
+//   header       16 bytes: magic "EMOS" u32, version u16 (2: the paper's form, 3: the compact
+//                form), replicas R u16, sequence u32, beats u32
 //   queue table  14 R entries of 8 bytes, queue q = 14 r + l in order: contributions u32, the
 //                tag of its first emotion u16, reserved u16
 //   blocks       beats in blocks of 8 (the last may be short). A block of n beats: the last
 //                flags, ceil(n R / 8) bytes, bit j R + r for slot r of the block's beat j; then
 //                the contributions of the block's valid slots, beat by beat and slot r ascending,
-//                each a, x0, dx, y0, dy, w as u32 (24 bytes, as in the paper, §4.2.2).
+//                each a, x0, dx, y0, dy, w as u32 (24 bytes, as in the paper, §4.2.2); in the
+//                compact form each a as u32 and its parameter table index (core/parameter_table.hpp)
+//                as a TableIndexBytes unsigned (5 bytes at the table's 256 entries).
 //
 // Everything else a beat carries follows from the queue table, which is why the stream costs only
 // one bit per slot over the paper's bare 24 bytes: queue (r, l) sends its contributions in beats
@@ -25,20 +27,40 @@
 #include <vector>
 
 #include "core/beat.hpp"
+#include "core/parameter_table.hpp"
 
 namespace emo {
 
 inline constexpr std::uint32_t StreamMagic = 0x534F4D45u;  // "EMOS" little-endian
 inline constexpr std::uint16_t StreamVersion = 2;
+inline constexpr std::uint16_t StreamVersionCompact = 3;
+
+// The paper's form carries every operand; the compact one the appraisal and a table index.
+enum class StreamForm { Paper, Compact };
+inline const char* stream_form_name(StreamForm form) { return form == StreamForm::Paper ? "paper" : "compact"; }
+inline std::uint16_t stream_version(StreamForm form) {
+  return form == StreamForm::Paper ? StreamVersion : StreamVersionCompact;
+}
 inline constexpr std::size_t StreamHeaderBytes = 16;
 inline constexpr std::size_t QueueEntryBytes = 8;
 inline constexpr std::size_t ContributionBytes = 24;
+inline constexpr std::size_t CompactContributionBytes = 4 + TableIndexBytes;
 inline constexpr int BlockBeats = 8;
+
+// What the compact stream costs a contribution on the link when every slot is used: its record
+// and its slot's last flag (the paper's 24 B leave the flag out; at 5 B it is 2.5 % and counts).
+inline constexpr double CompactStreamBytesPerContribution = 4.0 + TableIndexBytes + 1.0 / 8.0;
+
+// A valid slot's bytes in a block.
+inline constexpr std::size_t record_bytes(StreamForm form) {
+  return form == StreamForm::Paper ? ContributionBytes : CompactContributionBytes;
+}
 
 struct StreamHeader {
   std::uint32_t sequence = 0;
   std::uint16_t replicas = 0;
   std::uint32_t beats = 0;
+  StreamForm form = StreamForm::Paper;
 };
 
 struct QueueEntry {

@@ -100,7 +100,8 @@ void handle_systemc_report(const sc_core::sc_report& report, const sc_core::sc_a
 FaultInjection parse_fault(const std::string& text) {
   const std::size_t colon = text.find(':');
   const std::string kind = text.substr(0, colon);
-  const bool counted = kind == "keep" || kind == "flip" || kind == "processor-hang";
+  const bool counted = kind == "keep" || kind == "flip" || kind == "table-keep" || kind == "table-flip" ||
+                       kind == "processor-hang";
   if (counted != (colon != std::string::npos)) {
     throw po::error("--inject-fault '" + text + "': " +
                     (counted ? kind + " takes a count, " + kind + ":N" : kind + " takes no count"));
@@ -110,6 +111,8 @@ FaultInjection parse_fault(const std::string& text) {
   FaultInjection faults;
   if (kind == "keep") faults.keep_stream_bytes = n;
   else if (kind == "flip") faults.flip_stream_byte = n;
+  else if (kind == "table-keep") faults.keep_table_bytes = n;
+  else if (kind == "table-flip") faults.flip_table_byte = n;
   else if (kind == "nios-hang") faults.nios_hang_after_commands = 2;  // after PING, at RUN1
   else if (kind == "processor-hang") faults.processor_hang_after_cycles = std::max<std::uint64_t>(n, 1);
   else if (kind == "unknown-command") faults.send_unknown_command = true;
@@ -193,7 +196,8 @@ int cmd_run(int argc, char** argv) {
   unsigned cycles = 1;
   int replicas = 0;
   bool allow_non_finite = false, no_progress = false, no_idle_skip = false, ungated_stages = false, verbose = false;
-  std::string fault, wave, wave_from, wave_to, wave_scope;
+  std::string fault, wave, wave_from, wave_to, wave_scope, stream_form = "paper";
+  std::size_t table_depth = MaxTableDepth;
   double host_prep_ms = 0;
   int wave_depth = 0;
   opts.add_options()
@@ -207,6 +211,12 @@ int cmd_run(int argc, char** argv) {
       ("device", po::value(&device), "override the preset's device (stratix3, stratix4)")
       ("link", po::value(&link), "override the preset's link (emocosim list links)")
       ("replicas", po::value(&replicas)->default_value(0), "emotion operators (0: the device's maximum)")
+      ("stream", po::value(&stream_form)->default_value("paper"),
+       "the link stream's form: paper (every operand in each slot, 24 B, as in the paper) or compact (the "
+       "appraisal and a parameter table index, 5 B; the CC loads the table of distinct parameters first)")
+      ("table-depth", po::value(&table_depth)->default_value(MaxTableDepth),
+       "parameter table entries the CC may use with --stream compact (1 to the processor's 256); a cycle with "
+       "more distinct parameter tuples runs in the paper's form, reported")
       ("results", po::value(&results_path), "write the hardware's results as CSV (emotion,es,es_hex)")
       ("json", po::value(&json_path), "also write the report as JSON")
       ("allow-non-finite", po::bool_switch(&allow_non_finite), "accept NaN/inf parameters in the trace")
@@ -227,6 +237,7 @@ int cmd_run(int argc, char** argv) {
       ("wave-scope", po::value(&wave_scope), "dump only this hierarchy, e.g. TOP.emo_processor_probe.u_processor")
       ("inject-fault", po::value(&fault),
        "for testing the platform: keep:N (the link loses stream bytes after N), flip:N (a bit of stream byte N), "
+       "table-keep:N, table-flip:N (the same for a parameter table load), "
        "nios-hang, processor-hang:N (after N cycles), unknown-command, systemc-info, systemc-warning, "
        "systemc-error, systemc-fatal (a SystemC report mid-run)");
   if (!cli::parse(opts, argc, argv)) return cli::ExitOk;
@@ -244,6 +255,15 @@ int cmd_run(int argc, char** argv) {
     throw po::error("--replicas must be 1 to " + std::to_string(MaxReplicas) + ", got " + std::to_string(config.replicas));
   }
   config.skip_idle_rounds = !no_idle_skip;
+  if (stream_form != "paper" && stream_form != "compact") {
+    throw po::error("--stream must be paper or compact, got '" + stream_form + "'");
+  }
+  config.stream = stream_form == "compact" ? StreamForm::Compact : StreamForm::Paper;
+  if (table_depth < 1 || table_depth > MaxTableDepth) {
+    throw po::error("--table-depth must be 1 to " + std::to_string(MaxTableDepth) + " (the processor's table), got " +
+                    std::to_string(table_depth));
+  }
+  config.table_depth = table_depth;
   if (!(host_prep_ms >= 0 && host_prep_ms <= 1e6)) {
     throw po::error("--host-prep-ms must be 0 to 1000000, got " + std::to_string(host_prep_ms));
   }

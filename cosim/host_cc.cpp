@@ -33,6 +33,7 @@ const char* stream_error_name(std::uint32_t code) {
     case EMO_STREAM_ERR_SEQUENCE: return "sequence mismatch";
     case EMO_STREAM_ERR_FORMAT: return "malformed stream";
     case EMO_STREAM_ERR_REPLICAS: return "stream packed for more slots than the processor has";
+    case EMO_STREAM_ERR_INDEX: return "a compact slot names an entry beyond the loaded parameter table";
     default: return "unknown error";
   }
 }
@@ -129,6 +130,12 @@ std::string HostCc::firmware_situation() {
 std::string HostCc::describe_response(const Response& r) const {
   switch (r.command) {
     case EMO_RESP_OK: return "OK";
+    case EMO_RESP_ERR_TABLE:
+      return std::string("parameter table load failed: ") +
+             (r.detail == EMO_TABLE_FAULT_CRC     ? "CRC-32 mismatch (corrupted transfer)"
+              : r.detail == EMO_TABLE_FAULT_SHORT ? "short load (the port holds fewer entries than sent)"
+              : r.detail == EMO_TABLE_FAULT_REFUSED ? "the table port refused a word"
+                                                    : "unknown fault " + hex32(r.detail));
     case EMO_RESP_ERR_UNKNOWN_CMD: return "firmware error: unknown command " + hex32(r.detail);
     case EMO_RESP_ERR_STREAM:
       return "stream engine error: " + std::string(stream_error_name(EMO_STATUS_ERROR_CODE(r.detail))) +
@@ -180,7 +187,8 @@ CycleRecord HostCc::run_cycle(std::size_t index, const AttentionCycle& cycle) {
   // time on this machine is reported beside t_e either way.
   const sc_time available = sc_core::sc_time_stamp();
   const auto prep_started = std::chrono::steady_clock::now();
-  host::CyclePlan plan = host::plan_cycle(cycle, config_.replicas, ++sequence_);
+  host::CyclePlan plan = host::plan_cycle(cycle, config_.replicas, ++sequence_, {config_.stream, config_.table_depth},
+                                         loaded_table_ ? &*loaded_table_ : nullptr);
   const double prep_wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - prep_started).count();
   if (config_.host_prep_s > 0) wait(sc_time(config_.host_prep_s, sc_core::SC_SEC));
@@ -194,6 +202,20 @@ CycleRecord HostCc::run_cycle(std::size_t index, const AttentionCycle& cycle) {
   const sc_time first_byte = sc_core::sc_time_stamp();
   current_cycle_ = static_cast<std::uint32_t>(index);
   cycle_active_ = true;
+  std::uint64_t table_load_bytes = 0;
+  if (plan.load_table) {
+    std::string error = load_table(plan, index);
+    table_load_bytes = plan.table.size() * ParameterEntryBytes + 4 * EMO_TDESC_WORDS;
+    if (!error.empty()) {
+      cycle_active_ = false;
+      const sc_time now = sc_core::sc_time_stamp();
+      return {index,       std::move(plan),  config_.host_prep_s > 0 ? available : first_byte,
+              first_byte,  now,              prep_wall_s,
+              link_.downstream().busy - link_before.busy, std::move(error), table_load_bytes,
+              now - first_byte};
+    }
+  }
+  const sc_time table_loaded = sc_core::sc_time_stamp();
   write(DescriptorAddress, descriptor_bytes, sizeof descriptor_bytes);
   post(EMO_CMD_RUN_CYCLE, static_cast<std::uint32_t>(DescriptorAddress));
   for (std::size_t offset = 0; offset < stream.size(); offset += config_.host_chunk_bytes) {
@@ -218,7 +240,30 @@ CycleRecord HostCc::run_cycle(std::size_t index, const AttentionCycle& cycle) {
   }
   const sc_time busy = link_.downstream().busy - link_before.busy;
   return {index, std::move(plan), config_.host_prep_s > 0 ? available : first_byte, first_byte, end, prep_wall_s, busy,
-          std::move(error)};
+          std::move(error), table_load_bytes, table_loaded - first_byte};
+}
+
+std::string HostCc::load_table(const host::CyclePlan& plan, std::size_t index) {
+  // Whatever happens next, the processor's table is no longer the one the CC last loaded.
+  loaded_table_.reset();
+  const std::vector<std::uint8_t> entries = plan.table.bytes();
+  const auto descriptor = plan.table_descriptor(static_cast<std::uint32_t>(TableAddress));
+  std::uint8_t descriptor_bytes[4 * EMO_TDESC_WORDS];
+  for (std::size_t w = 0; w < EMO_TDESC_WORDS; ++w) le::store_u32(descriptor_bytes + 4 * w, descriptor[w]);
+  write(TableAddress, entries.data(), entries.size());
+  write(TableDescriptorAddress, descriptor_bytes, sizeof descriptor_bytes);
+  // The firmware copies the table word by word over the Avalon bus: a few Nios II cycles a word.
+  const sc_time timeout = PingTimeout;
+  const Response r = command(EMO_CMD_LOAD_TABLE, static_cast<std::uint32_t>(TableDescriptorAddress), timeout);
+  const std::string where = " loading the parameter table (" + std::to_string(plan.table.size()) +
+                            " entries) of cycle " + std::to_string(index);
+  if (!r.arrived) {
+    fatal_ = "timeout: no answer from the Nios II firmware to TBL1" + where + " (" + firmware_situation() + ")";
+    return fatal_;
+  }
+  if (r.command != EMO_RESP_OK) return describe_response(r) + where;
+  loaded_table_ = plan.table;
+  return "";
 }
 
 }  // namespace emo::cosim

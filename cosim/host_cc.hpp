@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <systemc>
 #include <tlm>
@@ -14,6 +15,7 @@
 #include <vector>
 
 #include "core/attention_cycle.hpp"
+#include "core/parameter_table.hpp"
 #include "cosim/host_memory.hpp"
 #include "cosim/irq_line.hpp"
 #include "cosim/link.hpp"
@@ -26,6 +28,12 @@ namespace emo::cosim {
 
 // Where the CC puts things in the FPGA's address space and in its own.
 inline constexpr std::uint64_t DescriptorAddress = 0x00000100u;
+inline constexpr std::uint64_t TableDescriptorAddress = 0x00000200u;
+// A parameter table load's entries, in on-chip RAM, room for the largest table.
+inline constexpr std::uint64_t TableAddress = 0x00001000u;
+inline constexpr std::uint64_t TableRegionBytes = MaxTableDepth * ParameterEntryBytes;
+static_assert(TableAddress + TableRegionBytes <= EMO_ONCHIP_RAM_BASE + EMO_ONCHIP_RAM_SIZE,
+              "the largest table fits in on-chip RAM");
 inline constexpr std::uint64_t RxWindowBase = 0x10000000u;
 inline constexpr std::uint64_t RxWindowSize = 0x10000000u;
 inline constexpr std::uint64_t HostResultBase = 0x80000000u;
@@ -40,6 +48,8 @@ struct CycleRecord {
   double host_prep_wall_s = 0;        // the CC's schedule + pack + CRC, in this machine's wall time
   sc_core::sc_time link_busy;        // the downstream wire's busy time in between
   std::string error;                 // the firmware's answer or a timeout; empty when OK
+  std::uint64_t table_load_bytes = 0;  // a parameter table load before the run: entries and descriptor
+  sc_core::sc_time table_load_time;  // from the cycle's first byte to the firmware's answer to TBL1
 };
 
 class HostCc : public sc_core::sc_module {
@@ -67,6 +77,8 @@ class HostCc : public sc_core::sc_module {
 
   void run();
   CycleRecord run_cycle(std::size_t index, const AttentionCycle& cycle);
+  // TBL1: the plan's table into on-chip RAM, then the command; "" or what went wrong.
+  std::string load_table(const host::CyclePlan& plan, std::size_t index);
   void post(std::uint32_t command, std::uint32_t pointer);
   Response wait_response(const sc_core::sc_time& timeout);
   Response command(std::uint32_t command, std::uint32_t pointer, const sc_core::sc_time& timeout);
@@ -86,6 +98,7 @@ class HostCc : public sc_core::sc_module {
   std::string fatal_;
   bool finished_ = false;
   std::uint32_t sequence_ = 0;
+  std::optional<ParameterTable> loaded_table_;  // what the processor's table holds, as far as the CC knows
   std::uint32_t current_cycle_ = 0;
   bool cycle_active_ = false;
   std::function<void(const AttentionCycle&, CycleRecord&)> done_;

@@ -44,14 +44,16 @@ Link::Activity Link::downstream_activity(const sc_time& t) {
   return a;
 }
 
-void Link::inject_truncation(std::uint64_t window_base, std::uint64_t keep_bytes) {
+void Link::inject_truncation(std::uint64_t window_base, std::uint64_t window_size, std::uint64_t keep_bytes) {
   fault_window_ = window_base;
+  fault_window_end_ = window_base + window_size;
   truncate_ = true;
   keep_bytes_ = keep_bytes;
 }
 
-void Link::inject_bit_flip(std::uint64_t window_base, std::uint64_t offset) {
+void Link::inject_bit_flip(std::uint64_t window_base, std::uint64_t window_size, std::uint64_t offset) {
   fault_window_ = window_base;
+  fault_window_end_ = window_base + window_size;
   flip_ = true;
   flip_offset_ = offset;
 }
@@ -62,7 +64,7 @@ void Link::carry(Direction& dir, tlm_utils::simple_initiator_socket<Link>& out,
   const std::uint64_t length = trans.get_data_length();
   const std::uint64_t max_payload = static_cast<std::uint64_t>(preset_.max_payload_bytes);
   const bool faults = apply_faults && trans.is_write() && (truncate_ || flip_) &&
-                      trans.get_address() >= fault_window_;
+                      trans.get_address() >= fault_window_ && trans.get_address() < fault_window_end_;
   std::vector<std::uint8_t> copy;
   sc_time completion = start;
   trans.set_response_status(tlm::TLM_OK_RESPONSE);

@@ -52,10 +52,11 @@ class Link : public sc_core::sc_module {
   };
   Activity downstream_activity(const sc_core::sc_time& t);
 
-  // Fault injection for tests, on host writes into the window at `window_base`: lose every byte
-  // after the first `keep_bytes`, or flip bit 0 of the byte at `offset` (counted across writes).
-  void inject_truncation(std::uint64_t window_base, std::uint64_t keep_bytes);
-  void inject_bit_flip(std::uint64_t window_base, std::uint64_t offset);
+  // Fault injection for tests, on host writes into the window [window_base, + window_size): lose
+  // every byte after the first `keep_bytes`, or flip bit 0 of the byte at `offset` (counted across
+  // writes).
+  void inject_truncation(std::uint64_t window_base, std::uint64_t window_size, std::uint64_t keep_bytes);
+  void inject_bit_flip(std::uint64_t window_base, std::uint64_t window_size, std::uint64_t offset);
 
  private:
   struct Direction {
@@ -79,7 +80,7 @@ class Link : public sc_core::sc_module {
   Direction down_, up_;
   std::deque<Packet> down_packets_;  // recent downstream packets, for downstream_activity()
 
-  std::uint64_t fault_window_ = 0;
+  std::uint64_t fault_window_ = 0, fault_window_end_ = 0;
   bool truncate_ = false;
   std::uint64_t keep_bytes_ = 0;
   bool flip_ = false;

@@ -51,12 +51,12 @@ class Platform : public sc_core::sc_module {
         ram("onchip_ram", EMO_ONCHIP_RAM_BASE, EMO_ONCHIP_RAM_SIZE),
         command_mailbox("mailbox_cmd", command_irq_),
         response_mailbox("mailbox_resp", response_irq_),
-        stream("stream_engine", stream_irq_, config.replicas, config.rx_buffer_bytes),
+        table("table_port", static_cast<std::uint32_t>(MaxTableDepth)),
+        stream("stream_engine", stream_irq_, config.replicas, config.rx_buffer_bytes, table),
         results("result_engine", result_irq_, config.result_burst_records),
         sys("sys_regs", config.replicas),
         processor("processor", verilated::make_processor(config.replicas, config.stage_gating), clock_period(config),
-                  link.latency(), stream,
-                  results),
+                  link.latency(), stream, table, results),
         nios("nios", nios_period_, {&command_irq_, &stream_irq_, &result_irq_}),
         memory("host_memory", HostResultBase),
         host("cc", config, cycles, link, memory, response_irq_, stream, sys) {
@@ -69,13 +69,16 @@ class Platform : public sc_core::sc_module {
     bus.map("stream_engine", EMO_STREAM_BASE, RegisterBlockSize, stream.regs);
     bus.map("result_engine", EMO_RESULT_BASE, RegisterBlockSize, results.regs);
     bus.map("sys_regs", EMO_SYS_BASE, RegisterBlockSize, sys.regs);
+    bus.map("table_port", EMO_TABLE_BASE, RegisterBlockSize, table.regs);
     bus.map("rx_window", RxWindowBase, RxWindowSize, stream.rx_window);
     results.to_host.bind(link.from_fpga);
     link.to_host.bind(memory.port);
 
     const FaultInjection& f = config.faults;
-    if (f.keep_stream_bytes) link.inject_truncation(RxWindowBase, *f.keep_stream_bytes);
-    if (f.flip_stream_byte) link.inject_bit_flip(RxWindowBase, *f.flip_stream_byte);
+    if (f.keep_stream_bytes) link.inject_truncation(RxWindowBase, RxWindowSize, *f.keep_stream_bytes);
+    if (f.flip_stream_byte) link.inject_bit_flip(RxWindowBase, RxWindowSize, *f.flip_stream_byte);
+    if (f.keep_table_bytes) link.inject_truncation(TableAddress, TableRegionBytes, *f.keep_table_bytes);
+    if (f.flip_table_byte) link.inject_bit_flip(TableAddress, TableRegionBytes, *f.flip_table_byte);
     if (f.nios_hang_after_commands != 0) nios.inject_hang_after_commands(f.nios_hang_after_commands);
     if (f.processor_hang_after_cycles != 0) processor.inject_hang_after(f.processor_hang_after_cycles);
     if (f.systemc_report != FaultInjection::SystemcReport::None) SC_THREAD(issue_injected_report);
@@ -152,6 +155,7 @@ class Platform : public sc_core::sc_module {
   AvalonInterconnect bus;
   OnchipRam ram;
   Mailbox command_mailbox, response_mailbox;
+  TablePort table;
   StreamEngine stream;
   ResultEngine results;
   SysRegs sys;
@@ -185,6 +189,9 @@ PlatformReport run_platform(const PlatformConfig& config, const std::vector<Atte
   report.fmax_mhz = fmax.mhz;
   report.fmax_extrapolated = fmax.extrapolated;
   report.link_contribution_rate = paper::link_contribution_rate(paper::find_link(config.link), ContributionBytes);
+  report.stream = config.stream;
+  report.compact_link_contribution_rate =
+      paper::link_contribution_rate(paper::find_link(config.link), CompactStreamBytesPerContribution);
   report.latencies = measure_latencies(config.replicas);
 
   sc_core::sc_report_handler::set_actions("/IEEE_Std_1666/deprecated", sc_core::SC_DO_NOTHING);

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/link_stream_layout.hpp"
 #include "verilated/processor_driver.hpp"
 #include "verilated/wave_dump.hpp"
 
@@ -16,6 +17,8 @@ namespace emo::cosim {
 struct FaultInjection {
   std::optional<std::uint64_t> keep_stream_bytes;  // the link loses every later stream byte
   std::optional<std::uint64_t> flip_stream_byte;   // the link flips a bit of this stream byte
+  std::optional<std::uint64_t> keep_table_bytes;   // the same for a parameter table load's bytes
+  std::optional<std::uint64_t> flip_table_byte;
   std::uint32_t nios_hang_after_commands = 0;      // the Nios II stops after reading n commands
   std::uint64_t processor_hang_after_cycles = 0;   // the processor's clock stops
   bool send_unknown_command = false;               // the CC sends a command the firmware lacks
@@ -40,6 +43,10 @@ struct PlatformConfig {
   // cycle. This many seconds of preparation are counted into t_e instead (its start moves back to
   // the moment the cycle's trace is available); 0 keeps the overlap.
   double host_prep_s = 0;
+  // The stream's form (core/link_stream_layout.hpp); a compact cycle whose distinct parameter
+  // tuples exceed table_depth entries runs in the paper's form (reported per cycle).
+  StreamForm stream = StreamForm::Paper;
+  std::size_t table_depth = MaxTableDepth;
   FaultInjection faults;
   verilated::WaveOptions wave;                    // dump the processor and the platform's activity
   // The simulation's shortcuts, each with a switch that turns it off; the suite requires the same
@@ -53,6 +60,11 @@ struct CycleReport {
   std::size_t index = 0;
   std::uint64_t emotions = 0, contributions = 0;
   std::uint64_t stream_bytes = 0, beats = 0;
+  StreamForm form = StreamForm::Paper;  // as run: the paper's when a compact cycle fell back
+  std::string fallback;                 // why a cycle asked to be compact ran in the paper's form
+  std::uint64_t table_entries = 0;      // the parameter table the cycle used (compact)
+  std::uint64_t table_load_bytes = 0;   // a table load before the cycle: its bytes on the link; 0 if none
+  double table_load_s = 0;              // and its time, which t_e includes
   double t_e_s = 0;                  // CC's first byte (or trace available, host_prep_s) to its last result
   double budget_s = 0;               // what t_e is held against; 0 when it is not (a reduced cycle)
   double required_mops = 0;          // what a reduced cycle's MOPS is held against; 0 when not
@@ -82,6 +94,8 @@ struct PlatformReport {
   double fmax_mhz = 0;
   bool fmax_extrapolated = false;
   double link_contribution_rate = 0;  // contributions/s the link carries at 24 B each
+  StreamForm stream = StreamForm::Paper;        // the form asked for
+  double compact_link_contribution_rate = 0;    // the same at the compact form's bytes
   std::vector<LatencyCheck> latencies;
   std::vector<CycleReport> cycles;
   std::string firmware_error;  // the firmware or platform stopped answering

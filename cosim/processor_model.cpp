@@ -10,12 +10,13 @@ using sc_core::sc_time;
 
 ProcessorModel::ProcessorModel(sc_core::sc_module_name name, std::unique_ptr<verilated::ProcessorDriver> dut,
                                sc_time clock_period, sc_time lookahead, StreamEngine& stream,
-                               ResultEngine& results)
+                               TablePort& table, ResultEngine& results)
     : sc_module(name),
       dut_(std::move(dut)),
       period_(clock_period),
       lookahead_(lookahead),
       stream_(stream),
+      table_(table),
       results_(results),
       idle_cycles_(processor_idle_cycles()) {
   SC_HAS_PROCESS(ProcessorModel);
@@ -50,6 +51,7 @@ void ProcessorModel::cycle(const sc_time& t) {
   if (dut_->observe().stall) ++stats_.stall_cycles;
   if (probe_ && dut_->wave_open()) dut_->set_probe(probe_(t));
   dut_->tick_at(static_cast<std::uint64_t>(t.value()));  // SystemC's default resolution is 1 ps
+  next_rise_ = t + period_;
   // A beat waits in FIFO-in for its lane's phase before the replicas take it: nothing is known
   // to be drained until FIFO-in has been empty for a whole pipeline's latency.
   if (dut_->observe().in_level != 0) quiet_cycles_ = 0;
@@ -68,9 +70,22 @@ void ProcessorModel::cycle(const sc_time& t) {
   if (progress_ && stats_.evaluated_cycles % progress_every_ == 0) progress_(stats_.slots_used);
 }
 
+void ProcessorModel::write_pending_table_entries() {
+  sc_time t = std::max(next_rise_, period_ * std::ceil(sc_core::sc_time_stamp() / period_));
+  while (table_.has_pending_writes()) {
+    const TableWrite w = table_.pop_write();
+    dut_->present(nullptr);
+    dut_->write_table(w.index, w.entry);
+    dut_->settle();
+    dut_->tick_at(static_cast<std::uint64_t>(t.value()));
+    t += period_;
+  }
+  next_rise_ = t;
+}
+
 void ProcessorModel::run() {
-  // Clock edges fall on multiples of the period from time zero.
-  auto next_edge = [this](const sc_time& at) { return period_ * std::ceil(at / period_); };
+  // Clock edges fall on multiples of the period from time zero, and never before the last one.
+  auto next_edge = [this](const sc_time& at) { return std::max(next_rise_, period_ * std::ceil(at / period_)); };
   // No beat will come any more, and the results are out or nothing is in flight (a missing
   // result will never come: the firmware's timeout reports it).
   auto run_over = [this] {
@@ -80,7 +95,11 @@ void ProcessorModel::run() {
   };
   auto hung = [this] { return hang_after_ != 0 && run_cycles_ >= hang_after_; };
   for (;;) {
-    while (!stream_.started()) sc_core::wait(stream_.start_event());
+    for (;;) {
+      write_pending_table_entries();
+      if (stream_.started()) break;
+      sc_core::wait(stream_.start_event() | table_.write_event());
+    }
     run_cycles_ = 0;
     sc_time t = next_edge(sc_core::sc_time_stamp());
     for (;;) {

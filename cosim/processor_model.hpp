@@ -20,6 +20,7 @@
 
 #include "cosim/result_engine.hpp"
 #include "cosim/stream_engine.hpp"
+#include "cosim/table_port.hpp"
 #include "verilated/processor_driver.hpp"
 
 namespace emo::cosim {
@@ -38,7 +39,7 @@ class ProcessorModel : public sc_core::sc_module {
  public:
   ProcessorModel(sc_core::sc_module_name name, std::unique_ptr<verilated::ProcessorDriver> dut,
                  sc_core::sc_time clock_period, sc_core::sc_time lookahead, StreamEngine& stream,
-                 ResultEngine& results);
+                 TablePort& table, ResultEngine& results);
 
   int replicas() const { return dut_->replicas(); }
   sc_core::sc_time clock_period() const { return period_; }
@@ -61,11 +62,16 @@ class ProcessorModel : public sc_core::sc_module {
   void run();
   bool pipeline_idle() const;
   void cycle(const sc_core::sc_time& t);
+  // Clocks the table port's pending entries into the RTL, one an edge, while no stream runs (the
+  // firmware loads the table between runs; the RTL asserts no write meets a compact beat).
+  void write_pending_table_entries();
 
   std::unique_ptr<verilated::ProcessorDriver> dut_;
   sc_core::sc_time period_, lookahead_;
   StreamEngine& stream_;
+  TablePort& table_;
   ResultEngine& results_;
+  sc_core::sc_time next_rise_ = sc_core::SC_ZERO_TIME;  // no edge of the RTL before this
   ProcessorStats stats_;
   std::uint64_t quiet_cycles_ = 0;  // cycles since a contribution last entered or waited in FIFO-in
   std::uint64_t run_cycles_ = 0;

@@ -16,6 +16,11 @@ CycleReport account_cycle(const AttentionCycle& cycle, const CycleRecord& record
   rep.beats = record.plan.schedule.beat_count();
   rep.scheduler_utilization = record.plan.schedule.utilization();
   rep.stream_bytes = record.plan.stream.size();
+  rep.form = record.plan.form;
+  rep.fallback = record.plan.fallback;
+  rep.table_entries = record.plan.form == StreamForm::Compact ? record.plan.table.size() : 0;
+  rep.table_load_bytes = record.table_load_bytes;
+  rep.table_load_s = record.table_load_time.to_seconds();
   rep.error = record.error;
 
   const tb::EmotionScoreboard& board = checker.scoreboard();
@@ -99,7 +104,15 @@ void print_report(std::ostream& out, const RunContext& context, const PlatformRe
       << report.replicas << " replica" << (report.replicas == 1 ? "" : "s") << " at " << fixed(report.fmax_mhz, 2)
       << " MHz" << (report.fmax_extrapolated ? " (Fmax extrapolated beyond the paper's measurements)" : "") << "\n";
   out << "  ceilings  compute " << fixed(report.replicas * report.fmax_mhz, 1) << " MOPS, link "
-      << fixed(report.link_contribution_rate / 1e6, 1) << " MOPS at 24 B per contribution\n";
+      << fixed(report.link_contribution_rate / 1e6, 1) << " MOPS at " << ContributionBytes << " B per contribution";
+  if (report.stream == StreamForm::Compact) {
+    out << ", " << fixed(report.compact_link_contribution_rate / 1e6, 1) << " MOPS at the compact form's "
+        << CompactContributionBytes << " B";
+  }
+  out << "\n  stream    the " << stream_form_name(report.stream) << " form"
+      << (report.stream == StreamForm::Compact ? " (appraisal and parameter table index per slot)"
+                                               : " (every operand in each slot, as in the paper)")
+      << "\n";
   out << "  latencies";
   for (const auto& l : report.latencies) {
     out << " " << l.what << " " << l.measured << (l.ok() ? "" : " (EXPECTED " + std::to_string(l.expected) + ")");
@@ -131,7 +144,23 @@ void print_report(std::ostream& out, const RunContext& context, const PlatformRe
         << c.stall_cycles << " stalled, slot utilization " << fixed(100 * c.slot_utilization, 2) << " % (schedule "
         << fixed(100 * c.scheduler_utilization, 2) << " %)\n";
     out << "    link      " << fixed(100 * c.link_utilization, 1) << " % busy, " << c.stream_bytes
-        << " stream bytes\n";
+        << " stream bytes";
+    if (c.table_load_bytes > 0) out << " + " << c.table_load_bytes << " of a parameter table load";
+    if (c.contributions > 0) {
+      out << ", " << fixed(static_cast<double>(c.stream_bytes + c.table_load_bytes) / static_cast<double>(c.contributions), 3)
+          << " B per contribution";
+    }
+    out << "\n    form      " << stream_form_name(c.form);
+    if (c.form == StreamForm::Compact) {
+      out << ", parameter table of " << c.table_entries << " entries, ";
+      if (c.table_load_bytes > 0) {
+        out << "loaded before the run (" << fixed(c.table_load_s * 1e6, 2) << " us of t_e)";
+      } else {
+        out << "already loaded";
+      }
+    }
+    if (!c.fallback.empty()) out << " (FALLBACK from compact: " << c.fallback << ")";
+    out << "\n";
     for (const auto& p : c.problems) out << "    mismatch: " << p << "\n";
     if (!c.error.empty()) out << "    ERROR: " << c.error << "\n";
   }
@@ -153,6 +182,8 @@ std::string report_json(const RunContext& context, const PlatformReport& report)
     << ",\n  \"fmax_mhz\": " << json_number(report.fmax_mhz)
     << ",\n  \"fmax_extrapolated\": " << (report.fmax_extrapolated ? "true" : "false")
     << ",\n  \"link_ceiling_mops\": " << json_number(report.link_contribution_rate / 1e6)
+    << ",\n  \"stream\": " << json_string(stream_form_name(report.stream))
+    << ",\n  \"compact_link_ceiling_mops\": " << json_number(report.compact_link_contribution_rate / 1e6)
     << ",\n  \"compute_ceiling_mops\": " << json_number(report.replicas * report.fmax_mhz)
     << ",\n  \"latencies\": [";
   for (std::size_t i = 0; i < report.latencies.size(); ++i) {
@@ -165,7 +196,10 @@ std::string report_json(const RunContext& context, const PlatformReport& report)
     const auto& c = report.cycles[i];
     j << (i ? "," : "") << "\n    {\"index\": " << c.index << ", \"emotions\": " << c.emotions
       << ", \"contributions\": " << c.contributions << ", \"beats\": " << c.beats
-      << ", \"stream_bytes\": " << c.stream_bytes << ", \"t_e_s\": " << json_number(c.t_e_s)
+      << ", \"stream_bytes\": " << c.stream_bytes << ", \"form\": " << json_string(stream_form_name(c.form))
+      << ", \"fallback\": " << json_string(c.fallback) << ", \"table_entries\": " << c.table_entries
+      << ", \"table_load_bytes\": " << c.table_load_bytes << ", \"table_load_s\": " << json_number(c.table_load_s)
+      << ", \"t_e_s\": " << json_number(c.t_e_s)
       << ", \"budget_s\": " << json_number(c.budget_s) << ", \"budget_met\": " << (c.budget_met ? "true" : "false")
       << ", \"required_mops\": " << json_number(c.required_mops)
       << ", \"host_prep_wall_s\": " << json_number(c.host_prep_wall_s)

@@ -9,11 +9,12 @@ namespace emo::cosim {
 using sc_core::sc_time;
 
 StreamEngine::StreamEngine(sc_core::sc_module_name name, IrqLine& irq, int processor_replicas,
-                           std::size_t rx_capacity)
+                           std::size_t rx_capacity, const TablePort& table)
     : sc_module(name),
       regs("regs"),
       rx_window("rx_window"),
       irq_(irq),
+      table_(table),
       processor_replicas_(processor_replicas),
       rx_capacity_(rx_capacity),
       parser_(processor_replicas) {
@@ -59,6 +60,7 @@ void StreamEngine::reg_transport(tlm::tlm_generic_payload& trans, sc_time&) {
       case EMO_STREAM_BYTES: bytes_ = v; break;
       case EMO_STREAM_CRC: crc_expected_ = v; break;
       case EMO_STREAM_SEQUENCE: sequence_ = v; break;
+      case EMO_STREAM_FORM: form_ = v; break;
       default: break;
     }
     return;
@@ -71,6 +73,7 @@ void StreamEngine::reg_transport(tlm::tlm_generic_payload& trans, sc_time&) {
     case EMO_STREAM_BYTES: v = bytes_; break;
     case EMO_STREAM_CRC: v = crc_expected_; break;
     case EMO_STREAM_SEQUENCE: v = sequence_; break;
+    case EMO_STREAM_FORM: v = form_; break;
     case EMO_STREAM_BEATS_DONE: v = static_cast<std::uint32_t>(beats_delivered_); break;
     case EMO_STREAM_BYTES_DONE: v = static_cast<std::uint32_t>(bytes_received_); break;
     default: break;
@@ -129,6 +132,10 @@ void StreamEngine::check_header() {
   if (h.sequence != sequence_) {
     fail(EMO_STREAM_ERR_SEQUENCE, "stream sequence " + std::to_string(h.sequence) + ", expected " +
                                       std::to_string(sequence_), now);
+  } else if ((h.form == StreamForm::Compact) != (form_ == EMO_STREAM_FORM_COMPACT)) {
+    fail(EMO_STREAM_ERR_FORMAT, std::string("stream packed in the ") + stream_form_name(h.form) +
+                                    " form, programmed for the " +
+                                    (form_ == EMO_STREAM_FORM_COMPACT ? "compact" : "paper") + " one", now);
   } else if (h.beats != beats_ || h.replicas != replicas_) {
     fail(EMO_STREAM_ERR_FORMAT, "stream header says " + std::to_string(h.beats) + " beats of " +
                                     std::to_string(h.replicas) + " slots, programmed " +
@@ -163,9 +170,11 @@ void StreamEngine::rx_transport(tlm::tlm_generic_payload& trans, sc_time& delay)
   }
   const std::uint64_t consumed_before = parser_.bytes_consumed();
   parsed_.clear();
+  parser_.set_table_entries(table_.entries());
   if (!parser_.feed(data, length, parsed_)) {
     const std::uint32_t code = parser_.error() == StreamParser::Error::Replicas ? EMO_STREAM_ERR_REPLICAS
-                                                                                : EMO_STREAM_ERR_FORMAT;
+                               : parser_.error() == StreamParser::Error::Index ? EMO_STREAM_ERR_INDEX
+                                                                               : EMO_STREAM_ERR_FORMAT;
     fail(code, parser_.error_text(), arrival);
     return;
   }

@@ -14,8 +14,10 @@
 #include <tlm_utils/simple_target_socket.h>
 
 #include "core/beat.hpp"
+#include "core/emo_regs.h"
 #include "cosim/irq_line.hpp"
 #include "cosim/stream_format.hpp"
+#include "cosim/table_port.hpp"
 
 namespace emo::cosim {
 
@@ -24,8 +26,9 @@ class StreamEngine : public sc_core::sc_module {
   tlm_utils::simple_target_socket<StreamEngine> regs;
   tlm_utils::simple_target_socket<StreamEngine> rx_window;
 
+  // `table`: the parameter table a compact stream's indices must stay within.
   StreamEngine(sc_core::sc_module_name name, IrqLine& irq, int processor_replicas,
-               std::size_t rx_capacity);
+               std::size_t rx_capacity, const TablePort& table);
 
   // The processor's side. A beat is available at time t once its bytes have arrived by t.
   bool started() const { return started_; }
@@ -67,12 +70,14 @@ class StreamEngine : public sc_core::sc_module {
   void reset_stream();
 
   IrqLine& irq_;
+  const TablePort& table_;
   int processor_replicas_;
   std::size_t rx_capacity_;
 
   // Registers.
   std::uint32_t control_irq_enable_ = 0, status_ = 0;
   std::uint32_t replicas_ = 0, beats_ = 0, bytes_ = 0, crc_expected_ = 0, sequence_ = 0;
+  std::uint32_t form_ = EMO_STREAM_FORM_PAPER;
 
   // The stream in flight.
   StreamParser parser_;

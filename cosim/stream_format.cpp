@@ -27,7 +27,7 @@ std::size_t StreamParser::part_bytes() const {
     case Part::Queues: return stream_prefix_bytes(replicas_) - StreamHeaderBytes;
     case Part::Flags:
       return block_flag_bytes(static_cast<int>(std::min<std::uint64_t>(BlockBeats, beats_ - beats_parsed_)), replicas_);
-    case Part::Beat: return ContributionBytes * static_cast<std::size_t>(valid_slots(beats_parsed_));
+    case Part::Beat: return record_bytes(form_) * static_cast<std::size_t>(valid_slots(beats_parsed_));
     case Part::Done: return 0;
   }
   return 0;
@@ -37,9 +37,10 @@ bool StreamParser::read_header() {
   const std::uint8_t* p = partial_.data();
   if (le::get_u32(p) != StreamMagic) return fail(Error::Magic, "stream header has no EMOS magic");
   const std::uint16_t version = le::get_u16(p + 4);
-  if (version != StreamVersion)
+  if (version != StreamVersion && version != StreamVersionCompact)
     return fail(Error::Version, "stream format version " + std::to_string(version) + ", this engine reads " +
-                                    std::to_string(StreamVersion));
+                                    std::to_string(StreamVersion) + " and " + std::to_string(StreamVersionCompact));
+  form_ = version == StreamVersion ? StreamForm::Paper : StreamForm::Compact;
   replicas_ = le::get_u16(p + 6);
   if (replicas_ < 1 || replicas_ > max_replicas_)
     return fail(Error::Replicas, "stream packed for " + std::to_string(replicas_) + " slots, processor has " +
@@ -63,7 +64,7 @@ bool StreamParser::read_queue_table() {
   if (implied != beats_)
     return fail(Error::Framing, "stream header says " + std::to_string(beats_) + " beats, its queue table " +
                                     std::to_string(implied));
-  header_ = StreamHeader{sequence_, static_cast<std::uint16_t>(replicas_), beats_};
+  header_ = StreamHeader{sequence_, static_cast<std::uint16_t>(replicas_), beats_, form_};
   part_ = beats_ == 0 ? Part::Done : Part::Flags;
   return true;
 }
@@ -75,6 +76,7 @@ bool StreamParser::read_beat(std::vector<ParsedBeat>& beats) {
   out.bytes = partial_.size() + flag_bytes_pending_;
   flag_bytes_pending_ = 0;
   const std::uint8_t* p = partial_.data();
+  out.beat.compact = form_ == StreamForm::Compact;
   for (int r = 0; r < replicas_; ++r) {
     const int q = queue_index(r, lane);
     QueueState& queue = queues_[static_cast<std::size_t>(q)];
@@ -91,8 +93,18 @@ bool StreamParser::read_beat(std::vector<ParsedBeat>& beats) {
     s.first = queue.run == 0;
     s.last = last;
     s.tag = queue.tag;
-    s.c = {le::get_u32(p), le::get_u32(p + 4), le::get_u32(p + 8), le::get_u32(p + 12), le::get_u32(p + 16), le::get_u32(p + 20)};
-    p += ContributionBytes;
+    if (form_ == StreamForm::Paper) {
+      s.c = {le::get_u32(p), le::get_u32(p + 4), le::get_u32(p + 8), le::get_u32(p + 12), le::get_u32(p + 16),
+             le::get_u32(p + 20)};
+    } else {
+      s.c.a = le::get_u32(p);
+      static_assert(TableIndexBytes == 1, "a compact record's index is one byte");
+      s.index = p[4];
+      if (s.index >= table_entries_)
+        return fail(Error::Index, where() + " names parameter table entry " + std::to_string(s.index) +
+                                      ", the loaded table has " + std::to_string(table_entries_));
+    }
+    p += record_bytes(form_);
     --queue.remaining;
     if (last) {
       queue.run = 0;

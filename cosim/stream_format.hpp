@@ -22,16 +22,20 @@ struct ParsedBeat {
 };
 
 // Parses a stream as its bytes arrive, in any split, rebuilding each slot's valid and first
-// flags and its tag from the queue table. Errors are sticky and say what is wrong.
+// flags and its tag from the queue table. Either form (the header's version says which); a
+// compact slot's index must be below the loaded table's entries. Errors are sticky and say what
+// is wrong.
 class StreamParser {
  public:
-  enum class Error { None, Magic, Version, Replicas, Framing, Overrun };
+  enum class Error { None, Magic, Version, Replicas, Framing, Overrun, Index };
 
   // `max_replicas`: the processor's replica count; a stream packed for more is refused.
   explicit StreamParser(int max_replicas);
 
   // Consumes bytes; complete beats are appended to `beats`. Returns false once an error is found.
   bool feed(const std::uint8_t* data, std::size_t size, std::vector<ParsedBeat>& beats);
+  // The entries of the parameter table a compact stream may name (0 until a table is loaded).
+  void set_table_entries(std::uint32_t entries) { table_entries_ = entries; }
 
   // Set once the header and the queue table have been read.
   const std::optional<StreamHeader>& header() const { return header_; }
@@ -58,6 +62,8 @@ class StreamParser {
   int max_replicas_;
   int replicas_ = 0;
   std::uint32_t beats_ = 0, sequence_ = 0;
+  StreamForm form_ = StreamForm::Paper;
+  std::uint32_t table_entries_ = 0;
   std::optional<StreamHeader> header_;
   std::vector<QueueState> queues_;
   Part part_ = Part::Header;

@@ -37,6 +37,7 @@ const char* firmware_state_name(std::uint32_t state) {
     case EMO_FW_STATE_WAIT_RESULTS: return "WAIT_RESULTS";
     case EMO_FW_STATE_REPORT: return "REPORT";
     case EMO_FW_STATE_HALTED: return "HALTED";
+    case EMO_FW_STATE_LOAD_TABLE: return "LOAD_TABLE";
     default: return "UNKNOWN";
   }
 }

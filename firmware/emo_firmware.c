@@ -1,7 +1,8 @@
 /* The Nios II firmware of the emotion co-processor (see emo_firmware.h and README.md).
  *
  * One command at a time: IDLE (wait for the command mailbox) -> DECODE -> for a run, PROGRAM ->
- * WAIT_STREAM -> WAIT_RESULTS -> REPORT (one response on the response mailbox) -> IDLE. Every
+ * WAIT_STREAM -> WAIT_RESULTS, for a table load LOAD_TABLE -> REPORT (one response on the
+ * response mailbox) -> IDLE. Every
  * state is written to EMO_SYS_FW_STATE as it is entered, so waveforms and fault reports show
  * where the firmware is. No globals: everything lives on the stack of emo_firmware_run. */
 #include "firmware/emo_firmware.h"
@@ -13,6 +14,8 @@
 
 #define WORD_BYTES       4u
 #define DESCRIPTOR_BYTES (EMO_DESC_WORDS * WORD_BYTES)
+#define TABLE_DESCRIPTOR_BYTES (EMO_TDESC_WORDS * WORD_BYTES)
+#define TABLE_ENTRY_BYTES (EMO_TABLE_ENTRY_WORDS * WORD_BYTES)
 
 /* first_invalid_word's answer for a valid descriptor: no word has this index. */
 #define DESCRIPTOR_VALID EMO_DESC_WORDS
@@ -129,14 +132,15 @@ static void respond(const emo_hal_t *hal, fw_response_t response) {
 
 /* ---- The run-cycle descriptor ------------------------------------------------------------- */
 
-static int descriptor_fits_in_ram(uint32_t pointer) {
+/* `bytes` from `pointer` lie in on-chip RAM, and `pointer` is word-aligned. */
+static int block_fits_in_ram(uint32_t pointer, uint32_t bytes) {
   /* Below the RAM the subtraction wraps to a large offset, which the size check rejects. */
   const uint32_t offset = pointer - EMO_ONCHIP_RAM_BASE;
   /* The Nios II cannot load a word from an unaligned address. */
-  if (offset % WORD_BYTES != 0u) {
+  if (offset % WORD_BYTES != 0u || bytes > EMO_ONCHIP_RAM_SIZE) {
     return 0;
   }
-  return offset <= EMO_ONCHIP_RAM_SIZE - DESCRIPTOR_BYTES;
+  return offset <= EMO_ONCHIP_RAM_SIZE - bytes;
 }
 
 static void read_descriptor(const emo_hal_t *hal, uint32_t pointer,
@@ -164,6 +168,10 @@ static uint32_t first_invalid_word(const emo_hal_t *hal, const uint32_t descript
   if (descriptor[EMO_DESC_RESULTS] == 0u) {
     return EMO_DESC_RESULTS;
   }
+  if (descriptor[EMO_DESC_FORM] != EMO_STREAM_FORM_PAPER &&
+      descriptor[EMO_DESC_FORM] != EMO_STREAM_FORM_COMPACT) {
+    return EMO_DESC_FORM;
+  }
   return DESCRIPTOR_VALID;
 }
 
@@ -179,6 +187,7 @@ static void program_engines(const emo_hal_t *hal, const uint32_t descriptor[EMO_
   IOWR(hal, EMO_STREAM_BASE, EMO_STREAM_BYTES, descriptor[EMO_DESC_BYTES]);
   IOWR(hal, EMO_STREAM_BASE, EMO_STREAM_CRC, descriptor[EMO_DESC_CRC]);
   IOWR(hal, EMO_STREAM_BASE, EMO_STREAM_SEQUENCE, descriptor[EMO_DESC_SEQUENCE]);
+  IOWR(hal, EMO_STREAM_BASE, EMO_STREAM_FORM, descriptor[EMO_DESC_FORM]);
 
   IOWR(hal, EMO_RESULT_BASE, EMO_RESULT_HOST_LO, descriptor[EMO_DESC_HOST_LO]);
   IOWR(hal, EMO_RESULT_BASE, EMO_RESULT_HOST_HI, descriptor[EMO_DESC_HOST_HI]);
@@ -248,7 +257,7 @@ static fw_response_t run_cycle(const emo_hal_t *hal, uint32_t pointer) {
   uint32_t timeout;
   fw_response_t failure;
 
-  if (!descriptor_fits_in_ram(pointer)) {
+  if (!block_fits_in_ram(pointer, DESCRIPTOR_BYTES)) {
     return make_response(EMO_RESP_ERR_DESCRIPTOR, EMO_FW_DETAIL_BAD_POINTER);
   }
   read_descriptor(hal, pointer, descriptor);
@@ -271,12 +280,62 @@ static fw_response_t run_cycle(const emo_hal_t *hal, uint32_t pointer) {
   return make_response(EMO_RESP_OK, IORD(hal, EMO_RESULT_BASE, EMO_RESULT_COUNT_DONE));
 }
 
+/* ---- The parameter table ------------------------------------------------------------------ */
+
+/* EMO_CMD_LOAD_TABLE: copies the entries the CC left in on-chip RAM into the table port, then
+ * checks what the port took against the descriptor. A load that fails leaves the table empty, so
+ * that no compact stream can use half a table: the stream engine refuses every index then. */
+static fw_response_t load_table(const emo_hal_t *hal, uint32_t pointer) {
+  uint32_t descriptor[EMO_TDESC_WORDS];
+  uint32_t index;
+  uint32_t entries;
+  uint32_t words;
+  uint32_t fault = 0u;
+
+  if (!block_fits_in_ram(pointer, TABLE_DESCRIPTOR_BYTES)) {
+    return make_response(EMO_RESP_ERR_DESCRIPTOR, EMO_FW_DETAIL_BAD_POINTER);
+  }
+  for (index = 0u; index < EMO_TDESC_WORDS; ++index) {
+    descriptor[index] = IORD(hal, pointer, index * WORD_BYTES);
+  }
+  entries = descriptor[EMO_TDESC_ENTRIES];
+  if (entries == 0u || entries > IORD(hal, EMO_TABLE_BASE, EMO_TABLE_DEPTH) ||
+      entries > EMO_ONCHIP_RAM_SIZE / TABLE_ENTRY_BYTES) {
+    return make_response(EMO_RESP_ERR_DESCRIPTOR, EMO_TDESC_ENTRIES);
+  }
+  if (!block_fits_in_ram(descriptor[EMO_TDESC_ADDRESS], entries * TABLE_ENTRY_BYTES)) {
+    return make_response(EMO_RESP_ERR_DESCRIPTOR, EMO_TDESC_ADDRESS);
+  }
+
+  set_state(hal, EMO_FW_STATE_LOAD_TABLE);
+  IOWR(hal, EMO_TABLE_BASE, EMO_TABLE_CONTROL, EMO_TABLE_CONTROL_CLEAR);
+  words = entries * EMO_TABLE_ENTRY_WORDS;
+  for (index = 0u; index < words; ++index) {
+    IOWR(hal, EMO_TABLE_BASE, EMO_TABLE_DATA,
+         IORD(hal, descriptor[EMO_TDESC_ADDRESS], index * WORD_BYTES));
+  }
+  if ((IORD(hal, EMO_TABLE_BASE, EMO_TABLE_STATUS) & EMO_STATUS_ERROR) != 0u) {
+    fault = EMO_TABLE_FAULT_REFUSED;
+  } else if (IORD(hal, EMO_TABLE_BASE, EMO_TABLE_ENTRIES) != entries) {
+    fault = EMO_TABLE_FAULT_SHORT;
+  } else if (IORD(hal, EMO_TABLE_BASE, EMO_TABLE_CRC) != descriptor[EMO_TDESC_CRC]) {
+    fault = EMO_TABLE_FAULT_CRC;
+  }
+  if (fault != 0u) {
+    IOWR(hal, EMO_TABLE_BASE, EMO_TABLE_CONTROL, EMO_TABLE_CONTROL_CLEAR);
+    return make_response(EMO_RESP_ERR_TABLE, fault);
+  }
+  return make_response(EMO_RESP_OK, entries);
+}
+
 /* ---- The main loop ------------------------------------------------------------------------ */
 
 static fw_response_t serve(const emo_hal_t *hal, const mailbox_message_t *message) {
   switch (message->command) {
     case EMO_CMD_RUN_CYCLE:
       return run_cycle(hal, message->pointer);
+    case EMO_CMD_LOAD_TABLE:
+      return load_table(hal, message->pointer);
     case EMO_CMD_PING:
       return make_response(EMO_RESP_OK, message->pointer);
     case EMO_CMD_SHUTDOWN:

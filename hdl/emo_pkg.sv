@@ -36,4 +36,18 @@ package emo_pkg;
   // emo_processor, from the edge that takes a beat into FIFO-in to the edge after which its
   // results are at FIFO-out's head: one register stage in each FIFO around the operator.
   localparam int unsigned ProcessorLatency /* verilator public */ = OperatorLatency + 2;
+
+  // The parameter table (docs/design.md §4, "The compact stream"): a contribution type's five
+  // parameters, held on the chip so that a compact beat carries only the appraisal and an index.
+  typedef struct packed {
+    logic [31:0] x0, dx, y0, dy, w;
+  } param_entry_t;
+  // Entries of the table as emo_processor is built by default (its TableDepth).
+  localparam int unsigned DefaultTableDepth /* verilator public */ = 256;
+  // The table is read as block RAM is: the index registered at FIFO-in's output, the entry out
+  // of the RAM's output register one edge later. A compact beat spends that edge in the
+  // processor's table stage; a beat in the paper's form skips it.
+  localparam int unsigned TableReadLatency = 1;
+  localparam int unsigned CompactProcessorLatency /* verilator public */ =
+      ProcessorLatency + TableReadLatency;
 endpackage

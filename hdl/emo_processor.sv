@@ -13,13 +13,23 @@
 //
 // Backpressure: all replicas advance together (en of every unit) only when FIFO-out has room for
 // the beat that may leave them this cycle, so no result is lost, duplicated or altered.
+//
+// Two beat forms, chosen per beat (in_compact_i; the CC uses one form per attention cycle): the
+// paper's, whose slots carry all six operands, and the compact one, whose slots carry the
+// appraisal and an index into the parameter table (emo_param_table), written through the table
+// port. A compact beat spends TableReadLatency cycles in the table stage (stage_q) while its
+// slots' entries are read, then enters the replicas; a paper beat enters them at once. Both keep
+// the beat spacing, so the lane alignment holds for either form; a paper beat that follows a
+// compact one waits while the stage still holds it, so the two never meet at the replicas.
 module emo_processor
   import emo_pkg::*;
 #(
   parameter int unsigned Replicas     = 8,
   parameter int unsigned TagW         = 16,
   parameter int unsigned InFifoDepth  = 4,
-  parameter int unsigned OutFifoDepth = 4
+  parameter int unsigned OutFifoDepth = 4,
+  parameter int unsigned TableDepth   = emo_pkg::DefaultTableDepth,
+  parameter int unsigned IndexW       = $clog2(TableDepth)
 ) (
   input  logic                           clk_i,
   input  logic                           rst_ni,
@@ -37,6 +47,13 @@ module emo_processor
   input  logic [Replicas-1:0][31:0]      in_y0_i,
   input  logic [Replicas-1:0][31:0]      in_dy_i,
   input  logic [Replicas-1:0][31:0]      in_w_i,
+  // The compact form: in_a_i and an index per slot; the other operands are not read.
+  input  logic                           in_compact_i,
+  input  logic [Replicas-1:0][IndexW-1:0] in_index_i,
+  // The parameter table's write port: one entry at each edge with table_we_i.
+  input  logic                           table_we_i,
+  input  logic [IndexW-1:0]              table_addr_i,
+  input  param_entry_t                   table_entry_i,
   // FIFO-out: one beat of emotion results.
   output logic                           out_valid_o,
   input  logic                           out_ready_i,
@@ -61,16 +78,43 @@ module emo_processor
   } in_slot_t;
 
   typedef struct packed {
+    logic              valid;
+    logic              first;
+    logic              last;
+    logic [TagW-1:0]   tag;
+    logic [31:0]       a;
+    logic [IndexW-1:0] index;
+  } compact_slot_t;
+
+  typedef struct packed {
     logic            valid;
     logic [TagW-1:0] tag;
     logic [31:0]     es;
   } out_slot_t;
 
-  typedef in_slot_t  [Replicas-1:0] in_beat_t;
+  typedef in_slot_t  [Replicas-1:0] replica_beat_t;
   typedef out_slot_t [Replicas-1:0] out_beat_t;
 
-  in_beat_t  in_beat, head_beat, replica_in;
-  out_beat_t replica_out;
+  // FIFO-in holds either form: a compact beat's slots in the low bits of the paper's.
+  typedef struct packed {
+    logic          compact;
+    replica_beat_t slots;
+  } in_beat_t;
+
+  in_beat_t      in_beat, head_beat;
+  replica_beat_t taken, replica_in;
+  out_beat_t     replica_out;
+
+  // The table stage: the compact beat whose entries are being read (compact: the stage is full).
+  typedef struct packed {
+    logic                         compact;
+    compact_slot_t [Replicas-1:0] slots;
+  } stage_beat_t;
+
+  stage_beat_t                 stage_q, stage_d, head_compact;
+  param_entry_t [Replicas-1:0] stage_entry;
+  logic [Replicas-1:0][IndexW-1:0] head_index;
+  logic                        head_fits;
   logic      head_valid, take_beat, out_push, out_fifo_ready, replicas_en;
   logic [LaneWidth-1:0] phase_q, beat_lane_q;
 
@@ -79,11 +123,14 @@ module emo_processor
   logic [OpenWidth-1:0] open_q, open_d;
   logic                 lanes_free;
 
+  // A compact beat travels FIFO-in in the paper beat's layout, its index where x0 would be.
   always_comb begin
+    in_beat.compact = in_compact_i;
     for (int unsigned r = 0; r < Replicas; r++) begin
-      in_beat[r] = '{valid: in_slot_valid_i[r], first: in_first_i[r], last: in_last_i[r],
-                     tag: in_tag_i[r], a: in_a_i[r], x0: in_x0_i[r], dx: in_dx_i[r],
-                     y0: in_y0_i[r], dy: in_dy_i[r], w: in_w_i[r]};
+      in_beat.slots[r] = '{valid: in_slot_valid_i[r], first: in_first_i[r], last: in_last_i[r],
+                           tag: in_tag_i[r], a: in_a_i[r],
+                           x0: in_compact_i ? 32'(in_index_i[r]) : in_x0_i[r], dx: in_dx_i[r],
+                           y0: in_y0_i[r], dy: in_dy_i[r], w: in_w_i[r]};
     end
   end
 
@@ -107,17 +154,59 @@ module emo_processor
   assign replicas_en = out_fifo_ready;
   assign stall_o     = en_i && !out_fifo_ready;
   assign lanes_free  = open_q == '0;
-  assign take_beat   = replicas_en && head_valid && (lanes_free || beat_lane_q == phase_q);
-  assign replica_in  = take_beat ? head_beat : '0;
+  // A paper beat may not enter the replicas beside the compact beat leaving the table stage.
+  assign head_fits   = head_beat.compact || !stage_q.compact;
+  assign take_beat   = replicas_en && head_valid && head_fits &&
+                       (lanes_free || beat_lane_q == phase_q);
+  assign taken       = take_beat ? head_beat.slots : '0;
   assign phase_o     = phase_q;
+
+  always_comb begin
+    head_compact.compact = 1'b1;
+    for (int unsigned r = 0; r < Replicas; r++) begin
+      head_index[r] = head_beat.slots[r].x0[IndexW-1:0];
+      head_compact.slots[r] = '{valid: head_beat.slots[r].valid, first: head_beat.slots[r].first,
+                                last: head_beat.slots[r].last, tag: head_beat.slots[r].tag,
+                                a: head_beat.slots[r].a, index: head_index[r]};
+    end
+    stage_d = (take_beat && head_beat.compact) ? head_compact : '0;
+  end
+
+  emo_param_table #(.Depth(TableDepth), .ReadPorts(Replicas), .IndexW(IndexW)) u_table (
+    .clk_i,
+    .we_i   (table_we_i),
+    .waddr_i(table_addr_i),
+    .wdata_i(table_entry_i),
+    .re_i   (take_beat && head_beat.compact),
+    .raddr_i(head_index),
+    .rdata_o(stage_entry)
+  );
+
+  // The replicas take the table stage's beat with its entries, or else a paper beat taken now.
+  always_comb begin
+    for (int unsigned r = 0; r < Replicas; r++) begin
+      if (stage_q.compact) begin
+        replica_in[r] = '{valid: stage_q.slots[r].valid, first: stage_q.slots[r].first,
+                          last: stage_q.slots[r].last, tag: stage_q.slots[r].tag,
+                          a: stage_q.slots[r].a, x0: stage_entry[r].x0, dx: stage_entry[r].dx,
+                          y0: stage_entry[r].y0, dy: stage_entry[r].dy, w: stage_entry[r].w};
+      end else if (!head_beat.compact) begin
+        replica_in[r] = taken[r];
+      end else begin
+        replica_in[r] = '0;
+      end
+    end
+  end
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
       phase_q     <= '0;
       beat_lane_q <= '0;
       open_q      <= '0;
+      stage_q     <= '0;
     end else begin
       if (replicas_en) phase_q <= next_lane(phase_q);
+      if (replicas_en) stage_q <= stage_d;
       if (take_beat) beat_lane_q <= next_lane(phase_q);
       open_q <= open_d;
     end
@@ -126,8 +215,8 @@ module emo_processor
   always_comb begin
     open_d = open_q;
     for (int unsigned r = 0; r < Replicas; r++) begin
-      if (replica_in[r].valid && replica_in[r].first && !replica_in[r].last) open_d = open_d + 1'b1;
-      if (replica_in[r].valid && replica_in[r].last && !replica_in[r].first) open_d = open_d - 1'b1;
+      if (taken[r].valid && taken[r].first && !taken[r].last) open_d = open_d + 1'b1;
+      if (taken[r].valid && taken[r].last && !taken[r].first) open_d = open_d - 1'b1;
     end
   end
 
@@ -194,6 +283,11 @@ module emo_processor
     open_q <= OpenWidth'(Replicas * Lanes));
   LanesInRange: assert property (@(posedge clk_i) disable iff (!rst_ni)
     phase_q < LaneWidth'(Lanes) && beat_lane_q < LaneWidth'(Lanes));
+  // The two forms never meet at the replicas, and the table is not written under a compact beat.
+  FormsApart: assert property (@(posedge clk_i) disable iff (!rst_ni)
+    stage_q.compact |-> !(take_beat && !head_beat.compact));
+  NoTableWriteUnderCompactBeat: assert property (@(posedge clk_i) disable iff (!rst_ni)
+    table_we_i |-> !stage_q.compact && !(take_beat && head_beat.compact));
   // Backpressure: a result leaves the replicas only into a FIFO-out that takes it.
   ResultsTaken: assert property (@(posedge clk_i) disable iff (!rst_ni)
     out_push |-> out_fifo_ready);

@@ -1,16 +1,46 @@
 #include "host/cycle_plan.hpp"
 
+#include <optional>
+#include <stdexcept>
+#include <string>
+
 #include "core/crc32.hpp"
 #include "host/link_stream.hpp"
 
 namespace emo::host {
 
-CyclePlan plan_cycle(const AttentionCycle& cycle, int replicas, std::uint32_t sequence) {
+CyclePlan plan_cycle(const AttentionCycle& cycle, int replicas, std::uint32_t sequence, const StreamChoice& choice,
+                     const ParameterTable* loaded) {
+  if (choice.table_depth < 1 || choice.table_depth > MaxTableDepth)
+    throw std::invalid_argument("a table depth must be 1 to " + std::to_string(MaxTableDepth) + ", got " +
+                                std::to_string(choice.table_depth));
   Schedule schedule = make_schedule(cycle, replicas);
-  std::vector<std::uint8_t> stream = pack_stream(cycle, schedule, sequence);
+  ParameterTable table;
+  bool load = false;
+  std::optional<std::vector<std::uint16_t>> indices;
+  std::string fallback;
+  if (choice.form == StreamForm::Compact) {
+    if (loaded && loaded->size() <= choice.table_depth) {
+      indices = table_indices(cycle, *loaded);
+      if (indices) table = *loaded;
+    }
+    if (!indices) {
+      if (std::optional<ParameterTable> distinct = distinct_parameters(cycle, choice.table_depth)) {
+        table = std::move(*distinct);
+        indices = table_indices(cycle, table);
+        load = true;
+      } else {
+        fallback = "more than " + std::to_string(choice.table_depth) +
+                   " distinct parameter tuples for a table of " + std::to_string(choice.table_depth) + " entries";
+      }
+    }
+  }
+  std::vector<std::uint8_t> stream = pack_stream(cycle, schedule, sequence, indices ? &*indices : nullptr);
   const std::uint32_t crc = crc32(stream.data(), stream.size());
   ResultMapper results(cycle, schedule);
-  return {sequence, std::move(schedule), std::move(stream), crc, std::move(results)};
+  const StreamForm form = indices ? StreamForm::Compact : StreamForm::Paper;
+  return {sequence,         std::move(schedule), std::move(stream), crc, std::move(results), form,
+          std::move(table), load,                std::move(fallback)};
 }
 
 std::array<std::uint32_t, EMO_DESC_WORDS> CyclePlan::descriptor(std::size_t emotions,
@@ -24,6 +54,16 @@ std::array<std::uint32_t, EMO_DESC_WORDS> CyclePlan::descriptor(std::size_t emot
   d[EMO_DESC_RESULTS] = static_cast<std::uint32_t>(emotions);
   d[EMO_DESC_HOST_LO] = static_cast<std::uint32_t>(host_result_base);
   d[EMO_DESC_HOST_HI] = static_cast<std::uint32_t>(host_result_base >> 32);
+  d[EMO_DESC_FORM] = form == StreamForm::Compact ? EMO_STREAM_FORM_COMPACT : EMO_STREAM_FORM_PAPER;
+  return d;
+}
+
+std::array<std::uint32_t, EMO_TDESC_WORDS> CyclePlan::table_descriptor(std::uint32_t address) const {
+  const std::vector<std::uint8_t> bytes = table.bytes();
+  std::array<std::uint32_t, EMO_TDESC_WORDS> d{};
+  d[EMO_TDESC_ENTRIES] = static_cast<std::uint32_t>(table.size());
+  d[EMO_TDESC_ADDRESS] = address;
+  d[EMO_TDESC_CRC] = crc32(bytes.data(), bytes.size());
   return d;
 }
 

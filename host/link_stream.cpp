@@ -20,15 +20,20 @@ constexpr std::uint32_t PrefetchAhead = 128;  // contributions, 48 cache lines: 
 
 }  // namespace
 
-StreamPacker::StreamPacker(const AttentionCycle& cycle, const Schedule& schedule, std::uint32_t sequence)
+StreamPacker::StreamPacker(const AttentionCycle& cycle, const Schedule& schedule, std::uint32_t sequence,
+                           const std::vector<std::uint16_t>* table_indices)
     : cycle_(cycle),
       schedule_(schedule),
       sequence_(sequence),
+      indices_(table_indices ? table_indices->data() : nullptr),
+      record_bytes_(record_bytes(table_indices ? StreamForm::Compact : StreamForm::Paper)),
       full_block_bytes_(block_flag_bytes(BlockBeats, schedule.replicas()) +
-                        ContributionBytes * BlockBeats * static_cast<std::size_t>(schedule.replicas())),
+                        record_bytes_ * BlockBeats * static_cast<std::size_t>(schedule.replicas())),
       cursors_(queue_cursors(cycle, schedule)) {
   if (schedule.contribution_count() != cycle.contribution_count())
     throw std::invalid_argument("the schedule was not made from this cycle");
+  if (table_indices && table_indices->size() != cycle.contribution_count())
+    throw std::invalid_argument("the table indices were not made from this cycle");
   if (beat_count() > 0xFFFFFFFFu) throw std::invalid_argument("more than 2^32 beats in one stream");
   // Beat b is full while every queue still has a contribution for it: below the first beat
   // past any queue's end.
@@ -36,7 +41,7 @@ StreamPacker::StreamPacker(const AttentionCycle& cycle, const Schedule& schedule
   for (int q = 0; q < schedule.queue_count(); ++q)
     full_beats = std::min(full_beats, queue_beat(q, schedule.queue_contributions(q)));
   full_blocks_ = full_beats / BlockBeats;
-  stream_bytes_ = stream_prefix_bytes(replicas()) + ContributionBytes * cycle.contribution_count();
+  stream_bytes_ = stream_prefix_bytes(replicas()) + record_bytes_ * cycle.contribution_count();
   if (block_count() > 0)
     stream_bytes_ += (block_count() - 1) * block_flag_bytes(BlockBeats, replicas()) +
                      block_flag_bytes(beats_in_block(block_count() - 1), replicas());
@@ -55,7 +60,7 @@ std::size_t StreamPacker::block_bytes(std::uint64_t block) const {
     const std::uint64_t beat = first + static_cast<std::uint64_t>(j);
     for (int r = 0; r < replicas(); ++r) {
       const int q = queue_index(r, static_cast<int>(beat % Lanes));
-      if (beat / Lanes < schedule_.queue_contributions(q)) bytes += ContributionBytes;
+      if (beat / Lanes < schedule_.queue_contributions(q)) bytes += record_bytes_;
     }
   }
   return bytes;
@@ -67,7 +72,7 @@ std::size_t StreamPacker::largest_piece_bytes() const {
 
 void StreamPacker::write_prefix(std::uint8_t* out) const {
   le::store_u32(out, StreamMagic);
-  le::store_u16(out + 4, StreamVersion);
+  le::store_u16(out + 4, stream_version(form()));
   le::store_u16(out + 6, static_cast<std::uint16_t>(replicas()));
   le::store_u32(out + 8, sequence_);
   le::store_u32(out + 12, static_cast<std::uint32_t>(beat_count()));
@@ -77,6 +82,17 @@ void StreamPacker::write_prefix(std::uint8_t* out) const {
     le::store_u16(entry + 4, static_cast<std::uint16_t>(schedule_.queue_first_emotion(q)));
     le::store_u16(entry + 6, 0);
   }
+}
+
+void StreamPacker::write_record(std::uint8_t* out, std::uint32_t i) const {
+  const Contribution* contributions = cycle_.contributions().data();
+  if (!indices_) {
+    std::memcpy(out, contributions + i, ContributionBytes);
+    return;
+  }
+  le::store_u32(out, contributions[i].a);
+  static_assert(TableIndexBytes == 1, "the compact record's index is one byte");
+  out[4] = static_cast<std::uint8_t>(indices_[i]);
 }
 
 // Queue by queue rather than beat by beat, so that each queue's run of the cycle is read
@@ -101,7 +117,7 @@ void StreamPacker::pack_full_blocks(std::uint8_t* out, std::uint64_t first, std:
         // Each queue's run is read in short bursts between the other queues', too short for the
         // hardware prefetcher to get ahead of: ask for the lines ahead of the burst.
         __builtin_prefetch(contributions + std::min(c.next + PrefetchAhead, last_contribution));
-        std::memcpy(block + flag_bytes + slot * ContributionBytes, contributions + c.next, ContributionBytes);
+        write_record(block + flag_bytes + slot * record_bytes_, c.next);
         block[slot / 8] = static_cast<std::uint8_t>(block[slot / 8] | static_cast<unsigned>(last) << (slot % 8));
         c.advance(last);
       }
@@ -116,7 +132,6 @@ void StreamPacker::pack_tail_block(std::uint8_t* out, std::uint64_t block) {
   const std::size_t flag_bytes = block_flag_bytes(n, replicas());
   std::memset(out, 0, flag_bytes);
   std::uint8_t* p = out + flag_bytes;
-  const Contribution* contributions = cycle_.contributions().data();
   for (int j = 0; j < n; ++j) {
     const int lane = static_cast<int>((first + static_cast<std::uint64_t>(j)) % Lanes);
     for (int r = 0; r < replicas(); ++r) {
@@ -124,8 +139,8 @@ void StreamPacker::pack_tail_block(std::uint8_t* out, std::uint64_t block) {
       if (c.done()) continue;
       const std::size_t slot = static_cast<std::size_t>(j * replicas() + r);
       const bool last = c.last();
-      std::memcpy(p, contributions + c.next, ContributionBytes);
-      p += ContributionBytes;
+      write_record(p, c.next);
+      p += record_bytes_;
       if (last) out[slot / 8] = static_cast<std::uint8_t>(out[slot / 8] | 1u << (slot % 8));
       c.advance(last);
     }
@@ -172,8 +187,9 @@ std::size_t StreamPacker::pack(std::uint8_t* out, std::size_t capacity) {
   return written;
 }
 
-std::vector<std::uint8_t> pack_stream(const AttentionCycle& cycle, const Schedule& schedule, std::uint32_t sequence) {
-  StreamPacker packer(cycle, schedule, sequence);
+std::vector<std::uint8_t> pack_stream(const AttentionCycle& cycle, const Schedule& schedule, std::uint32_t sequence,
+                                      const std::vector<std::uint16_t>* table_indices) {
+  StreamPacker packer(cycle, schedule, sequence, table_indices);
   std::vector<std::uint8_t> stream(packer.stream_bytes());
   const std::size_t n = packer.pack(stream.data(), stream.size());
   if (n != stream.size() || !packer.done()) throw std::logic_error("the stream's size was miscounted");

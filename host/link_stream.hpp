@@ -14,10 +14,14 @@ namespace emo::host {
 
 // Packs a schedule's stream a piece at a time (the prefix, then whole blocks), so that the CC
 // can fill a DMA buffer that stays in cache. The cycle and the schedule must outlive the packer.
+// Given each contribution's parameter table index (core/parameter_table.hpp, in the cycle's
+// contribution order), it packs the compact form; without, the paper's.
 class StreamPacker {
  public:
-  StreamPacker(const AttentionCycle& cycle, const Schedule& schedule, std::uint32_t sequence);
+  StreamPacker(const AttentionCycle& cycle, const Schedule& schedule, std::uint32_t sequence,
+               const std::vector<std::uint16_t>* table_indices = nullptr);
 
+  StreamForm form() const { return indices_ ? StreamForm::Compact : StreamForm::Paper; }
   std::uint64_t stream_bytes() const { return stream_bytes_; }
   // The largest piece pack() writes at once: a buffer this big always makes progress.
   std::size_t largest_piece_bytes() const;
@@ -35,10 +39,14 @@ class StreamPacker {
   void pack_full_blocks(std::uint8_t* out, std::uint64_t first, std::uint64_t end);
   void pack_tail_block(std::uint8_t* out, std::uint64_t block);
   void write_prefix(std::uint8_t* out) const;
+  // One valid slot's record: contribution `i` of the cycle, in the stream's form.
+  void write_record(std::uint8_t* out, std::uint32_t i) const;
 
   const AttentionCycle& cycle_;
   const Schedule& schedule_;
   std::uint32_t sequence_;
+  const std::uint16_t* indices_;  // nullptr: the paper's form
+  std::size_t record_bytes_;
   // Blocks [0, full_blocks_) have every slot valid and so full_block_bytes_ each.
   std::uint64_t full_blocks_;
   std::size_t full_block_bytes_;
@@ -48,8 +56,9 @@ class StreamPacker {
   std::uint64_t next_block_ = 0;
 };
 
-// The whole stream at once.
+// The whole stream at once (the compact form when given the table indices).
 std::vector<std::uint8_t> pack_stream(const AttentionCycle& cycle, const Schedule& schedule,
-                                      std::uint32_t sequence);
+                                      std::uint32_t sequence,
+                                      const std::vector<std::uint16_t>* table_indices = nullptr);
 
 }  // namespace emo::host

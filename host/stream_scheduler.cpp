@@ -102,8 +102,6 @@ std::size_t BeatEmitter::emit(Beat* out, std::size_t capacity) {
   const std::uint64_t first_beat = next_beat_;
   const std::uint64_t end_beat = std::min<std::uint64_t>(beat_count_, next_beat_ + capacity);
   if (first_beat == end_beat) return 0;
-  constexpr std::size_t SlotsPerLaneStep = sizeof(Beat) / sizeof(Slot) * Lanes;
-  static_assert(sizeof(Beat) == sizeof(Slot) * MaxReplicas, "slots are the whole beat");
   for (int r = 0; r < replicas_; ++r) {
     for (int lane = 0; lane < Lanes; ++lane) {
       const std::uint64_t beat = next_beat_of_lane(first_beat, lane);
@@ -111,8 +109,8 @@ std::size_t BeatEmitter::emit(Beat* out, std::size_t capacity) {
       const std::uint64_t visits = (end_beat - beat + Lanes - 1) / Lanes;
       QueueCursor c = cursors_[queue_index(r, lane)];
       const std::uint64_t sending = std::min<std::uint64_t>(visits, c.end - c.next);
-      Slot* slot = &out[beat - first_beat].slots[r];
-      for (std::uint64_t i = 0; i < sending; ++i, slot += SlotsPerLaneStep) {
+      Beat* lane_beat = &out[beat - first_beat];
+      for (std::uint64_t i = 0; i < sending; ++i, lane_beat += Lanes) {
         const bool last = c.last();
         Slot s;
         s.valid = true;
@@ -120,10 +118,10 @@ std::size_t BeatEmitter::emit(Beat* out, std::size_t capacity) {
         s.last = last;
         s.tag = static_cast<std::uint16_t>(c.emotion(begins));
         s.c = contributions[c.next];
-        *slot = s;
+        lane_beat->slots[r] = s;
         c.advance(last);
       }
-      for (std::uint64_t i = sending; i < visits; ++i, slot += SlotsPerLaneStep) *slot = Slot{};
+      for (std::uint64_t i = sending; i < visits; ++i, lane_beat += Lanes) lane_beat->slots[r] = Slot{};
       cursors_[queue_index(r, lane)] = c;
     }
   }

@@ -16,6 +16,8 @@ namespace {
 
 constexpr unsigned TagWidth = 16;
 constexpr unsigned WordWidth = 32;
+constexpr unsigned IndexWidth = 8;  // emo_processor's IndexW at MaxTableDepth entries
+static_assert(MaxTableDepth == 1u << IndexWidth, "the index port is log2 of the table's depth wide");
 
 template <class Model, int Replicas>
 class VerilatedProcessor final : public ProcessorDriver {
@@ -46,6 +48,7 @@ class VerilatedProcessor final : public ProcessorDriver {
     model_->en_i = 1;
     model_->in_valid_i = 0;
     model_->out_ready_i = 0;
+    model_->table_we_i = 0;
     // A reset edge, not a reset held from the first evaluation: the registers' asynchronous
     // reset branches run, so every flop starts from its reset value, as on the FPGA.
     model_->rst_ni = 1;
@@ -63,6 +66,7 @@ class VerilatedProcessor final : public ProcessorDriver {
     Model& m = *model_;
     m.in_valid_i = beat != nullptr;
     if (beat == nullptr) return;
+    m.in_compact_i = beat->compact;
     for (int r = 0; r < active_; ++r) {
       const Slot& s = beat->slots[r];
       const unsigned bit = static_cast<unsigned>(r);
@@ -72,12 +76,25 @@ class VerilatedProcessor final : public ProcessorDriver {
       set_field(m.in_last_i, bit, 1, s.last);
       set_field(m.in_tag_i, bit * TagWidth, TagWidth, s.tag);
       set_field(m.in_a_i, word, WordWidth, s.c.a);
+      if (beat->compact) {
+        set_field(m.in_index_i, bit * IndexWidth, IndexWidth, s.index);
+        continue;
+      }
       set_field(m.in_x0_i, word, WordWidth, s.c.x0);
       set_field(m.in_dx_i, word, WordWidth, s.c.dx);
       set_field(m.in_y0_i, word, WordWidth, s.c.y0);
       set_field(m.in_dy_i, word, WordWidth, s.c.dy);
       set_field(m.in_w_i, word, WordWidth, s.c.w);
     }
+  }
+
+  // table_entry_i is emo_pkg::param_entry_t, packed x0 first: w is its lowest word.
+  void write_table(std::uint16_t index, const ParameterTuple& entry) override {
+    Model& m = *model_;
+    m.table_we_i = 1;
+    m.table_addr_i = static_cast<std::uint8_t>(index);
+    const std::uint32_t words[] = {entry.w, entry.dy, entry.y0, entry.dx, entry.x0};
+    for (unsigned i = 0; i < 5; ++i) set_field(m.table_entry_i, i * WordWidth, WordWidth, words[i]);
   }
 
   void set_out_ready(bool ready) override { model_->out_ready_i = ready; }
@@ -103,6 +120,7 @@ class VerilatedProcessor final : public ProcessorDriver {
   void tick_at(std::uint64_t rise_time_ps) override {
     model_->clk_i = 1;
     model_->eval();
+    model_->table_we_i = 0;  // a write lasts one edge
     const std::uint64_t cycle = rise_time_ps / period_ps_;  // the clock's cycle since time 0
     wave_.sample(cycle, rise_time_ps);
     // Nothing in the RTL acts on the falling edge, so its evaluation can wait for the next

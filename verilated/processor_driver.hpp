@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/beat.hpp"
+#include "core/parameter_table.hpp"
 #include "verilated/wave_dump.hpp"
 
 namespace emo::verilated {
@@ -48,6 +49,8 @@ class ProcessorDriver {
   virtual int replicas() const = 0;
   virtual int model_replicas() const = 0;
   virtual void present(const Beat* beat) = 0;   // nullptr: in_valid low
+  // One entry of the parameter table, written at the next tick() (core/parameter_table.hpp).
+  virtual void write_table(std::uint16_t index, const ParameterTuple& entry) = 0;
   virtual void set_out_ready(bool ready) = 0;
   virtual void settle() = 0;                    // evaluate combinational outputs
   virtual bool in_ready() const = 0;

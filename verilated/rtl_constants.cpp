@@ -2,6 +2,7 @@
 
 #include "Vemo_operator_emo_pkg.h"
 #include "core/beat.hpp"
+#include "core/parameter_table.hpp"
 
 namespace emo::verilated {
 
@@ -10,6 +11,10 @@ static_assert(Vemo_operator_emo_pkg::Lanes == static_cast<unsigned>(Lanes),
 static_assert(Vemo_operator_emo_pkg::MaxReplicas == static_cast<unsigned>(MaxReplicas),
               "core/beat.hpp's MaxReplicas is the RTL's (emo_pkg::MaxReplicas)");
 
+static_assert(Vemo_operator_emo_pkg::DefaultTableDepth == MaxTableDepth,
+              "core/parameter_table.hpp's MaxTableDepth is the processor's table (emo_pkg::DefaultTableDepth)");
+
 std::uint64_t processor_latency_cycles() { return Vemo_operator_emo_pkg::ProcessorLatency; }
+std::uint64_t compact_processor_latency_cycles() { return Vemo_operator_emo_pkg::CompactProcessorLatency; }
 
 }  // namespace emo::verilated

@@ -12,5 +12,8 @@ namespace emo::verilated {
 // emo_processor's latency from FIFO-in to FIFO-out: the operator's 131 and one register stage in
 // each FIFO (docs/design.md §4).
 std::uint64_t processor_latency_cycles();
+// The same for a beat in the compact form, which first reads its slots' parameter table entries
+// (emo_pkg::TableReadLatency).
+std::uint64_t compact_processor_latency_cycles();
 
 }  // namespace emo::verilated

@@ -11,6 +11,8 @@ module emo_processor_probe
   parameter int unsigned TagW         = 16,
   parameter int unsigned InFifoDepth  = 4,
   parameter int unsigned OutFifoDepth = 4,
+  parameter int unsigned TableDepth   = emo_pkg::DefaultTableDepth,
+  parameter int unsigned IndexW       = $clog2(TableDepth),
   parameter int unsigned ProbeWords   = 13  // tb::ProbeWords (tb/processor_driver.hpp)
 ) (
   input  logic                           clk_i,
@@ -28,6 +30,11 @@ module emo_processor_probe
   input  logic [Replicas-1:0][31:0]      in_y0_i,
   input  logic [Replicas-1:0][31:0]      in_dy_i,
   input  logic [Replicas-1:0][31:0]      in_w_i,
+  input  logic                           in_compact_i,
+  input  logic [Replicas-1:0][IndexW-1:0] in_index_i,
+  input  logic                           table_we_i,
+  input  logic [IndexW-1:0]              table_addr_i,
+  input  param_entry_t                   table_entry_i,
   output logic                           out_valid_o,
   input  logic                           out_ready_i,
   output logic [Replicas-1:0]            out_slot_valid_o,
@@ -45,11 +52,14 @@ module emo_processor_probe
     .Replicas    (Replicas),
     .TagW        (TagW),
     .InFifoDepth (InFifoDepth),
-    .OutFifoDepth(OutFifoDepth)
+    .OutFifoDepth(OutFifoDepth),
+    .TableDepth  (TableDepth),
+    .IndexW      (IndexW)
   ) u_processor (
     .clk_i, .rst_ni, .en_i,
     .in_valid_i, .in_ready_o, .in_slot_valid_i, .in_first_i, .in_last_i, .in_tag_i,
-    .in_a_i, .in_x0_i, .in_dx_i, .in_y0_i, .in_dy_i, .in_w_i,
+    .in_a_i, .in_x0_i, .in_dx_i, .in_y0_i, .in_dy_i, .in_w_i, .in_compact_i, .in_index_i,
+    .table_we_i, .table_addr_i, .table_entry_i,
     .out_valid_o, .out_ready_i, .out_slot_valid_o, .out_es_o, .out_tag_o,
     .stall_o, .in_level_o, .out_level_o, .phase_o
   );

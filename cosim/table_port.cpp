@@ -1,0 +1,63 @@
+#include "cosim/table_port.hpp"
+
+#include "core/byte_order.hpp"
+#include "core/crc32.hpp"
+#include "cosim/register_target.hpp"
+
+namespace emo::cosim {
+
+TablePort::TablePort(sc_core::sc_module_name name, std::uint32_t depth)
+    : sc_module(name), regs("regs"), depth_(depth) {
+  regs.register_b_transport(this, &TablePort::reg_transport);
+}
+
+TableWrite TablePort::pop_write() {
+  const TableWrite w = pending_.front();
+  pending_.pop_front();
+  return w;
+}
+
+void TablePort::clear() {
+  entries_ = 0;
+  crc_ = 0;
+  refused_ = false;
+  word_count_ = 0;
+}
+
+void TablePort::take_word(std::uint32_t word) {
+  if (entries_ == depth_) {
+    refused_ = true;
+    return;
+  }
+  std::uint8_t bytes[4];
+  le::store_u32(bytes, word);
+  crc_ = crc32(bytes, sizeof bytes, crc_);
+  words_[word_count_++] = word;
+  if (word_count_ < EMO_TABLE_ENTRY_WORDS) return;
+  word_count_ = 0;
+  pending_.push_back({static_cast<std::uint16_t>(entries_), {words_[0], words_[1], words_[2], words_[3], words_[4]}});
+  ++entries_;
+  write_event_.notify(sc_core::SC_ZERO_TIME);
+}
+
+void TablePort::reg_transport(tlm::tlm_generic_payload& trans, sc_core::sc_time&) {
+  std::uint32_t offset;
+  if (!register_access(trans, 0xFF, offset)) return;
+  if (trans.is_write()) {
+    const std::uint32_t v = payload_word(trans);
+    if (offset == EMO_TABLE_CONTROL && (v & EMO_TABLE_CONTROL_CLEAR)) clear();
+    if (offset == EMO_TABLE_DATA) take_word(v);
+    return;
+  }
+  std::uint32_t v = 0;
+  switch (offset) {
+    case EMO_TABLE_ENTRIES: v = entries_; break;
+    case EMO_TABLE_CRC: v = crc_; break;
+    case EMO_TABLE_DEPTH: v = depth_; break;
+    case EMO_TABLE_STATUS: v = refused_ ? EMO_STATUS_ERROR : 0u; break;
+    default: break;
+  }
+  set_payload_word(trans, v);
+}
+
+}  // namespace emo::cosim
