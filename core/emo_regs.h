@@ -31,9 +31,9 @@
 #define EMO_STREAM_BYTES       0x10u /* stream length in bytes */
 #define EMO_STREAM_CRC         0x14u /* expected CRC-32 of the stream bytes */
 #define EMO_STREAM_SEQUENCE    0x18u /* the attention cycle's sequence number, checked against the stream header */
-#define EMO_STREAM_BEATS_DONE  0x1Cu /* read: beats delivered to FIFO-in so far */
-#define EMO_STREAM_BYTES_DONE  0x20u /* read: stream bytes received so far */
-#define EMO_STREAM_FORM        0x24u /* EMO_STREAM_FORM_*: the beat form the stream is packed in */
+#define EMO_STREAM_FORM        0x1Cu /* EMO_STREAM_FORM_*: the beat form the stream is packed in */
+#define EMO_STREAM_BEATS_DONE  0x20u /* read: beats delivered to FIFO-in so far */
+#define EMO_STREAM_BYTES_DONE  0x24u /* read: stream bytes received so far */
 
 #define EMO_STREAM_FORM_PAPER   0u /* every operand in each slot, 24 bytes (the paper's) */
 #define EMO_STREAM_FORM_COMPACT 1u /* the appraisal and a parameter table index per slot */

@@ -113,6 +113,7 @@ FaultInjection parse_fault(const std::string& text) {
   else if (kind == "flip") faults.flip_stream_byte = n;
   else if (kind == "table-keep") faults.keep_table_bytes = n;
   else if (kind == "table-flip") faults.flip_table_byte = n;
+  else if (kind == "table-skip") faults.skip_table_load = true;
   else if (kind == "nios-hang") faults.nios_hang_after_commands = 2;  // after PING, at RUN1
   else if (kind == "processor-hang") faults.processor_hang_after_cycles = std::max<std::uint64_t>(n, 1);
   else if (kind == "unknown-command") faults.send_unknown_command = true;
@@ -237,7 +238,8 @@ int cmd_run(int argc, char** argv) {
       ("wave-scope", po::value(&wave_scope), "dump only this hierarchy, e.g. TOP.emo_processor_probe.u_processor")
       ("inject-fault", po::value(&fault),
        "for testing the platform: keep:N (the link loses stream bytes after N), flip:N (a bit of stream byte N), "
-       "table-keep:N, table-flip:N (the same for a parameter table load), "
+       "table-keep:N, table-flip:N (the same for a parameter table load), table-skip (the CC skips its table "
+       "load), "
        "nios-hang, processor-hang:N (after N cycles), unknown-command, systemc-info, systemc-warning, "
        "systemc-error, systemc-fatal (a SystemC report mid-run)");
   if (!cli::parse(opts, argc, argv)) return cli::ExitOk;

@@ -203,7 +203,9 @@ CycleRecord HostCc::run_cycle(std::size_t index, const AttentionCycle& cycle) {
   current_cycle_ = static_cast<std::uint32_t>(index);
   cycle_active_ = true;
   std::uint64_t table_load_bytes = 0;
-  if (plan.load_table) {
+  if (plan.load_table && config_.faults.skip_table_load) {
+    loaded_table_ = plan.table;  // the CC's view of the table goes out of step with the processor's
+  } else if (plan.load_table) {
     std::string error = load_table(plan, index);
     table_load_bytes = plan.table.size() * ParameterEntryBytes + 4 * EMO_TDESC_WORDS;
     if (!error.empty()) {

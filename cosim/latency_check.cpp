@@ -13,8 +13,8 @@ namespace emo::cosim {
 
 namespace {
 
-int processor_latency(int replicas) {
-  const auto results = tb::run_probe_beat(replicas);
+int processor_latency(int replicas, bool compact) {
+  const auto results = tb::run_probe_beat(replicas, tb::ProbeContribution, compact);
   if (results.size() != static_cast<std::size_t>(replicas)) return -1;
   return static_cast<int>(results.front().cycle - 1);
 }
@@ -37,7 +37,9 @@ std::vector<LatencyCheck> measure_latencies(int replicas) {
                                                            },
                                                            always_enabled)});
   out.push_back({"emo_processor (R=" + std::to_string(replicas) + ")",
-                 static_cast<int>(verilated::processor_latency_cycles()), processor_latency(replicas)});
+                 static_cast<int>(verilated::processor_latency_cycles()), processor_latency(replicas, false)});
+  out.push_back({"compact beat",
+                 static_cast<int>(verilated::compact_processor_latency_cycles()), processor_latency(replicas, true)});
   return out;
 }
 

@@ -19,6 +19,7 @@ struct FaultInjection {
   std::optional<std::uint64_t> flip_stream_byte;   // the link flips a bit of this stream byte
   std::optional<std::uint64_t> keep_table_bytes;   // the same for a parameter table load's bytes
   std::optional<std::uint64_t> flip_table_byte;
+  bool skip_table_load = false;  // the CC takes its table for loaded without loading it
   std::uint32_t nios_hang_after_commands = 0;      // the Nios II stops after reading n commands
   std::uint64_t processor_hang_after_cycles = 0;   // the processor's clock stops
   bool send_unknown_command = false;               // the CC sends a command the firmware lacks

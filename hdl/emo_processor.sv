@@ -18,9 +18,11 @@
 // paper's, whose slots carry all six operands, and the compact one, whose slots carry the
 // appraisal and an index into the parameter table (emo_param_table), written through the table
 // port. A compact beat spends TableReadLatency cycles in the table stage (stage_q) while its
-// slots' entries are read, then enters the replicas; a paper beat enters them at once. Both keep
-// the beat spacing, so the lane alignment holds for either form; a paper beat that follows a
-// compact one waits while the stage still holds it, so the two never meet at the replicas.
+// slots' entries are read, then enters the replicas; a paper beat enters them at once. Each form
+// keeps the beat spacing, so the lane alignment holds within a stream of either form; the form may
+// change only while no emotion is open (between streams: FormChangesBetweenEmotions), and a paper
+// beat that follows a compact one waits while the stage still holds it, so the two never meet at
+// the replicas.
 module emo_processor
   import emo_pkg::*;
 #(
@@ -117,6 +119,7 @@ module emo_processor
   logic                        head_fits;
   logic      head_valid, take_beat, out_push, out_fifo_ready, replicas_en;
   logic [LaneWidth-1:0] phase_q, beat_lane_q;
+  logic                 form_q;  // the form of the last beat taken: 1 compact
 
   // Emotions open across the replicas: at most one per (replica, lane).
   localparam int unsigned OpenWidth = $clog2(Replicas * Lanes + 1);
@@ -204,7 +207,9 @@ module emo_processor
       beat_lane_q <= '0;
       open_q      <= '0;
       stage_q     <= '0;
+      form_q      <= 1'b0;
     end else begin
+      if (take_beat) form_q <= head_beat.compact;
       if (replicas_en) phase_q <= next_lane(phase_q);
       if (replicas_en) stage_q <= stage_d;
       if (take_beat) beat_lane_q <= next_lane(phase_q);
@@ -283,6 +288,10 @@ module emo_processor
     open_q <= OpenWidth'(Replicas * Lanes));
   LanesInRange: assert property (@(posedge clk_i) disable iff (!rst_ni)
     phase_q < LaneWidth'(Lanes) && beat_lane_q < LaneWidth'(Lanes));
+  // The form changes only with no emotion open: a compact beat enters its lane an edge later than a
+  // paper beat taken in the same phase, so an emotion must not mix them.
+  FormChangesBetweenEmotions: assert property (@(posedge clk_i) disable iff (!rst_ni)
+    take_beat && head_beat.compact != form_q |-> lanes_free);
   // The two forms never meet at the replicas, and the table is not written under a compact beat.
   FormsApart: assert property (@(posedge clk_i) disable iff (!rst_ni)
     stage_q.compact |-> !(take_beat && !head_beat.compact));

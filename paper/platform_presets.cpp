@@ -48,6 +48,10 @@ const std::vector<LinkPreset>& link_presets() {
        "10 Gb/s Ethernet, UDP datagrams of 216 B (9 contributions) paying 66 B each: 8 preamble, "
        "14 Ethernet header, 20 IPv4, 8 UDP, 4 FCS, 12 inter-frame gap (docs/design.md §6: 39.9 M/s)",
        10e9, 216, 66, 5000.0},
+      {"ethernet-10g-jumbo",
+       "10 Gb/s Ethernet with jumbo frames: a 9000 B MTU leaves 8972 B of UDP payload per datagram, paying "
+       "the same 66 B (docs/design.md §6: the compact stream makes the per-datagram overhead matter)",
+       10e9, 8972, 66, 5000.0},
       {"pcie-gen2-x8", "PCIe 2.0 x8: 8 lanes x 5 GT/s x 8b/10b = 32 Gb/s, 256 B TLPs + 24 B",
        8 * 5e9 * 8.0 / 10.0, TlpPayload, TlpOverhead, PcieLatencyNs},
       {"pcie-gen3-x8", "PCIe 3.0 x8: 8 lanes x 8 GT/s x 128b/130b = 63 Gb/s, 256 B TLPs + 24 B",
@@ -65,6 +69,8 @@ const std::vector<PlatformPreset>& platform_presets() {
       {"stratix3-ethernet", "the paper's Stratix III over 10 Gb/s Ethernet (40 MOPS)", "stratix3",
        "ethernet-10g"},
       {"stratix4-ethernet", "Stratix IV over 10 Gb/s Ethernet", "stratix4", "ethernet-10g"},
+      {"stratix3-ethernet-jumbo", "Stratix III over 10 Gb/s Ethernet with 9000 B jumbo frames", "stratix3",
+       "ethernet-10g-jumbo"},
       {"stratix3-pcie", "Stratix III over the paper's PCIe figure", "stratix3", "pcie-paper"},
       {"stratix4-pcie-gen2-x8", "Stratix IV GX over PCIe 2.0 x8 (its hard IP's widest)", "stratix4",
        "pcie-gen2-x8"},

@@ -81,13 +81,19 @@ emo_test(test_scheduler_stream unit LIBS emo_agent emo_host DEFS EMOCOSIM_SOURCE
 emo_test(test_agent_simulator unit LIBS emo_agent DEFS EMOCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The Nios II firmware against a fake register file.
-emo_test(test_firmware unit LIBS emo_firmware)
+emo_test(test_firmware unit LIBS emo_firmware emo_core)
 
 # The link stream: packed by the CC, parsed back by the stream engine.
 emo_test(test_link_stream unit LIBS emo_cosim emo_agent)
 
 # The platform end to end, the link timing, fault reports and emocosim's command line.
 emo_test(test_cosim system LIBS emo_cosim emo_workload SLOW "CosimFullSize.*" TIMEOUT 1200
+  DEFS EMO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" EMOCOSIM_BINARY="$<TARGET_FILE:emocosim>"
+       EMOTRACE_BINARY="$<TARGET_FILE:emotrace>"
+  DEPENDS emocosim emotrace)
+
+# The compact stream through emocosim: the same results as the paper's form and the golden model's.
+emo_test(test_compact_stream system LIBS emo_core
   DEFS EMO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" EMOCOSIM_BINARY="$<TARGET_FILE:emocosim>"
        EMOTRACE_BINARY="$<TARGET_FILE:emotrace>"
   DEPENDS emocosim emotrace)

@@ -86,7 +86,8 @@ Summary parse(const std::string& text) {
 std::string summarize(const PlatformReport& r) {
   std::ostringstream o;
   o.precision(12);
-  o << "ok=" << r.ok() << "\nerror=" << r.firmware_error << "\ncycles=" << r.cycles.size() << "\n";
+  o << "ok=" << r.ok() << "\nerror=" << r.firmware_error << "\ncycles=" << r.cycles.size() << "\n"
+    << "compact_link_mops=" << r.compact_link_contribution_rate / 1e6 << "\n";
   bool latencies = !r.latencies.empty();
   for (const auto& l : r.latencies) latencies = latencies && l.ok();
   o << "latencies_ok=" << latencies << "\n";
@@ -97,6 +98,7 @@ std::string summarize(const PlatformReport& r) {
       << p << "mismatched=" << c.mismatched << "\n" << p << "missing=" << c.missing << "\n"
       << p << "unexpected=" << c.unexpected << "\n" << p << "t_e=" << c.t_e_s << "\n"
       << p << "mops=" << c.mops << "\n" << p << "stream_bytes=" << c.stream_bytes << "\n"
+      << p << "form=" << stream_form_name(c.form) << "\n" << p << "table_load_bytes=" << c.table_load_bytes << "\n"
       << p << "error=" << c.error << "\n";
   }
   return o.str();
@@ -275,6 +277,43 @@ TEST(CosimFaults, CorruptedTransferFailsTheChecksum) {
   EXPECT_NE(s.at("c0.error").find("CRC-32 mismatch"), std::string::npos) << s.at("c0.error");
 }
 
+// The compact stream's table: a load that arrives corrupted or short fails its CRC-32 at the
+// firmware and is reported as the cycle's fault; a CC whose table is out of step with the
+// processor's sends indices the stream engine refuses.
+PlatformConfig compact_config() {
+  auto c = config_for("stratix4-pcie", 1);
+  c.stream = StreamForm::Compact;
+  return c;
+}
+
+TEST(CosimFaults, AFlippedTableBitIsAReportedTableFault) {
+  auto c = compact_config();
+  c.faults.flip_table_byte = 7;
+  const Summary s = run_in_child(c, {small_trace().front()});
+  EXPECT_EQ(s.at("ok"), "0");
+  EXPECT_NE(s.at("c0.error").find("parameter table load failed: CRC-32 mismatch"), std::string::npos)
+      << s.at("c0.error");
+  EXPECT_EQ(s.at("c0.matched"), "0");  // nothing ran on the bad table
+}
+
+TEST(CosimFaults, AShortTableLoadIsAReportedTableFault) {
+  auto c = compact_config();
+  c.faults.keep_table_bytes = 50;  // two and a half of the entries
+  const Summary s = run_in_child(c, {small_trace().front()});
+  EXPECT_EQ(s.at("ok"), "0");
+  EXPECT_NE(s.at("c0.error").find("parameter table load failed"), std::string::npos) << s.at("c0.error");
+}
+
+TEST(CosimFaults, AnIndexBeyondTheLoadedTableIsRefusedByTheStreamEngine) {
+  auto c = compact_config();
+  c.faults.skip_table_load = true;
+  const Summary s = run_in_child(c, {small_trace().front()});
+  EXPECT_EQ(s.at("ok"), "0");
+  EXPECT_NE(s.at("c0.error").find("a compact slot names an entry beyond the loaded parameter table"),
+            std::string::npos)
+      << s.at("c0.error");
+}
+
 TEST(CosimFaults, HungFirmwareEndsInAHostTimeout) {
   auto c = config_for("stratix4-pcie", 1);
   c.faults.nios_hang_after_commands = 2;  // answers PING, then stops at RUN1
@@ -323,6 +362,21 @@ void expect_link_bound(const std::string& platform, int replicas, double paper_m
 }
 
 TEST(CosimFullSize, ComplexRelaxedOnStratix4PcieIsLinkBoundAt208) { expect_link_bound("stratix4-pcie", 8, 208.0); }
+
+// The compact stream lifts Stratix IV / PCIe's link ceiling about five times: at least 4.5 x the
+// paper's 208 MOPS, within 2 % of the compact stream's own link ceiling (below the compute one).
+TEST(CosimFullSize, ComplexRelaxedOnStratix4PcieCompactReachesFourAndAHalfTimesThePapers) {
+  const auto cycles = full_complex_cycle();
+  PlatformConfig config = config_for("stratix4-pcie", 8);
+  config.stream = StreamForm::Compact;
+  const Summary s = run_in_child(config, cycles);
+  expect_all_matched(s, 1, "stratix4-pcie compact");
+  EXPECT_EQ(s.at("c0.form"), "compact");
+  const double mops = std::stod(s.at("c0.mops"));
+  const double ceiling = std::min(std::stod(s.at("compact_link_mops")), 8 * 230.47);
+  EXPECT_GE(mops, 4.5 * 208.0);
+  EXPECT_NEAR(mops, ceiling, 0.02 * ceiling);
+}
 
 TEST(CosimFullSize, ComplexRelaxedOnStratix3EthernetIsLinkBoundAt40) {
   expect_link_bound("stratix3-ethernet", 7, 40.0);
@@ -410,7 +464,9 @@ TEST(EmocosimCli, TheHostsPreparationIsReportedAndCountedOnlyWhenAsked) {
   // Later by the preparation, give or take where the delayed start falls in the processor's and
   // the Nios's clock periods (4.3 and 10 ns): the same cycle otherwise.
   EXPECT_NEAR(json_cycle_field(counted, "t_e_s") - json_cycle_field(plain, "t_e_s"), 0.0025, 20e-9);
-  EXPECT_EQ(json_cycle_field(counted, "processor_cycles"), json_cycle_field(plain, "processor_cycles"));
+  // The same for the processor's cycles: 2.5 ms is no whole number of its periods, so the bytes
+  // can arrive one edge earlier or later relative to its clock.
+  EXPECT_NEAR(json_cycle_field(counted, "processor_cycles"), json_cycle_field(plain, "processor_cycles"), 1.0);
 
   // 20 000 contributions of a 2 M scenario: no t_e budget, the required 200 MOPS instead.
   EXPECT_EQ(json_cycle_field(plain, "budget_s"), 0.0);

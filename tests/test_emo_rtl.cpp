@@ -12,6 +12,7 @@
 #include "Vemo_operator.h"
 #include "Vemo_tanh.h"
 #include "Vemo_tanh_param.h"
+#include "core/parameter_table.hpp"
 #include "golden/emotion_model.hpp"
 #include "tb/contribution_classes.hpp"
 #include "tb/emotion_stream.hpp"
@@ -99,6 +100,19 @@ TEST(EmoRtlLatency, ProcessorEndToEndForEveryReplicaCount) {
       EXPECT_EQ(hex(r.es), hex(golden::contribution_value(ProbeContribution)));
     }
   }
+}
+
+TEST(EmoRtlLatency, ACompactBeatAddsTheTableReadForEveryReplicaCount) {
+  for (int replicas : verilated::runnable_replica_counts()) {
+    const auto results = run_probe_beat(replicas, ProbeContribution, true);
+    ASSERT_EQ(results.size(), static_cast<std::size_t>(replicas)) << replicas << " replicas";
+    for (const auto& r : results) {
+      EXPECT_EQ(r.cycle - 1, static_cast<std::uint64_t>(PaperOperatorLatency + ProcessorFifoStages + 1))
+          << replicas << " replicas, replica " << r.replica;
+      EXPECT_EQ(hex(r.es), hex(golden::contribution_value(ProbeContribution)));
+    }
+  }
+  EXPECT_EQ(verilated::compact_processor_latency_cycles(), verilated::processor_latency_cycles() + 1);
 }
 
 TEST(EmoRtlBitExact, ContributionOnAMillionInputs) {
@@ -332,6 +346,62 @@ TEST_P(EmoProcessorRtl, BackpressureChangesNothing) {
   EmotionScoreboard board = scoreboard_for(set, stream);
   for (const auto& r : rough) board.check(r.replica, r.tag, r.es);
   expect_all_matched(board, std::to_string(replicas) + " replicas under backpressure");
+}
+
+// The compact form: every contribution's parameters come from a table of 256 random tuples loaded
+// through the table port, each slot carrying only its appraisal and index. Bit-exact against the
+// golden model, a beat taken on every edge (the last emotion leaves the compact latency after its
+// last beat), and one processor serving paper, compact and paper streams in turn.
+TEST_P(EmoProcessorRtl, CompactBeatsReadTheTableBitExactAtFullRate) {
+  const int replicas = GetParam();
+  std::mt19937_64 rng(test::test_seed("compact table R=" + std::to_string(replicas)));
+  ParameterTable table;
+  while (table.size() < MaxTableDepth) table.add(parameters_of(random_contribution(rng)));
+  const std::size_t count = has_own_model(replicas) ? 20'000 : 5'000;
+  EmotionSet set = random_emotions(count, 0.15, test::test_seed("compact emotions R=" + std::to_string(replicas)));
+  std::uniform_int_distribution<std::size_t> pick(0, MaxTableDepth - 1);
+  for (std::size_t e = 0; e < count; ++e) {
+    for (Contribution& c : set.emotions[e]) {
+      const ParameterTuple& t = table.entries()[pick(rng)];
+      c = {c.a, t.x0, t.dx, t.y0, t.dy, t.w};
+    }
+    set.golden[e] = golden::emotion_value(set.emotions[e]);
+  }
+  const auto paper = build_emotion_stream(set.emotions, replicas, {0.05, 0.1}, test::test_seed("compact stream"));
+  EmotionStream compact = paper;
+  for (Beat& b : compact.beats) {
+    b.compact = true;
+    for (Slot& slot : b.slots) {
+      if (!slot.valid) continue;
+      slot.index = *table.index_of(parameters_of(slot.c));
+      slot.c = Contribution{slot.c.a};  // only the appraisal travels
+    }
+  }
+  auto dut = verilated::make_processor(replicas);
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    dut->write_table(static_cast<std::uint16_t>(i), table.entries()[i]);
+    dut->present(nullptr);
+    dut->settle();
+    dut->tick();
+  }
+  const auto always = [](std::uint64_t) { return true; };
+  const std::uint64_t limit = (paper.beats.size() + 1000) * 20;
+  int form = 0;
+  const std::vector<const EmotionStream*> streams = {&paper, &compact, &paper};
+  for (const EmotionStream* stream : streams) {
+    const bool is_compact = stream == &compact;
+    verilated::ProcessorRunStats stats;
+    const auto results = verilated::run_beats(*dut, stream->beats, count, always, always, stats, limit);
+    EXPECT_FALSE(stats.timed_out);
+    EXPECT_EQ(stats.cycles, edge_of_last_emotion_end(stream->beats) +
+                                (is_compact ? verilated::compact_processor_latency_cycles()
+                                            : verilated::processor_latency_cycles()))
+        << "stream " << form;
+    EmotionScoreboard board = scoreboard_for(set, *stream);
+    for (const auto& r : results) board.check(r.replica, r.tag, r.es);
+    expect_all_matched(board, std::to_string(replicas) + " replicas, stream " + std::to_string(form++) +
+                                  (is_compact ? " (compact)" : " (paper)"));
+  }
 }
 
 // The units' stages skip their logic on bubbles (hdl/fp_pkg.sv); the reference model computes every

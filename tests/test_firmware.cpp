@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "core/emo_regs.h"
+#include "core/crc32.hpp"
 #include "firmware/emo_firmware.h"
 #include "firmware/emo_hal.h"
 #include "tests/hex_text.hpp"
@@ -128,6 +129,20 @@ class FakePlatform {
   }
   Engine stream;
   Engine result;
+  // The parameter table port: the words it took since the last clear.
+  struct TablePort {
+    std::uint32_t depth = 256;
+    std::vector<std::uint32_t> words;
+    int clears = 0;
+    bool refuse = false;                       // STATUS says a word was refused
+    std::size_t keep_words = SIZE_MAX;         // words beyond this many are lost (a short load)
+    std::uint32_t crc() const {
+      std::vector<std::uint8_t> bytes;
+      for (std::uint32_t w : words)
+        for (int b = 0; b < 4; ++b) bytes.push_back(static_cast<std::uint8_t>(w >> (8 * b)));
+      return emo::crc32(bytes.data(), bytes.size());
+    }
+  } table;
   std::uint32_t sys_replicas = 8;
   int resp_full_ticks = 0;  // the response mailbox is full for this many more ticks
   int resp_hold_ticks = 0;  // after each response the CC takes this many ticks to read it
@@ -309,6 +324,15 @@ class FakePlatform {
       default:
         break;
     }
+    if (in(address, EMO_TABLE_BASE)) {
+      switch (address - EMO_TABLE_BASE) {
+        case EMO_TABLE_ENTRIES: return static_cast<std::uint32_t>(table.words.size() / EMO_TABLE_ENTRY_WORDS);
+        case EMO_TABLE_CRC: return table.crc();
+        case EMO_TABLE_DEPTH: return table.depth;
+        case EMO_TABLE_STATUS: return table.refuse ? EMO_STATUS_ERROR : 0u;
+        default: break;
+      }
+    }
     if (in(address, EMO_STREAM_BASE))
       return read_engine(stream, address - EMO_STREAM_BASE, address, EMO_STREAM_BEATS_DONE);
     if (in(address, EMO_RESULT_BASE))
@@ -347,9 +371,18 @@ class FakePlatform {
       default:
         break;
     }
+    if (address == EMO_TABLE_BASE + EMO_TABLE_CONTROL && value == EMO_TABLE_CONTROL_CLEAR) {
+      table.words.clear();
+      ++table.clears;
+      return;
+    }
+    if (address == EMO_TABLE_BASE + EMO_TABLE_DATA) {
+      if (table.words.size() < table.keep_words) table.words.push_back(value);
+      return;
+    }
     if (in(address, EMO_STREAM_BASE)) {
       write_engine(stream, address - EMO_STREAM_BASE, value, address, EMO_STREAM_REPLICAS,
-                   EMO_STREAM_SEQUENCE, EMO_STREAM_BEATS);
+                   EMO_STREAM_FORM, EMO_STREAM_BEATS);
       return;
     }
     if (in(address, EMO_RESULT_BASE)) {
@@ -411,6 +444,7 @@ struct Descriptor {
   std::uint32_t results = 4321;
   std::uint32_t host_lo = 0x89ABCDEFu;
   std::uint32_t host_hi = 0x00000017u;
+  std::uint32_t form = EMO_STREAM_FORM_COMPACT;
   std::vector<std::uint32_t> words() const {
     std::vector<std::uint32_t> w(EMO_DESC_WORDS);
     w[EMO_DESC_SEQUENCE] = sequence;
@@ -421,6 +455,7 @@ struct Descriptor {
     w[EMO_DESC_RESULTS] = results;
     w[EMO_DESC_HOST_LO] = host_lo;
     w[EMO_DESC_HOST_HI] = host_hi;
+    w[EMO_DESC_FORM] = form;
     return w;
   }
 };
@@ -591,7 +626,8 @@ TEST_F(Firmware, RunProgramsExactlyTheDescriptorAndStartsTheResultEngineFirst) {
                                       {EMO_STREAM_BEATS, d.beats},
                                       {EMO_STREAM_BYTES, d.bytes},
                                       {EMO_STREAM_CRC, d.crc},
-                                      {EMO_STREAM_SEQUENCE, d.sequence}}));
+                                      {EMO_STREAM_SEQUENCE, d.sequence},
+                                      {EMO_STREAM_FORM, d.form}}));
   EXPECT_EQ(fake.result.at_start, (std::map<std::uint32_t, std::uint32_t>{
                                       {EMO_RESULT_HOST_LO, d.host_lo},
                                       {EMO_RESULT_HOST_HI, d.host_hi},
@@ -821,6 +857,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadDescriptor{"BeatsZero", EMO_DESC_BEATS, 0, 8, EMO_DESC_BEATS},
         BadDescriptor{"BytesZero", EMO_DESC_BYTES, 0, 8, EMO_DESC_BYTES},
         BadDescriptor{"ResultsZero", EMO_DESC_RESULTS, 0, 8, EMO_DESC_RESULTS},
+        BadDescriptor{"FormUnknown", EMO_DESC_FORM, 2, 8, EMO_DESC_FORM},
         // Two invalid words: the first is named.
         BadDescriptor{"BeatsAndResultsZero", EMO_DESC_BEATS, 0, 8, EMO_DESC_BEATS, EMO_DESC_RESULTS}),
     [](const ::testing::TestParamInfo<BadDescriptor>& info) { return std::string(info.param.name); });
@@ -923,3 +960,107 @@ TEST_F(Firmware, AFullResponseMailboxIsWaitedOutAndNeverOverwritten) {
 }
 
 }  // namespace
+
+// ---- the parameter table ------------------------------------------------------------------------
+
+constexpr std::uint32_t kTableDescAt = EMO_ONCHIP_RAM_BASE + 0x200u;
+constexpr std::uint32_t kTableAt = EMO_ONCHIP_RAM_BASE + 0x1000u;
+
+class FirmwareTable : public Firmware {
+ protected:
+  // Three entries whose every word is distinct, in on-chip RAM, and their descriptor.
+  void SetUp() override {
+    for (std::uint32_t i = 0; i < 3 * EMO_TABLE_ENTRY_WORDS; ++i) entries.push_back(0x3F000000u + 17u * i);
+    fake.put_descriptor(kTableAt, entries);
+    std::vector<std::uint8_t> bytes;
+    for (std::uint32_t w : entries)
+      for (int b = 0; b < 4; ++b) bytes.push_back(static_cast<std::uint8_t>(w >> (8 * b)));
+    descriptor = {3, kTableAt, emo::crc32(bytes.data(), bytes.size())};
+  }
+  void send_load() {
+    fake.put_descriptor(kTableDescAt, descriptor);
+    fake.send(EMO_CMD_LOAD_TABLE, kTableDescAt);
+    fake.send(EMO_CMD_SHUTDOWN);
+  }
+  std::vector<std::uint32_t> entries;
+  std::vector<std::uint32_t> descriptor;
+};
+
+TEST_F(FirmwareTable, CopiesEveryWordInOrderAndAnswersWithTheEntries) {
+  send_load();
+  run();
+  EXPECT_EQ(fake.responses, (std::vector<Message>{ok(3), ok(0)}));
+  EXPECT_EQ(fake.table.words, entries);
+  EXPECT_EQ(fake.table.clears, 1);  // once, before the first word
+  EXPECT_NE(std::find(fake.states.begin(), fake.states.end(), EMO_FW_STATE_LOAD_TABLE), fake.states.end());
+  EXPECT_EQ(fake.writes_to_engines(), 0);
+}
+
+TEST_F(FirmwareTable, ACorruptedTableIsReportedAndLeftEmpty) {
+  descriptor[EMO_TDESC_CRC] ^= 1u;  // as if one bit of the entries had flipped on the link
+  send_load();
+  run();
+  EXPECT_EQ(fake.responses, (std::vector<Message>{{EMO_RESP_ERR_TABLE, EMO_TABLE_FAULT_CRC}, ok(0)}));
+  EXPECT_TRUE(fake.table.words.empty());
+  EXPECT_EQ(fake.table.clears, 2);
+}
+
+TEST_F(FirmwareTable, AShortLoadIsReportedAndLeftEmpty) {
+  fake.table.keep_words = 2 * EMO_TABLE_ENTRY_WORDS + 3;  // the third entry never arrives whole
+  send_load();
+  run();
+  EXPECT_EQ(fake.responses, (std::vector<Message>{{EMO_RESP_ERR_TABLE, EMO_TABLE_FAULT_SHORT}, ok(0)}));
+  EXPECT_TRUE(fake.table.words.empty());
+}
+
+TEST_F(FirmwareTable, ARefusedWordIsReported) {
+  fake.table.refuse = true;
+  send_load();
+  run();
+  EXPECT_EQ(fake.responses, (std::vector<Message>{{EMO_RESP_ERR_TABLE, EMO_TABLE_FAULT_REFUSED}, ok(0)}));
+  EXPECT_TRUE(fake.table.words.empty());
+}
+
+struct BadTableDescriptor {
+  const char* name;
+  std::uint32_t entries, address, depth;
+  std::uint32_t expected_detail;
+};
+
+void PrintTo(const BadTableDescriptor& p, std::ostream* os) { *os << p.name; }
+
+class FirmwareTableDescriptor : public FirmwareTable, public ::testing::WithParamInterface<BadTableDescriptor> {};
+
+TEST_P(FirmwareTableDescriptor, IsRejectedWithoutTouchingTheTable) {
+  const BadTableDescriptor& p = GetParam();
+  descriptor[EMO_TDESC_ENTRIES] = p.entries;
+  descriptor[EMO_TDESC_ADDRESS] = p.address;
+  fake.table.depth = p.depth;
+  send_load();
+  run();
+  EXPECT_EQ(fake.responses, (std::vector<Message>{{EMO_RESP_ERR_DESCRIPTOR, p.expected_detail}, ok(0)}));
+  EXPECT_EQ(fake.table.clears, 0);
+  EXPECT_TRUE(fake.table.words.empty());
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Words, FirmwareTableDescriptor,
+    ::testing::Values(
+        BadTableDescriptor{"NoEntries", 0, kTableAt, 256, EMO_TDESC_ENTRIES},
+        BadTableDescriptor{"MoreEntriesThanTheTableHolds", 5, kTableAt, 4, EMO_TDESC_ENTRIES},
+        BadTableDescriptor{"UnalignedEntries", 3, kTableAt + 2, 256, EMO_TDESC_ADDRESS},
+        // The last entry would end 4 bytes past the RAM.
+        BadTableDescriptor{"EntriesRunPastTheRam", 3,
+                           EMO_ONCHIP_RAM_BASE + EMO_ONCHIP_RAM_SIZE - 3 * 4 * EMO_TABLE_ENTRY_WORDS + 4, 256,
+                           EMO_TDESC_ADDRESS},
+        BadTableDescriptor{"EntriesOutsideTheRam", 3, EMO_ONCHIP_RAM_BASE + EMO_ONCHIP_RAM_SIZE, 256,
+                           EMO_TDESC_ADDRESS}),
+    [](const ::testing::TestParamInfo<BadTableDescriptor>& info) { return std::string(info.param.name); });
+
+TEST_F(FirmwareTable, ADescriptorPointerOutsideTheRamIsRejected) {
+  fake.send(EMO_CMD_LOAD_TABLE, EMO_ONCHIP_RAM_BASE + EMO_ONCHIP_RAM_SIZE - 8);  // 12 bytes do not fit
+  fake.send(EMO_CMD_SHUTDOWN);
+  run();
+  EXPECT_EQ(fake.responses, (std::vector<Message>{{EMO_RESP_ERR_DESCRIPTOR, EMO_FW_DETAIL_BAD_POINTER}, ok(0)}));
+  EXPECT_EQ(fake.table.clears, 0);
+}

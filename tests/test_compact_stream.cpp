@@ -1,0 +1,142 @@
+// The compact stream end to end through emocosim (docs/design.md §6, "The compact stream"): for
+// every committed trace and for generated cycles of each complexity, on one replica and on eight,
+// the results file of a compact run equals the paper run's byte for byte and the golden model's;
+// the CC loads the parameter table once while it serves, and falls back to the paper's form,
+// reported, when a cycle's distinct tuples do not fit the table it may use.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+namespace {
+
+const std::string Traces = EMO_SOURCE_DIR "/workload/traces/";
+
+struct ShellRun {
+  int status;
+  std::string out;
+};
+
+ShellRun shell(const std::string& cmd) {
+  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
+  std::string out;
+  char buf[512];
+  while (p && fgets(buf, sizeof buf, p)) out += buf;
+  const int status = p ? pclose(p) : -1;
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+std::string scratch(const std::string& name) { return ::testing::TempDir() + "compact_" + name; }
+
+// Every value of a "key": in emocosim's JSON, one per cycle.
+std::vector<std::string> json_values(const std::string& json, const std::string& key) {
+  std::vector<std::string> out;
+  const std::string k = "\"" + key + "\": ";
+  for (auto at = json.find(k); at != std::string::npos; at = json.find(k, at + 1)) {
+    const auto start = at + k.size();
+    out.push_back(json.substr(start, json.find_first_of(",}", start) - start));
+  }
+  return out;
+}
+
+struct Source {
+  std::string name;
+  std::string trace;  // a committed trace, or empty: generated below
+  std::string scenario;
+  bool csv = false;
+};
+
+void PrintTo(const Source& s, std::ostream* os) { *os << s.name; }
+
+std::vector<Source> sources() {
+  return {{"simple_stressed_trace", Traces + "agent_simple_stressed_0.1.bin", "", false},
+          {"normal_normal_trace", Traces + "agent_normal_normal_1.0.bin", "", false},
+          {"complex_relaxed_trace", Traces + "agent_complex_relaxed_2.0.bin", "", false},
+          {"handmade_edge_cases", Traces + "handmade_edge_cases.csv", "", true},
+          {"generated_simple", "", "simple/normal/1.0", false},
+          {"generated_normal", "", "normal/stressed/1.0", false},
+          {"generated_complex", "", "complex/relaxed/2.0", false}};
+}
+
+class CompactStream : public ::testing::TestWithParam<Source> {
+ protected:
+  // The trace to run: the committed one, or two generated cycles of the scenario (a second cycle of
+  // the same character reuses the loaded table).
+  std::string trace() {
+    const Source& s = GetParam();
+    if (!s.trace.empty()) return s.trace;
+    const std::string path = scratch(s.name + ".bin");
+    const ShellRun g = shell(std::string(EMOTRACE_BINARY) + " generate --scenario " + s.scenario +
+                        " --seed 11 --cycles 2 --contributions 30000 --out " + path);
+    EXPECT_EQ(g.status, 0) << g.out;
+    return path;
+  }
+};
+
+TEST_P(CompactStream, ResultsEqualThePaperFormsByteForByteAndTheGoldenModels) {
+  const Source& s = GetParam();
+  const std::string path = trace();
+  const std::string extra = s.csv ? " --allow-non-finite" : "";
+  const std::string golden = scratch(s.name + "_golden.csv");
+  const ShellRun g = shell(std::string(EMOTRACE_BINARY) + " golden --trace " + path + extra + " --results " + golden);
+  ASSERT_EQ(g.status, 0) << g.out;
+  const std::string expected = slurp(golden);
+  ASSERT_GT(expected.size(), 50u);
+  for (int replicas : {1, 8}) {
+    std::string results[2];
+    for (int compact = 0; compact < 2; ++compact) {
+      const std::string tag = s.name + "_R" + std::to_string(replicas) + (compact ? "_compact" : "_paper");
+      const std::string out = scratch(tag + ".csv"), json = scratch(tag + ".json");
+      const ShellRun r = shell(std::string(EMOCOSIM_BINARY) + " run --trace " + path + extra + " --replicas " +
+                          std::to_string(replicas) + " --no-progress --stream " + (compact ? "compact" : "paper") +
+                          " --results " + out + " --json " + json);
+      ASSERT_EQ(r.status, 0) << tag << ": " << r.out;
+      results[compact] = slurp(out);
+      const std::string report = slurp(json);
+      // Every cycle ran in the form asked for: a compact run that fell back would prove nothing.
+      for (const std::string& form : json_values(report, "form"))
+        EXPECT_EQ(form, compact ? "\"compact\"" : "\"paper\"") << tag;
+      if (compact) {
+        // The table is loaded before the first cycle and only when it changes: the agent's
+        // character is the same in every cycle of a trace.
+        const std::vector<std::string> loads = json_values(report, "table_load_bytes");
+        ASSERT_FALSE(loads.empty()) << tag;
+        EXPECT_NE(loads.front(), "0") << tag;
+        for (std::size_t c = 1; c < loads.size(); ++c) EXPECT_EQ(loads[c], "0") << tag << " cycle " << c;
+      }
+    }
+    EXPECT_EQ(results[1], results[0]) << s.name << " R=" << replicas << ": the compact run's results differ";
+    EXPECT_EQ(results[0], expected) << s.name << " R=" << replicas << ": the results differ from the golden model's";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryTraceAndComplexity, CompactStream, ::testing::ValuesIn(sources()),
+                         [](const auto& info) { return info.param.name; });
+
+// A table the CC may use for fewer entries than the cycle's distinct tuples: the cycle goes in
+// the paper's form, the report says so, and the results are the same.
+TEST(CompactStreamFallback, TooManyTuplesForTheTableRunInThePapersFormReported) {
+  const std::string trace = Traces + "agent_normal_normal_1.0.bin";
+  const std::string out = scratch("fallback.csv"), json = scratch("fallback.json");
+  const std::string golden = scratch("fallback_golden.csv");
+  ASSERT_EQ(shell(std::string(EMOTRACE_BINARY) + " golden --trace " + trace + " --results " + golden).status, 0);
+  const ShellRun r = shell(std::string(EMOCOSIM_BINARY) + " run --trace " + trace +
+                      " --stream compact --table-depth 4 --no-progress --results " + out + " --json " + json);
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("FALLBACK from compact: more than 4 distinct parameter tuples"), std::string::npos) << r.out;
+  const std::string report = slurp(json);
+  for (const std::string& form : json_values(report, "form")) EXPECT_EQ(form, "\"paper\"");
+  EXPECT_EQ(slurp(out), slurp(golden));
+}
+
+}  // namespace
