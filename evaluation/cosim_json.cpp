@@ -22,6 +22,7 @@ CosimPoint read_cosim_json(const std::string& path) {
     p.device = root.get<std::string>("device");
     p.link = root.get<std::string>("link");
     p.replicas = root.get<int>("replicas");
+    p.stream = root.get<std::string>("stream", "paper");
     // null for a run of a trace file, which has no seed of its own.
     const std::string seed_text = root.get<std::string>("seed", "null");
     p.seeded = seed_text != "null";
@@ -29,6 +30,7 @@ CosimPoint read_cosim_json(const std::string& path) {
     p.fmax_mhz = root.get<double>("fmax_mhz");
     p.fmax_extrapolated = root.get<bool>("fmax_extrapolated");
     p.link_ceiling_mops = root.get<double>("link_ceiling_mops");
+    p.compact_link_ceiling_mops = root.get<double>("compact_link_ceiling_mops", 0);
     p.ok = root.get<bool>("ok");
     p.error = root.get<std::string>("error", "");
     p.wall_s = root.get<double>("wall_s", 0);
@@ -39,6 +41,7 @@ CosimPoint read_cosim_json(const std::string& path) {
     p.contributions = c.get<std::uint64_t>("contributions");
     p.beats = c.get<std::uint64_t>("beats");
     p.stream_bytes = c.get<std::uint64_t>("stream_bytes");
+    p.form = c.get<std::string>("form", "paper");
     p.processor_cycles = c.get<std::uint64_t>("processor_cycles");
     p.mismatched = c.get<std::uint64_t>("mismatched");
     p.t_e_s = c.get<double>("t_e_s");
@@ -66,6 +69,7 @@ CosimPoint read_reused_cosim_json(const std::string& path, const CosimSettings& 
   if (p.device != expected.device) refuse("device", p.device, expected.device);
   if (p.link != expected.link) refuse("link", p.link, expected.link);
   if (p.replicas != expected.replicas) refuse("replicas", std::to_string(p.replicas), std::to_string(expected.replicas));
+  if (p.stream != expected.stream) refuse("stream", p.stream, expected.stream);
   if (!p.seeded) refuse("a trace file", "(no seed)", "seed " + std::to_string(expected.seed));
   if (p.seed != expected.seed) refuse("seed", std::to_string(p.seed), std::to_string(expected.seed));
   return p;

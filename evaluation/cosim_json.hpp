@@ -9,11 +9,14 @@ namespace emo::evaluation {
 struct CosimPoint {
   std::string scenario, device, link;
   int replicas = 0;
+  std::string stream = "paper";  // the form asked for (reports made before the compact form: paper)
+  std::string form = "paper";    // the form cycle 0 ran in (a compact cycle may fall back)
   bool seeded = false;           // a generated workload (false: a trace file's run)
   std::uint64_t seed = 0;        // the agent simulator's, when seeded
   double fmax_mhz = 0;
   bool fmax_extrapolated = false;
   double link_ceiling_mops = 0;  // the link preset's contribution rate at 24 B
+  double compact_link_ceiling_mops = 0;  // and at the compact stream's bytes (0 in older reports)
   bool ok = false;               // every result matched, every latency check passed
   std::string error;             // the platform's fault, if any
   // Cycle 0 (the points run one cycle each):
@@ -35,6 +38,7 @@ struct CosimSettings {
   std::string scenario, device, link;
   int replicas = 0;
   std::uint64_t seed = 0;
+  std::string stream = "paper";
 };
 CosimPoint read_reused_cosim_json(const std::string& path, const CosimSettings& expected);
 

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -33,15 +34,28 @@ namespace {
 
 struct CosimPlatform {
   std::string key, label, preset;
-  paper::PaperPlatform stands_for;
+  std::optional<paper::PaperPlatform> stands_for;  // the paper's platform it re-measures; none beyond the paper
+  paper::PaperPlatform nearest;                     // whose Table 9 capacity picks a QUICK report's scenario
   int replicas;
+  std::string stream = "paper";
 };
 
-// The paper's two FPGA platforms, at the replica counts the paper synthesized.
+// The paper's two FPGA platforms, at the replica counts the paper synthesized, in the paper's
+// stream form; then beyond the paper, the same devices with the compact stream and its parameter
+// table (docs/design.md §6), and Stratix III over jumbo-frame 10 GbE.
 const std::vector<CosimPlatform>& cosim_platforms() {
+  using paper::PaperPlatform;
   static const std::vector<CosimPlatform> platforms = {
-      {"stratix3-cosim", "Stratix III / 10GbE (co-sim, R=7)", "stratix3-ethernet", paper::PaperPlatform::StratixIII, 7},
-      {"stratix4-cosim", "Stratix IV / PCIe (co-sim, R=8)", "stratix4-pcie", paper::PaperPlatform::StratixIV, 8},
+      {"stratix3-cosim", "Stratix III / 10GbE (co-sim, R=7)", "stratix3-ethernet", PaperPlatform::StratixIII,
+       PaperPlatform::StratixIII, 7},
+      {"stratix4-cosim", "Stratix IV / PCIe (co-sim, R=8)", "stratix4-pcie", PaperPlatform::StratixIV,
+       PaperPlatform::StratixIV, 8},
+      {"stratix3-compact", "Stratix III / 10GbE, compact stream (co-sim, R=7)", "stratix3-ethernet", std::nullopt,
+       PaperPlatform::StratixIII, 7, "compact"},
+      {"stratix3-jumbo-compact", "Stratix III / 10GbE jumbo, compact stream (co-sim, R=7)",
+       "stratix3-ethernet-jumbo", std::nullopt, PaperPlatform::StratixIII, 7, "compact"},
+      {"stratix4-compact", "Stratix IV / PCIe, compact stream (co-sim, R=8)", "stratix4-pcie", std::nullopt,
+       PaperPlatform::StratixIV, 8, "compact"},
   };
   return platforms;
 }
@@ -78,7 +92,8 @@ void print_line(const std::string& line) {
 // five times PCIe's for the same cycle, at 7 replicas against 8.
 double relative_cost(const CosimPlatform& p, const paper::Scenario& s) {
   const double slow_link = p.preset == "stratix3-ethernet" ? 5.2 * 7.0 / 8.0 : 1.0;
-  return static_cast<double>(s.contributions_per_cycle()) * slow_link;
+  const double stream = p.stream == "compact" ? 0.25 : 1.0;  // a t_e about a fifth as long, busier cycles
+  return static_cast<double>(s.contributions_per_cycle()) * slow_link * stream;
 }
 
 struct ReportOptions {
@@ -143,22 +158,23 @@ ReportPlan plan_report(const ReportOptions& o) {
       const paper::Scenario& sc = plan.scenarios[s];
       const CosimPlatform& cp = cosim_platforms()[p];
       // The full report co-simulates every platform on all 27 scenarios; QUICK one per complexity.
-      if (o.quick && s != representative_scenario(plan.scenarios, sc.complexity, cp.stands_for)) continue;
+      if (o.quick && s != representative_scenario(plan.scenarios, sc.complexity, cp.nearest)) continue;
       const std::uint64_t contributions = o.quick ? sc.contributions_per_cycle() / QuickFraction : 0;
-      std::string stem = cp.preset + "_" + sc.name() + (o.quick ? "_quick" : "");
+      std::string stem = cp.preset + (cp.stream == "paper" ? "" : "_" + cp.stream) + "_" + sc.name() +
+                         (o.quick ? "_quick" : "");
       for (char& c : stem) c = c == '/' ? '_' : c;
       const std::string json = o.out_dir + "/cosim/" + stem + ".json";
       plan.points.push_back({p, s, json});
       if (o.reuse && fs::exists(json)) {
         // Checked now, before anything runs: a report of other settings is refused, not mixed in.
         const paper::PlatformPreset& preset = paper::find_platform(cp.preset);
-        read_reused_cosim_json(json, {sc.name(), preset.device, preset.link, cp.replicas, o.seed});
+        read_reused_cosim_json(json, {sc.name(), preset.device, preset.link, cp.replicas, o.seed, cp.stream});
         continue;
       }
-      plan.jobs.push_back({cp.preset + " " + sc.name(),
+      plan.jobs.push_back({cp.preset + (cp.stream == "paper" ? "" : " " + cp.stream) + " " + sc.name(),
                            {o.emocosim, "run", "--scenario", sc.name(), "--seed", std::to_string(o.seed),
                             "--contributions", std::to_string(contributions), "--platform", cp.preset, "--replicas",
-                            std::to_string(cp.replicas), "--json", json, "--no-progress"},
+                            std::to_string(cp.replicas), "--stream", cp.stream, "--json", json, "--no-progress"},
                            o.out_dir + "/cosim/" + stem + ".log", relative_cost(cp, sc)});
     }
   }
@@ -229,7 +245,10 @@ CapacityColumn cosim_column(const ReportOptions& o, const ReportPlan& plan, std:
     const CosimPoint point = read_cosim_json(pr.json);
     if (!point.ok || point.mismatched != 0)
       throw std::runtime_error(pr.json + " reports a failure (" + point.error + ")");
-    const std::string on = cp.preset + " R=" + std::to_string(cp.replicas) + " " + scenarios[pr.scenario].name() +
+    if (point.form != cp.stream)
+      throw std::runtime_error(pr.json + " ran in the " + point.form + " form, the column is " + cp.stream + "'s");
+    const std::string on = cp.preset + " R=" + std::to_string(cp.replicas) +
+                           (cp.stream == "paper" ? "" : " --stream " + cp.stream) + " " + scenarios[pr.scenario].name() +
                            " seed " + std::to_string(point.seed) +
                            (o.quick ? " (" + std::to_string(point.contributions) + " contributions)" : "");
     c.capacity_mops[pr.scenario] = point.mops;
@@ -247,14 +266,19 @@ CapacityColumn cosim_column(const ReportOptions& o, const ReportPlan& plan, std:
   }
   const bool every = !o.quick;
   c.source = "co-simulated by `emocosim run --scenario S --seed " + std::to_string(o.seed) + " --platform " + cp.preset +
-             " --replicas " + std::to_string(cp.replicas) + "`: one attention cycle (cycle 0" +
+             " --replicas " + std::to_string(cp.replicas) + (cp.stream == "paper" ? "" : " --stream " + cp.stream) +
+             "`: one attention cycle (cycle 0" +
              (o.quick ? ", an eighth of the scenario's Mopc: QUICK" : ", full size") + ") of " +
              (every ? std::string("every scenario")
                     : std::string("one scenario per complexity, the one whose requirement is nearest the paper's ") +
-                          std::to_string(static_cast<int>(paper::paper_platform(cp.stands_for).capacity_mops)) +
+                          std::to_string(static_cast<int>(paper::paper_platform(cp.nearest).capacity_mops)) +
                           " MOPS, its MOPS applied to the 9 scenarios of that complexity (a link-bound t_e depends on "
                           "the cycle's size, not on its appraisals; the full report runs all 27)") +
-             "; capacity = contributions / t_e, every result checked bit for bit against the golden model.";
+             "; capacity = contributions / t_e, every result checked bit for bit against the golden model" +
+             (cp.stream == "paper" ? std::string(".")
+                                   : std::string("; beyond the paper: the compact stream (appraisal and a parameter "
+                                                 "table index per slot, 5 B, the table loaded first and counted in "
+                                                 "t_e)."));
   return c;
 }
 
@@ -303,7 +327,8 @@ ComparisonReport assemble_report(const ReportOptions& o, const ReportPlan& plan,
   for (std::size_t cores : plan.core_counts) multicore_columns.push_back(multicore_column(o, multicore, cores));
   report.columns = {paper(paper::PaperPlatform::SingleCore), paper(paper::PaperPlatform::StratixIII), cosim_columns[0],
                     paper(paper::PaperPlatform::DualCore),   paper(paper::PaperPlatform::QuadCore),   paper(paper::PaperPlatform::StratixIV),
-                    cosim_columns[1],                 multicore_columns[0],             multicore_columns[1]};
+                    cosim_columns[1],                 multicore_columns[0],             multicore_columns[1],
+                    cosim_columns[2],                 cosim_columns[3],                 cosim_columns[4]};
   report.method.push_back("Multicore: SCHED_FIFO is asked for and used when granted (the note above says which); "
                           "the machine was shared with other work, so its figures are those of a busy 2-core host.");
   return report;
@@ -317,7 +342,8 @@ void write_report(const std::string& out_dir, const ComparisonReport& report) {
       {"stratix3-cosim", "S III (co-sim)", "#2ca02c"}, {"dual", "Dual (paper)", "#9467bd"},
       {"quad", "Quad (paper)", "#8c564b"},             {"stratix4", "S IV (paper)", "#1f77b4"},
       {"stratix4-cosim", "S IV (co-sim)", "#1f77b4"},  {"multicore-1", "here, 1 core", "#ff7f0e"},
-      {"multicore-2", "here, 2 cores", "#e377c2"}};
+      {"multicore-2", "here, 2 cores", "#e377c2"},      {"stratix3-compact", "S III compact", "#98df8a"},
+      {"stratix3-jumbo-compact", "S III jumbo compact", "#bcbd22"}, {"stratix4-compact", "S IV compact", "#aec7e8"}};
   draw_figure(out_dir, "comparison", [&](const std::string& png, const std::string& svg) {
     return comparison_figure_gnuplot(report, bars, png, svg);
   });

@@ -67,7 +67,8 @@ EmocosimModels emocosim_models(const std::string& emocosim, const std::string& s
 }
 
 struct SweepOptions {
-  std::string out_dir = "build/sweep", emocosim, command_label, replicas_text;
+  std::string out_dir = "build/sweep", emocosim, command_label, replicas_text, streams_text = "paper,compact";
+  std::vector<StreamForm> forms;
   std::vector<int> replicas;  // --replicas, or the default for the run's size
   bool quick = false, reuse = false, plan_only = false;
   unsigned jobs = 2;
@@ -88,6 +89,9 @@ bool read_options(int argc, char** argv, SweepOptions& o) {
       ("out", po::value(&o.out_dir)->default_value(o.out_dir), "output folder")
       ("quick", po::bool_switch(&o.quick), "R = 1, 2, 4, 7, 8, 12, 16 on an eighth-size cycle (a few minutes)")
       ("replicas", po::value(&o.replicas_text), "replica counts, e.g. 1..16 or 1,4,8 (default 1..8,10,12,14,16)")
+      ("streams", po::value(&o.streams_text)->default_value(o.streams_text),
+       "stream forms, a comma-separated list of paper (24 B a contribution, as in the paper) and compact "
+       "(5 B and a parameter table on the chip)")
       ("contributions", po::value(&o.contributions)->default_value(0),
        "contributions in every point's cycle (0: the full 2 M, quick 250 k)")
       ("jobs", po::value(&o.jobs)->default_value(2), "co-simulations at a time (at most 2 on this machine)")
@@ -107,6 +111,16 @@ bool read_options(int argc, char** argv, SweepOptions& o) {
   if (o.replicas_text.empty()) o.replicas_text = o.quick ? "1,2,4,7,8,12,16" : DefaultReplicas;
   if (o.contributions == 0 && o.quick) o.contributions = QuickContributions;
   o.replicas = cli::parse_replica_list("--replicas", o.replicas_text);
+  std::istringstream streams(o.streams_text);
+  for (std::string form; std::getline(streams, form, ',');) {
+    if (form != "paper" && form != "compact")
+      throw po::error("--streams: '" + form + "' is not a stream form (paper, compact)");
+    const StreamForm f = form == "paper" ? StreamForm::Paper : StreamForm::Compact;
+    if (std::find(o.forms.begin(), o.forms.end(), f) != o.forms.end())
+      throw po::error("--streams names " + form + " twice");
+    o.forms.push_back(f);
+  }
+  if (o.forms.empty()) throw po::error("--streams names no stream form");
   return true;
 }
 
@@ -125,6 +139,7 @@ SweepPlan plan_points(const SweepOptions& o) {
   SweepPlanRule& rule = plan.rule;
   rule.devices = {"stratix3", "stratix4"};
   for (const auto& l : paper::link_presets()) rule.links.push_back(l.name);
+  rule.forms = o.forms;
   rule.contributions = o.contributions;
 
   const EmocosimModels models = emocosim_models(o.emocosim, o.out_dir + "/points/list.log");
@@ -135,20 +150,23 @@ SweepPlan plan_points(const SweepOptions& o) {
   plan.points = plan_sweep(rule);
 
   for (const SweepPoint& p : plan.points) {
+    const std::string form = stream_form_name(p.form);
     const std::string stem = p.device + "_" + p.link + "_r" + std::to_string(p.replicas) + "_n" +
-                             std::to_string(p.contributions);
+                             std::to_string(p.contributions) + (p.form == StreamForm::Paper ? "" : "_" + form);
     const std::string json = o.out_dir + "/points/" + stem + ".json";
     plan.json.push_back(json);
     if (o.reuse && fs::exists(json)) {
       // Checked before anything runs: a point of other settings is refused, not mixed in.
-      read_reused_cosim_json(json, {SweepScenario, p.device, p.link, p.replicas, o.seed});
+      read_reused_cosim_json(json, {SweepScenario, p.device, p.link, p.replicas, o.seed, form});
       continue;
     }
-    plan.jobs.push_back({p.device + " + " + p.link + " R=" + std::to_string(p.replicas) +
+    plan.jobs.push_back({p.device + " + " + p.link + (p.form == StreamForm::Paper ? "" : " " + form) + " R=" +
+                             std::to_string(p.replicas) +
                              (p.full_size ? "" : " (" + std::to_string(p.contributions / 1000) + " k contributions)"),
                          {o.emocosim, "run", "--scenario", SweepScenario, "--seed", std::to_string(o.seed),
                           "--contributions", p.full_size ? "0" : std::to_string(p.contributions), "--device", p.device,
-                          "--link", p.link, "--replicas", std::to_string(p.replicas), "--json", json, "--no-progress"},
+                          "--link", p.link, "--replicas", std::to_string(p.replicas), "--stream", form, "--json", json,
+                          "--no-progress"},
                          o.out_dir + "/points/" + stem + ".log",
                          p.estimated_replica_cycles / p.replicas * models.model_for(p.replicas)});
   }
@@ -175,8 +193,8 @@ void print_plan(const SweepOptions& o, const SweepPlan& plan, const Launcher& la
   }
   if (!o.plan_only) return;
   for (const auto& p : plan.points) {
-    std::printf("  %-9s %-14s R=%-2d %8llu contributions%s  %.3g replica-cycles\n", p.device.c_str(), p.link.c_str(),
-                p.replicas, static_cast<unsigned long long>(p.contributions), p.full_size ? " (full)" : "         ",
+    std::printf("  %-9s %-18s %-7s R=%-2d %8llu contributions%s  %.3g replica-cycles\n", p.device.c_str(),
+                p.link.c_str(), stream_form_name(p.form), p.replicas, static_cast<unsigned long long>(p.contributions), p.full_size ? " (full)" : "         ",
                 p.estimated_replica_cycles);
   }
 }
@@ -221,11 +239,12 @@ std::string percent_range(double lo, double hi) {
 
 // Where a device + link configuration turns link-bound, and how close its points come to the
 // lower ceiling: the question the sweep is for, in one line.
-void print_configuration(const std::string& device, const std::string& link, const std::vector<SweepResult>& sweep) {
+void print_configuration(const std::string& device, const std::string& link, StreamForm form,
+                         const std::vector<SweepResult>& sweep) {
   int first = 0;
   double lo = 2, hi = 0, all_lo = 2, all_hi = 0, framed_lo = 2, framed_hi = 0;
   for (const auto& r : sweep) {
-    if (r.point.device != device || r.point.link != link) continue;
+    if (r.point.device != device || r.point.link != link || r.point.form != form) continue;
     if (!first && r.ceilings.bound() == Bound::Link) first = r.point.replicas;
     framed_lo = std::min(framed_lo, r.fraction_of_framed_lower());
     framed_hi = std::max(framed_hi, r.fraction_of_framed_lower());
@@ -236,7 +255,7 @@ void print_configuration(const std::string& device, const std::string& link, con
       hi = std::max(hi, r.fraction_of_lower());
     }
   }
-  std::printf("  %-27s %-17s %-20s %-20s %s\n", (device + " + " + link).c_str(),
+  std::printf("  %-40s %-17s %-20s %-20s %s\n", (device + " + " + link + ", " + stream_form_name(form)).c_str(),
               first ? ("R=" + std::to_string(first)).c_str() : "never", percent_range(lo, hi).c_str(),
               percent_range(all_lo, all_hi).c_str(), percent_range(framed_lo, framed_hi).c_str());
 }
@@ -247,10 +266,11 @@ bool every_point_under_both(const std::vector<SweepResult>& sweep) {
 
 void print_summary(const SweepOptions& o, const SweepPlanRule& rule, const std::vector<SweepResult>& sweep,
                    double elapsed_s) {
-  std::printf("configuration                 link-bound from   MOPS / lower ceiling: full-size points; all points;"
+  std::printf("configuration                              link-bound from   MOPS / lower ceiling: full-size points; all points;"
               " / min(compute, the link at the stream's bytes per contribution)\n");
   for (const auto& device : rule.devices)
-    for (const auto& link : rule.links) print_configuration(device, link, sweep);
+    for (const auto& link : rule.links)
+      for (StreamForm form : rule.forms) print_configuration(device, link, form, sweep);
   std::printf("every point under both ceilings: %s\n", every_point_under_both(sweep) ? "yes" : "NO");
   std::printf("wrote %s/sweep.csv, sweep.png, sweep.svg (%s)\n", o.out_dir.c_str(), o.command_label.c_str());
   std::printf("emosweep: run time %s\n", run_time_text(elapsed_s).c_str());

@@ -10,18 +10,22 @@ double compute_ceiling_mops(int replicas, double fmax_mhz, double utilization) {
   return static_cast<double>(replicas) * fmax_mhz * utilization;
 }
 
-double link_ceiling_mops(const paper::LinkPreset& link) {
-  return paper::link_contribution_rate(link, static_cast<double>(ContributionBytes)) / 1e6;
+double nominal_bytes_per_contribution(StreamForm form) {
+  return form == StreamForm::Paper ? static_cast<double>(ContributionBytes) : CompactStreamBytesPerContribution;
+}
+
+double link_ceiling_mops(const paper::LinkPreset& link, StreamForm form) {
+  return paper::link_contribution_rate(link, nominal_bytes_per_contribution(form)) / 1e6;
 }
 
 Ceilings ceilings_for(const paper::DevicePreset& device, const paper::LinkPreset& link, int replicas,
-                      double utilization) {
+                      double utilization, StreamForm form) {
   const paper::FmaxEstimate fmax = paper::fmax_for(device, replicas);
   Ceilings c;
   c.fmax_mhz = fmax.mhz;
   c.fmax_extrapolated = fmax.extrapolated;
   c.compute_mops = compute_ceiling_mops(replicas, fmax.mhz, utilization);
-  c.link_mops = link_ceiling_mops(link);
+  c.link_mops = link_ceiling_mops(link, form);
   return c;
 }
 

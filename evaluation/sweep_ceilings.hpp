@@ -1,20 +1,25 @@
 // The two ceilings a co-simulated sweep point must lie under (docs/design.md §4, §6): the processor's,
 // R x Fmax(R) x slot utilization (one contribution per replica per cycle, Fmax from the paper's
 // Tables 7/8, interpolated and extrapolated as paper/platform_presets says), and the link's
-// contribution rate at 24 B per contribution.
+// contribution rate at the stream form's bytes per contribution (24 B in the paper's form, 5 B
+// and a flag bit in the compact one, core/link_stream_layout.hpp).
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include "core/link_stream_layout.hpp"
 #include "paper/platform_presets.hpp"
 
 namespace emo::evaluation {
 
 // R x Fmax x utilization, in MOPS (Fmax in MHz, utilization in [0, 1]).
 double compute_ceiling_mops(int replicas, double fmax_mhz, double utilization);
-// The link preset's contribution rate at the paper's 24 B per contribution, in MOPS.
-double link_ceiling_mops(const paper::LinkPreset& link);
+// A contribution's bytes on the link in a stream form: the paper's 24 B (its flag bit left out, as
+// the paper counts), or the compact record and its flag bit.
+double nominal_bytes_per_contribution(StreamForm form);
+// The link preset's contribution rate at those bytes, in MOPS.
+double link_ceiling_mops(const paper::LinkPreset& link, StreamForm form = StreamForm::Paper);
 
 enum class Bound { Compute, Link };
 
@@ -30,7 +35,7 @@ struct Ceilings {
 };
 
 Ceilings ceilings_for(const paper::DevicePreset& device, const paper::LinkPreset& link, int replicas,
-                      double utilization);
+                      double utilization, StreamForm form = StreamForm::Paper);
 
 // The smallest replica count in [1, max_replicas] at which the configuration is link-bound, with
 // utilization[r-1] the slot utilization at r replicas; 0 when it never is.

@@ -12,11 +12,14 @@
 #include <string>
 #include <vector>
 
+#include "core/link_stream_layout.hpp"
+
 namespace emo::evaluation {
 
 struct SweepPlanRule {
   std::vector<std::string> devices;  // device presets
   std::vector<std::string> links;    // link presets
+  std::vector<StreamForm> forms = {StreamForm::Paper};
   std::vector<int> replica_counts;   // e.g. 1..16
   std::uint64_t full_contributions = 2'000'000;  // complex/relaxed/2.0's Mopc
   std::uint64_t contributions = 0;               // the cycle every point runs; 0: full size
@@ -24,6 +27,7 @@ struct SweepPlanRule {
 
 struct SweepPoint {
   std::string device, link;
+  StreamForm form = StreamForm::Paper;
   int replicas = 0;
   std::uint64_t contributions = 0;  // of the cycle the point simulates
   bool full_size = false;               // contributions == the rule's full_contributions
@@ -32,9 +36,9 @@ struct SweepPoint {
 
 // Replica-cycles a point costs on a cycle of `contributions` (slot utilization taken as 1).
 double estimated_replica_cycles(const std::string& device, const std::string& link, int replicas,
-                                std::uint64_t contributions);
+                                std::uint64_t contributions, StreamForm form = StreamForm::Paper);
 
-// Every device x link x replica count of the rule, in that order, each on the rule's cycle size.
+// Every device x link x stream form x replica count of the rule, in that order, each on the rule's cycle size.
 // Throws std::invalid_argument for an unknown preset (naming the known ones), an empty rule or
 // a cycle larger than the full one.
 std::vector<SweepPoint> plan_sweep(const SweepPlanRule& rule);

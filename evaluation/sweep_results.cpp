@@ -28,7 +28,7 @@ double SweepResult::stream_bytes_per_contribution() const {
 
 double SweepResult::framed_link_mops() const {
   const double bytes = stream_bytes_per_contribution();
-  return bytes > 0 ? ceilings.link_mops * static_cast<double>(ContributionBytes) / bytes : 0.0;
+  return bytes > 0 ? ceilings.link_mops * nominal_bytes_per_contribution(point.form) / bytes : 0.0;
 }
 
 double SweepResult::fraction_of_framed_lower() const {
@@ -42,17 +42,17 @@ SweepResult evaluate_sweep_point(const SweepPoint& point, const CosimPoint& meas
   r.point = point;
   r.measured = measured;
   r.ceilings = ceilings_for(paper::find_device(point.device), paper::find_link(point.link), point.replicas,
-                            measured.scheduler_utilization);
+                            measured.scheduler_utilization, point.form);
   return r;
 }
 
 std::string sweep_csv(const std::vector<SweepResult>& results) {
   std::ostringstream csv;
-  csv << "device,link,replicas,device_max_replicas,contributions,full_size,fmax_mhz,fmax_extrapolated,"
+  csv << "device,link,stream,replicas,device_max_replicas,contributions,full_size,fmax_mhz,fmax_extrapolated,"
          "slot_utilization,compute_ceiling_mops,link_ceiling_mops,bound,measured_mops,fraction_of_lower,under_both,"
          "t_e_ms,processor_cycles,link_utilization,stream_bytes_per_contribution,framed_link_mops,fraction_of_framed_lower,wall_s\n";
   for (const auto& r : results) {
-    csv << r.point.device << "," << r.point.link << "," << r.point.replicas << ","
+    csv << r.point.device << "," << r.point.link << "," << stream_form_name(r.point.form) << "," << r.point.replicas << ","
         << paper::find_device(r.point.device).max_replicas << "," << r.point.contributions << ","
         << (r.point.full_size ? 1 : 0) << "," << num(r.ceilings.fmax_mhz, "%.4f") << ","
         << (r.ceilings.fmax_extrapolated ? 1 : 0) << "," << num(r.measured.scheduler_utilization, "%.6f") << ","
@@ -88,49 +88,67 @@ std::string sweep_figure_gnuplot(const std::vector<SweepResult>& results, const 
   }
   int panel = 0;
   draw << "set multiplot layout " << devices.size() << "," << links.size()
-       << " title \"Replica sweep: co-simulated MOPS (points) under the compute ceiling R x Fmax(R) x utilization "
-          "(solid) and the link ceiling at 24 B per contribution (dashed; dotted: at the bytes the stream really spent). " << subtitle
+       << " title \"Replica sweep: co-simulated MOPS (points; black: the paper's 24 B stream, green: the compact 5 B one) "
+          "under the compute ceiling R x Fmax(R) x utilization (solid) and each form's link ceiling (dashed; dotted: at "
+          "the bytes the stream really spent). " << subtitle
        << "\\n" << (any_reduced ? "circle: full-size cycle, triangle: reduced cycle" : "every point on a full-size cycle")
        << "; filled: Fmax from the paper's Tables 7/8 "
           "(measured or interpolated), open: extrapolated; grey dotted: the device's capacity; arrow: first "
           "link-bound R\" font \",11\"\n";
+  // Each stream form its own data, drawn in its own colour; the compact form's link ceiling is
+  // what its points run into.
+  std::vector<StreamForm> forms;
+  for (const auto& r : results) {
+    if (std::find(forms.begin(), forms.end(), r.point.form) == forms.end()) forms.push_back(r.point.form);
+  }
+  auto colour = [](StreamForm f) { return f == StreamForm::Paper ? "#000000" : "#2ca02c"; };
+  auto link_colour = [](StreamForm f) { return f == StreamForm::Paper ? "#d62728" : "#2ca02c"; };
   for (const auto& device : devices) {
     const int capacity = paper::find_device(device).max_replicas;
     for (const auto& link : links) {
-      std::vector<const SweepResult*> rs;
-      for (const auto& r : results) {
-        if (r.point.device == device && r.point.link == link) rs.push_back(&r);
-      }
-      std::sort(rs.begin(), rs.end(), [](auto a, auto b) { return a->point.replicas < b->point.replicas; });
-      // columns: R compute link measured point_type
-      gp << "$S" << panel << " << EOD\n";
-      int first_link_bound = 0;
-      for (const SweepResult* r : rs) {
-        // gnuplot point types 7/6: filled/open circle (full size), 9/8: filled/open triangle (reduced).
-        const int type = r->point.full_size ? (r->ceilings.fmax_extrapolated ? 6 : 7)
-                                            : (r->ceilings.fmax_extrapolated ? 8 : 9);
-        gp << r->point.replicas << " " << num(r->ceilings.compute_mops) << " " << num(r->ceilings.link_mops) << " "
-           << num(r->measured.mops) << " " << type << " " << num(r->framed_link_mops()) << "\n";
-        if (!first_link_bound && r->ceilings.bound() == Bound::Link) first_link_bound = r->point.replicas;
-      }
-      if (rs.empty()) gp << "1 1 1 1 7 1\n";
-      gp << "EOD\n";
       draw << "unset arrow\nunset label\nset title \"" << device << " + " << link << "\"\n";
       draw << "set arrow from " << capacity << ", graph 0 to " << capacity
            << ", graph 1 nohead dt 3 lc rgb \"#555555\"\n";
-      if (first_link_bound) {
-        draw << "set arrow from " << first_link_bound << ", graph 0.93 to " << first_link_bound
-             << ", graph 0.80 head filled size screen 0.008,20 lc rgb \"#d62728\" lw 1.5\n"
-             << "set label \"link-bound from R=" << first_link_bound << "\" at " << first_link_bound
-             << ", graph 0.96 center font \",8\" tc rgb \"#d62728\"\n";
-      } else {
-        draw << "set label \"compute-bound throughout\" at graph 0.5, graph 0.96 center font \",8\"\n";
+      std::string plots;
+      for (std::size_t f = 0; f < forms.size(); ++f) {
+        const StreamForm form = forms[f];
+        std::vector<const SweepResult*> rs;
+        for (const auto& r : results) {
+          if (r.point.device == device && r.point.link == link && r.point.form == form) rs.push_back(&r);
+        }
+        std::sort(rs.begin(), rs.end(), [](auto a, auto b) { return a->point.replicas < b->point.replicas; });
+        // columns: R compute link measured point_type framed_link
+        const std::string block = "$S" + std::to_string(panel) + "_" + stream_form_name(form);
+        gp << block << " << EOD\n";
+        int first_link_bound = 0;
+        for (const SweepResult* r : rs) {
+          // gnuplot point types 7/6: filled/open circle (full size), 9/8: filled/open triangle (reduced).
+          const int type = r->point.full_size ? (r->ceilings.fmax_extrapolated ? 6 : 7)
+                                              : (r->ceilings.fmax_extrapolated ? 8 : 9);
+          gp << r->point.replicas << " " << num(r->ceilings.compute_mops) << " " << num(r->ceilings.link_mops) << " "
+             << num(r->measured.mops) << " " << type << " " << num(r->framed_link_mops()) << "\n";
+          if (!first_link_bound && r->ceilings.bound() == Bound::Link) first_link_bound = r->point.replicas;
+        }
+        if (rs.empty()) gp << "1 1 1 1 7 1\n";
+        gp << "EOD\n";
+        const double y = 0.96 - 0.07 * static_cast<double>(f);
+        const std::string name = stream_form_name(form);
+        if (first_link_bound) {
+          draw << "set arrow from " << first_link_bound << ", graph " << y - 0.03 << " to " << first_link_bound
+               << ", graph " << y - 0.14 << " head filled size screen 0.008,20 lc rgb \"" << link_colour(form)
+               << "\" lw 1.5\n"
+               << "set label \"" << name << ": link-bound from R=" << first_link_bound << "\" at "
+               << first_link_bound << ", graph " << y << " center font \",8\" tc rgb \"" << link_colour(form) << "\"\n";
+        } else {
+          draw << "set label \"" << name << ": compute-bound throughout\" at graph 0.5, graph " << y
+               << " center font \",8\" tc rgb \"" << link_colour(form) << "\"\n";
+        }
+        if (f == 0) plots += block + " using 1:2 with lines lw 2 lc rgb \"#1f77b4\" title \"compute\", \\\n     ";
+        plots += block + " using 1:3 with lines lw 2 dt 2 lc rgb \"" + link_colour(form) + "\" title \"link, " + name +
+                 "\", \\\n     " + block + " using 1:6 with lines lw 1 dt 3 lc rgb \"#ff7f0e\" notitle, \\\n     " +
+                 block + " using 1:4:5 with points pt variable ps 1.1 lc rgb \"" + colour(form) + "\" notitle, \\\n     ";
       }
-      draw << "plot $S" << panel << " using 1:2 with lines lw 2 lc rgb \"#1f77b4\" title \"compute\", \\\n"
-           << "     $S" << panel << " using 1:3 with lines lw 2 dt 2 lc rgb \"#d62728\" title \"link\", \\\n"
-           << "     $S" << panel << " using 1:6 with lines lw 1 dt 3 lc rgb \"#ff7f0e\" title \"link, stream's bytes\", \\\n"
-           << "     $S" << panel << " using 1:4:5 with points pt variable ps 1.1 lc rgb \"#000000\" notitle, \\\n"
-           << "     NaN with points pt 7 lc rgb \"#000000\" title \"co-sim, full size\""
+      draw << "plot " << plots << "NaN with points pt 7 lc rgb \"#000000\" title \"co-sim, full size\""
            << (any_reduced ? ", \\\n     NaN with points pt 9 lc rgb \"#000000\" title \"co-sim, reduced cycle\"" : "")
            << "\n";
       ++panel;

@@ -17,9 +17,9 @@ struct SweepResult {
   // measured MOPS <= both ceilings (a relative 1e-9 for the printing of doubles)
   bool under_both() const;
   double fraction_of_lower() const { return measured.mops / ceilings.lower_mops(); }
-  // Bytes the stream spent per contribution (24 B of operands, plus a flag bit per slot, the
-  // header and the queue table), and the link's rate at that cost: what a link-bound point can
-  // reach.
+  // Bytes the stream spent per contribution (24 B of operands or the compact 5 B, plus a flag bit
+  // per slot, the header and the queue table), and the link's rate at that cost: what a link-bound
+  // point can reach.
   double stream_bytes_per_contribution() const;
   double framed_link_mops() const;
   // measured / min(compute ceiling, framed link rate): how close a point comes to what its
@@ -30,7 +30,7 @@ struct SweepResult {
 // The ceilings of a co-simulated point, with the utilization its schedule achieved.
 SweepResult evaluate_sweep_point(const SweepPoint& point, const CosimPoint& measured);
 
-// device,link,replicas,device_max_replicas,contributions,full_size,fmax_mhz,fmax_extrapolated,
+// device,link,stream,replicas,device_max_replicas,contributions,full_size,fmax_mhz,fmax_extrapolated,
 // slot_utilization,compute_ceiling_mops,link_ceiling_mops,bound,measured_mops,fraction_of_lower,
 // under_both,t_e_ms,processor_cycles,link_utilization,stream_bytes_per_contribution,
 // framed_link_mops,fraction_of_framed_lower,wall_s

@@ -48,6 +48,22 @@ TEST(SweepCeilings, LinkIsThePresetsContributionRateAt24Bytes) {
   }
 }
 
+// The compact stream: 4 B of appraisal, a 1-byte table index and the slot's flag bit, 41 bits a
+// contribution; jumbo frames pay the same 66 B of Ethernet, IP and UDP over 8972 B of payload.
+TEST(SweepCeilings, TheCompactLinkIsThePresetsRateAtFiveBytesAndAFlagBit) {
+  using emo::StreamForm;
+  EXPECT_NEAR(link_ceiling_mops(paper::find_link("pcie-paper"), StreamForm::Compact), 40e9 / 41 / 1e6, 1e-9);  // 975.6
+  EXPECT_NEAR(link_ceiling_mops(paper::find_link("ethernet-10g"), StreamForm::Compact),
+              10e9 * 216.0 / 282.0 / 41 / 1e6, 1e-9);  // 186.8
+  EXPECT_NEAR(link_ceiling_mops(paper::find_link("ethernet-10g-jumbo"), StreamForm::Compact),
+              10e9 * 8972.0 / 9038.0 / 41 / 1e6, 1e-9);  // 242.1
+  for (const auto& l : paper::link_presets()) {
+    EXPECT_DOUBLE_EQ(ceilings_for(paper::find_device("stratix3"), l, 2, 1.0, StreamForm::Compact).link_mops,
+                     link_ceiling_mops(l, StreamForm::Compact))
+        << l.name;
+  }
+}
+
 TEST(SweepCeilings, TheLowerCeilingSaysWhereAConfigurationTurnsLinkBound) {
   const std::vector<double> full(16, 1.0);
   // The paper's pair are link-bound from one replica: 311.53 > 208.3 and 265.67 > 39.9.

@@ -26,32 +26,42 @@ struct SmallPoint {
   const char* device;
   const char* link;
   int replicas;
+  emo::StreamForm form = emo::StreamForm::Paper;
 };
 
 }  // namespace
 
 TEST(SweepPoints, CosimulatedPointsLieUnderBothCeilings) {
   // A compute-bound point (one Stratix III replica behind PCIe 4.0 x16), link-bound ones on the
-  // paper's two links, and one with extrapolated Fmax beyond the device.
+  // paper's two links, one with extrapolated Fmax beyond the device, and the compact stream on the
+  // paper's PCIe and on jumbo-frame 10 GbE.
+  using emo::StreamForm;
   const std::vector<SmallPoint> points = {{"stratix3", "pcie-gen4-x16", 1},
                                           {"stratix4", "pcie-paper", 8},
                                           {"stratix3", "ethernet-10g", 2},
-                                          {"stratix4", "pcie-gen3-x8", 16}};
-  const std::uint64_t contributions = 20000;
+                                          {"stratix4", "pcie-gen3-x8", 16},
+                                          {"stratix4", "pcie-paper", 8, StreamForm::Compact},
+                                          {"stratix3", "ethernet-10g-jumbo", 7, StreamForm::Compact}};
   const std::string dir = ::testing::TempDir();
   std::vector<Job> jobs;
   std::vector<SweepPoint> plan;
   for (const auto& p : points) {
-    const std::string stem = dir + "/sweep_point_" + p.device + "_" + p.link + "_" + std::to_string(p.replicas);
+    // A compact cycle is five times as quick on the link: the table load before it (some 11 us)
+    // would be a large part of a 20 k cycle's t_e, so it runs ten times the contributions.
+    const std::uint64_t contributions = p.form == StreamForm::Compact ? 200'000 : 20'000;
+    const std::string form = emo::stream_form_name(p.form);
+    const std::string stem =
+        dir + "/sweep_point_" + p.device + "_" + p.link + "_" + std::to_string(p.replicas) + "_" + form;
     jobs.push_back({stem,
                     {EMOCOSIM_BINARY, "run", "--scenario", "complex/relaxed/2.0", "--seed", "1", "--contributions",
                      std::to_string(contributions), "--device", p.device, "--link", p.link, "--replicas",
-                     std::to_string(p.replicas), "--json", stem + ".json", "--no-progress"},
+                     std::to_string(p.replicas), "--stream", form, "--json", stem + ".json", "--no-progress"},
                     stem + ".log"});
     SweepPoint sp;
     sp.device = p.device;
     sp.link = p.link;
     sp.replicas = p.replicas;
+    sp.form = p.form;
     sp.contributions = contributions;
     plan.push_back(sp);
   }
@@ -62,12 +72,15 @@ TEST(SweepPoints, CosimulatedPointsLieUnderBothCeilings) {
     const CosimPoint measured = read_cosim_json(jobs[i].name + ".json");
     ASSERT_TRUE(measured.ok) << measured.error;
     EXPECT_EQ(measured.mismatched, 0u);
-    EXPECT_GT(measured.contributions, contributions * 99 / 100);
+    EXPECT_GT(measured.contributions, plan[i].contributions * 99 / 100);
+    EXPECT_EQ(measured.form, emo::stream_form_name(points[i].form)) << jobs[i].name;
     const SweepResult r = evaluate_sweep_point(plan[i], measured);
     EXPECT_TRUE(r.under_both()) << jobs[i].name << ": " << measured.mops << " MOPS, compute "
                                 << r.ceilings.compute_mops << ", link " << r.ceilings.link_mops;
     // The JSON's own ceilings agree with the sweep's arithmetic.
-    EXPECT_NEAR(measured.link_ceiling_mops, r.ceilings.link_mops, 1e-6 * r.ceilings.link_mops);
+    const double json_link = points[i].form == StreamForm::Paper ? measured.link_ceiling_mops
+                                                                  : measured.compact_link_ceiling_mops;
+    EXPECT_NEAR(json_link, r.ceilings.link_mops, 1e-6 * r.ceilings.link_mops);
     EXPECT_NEAR(measured.fmax_mhz, r.ceilings.fmax_mhz, 1e-6);
     EXPECT_EQ(measured.fmax_extrapolated, r.ceilings.fmax_extrapolated);
     if (r.ceilings.bound() == Bound::Link) {

@@ -74,8 +74,9 @@ expect_one_line() {
 # A sweep CSV without its wall-time column, which is this machine's, not the simulation's.
 simulated_figures() {
   awk -F, -v rows="${2:-}" '
-    NR == 1 { for (i = 1; i <= NF; i++) if ($i == "wall_s") w = i; if (!w) { print "no wall_s column" > "/dev/stderr"; exit 1 } }
-    NR == 1 || rows == "" || $3 == rows {
+    NR == 1 { for (i = 1; i <= NF; i++) { if ($i == "wall_s") w = i; if ($i == "replicas") r = i }
+              if (!w || !r) { print "no wall_s or replicas column" > "/dev/stderr"; exit 1 } }
+    NR == 1 || rows == "" || $r == rows {
       line = ""; for (i = 1; i <= NF; i++) if (i != w) line = line (line == "" ? "" : ",") $i; print line }' "$1"
 }
 
@@ -88,7 +89,7 @@ same_figures() {
   echo "ok: $what: $(( $(wc -l < "$work/got.csv") - 1 )) points, the same simulated figures as the local launcher's"
 }
 
-sweep=(--quick --replicas 1,2 --contributions 20000)
+sweep=(--quick --replicas 1,2 --contributions 20000 --streams paper)
 slurm=(--launcher slurm --slurm-partition emo --slurm-max-tasks 2)
 
 "$here/single_node.sh" start "$cluster" || fail "the single-node Slurm did not start (its logs are above)"
@@ -113,14 +114,14 @@ same_figures "sweep through Slurm" "$work/slurm/sweep.csv"
 cat > "$work/flaky_emocosim" <<FLAKY
 #!/bin/bash
 case " \$* " in
-  *" --device stratix4 --link pcie-paper --replicas 2 "*) echo "flaky_emocosim: refused" >&2; exit 3 ;;
-  *" --device stratix3 --link pcie-paper --replicas 2 "*)
+  *" --device stratix4 --link pcie-paper --replicas 2 --stream paper "*) echo "flaky_emocosim: refused" >&2; exit 3 ;;
+  *" --device stratix3 --link pcie-paper --replicas 2 --stream paper "*)
     scancel "\${SLURM_ARRAY_JOB_ID}_\${SLURM_ARRAY_TASK_ID}"; sleep 60; exit 0 ;;
 esac
 exec "$emocosim" "\$@"
 FLAKY
 chmod +x "$work/flaky_emocosim"
-limited "$emosweep" --quick --replicas 2 --contributions 20000 "${slurm[@]}" --emocosim "$work/flaky_emocosim" \
+limited "$emosweep" --quick --replicas 2 --contributions 20000 --streams paper "${slurm[@]}" --emocosim "$work/flaky_emocosim" \
   --out "$work/flaky" > "$work/flaky.out" 2> "$work/flaky.err"
 rc=$?
 [ $rc -eq 1 ] || { cat "$work/flaky.err" >&2; fail "failing tasks: exit $rc, expected 1"; }
@@ -131,9 +132,12 @@ grep -Eq '^emosweep: stratix3 \+ pcie-paper R=2 .* failed \(ended without an exi
   "$work/flaky.err" || { cat "$work/flaky.err" >&2; fail "no line for the cancelled task"; }
 echo "ok: failing tasks:"; cat "$work/flaky.err"
 kept=$(ls "$work"/flaky/points/*.json | wc -l)
-[ "$kept" -eq 8 ] || fail "failing tasks: $kept points' JSON kept, expected the 8 that finished"
+planned=$("$emosweep" --quick --replicas 2 --contributions 20000 --streams paper --plan-only --out "$work/plan" |
+  sed -n 's/.* \([0-9][0-9]*\) points, .*/\1/p')
+[ -n "$planned" ] || fail "emosweep --plan-only does not say how many points it plans"
+[ "$kept" -eq $((planned - 2)) ] || fail "failing tasks: $kept points' JSON kept, expected the $((planned - 2)) that finished"
 [ ! -e "$work/flaky/sweep.csv" ] || fail "failing tasks: a sweep.csv was written beside failed points"
-limited "$emosweep" --quick --replicas 2 --contributions 20000 "${slurm[@]}" --reuse --out "$work/flaky" \
+limited "$emosweep" --quick --replicas 2 --contributions 20000 --streams paper "${slurm[@]}" --reuse --out "$work/flaky" \
   > "$work/reuse.out" 2>&1 || { cat "$work/reuse.out" >&2; fail "the --reuse run after the failing tasks failed"; }
 grep -q '\[2/2 ' "$work/reuse.out" && ! grep -q '\[3/' "$work/reuse.out" \
   || fail "--reuse ran other than the two points that had failed"
@@ -149,28 +153,28 @@ exec "$emocosim" "\$@"
 SLOW
 chmod +x "$work/slow_emocosim"
 # (timeout(1) passes the test's SIGTERM on to emosweep.)
-timeout --kill-after=15 100 "$emosweep" --quick --replicas 1,2 --contributions 20000 "${slurm[@]}" --emocosim "$work/slow_emocosim" \
+timeout --kill-after=15 100 "$emosweep" --quick --replicas 1,2 --contributions 20000 --streams paper "${slurm[@]}" --emocosim "$work/slow_emocosim" \
   --out "$work/interrupted" > "$work/interrupted.out" 2> "$work/interrupted.err" &
 sweep_pid=$!
 for _ in $(seq 150); do
-  grep -q '^  \[1/20 ' "$work/interrupted.out" 2>/dev/null && break
+  grep -q '^  \[1/24 ' "$work/interrupted.out" 2>/dev/null && break
   sleep 0.2
 done
-grep -q '^  \[1/20 ' "$work/interrupted.out" || fail "an interrupted sweep: no task finished within 30 s"
+grep -q '^  \[1/24 ' "$work/interrupted.out" || fail "an interrupted sweep: no task finished within 30 s"
 kill -TERM $sweep_pid
 wait $sweep_pid
 rc=$?
 expect_one_line "an interrupted sweep" $rc 1 "$work/interrupted.err" \
-  '^emosweep: slurm: interrupted by signal 15: job [0-9]+ \(emosweep\) cancelled; ([1-9]|1[0-9]) of 20 tasks finished, their outputs kept$'
+  '^emosweep: slurm: interrupted by signal 15: job [0-9]+ \(emosweep\) cancelled; ([1-9]|1[0-9]|2[0-3]) of 24 tasks finished, their outputs kept$'
 for _ in $(seq 25); do [ -z "$(squeue -h)" ] && break; sleep 0.2; done
 [ -z "$(squeue -h)" ] || fail "an interrupted sweep: its array still runs: $(squeue -h | head -3)"
 [ "$(ls "$work"/interrupted/points/*.json 2>/dev/null | wc -l)" -ge 1 ] \
   || fail "an interrupted sweep: the points that finished were not kept"
 
-limited "$emosweep" --quick --replicas 1 --contributions 20000 --launcher slurm --slurm-partition nopartition \
+limited "$emosweep" --quick --replicas 1 --contributions 20000 --streams paper --launcher slurm --slurm-partition nopartition \
   --out "$work/refused" > /dev/null 2> "$work/refused.err"
 expect_one_line "a refused submission" "$?" 1 "$work/refused.err" \
-  '^emosweep: slurm: sbatch refused job array emosweep \(10 tasks, exit 1\): .*[Ii]nvalid partition'
+  '^emosweep: slurm: sbatch refused job array emosweep \(12 tasks, exit 1\): .*[Ii]nvalid partition'
 
 # The QUICK report: its co-simulations through Slurm, on the local run's multicore measurements
 # (--reuse takes multicore.csv; they are this machine's timings, not the launcher's business),
