@@ -109,9 +109,9 @@ void print_report(std::ostream& out, const RunContext& context, const PlatformRe
     out << ", " << fixed(report.compact_link_contribution_rate / 1e6, 1) << " MOPS at the compact form's "
         << CompactContributionBytes << " B";
   }
-  out << "\n  stream    the " << stream_form_name(report.stream) << " form"
-      << (report.stream == StreamForm::Compact ? " (appraisal and parameter table index per slot)"
-                                               : " (every operand in each slot, as in the paper)")
+  out << "\n  stream    "
+      << (report.stream == StreamForm::Compact ? "the compact form (appraisal and parameter table index per slot)"
+                                               : "the paper's form (every operand in each slot)")
       << "\n";
   out << "  latencies";
   for (const auto& l : report.latencies) {
