@@ -169,9 +169,10 @@ int cmd_list(const std::vector<std::string>& args) {
   if (all || what == "links") {
     std::printf("links (--link):\n");
     for (const auto& l : paper::link_presets()) {
-      std::printf("  %-14s %.2f Gb/s, %d B packets + %d B, %.0f ns: %.1f M contributions/s. %s\n", l.name.c_str(),
-                  l.bit_rate_bps / 1e9, l.max_payload_bytes, l.overhead_bytes, l.latency_ns,
-                  paper::link_contribution_rate(l, ContributionBytes) / 1e6, l.description.c_str());
+      std::printf("  %-18s %.2f Gb/s, %d B packets + %d B, %.0f ns: %.1f M contributions/s (%.1f M compact). %s\n",
+                  l.name.c_str(), l.bit_rate_bps / 1e9, l.max_payload_bytes, l.overhead_bytes, l.latency_ns,
+                  paper::link_contribution_rate(l, ContributionBytes) / 1e6,
+                  paper::link_contribution_rate(l, CompactStreamBytesPerContribution) / 1e6, l.description.c_str());
     }
   }
   if (all || what == "scenarios") {
