@@ -312,6 +312,11 @@ module emo_processor
                                        beat_lane_q != phase_q);
   FifoInDryWithEmotionOpen: cover property (@(posedge clk_i) replicas_en && !head_valid &&
                                             !lanes_free);
+  // The compact form: a compact beat taken, one right behind another (the table stage full as the
+  // next read starts), and an entry written through the table port.
+  CompactBeatTaken: cover property (@(posedge clk_i) take_beat && head_beat.compact);
+  CompactBeatsBackToBack: cover property (@(posedge clk_i) take_beat && head_beat.compact && stage_q.compact);
+  TableWritten: cover property (@(posedge clk_i) table_we_i);
   // FIFO-in refusing the link while full, and full while a beat leaves with the link offering the
   // next. (FIFO-out never refuses a push: the replicas stall instead.)
   FifoInRefusesWhileFull: cover property (@(posedge clk_i) en_i && in_valid_i && !in_ready_o);
