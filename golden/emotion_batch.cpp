@@ -1,25 +1,35 @@
 #include "golden/emotion_batch.hpp"
 
-#include <Eigen/Core>
+#include <algorithm>
 
 #include "golden/fp_bits.hpp"
-#include "golden/fp_ops.hpp"
 
 namespace emo::golden {
 
 namespace {
 
-using FloatArray = Eigen::Array<float, Eigen::Dynamic, 1>;
-using ConstBits = Eigen::Map<const Eigen::Array<std::uint32_t, Eigen::Dynamic, 1>>;
+// Contributions evaluated per kernel call: their records (24 KB gathered) and values stay in L1.
+constexpr std::size_t BlockContributions = 1024;
 
-// Reinterprets bit patterns as floats (same size, same alignment) without copying.
-Eigen::Map<const FloatArray> as_floats(const std::vector<std::uint32_t>& bits) {
-  static_assert(sizeof(float) == sizeof(std::uint32_t));
-  return {reinterpret_cast<const float*>(bits.data()), static_cast<Eigen::Index>(bits.size())};
+// s = AccumulatorStart + c[0] + c[1] + ..., one binary32 addition at a time, in order.
+std::uint32_t sum_in_order(const std::uint32_t* values, std::size_t count) {
+  float sum = float_of(AccumulatorStart);
+  for (std::size_t i = 0; i < count; ++i) sum += float_of(values[i]);
+  return canonical(sum);
 }
 
-// Work in cache-sized blocks so that the intermediates stay in L1/L2.
-constexpr std::size_t Block = 4096;
+// An emotion too large for one block (the RTL takes at most six contributions; the model any
+// number): its contributions in block-sized pieces, the sum carried from piece to piece.
+std::uint32_t long_emotion_value(const Contribution* contributions, std::size_t count, const VectorKernel& kernel) {
+  std::uint32_t values[BlockContributions];
+  float sum = float_of(AccumulatorStart);
+  for (std::size_t first = 0; first < count; first += BlockContributions) {
+    const std::size_t n = std::min(BlockContributions, count - first);
+    kernel.contribution_values(contributions + first, n, values);
+    for (std::size_t i = 0; i < n; ++i) sum += float_of(values[i]);
+  }
+  return canonical(sum);
+}
 
 }  // namespace
 
@@ -35,39 +45,75 @@ void ContributionBatch::add_emotion(const Contribution* contributions, std::size
   offsets.push_back(a.size());
 }
 
-std::vector<std::uint32_t> batch_contribution_values(const ContributionBatch& batch) {
-  const std::size_t n = batch.contributions();
-  std::vector<std::uint32_t> out(n);
-  const auto a = as_floats(batch.a), x0 = as_floats(batch.x0), dx = as_floats(batch.dx);
-  const auto y0 = as_floats(batch.y0), dy = as_floats(batch.dy), w = as_floats(batch.w);
-  const float clamp = float_of(TanhClampBits);
-  FloatArray v(Block), e(Block);
-  for (std::size_t start = 0; start < n; start += Block) {
-    const auto len = static_cast<Eigen::Index>(std::min(Block, n - start));
-    const auto s = static_cast<Eigen::Index>(start);
-    v.head(len) = ((a.segment(s, len) - x0.segment(s, len)) * dx.segment(s, len)) * 2.0f;
-    // Comparisons with NaN are false, so NaN passes the clamp unchanged, as in the RTL.
-    v.head(len) = (v.head(len) > clamp).select(clamp, (v.head(len) < -clamp).select(-clamp, v.head(len)));
-    for (Eigen::Index i = 0; i < len; ++i) e[i] = float_of(fp_exp(bits_of(v[i])));
-    Eigen::Map<FloatArray> c(reinterpret_cast<float*>(out.data() + start), len);
-    c = ((((e.head(len) - 1.0f) / (e.head(len) + 1.0f)) - y0.segment(s, len)) * dy.segment(s, len)) *
-        w.segment(s, len);
-    for (Eigen::Index i = 0; i < len; ++i) {
-      if (is_nan_bits(out[start + i])) out[start + i] = CanonicalNan;
-    }
+std::vector<std::uint32_t> batch_contribution_values(const ContributionBatch& batch, const VectorKernel& kernel) {
+  std::vector<std::uint32_t> out(batch.contributions());
+  kernel.column_contribution_values(batch.columns(), out.size(), out.data());
+  return out;
+}
+
+std::vector<std::uint32_t> batch_emotion_values(const ContributionBatch& batch, const VectorKernel& kernel) {
+  const std::vector<std::uint32_t> c = batch_contribution_values(batch, kernel);
+  std::vector<std::uint32_t> out(batch.emotions());
+  for (std::size_t e = 0; e < out.size(); ++e) {
+    out[e] = sum_in_order(c.data() + batch.offsets[e], batch.offsets[e + 1] - batch.offsets[e]);
   }
   return out;
 }
 
-std::vector<std::uint32_t> batch_emotion_values(const ContributionBatch& batch) {
-  const std::vector<std::uint32_t> c = batch_contribution_values(batch);
-  std::vector<std::uint32_t> out(batch.emotions());
-  for (std::size_t e = 0; e < out.size(); ++e) {
-    std::uint32_t sum = AccumulatorStart;
-    for (std::size_t i = batch.offsets[e]; i < batch.offsets[e + 1]; ++i) sum = fp_add(sum, c[i]);
-    out[e] = sum;
+std::vector<std::uint32_t> cycle_emotion_values(const AttentionCycle& cycle, const VectorKernel& kernel) {
+  std::vector<std::uint32_t> out(cycle.emotion_count());
+  std::uint32_t values[BlockContributions];
+  const Contribution* all = cycle.contributions().data();
+  const std::vector<std::uint32_t>& begins = cycle.contribution_begins();
+  std::size_t e = 0;
+  while (e < out.size()) {
+    if (cycle.contribution_count(e) > BlockContributions) {
+      out[e] = long_emotion_value(cycle.contributions_of(e), cycle.contribution_count(e), kernel);
+      ++e;
+      continue;
+    }
+    // The emotions [e, last) are contiguous in the cycle: evaluated in place, no copy.
+    std::size_t last = e;
+    while (last < out.size() && begins[last + 1] - begins[e] <= BlockContributions) ++last;
+    kernel.contribution_values(all + begins[e], begins[last] - begins[e], values);
+    for (std::size_t k = e; k < last; ++k) {
+      out[k] = sum_in_order(values + (begins[k] - begins[e]), begins[k + 1] - begins[k]);
+    }
+    e = last;
   }
   return out;
+}
+
+void listed_emotion_values(const AttentionCycle& cycle, const std::uint32_t* emotions, std::size_t count,
+                           std::uint32_t* out, const VectorKernel& kernel) {
+  Contribution gathered[BlockContributions];
+  std::uint32_t values[BlockContributions];
+  std::size_t next = 0;
+  while (next < count) {
+    if (cycle.contribution_count(emotions[next]) > BlockContributions) {
+      out[next] = long_emotion_value(cycle.contributions_of(emotions[next]),
+                                     cycle.contribution_count(emotions[next]), kernel);
+      ++next;
+      continue;
+    }
+    // Gather whole emotions into the block while they fit, evaluate it, sum each emotion.
+    const std::size_t first = next;
+    std::size_t filled = 0;
+    while (next < count && filled + cycle.contribution_count(emotions[next]) <= BlockContributions) {
+      const Contribution* source = cycle.contributions_of(emotions[next]);
+      const std::size_t n = cycle.contribution_count(emotions[next]);
+      for (std::size_t i = 0; i < n; ++i) gathered[filled + i] = source[i];
+      filled += n;
+      ++next;
+    }
+    kernel.contribution_values(gathered, filled, values);
+    std::size_t offset = 0;
+    for (std::size_t k = first; k < next; ++k) {
+      const std::size_t n = cycle.contribution_count(emotions[k]);
+      out[k] = sum_in_order(values + offset, n);
+      offset += n;
+    }
+  }
 }
 
 }  // namespace emo::golden

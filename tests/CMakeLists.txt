@@ -53,6 +53,11 @@ add_test(NAME exp_tables_up_to_date
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(exp_tables_up_to_date PROPERTIES LABELS unit)
 emo_test(test_emotion_golden unit LIBS emo_tb)
+# The vectorised kernel on every Highway target this CPU runs: its exp against fp_exp on all 2^32
+# inputs (about 25 s on two cores), its states against the scalar model on edge cases and on every
+# committed trace.
+emo_test(test_vector_kernel unit LIBS emo_golden emo_trace SLOW "VectorExp.EqualsTheScalarModelOnAllInputsForEveryTarget"
+  TIMEOUT 1800 DEFS EMOCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The golden emotion model against eqs. 2-4 in double precision, written in the test from
 # docs/design.md, within a rounding-error bound, on sweeps that tell the formula from its slips.
 emo_test(test_emotion_formula unit LIBS emo_golden)

@@ -1,0 +1,255 @@
+// The vectorised emotion kernel and its exp, compiled once per Highway target (foreach_target.h
+// re-includes this file for each), dispatched at run time. The numerics are docs/design.md §2.4:
+//
+// - The binary32 steps of th*(a) and c = w th*(a) are Highway's lane-wise IEEE operations (Sub,
+//   Mul, Div: one rounding each, subnormals kept; the project builds with -ffp-contract=off and
+//   nothing here calls MulAdd, so no step is fused), the tanh clamp is two ordered comparisons
+//   (false for NaN, so NaN passes as in the RTL), and NaNs are made canonical once at the end.
+// - exp is evaluated in double precision with a relative error under 2^-45.8 and rounded to
+//   binary32 twice, from just below and just above: when both give the same binary32, that is the
+//   correctly rounded e^x, i.e. fp_exp's result; the rare lanes where they differ (about one in a
+//   million) are recomputed by the scalar fp_exp.
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "golden/vector_kernel.cpp"
+#include <hwy/foreach_target.h>  // must come before highway.h
+#include <hwy/highway.h>
+
+#include <algorithm>
+
+#include "golden/emotion_model.hpp"
+#include "golden/fp_bits.hpp"
+#include "golden/fp_ops.hpp"
+#include "golden/vector_kernel.hpp"
+
+HWY_BEFORE_NAMESPACE();
+namespace emo::golden {
+namespace HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+// e^x = 2^k e^r, k = round(x / ln2), r = x - k ln2 in two parts (Cody and Waite): Ln2High has 44
+// significant bits, so k Ln2High (|k| <= 217, 8 bits) and x - k Ln2High are exact in double.
+constexpr double InvLn2 = 0x1.71547652b82fep0;
+constexpr double Ln2High = 0x1.62e42fefa3800p-1;
+constexpr double Ln2Low = 0x1.ef35793c76730p-45;
+// Adding 1.5 x 2^52 rounds a double of magnitude below 2^51 to an integer, which then sits in
+// the low bits of the sum's pattern.
+constexpr double RoundingShifter = 0x1.8p52;
+// e^r on |r| <= 0.35 by its Taylor polynomial of degree 11: truncation under 1.1e-14 relative.
+constexpr int PolynomialDegree = 11;
+constexpr double inverse_factorial(int n) {
+  double f = 1;
+  for (int i = 2; i <= n; ++i) f *= i;  // exact: 11! < 2^53
+  return 1.0 / f;
+}
+// The double result's relative error is under 2^-45.8 (docs/design.md §2.4); rounding from
+// y (1 -+ 2^-44) covers it with the products' own rounding to spare.
+constexpr double BelowFactor = 1.0 - 0x1p-44;
+constexpr double AboveFactor = 1.0 + 0x1p-44;
+// Arguments outside [-150, 100] are clamped (e^-150 rounds to +0, e^100 overflows) so that k
+// stays small; the largest binary32 whose e^x is finite is 0x42B17217 (88.7228317...), above it
+// the result is +inf, set explicitly because Highway's portable DemoteTo saturates at FLT_MAX.
+constexpr float LowestArgument = -150.0f;
+constexpr float HighestArgument = 100.0f;
+constexpr std::uint32_t LargestFiniteArgument = 0x42B17217u;
+
+// e^x in double for x in [LowestArgument, HighestArgument], relative error under 2^-45.8.
+template <class DD>
+HWY_INLINE hn::Vec<DD> ExpInDouble(DD dd, hn::Vec<DD> x) {
+  const hn::RebindToUnsigned<DD> du;
+  const auto shifter = hn::Set(dd, RoundingShifter);
+  const auto k_shifted = hn::Add(hn::Mul(x, hn::Set(dd, InvLn2)), shifter);
+  const auto k = hn::Sub(k_shifted, shifter);
+  const auto r = hn::Sub(hn::Sub(x, hn::Mul(k, hn::Set(dd, Ln2High))), hn::Mul(k, hn::Set(dd, Ln2Low)));
+  auto p = hn::Set(dd, inverse_factorial(PolynomialDegree));
+  for (int n = PolynomialDegree - 1; n >= 0; --n) p = hn::Add(hn::Mul(p, r), hn::Set(dd, inverse_factorial(n)));
+  // 2^k: k + 1023 into the exponent field; k's integer sits in the low bits of k_shifted.
+  const auto two_to_k =
+      hn::BitCast(dd, hn::ShiftLeft<52>(hn::Add(hn::BitCast(du, k_shifted), hn::Set(du, std::uint64_t{1023}))));
+  return hn::Mul(p, two_to_k);
+}
+
+// e^x rounded to binary32 from just below and just above, for clamped non-NaN arguments.
+template <class DF>
+HWY_INLINE void ExpRoundedBothWays(DF df, hn::Vec<DF> x, hn::Vec<DF>& below, hn::Vec<DF>& above) {
+#if HWY_TARGET == HWY_SCALAR
+  // The one-lane fallback: its lane in double directly.
+  const hn::Rebind<double, DF> dd;
+  const auto y = ExpInDouble(dd, hn::PromoteTo(dd, x));
+  below = hn::DemoteTo(df, hn::Mul(y, hn::Set(dd, BelowFactor)));
+  above = hn::DemoteTo(df, hn::Mul(y, hn::Set(dd, AboveFactor)));
+#else
+  // Each half of the float lanes fills a vector of doubles.
+  const hn::Half<DF> dh;
+  const hn::Rebind<double, decltype(dh)> dd;
+  const auto y_low = ExpInDouble(dd, hn::PromoteTo(dd, hn::LowerHalf(dh, x)));
+  const auto y_high = ExpInDouble(dd, hn::PromoteTo(dd, hn::UpperHalf(dh, x)));
+  const auto round = [&](auto y, double factor) { return hn::DemoteTo(dh, hn::Mul(y, hn::Set(dd, factor))); };
+  below = hn::Combine(df, round(y_high, BelowFactor), round(y_low, BelowFactor));
+  above = hn::Combine(df, round(y_high, AboveFactor), round(y_low, AboveFactor));
+#endif
+}
+
+// e^x in every lane, the bits of fp_exp.
+template <class DF>
+HWY_INLINE hn::Vec<DF> ExpLanes(DF df, hn::Vec<DF> x) {
+  const hn::RebindToUnsigned<DF> du;
+  const auto is_nan = hn::IsNaN(x);
+  // NaN lanes compute e^0 (their result is replaced below); the clamps keep k in range.
+  auto xc = hn::IfThenZeroElse(is_nan, x);
+  xc = hn::IfThenElse(hn::Lt(xc, hn::Set(df, LowestArgument)), hn::Set(df, LowestArgument), xc);
+  xc = hn::IfThenElse(hn::Gt(xc, hn::Set(df, HighestArgument)), hn::Set(df, HighestArgument), xc);
+  hn::Vec<DF> below, above;
+  ExpRoundedBothWays(df, xc, below, above);
+  const auto ambiguous = hn::Ne(hn::BitCast(du, below), hn::BitCast(du, above));
+  auto result = hn::IfThenElse(hn::Gt(x, hn::Set(df, float_of(LargestFiniteArgument))),
+                               hn::BitCast(df, hn::Set(du, PosInf)), below);
+  result = hn::IfThenElse(is_nan, hn::BitCast(df, hn::Set(du, CanonicalNan)), result);
+  if (HWY_UNLIKELY(!hn::AllFalse(du, ambiguous))) {
+    HWY_ALIGN std::uint32_t args[hn::MaxLanes(du)], values[hn::MaxLanes(du)], flags[hn::MaxLanes(du)];
+    hn::Store(hn::BitCast(du, x), du, args);
+    hn::Store(hn::BitCast(du, result), du, values);
+    hn::Store(hn::VecFromMask(du, ambiguous), du, flags);
+    for (std::size_t i = 0; i < hn::Lanes(du); ++i) {
+      if (flags[i] != 0) values[i] = fp_exp(args[i]);
+    }
+    result = hn::BitCast(df, hn::Load(du, values));
+  }
+  return result;
+}
+
+// c = w th*(a) in every lane, the bits of contribution_value (NaN canonical).
+template <class DF, class V = hn::Vec<DF>>
+HWY_INLINE V ContributionLanes(DF df, V a, V x0, V dx, V y0, V dy, V w) {
+  const hn::RebindToUnsigned<DF> du;
+  const auto clamp = hn::Set(df, float_of(TanhClampBits));
+  const auto negative_clamp = hn::Set(df, -float_of(TanhClampBits));
+  const auto u = hn::Mul(hn::Sub(a, x0), dx);
+  auto v = hn::Mul(u, hn::Set(df, 2.0f));
+  v = hn::IfThenElse(hn::Gt(v, clamp), clamp, hn::IfThenElse(hn::Lt(v, negative_clamp), negative_clamp, v));
+  const auto e = ExpLanes(df, v);
+  const auto one = hn::Set(df, 1.0f);
+  const auto th = hn::Div(hn::Sub(e, one), hn::Add(e, one));
+  const auto c = hn::Mul(hn::Mul(hn::Sub(th, y0), dy), w);
+  return hn::IfThenElse(hn::IsNaN(c), hn::BitCast(df, hn::Set(du, CanonicalNan)), c);
+}
+
+// One vector of contributions as the cycle stores them (six words each): as three 64-bit words
+// each, (a, x0), (dx, y0), (dy, w), de-interleaved in two halves and split into their 32-bit
+// halves, so that no scalar transposition is needed (the one-lane fallback loads each field).
+template <class DF>
+HWY_INLINE hn::Vec<DF> ContributionLanesOfRecords(DF df, const Contribution* in) {
+  const hn::RebindToUnsigned<DF> du;
+#if HWY_TARGET == HWY_SCALAR
+  // One lane: each field is a one-lane load.
+  const auto field = [&](const std::uint32_t& word) { return hn::BitCast(df, hn::LoadU(du, &word)); };
+  return ContributionLanes(df, field(in->a), field(in->x0), field(in->dx), field(in->y0), field(in->dy),
+                           field(in->w));
+#else
+  const hn::Repartition<std::uint64_t, DF> d64;
+  static_assert(sizeof(Contribution) == 3 * sizeof(std::uint64_t), "six 32-bit words");
+  const auto* words = reinterpret_cast<const std::uint64_t*>(in);
+  hn::Vec<decltype(d64)> p0, p1, p2, q0, q1, q2;
+  hn::LoadInterleaved3(d64, words, p0, p1, p2);
+  hn::LoadInterleaved3(d64, words + 3 * hn::Lanes(d64), q0, q1, q2);
+  const auto even = [&](auto low, auto high) {
+    return hn::BitCast(df, hn::ConcatEven(du, hn::BitCast(du, high), hn::BitCast(du, low)));
+  };
+  const auto odd = [&](auto low, auto high) {
+    return hn::BitCast(df, hn::ConcatOdd(du, hn::BitCast(du, high), hn::BitCast(du, low)));
+  };
+  return ContributionLanes(df, even(p0, q0), odd(p0, q0), even(p1, q1), odd(p1, q1), even(p2, q2), odd(p2, q2));
+#endif
+}
+
+void ExpOfBits(const std::uint32_t* in, std::uint32_t* out, std::size_t count) {
+  const hn::ScalableTag<float> df;
+  const hn::RebindToUnsigned<decltype(df)> du;
+  const std::size_t lanes = hn::Lanes(df);
+  std::size_t i = 0;
+  for (; i + lanes <= count; i += lanes) {
+    hn::StoreU(hn::BitCast(du, ExpLanes(df, hn::BitCast(df, hn::LoadU(du, in + i)))), du, out + i);
+  }
+  if (i < count) {
+    HWY_ALIGN std::uint32_t tail[hn::MaxLanes(du)] = {};
+    std::copy(in + i, in + count, tail);
+    hn::Store(hn::BitCast(du, ExpLanes(df, hn::BitCast(df, hn::Load(du, tail)))), du, tail);
+    std::copy(tail, tail + (count - i), out + i);
+  }
+}
+
+void ContributionValuesOfRecords(const Contribution* in, std::size_t count, std::uint32_t* out) {
+  const hn::ScalableTag<float> df;
+  const hn::RebindToUnsigned<decltype(df)> du;
+  const std::size_t lanes = hn::Lanes(df);
+  std::size_t i = 0;
+  for (; i + lanes <= count; i += lanes) {
+    hn::StoreU(hn::BitCast(du, ContributionLanesOfRecords(df, in + i)), du, out + i);
+  }
+  if (i < count) {
+    // Zero contributions pad the tail (their value, -0 * 0, is computed and dropped).
+    Contribution tail[hn::MaxLanes(df)] = {};
+    HWY_ALIGN std::uint32_t values[hn::MaxLanes(du)];
+    std::copy(in + i, in + count, tail);
+    hn::Store(hn::BitCast(du, ContributionLanesOfRecords(df, tail)), du, values);
+    std::copy(values, values + (count - i), out + i);
+  }
+}
+
+void ContributionValuesOfColumns(const ContributionColumns& in, std::size_t count, std::uint32_t* out) {
+  const hn::ScalableTag<float> df;
+  const hn::RebindToUnsigned<decltype(df)> du;
+  const std::size_t lanes = hn::Lanes(df);
+  const auto load = [&](const std::uint32_t* column, std::size_t i) {
+    return hn::BitCast(df, hn::LoadU(du, column + i));
+  };
+  std::size_t i = 0;
+  for (; i + lanes <= count; i += lanes) {
+    const auto c = ContributionLanes(df, load(in.a, i), load(in.x0, i), load(in.dx, i), load(in.y0, i),
+                                     load(in.dy, i), load(in.w, i));
+    hn::StoreU(hn::BitCast(du, c), du, out + i);
+  }
+  if (i < count) {
+    Contribution tail[hn::MaxLanes(df)] = {};
+    for (std::size_t k = i; k < count; ++k) {
+      tail[k - i] = {in.a[k], in.x0[k], in.dx[k], in.y0[k], in.dy[k], in.w[k]};
+    }
+    HWY_ALIGN std::uint32_t values[hn::MaxLanes(du)];
+    hn::Store(hn::BitCast(du, ContributionLanesOfRecords(df, tail)), du, values);
+    std::copy(values, values + (count - i), out + i);
+  }
+}
+
+VectorKernel ThisTargetKernel() {
+  VectorKernel k;
+  k.target = HWY_TARGET;
+  k.name = hwy::TargetName(HWY_TARGET);
+  k.float_lanes = hn::Lanes(hn::ScalableTag<float>());
+  k.exp = &ExpOfBits;
+  k.contribution_values = &ContributionValuesOfRecords;
+  k.column_contribution_values = &ContributionValuesOfColumns;
+  return k;
+}
+
+}  // namespace HWY_NAMESPACE
+}  // namespace emo::golden
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace emo::golden {
+
+HWY_EXPORT(ThisTargetKernel);
+
+VectorKernel dispatched_vector_kernel() { return HWY_DYNAMIC_DISPATCH(ThisTargetKernel)(); }
+
+std::vector<VectorKernel> runnable_vector_kernels() {
+  std::vector<VectorKernel> kernels;
+  for (const std::int64_t target : hwy::SupportedAndGeneratedTargets()) {
+    hwy::SetSupportedTargetsForTest(target);
+    kernels.push_back(HWY_DYNAMIC_DISPATCH(ThisTargetKernel)());
+  }
+  hwy::SetSupportedTargetsForTest(0);  // back to the CPU's own choice
+  return kernels;
+}
+
+}  // namespace emo::golden
+#endif  // HWY_ONCE

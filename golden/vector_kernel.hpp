@@ -1,0 +1,46 @@
+// The vectorised emotion kernel (docs/design.md §2.4): the contributions' values c = w th*(a)
+// evaluated across SIMD lanes, and the vectorisable correctly rounded binary32 exp under it, with
+// the same bits as the scalar model (emotion_model.hpp, fp_exp) in every lane, for every input.
+//
+// Compiled once per instruction-set target by Google Highway (on x86: AVX3 = AVX-512, AVX2, SSE4,
+// SSSE3 and the one-lane SCALAR fallback, which Highway 1.0.3 takes over EMU128 under GCC < 12.3)
+// and dispatched at run time to the best one the CPU has; each target can also be called on its
+// own, which is how the suite proves every one of them.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "core/contribution.hpp"
+
+namespace emo::golden {
+
+// Contributions in structure-of-arrays form: contribution i is (a[i], x0[i], ..., w[i]).
+struct ContributionColumns {
+  const std::uint32_t *a, *x0, *dx, *y0, *dy, *w;
+};
+
+// One target's compiled kernel. Every function accepts any count (a tail shorter than the vector
+// is padded, never read past), and `out` may not overlap the input.
+struct VectorKernel {
+  std::int64_t target = 0;  // Highway's target bit (HWY_AVX3, ...)
+  const char* name = "";    // Highway's name of it ("AVX3", "AVX2", "EMU128", ...)
+  std::size_t float_lanes = 0;
+  // out[i] = fp_exp(in[i]): binary32 bit patterns in and out.
+  void (*exp)(const std::uint32_t* in, std::uint32_t* out, std::size_t count) = nullptr;
+  // out[i] = contribution_value(in[i]), contributions as the cycle stores them.
+  void (*contribution_values)(const Contribution* in, std::size_t count, std::uint32_t* out) = nullptr;
+  // The same from columns.
+  void (*column_contribution_values)(const ContributionColumns& in, std::size_t count, std::uint32_t* out) = nullptr;
+};
+
+// The kernel Highway's dynamic dispatch picks on this CPU (the best target it can run).
+VectorKernel dispatched_vector_kernel();
+
+// Every compiled target this CPU can run, best first (the last is the portable fallback). Finds
+// them by steering Highway's dispatch to each in turn, so it must not run while another thread
+// dispatches; the kernels it returns may then be called from any thread.
+std::vector<VectorKernel> runnable_vector_kernels();
+
+}  // namespace emo::golden
