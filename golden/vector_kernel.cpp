@@ -34,8 +34,8 @@ constexpr double Ln2Low = 0x1.ef35793c76730p-45;
 // Adding 1.5 x 2^52 rounds a double of magnitude below 2^51 to an integer, which then sits in
 // the low bits of the sum's pattern.
 constexpr double RoundingShifter = 0x1.8p52;
-// e^r on |r| <= 0.35 by its Taylor polynomial of degree 11: truncation under 1.1e-14 relative.
-constexpr int PolynomialDegree = 11;
+// e^r on |r| <= 0.35 by its Taylor polynomial of degree 11 (the terms 0 to 11 below): truncation
+// under 1.1e-14 relative.
 constexpr double inverse_factorial(int n) {
   double f = 1;
   for (int i = 2; i <= n; ++i) f *= i;  // exact: 11! < 2^53
@@ -45,14 +45,17 @@ constexpr double inverse_factorial(int n) {
 // y (1 -+ 2^-44) covers it with the products' own rounding to spare.
 constexpr double BelowFactor = 1.0 - 0x1p-44;
 constexpr double AboveFactor = 1.0 + 0x1p-44;
-// Arguments outside [-150, 100] are clamped (e^-150 rounds to +0, e^100 overflows) so that k
-// stays small; the largest binary32 whose e^x is finite is 0x42B17217 (88.7228317...), above it
-// the result is +inf, set explicitly because Highway's portable DemoteTo saturates at FLT_MAX.
-constexpr float LowestArgument = -150.0f;
-constexpr float HighestArgument = 100.0f;
+// Arguments whose result needs no evaluation are replaced by 0 before it, and their results set
+// after it: NaN; below -104 (e^-104 < 2^-150, so +0); above 0x42B17217 = 88.7228317..., the
+// largest binary32 whose e^x is finite (+inf, set explicitly because Highway's portable DemoteTo
+// saturates at FLT_MAX); and |x| < 2^-26, where e^x rounds to 1 = e^0. Besides keeping k small,
+// this keeps subnormal doubles and floats out of the arithmetic, which x86 handles in microcode
+// at a hundred times the cost.
+constexpr float UnderflowBelow = -104.0f;
 constexpr std::uint32_t LargestFiniteArgument = 0x42B17217u;
+constexpr float RoundsToOneBelow = 0x1p-26f;
 
-// e^x in double for x in [LowestArgument, HighestArgument], relative error under 2^-45.8.
+// e^x in double for x in [-104, 88.8], relative error under 2^-45.8.
 template <class DD>
 HWY_INLINE hn::Vec<DD> ExpInDouble(DD dd, hn::Vec<DD> x) {
   const hn::RebindToUnsigned<DD> du;
@@ -60,8 +63,17 @@ HWY_INLINE hn::Vec<DD> ExpInDouble(DD dd, hn::Vec<DD> x) {
   const auto k_shifted = hn::Add(hn::Mul(x, hn::Set(dd, InvLn2)), shifter);
   const auto k = hn::Sub(k_shifted, shifter);
   const auto r = hn::Sub(hn::Sub(x, hn::Mul(k, hn::Set(dd, Ln2High))), hn::Mul(k, hn::Set(dd, Ln2Low)));
-  auto p = hn::Set(dd, inverse_factorial(PolynomialDegree));
-  for (int n = PolynomialDegree - 1; n >= 0; --n) p = hn::Add(hn::Mul(p, r), hn::Set(dd, inverse_factorial(n)));
+  // Estrin's scheme: pairs, then pairs of pairs, so that the dependency chain is 6 operations
+  // long instead of Horner's 22 and the core overlaps several vectors.
+  const auto c = [&](int n) { return hn::Set(dd, inverse_factorial(n)); };
+  const auto pair = [&](int n) { return hn::Add(c(n), hn::Mul(c(n + 1), r)); };
+  const auto r2 = hn::Mul(r, r);
+  const auto r4 = hn::Mul(r2, r2);
+  const auto r8 = hn::Mul(r4, r4);
+  const auto q0 = hn::Add(pair(0), hn::Mul(pair(2), r2));
+  const auto q1 = hn::Add(pair(4), hn::Mul(pair(6), r2));
+  const auto q2 = hn::Add(pair(8), hn::Mul(pair(10), r2));
+  const auto p = hn::Add(hn::Add(q0, hn::Mul(q1, r4)), hn::Mul(q2, r8));
   // 2^k: k + 1023 into the exponent field; k's integer sits in the low bits of k_shifted.
   const auto two_to_k =
       hn::BitCast(dd, hn::ShiftLeft<52>(hn::Add(hn::BitCast(du, k_shifted), hn::Set(du, std::uint64_t{1023}))));
@@ -94,15 +106,14 @@ template <class DF>
 HWY_INLINE hn::Vec<DF> ExpLanes(DF df, hn::Vec<DF> x) {
   const hn::RebindToUnsigned<DF> du;
   const auto is_nan = hn::IsNaN(x);
-  // NaN lanes compute e^0 (their result is replaced below); the clamps keep k in range.
-  auto xc = hn::IfThenZeroElse(is_nan, x);
-  xc = hn::IfThenElse(hn::Lt(xc, hn::Set(df, LowestArgument)), hn::Set(df, LowestArgument), xc);
-  xc = hn::IfThenElse(hn::Gt(xc, hn::Set(df, HighestArgument)), hn::Set(df, HighestArgument), xc);
+  const auto underflows = hn::Lt(x, hn::Set(df, UnderflowBelow));
+  const auto overflows = hn::Gt(x, hn::Set(df, float_of(LargestFiniteArgument)));
+  const auto rounds_to_one = hn::Lt(hn::Abs(x), hn::Set(df, RoundsToOneBelow));
+  const auto xc = hn::IfThenZeroElse(hn::Or(hn::Or(is_nan, rounds_to_one), hn::Or(underflows, overflows)), x);
   hn::Vec<DF> below, above;
   ExpRoundedBothWays(df, xc, below, above);
   const auto ambiguous = hn::Ne(hn::BitCast(du, below), hn::BitCast(du, above));
-  auto result = hn::IfThenElse(hn::Gt(x, hn::Set(df, float_of(LargestFiniteArgument))),
-                               hn::BitCast(df, hn::Set(du, PosInf)), below);
+  auto result = hn::IfThenElse(overflows, hn::BitCast(df, hn::Set(du, PosInf)), hn::IfThenZeroElse(underflows, below));
   result = hn::IfThenElse(is_nan, hn::BitCast(df, hn::Set(du, CanonicalNan)), result);
   if (HWY_UNLIKELY(!hn::AllFalse(du, ambiguous))) {
     HWY_ALIGN std::uint32_t args[hn::MaxLanes(du)], values[hn::MaxLanes(du)], flags[hn::MaxLanes(du)];

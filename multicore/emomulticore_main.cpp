@@ -21,7 +21,8 @@ int run(int argc, char** argv) {
   std::string trace, scenario_name, results_path;
   std::uint64_t seed = 1, contributions = 0;
   unsigned cycles = 3;
-  std::size_t cores = 1, batch = 2048;
+  std::size_t cores = 1;
+  std::string kernel = "vector";
   double period = 0;
   bool no_realtime = false;
   po::options_description opts(
@@ -37,10 +38,14 @@ int run(int argc, char** argv) {
       ("contributions", po::value(&contributions)->default_value(0), "contributions per generated cycle (0: Mopc)")
       ("cores", po::value(&cores)->default_value(1), "emotion cores (worker threads, one per CPU)")
       ("period", po::value(&period)->default_value(0), "release period in s (0: the scenario's Ta; 0.1 s for a CSV)")
-      ("batch-emotions", po::value(&batch)->default_value(2048), "emotions per golden batch")
+      ("kernel", po::value(&kernel)->default_value("vector"),
+       "how the cores evaluate emotions: vector (the SIMD kernel, best target) or scalar (one at a time)")
       ("no-realtime", po::bool_switch(&no_realtime), "do not ask for SCHED_FIFO")
       ("results", po::value(&results_path), "write the states as CSV (emotion,es,es_hex), cycles one after another");
   if (!cli::parse(opts, argc, argv)) return cli::ExitOk;
+  if (kernel != "vector" && kernel != "scalar") {
+    throw po::error("--kernel must be vector or scalar, not '" + kernel + "'");
+  }
   const workload::WorkloadRequest request{trace, scenario_name, seed, cycles, contributions};
   workload::check_request(request);
 
@@ -63,10 +68,11 @@ int run(int argc, char** argv) {
   config.cores = cores;
   config.period_s = period > 0 ? period : ta;
   config.realtime = !no_realtime;
-  config.batch_emotions = batch;
+  config.kernel = kernel == "vector" ? multicore::EmotionKernel::Vector : multicore::EmotionKernel::Scalar;
   const multicore::MulticoreRun run = multicore::run_periodic(config, all);
 
-  std::printf("  %zu core(s), period %.3f ms, Worst Fit of every cycle %.1f ms before the first release%s\n", cores,
+  std::printf("  %zu core(s), %s kernel%s%s, period %.3f ms, Worst Fit of every cycle %.1f ms before the first release%s\n",
+              cores, kernel.c_str(), run.vector_target.empty() ? "" : " on ", run.vector_target.c_str(),
               config.period_s * 1e3, run.partition_s * 1e3,
               run.oversubscribed ? " (more cores than CPUs: oversubscribed)" : "");
   for (std::size_t c = 0; c < run.cores.size(); ++c) std::printf("  core %zu: %s\n", c, run.cores[c].note.c_str());

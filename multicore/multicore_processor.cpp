@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "golden/emotion_batch.hpp"
+#include "golden/emotion_model.hpp"
 #include "multicore/blackboard.hpp"
 #include "multicore/core_affinity.hpp"
 
@@ -65,22 +66,18 @@ class StartGate {
 };
 
 // Evaluates core `core`'s processes of one cycle, in their Worst Fit order (RM with one period:
-// all equal priority, each to completion), a batch at a time into the core's own region.
-void run_core_processes(CycleBlackboard& board, std::size_t core, std::size_t batch_emotions,
-                        golden::ContributionBatch& batch) {
+// all equal priority, each to completion), into the core's own region.
+void run_core_processes(CycleBlackboard& board, std::size_t core, EmotionKernel kernel,
+                        const golden::VectorKernel& vector_kernel) {
   const AttentionCycle& cycle = board.cycle();
   const std::vector<std::uint32_t>& processes = board.partition().processes_of_core[core];
   std::vector<std::uint32_t>& states = board.states_of_core(core);
-  for (std::size_t first = 0; first < processes.size(); first += batch_emotions) {
-    const std::size_t last = std::min(processes.size(), first + batch_emotions);
-    for (auto* column : {&batch.a, &batch.x0, &batch.dx, &batch.y0, &batch.dy, &batch.w}) column->clear();
-    batch.offsets.assign(1, 0);
-    for (std::size_t i = first; i < last; ++i) {
-      const std::uint32_t e = processes[i];
-      batch.add_emotion(cycle.contributions_of(e), cycle.contribution_count(e));
-    }
-    const std::vector<std::uint32_t> values = golden::batch_emotion_values(batch);
-    std::copy(values.begin(), values.end(), states.begin() + static_cast<std::ptrdiff_t>(first));
+  if (kernel == EmotionKernel::Vector) {
+    golden::listed_emotion_values(cycle, processes.data(), processes.size(), states.data(), vector_kernel);
+    return;
+  }
+  for (std::size_t i = 0; i < processes.size(); ++i) {
+    states[i] = golden::emotion_value(cycle.contributions_of(processes[i]), cycle.contribution_count(processes[i]));
   }
 }
 
@@ -88,12 +85,13 @@ void run_core_processes(CycleBlackboard& board, std::size_t core, std::size_t ba
 struct alignas(64) CoreWorker {
   CoreSetup setup;
   std::vector<CoreCycleTiming> timings;
-  golden::ContributionBatch batch;
 };
 
 double seconds(Nanoseconds ns) { return static_cast<double>(ns) * 1e-9; }
 
 }  // namespace
+
+const char* kernel_name(EmotionKernel kernel) { return kernel == EmotionKernel::Vector ? "vector" : "scalar"; }
 
 double MulticoreRun::median_mops() const {
   if (cycles.empty()) return 0;
@@ -121,7 +119,6 @@ bool MulticoreRun::all_realtime() const {
 MulticoreRun run_periodic(const MulticoreConfig& config, const std::vector<AttentionCycle>& cycles) {
   if (config.cores < 1) throw std::invalid_argument("the multicore processor needs at least one core");
   if (!(config.period_s > 0)) throw std::invalid_argument("the attention cycle period must be positive");
-  if (config.batch_emotions < 1) throw std::invalid_argument("batch_emotions must be at least 1");
   const std::size_t cores = config.cores;
 
   MulticoreRun run;
@@ -142,6 +139,10 @@ MulticoreRun run_periodic(const MulticoreConfig& config, const std::vector<Atten
   boards.reserve(cycles.size());
   for (const auto& cycle : cycles) boards.push_back(std::make_unique<CycleBlackboard>(cycle, cores));
   run.partition_s = seconds(monotonic_now() - partition_start);
+
+  const golden::VectorKernel vector_kernel =
+      config.vector_kernel.contribution_values ? config.vector_kernel : golden::dispatched_vector_kernel();
+  run.vector_target = config.kernel == EmotionKernel::Vector ? vector_kernel.name : "";
 
   const Nanoseconds period = static_cast<Nanoseconds>(config.period_s * 1e9);
   std::vector<CoreWorker> workers(cores);
@@ -168,7 +169,7 @@ MulticoreRun run_periodic(const MulticoreConfig& config, const std::vector<Atten
         const Nanoseconds release = start + static_cast<Nanoseconds>(k) * period;
         sleep_until(release);
         const Nanoseconds begin = monotonic_now();
-        run_core_processes(*boards[k], core, config.batch_emotions, me.batch);
+        run_core_processes(*boards[k], core, config.kernel, vector_kernel);
         const Nanoseconds end = monotonic_now();
         CoreCycleTiming& t = me.timings[k];
         t.start_s = seconds(begin - start);

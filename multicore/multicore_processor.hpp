@@ -2,7 +2,9 @@
 // attention cycle partitioned over N cores by Worst Fit, one worker thread per core pinned to
 // its CPU with sched_setaffinity, at a SCHED_FIFO priority when the system grants one, released
 // periodically every attention cycle Ta; each process evaluates its emotion with the bit-exact
-// golden model (the Eigen batch path, equal bit for bit to emo::emotion_value and to the RTL).
+// golden model, either the vectorised kernel (golden/vector_kernel.hpp, a block of the core's
+// processes across SIMD lanes) or the scalar model one process at a time, equal bit for bit to
+// each other and to the RTL.
 #pragma once
 
 #include <cstdint>
@@ -10,8 +12,18 @@
 #include <vector>
 
 #include "core/attention_cycle.hpp"
+#include "golden/vector_kernel.hpp"
 
 namespace emo::multicore {
+
+// How each core evaluates its processes' emotions.
+enum class EmotionKernel {
+  Vector,  // the vectorised kernel, on the target Highway's dispatch picks (or `vector_kernel`)
+  Scalar,  // golden::emotion_value, one process after another (as the paper's processes do)
+};
+
+// "vector" or "scalar".
+const char* kernel_name(EmotionKernel kernel);
 
 struct MulticoreConfig {
   std::size_t cores = 1;
@@ -21,9 +33,9 @@ struct MulticoreConfig {
   double period_s = 0.1;  // the attention cycle Ta: cycle k is released at k x period
   bool realtime = true;   // ask SCHED_FIFO for the workers (refusal is reported, not fatal)
   int realtime_priority = 50;
-  // Emotions gathered into one golden batch: small enough that a batch's six parameter arrays
-  // and intermediates stay in L2, large enough that Eigen's loops run long.
-  std::size_t batch_emotions = 2048;
+  EmotionKernel kernel = EmotionKernel::Vector;
+  // The vector kernel's target; unset (nullptr functions): the one Highway's dispatch picks.
+  golden::VectorKernel vector_kernel;
 };
 
 struct CoreCycleTiming {
@@ -54,6 +66,7 @@ struct MulticoreRun {
   std::vector<CoreSetup> cores;
   double partition_s = 0;  // Worst Fit for every cycle, done before the first release
   bool oversubscribed = false;  // more cores than CPUs to pin them to
+  std::string vector_target;    // the vector kernel's Highway target ("AVX3", ...); empty for scalar
 
   double median_mops() const;
   double min_mops() const;

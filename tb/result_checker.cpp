@@ -5,21 +5,9 @@
 
 namespace emo::tb {
 
-namespace {
-
-std::vector<std::uint32_t> golden_batch(const AttentionCycle& cycle) {
-  golden::ContributionBatch batch;
-  for (std::size_t e = 0; e < cycle.emotion_count(); ++e) {
-    batch.add_emotion(cycle.contributions_of(e), cycle.contribution_count(e));
-  }
-  return golden::batch_emotion_values(batch);
-}
-
-}  // namespace
-
 ResultChecker::ResultChecker(const AttentionCycle& cycle, host::ResultMapper mapper)
     : mapper_(std::move(mapper)),
-      board_(golden_batch(cycle),
+      board_(golden::cycle_emotion_values(cycle),
              [this](int replica, std::uint16_t tag) {
                const std::optional<std::uint32_t> e = mapper_.try_resolve(replica, tag);
                return e ? std::optional<std::size_t>(*e) : std::nullopt;

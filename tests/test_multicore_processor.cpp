@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include "golden/emotion_model.hpp"
+#include "golden/vector_kernel.hpp"
 #include "multicore/blackboard.hpp"
 #include "multicore/core_affinity.hpp"
 #include "multicore/multicore_processor.hpp"
@@ -32,15 +33,17 @@ namespace {
 
 const std::string Traces = EMO_SOURCE_DIR "/workload/traces/";
 
-MulticoreConfig test_config(std::size_t cores) {
+MulticoreConfig test_config(std::size_t cores, EmotionKernel kernel = EmotionKernel::Vector) {
   MulticoreConfig config;
   config.cores = cores;
   config.period_s = 0.002;
   // Real-time threads would take the CPUs from the rest of a parallel test run.
   config.realtime = false;
-  config.batch_emotions = 97;  // odd, so batches end mid-core and mid-cycle
+  config.kernel = kernel;
   return config;
 }
+
+constexpr EmotionKernel BothKernels[] = {EmotionKernel::Vector, EmotionKernel::Scalar};
 
 using emo::test::read_file;
 
@@ -111,16 +114,20 @@ TEST(MulticoreProcessor, StatesEqualTheGoldenModelOnEveryCommittedTrace) {
   for (const char* name : {"agent_simple_stressed_0.1.bin", "agent_normal_normal_1.0.bin", "agent_complex_relaxed_2.0.bin"}) {
     const auto cycles = workload::load_workload(workload::WorkloadRequest::from_trace(Traces + name)).cycles;
     for (std::size_t cores : {1u, 2u, 3u}) {
-      const MulticoreRun run = run_periodic(test_config(cores), cycles);
-      ASSERT_EQ(run.states.size(), cycles.size());
-      ASSERT_EQ(run.cycles.size(), cycles.size());
-      EXPECT_TRUE(run.all_pinned());
-      for (std::size_t k = 0; k < cycles.size(); ++k) {
-        EXPECT_EQ(run.states[k], golden::golden_results(cycles[k])) << name << " cycle " << k << ", " << cores << " cores";
-        std::uint64_t contributions = 0;
-        for (const auto& c : run.cycles[k].cores) contributions += c.contributions;
-        EXPECT_EQ(contributions, cycles[k].contribution_count());
-        EXPECT_GT(run.cycles[k].t_e_s, 0);
+      for (const EmotionKernel kernel : BothKernels) {
+        const MulticoreRun run = run_periodic(test_config(cores, kernel), cycles);
+        const std::string what = std::string(name) + ", " + std::to_string(cores) + " cores, " + kernel_name(kernel);
+        EXPECT_EQ(run.vector_target.empty(), kernel == EmotionKernel::Scalar) << what;
+        ASSERT_EQ(run.states.size(), cycles.size());
+        ASSERT_EQ(run.cycles.size(), cycles.size());
+        EXPECT_TRUE(run.all_pinned());
+        for (std::size_t k = 0; k < cycles.size(); ++k) {
+          EXPECT_EQ(run.states[k], golden::golden_results(cycles[k])) << what << ", cycle " << k;
+          std::uint64_t contributions = 0;
+          for (const auto& c : run.cycles[k].cores) contributions += c.contributions;
+          EXPECT_EQ(contributions, cycles[k].contribution_count());
+          EXPECT_GT(run.cycles[k].t_e_s, 0);
+        }
       }
     }
   }
@@ -135,8 +142,26 @@ TEST(MulticoreProcessor, StatesEqualTheGoldenModelOnEdgeCasesAndAGeneratedCycle)
   agent.advance();
   cycles.push_back(agent.cycle());
   for (std::size_t cores : {1u, 2u}) {
-    const MulticoreRun run = run_periodic(test_config(cores), cycles);
-    for (std::size_t k = 0; k < cycles.size(); ++k) EXPECT_EQ(run.states[k], golden::golden_results(cycles[k])) << k;
+    for (const EmotionKernel kernel : BothKernels) {
+      const MulticoreRun run = run_periodic(test_config(cores, kernel), cycles);
+      for (std::size_t k = 0; k < cycles.size(); ++k) {
+        EXPECT_EQ(run.states[k], golden::golden_results(cycles[k])) << k << ", " << kernel_name(kernel) << " kernel";
+      }
+    }
+  }
+}
+
+// The processor's cores on each Highway target in turn (forced, not the dispatched one).
+TEST(MulticoreProcessor, StatesEqualTheGoldenModelOnEveryVectorTarget) {
+  const auto cycles = workload::load_workload(workload::WorkloadRequest::from_trace(Traces + "agent_complex_relaxed_2.0.bin")).cycles;
+  for (const golden::VectorKernel& target : golden::runnable_vector_kernels()) {
+    MulticoreConfig config = test_config(2);
+    config.vector_kernel = target;
+    const MulticoreRun run = run_periodic(config, cycles);
+    EXPECT_EQ(run.vector_target, target.name);
+    for (std::size_t k = 0; k < cycles.size(); ++k) {
+      EXPECT_EQ(run.states[k], golden::golden_results(cycles[k])) << target.name << " cycle " << k;
+    }
   }
 }
 

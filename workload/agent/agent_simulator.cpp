@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "golden/emotion_batch.hpp"
 #include "golden/emotion_model.hpp"
 #include "golden/fp_bits.hpp"
 
@@ -253,7 +254,7 @@ void AgentSimulator::bootstrap() {
 }
 
 void AgentSimulator::evaluate() {
-  results_ = golden::golden_results(cycle_);
+  results_ = golden::cycle_emotion_values(cycle_);  // the vectorised kernel, golden_results' bits
   std::size_t e = 0;
   for (Problem& p : problems_) {
     if (!p.alive) continue;
