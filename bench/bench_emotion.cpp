@@ -1,12 +1,20 @@
-// Golden emotion model speed (scalar and the Eigen batch path, contributions per second on one
-// core) and the Verilated processor's simulation speed per replica count.
+// Golden emotion model speed, contributions per second: the scalar model, and the vectorised
+// kernel on every Highway target this CPU runs (the dispatched one first), on one core and on two
+// (each thread a half of the cycle); the ratio of each vector figure to the scalar one, measured
+// in the same run, is printed at the end (the ratio is what carries to other machines). Also the
+// Verilated processor's simulation speed per replica count.
 #include <benchmark/benchmark.h>
 
+#include <cstdio>
+#include <map>
 #include <random>
+#include <string>
 #include <vector>
 
+#include "core/attention_cycle.hpp"
 #include "golden/emotion_batch.hpp"
 #include "golden/emotion_model.hpp"
+#include "golden/vector_kernel.hpp"
 #include "tb/contribution_classes.hpp"
 #include "tb/emotion_stream.hpp"
 #include "verilated/processor_driver.hpp"
@@ -15,48 +23,52 @@
 namespace emo::tb {
 namespace {
 
-golden::ContributionBatch make_batch(std::size_t contributions) {
+// Emotions of 1 to 6 typical contributions (no edge cases: they would measure the rare paths).
+AttentionCycle make_cycle(std::size_t contributions) {
   std::mt19937_64 rng(1);
   std::uniform_int_distribution<int> size(1, 6);
-  golden::ContributionBatch batch;
+  AttentionCycle cycle;
   std::vector<Contribution> e;
-  while (batch.contributions() < contributions) {
+  while (cycle.contribution_count() < contributions) {
     e.resize(static_cast<std::size_t>(size(rng)));
     for (auto& c : e) c = random_contribution(rng, {0.0, 0.0});
-    batch.add_emotion(e.data(), e.size());
+    cycle.add_emotion(cycle.emotion_count(), e);
   }
-  return batch;
+  return cycle;
 }
 
-void BM_GoldenBatchEmotions(benchmark::State& state) {
-  const golden::ContributionBatch batch = make_batch(1u << 20);
-  for (auto _ : state) {
-    auto out = golden::batch_emotion_values(batch);
-    benchmark::DoNotOptimize(out.data());
-  }
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * batch.contributions()));
-  state.SetLabel("contributions/s, Eigen batch, one core");
-}
-BENCHMARK(BM_GoldenBatchEmotions)->Unit(benchmark::kMillisecond);
-
-void BM_GoldenScalarEmotions(benchmark::State& state) {
-  const golden::ContributionBatch batch = make_batch(1u << 18);
-  std::vector<Contribution> e;
+void BM_ScalarEmotions(benchmark::State& state, const AttentionCycle* shared) {
+  const AttentionCycle& cycle = *shared;
   for (auto _ : state) {
     std::uint32_t acc = 0;
-    for (std::size_t k = 0; k < batch.emotions(); ++k) {
-      e.clear();
-      for (std::size_t i = batch.offsets[k]; i < batch.offsets[k + 1]; ++i) {
-        e.push_back({batch.a[i], batch.x0[i], batch.dx[i], batch.y0[i], batch.dy[i], batch.w[i]});
-      }
-      acc ^= golden::emotion_value(e);
+    for (std::size_t e = 0; e < cycle.emotion_count(); ++e) {
+      acc ^= golden::emotion_value(cycle.contributions_of(e), cycle.contribution_count(e));
     }
     benchmark::DoNotOptimize(acc);
   }
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * batch.contributions()));
-  state.SetLabel("contributions/s, scalar, one core");
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * cycle.contribution_count()));
+  state.SetLabel("scalar");
 }
-BENCHMARK(BM_GoldenScalarEmotions)->Unit(benchmark::kMillisecond);
+
+// Thread t of n evaluates the emotions of the t-th n-th of the cycle (listed, as a core does).
+void BM_VectorEmotions(benchmark::State& state, const AttentionCycle* shared, golden::VectorKernel kernel) {
+  const AttentionCycle& cycle = *shared;
+  const std::size_t n = cycle.emotion_count(), threads = static_cast<std::size_t>(state.threads());
+  const std::size_t first = n * static_cast<std::size_t>(state.thread_index()) / threads;
+  const std::size_t last = n * static_cast<std::size_t>(state.thread_index() + 1) / threads;
+  std::vector<std::uint32_t> emotions, out(last - first);
+  std::size_t contributions = 0;
+  for (std::size_t e = first; e < last; ++e) {
+    emotions.push_back(static_cast<std::uint32_t>(e));
+    contributions += cycle.contribution_count(e);
+  }
+  for (auto _ : state) {
+    golden::listed_emotion_values(cycle, emotions.data(), emotions.size(), out.data(), kernel);
+    benchmark::DoNotOptimize(out.data());
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * contributions));
+  state.SetLabel(kernel.name);
+}
 
 void BM_VerilatedProcessor(benchmark::State& state) {
   const int replicas = static_cast<int>(state.range(0));
@@ -82,9 +94,61 @@ void BM_VerilatedProcessor(benchmark::State& state) {
   state.counters["cycles/s"] = benchmark::Counter(static_cast<double>(cycles), benchmark::Counter::kIsRate);
   state.SetLabel("contributions/s through the Verilated processor");
 }
-BENCHMARK(BM_VerilatedProcessor)->Arg(1)->Arg(8)->Unit(benchmark::kMillisecond);
+
+// The console report, keeping each golden benchmark's rate for the ratios printed after it.
+class RateKeepingReporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    ConsoleReporter::ReportRuns(runs);
+    for (const Run& run : runs) {
+      const auto rate = run.counters.find("items_per_second");
+      if (rate != run.counters.end()) rates_[run.benchmark_name()] = rate->second.value;
+    }
+  }
+  const std::map<std::string, double>& rates() const { return rates_; }
+
+ private:
+  std::map<std::string, double> rates_;
+};
 
 }  // namespace
 }  // namespace emo::tb
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  using namespace emo;
+  const std::vector<golden::VectorKernel> kernels = golden::runnable_vector_kernels();
+  const AttentionCycle cycle = tb::make_cycle(1u << 20);  // 24 MB of records, shared by the threads
+  benchmark::RegisterBenchmark("BM_ScalarEmotions", tb::BM_ScalarEmotions, &cycle)->Unit(benchmark::kMillisecond);
+  for (const golden::VectorKernel& k : kernels) {
+    for (int threads : {1, 2}) {
+      benchmark::RegisterBenchmark(("BM_VectorEmotions/" + std::string(k.name)).c_str(), tb::BM_VectorEmotions, &cycle, k)
+          ->Threads(threads)
+          ->UseRealTime()
+          ->Unit(benchmark::kMillisecond);
+    }
+  }
+  benchmark::RegisterBenchmark("BM_VerilatedProcessor", tb::BM_VerilatedProcessor)
+      ->Arg(1)
+      ->Arg(8)
+      ->Unit(benchmark::kMillisecond);
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  tb::RateKeepingReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  benchmark::Shutdown();
+
+  const auto& rates = reporter.rates();
+  const auto scalar = rates.find("BM_ScalarEmotions");
+  if (scalar == rates.end() || scalar->second <= 0) return 0;  // filtered out
+  std::printf("golden model, M contributions/s (dispatched target %s; the scalar model %.1f on one core):\n",
+              golden::dispatched_vector_kernel().name, scalar->second / 1e6);
+  for (const golden::VectorKernel& k : kernels) {
+    for (int threads : {1, 2}) {
+      const auto r = rates.find("BM_VectorEmotions/" + std::string(k.name) + "/real_time/threads:" + std::to_string(threads));
+      if (r == rates.end()) continue;
+      std::printf("  vector %-6s %-9s %7.1f  x%.1f the scalar model on one core\n", k.name,
+                  threads == 1 ? "one core" : "two cores", r->second / 1e6, r->second / scalar->second);
+    }
+  }
+  return 0;
+}

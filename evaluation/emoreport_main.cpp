@@ -21,6 +21,7 @@
 #include "evaluation/launcher.hpp"
 #include "evaluation/machine_info.hpp"
 #include "evaluation/multicore_capacity.hpp"
+#include "golden/vector_kernel.hpp"
 #include "paper/platform_presets.hpp"
 #include "paper/scenario.hpp"
 
@@ -126,6 +127,8 @@ struct CosimRun {
 struct ReportPlan {
   std::vector<paper::Scenario> scenarios = paper::all_scenarios();
   std::vector<std::size_t> core_counts = {1, 2};
+  // The paper's processes evaluated one at a time, and the vectorised kernel beside them.
+  std::vector<multicore::EmotionKernel> kernels = {multicore::EmotionKernel::Scalar, multicore::EmotionKernel::Vector};
   std::string multicore_csv;
   bool reuse_multicore = false;  // --reuse and an earlier run's multicore.csv is there
   std::vector<CosimRun> points;  // every point a co-simulated column reads
@@ -178,18 +181,19 @@ std::vector<MulticoreMeasurement> measure_multicore_columns(const ReportOptions&
                                     std::to_string(o.multicore_cycles) + " (delete it, or run without --reuse)");
       }
     }
-    const std::size_t expected = plan.scenarios.size() * plan.core_counts.size();
+    const std::size_t expected = plan.scenarios.size() * plan.core_counts.size() * plan.kernels.size();
     if (multicore.size() != expected) {
       throw std::runtime_error(plan.multicore_csv + ": " + std::to_string(multicore.size()) + " rows, expected " +
                                std::to_string(expected));
     }
     return multicore;
   }
-  std::printf("multicore: %u periodic cycle(s) of each scenario at its Ta on 1 and 2 pinned cores\n",
-              o.multicore_cycles);
+  std::printf("multicore: %u periodic cycle(s) of each scenario at its Ta on 1 and 2 pinned cores, scalar and "
+              "vector kernel (%s)\n",
+              o.multicore_cycles, golden::dispatched_vector_kernel().name);
   std::fflush(stdout);
-  std::vector<MulticoreMeasurement> multicore =
-      measure_multicore(plan.scenarios, plan.core_counts, o.seed, o.multicore_cycles, 0, !o.no_realtime, print_line);
+  std::vector<MulticoreMeasurement> multicore = measure_multicore(plan.scenarios, plan.core_counts, plan.kernels, o.seed,
+                                                                  o.multicore_cycles, 0, !o.no_realtime, print_line);
   write_text_file(plan.multicore_csv, multicore_measurements_csv(multicore));
   return multicore;
 }
@@ -265,25 +269,33 @@ bool states_equal_golden(const std::vector<MulticoreMeasurement>& multicore) {
 }
 
 CapacityColumn multicore_column(const ReportOptions& o, const std::vector<MulticoreMeasurement>& multicore,
-                                std::size_t cores) {
+                                std::size_t cores, multicore::EmotionKernel kernel) {
+  const bool vector = kernel == multicore::EmotionKernel::Vector;
   CapacityColumn c;
-  c.key = "multicore-" + std::to_string(cores);
-  c.label = "this machine, " + std::to_string(cores) + " core" + (cores == 1 ? "" : "s") + " (measured)";
-  c.measured = true;
-  std::string note;
+  // The scalar columns keep the keys they had before the vector kernel joined them.
+  c.key = std::string(vector ? "multicore-vector-" : "multicore-") + std::to_string(cores);
+  std::string note, target;
   for (const auto& m : multicore) {
-    if (m.cores != cores) continue;
+    if (m.cores != cores || m.kernel != multicore::kernel_name(kernel)) continue;
     c.capacity_mops.push_back(m.median_mops);
     c.t_e_s.push_back(m.median_t_e_s);
     c.measured_on.push_back("emomulticore --scenario " + m.scenario + " --seed " + std::to_string(m.seed) +
-                            " --cycles " + std::to_string(o.multicore_cycles) + " --cores " + std::to_string(cores));
+                            " --cycles " + std::to_string(o.multicore_cycles) + " --cores " + std::to_string(cores) +
+                            " --kernel " + m.kernel);
     note = m.setup_note;
+    target = m.vector_target;
   }
+  c.label = "this machine, " + std::to_string(cores) + " core" + (cores == 1 ? "" : "s") +
+            (vector ? ", vector " + target : std::string(", scalar")) + " (measured)";
+  c.measured = true;
   c.source = "this machine's multicore emotional processor (multicore/): each scenario's first " +
              std::to_string(o.multicore_cycles) + " agent cycles (seed " + std::to_string(o.seed) +
-             ", full size) released every Ta, Worst Fit over " + std::to_string(cores) +
-             " worker(s) (" + note + "); capacity = contributions / t_e, the median over the cycles; "
-             "states " + (states_equal_golden(multicore) ? "equal" : "NOT equal") + " to the golden model's bit for bit.";
+             ", full size) released every Ta, Worst Fit over " + std::to_string(cores) + " worker(s) (" + note +
+             "), each evaluating its processes " +
+             (vector ? "with the vectorised kernel on Highway target " + target + " (golden/vector_kernel.hpp)"
+                     : std::string("one at a time with the scalar golden model")) +
+             "; capacity = contributions / t_e, the median over the cycles; states " +
+             (states_equal_golden(multicore) ? "equal" : "NOT equal") + " to the golden model's bit for bit.";
   return c;
 }
 
@@ -299,11 +311,12 @@ ComparisonReport assemble_report(const ReportOptions& o, const ReportPlan& plan,
   auto paper = [&](paper::PaperPlatform p) { return paper_column(paper::paper_platform(p), plan.scenarios.size()); };
   std::vector<CapacityColumn> cosim_columns;
   for (std::size_t p = 0; p < cosim_platforms().size(); ++p) cosim_columns.push_back(cosim_column(o, plan, p));
-  std::vector<CapacityColumn> multicore_columns;
-  for (std::size_t cores : plan.core_counts) multicore_columns.push_back(multicore_column(o, multicore, cores));
   report.columns = {paper(paper::PaperPlatform::SingleCore), paper(paper::PaperPlatform::StratixIII), cosim_columns[0],
                     paper(paper::PaperPlatform::DualCore),   paper(paper::PaperPlatform::QuadCore),   paper(paper::PaperPlatform::StratixIV),
-                    cosim_columns[1],                 multicore_columns[0],             multicore_columns[1]};
+                    cosim_columns[1]};
+  for (const multicore::EmotionKernel kernel : plan.kernels) {
+    for (std::size_t cores : plan.core_counts) report.columns.push_back(multicore_column(o, multicore, cores, kernel));
+  }
   report.method.push_back("Multicore: SCHED_FIFO is asked for and used when granted (the note above says which); "
                           "the machine was shared with other work, so its figures are those of a busy 2-core host.");
   return report;
@@ -317,7 +330,8 @@ void write_report(const std::string& out_dir, const ComparisonReport& report) {
       {"stratix3-cosim", "S III (co-sim)", "#2ca02c"}, {"dual", "Dual (paper)", "#9467bd"},
       {"quad", "Quad (paper)", "#8c564b"},             {"stratix4", "S IV (paper)", "#1f77b4"},
       {"stratix4-cosim", "S IV (co-sim)", "#1f77b4"},  {"multicore-1", "here, 1 core", "#ff7f0e"},
-      {"multicore-2", "here, 2 cores", "#e377c2"}};
+      {"multicore-2", "here, 2 cores", "#e377c2"},     {"multicore-vector-1", "here, 1 core SIMD", "#d62728"},
+      {"multicore-vector-2", "here, 2 cores SIMD", "#17becf"}};
   draw_figure(out_dir, "comparison", [&](const std::string& png, const std::string& svg) {
     return comparison_figure_gnuplot(report, bars, png, svg);
   });
@@ -327,7 +341,7 @@ void print_summary(const std::string& out_dir, const ComparisonReport& report) {
   std::printf("summary (solved of 27, strict rule):\n");
   for (const auto& c : report.columns) {
     const SolvedCount n = report.solved(c);
-    std::printf("  %-40s %2d/27 (%.1f %%)\n", c.label.c_str(), n.solved, n.percent());
+    std::printf("  %-48s %2d/27 (%.1f %%)\n", c.label.c_str(), n.solved, n.percent());
   }
   std::printf("disagreements with the paper's text: %zu (listed in comparison.md)\n", find_disagreements(report).size());
   std::printf("wrote %s/comparison.md, comparison.csv, comparison.png, comparison.svg\n", out_dir.c_str());

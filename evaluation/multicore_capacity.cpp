@@ -23,6 +23,7 @@ double median(std::vector<double> v) {
 
 std::vector<MulticoreMeasurement> measure_multicore(const std::vector<paper::Scenario>& scenarios,
                                                     const std::vector<std::size_t>& core_counts,
+                                                    const std::vector<multicore::EmotionKernel>& kernels,
                                                     std::uint64_t seed, unsigned cycles,
                                                     std::uint64_t contributions, bool realtime,
                                                     void (*progress)(const std::string&)) {
@@ -36,33 +37,39 @@ std::vector<MulticoreMeasurement> measure_multicore(const std::vector<paper::Sce
     for (const AttentionCycle& cycle : all) golden.push_back(golden::golden_results(cycle));
     std::string line = scenario.name() + ":";
     for (std::size_t cores : core_counts) {
-      multicore::MulticoreConfig config;
-      config.cores = cores;
-      config.period_s = scenario.attention_cycle_s();
-      config.realtime = realtime;
-      const multicore::MulticoreRun run = multicore::run_periodic(config, all);
-      MulticoreMeasurement m;
-      m.scenario = scenario.name();
-      m.cores = cores;
-      m.seed = seed;
-      m.cycles = static_cast<unsigned>(all.size());
-      std::vector<double> t_e;
-      for (const auto& c : run.cycles) t_e.push_back(c.t_e_s);
-      m.median_t_e_s = median(t_e);
-      m.median_mops = run.median_mops();
-      m.min_mops = run.min_mops();
-      m.states_equal_golden = run.states == golden;
-      m.pinned = run.all_pinned();
-      m.realtime = run.all_realtime();
-      std::string cpus;
-      for (const auto& c : run.cores) cpus += (cpus.empty() ? "" : ", ") + std::to_string(c.cpu);
-      m.setup_note = std::string(m.pinned ? "pinned to CPU " : "NOT all pinned, CPUs ") + cpus +
-                     (m.realtime ? ", SCHED_FIFO granted" : ", normal priority (SCHED_FIFO refused or not asked)");
-      char buf[160];
-      std::snprintf(buf, sizeof buf, " %zu core%s %.1f MOPS (t_e %.2f ms)%s", cores, cores == 1 ? "" : "s",
-                    m.median_mops, m.median_t_e_s * 1e3, m.states_equal_golden ? "" : " STATES DIFFER");
-      line += buf;
-      out.push_back(std::move(m));
+      for (const multicore::EmotionKernel kernel : kernels) {
+        multicore::MulticoreConfig config;
+        config.cores = cores;
+        config.period_s = scenario.attention_cycle_s();
+        config.realtime = realtime;
+        config.kernel = kernel;
+        const multicore::MulticoreRun run = multicore::run_periodic(config, all);
+        MulticoreMeasurement m;
+        m.scenario = scenario.name();
+        m.cores = cores;
+        m.kernel = multicore::kernel_name(kernel);
+        m.vector_target = run.vector_target;
+        m.seed = seed;
+        m.cycles = static_cast<unsigned>(all.size());
+        std::vector<double> t_e;
+        for (const auto& c : run.cycles) t_e.push_back(c.t_e_s);
+        m.median_t_e_s = median(t_e);
+        m.median_mops = run.median_mops();
+        m.min_mops = run.min_mops();
+        m.states_equal_golden = run.states == golden;
+        m.pinned = run.all_pinned();
+        m.realtime = run.all_realtime();
+        std::string cpus;
+        for (const auto& c : run.cores) cpus += (cpus.empty() ? "" : ", ") + std::to_string(c.cpu);
+        m.setup_note = std::string(m.pinned ? "pinned to CPU " : "NOT all pinned, CPUs ") + cpus +
+                       (m.realtime ? ", SCHED_FIFO granted" : ", normal priority (SCHED_FIFO refused or not asked)");
+        char buf[160];
+        std::snprintf(buf, sizeof buf, " %zu core%s %s %.1f MOPS (t_e %.2f ms)%s", cores, cores == 1 ? "" : "s",
+                      m.vector_target.empty() ? m.kernel.c_str() : m.vector_target.c_str(), m.median_mops,
+                      m.median_t_e_s * 1e3, m.states_equal_golden ? "" : " STATES DIFFER");
+        line += buf;
+        out.push_back(std::move(m));
+      }
     }
     if (progress) progress(line);
   }
@@ -71,13 +78,14 @@ std::vector<MulticoreMeasurement> measure_multicore(const std::vector<paper::Sce
 
 std::string multicore_measurements_csv(const std::vector<MulticoreMeasurement>& measurements) {
   std::ostringstream csv;
-  csv << "scenario,cores,median_t_e_s,median_mops,min_mops,states_equal_golden,pinned,realtime,setup_note,seed,cycles\n";
+  csv << "scenario,cores,kernel,vector_target,median_t_e_s,median_mops,min_mops,states_equal_golden,pinned,realtime,"
+         "setup_note,seed,cycles\n";
   for (const auto& m : measurements) {
     char buf[128];
     std::snprintf(buf, sizeof buf, "%.9g,%.9g,%.9g", m.median_t_e_s, m.median_mops, m.min_mops);
     std::string note = m.setup_note;
     for (char& c : note) c = c == ',' ? ';' : c;  // one field, no quoting needed
-    csv << m.scenario << "," << m.cores << "," << buf << "," << m.states_equal_golden << "," << m.pinned << ","
+    csv << m.scenario << "," << m.cores << "," << m.kernel << "," << m.vector_target << "," << buf << "," << m.states_equal_golden << "," << m.pinned << ","
         << m.realtime << "," << note << "," << m.seed << "," << m.cycles << "\n";
   }
   return csv.str();
@@ -99,25 +107,32 @@ std::vector<MulticoreMeasurement> read_multicore_measurements_csv(const std::str
       if (c == ',') f.emplace_back();
       else f.back() += c;
     }
-    if (f.size() != 11) {
-      throw std::runtime_error(path + ": line " + std::to_string(number) + ": expected 11 fields, found " +
-                               std::to_string(f.size()) + " (a file from an older emoreport has no seed and cycles)");
+    if (f.size() != 13) {
+      throw std::runtime_error(path + ": line " + std::to_string(number) + ": expected 13 fields, found " +
+                               std::to_string(f.size()) +
+                               " (a file from an older emoreport has no kernel and vector_target, or no seed and cycles)");
     }
     MulticoreMeasurement m;
     try {
       m.scenario = f[0];
       m.cores = std::stoul(f[1]);
-      m.median_t_e_s = std::stod(f[2]);
-      m.median_mops = std::stod(f[3]);
-      m.min_mops = std::stod(f[4]);
-      m.states_equal_golden = f[5] == "1";
-      m.pinned = f[6] == "1";
-      m.realtime = f[7] == "1";
-      m.setup_note = f[8];
-      m.seed = std::stoull(f[9]);
-      m.cycles = static_cast<unsigned>(std::stoul(f[10]));
+      m.kernel = f[2];
+      m.vector_target = f[3];
+      m.median_t_e_s = std::stod(f[4]);
+      m.median_mops = std::stod(f[5]);
+      m.min_mops = std::stod(f[6]);
+      m.states_equal_golden = f[7] == "1";
+      m.pinned = f[8] == "1";
+      m.realtime = f[9] == "1";
+      m.setup_note = f[10];
+      m.seed = std::stoull(f[11]);
+      m.cycles = static_cast<unsigned>(std::stoul(f[12]));
     } catch (const std::logic_error&) {
       throw std::runtime_error(path + ": line " + std::to_string(number) + ": not a number");
+    }
+    if (m.kernel != "scalar" && m.kernel != "vector") {
+      throw std::runtime_error(path + ": line " + std::to_string(number) + ": kernel '" + m.kernel +
+                               "' is neither scalar nor vector");
     }
     out.push_back(std::move(m));
   }

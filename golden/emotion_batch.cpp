@@ -1,6 +1,7 @@
 #include "golden/emotion_batch.hpp"
 
 #include <algorithm>
+#include <memory>
 
 #include "golden/fp_bits.hpp"
 
@@ -9,33 +10,13 @@ namespace emo::golden {
 namespace {
 
 // Contributions evaluated per kernel call: their records (24 KB gathered) and values stay in L1.
-// The buffers have room for a whole RTL-sized emotion past the block, so that every emotion can
-// be copied and summed as six contributions without a branch on its size.
 constexpr std::size_t BlockContributions = 1024;
-constexpr std::size_t Slack = MaxContributionsPerEmotion;
 
 // s = AccumulatorStart + c[0] + c[1] + ..., one binary32 addition at a time, in order.
 std::uint32_t sum_in_order(const std::uint32_t* values, std::size_t count) {
   float sum = float_of(AccumulatorStart);
   for (std::size_t i = 0; i < count; ++i) sum += float_of(values[i]);
   return canonical(sum);
-}
-
-// The same for an emotion of at most six contributions whose values are followed by at least
-// 6 - count readable words: the missing terms are -0, which adds exactly nothing (x + -0 = x for
-// every x, +0 and NaN included), chosen by masks rather than a loop whose length the branch
-// predictor cannot guess (emotion sizes are random from 1 to 6).
-std::uint32_t sum_of_up_to_six(const std::uint32_t* values, std::size_t count) {
-  float sum = float_of(AccumulatorStart);
-  for (std::size_t i = 0; i < MaxContributionsPerEmotion; ++i) {
-    const std::uint32_t present = 0u - static_cast<std::uint32_t>(i < count);
-    sum += float_of((values[i] & present) | (AccumulatorStart & ~present));
-  }
-  return canonical(sum);
-}
-
-std::uint32_t sum_of(const std::uint32_t* values, std::size_t count) {
-  return count <= MaxContributionsPerEmotion ? sum_of_up_to_six(values, count) : sum_in_order(values, count);
 }
 
 // An emotion too large for one block (the RTL takes at most six contributions; the model any
@@ -50,6 +31,26 @@ std::uint32_t long_emotion_value(const Contribution* contributions, std::size_t 
   }
   return canonical(sum);
 }
+
+// One block's buffers, zeroed once so that the sums' reads past a short emotion see defined words.
+struct Block {
+  Contribution records[BlockContributions + GatherSlack] = {};
+  std::uint32_t values[BlockContributions + GatherSlack] = {};
+  std::uint32_t offsets[BlockContributions] = {};
+  std::uint32_t counts[BlockContributions] = {};
+};
+
+// The sums of a block's `emotions` emotions into out; the kernel's vector sums take the first
+// six contributions, so an emotion with more is summed again here, whole.
+void block_sums(const Block& block, std::size_t emotions, std::uint32_t* out, const VectorKernel& kernel) {
+  kernel.emotion_sums(block.values, block.offsets, block.counts, emotions, out);
+  for (std::size_t k = 0; k < emotions; ++k) {
+    if (block.counts[k] > MaxContributionsPerEmotion) out[k] = sum_in_order(block.values + block.offsets[k], block.counts[k]);
+  }
+}
+
+// A list whose next emotions are this many consecutive ones skips the gather.
+constexpr std::size_t ConsecutiveRunWorthEvaluatingInPlace = 64;
 
 }  // namespace
 
@@ -80,11 +81,31 @@ std::vector<std::uint32_t> batch_emotion_values(const ContributionBatch& batch, 
   return out;
 }
 
+namespace {
+
+// Evaluates, in place, the emotions first, first + 1, ... of the cycle while they fit in a block
+// (at least one, of at most a block's contributions); returns how many.
+std::size_t consecutive_emotion_values(const AttentionCycle& cycle, std::size_t first, std::size_t count,
+                                       Block& block, std::uint32_t* out, const VectorKernel& kernel) {
+  const std::vector<std::uint32_t>& begins = cycle.contribution_begins();
+  std::size_t taken = 0;
+  while (taken < count && taken < BlockContributions &&
+         begins[first + taken + 1] - begins[first] <= BlockContributions) {
+    block.offsets[taken] = begins[first + taken] - begins[first];
+    block.counts[taken] = begins[first + taken + 1] - begins[first + taken];
+    ++taken;
+  }
+  kernel.contribution_values(cycle.contributions().data() + begins[first], begins[first + taken] - begins[first],
+                             block.values);
+  block_sums(block, taken, out, kernel);
+  return taken;
+}
+
+}  // namespace
+
 std::vector<std::uint32_t> cycle_emotion_values(const AttentionCycle& cycle, const VectorKernel& kernel) {
   std::vector<std::uint32_t> out(cycle.emotion_count());
-  std::uint32_t values[BlockContributions + Slack] = {};
-  const Contribution* all = cycle.contributions().data();
-  const std::vector<std::uint32_t>& begins = cycle.contribution_begins();
+  auto block = std::make_unique<Block>();
   std::size_t e = 0;
   while (e < out.size()) {
     if (cycle.contribution_count(e) > BlockContributions) {
@@ -92,23 +113,16 @@ std::vector<std::uint32_t> cycle_emotion_values(const AttentionCycle& cycle, con
       ++e;
       continue;
     }
-    // The emotions [e, last) are contiguous in the cycle: evaluated in place, no copy.
-    std::size_t last = e;
-    while (last < out.size() && begins[last + 1] - begins[e] <= BlockContributions) ++last;
-    kernel.contribution_values(all + begins[e], begins[last] - begins[e], values);
-    for (std::size_t k = e; k < last; ++k) {
-      out[k] = sum_of(values + (begins[k] - begins[e]), begins[k + 1] - begins[k]);
-    }
-    e = last;
+    e += consecutive_emotion_values(cycle, e, out.size() - e, *block, out.data() + e, kernel);
   }
   return out;
 }
 
 void listed_emotion_values(const AttentionCycle& cycle, const std::uint32_t* emotions, std::size_t count,
                            std::uint32_t* out, const VectorKernel& kernel) {
-  Contribution gathered[BlockContributions + Slack];
-  std::uint32_t values[BlockContributions + Slack] = {};
-  const Contribution* const cycle_end = cycle.contributions().data() + cycle.contribution_count();
+  auto block = std::make_unique<Block>();
+  const EmotionSource source{cycle.contributions().data(), cycle.contribution_begins().data(),
+                             cycle.contribution_count()};
   std::size_t next = 0;
   while (next < count) {
     if (cycle.contribution_count(emotions[next]) > BlockContributions) {
@@ -117,29 +131,26 @@ void listed_emotion_values(const AttentionCycle& cycle, const std::uint32_t* emo
       ++next;
       continue;
     }
-    // Gather whole emotions into the block while they fit, evaluate it, sum each emotion. An
-    // emotion is copied as six contributions (what follows it in the cycle fills the rest, and is
-    // overwritten by the next emotion), which needs no branch on its size.
-    const std::size_t first = next;
-    std::size_t filled = 0;
-    while (next < count && filled + cycle.contribution_count(emotions[next]) <= BlockContributions) {
-      const Contribution* source = cycle.contributions_of(emotions[next]);
-      const std::size_t n = cycle.contribution_count(emotions[next]);
-      if (n <= Slack && source + Slack <= cycle_end) {
-        std::copy(source, source + Slack, gathered + filled);
-      } else {
-        std::copy(source, source + n, gathered + filled);
+    // A run of consecutive emotions (one core's whole list, or a long stretch of it) is evaluated
+    // where it lies; scattered emotions are gathered into the block first.
+    std::size_t run = 1;
+    while (next + run < count && run < ConsecutiveRunWorthEvaluatingInPlace &&
+           emotions[next + run] == emotions[next] + run) {
+      ++run;
+    }
+    if (run == ConsecutiveRunWorthEvaluatingInPlace) {
+      std::size_t length = run;
+      while (next + length < count && length < BlockContributions && emotions[next + length] == emotions[next] + length) {
+        ++length;
       }
-      filled += n;
-      ++next;
+      next += consecutive_emotion_values(cycle, emotions[next], length, *block, out + next, kernel);
+      continue;
     }
-    kernel.contribution_values(gathered, filled, values);
-    std::size_t offset = 0;
-    for (std::size_t k = first; k < next; ++k) {
-      const std::size_t n = cycle.contribution_count(emotions[k]);
-      out[k] = sum_of(values + offset, n);
-      offset += n;
-    }
+    const std::size_t taken = kernel.gather_emotions(source, emotions + next, count - next, BlockContributions,
+                                                     block->records, block->offsets, block->counts);
+    kernel.contribution_values(block->records, block->offsets[taken - 1] + block->counts[taken - 1], block->values);
+    block_sums(*block, taken, out + next, kernel);
+    next += taken;
   }
 }
 

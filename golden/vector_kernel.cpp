@@ -5,14 +5,23 @@
 //   Mul, Div: one rounding each, subnormals kept; the project builds with -ffp-contract=off and
 //   nothing here calls MulAdd, so no step is fused), the tanh clamp is two ordered comparisons
 //   (false for NaN, so NaN passes as in the RTL), and NaNs are made canonical once at the end.
-// - exp is evaluated in double precision with a relative error under 2^-45.8 and rounded to
+// - exp is evaluated in double precision with a relative error under 2^-41.4 and rounded to
 //   binary32 twice, from just below and just above: when both give the same binary32, that is the
-//   correctly rounded e^x, i.e. fp_exp's result; the rare lanes where they differ (about one in a
-//   million) are recomputed by the scalar fp_exp.
+//   correctly rounded e^x, i.e. fp_exp's result; the rare lanes where they differ (about one in
+//   40 000) are recomputed by the scalar fp_exp.
+// - An emotion's sum is the host's binary32 additions in contribution order from -0, the missing
+//   terms of a short emotion -0 (which adds exactly nothing), made canonical once at the end.
+// On x86 the targets are AVX3 (AVX-512), AVX2, SSE4 (which the paper's i7-980X has) and the
+// one-lane SCALAR fallback; SSSE3, which only pre-2008 cores would pick, is left out: it would add
+// a fifth of the exhaustive exp test's time and reach no machine worth measuring.
+#ifndef HWY_DISABLED_TARGETS
+#define HWY_DISABLED_TARGETS HWY_SSSE3
+#endif
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "golden/vector_kernel.cpp"
 #include <hwy/foreach_target.h>  // must come before highway.h
 #include <hwy/highway.h>
+#include <hwy/cache_control.h>
 
 #include <algorithm>
 
@@ -34,28 +43,26 @@ constexpr double Ln2Low = 0x1.ef35793c76730p-45;
 // Adding 1.5 x 2^52 rounds a double of magnitude below 2^51 to an integer, which then sits in
 // the low bits of the sum's pattern.
 constexpr double RoundingShifter = 0x1.8p52;
-// e^r on |r| <= 0.35 by its Taylor polynomial of degree 11 (the terms 0 to 11 below): truncation
-// under 1.1e-14 relative.
+// e^r on |r| <= 0.35 by its Taylor polynomial of degree 10 (the terms 0 to 10 below): truncation
+// under 3.2e-13 relative (2^-41.5).
 constexpr double inverse_factorial(int n) {
   double f = 1;
   for (int i = 2; i <= n; ++i) f *= i;  // exact: 11! < 2^53
   return 1.0 / f;
 }
-// The double result's relative error is under 2^-45.8 (docs/design.md §2.4); rounding from
-// y (1 -+ 2^-44) covers it with the products' own rounding to spare.
-constexpr double BelowFactor = 1.0 - 0x1p-44;
-constexpr double AboveFactor = 1.0 + 0x1p-44;
-// Arguments whose result needs no evaluation are replaced by 0 before it, and their results set
-// after it: NaN; below -104 (e^-104 < 2^-150, so +0); above 0x42B17217 = 88.7228317..., the
-// largest binary32 whose e^x is finite (+inf, set explicitly because Highway's portable DemoteTo
-// saturates at FLT_MAX); and |x| < 2^-26, where e^x rounds to 1 = e^0. Besides keeping k small,
-// this keeps subnormal doubles and floats out of the arithmetic, which x86 handles in microcode
-// at a hundred times the cost.
+// The double result's relative error is under 2^-41.4 (docs/design.md §2.4); rounding from
+// y (1 -+ 2^-40) covers it with the products' own rounding to spare.
+constexpr double BelowFactor = 1.0 - 0x1p-40;
+constexpr double AboveFactor = 1.0 + 0x1p-40;
+// Arguments outside [-104, 0x42B17217] are replaced by 0 before the evaluation, and their results
+// set after it: below -104, +0 (e^-104 < 2^-150); above 0x42B17217 = 88.7228317..., the largest
+// binary32 whose e^x is finite, +inf (set explicitly because Highway's portable DemoteTo
+// saturates at FLT_MAX). This keeps k small and subnormal doubles, which x86 handles in microcode
+// at a hundred times the cost, out of the arithmetic. NaN goes through the evaluation as NaN.
 constexpr float UnderflowBelow = -104.0f;
 constexpr std::uint32_t LargestFiniteArgument = 0x42B17217u;
-constexpr float RoundsToOneBelow = 0x1p-26f;
 
-// e^x in double for x in [-104, 88.8], relative error under 2^-45.8.
+// e^x in double for x in [-104, 88.8], relative error under 2^-41.4; NaN gives NaN.
 template <class DD>
 HWY_INLINE hn::Vec<DD> ExpInDouble(DD dd, hn::Vec<DD> x) {
   const hn::RebindToUnsigned<DD> du;
@@ -72,7 +79,7 @@ HWY_INLINE hn::Vec<DD> ExpInDouble(DD dd, hn::Vec<DD> x) {
   const auto r8 = hn::Mul(r4, r4);
   const auto q0 = hn::Add(pair(0), hn::Mul(pair(2), r2));
   const auto q1 = hn::Add(pair(4), hn::Mul(pair(6), r2));
-  const auto q2 = hn::Add(pair(8), hn::Mul(pair(10), r2));
+  const auto q2 = hn::Add(pair(8), hn::Mul(c(10), r2));
   const auto p = hn::Add(hn::Add(q0, hn::Mul(q1, r4)), hn::Mul(q2, r8));
   // 2^k: k + 1023 into the exponent field; k's integer sits in the low bits of k_shifted.
   const auto two_to_k =
@@ -101,20 +108,25 @@ HWY_INLINE void ExpRoundedBothWays(DF df, hn::Vec<DF> x, hn::Vec<DF>& below, hn:
 #endif
 }
 
-// e^x in every lane, the bits of fp_exp.
-template <class DF>
+// e^x in every lane: the bits of fp_exp, except that a NaN argument gives a NaN of any payload.
+// kArgumentsInRange: the caller guarantees every argument is NaN or within [-104, 88.72] (the
+// tanh block's are within [-32, 32]); the range masks would then be all false, so leaving them
+// out changes no result.
+template <bool kArgumentsInRange, class DF>
 HWY_INLINE hn::Vec<DF> ExpLanes(DF df, hn::Vec<DF> x) {
   const hn::RebindToUnsigned<DF> du;
-  const auto is_nan = hn::IsNaN(x);
-  const auto underflows = hn::Lt(x, hn::Set(df, UnderflowBelow));
-  const auto overflows = hn::Gt(x, hn::Set(df, float_of(LargestFiniteArgument)));
-  const auto rounds_to_one = hn::Lt(hn::Abs(x), hn::Set(df, RoundsToOneBelow));
-  const auto xc = hn::IfThenZeroElse(hn::Or(hn::Or(is_nan, rounds_to_one), hn::Or(underflows, overflows)), x);
-  hn::Vec<DF> below, above;
-  ExpRoundedBothWays(df, xc, below, above);
+  hn::Vec<DF> below, above, result;
+  if (kArgumentsInRange) {
+    ExpRoundedBothWays(df, x, below, above);
+    result = below;
+  } else {
+    const auto underflows = hn::Lt(x, hn::Set(df, UnderflowBelow));
+    const auto overflows = hn::Gt(x, hn::Set(df, float_of(LargestFiniteArgument)));
+    ExpRoundedBothWays(df, hn::IfThenZeroElse(hn::Or(underflows, overflows), x), below, above);
+    result = hn::IfThenElse(overflows, hn::BitCast(df, hn::Set(du, PosInf)), hn::IfThenZeroElse(underflows, below));
+  }
+  // NaN lanes give the same NaN both ways, so only a real rounding ambiguity differs.
   const auto ambiguous = hn::Ne(hn::BitCast(du, below), hn::BitCast(du, above));
-  auto result = hn::IfThenElse(overflows, hn::BitCast(df, hn::Set(du, PosInf)), hn::IfThenZeroElse(underflows, below));
-  result = hn::IfThenElse(is_nan, hn::BitCast(df, hn::Set(du, CanonicalNan)), result);
   if (HWY_UNLIKELY(!hn::AllFalse(du, ambiguous))) {
     HWY_ALIGN std::uint32_t args[hn::MaxLanes(du)], values[hn::MaxLanes(du)], flags[hn::MaxLanes(du)];
     hn::Store(hn::BitCast(du, x), du, args);
@@ -128,20 +140,24 @@ HWY_INLINE hn::Vec<DF> ExpLanes(DF df, hn::Vec<DF> x) {
   return result;
 }
 
+template <class DF>
+HWY_INLINE hn::Vec<DF> CanonicalNans(DF df, hn::Vec<DF> v) {
+  const hn::RebindToUnsigned<DF> du;
+  return hn::IfThenElse(hn::IsNaN(v), hn::BitCast(df, hn::Set(du, CanonicalNan)), v);
+}
+
 // c = w th*(a) in every lane, the bits of contribution_value (NaN canonical).
 template <class DF, class V = hn::Vec<DF>>
 HWY_INLINE V ContributionLanes(DF df, V a, V x0, V dx, V y0, V dy, V w) {
-  const hn::RebindToUnsigned<DF> du;
   const auto clamp = hn::Set(df, float_of(TanhClampBits));
   const auto negative_clamp = hn::Set(df, -float_of(TanhClampBits));
   const auto u = hn::Mul(hn::Sub(a, x0), dx);
   auto v = hn::Mul(u, hn::Set(df, 2.0f));
   v = hn::IfThenElse(hn::Gt(v, clamp), clamp, hn::IfThenElse(hn::Lt(v, negative_clamp), negative_clamp, v));
-  const auto e = ExpLanes(df, v);
+  const auto e = ExpLanes</*kArgumentsInRange=*/true>(df, v);
   const auto one = hn::Set(df, 1.0f);
   const auto th = hn::Div(hn::Sub(e, one), hn::Add(e, one));
-  const auto c = hn::Mul(hn::Mul(hn::Sub(th, y0), dy), w);
-  return hn::IfThenElse(hn::IsNaN(c), hn::BitCast(df, hn::Set(du, CanonicalNan)), c);
+  return CanonicalNans(df, hn::Mul(hn::Mul(hn::Sub(th, y0), dy), w));
 }
 
 // One vector of contributions as the cycle stores them (six words each): as three 64-bit words
@@ -178,15 +194,19 @@ void ExpOfBits(const std::uint32_t* in, std::uint32_t* out, std::size_t count) {
   const std::size_t lanes = hn::Lanes(df);
   std::size_t i = 0;
   for (; i + lanes <= count; i += lanes) {
-    hn::StoreU(hn::BitCast(du, ExpLanes(df, hn::BitCast(df, hn::LoadU(du, in + i)))), du, out + i);
+    const auto e = ExpLanes</*kArgumentsInRange=*/false>(df, hn::BitCast(df, hn::LoadU(du, in + i)));
+    hn::StoreU(hn::BitCast(du, CanonicalNans(df, e)), du, out + i);
   }
   if (i < count) {
     HWY_ALIGN std::uint32_t tail[hn::MaxLanes(du)] = {};
     std::copy(in + i, in + count, tail);
-    hn::Store(hn::BitCast(du, ExpLanes(df, hn::BitCast(df, hn::Load(du, tail)))), du, tail);
+    const auto e = ExpLanes</*kArgumentsInRange=*/false>(df, hn::BitCast(df, hn::Load(du, tail)));
+    hn::Store(hn::BitCast(du, CanonicalNans(df, e)), du, tail);
     std::copy(tail, tail + (count - i), out + i);
   }
 }
+
+constexpr std::size_t RecordPrefetchBytes = 8192;
 
 void ContributionValuesOfRecords(const Contribution* in, std::size_t count, std::uint32_t* out) {
   const hn::ScalableTag<float> df;
@@ -194,6 +214,9 @@ void ContributionValuesOfRecords(const Contribution* in, std::size_t count, std:
   const std::size_t lanes = hn::Lanes(df);
   std::size_t i = 0;
   for (; i + lanes <= count; i += lanes) {
+    // Records read straight from a cycle stream from memory: keep the lines some way ahead coming.
+    const auto* ahead = reinterpret_cast<const std::uint8_t*>(in + i) + RecordPrefetchBytes;
+    for (std::size_t line = 0; line < lanes * sizeof(Contribution); line += 64) hwy::Prefetch(ahead + line);
     hn::StoreU(hn::BitCast(du, ContributionLanesOfRecords(df, in + i)), du, out + i);
   }
   if (i < count) {
@@ -230,6 +253,85 @@ void ContributionValuesOfColumns(const ContributionColumns& in, std::size_t coun
   }
 }
 
+constexpr std::size_t PrefetchDistance = 256;  // emotions
+
+std::size_t GatherEmotions(const EmotionSource& source, const std::uint32_t* emotions, std::size_t count,
+                           std::size_t capacity, Contribution* records, std::uint32_t* offsets,
+                           std::uint32_t* counts) {
+  // An emotion of up to six contributions is copied as whole byte vectors (144 bytes rounded up:
+  // three on AVX-512), which needs no loop on its size; the next emotion overwrites the excess.
+  const hn::ScalableTag<std::uint8_t> d8;
+  const std::size_t vector_bytes = hn::Lanes(d8);
+  const std::size_t copy_vectors = (MaxContributionsPerEmotion * sizeof(Contribution) + vector_bytes - 1) / vector_bytes;
+  static_assert(GatherSlack * sizeof(Contribution) >= 192, "room for three 64-byte vectors");
+  const auto* source_end = reinterpret_cast<const std::uint8_t*>(source.contributions + source.contribution_count);
+  std::size_t filled = 0, k = 0;
+  for (; k < count && k < capacity; ++k) {
+    // The emotions a core gets are scattered over the cycle (Worst Fit alternates them), which
+    // the hardware prefetcher follows badly: ask for one some way ahead, its three cache lines.
+    if (k + PrefetchDistance < count) {
+      const auto* ahead = reinterpret_cast<const std::uint8_t*>(source.contributions + source.begins[emotions[k + PrefetchDistance]]);
+      hwy::Prefetch(ahead);
+      hwy::Prefetch(ahead + 64);
+      hwy::Prefetch(ahead + 128);
+    }
+    const std::uint32_t begin = source.begins[emotions[k]];
+    const std::size_t n = source.begins[emotions[k] + 1] - begin;
+    if (filled + n > capacity) break;
+    const auto* from = reinterpret_cast<const std::uint8_t*>(source.contributions + begin);
+    auto* to = reinterpret_cast<std::uint8_t*>(records + filled);
+    if (n <= MaxContributionsPerEmotion && from + copy_vectors * vector_bytes <= source_end) {
+      for (std::size_t v = 0; v < copy_vectors; ++v) {
+        hn::StoreU(hn::LoadU(d8, from + v * vector_bytes), d8, to + v * vector_bytes);
+      }
+    } else {
+      std::copy(source.contributions + begin, source.contributions + begin + n, records + filled);
+    }
+    offsets[k] = static_cast<std::uint32_t>(filled);
+    counts[k] = static_cast<std::uint32_t>(n);
+    filled += n;
+  }
+  return k;
+}
+
+// One vector of emotions, lane j summing emotion j: six gathers, the missing terms -0 (x + -0 = x
+// for every x, +0 and NaN included), in contribution order.
+template <class DF>
+HWY_INLINE hn::Vec<DF> SumLanes(DF df, const float* values, hn::Vec<hn::RebindToSigned<DF>> offset,
+                                hn::Vec<hn::RebindToSigned<DF>> count) {
+  const hn::RebindToSigned<DF> di;
+  const auto nothing = hn::Set(df, float_of(AccumulatorStart));
+  auto sum = nothing;
+  for (int i = 0; i < static_cast<int>(MaxContributionsPerEmotion); ++i) {
+    const auto c = hn::GatherIndex(df, values, hn::Add(offset, hn::Set(di, i)));
+    sum = hn::Add(sum, hn::IfThenElse(hn::RebindMask(df, hn::Gt(count, hn::Set(di, i))), c, nothing));
+  }
+  return CanonicalNans(df, sum);
+}
+
+void EmotionSums(const std::uint32_t* values, const std::uint32_t* offsets, const std::uint32_t* counts,
+                 std::size_t emotions, std::uint32_t* out) {
+  const hn::ScalableTag<float> df;
+  const hn::RebindToSigned<decltype(df)> di;
+  const hn::RebindToUnsigned<decltype(df)> du;
+  const std::size_t lanes = hn::Lanes(df);
+  const auto* floats = reinterpret_cast<const float*>(values);
+  const auto load = [&](const std::uint32_t* p) { return hn::BitCast(di, hn::LoadU(du, p)); };
+  std::size_t k = 0;
+  for (; k + lanes <= emotions; k += lanes) {
+    hn::StoreU(hn::BitCast(du, SumLanes(df, floats, load(offsets + k), load(counts + k))), du, out + k);
+  }
+  if (k < emotions) {
+    // Padding lanes sum nothing from offset 0.
+    HWY_ALIGN std::uint32_t tail_offsets[hn::MaxLanes(du)] = {}, tail_counts[hn::MaxLanes(du)] = {},
+                            sums[hn::MaxLanes(du)];
+    std::copy(offsets + k, offsets + emotions, tail_offsets);
+    std::copy(counts + k, counts + emotions, tail_counts);
+    hn::Store(hn::BitCast(du, SumLanes(df, floats, load(tail_offsets), load(tail_counts))), du, sums);
+    std::copy(sums, sums + (emotions - k), out + k);
+  }
+}
+
 VectorKernel ThisTargetKernel() {
   VectorKernel k;
   k.target = HWY_TARGET;
@@ -238,6 +340,8 @@ VectorKernel ThisTargetKernel() {
   k.exp = &ExpOfBits;
   k.contribution_values = &ContributionValuesOfRecords;
   k.column_contribution_values = &ContributionValuesOfColumns;
+  k.gather_emotions = &GatherEmotions;
+  k.emotion_sums = &EmotionSums;
   return k;
 }
 

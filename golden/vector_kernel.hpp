@@ -2,8 +2,8 @@
 // evaluated across SIMD lanes, and the vectorisable correctly rounded binary32 exp under it, with
 // the same bits as the scalar model (emotion_model.hpp, fp_exp) in every lane, for every input.
 //
-// Compiled once per instruction-set target by Google Highway (on x86: AVX3 = AVX-512, AVX2, SSE4,
-// SSSE3 and the one-lane SCALAR fallback, which Highway 1.0.3 takes over EMU128 under GCC < 12.3)
+// Compiled once per instruction-set target by Google Highway (on x86: AVX3 = AVX-512, AVX2, SSE4
+// and the one-lane SCALAR fallback, which Highway 1.0.3 takes over EMU128 under GCC < 12.3)
 // and dispatched at run time to the best one the CPU has; each target can also be called on its
 // own, which is how the suite proves every one of them.
 #pragma once
@@ -21,6 +21,17 @@ struct ContributionColumns {
   const std::uint32_t *a, *x0, *dx, *y0, *dy, *w;
 };
 
+// A cycle's contributions and where each emotion's begin (AttentionCycle's compressed rows).
+struct EmotionSource {
+  const Contribution* contributions;
+  const std::uint32_t* begins;  // emotion e owns contributions [begins[e], begins[e + 1])
+  std::size_t contribution_count;
+};
+
+// The room past `capacity` that gather_emotions' records and emotion_sums' values must have: an
+// emotion is copied, and summed, as whole vectors.
+inline constexpr std::size_t GatherSlack = 8;
+
 // One target's compiled kernel. Every function accepts any count (a tail shorter than the vector
 // is padded, never read past), and `out` may not overlap the input.
 struct VectorKernel {
@@ -33,6 +44,17 @@ struct VectorKernel {
   void (*contribution_values)(const Contribution* in, std::size_t count, std::uint32_t* out) = nullptr;
   // The same from columns.
   void (*column_contribution_values)(const ContributionColumns& in, std::size_t count, std::uint32_t* out) = nullptr;
+  // Copies the contributions of emotions[0], emotions[1], ... one after another into `records`
+  // while they fit in `capacity` contributions (and at most `capacity` emotions); returns how many
+  // emotions it took, with each one's offset in `records` and its count. `records` must hold
+  // capacity + GatherSlack contributions.
+  std::size_t (*gather_emotions)(const EmotionSource& source, const std::uint32_t* emotions, std::size_t count,
+                                 std::size_t capacity, Contribution* records, std::uint32_t* offsets,
+                                 std::uint32_t* counts) = nullptr;
+  // out[k] = AccumulatorStart + values[offsets[k]] + values[offsets[k] + 1] + ..., over the first
+  // min(counts[k], 6) values, in order, canonical; values must be readable up to offsets[k] + 6.
+  void (*emotion_sums)(const std::uint32_t* values, const std::uint32_t* offsets, const std::uint32_t* counts,
+                       std::size_t emotions, std::uint32_t* out) = nullptr;
 };
 
 // The kernel Highway's dynamic dispatch picks on this CPU (the best target it can run).

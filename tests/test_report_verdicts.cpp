@@ -225,6 +225,8 @@ TEST(ReportVerdicts, MulticoreMeasurementsSurviveTheirCsv) {
   std::vector<MulticoreMeasurement> m(2);
   m[0].scenario = "complex/relaxed/2.0";
   m[0].cores = 2;
+  m[0].kernel = "vector";
+  m[0].vector_target = "AVX3";
   m[0].median_t_e_s = 0.0323456789;
   m[0].median_mops = 61.83;
   m[0].min_mops = 60.1;
@@ -243,6 +245,10 @@ TEST(ReportVerdicts, MulticoreMeasurementsSurviveTheirCsv) {
   ASSERT_EQ(back.size(), 2u);
   EXPECT_EQ(back[0].scenario, m[0].scenario);
   EXPECT_EQ(back[0].cores, 2u);
+  EXPECT_EQ(back[0].kernel, "vector");
+  EXPECT_EQ(back[0].vector_target, "AVX3");
+  EXPECT_EQ(back[1].kernel, "scalar");
+  EXPECT_EQ(back[1].vector_target, "");
   EXPECT_DOUBLE_EQ(back[0].median_t_e_s, m[0].median_t_e_s);
   EXPECT_DOUBLE_EQ(back[0].median_mops, m[0].median_mops);
   EXPECT_TRUE(back[0].states_equal_golden);
@@ -250,4 +256,18 @@ TEST(ReportVerdicts, MulticoreMeasurementsSurviveTheirCsv) {
   EXPECT_FALSE(back[0].realtime);
   EXPECT_EQ(back[0].setup_note, "pinned to CPU 0; 1; normal priority");  // commas kept out of the field
   EXPECT_EQ(back[1].scenario, m[1].scenario);
+  // A kernel the report does not know is refused, naming the line.
+  {
+    std::ofstream out(path);
+    std::string text = multicore_measurements_csv(m);
+    text.replace(text.find(",vector,"), 8, ",simd,");
+    out << text;
+  }
+  try {
+    read_multicore_measurements_csv(path);
+    ADD_FAILURE() << "a row with kernel 'simd' was read";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("line 2: kernel 'simd' is neither scalar nor vector"), std::string::npos)
+        << e.what();
+  }
 }

@@ -159,16 +159,19 @@ TEST(ReportReuse, MulticoreMeasurementsOfAnotherSeedAreRefused) {
   std::vector<MulticoreMeasurement> rows;
   for (const auto& s : emo::paper::all_scenarios()) {
     for (std::size_t cores : {1, 2}) {
-      MulticoreMeasurement m;
-      m.scenario = s.name();
-      m.cores = cores;
-      m.median_t_e_s = 0.01;
-      m.median_mops = 30;
-      m.min_mops = 29;
-      m.states_equal_golden = true;
-      m.seed = 2;
-      m.cycles = 2;
-      rows.push_back(m);
+      for (const char* kernel : {"scalar", "vector"}) {
+        MulticoreMeasurement m;
+        m.scenario = s.name();
+        m.cores = cores;
+        m.kernel = kernel;
+        m.median_t_e_s = 0.01;
+        m.median_mops = 30;
+        m.min_mops = 29;
+        m.states_equal_golden = true;
+        m.seed = 2;
+        m.cycles = 2;
+        rows.push_back(m);
+      }
     }
   }
   const std::string csv = dir + "/multicore.csv";
