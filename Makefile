@@ -13,7 +13,7 @@ BUILD_DIR ?= build
 JOBS      ?= $(shell nproc)
 CMAKE_BUILD_TYPE ?= Release
 
-DEBIAN_PACKAGES := build-essential cmake pkg-config verilator libsystemc-dev libeigen3-dev \
+DEBIAN_PACKAGES := build-essential cmake pkg-config verilator libsystemc-dev libhwy-dev \
                    libboost-program-options-dev libgtest-dev libbenchmark-dev gtkwave \
                    libmpfr-dev libgmp-dev zlib1g-dev \
                    clang-14 libclang-rt-14-dev ccache

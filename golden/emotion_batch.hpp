@@ -5,7 +5,8 @@
 // Same bits as emotion_model.hpp on every target: the kernel's lanes give contribution_value's
 // bits, and the sums are the host's binary32 additions, made canonical once at the end, which
 // equals fp_add's canonicalizing at every step since a NaN stays NaN through every later addition
-// and a non-NaN sum never depends on a NaN's payload (docs/design.md §2.4).
+// and a non-NaN sum never depends on a NaN's payload (docs/design.md §2, "The vectorised
+// kernel").
 #pragma once
 
 #include <cstddef>

@@ -1,14 +1,15 @@
 // The vectorised emotion kernel and its exp, compiled once per Highway target (foreach_target.h
-// re-includes this file for each), dispatched at run time. The numerics are docs/design.md §2.4:
+// re-includes this file for each), dispatched at run time. The numerics (docs/design.md §2, "The
+// vectorised kernel"):
 //
 // - The binary32 steps of th*(a) and c = w th*(a) are Highway's lane-wise IEEE operations (Sub,
 //   Mul, Div: one rounding each, subnormals kept; the project builds with -ffp-contract=off and
 //   nothing here calls MulAdd, so no step is fused), the tanh clamp is two ordered comparisons
 //   (false for NaN, so NaN passes as in the RTL), and NaNs are made canonical once at the end.
-// - exp is evaluated in double precision with a relative error under 2^-41.4 and rounded to
-//   binary32 twice, from just below and just above: when both give the same binary32, that is the
-//   correctly rounded e^x, i.e. fp_exp's result; the rare lanes where they differ (about one in
-//   40 000) are recomputed by the scalar fp_exp.
+// - exp is evaluated in double precision (a 64-entry table and a degree-4 polynomial) with a
+//   relative error under 2^-44.3 and rounded to binary32 twice, from just below and just above:
+//   when both give the same binary32, that is the correctly rounded e^x, i.e. fp_exp's result;
+//   the rare lanes where they differ (at most one in 250 000) are recomputed by the scalar fp_exp.
 // - An emotion's sum is the host's binary32 additions in contribution order from -0, the missing
 //   terms of a short emotion -0 (which adds exactly nothing), made canonical once at the end.
 // On x86 the targets are AVX3 (AVX-512), AVX2, SSE4 (which the paper's i7-980X has) and the
@@ -24,6 +25,8 @@
 #include <hwy/cache_control.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 
 #include "golden/emotion_model.hpp"
 #include "golden/fp_bits.hpp"
@@ -35,25 +38,33 @@ namespace emo::golden {
 namespace HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
-// e^x = 2^k e^r, k = round(x / ln2), r = x - k ln2 in two parts (Cody and Waite): Ln2High has 44
-// significant bits, so k Ln2High (|k| <= 217, 8 bits) and x - k Ln2High are exact in double.
-constexpr double InvLn2 = 0x1.71547652b82fep0;
-constexpr double Ln2High = 0x1.62e42fefa3800p-1;
-constexpr double Ln2Low = 0x1.ef35793c76730p-45;
+// e^x = 2^(k/64) e^r, k = round(64 x / ln2), r = x - k ln2/64 in two parts (Cody and Waite):
+// Ln2By64High has 39 significant bits, so k Ln2By64High (|k| <= 9603, 14 bits) and
+// x - k Ln2By64High are exact in double; 2^(k/64) = 2^floor(k/64) 2^(j/64), j = k mod 64, the last
+// from a table of 64 doubles.
+constexpr double SixtyFourByLn2 = 0x1.71547652b82fep+6;
+constexpr double Ln2By64High = 0x1.62e42fefa0000p-7;
+constexpr double Ln2By64Low = 0x1.cf79abc9e3b3ap-46;
+constexpr int TableBits = 6;
 // Adding 1.5 x 2^52 rounds a double of magnitude below 2^51 to an integer, which then sits in
 // the low bits of the sum's pattern.
 constexpr double RoundingShifter = 0x1.8p52;
-// e^r on |r| <= 0.35 by its Taylor polynomial of degree 10 (the terms 0 to 10 below): truncation
-// under 3.2e-13 relative (2^-41.5).
-constexpr double inverse_factorial(int n) {
-  double f = 1;
-  for (int i = 2; i <= n; ++i) f *= i;  // exact: 11! < 2^53
-  return 1.0 / f;
+// e^r on |r| <= ln2/128 = 0.00542 by its Taylor polynomial of degree 4: truncation under 4e-14
+// relative (2^-44.5).
+// The double result's relative error is under 2^-44.3 (docs/design.md §2, "The vectorised
+// kernel"); rounding from y (1 -+ 2^-43) covers it with the products' own rounding to spare.
+constexpr double BelowFactor = 1.0 - 0x1p-43;
+constexpr double AboveFactor = 1.0 + 0x1p-43;
+
+// 2^(j/64), j = 0..63, each within an ulp of double (exp2l's 64-bit result rounded once).
+HWY_INLINE const double* ExpTable() {
+  static const auto table = [] {
+    std::array<double, std::size_t{1} << TableBits> t{};
+    for (std::size_t j = 0; j < t.size(); ++j) t[j] = static_cast<double>(std::exp2l(static_cast<long double>(j) / t.size()));
+    return t;
+  }();
+  return table.data();
 }
-// The double result's relative error is under 2^-41.4 (docs/design.md §2.4); rounding from
-// y (1 -+ 2^-40) covers it with the products' own rounding to spare.
-constexpr double BelowFactor = 1.0 - 0x1p-40;
-constexpr double AboveFactor = 1.0 + 0x1p-40;
 // Arguments outside [-104, 0x42B17217] are replaced by 0 before the evaluation, and their results
 // set after it: below -104, +0 (e^-104 < 2^-150); above 0x42B17217 = 88.7228317..., the largest
 // binary32 whose e^x is finite, +inf (set explicitly because Highway's portable DemoteTo
@@ -62,29 +73,28 @@ constexpr double AboveFactor = 1.0 + 0x1p-40;
 constexpr float UnderflowBelow = -104.0f;
 constexpr std::uint32_t LargestFiniteArgument = 0x42B17217u;
 
-// e^x in double for x in [-104, 88.8], relative error under 2^-41.4; NaN gives NaN.
+// e^x in double for x in [-104, 88.8], relative error under 2^-44.3; NaN gives NaN.
 template <class DD>
 HWY_INLINE hn::Vec<DD> ExpInDouble(DD dd, hn::Vec<DD> x) {
   const hn::RebindToUnsigned<DD> du;
+  const hn::RebindToSigned<DD> di;
   const auto shifter = hn::Set(dd, RoundingShifter);
-  const auto k_shifted = hn::Add(hn::Mul(x, hn::Set(dd, InvLn2)), shifter);
+  const auto k_shifted = hn::Add(hn::Mul(x, hn::Set(dd, SixtyFourByLn2)), shifter);
   const auto k = hn::Sub(k_shifted, shifter);
-  const auto r = hn::Sub(hn::Sub(x, hn::Mul(k, hn::Set(dd, Ln2High))), hn::Mul(k, hn::Set(dd, Ln2Low)));
-  // Estrin's scheme: pairs, then pairs of pairs, so that the dependency chain is 6 operations
-  // long instead of Horner's 22 and the core overlaps several vectors.
-  const auto c = [&](int n) { return hn::Set(dd, inverse_factorial(n)); };
-  const auto pair = [&](int n) { return hn::Add(c(n), hn::Mul(c(n + 1), r)); };
+  const auto r = hn::Sub(hn::Sub(x, hn::Mul(k, hn::Set(dd, Ln2By64High))), hn::Mul(k, hn::Set(dd, Ln2By64Low)));
+  // 1 + r + r^2/2 + r^3/6 + r^4/24 in Estrin's scheme (a dependency chain of 4 operations).
   const auto r2 = hn::Mul(r, r);
-  const auto r4 = hn::Mul(r2, r2);
-  const auto r8 = hn::Mul(r4, r4);
-  const auto q0 = hn::Add(pair(0), hn::Mul(pair(2), r2));
-  const auto q1 = hn::Add(pair(4), hn::Mul(pair(6), r2));
-  const auto q2 = hn::Add(pair(8), hn::Mul(c(10), r2));
-  const auto p = hn::Add(hn::Add(q0, hn::Mul(q1, r4)), hn::Mul(q2, r8));
-  // 2^k: k + 1023 into the exponent field; k's integer sits in the low bits of k_shifted.
-  const auto two_to_k =
-      hn::BitCast(dd, hn::ShiftLeft<52>(hn::Add(hn::BitCast(du, k_shifted), hn::Set(du, std::uint64_t{1023}))));
-  return hn::Mul(p, two_to_k);
+  const auto low = hn::Add(hn::Set(dd, 1.0), r);
+  const auto mid = hn::Add(hn::Set(dd, 0.5), hn::Mul(hn::Set(dd, 1.0 / 6), r));
+  const auto p = hn::Add(low, hn::Mul(r2, hn::Add(mid, hn::Mul(r2, hn::Set(dd, 1.0 / 24)))));
+  // k's integer sits in the low bits of k_shifted: its low 6 bits pick 2^(j/64), the rest plus
+  // 1023 is 2^floor(k/64)'s exponent field.
+  const auto k_bits = hn::BitCast(du, k_shifted);
+  const auto table_value =
+      hn::GatherIndex(dd, ExpTable(), hn::BitCast(di, hn::And(k_bits, hn::Set(du, std::uint64_t{63}))));
+  const auto two_to_k = hn::BitCast(
+      dd, hn::ShiftLeft<52>(hn::Add(hn::ShiftRight<TableBits>(k_bits), hn::Set(du, std::uint64_t{1023}))));
+  return hn::Mul(hn::Mul(table_value, p), two_to_k);
 }
 
 // e^x rounded to binary32 from just below and just above, for clamped non-NaN arguments.

@@ -1,6 +1,7 @@
-// The vectorised emotion kernel (docs/design.md §2.4): the contributions' values c = w th*(a)
-// evaluated across SIMD lanes, and the vectorisable correctly rounded binary32 exp under it, with
-// the same bits as the scalar model (emotion_model.hpp, fp_exp) in every lane, for every input.
+// The vectorised emotion kernel (docs/design.md §2, "The vectorised kernel"): the contributions'
+// values c = w th*(a) evaluated across SIMD lanes, and the vectorisable correctly rounded binary32
+// exp under it, with the same bits as the scalar model (emotion_model.hpp, fp_exp) in every lane,
+// for every input.
 //
 // Compiled once per instruction-set target by Google Highway (on x86: AVX3 = AVX-512, AVX2, SSE4
 // and the one-lane SCALAR fallback, which Highway 1.0.3 takes over EMU128 under GCC < 12.3)

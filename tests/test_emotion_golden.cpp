@@ -1,5 +1,6 @@
 // The golden emotion model: the tanh block's special rules, the accumulator's identity, the
-// Eigen batch path against the scalar path, and the distance to the double-precision reference.
+// batch path (the vectorised kernel) against the scalar path, and the distance to the
+// double-precision reference.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -51,7 +52,7 @@ TEST(EmotionGolden, OneContributionEmotionIsItsContributionBitForBit) {
   EXPECT_GT(checked_negative_zero, 0);
 }
 
-TEST(EmotionGolden, EigenBatchEqualsScalarModel) {
+TEST(EmotionGolden, BatchPathEqualsScalarModel) {
   std::mt19937_64 rng(test::test_seed("batch emotions"));
   std::uniform_int_distribution<int> size(1, 6);
   golden::ContributionBatch batch;
