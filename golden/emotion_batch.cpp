@@ -105,17 +105,22 @@ std::size_t consecutive_emotion_values(const AttentionCycle& cycle, std::size_t 
 
 std::vector<std::uint32_t> cycle_emotion_values(const AttentionCycle& cycle, const VectorKernel& kernel) {
   std::vector<std::uint32_t> out(cycle.emotion_count());
+  cycle_emotion_values(cycle, out.data(), kernel);
+  return out;
+}
+
+void cycle_emotion_values(const AttentionCycle& cycle, std::uint32_t* out, const VectorKernel& kernel) {
   auto block = std::make_unique<Block>();
+  const std::size_t count = cycle.emotion_count();
   std::size_t e = 0;
-  while (e < out.size()) {
+  while (e < count) {
     if (cycle.contribution_count(e) > BlockContributions) {
       out[e] = long_emotion_value(cycle.contributions_of(e), cycle.contribution_count(e), kernel);
       ++e;
       continue;
     }
-    e += consecutive_emotion_values(cycle, e, out.size() - e, *block, out.data() + e, kernel);
+    e += consecutive_emotion_values(cycle, e, count - e, *block, out + e, kernel);
   }
-  return out;
 }
 
 void listed_emotion_values(const AttentionCycle& cycle, const std::uint32_t* emotions, std::size_t count,

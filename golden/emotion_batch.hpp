@@ -42,6 +42,9 @@ std::vector<std::uint32_t> batch_emotion_values(const ContributionBatch& batch,
 // Every emotion's s of a cycle, in order: golden_results on the kernel.
 std::vector<std::uint32_t> cycle_emotion_values(const AttentionCycle& cycle,
                                                 const VectorKernel& kernel = dispatched_vector_kernel());
+// The same into out[0 .. cycle.emotion_count()).
+void cycle_emotion_values(const AttentionCycle& cycle, std::uint32_t* out,
+                          const VectorKernel& kernel = dispatched_vector_kernel());
 
 // The s of the cycle's emotions emotions[0 .. count) into out[0 .. count), in that order (the
 // multicore processor's core evaluating the processes Worst Fit gave it).

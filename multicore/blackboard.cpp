@@ -11,8 +11,18 @@ std::vector<std::uint64_t> contribution_loads(const AttentionCycle& cycle) {
 }  // namespace
 
 CycleBlackboard::CycleBlackboard(const AttentionCycle& cycle, std::size_t cores)
-    : cycle_(&cycle), partition_(partition_worst_fit(contribution_loads(cycle), cores)), states_of_core_(cores) {
-  for (std::size_t c = 0; c < cores; ++c) states_of_core_[c].assign(partition_.processes_of_core[c].size(), 0);
+    : cycle_(&cycle),
+      partition_(partition_worst_fit(contribution_loads(cycle), cores)),
+      appraisals_of_core_(cores),
+      states_of_core_(cores) {
+  for (std::size_t c = 0; c < cores; ++c) {
+    const std::vector<std::uint32_t>& processes = partition_.processes_of_core[c];
+    appraisals_of_core_[c].reserve(processes.size(), partition_.load_of_core[c]);
+    for (const std::uint32_t e : processes) {
+      appraisals_of_core_[c].add_emotion(e, cycle.contributions_of(e), cycle.contribution_count(e));
+    }
+    states_of_core_[c].assign(processes.size(), 0);
+  }
 }
 
 std::vector<std::uint32_t> CycleBlackboard::states_in_emotion_order() const {

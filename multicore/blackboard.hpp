@@ -6,6 +6,13 @@
 // Fit gave them to it), never an array shared with another core: with processes assigned
 // alternately, a shared array in emotion order would have two cores writing the same cache
 // lines all the time, and that false sharing, not the emotion model, would set the 2-core figure.
+//
+// In the same way each core reads its own region of appraisals and parameters: the belief
+// processes write each emotion's into the region of the core its emotion process went to, in
+// that core's Worst Fit order (made here, with the partition, before the cycle's release). A core
+// then streams its region; reading its processes out of one array in emotion order, it would pull
+// nearly every cache line of the whole cycle, the other core's half included, and memory rather
+// than the emotion model would set the figures of the vector kernel (docs/design.md §8).
 #pragma once
 
 #include <cstdint>
@@ -23,6 +30,8 @@ class CycleBlackboard {
   CycleBlackboard(const AttentionCycle& cycle, std::size_t cores);
 
   const AttentionCycle& cycle() const { return *cycle_; }
+  // Core c's processes' contributions, emotion k being its k-th process (partition's order).
+  const AttentionCycle& appraisals_of_core(std::size_t core) const { return appraisals_of_core_[core]; }
   const CorePartition& partition() const { return partition_; }
   std::vector<std::uint32_t>& states_of_core(std::size_t core) { return states_of_core_[core]; }
   const std::vector<std::uint32_t>& states_of_core(std::size_t core) const { return states_of_core_[core]; }
@@ -33,6 +42,7 @@ class CycleBlackboard {
  private:
   const AttentionCycle* cycle_;
   CorePartition partition_;
+  std::vector<AttentionCycle> appraisals_of_core_;
   std::vector<std::vector<std::uint32_t>> states_of_core_;
 };
 

@@ -69,15 +69,14 @@ class StartGate {
 // all equal priority, each to completion), into the core's own region.
 void run_core_processes(CycleBlackboard& board, std::size_t core, EmotionKernel kernel,
                         const golden::VectorKernel& vector_kernel) {
-  const AttentionCycle& cycle = board.cycle();
-  const std::vector<std::uint32_t>& processes = board.partition().processes_of_core[core];
+  const AttentionCycle& region = board.appraisals_of_core(core);
   std::vector<std::uint32_t>& states = board.states_of_core(core);
   if (kernel == EmotionKernel::Vector) {
-    golden::listed_emotion_values(cycle, processes.data(), processes.size(), states.data(), vector_kernel);
+    golden::cycle_emotion_values(region, states.data(), vector_kernel);
     return;
   }
-  for (std::size_t i = 0; i < processes.size(); ++i) {
-    states[i] = golden::emotion_value(cycle.contributions_of(processes[i]), cycle.contribution_count(processes[i]));
+  for (std::size_t k = 0; k < region.emotion_count(); ++k) {
+    states[k] = golden::emotion_value(region.contributions_of(k), region.contribution_count(k));
   }
 }
 
