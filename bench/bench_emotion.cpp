@@ -121,7 +121,8 @@ int main(int argc, char** argv) {
   benchmark::RegisterBenchmark("BM_ScalarEmotions", tb::BM_ScalarEmotions, &cycle)->Unit(benchmark::kMillisecond);
   for (const golden::VectorKernel& k : kernels) {
     for (int threads : {1, 2}) {
-      benchmark::RegisterBenchmark(("BM_VectorEmotions/" + std::string(k.name)).c_str(), tb::BM_VectorEmotions, &cycle, k)
+      const std::string name = "BM_VectorEmotions/" + std::string(k.name);
+      benchmark::RegisterBenchmark(name.c_str(), tb::BM_VectorEmotions, &cycle, k)
           ->Threads(threads)
           ->UseRealTime()
           ->Unit(benchmark::kMillisecond);
@@ -144,7 +145,8 @@ int main(int argc, char** argv) {
               golden::dispatched_vector_kernel().name, scalar->second / 1e6);
   for (const golden::VectorKernel& k : kernels) {
     for (int threads : {1, 2}) {
-      const auto r = rates.find("BM_VectorEmotions/" + std::string(k.name) + "/real_time/threads:" + std::to_string(threads));
+      const std::string name = "BM_VectorEmotions/" + std::string(k.name) + "/real_time/threads:";
+      const auto r = rates.find(name + std::to_string(threads));
       if (r == rates.end()) continue;
       std::printf("  vector %-6s %-9s %7.1f  x%.1f the scalar model on one core\n", k.name,
                   threads == 1 ? "one core" : "two cores", r->second / 1e6, r->second / scalar->second);

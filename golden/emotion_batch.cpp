@@ -45,7 +45,9 @@ struct Block {
 void block_sums(const Block& block, std::size_t emotions, std::uint32_t* out, const VectorKernel& kernel) {
   kernel.emotion_sums(block.values, block.offsets, block.counts, emotions, out);
   for (std::size_t k = 0; k < emotions; ++k) {
-    if (block.counts[k] > MaxContributionsPerEmotion) out[k] = sum_in_order(block.values + block.offsets[k], block.counts[k]);
+    if (block.counts[k] > MaxContributionsPerEmotion) {
+      out[k] = sum_in_order(block.values + block.offsets[k], block.counts[k]);
+    }
   }
 }
 
@@ -145,7 +147,8 @@ void listed_emotion_values(const AttentionCycle& cycle, const std::uint32_t* emo
     }
     if (run == ConsecutiveRunWorthEvaluatingInPlace) {
       std::size_t length = run;
-      while (next + length < count && length < BlockContributions && emotions[next + length] == emotions[next] + length) {
+      while (next + length < count && length < BlockContributions &&
+             emotions[next + length] == emotions[next] + length) {
         ++length;
       }
       next += consecutive_emotion_values(cycle, emotions[next], length, *block, out + next, kernel);

@@ -12,9 +12,10 @@
 //   the rare lanes where they differ (at most one in 250 000) are recomputed by the scalar fp_exp.
 // - An emotion's sum is the host's binary32 additions in contribution order from -0, the missing
 //   terms of a short emotion -0 (which adds exactly nothing), made canonical once at the end.
+//
 // On x86 the targets are AVX3 (AVX-512), AVX2, SSE4 (which the paper's i7-980X has) and the
-// one-lane SCALAR fallback; SSSE3, which only pre-2008 cores would pick, is left out: it would add
-// a fifth of the exhaustive exp test's time and reach no machine worth measuring.
+// one-lane SCALAR fallback; SSSE3, which only Core 2 and the first Atoms would pick, is left out:
+// it would add a fifth to the exhaustive exp test's time for machines nobody measures on.
 #ifndef HWY_DISABLED_TARGETS
 #define HWY_DISABLED_TARGETS HWY_SSSE3
 #endif
@@ -60,7 +61,9 @@ constexpr double AboveFactor = 1.0 + 0x1p-43;
 HWY_INLINE const double* ExpTable() {
   static const auto table = [] {
     std::array<double, std::size_t{1} << TableBits> t{};
-    for (std::size_t j = 0; j < t.size(); ++j) t[j] = static_cast<double>(std::exp2l(static_cast<long double>(j) / t.size()));
+    for (std::size_t j = 0; j < t.size(); ++j) {
+      t[j] = static_cast<double>(std::exp2l(static_cast<long double>(j) / t.size()));
+    }
     return t;
   }();
   return table.data();
@@ -272,7 +275,8 @@ std::size_t GatherEmotions(const EmotionSource& source, const std::uint32_t* emo
   // three on AVX-512), which needs no loop on its size; the next emotion overwrites the excess.
   const hn::ScalableTag<std::uint8_t> d8;
   const std::size_t vector_bytes = hn::Lanes(d8);
-  const std::size_t copy_vectors = (MaxContributionsPerEmotion * sizeof(Contribution) + vector_bytes - 1) / vector_bytes;
+  constexpr std::size_t EmotionBytes = MaxContributionsPerEmotion * sizeof(Contribution);
+  const std::size_t copy_vectors = (EmotionBytes + vector_bytes - 1) / vector_bytes;
   static_assert(GatherSlack * sizeof(Contribution) >= 192, "room for three 64-byte vectors");
   const auto* source_end = reinterpret_cast<const std::uint8_t*>(source.contributions + source.contribution_count);
   std::size_t filled = 0, k = 0;
@@ -280,7 +284,8 @@ std::size_t GatherEmotions(const EmotionSource& source, const std::uint32_t* emo
     // The emotions a core gets are scattered over the cycle (Worst Fit alternates them), which
     // the hardware prefetcher follows badly: ask for one some way ahead, its three cache lines.
     if (k + PrefetchDistance < count) {
-      const auto* ahead = reinterpret_cast<const std::uint8_t*>(source.contributions + source.begins[emotions[k + PrefetchDistance]]);
+      const Contribution* later = source.contributions + source.begins[emotions[k + PrefetchDistance]];
+      const auto* ahead = reinterpret_cast<const std::uint8_t*>(later);
       hwy::Prefetch(ahead);
       hwy::Prefetch(ahead + 64);
       hwy::Prefetch(ahead + 128);

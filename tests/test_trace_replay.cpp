@@ -28,25 +28,9 @@ namespace {
 
 const std::string Root = EMOCOSIM_SOURCE_DIR;
 
-struct CommittedTrace {
-  std::string file;
-  std::size_t cycles;
-  std::string digest;
-};
+using test::CommittedTrace;
 
-std::vector<CommittedTrace> committed_traces() {
-  std::ifstream in(Root + "/workload/traces/DIGESTS");
-  std::vector<CommittedTrace> out;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream fields(line);
-    CommittedTrace t;
-    fields >> t.file >> t.cycles >> t.digest;
-    out.push_back(t);
-  }
-  return out;
-}
+std::vector<CommittedTrace> committed_traces() { return test::committed_traces(Root + "/workload/traces"); }
 
 std::vector<AttentionCycle> load(const std::string& path, workload::TraceHeader* header = nullptr) {
   if (workload::is_csv_path(path)) return {workload::read_csv_trace(path)};

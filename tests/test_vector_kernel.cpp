@@ -7,10 +7,8 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
 #include <numeric>
 #include <random>
-#include <sstream>
 #include <thread>
 #include <vector>
 
@@ -22,6 +20,7 @@
 #include "golden/vector_kernel.hpp"
 #include "tests/hex_text.hpp"
 #include "tests/test_seed.hpp"
+#include "tests/trace_test_files.hpp"
 #include "workload/trace/binary_trace.hpp"
 #include "workload/trace/csv_trace.hpp"
 
@@ -167,7 +166,8 @@ std::vector<Contribution> edge_case_contributions() {
   std::vector<Contribution> out = bases;
   for (const Contribution& base : bases) {
     for (std::uint32_t Contribution::*field :
-         {&Contribution::a, &Contribution::x0, &Contribution::dx, &Contribution::y0, &Contribution::dy, &Contribution::w}) {
+         {&Contribution::a, &Contribution::x0, &Contribution::dx, &Contribution::y0, &Contribution::dy,
+          &Contribution::w}) {
       for (const std::uint32_t s : specials) {
         Contribution c = base;
         c.*field = s;
@@ -242,7 +242,9 @@ AttentionCycle edge_case_cycle(std::mt19937_64& rng, std::size_t emotions) {
 
 golden::ContributionBatch batch_of(const AttentionCycle& cycle) {
   golden::ContributionBatch batch;
-  for (std::size_t e = 0; e < cycle.emotion_count(); ++e) batch.add_emotion(cycle.contributions_of(e), cycle.contribution_count(e));
+  for (std::size_t e = 0; e < cycle.emotion_count(); ++e) {
+    batch.add_emotion(cycle.contributions_of(e), cycle.contribution_count(e));
+  }
   return batch;
 }
 
@@ -312,30 +314,10 @@ TEST(VectorKernel, AnEmotionLongerThanABlockIsSummedInOrder) {
 
 const std::string Traces = std::string(EMOCOSIM_SOURCE_DIR) + "/workload/traces/";
 
-struct CommittedTrace {
-  std::string file;
-  std::size_t cycles = 0;
-  std::string digest;
-};
-
-std::vector<CommittedTrace> committed_traces() {
-  std::ifstream in(Traces + "DIGESTS");
-  std::vector<CommittedTrace> out;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream fields(line);
-    CommittedTrace t;
-    fields >> t.file >> t.cycles >> t.digest;
-    out.push_back(t);
-  }
-  return out;
-}
-
 TEST(VectorKernel, EveryCommittedTraceGivesTheGoldenResultsAndTheCommittedDigestOnEveryTarget) {
-  const std::vector<CommittedTrace> traces = committed_traces();
+  const std::vector<test::CommittedTrace> traces = test::committed_traces(Traces);
   ASSERT_GE(traces.size(), 4u);
-  for (const CommittedTrace& t : traces) {
+  for (const test::CommittedTrace& t : traces) {
     const std::string path = Traces + t.file;
     const std::vector<AttentionCycle> cycles = workload::is_csv_path(path)
                                                    ? std::vector<AttentionCycle>{workload::read_csv_trace(path)}

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -106,5 +107,27 @@ class TraceBytes {
  private:
   std::string bytes_;
 };
+
+// A committed trace and the digest of its golden results, as workload/traces/DIGESTS lists them.
+struct CommittedTrace {
+  std::string file;
+  std::size_t cycles = 0;
+  std::string digest;
+};
+
+// Every trace <traces_dir>/DIGESTS lists, in its order.
+inline std::vector<CommittedTrace> committed_traces(const std::string& traces_dir) {
+  std::ifstream in(traces_dir + "/DIGESTS");
+  std::vector<CommittedTrace> out;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream fields(line);
+    CommittedTrace t;
+    fields >> t.file >> t.cycles >> t.digest;
+    out.push_back(t);
+  }
+  return out;
+}
 
 }  // namespace emo::test
