@@ -71,7 +71,8 @@ int run(int argc, char** argv) {
   config.kernel = kernel == "vector" ? multicore::EmotionKernel::Vector : multicore::EmotionKernel::Scalar;
   const multicore::MulticoreRun run = multicore::run_periodic(config, all);
 
-  std::printf("  %zu core(s), %s kernel%s%s, period %.3f ms, Worst Fit of every cycle %.1f ms before the first release%s\n",
+  std::printf("  %zu core(s), %s kernel%s%s, period %.3f ms, Worst Fit and blackboard of every cycle %.1f ms before the first\n"
+              "  release%s\n",
               cores, kernel.c_str(), run.vector_target.empty() ? "" : " on ", run.vector_target.c_str(),
               config.period_s * 1e3, run.partition_s * 1e3,
               run.oversubscribed ? " (more cores than CPUs: oversubscribed)" : "");

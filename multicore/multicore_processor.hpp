@@ -64,7 +64,7 @@ struct MulticoreRun {
   std::vector<CycleTiming> cycles;
   std::vector<std::vector<std::uint32_t>> states;  // per cycle, in emotion order
   std::vector<CoreSetup> cores;
-  double partition_s = 0;  // Worst Fit for every cycle, done before the first release
+  double partition_s = 0;  // every cycle's Worst Fit and blackboard, made before the first release
   bool oversubscribed = false;  // more cores than CPUs to pin them to
   std::string vector_target;    // the vector kernel's Highway target ("AVX3", ...); empty for scalar
 
