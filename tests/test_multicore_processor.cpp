@@ -242,3 +242,28 @@ TEST(MulticoreProcessor, AnUnwritableResultsFileIsOneLineAndExitOne) {
   EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1) << text;
   EXPECT_NE(text.find("/nonexistent-dir/r.csv"), std::string::npos) << text;
 }
+
+// emomulticore --kernel: scalar and vector write the same results file; anything else is refused
+// with one line and status 2.
+TEST(MulticoreProcessor, TheToolsKernelsWriteTheSameStatesAndAnUnknownKernelIsRefused) {
+  const std::string dir = ::testing::TempDir();
+  const std::string trace = Traces + "agent_complex_relaxed_2.0.bin";
+  std::string files[2];
+  const char* kernels[2] = {"scalar", "vector"};
+  for (int k = 0; k < 2; ++k) {
+    files[k] = dir + "/multicore_kernel_" + kernels[k] + ".results.csv";
+    const std::string cmd = std::string(EMOMULTICORE_BINARY) + " --trace " + trace + " --cores 2 --period 0.005" +
+                            " --no-realtime --kernel " + kernels[k] + " --results " + files[k] + " > /dev/null";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  }
+  EXPECT_FALSE(read_file(files[0]).empty());
+  EXPECT_EQ(read_file(files[0]), read_file(files[1]));
+  const std::string err = dir + "/multicore_bad_kernel.err";
+  const std::string bad = std::string(EMOMULTICORE_BINARY) + " --trace " + trace + " --kernel simd > /dev/null 2> " + err;
+  const int status = std::system(bad.c_str());
+  ASSERT_TRUE(WIFEXITED(status)) << bad;
+  EXPECT_EQ(WEXITSTATUS(status), 2) << bad;
+  const std::string text = read_file(err);
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1) << text;
+  EXPECT_NE(text.find("--kernel must be vector or scalar, not 'simd'"), std::string::npos) << text;
+}
