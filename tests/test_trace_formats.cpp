@@ -22,10 +22,6 @@ using test::scratch_path;
 using test::TraceBytes;
 using test::write_file;
 
-Contribution contribution(float a, float x0, float dx, float y0, float dy, float w) {
-  return Contribution{golden::bits_of(a), golden::bits_of(x0), golden::bits_of(dx), golden::bits_of(y0), golden::bits_of(dy), golden::bits_of(w)};
-}
-
 // A cycle with every emotion size and values that stress exact text round trips.
 AttentionCycle sample_cycle(std::size_t emotions) {
   AttentionCycle cycle;
