@@ -12,6 +12,8 @@
 //   the rare lanes where they differ (at most one in 250 000) are recomputed by the scalar fp_exp.
 // - An emotion's sum is the host's binary32 additions in contribution order from -0, the missing
 //   terms of a short emotion -0 (which adds exactly nothing), made canonical once at the end.
+// - A compact region's parameters are gathered from its table by each lane's index: bit copies,
+//   so the values are those of the same contributions stored whole.
 //
 // On x86 the targets are AVX3 (AVX-512), AVX2, SSE4 (which the paper's i7-980X has) and the
 // one-lane SCALAR fallback; SSSE3, which only Core 2 and the first Atoms would pick, is left out:
@@ -347,6 +349,181 @@ void EmotionSums(const std::uint32_t* values, const std::uint32_t* offsets, cons
   }
 }
 
+// ---- the compact region: appraisals and table indices ------------------------------------------
+
+// One vector of compact contributions: the appraisals loaded, the five parameters gathered from
+// the table's columns by the lanes' u8 indices (widened to 32 bits; the table is in L1). For any
+// table; a small one is faster looked up in registers (TableLookup below).
+struct TableGather {
+  template <class DF>
+  HWY_INLINE hn::Vec<DF> operator()(DF df, const std::uint32_t* words, hn::Vec<hn::RebindToSigned<DF>> entry,
+                                    std::size_t column) const {
+    (void)column;
+    return hn::GatherIndex(df, reinterpret_cast<const float*>(words), entry);
+  }
+};
+
+// A table of at most kVectors x lanes entries held in registers: each column's entry chosen by a
+// lane permutation within each vector (TableLookupLanes, on the index's low bits), the vector by
+// the index's high bits (later vectors overriding earlier ones where the index reaches them).
+template <class DF, std::size_t kVectors>
+struct TableLookup {
+  hn::Vec<DF> columns[5][kVectors];
+  TableLookup(DF df, const CompactParameterTable& table) {
+    const std::uint32_t* words[5] = {table.x0, table.dx, table.y0, table.dy, table.w};
+    const hn::RebindToUnsigned<DF> du;
+    for (std::size_t c = 0; c < 5; ++c) {
+      for (std::size_t v = 0; v < kVectors; ++v) {
+        columns[c][v] = hn::BitCast(df, hn::LoadU(du, words[c] + v * hn::Lanes(df)));
+      }
+    }
+  }
+  HWY_INLINE hn::Vec<DF> operator()(DF df, const std::uint32_t* words, hn::Vec<hn::RebindToSigned<DF>> entry,
+                                    std::size_t column) const {
+    (void)words;
+    const hn::RebindToSigned<DF> di;
+    const auto within = hn::IndicesFromVec(df, hn::And(entry, hn::Set(di, static_cast<std::int32_t>(hn::Lanes(df) - 1))));
+    auto value = hn::TableLookupLanes(columns[column][0], within);
+    for (std::size_t v = 1; v < kVectors; ++v) {
+      const auto reached = hn::RebindMask(df, hn::Gt(entry, hn::Set(di, static_cast<std::int32_t>(v * hn::Lanes(df) - 1))));
+      value = hn::IfThenElse(reached, hn::TableLookupLanes(columns[column][v], within), value);
+    }
+    return value;
+  }
+};
+
+template <class DF, class Parameters>
+HWY_INLINE hn::Vec<DF> CompactLanes(DF df, const std::uint32_t* a, const std::uint8_t* index,
+                                    const CompactParameterTable& table, const Parameters& parameters) {
+  const hn::RebindToUnsigned<DF> du;
+  const hn::RebindToSigned<DF> di;
+  const hn::Rebind<std::uint8_t, DF> d8;
+  const auto entry = hn::BitCast(di, hn::PromoteTo(du, hn::LoadU(d8, index)));
+  return ContributionLanes(df, hn::BitCast(df, hn::LoadU(du, a)), parameters(df, table.x0, entry, 0),
+                           parameters(df, table.dx, entry, 1), parameters(df, table.y0, entry, 2),
+                           parameters(df, table.dy, entry, 3), parameters(df, table.w, entry, 4));
+}
+
+template <class DF, class Parameters>
+HWY_INLINE void CompactValuesWith(DF df, const std::uint32_t* a, const std::uint8_t* index, std::size_t count,
+                                  const CompactParameterTable& table, const Parameters& parameters,
+                                  std::uint32_t* out) {
+  const hn::RebindToUnsigned<DF> du;
+  const std::size_t lanes = hn::Lanes(df);
+  std::size_t i = 0;
+  for (; i + lanes <= count; i += lanes) {
+    hn::StoreU(hn::BitCast(du, CompactLanes(df, a + i, index + i, table, parameters)), du, out + i);
+  }
+  if (i < count) {
+    // The tail padded with appraisal 0 and entry 0 (any entry is readable), its values dropped.
+    HWY_ALIGN std::uint32_t tail_a[hn::MaxLanes(du)] = {}, values[hn::MaxLanes(du)];
+    std::uint8_t tail_index[hn::MaxLanes(du)] = {};
+    std::copy(a + i, a + count, tail_a);
+    std::copy(index + i, index + count, tail_index);
+    hn::Store(hn::BitCast(du, CompactLanes(df, tail_a, tail_index, table, parameters)), du, values);
+    std::copy(values, values + (count - i), out + i);
+  }
+}
+
+// Tables of up to this many vectors are looked up in registers, larger ones gathered (and every
+// table on the one-lane fallback, where a gather is one load).
+constexpr std::size_t MaxLookupVectors = 4;
+
+void CompactContributionValues(const std::uint32_t* a, const std::uint8_t* index, std::size_t count,
+                               const CompactParameterTable& table, std::uint32_t* out) {
+  const hn::ScalableTag<float> df;
+  const std::size_t lanes = hn::Lanes(df);
+  const std::size_t vectors = (std::max<std::size_t>(table.size, 1) + lanes - 1) / lanes;
+#if HWY_TARGET != HWY_SCALAR
+  switch (vectors) {
+    case 1: return CompactValuesWith(df, a, index, count, table, TableLookup<decltype(df), 1>(df, table), out);
+    case 2: return CompactValuesWith(df, a, index, count, table, TableLookup<decltype(df), 2>(df, table), out);
+    case 3: return CompactValuesWith(df, a, index, count, table, TableLookup<decltype(df), 3>(df, table), out);
+    case 4: return CompactValuesWith(df, a, index, count, table, TableLookup<decltype(df), 4>(df, table), out);
+    default: break;
+  }
+  static_assert(MaxLookupVectors == 4, "a case per vector count");
+#else
+  (void)vectors;
+#endif
+  CompactValuesWith(df, a, index, count, table, TableGather(), out);
+}
+
+// Contributions evaluated per block of a compact region: their values stay in L1 for the sums.
+constexpr std::size_t CompactBlock = 1024;
+
+// s = AccumulatorStart + c[0] + c[1] + ..., one binary32 addition at a time, in order.
+HWY_INLINE float SumInOrder(float sum, const std::uint32_t* values, std::size_t count) {
+  for (std::size_t i = 0; i < count; ++i) sum += float_of(values[i]);
+  return sum;
+}
+
+// The sums of emotions begins[0 .. emotions) of a block whose values start at contribution
+// `base`: lane j sums emotion j's first six (SumLanes); an emotion of more is summed again whole.
+void CompactSums(const std::uint32_t* values, const std::uint32_t* begins, std::uint32_t base, std::size_t emotions,
+                 std::uint32_t* out) {
+  const hn::ScalableTag<float> df;
+  const hn::RebindToSigned<decltype(df)> di;
+  const hn::RebindToUnsigned<decltype(df)> du;
+  const std::size_t lanes = hn::Lanes(df);
+  const auto* floats = reinterpret_cast<const float*>(values);
+  const auto sums = [&](const std::uint32_t* b, std::uint32_t* to) {
+    const auto first = hn::Sub(hn::LoadU(du, b), hn::Set(du, base));
+    const auto count = hn::BitCast(di, hn::Sub(hn::Sub(hn::LoadU(du, b + 1), hn::Set(du, base)), first));
+    hn::StoreU(hn::BitCast(du, SumLanes(df, floats, hn::BitCast(di, first), count)), du, to);
+    return !hn::AllFalse(di, hn::Gt(count, hn::Set(di, static_cast<std::int32_t>(MaxContributionsPerEmotion))));
+  };
+  const auto resum_long = [&](const std::uint32_t* b, std::size_t n, std::uint32_t* to) {
+    for (std::size_t j = 0; j < n; ++j) {
+      const std::size_t c = b[j + 1] - b[j];
+      if (c > MaxContributionsPerEmotion) {
+        to[j] = canonical(SumInOrder(float_of(AccumulatorStart), values + (b[j] - base), c));
+      }
+    }
+  };
+  std::size_t k = 0;
+  for (; k + lanes <= emotions; k += lanes) {
+    if (HWY_UNLIKELY(sums(begins + k, out + k))) resum_long(begins + k, lanes, out + k);
+  }
+  if (k < emotions) {
+    // Padding lanes: emotions of no contributions at the block's end.
+    HWY_ALIGN std::uint32_t tail_begins[hn::MaxLanes(du) + 1], tail_out[hn::MaxLanes(du)];
+    std::fill(tail_begins, tail_begins + lanes + 1, begins[emotions]);
+    std::copy(begins + k, begins + emotions + 1, tail_begins);
+    if (HWY_UNLIKELY(sums(tail_begins, tail_out))) resum_long(tail_begins, emotions - k, tail_out);
+    std::copy(tail_out, tail_out + (emotions - k), out + k);
+  }
+}
+
+void CompactEmotionValues(const CompactRegion& region, std::uint32_t* out) {
+  // Zeroed once: the sums read (and drop) up to five words past an emotion's values.
+  HWY_ALIGN std::uint32_t values[CompactBlock + GatherSlack] = {};
+  const std::uint32_t* begins = region.begins;
+  const std::size_t n = region.emotion_count;
+  std::size_t first = 0;
+  while (first < n) {
+    const std::uint32_t base = begins[first];
+    if (begins[first + 1] - base > CompactBlock) {
+      // An emotion larger than a block: its values in block-sized pieces, the sum carried.
+      float sum = float_of(AccumulatorStart);
+      for (std::uint32_t from = base; from < begins[first + 1]; from += CompactBlock) {
+        const std::size_t count = std::min<std::size_t>(CompactBlock, begins[first + 1] - from);
+        CompactContributionValues(region.a + from, region.index + from, count, *region.table, values);
+        sum = SumInOrder(sum, values, count);
+      }
+      out[first] = canonical(sum);
+      ++first;
+      continue;
+    }
+    // The block: the emotions from `first` whose contributions all lie within CompactBlock of base.
+    const std::uint32_t* end = std::upper_bound(begins + first + 1, begins + n + 1, base + CompactBlock);
+    const std::size_t last = static_cast<std::size_t>(end - 1 - begins);
+    CompactContributionValues(region.a + base, region.index + base, begins[last] - base, *region.table, values);
+    CompactSums(values, begins + first, base, last - first, out + first);
+    first = last;
+  }
+}
+
 VectorKernel ThisTargetKernel() {
   VectorKernel k;
   k.target = HWY_TARGET;
@@ -357,6 +534,8 @@ VectorKernel ThisTargetKernel() {
   k.column_contribution_values = &ContributionValuesOfColumns;
   k.gather_emotions = &GatherEmotions;
   k.emotion_sums = &EmotionSums;
+  k.compact_contribution_values = &CompactContributionValues;
+  k.compact_emotion_values = &CompactEmotionValues;
   return k;
 }
 

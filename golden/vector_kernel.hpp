@@ -29,6 +29,34 @@ struct EmotionSource {
   std::size_t contribution_count;
 };
 
+// The compact form of a run of emotions (docs/design.md §8, "The compact blackboard"; the paper's
+// §4.3: an emotion process holds its own parameters, the agent's character, and reads only the
+// appraisals): per contribution its appraisal and an index into a table of the distinct
+// (x0, dx, y0, dy, w), which is tiny (19 entries for a generated agent cycle) and stays in L1.
+inline constexpr std::size_t CompactTableEntries = 256;  // a u8 index names any of them
+
+// The table as columns: entry i is (x0[i], dx[i], y0[i], dy[i], w[i]). Every column holds all
+// CompactTableEntries words (those past `size` zero), so that no u8 index can read outside it.
+struct CompactParameterTable {
+  alignas(64) std::uint32_t x0[CompactTableEntries] = {};
+  alignas(64) std::uint32_t dx[CompactTableEntries] = {};
+  alignas(64) std::uint32_t y0[CompactTableEntries] = {};
+  alignas(64) std::uint32_t dy[CompactTableEntries] = {};
+  alignas(64) std::uint32_t w[CompactTableEntries] = {};
+  std::size_t size = 0;  // entries in use
+};
+
+// Emotion k owns contributions [begins[k], begins[k + 1]) of `a` and `index` (begins has
+// emotion_count + 1 nondecreasing entries); contribution i is
+// (a[i], table->x0[index[i]], table->dx[index[i]], ..., table->w[index[i]]).
+struct CompactRegion {
+  const std::uint32_t* a = nullptr;
+  const std::uint8_t* index = nullptr;
+  const std::uint32_t* begins = nullptr;
+  std::size_t emotion_count = 0;
+  const CompactParameterTable* table = nullptr;
+};
+
 // The room past `capacity` that gather_emotions' records and emotion_sums' values must have: an
 // emotion is copied, and summed, as whole vectors.
 inline constexpr std::size_t GatherSlack = 8;
@@ -56,6 +84,13 @@ struct VectorKernel {
   // min(counts[k], 6) values, in order, canonical; values must be readable up to offsets[k] + 6.
   void (*emotion_sums)(const std::uint32_t* values, const std::uint32_t* offsets, const std::uint32_t* counts,
                        std::size_t emotions, std::uint32_t* out) = nullptr;
+  // out[i] = contribution_value of (a[i], the table's entry index[i]), i < count: the parameters
+  // gathered from the table across lanes.
+  void (*compact_contribution_values)(const std::uint32_t* a, const std::uint8_t* index, std::size_t count,
+                                      const CompactParameterTable& table, std::uint32_t* out) = nullptr;
+  // out[k] = emotion_value of the region's emotion k, k < emotion_count, bit for bit (any number
+  // of contributions per emotion, none included).
+  void (*compact_emotion_values)(const CompactRegion& region, std::uint32_t* out) = nullptr;
 };
 
 // The kernel Highway's dynamic dispatch picks on this CPU (the best target it can run).

@@ -69,8 +69,12 @@ class StartGate {
 // all equal priority, each to completion), into the core's own region.
 void run_core_processes(CycleBlackboard& board, std::size_t core, EmotionKernel kernel,
                         const golden::VectorKernel& vector_kernel) {
-  const AttentionCycle& region = board.appraisals_of_core(core);
   std::vector<std::uint32_t>& states = board.states_of_core(core);
+  if (kernel == EmotionKernel::Vector && board.compact()) {
+    vector_kernel.compact_emotion_values(board.compact_region_of_core(core), states.data());
+    return;
+  }
+  const AttentionCycle& region = board.appraisals_of_core(core);
   if (kernel == EmotionKernel::Vector) {
     golden::cycle_emotion_values(region, states.data(), vector_kernel);
     return;
@@ -91,6 +95,10 @@ double seconds(Nanoseconds ns) { return static_cast<double>(ns) * 1e-9; }
 }  // namespace
 
 const char* kernel_name(EmotionKernel kernel) { return kernel == EmotionKernel::Vector ? "vector" : "scalar"; }
+
+std::size_t MulticoreRun::compact_cycles() const {
+  return static_cast<std::size_t>(std::count_if(cycles.begin(), cycles.end(), [](const CycleTiming& c) { return c.compact; }));
+}
 
 double MulticoreRun::median_mops() const {
   if (cycles.empty()) return 0;
@@ -136,7 +144,9 @@ MulticoreRun run_periodic(const MulticoreConfig& config, const std::vector<Atten
   const Nanoseconds partition_start = monotonic_now();
   std::vector<std::unique_ptr<CycleBlackboard>> boards;
   boards.reserve(cycles.size());
-  for (const auto& cycle : cycles) boards.push_back(std::make_unique<CycleBlackboard>(cycle, cores));
+  const RegionForm form =
+      config.kernel == EmotionKernel::Vector && config.compact_blackboard ? RegionForm::Compact : RegionForm::Full;
+  for (const auto& cycle : cycles) boards.push_back(std::make_unique<CycleBlackboard>(cycle, cores, form));
   run.partition_s = seconds(monotonic_now() - partition_start);
 
   const golden::VectorKernel vector_kernel =
@@ -188,6 +198,8 @@ MulticoreRun run_periodic(const MulticoreConfig& config, const std::vector<Atten
     c.release_s = static_cast<double>(k) * config.period_s;
     c.emotions = cycles[k].emotion_count();
     c.contributions = cycles[k].contribution_count();
+    c.compact = boards[k]->compact();
+    c.parameter_entries = boards[k]->parameter_table().size;
     double last_finish = c.release_s;
     for (auto& w : workers) {
       c.cores.push_back(w.timings[k]);

@@ -36,6 +36,10 @@ struct MulticoreConfig {
   EmotionKernel kernel = EmotionKernel::Vector;
   // The vector kernel's target; unset (nullptr functions): the one Highway's dispatch picks.
   golden::VectorKernel vector_kernel;
+  // The vector kernel reads compact regions (appraisals and parameter-table indices, 5 bytes a
+  // contribution; multicore/blackboard.hpp) where the cycle's tuples fit the table; false: full
+  // regions (24 bytes a contribution). The scalar model always reads full regions.
+  bool compact_blackboard = true;
 };
 
 struct CoreCycleTiming {
@@ -49,6 +53,8 @@ struct CycleTiming {
   double t_e_s = 0;      // release to the last core's finish
   double mops = 0;       // contributions / t_e, millions per second
   bool deadline_met = false;  // t_e <= period (the job finished before the next release)
+  bool compact = false;       // the cores read compact regions
+  std::size_t parameter_entries = 0;  // the compact regions' table entries (0 when full)
   std::uint64_t emotions = 0, contributions = 0;
   std::vector<CoreCycleTiming> cores;
 };
@@ -64,10 +70,15 @@ struct MulticoreRun {
   std::vector<CycleTiming> cycles;
   std::vector<std::vector<std::uint32_t>> states;  // per cycle, in emotion order
   std::vector<CoreSetup> cores;
-  double partition_s = 0;  // every cycle's Worst Fit and blackboard, made before the first release
+  // Every cycle's Worst Fit and blackboard (regions, and parameter tables when compact), made
+  // before the first release.
+  double partition_s = 0;
   bool oversubscribed = false;  // more cores than CPUs to pin them to
   std::string vector_target;    // the vector kernel's Highway target ("AVX3", ...); empty for scalar
 
+  // Cycles whose cores read compact regions (the others, of more distinct tuples than the
+  // table holds, or run with full regions, read full ones).
+  std::size_t compact_cycles() const;
   double median_mops() const;
   double min_mops() const;
   bool all_pinned() const;

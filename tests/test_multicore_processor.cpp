@@ -3,8 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -14,6 +17,7 @@
 #include <unistd.h>
 
 #include "golden/emotion_model.hpp"
+#include "golden/fp_bits.hpp"
 #include "golden/vector_kernel.hpp"
 #include "multicore/blackboard.hpp"
 #include "multicore/core_affinity.hpp"
@@ -43,7 +47,54 @@ MulticoreConfig test_config(std::size_t cores, EmotionKernel kernel = EmotionKer
   return config;
 }
 
-constexpr EmotionKernel BothKernels[] = {EmotionKernel::Vector, EmotionKernel::Scalar};
+
+// The ways a core can read its region: the vector kernel on compact regions (the default) or on
+// full ones, and the scalar model (always full).
+struct ReadMode {
+  EmotionKernel kernel;
+  bool compact;
+  const char* name;
+};
+constexpr ReadMode ReadModes[] = {{EmotionKernel::Vector, true, "vector, compact regions"},
+                                  {EmotionKernel::Vector, false, "vector, full regions"},
+                                  {EmotionKernel::Scalar, false, "scalar"}};
+
+MulticoreConfig test_config(std::size_t cores, const ReadMode& mode) {
+  MulticoreConfig config = test_config(cores, mode.kernel);
+  config.compact_blackboard = mode.compact;
+  return config;
+}
+
+// A cycle of `tuples` distinct (x0, dx, y0, dy, w), emotions of 1 to 6 contributions.
+AttentionCycle cycle_of_distinct_tuples(std::size_t tuples) {
+  AttentionCycle cycle;
+  std::vector<Contribution> e;
+  for (std::size_t t = 0; t < 3 * tuples;) {
+    e.resize(1 + t % MaxContributionsPerEmotion);
+    for (Contribution& c : e) {
+      const std::size_t k = t++ % tuples;
+      const float f = static_cast<float>(k);
+      c = {golden::bits_of(0.01f * static_cast<float>(t % 97)), golden::bits_of(0.5f), golden::bits_of(3.0f + f),
+           golden::bits_of(-0.25f), golden::bits_of(0.5f), golden::bits_of(0.3f)};
+    }
+    cycle.add_emotion(cycle.emotion_count(), e);
+  }
+  return cycle;
+}
+
+// Each contribution of core c's compact region, rebuilt from its appraisal and table entry.
+std::vector<Contribution> rebuilt_contributions(const CycleBlackboard& board, std::size_t core,
+                                                std::vector<std::uint32_t>& begins) {
+  const golden::CompactRegion r = board.compact_region_of_core(core);
+  std::vector<Contribution> out;
+  begins.assign(r.begins, r.begins + r.emotion_count + 1);
+  for (std::uint32_t i = r.begins[0]; i < r.begins[r.emotion_count]; ++i) {
+    const std::uint8_t k = r.index[i];
+    EXPECT_LT(k, r.table->size);
+    out.push_back({r.a[i], r.table->x0[k], r.table->dx[k], r.table->y0[k], r.table->dy[k], r.table->w[k]});
+  }
+  return out;
+}
 
 using emo::test::read_file;
 
@@ -83,6 +134,61 @@ TEST(MulticoreWorstFit, AnAgentCycleIsBalancedWithinOneProcess) {
   }
 }
 
+TEST(MulticoreBlackboard, CompactRegionsHoldEachCoresContributionsInItsWorstFitOrder) {
+  const auto cycles = workload::load_workload(workload::WorkloadRequest::from_trace(Traces + "agent_complex_relaxed_2.0.bin")).cycles;
+  for (const AttentionCycle& cycle : cycles) {
+    std::set<std::array<std::uint32_t, 5>> tuples;
+    for (const Contribution& c : cycle.contributions()) tuples.insert({c.x0, c.dx, c.y0, c.dy, c.w});
+    for (std::size_t cores : {1u, 2u, 3u}) {
+      const CycleBlackboard full(cycle, cores, RegionForm::Full), compact(cycle, cores, RegionForm::Compact);
+      EXPECT_FALSE(full.compact());
+      ASSERT_TRUE(compact.compact());
+      EXPECT_EQ(compact.parameter_table().size, tuples.size());
+      EXPECT_EQ(compact.partition().processes_of_core, full.partition().processes_of_core);
+      for (std::size_t c = 0; c < cores; ++c) {
+        EXPECT_EQ(compact.appraisals_of_core(c).contribution_count(), 0u) << "a compact board copies no records";
+        std::vector<std::uint32_t> begins;
+        const std::vector<Contribution> rebuilt = rebuilt_contributions(compact, c, begins);
+        EXPECT_EQ(rebuilt, full.appraisals_of_core(c).contributions()) << cores << " cores, core " << c;
+        EXPECT_EQ(begins, full.appraisals_of_core(c).contribution_begins()) << cores << " cores, core " << c;
+      }
+    }
+  }
+  std::printf("an agent cycle of %zu contributions: a table of %zu entries\n", cycles.front().contribution_count(),
+              CycleBlackboard(cycles.front(), 1, RegionForm::Compact).parameter_table().size);
+}
+
+// 256 distinct tuples fill the table; one more and the cycle's cores read full regions, with the
+// same states.
+TEST(MulticoreBlackboard, ACycleOfMoreTuplesThanTheTableHoldsGetsFullRegionsAndTheSameStates) {
+  const AttentionCycle fits = cycle_of_distinct_tuples(golden::CompactTableEntries);
+  const AttentionCycle overflows = cycle_of_distinct_tuples(golden::CompactTableEntries + 1);
+  const AttentionCycle one = cycle_of_distinct_tuples(1);
+  const CycleBlackboard a(fits, 2, RegionForm::Compact), b(overflows, 2, RegionForm::Compact),
+      c(one, 2, RegionForm::Compact);
+  ASSERT_TRUE(a.compact());
+  EXPECT_EQ(a.parameter_table().size, golden::CompactTableEntries);
+  EXPECT_FALSE(b.compact());
+  EXPECT_EQ(b.parameter_table().size, 0u);
+  EXPECT_EQ(b.appraisals_of_core(0).contribution_count() + b.appraisals_of_core(1).contribution_count(),
+            overflows.contribution_count());
+  ASSERT_TRUE(c.compact());
+  EXPECT_EQ(c.parameter_table().size, 1u);
+  for (std::size_t cores : {1u, 2u}) {
+    const MulticoreRun run = run_periodic(test_config(cores), {fits, overflows, one});
+    ASSERT_EQ(run.cycles.size(), 3u);
+    EXPECT_TRUE(run.cycles[0].compact);
+    EXPECT_EQ(run.cycles[0].parameter_entries, golden::CompactTableEntries);
+    EXPECT_FALSE(run.cycles[1].compact);
+    EXPECT_EQ(run.cycles[1].parameter_entries, 0u);
+    EXPECT_TRUE(run.cycles[2].compact);
+    EXPECT_EQ(run.compact_cycles(), 2u);
+    EXPECT_EQ(run.states[0], golden::golden_results(fits)) << cores << " cores";
+    EXPECT_EQ(run.states[1], golden::golden_results(overflows)) << cores << " cores";
+    EXPECT_EQ(run.states[2], golden::golden_results(one)) << cores << " cores";
+  }
+}
+
 TEST(MulticoreRateMonotonic, ShorterPeriodsRunFirstAndEqualPeriodsKeepTheirOrder) {
   const std::vector<PeriodicProcess> processes = {{0, 0.2}, {1, 0.1}, {2, 0.2}, {3, 0.05}, {4, 0.1}};
   EXPECT_EQ(rate_monotonic_order(processes), (std::vector<std::uint32_t>{3, 1, 4, 0, 2}));
@@ -114,10 +220,12 @@ TEST(MulticoreProcessor, StatesEqualTheGoldenModelOnEveryCommittedTrace) {
   for (const char* name : {"agent_simple_stressed_0.1.bin", "agent_normal_normal_1.0.bin", "agent_complex_relaxed_2.0.bin"}) {
     const auto cycles = workload::load_workload(workload::WorkloadRequest::from_trace(Traces + name)).cycles;
     for (std::size_t cores : {1u, 2u, 3u}) {
-      for (const EmotionKernel kernel : BothKernels) {
-        const MulticoreRun run = run_periodic(test_config(cores, kernel), cycles);
-        const std::string what = std::string(name) + ", " + std::to_string(cores) + " cores, " + kernel_name(kernel);
-        EXPECT_EQ(run.vector_target.empty(), kernel == EmotionKernel::Scalar) << what;
+      for (const ReadMode& mode : ReadModes) {
+        const MulticoreRun run = run_periodic(test_config(cores, mode), cycles);
+        const std::string what = std::string(name) + ", " + std::to_string(cores) + " cores, " + mode.name;
+        EXPECT_EQ(run.vector_target.empty(), mode.kernel == EmotionKernel::Scalar) << what;
+        // The agent's cycles fit the table.
+        EXPECT_EQ(run.compact_cycles(), mode.compact ? cycles.size() : 0u) << what;
         ASSERT_EQ(run.states.size(), cycles.size());
         ASSERT_EQ(run.cycles.size(), cycles.size());
         EXPECT_TRUE(run.all_pinned());
@@ -142,10 +250,10 @@ TEST(MulticoreProcessor, StatesEqualTheGoldenModelOnEdgeCasesAndAGeneratedCycle)
   agent.advance();
   cycles.push_back(agent.cycle());
   for (std::size_t cores : {1u, 2u}) {
-    for (const EmotionKernel kernel : BothKernels) {
-      const MulticoreRun run = run_periodic(test_config(cores, kernel), cycles);
+    for (const ReadMode& mode : ReadModes) {
+      const MulticoreRun run = run_periodic(test_config(cores, mode), cycles);
       for (std::size_t k = 0; k < cycles.size(); ++k) {
-        EXPECT_EQ(run.states[k], golden::golden_results(cycles[k])) << k << ", " << kernel_name(kernel) << " kernel";
+        EXPECT_EQ(run.states[k], golden::golden_results(cycles[k])) << k << ", " << mode.name;
       }
     }
   }
@@ -159,6 +267,7 @@ TEST(MulticoreProcessor, StatesEqualTheGoldenModelOnEveryVectorTarget) {
     config.vector_kernel = target;
     const MulticoreRun run = run_periodic(config, cycles);
     EXPECT_EQ(run.vector_target, target.name);
+    EXPECT_EQ(run.compact_cycles(), cycles.size()) << target.name;
     for (std::size_t k = 0; k < cycles.size(); ++k) {
       EXPECT_EQ(run.states[k], golden::golden_results(cycles[k])) << target.name << " cycle " << k;
     }

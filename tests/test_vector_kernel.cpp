@@ -2,13 +2,21 @@
 // forced in turn: its exp equals the scalar model fp_exp on all 2^32 inputs, and its contribution
 // values and emotion states equal the scalar golden model bit for bit on the edge-case
 // contributions, on batches of every size around the vector width, on random contributions and
-// on every committed trace (whose digests it must also reproduce).
+// on every committed trace (whose digests it must also reproduce); and the same for its compact
+// entry points (appraisals and a parameter table's indices), on tables of every size from 1 to 256
+// entries.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdio>
+#include <map>
+#include <memory>
 #include <numeric>
+#include <optional>
 #include <random>
+#include <set>
 #include <thread>
 #include <vector>
 
@@ -310,6 +318,219 @@ TEST(VectorKernel, AnEmotionLongerThanABlockIsSummedInOrder) {
   for (const VectorKernel& k : kernels()) expect_every_path_equals_golden(cycle, k, "a 5000-contribution emotion");
 }
 
+// ---- the compact region: appraisals and a parameter table ------------------------------------
+
+// A compact form of contributions: the table of their distinct tuples in first-appearance order
+// (found here with a std::map, apart from the blackboard's own indexer) and each one's index.
+struct CompactForm {
+  std::unique_ptr<golden::CompactParameterTable> table = std::make_unique<golden::CompactParameterTable>();
+  std::vector<std::uint32_t> a;
+  std::vector<std::uint8_t> index;
+  std::vector<std::uint32_t> begins{0};
+  golden::CompactRegion region() const {
+    return {a.data(), index.data(), begins.data(), begins.size() - 1, table.get()};
+  }
+};
+
+using Tuple = std::array<std::uint32_t, 5>;
+Tuple tuple_of(const Contribution& c) { return {c.x0, c.dx, c.y0, c.dy, c.w}; }
+
+// nullopt when the contributions have more than CompactTableEntries distinct tuples.
+std::optional<CompactForm> compact_form(const AttentionCycle& cycle) {
+  CompactForm form;
+  std::map<Tuple, std::uint8_t> seen;
+  for (std::size_t e = 0; e < cycle.emotion_count(); ++e) {
+    for (std::size_t i = 0; i < cycle.contribution_count(e); ++i) {
+      const Contribution& c = cycle.contributions_of(e)[i];
+      auto found = seen.find(tuple_of(c));
+      if (found == seen.end()) {
+        golden::CompactParameterTable& t = *form.table;
+        if (t.size == golden::CompactTableEntries) return std::nullopt;
+        t.x0[t.size] = c.x0;
+        t.dx[t.size] = c.dx;
+        t.y0[t.size] = c.y0;
+        t.dy[t.size] = c.dy;
+        t.w[t.size] = c.w;
+        found = seen.emplace(tuple_of(c), static_cast<std::uint8_t>(t.size++)).first;
+      }
+      form.a.push_back(c.a);
+      form.index.push_back(found->second);
+    }
+    form.begins.push_back(static_cast<std::uint32_t>(form.a.size()));
+  }
+  return form;
+}
+
+// The edge cases' distinct tuples, then random ones, at least CompactTableEntries in all.
+std::vector<Tuple> tuple_pool(std::mt19937_64& rng) {
+  std::vector<Tuple> pool;
+  std::set<Tuple> seen;
+  for (const Contribution& c : edge_case_contributions()) {
+    if (seen.insert(tuple_of(c)).second) pool.push_back(tuple_of(c));
+  }
+  while (pool.size() < golden::CompactTableEntries) {
+    const Tuple t = tuple_of(random_contribution(rng));
+    if (seen.insert(t).second) pool.push_back(t);
+  }
+  return pool;
+}
+
+// Appraisals that are special values, saturate tanh, or are typical.
+std::vector<std::uint32_t> edge_case_appraisals() {
+  return {bits_of(0.5f), bits_of(0.9f), bits_of(0.1f), Nan, NegativeNan, SignallingNan, Inf, NegativeInf, 0u,
+          0x80000000u, Subnormal, LargestSubnormal, bits_of(1e30f), bits_of(-1e30f), bits_of(3.4028235e38f),
+          bits_of(17.4f)};
+}
+
+// Contributions over exactly `entries` tuples of the pool (the later pool entries, every special
+// value among them, are taken from the end when the table is small), each tuple with several
+// appraisals, shuffled so that every entry comes up in every lane.
+std::vector<Contribution> contributions_over(const std::vector<Tuple>& pool, std::size_t entries, std::mt19937_64& rng) {
+  const std::vector<std::uint32_t> appraisals = edge_case_appraisals();
+  std::vector<Contribution> out;
+  for (std::size_t t = 0; t < entries; ++t) {
+    const Tuple& p = pool[(t * 7919) % pool.size()];
+    for (std::size_t k = 0; k < 3; ++k) {
+      out.push_back({appraisals[(t * 3 + k) % appraisals.size()], p[0], p[1], p[2], p[3], p[4]});
+    }
+  }
+  std::shuffle(out.begin(), out.end(), rng);
+  return out;
+}
+
+// The table sizes that reach each way of reading it: one entry, one vector, just over, the
+// largest looked up in registers (4 vectors), just over (gathered), the whole table.
+std::vector<std::size_t> table_sizes(const VectorKernel& k) {
+  std::set<std::size_t> sizes = {1, 2, k.float_lanes, k.float_lanes + 1, 2 * k.float_lanes + 1, 4 * k.float_lanes,
+                                 4 * k.float_lanes + 1, 19, 255, golden::CompactTableEntries};
+  return {sizes.begin(), sizes.end()};
+}
+
+TEST(CompactKernel, ContributionValuesEqualTheScalarModelOnEdgeCasesForEveryTableSizeLaneAndTail) {
+  std::mt19937_64 rng(test::test_seed("compact kernel contributions"));
+  const std::vector<Tuple> pool = tuple_pool(rng);
+  for (const VectorKernel& k : kernels()) {
+    ASSERT_NE(k.compact_contribution_values, nullptr) << k.name;
+    for (const std::size_t entries : table_sizes(k)) {
+      AttentionCycle cycle;
+      const std::vector<Contribution> in = contributions_over(pool, entries, rng);
+      cycle.add_emotion(0, in);
+      const std::optional<CompactForm> form = compact_form(cycle);
+      ASSERT_TRUE(form.has_value());
+      ASSERT_EQ(form->table->size, entries);
+      // Every start within a vector and every tail length.
+      for (std::size_t start = 0; start < k.float_lanes && start < in.size(); ++start) {
+        for (std::size_t count = in.size() - start - std::min(in.size() - start, k.float_lanes);
+             count <= in.size() - start; ++count) {
+          std::vector<std::uint32_t> out(count + 1, 0xDEADBEEFu);
+          k.compact_contribution_values(form->a.data() + start, form->index.data() + start, count, *form->table,
+                                        out.data());
+          for (std::size_t i = 0; i < count; ++i) {
+            ASSERT_EQ(hex(out[i]), hex(golden::contribution_value(in[start + i])))
+                << k.name << ", a table of " << entries << ": " << describe(in[start + i]);
+          }
+          ASSERT_EQ(out[count], 0xDEADBEEFu) << k.name << " wrote past the end";
+        }
+      }
+    }
+  }
+}
+
+// Emotions of 0 to 8 contributions (more than the RTL's six, and none, as the model allows) over
+// a table of `entries` tuples.
+AttentionCycle compact_edge_case_cycle(const std::vector<Tuple>& pool, std::size_t entries, std::size_t emotions,
+                                       std::mt19937_64& rng) {
+  const std::vector<Contribution> cases = contributions_over(pool, entries, rng);
+  std::uniform_int_distribution<std::size_t> size(0, MaxContributionsPerEmotion + 2), pick(0, cases.size() - 1);
+  AttentionCycle cycle;
+  std::vector<Contribution> e;
+  for (std::size_t id = 0; id < emotions; ++id) {
+    // Mostly one to six, as an agent's; sometimes none or more than six.
+    e.resize(rng() % 4 == 0 ? size(rng) : 1 + rng() % MaxContributionsPerEmotion);
+    for (Contribution& c : e) c = cases[pick(rng)];
+    cycle.add_emotion(id, e);
+  }
+  return cycle;
+}
+
+void expect_compact_equals_golden(const AttentionCycle& cycle, const VectorKernel& k, const std::string& what) {
+  const std::optional<CompactForm> form = compact_form(cycle);
+  ASSERT_TRUE(form.has_value()) << what;
+  const std::vector<std::uint32_t> golden = golden::golden_results(cycle);
+  std::vector<std::uint32_t> out(golden.size() + 1, 0xDEADBEEFu);
+  k.compact_emotion_values(form->region(), out.data());
+  int shown = 0;
+  for (std::size_t e = 0; e < golden.size(); ++e) {
+    if (out[e] != golden[e] && ++shown <= 5) {
+      ADD_FAILURE() << k.name << ", compact, " << what << ": emotion " << e << " gives " << hex(out[e])
+                    << ", golden_results " << hex(golden[e]);
+    }
+  }
+  EXPECT_EQ(out.back(), 0xDEADBEEFu) << k.name << " wrote past the end, " << what;
+  // The same emotions but the first, as a region whose begins do not start at 0.
+  if (golden.size() > 1) {
+    golden::CompactRegion tail = form->region();
+    ++tail.begins;
+    --tail.emotion_count;
+    std::vector<std::uint32_t> rest(tail.emotion_count);
+    k.compact_emotion_values(tail, rest.data());
+    EXPECT_TRUE(std::equal(rest.begin(), rest.end(), golden.begin() + 1)) << k.name << ", from emotion 1, " << what;
+  }
+}
+
+TEST(CompactKernel, EmotionStatesEqualTheScalarModelForEveryTableSizeAndEverySizeAroundTheVectorWidth) {
+  std::mt19937_64 rng(test::test_seed("compact kernel emotions"));
+  const std::vector<Tuple> pool = tuple_pool(rng);
+  for (const VectorKernel& k : kernels()) {
+    ASSERT_NE(k.compact_emotion_values, nullptr) << k.name;
+    for (const std::size_t entries : table_sizes(k)) {
+      const std::string table = ", a table of " + std::to_string(entries);
+      for (std::size_t emotions = 0; emotions <= 3 * k.float_lanes + 1; ++emotions) {
+        expect_compact_equals_golden(compact_edge_case_cycle(pool, entries, emotions, rng), k,
+                                     std::to_string(emotions) + " emotions" + table);
+      }
+      // Many blocks.
+      expect_compact_equals_golden(compact_edge_case_cycle(pool, entries, 3000, rng), k, "3000 emotions" + table);
+    }
+  }
+}
+
+TEST(CompactKernel, OneContributionEmotionsDxZeroAndAnEmotionLongerThanABlock) {
+  std::mt19937_64 rng(test::test_seed("compact kernel long emotion"));
+  const std::vector<Tuple> pool = tuple_pool(rng);
+  const std::vector<Contribution> cases = contributions_over(pool, 200, rng);
+  AttentionCycle cycle;
+  for (std::size_t i = 0; i < cases.size(); ++i) cycle.add_emotion(i, &cases[i], 1);
+  // dx = 0: th*(a) = -y0 dy whatever the appraisal.
+  Contribution zero_dx = {Nan, bits_of(0.5f), 0u, bits_of(-1.0f), bits_of(0.5f), bits_of(0.3f)};
+  cycle.add_emotion(cycle.emotion_count(), &zero_dx, 1);
+  zero_dx.a = Inf;
+  cycle.add_emotion(cycle.emotion_count(), &zero_dx, 1);
+  // Long emotions of moderate values (a NaN or an infinity would hide a term lost from the sum).
+  std::vector<Contribution> finite;
+  for (const Contribution& c : cases) {
+    if (std::fabs(golden::float_of(golden::contribution_value(c))) < 1e6f) finite.push_back(c);
+  }
+  ASSERT_GE(finite.size(), 50u);
+  std::vector<Contribution> long_emotion(5000);
+  for (Contribution& c : long_emotion) c = finite[rng() % finite.size()];
+  cycle.add_emotion(cycle.emotion_count(), long_emotion);
+  cycle.add_emotion(cycle.emotion_count(), long_emotion.data(), 3);
+  cycle.add_emotion(cycle.emotion_count(), long_emotion.data(), 1030);  // just over a block
+  cycle.add_emotion(cycle.emotion_count(), nullptr, 0);
+  EXPECT_TRUE(std::isfinite(golden::float_of(golden::emotion_value(long_emotion))));
+  for (const VectorKernel& k : kernels()) {
+    expect_compact_equals_golden(cycle, k, "single, dx = 0 and long emotions");
+    const std::optional<CompactForm> form = compact_form(cycle);
+    std::vector<std::uint32_t> s(cycle.emotion_count());
+    k.compact_emotion_values(form->region(), s.data());
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+      ASSERT_EQ(hex(s[i]), hex(golden::contribution_value(cases[i]))) << k.name << ": " << describe(cases[i]);
+    }
+    EXPECT_EQ(hex(s.back()), hex(golden::AccumulatorStart)) << k.name;
+  }
+}
+
 // ---- the committed traces ----------------------------------------------------------------------
 
 const std::string Traces = std::string(EMOCOSIM_SOURCE_DIR) + "/workload/traces/";
@@ -334,6 +555,27 @@ TEST(VectorKernel, EveryCommittedTraceGivesTheGoldenResultsAndTheCommittedDigest
       EXPECT_EQ(text, t.digest) << k.name << ", " << t.file;
     }
   }
+}
+
+// Every committed trace's cycles that fit the table (the agent's: 19 tuples), in compact form.
+TEST(CompactKernel, EveryCommittedTraceGivesTheGoldenResultsOnEveryTarget) {
+  const std::vector<test::CommittedTrace> traces = test::committed_traces(Traces);
+  std::size_t compact_cycles = 0;
+  for (const test::CommittedTrace& t : traces) {
+    const std::string path = Traces + t.file;
+    const std::vector<AttentionCycle> cycles = workload::is_csv_path(path)
+                                                   ? std::vector<AttentionCycle>{workload::read_csv_trace(path)}
+                                                   : workload::read_binary_trace(path);
+    for (std::size_t c = 0; c < cycles.size(); ++c) {
+      if (!compact_form(cycles[c])) continue;
+      ++compact_cycles;
+      for (const VectorKernel& k : kernels()) {
+        expect_compact_equals_golden(cycles[c], k, t.file + " cycle " + std::to_string(c));
+      }
+    }
+  }
+  std::printf("%zu committed cycles fit a table of %zu\n", compact_cycles, golden::CompactTableEntries);
+  EXPECT_GE(compact_cycles, 3u);
 }
 
 }  // namespace
