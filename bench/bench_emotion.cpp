@@ -1,12 +1,15 @@
 // Golden emotion model speed, contributions per second: the scalar model, and the vectorised
 // kernel on every Highway target this CPU runs (the dispatched one first), on one core and on two
 // (each thread a half of the cycle); the ratio of each vector figure to the scalar one, measured
-// in the same run, is printed at the end (the ratio is what carries to other machines). Also the
+// in the same run, is printed at the end (the ratio is what carries to other machines); and the
+// compact entry point (appraisals and u8 indices into a 19-entry parameter table) on a cycle of
+// the same size in an agent's form. Also the
 // Verilated processor's simulation speed per replica count.
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
 #include <map>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
@@ -70,6 +73,64 @@ void BM_VectorEmotions(benchmark::State& state, const AttentionCycle* shared, go
   state.SetLabel(kernel.name);
 }
 
+// The same cycle's size in an agent's form: every contribution's parameters one of 19 tuples (a
+// generated agent cycle's count), its appraisal its own; and that cycle in compact form, the
+// appraisals and each one's u8 index into the table, as the multicore blackboard's compact regions.
+struct CompactCycle {
+  AttentionCycle cycle;
+  std::unique_ptr<golden::CompactParameterTable> table = std::make_unique<golden::CompactParameterTable>();
+  std::vector<std::uint32_t> a;
+  std::vector<std::uint8_t> index;
+};
+
+CompactCycle make_compact_cycle(std::size_t contributions, std::size_t tuples) {
+  std::mt19937_64 rng(3);
+  CompactCycle out;
+  std::vector<Contribution> character(tuples);
+  for (std::size_t t = 0; t < tuples; ++t) {
+    character[t] = random_contribution(rng, {0.0, 0.0});
+    out.table->x0[t] = character[t].x0;
+    out.table->dx[t] = character[t].dx;
+    out.table->y0[t] = character[t].y0;
+    out.table->dy[t] = character[t].dy;
+    out.table->w[t] = character[t].w;
+  }
+  out.table->size = tuples;
+  std::uniform_int_distribution<int> size(1, 6);
+  std::uniform_int_distribution<std::size_t> pick(0, tuples - 1);
+  std::vector<Contribution> e;
+  while (out.cycle.contribution_count() < contributions) {
+    e.resize(static_cast<std::size_t>(size(rng)));
+    for (auto& c : e) {
+      const std::size_t t = pick(rng);
+      c = character[t];
+      c.a = random_contribution(rng, {0.0, 0.0}).a;
+      out.a.push_back(c.a);
+      out.index.push_back(static_cast<std::uint8_t>(t));
+    }
+    out.cycle.add_emotion(out.cycle.emotion_count(), e);
+  }
+  return out;
+}
+
+// Thread t of n evaluates the t-th n-th of the compact cycle's emotions (a core's region).
+void BM_CompactEmotions(benchmark::State& state, const CompactCycle* shared, golden::VectorKernel kernel) {
+  const CompactCycle& c = *shared;
+  const std::size_t n = c.cycle.emotion_count(), threads = static_cast<std::size_t>(state.threads());
+  const std::size_t first = n * static_cast<std::size_t>(state.thread_index()) / threads;
+  const std::size_t last = n * static_cast<std::size_t>(state.thread_index() + 1) / threads;
+  const golden::CompactRegion region{c.a.data(), c.index.data(), c.cycle.contribution_begins().data() + first,
+                                     last - first, c.table.get()};
+  std::vector<std::uint32_t> out(last - first);
+  for (auto _ : state) {
+    kernel.compact_emotion_values(region, out.data());
+    benchmark::DoNotOptimize(out.data());
+  }
+  const std::size_t contributions = c.cycle.contribution_begins()[last] - c.cycle.contribution_begins()[first];
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * contributions));
+  state.SetLabel(std::string(kernel.name) + ", compact, a table of " + std::to_string(c.table->size));
+}
+
 void BM_VerilatedProcessor(benchmark::State& state) {
   const int replicas = static_cast<int>(state.range(0));
   std::mt19937_64 rng(2);
@@ -128,6 +189,16 @@ int main(int argc, char** argv) {
           ->Unit(benchmark::kMillisecond);
     }
   }
+  const tb::CompactCycle compact = tb::make_compact_cycle(1u << 20, 19);
+  for (const golden::VectorKernel& k : kernels) {
+    for (int threads : {1, 2}) {
+      const std::string name = "BM_CompactEmotions/" + std::string(k.name);
+      benchmark::RegisterBenchmark(name.c_str(), tb::BM_CompactEmotions, &compact, k)
+          ->Threads(threads)
+          ->UseRealTime()
+          ->Unit(benchmark::kMillisecond);
+    }
+  }
   benchmark::RegisterBenchmark("BM_VerilatedProcessor", tb::BM_VerilatedProcessor)
       ->Arg(1)
       ->Arg(8)
@@ -149,6 +220,15 @@ int main(int argc, char** argv) {
       const auto r = rates.find(name + std::to_string(threads));
       if (r == rates.end()) continue;
       std::printf("  vector %-6s %-9s %7.1f  x%.1f the scalar model on one core\n", k.name,
+                  threads == 1 ? "one core" : "two cores", r->second / 1e6, r->second / scalar->second);
+    }
+  }
+  for (const golden::VectorKernel& k : kernels) {
+    for (int threads : {1, 2}) {
+      const std::string name = "BM_CompactEmotions/" + std::string(k.name) + "/real_time/threads:";
+      const auto r = rates.find(name + std::to_string(threads));
+      if (r == rates.end()) continue;
+      std::printf("  compact %-6s %-9s %7.1f  x%.1f the scalar model on one core (19 tuples, u8 indices)\n", k.name,
                   threads == 1 ? "one core" : "two cores", r->second / 1e6, r->second / scalar->second);
     }
   }
