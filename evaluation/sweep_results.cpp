@@ -159,9 +159,10 @@ std::string sweep_figure_gnuplot(const std::vector<SweepResult>& results, const 
      << "set xrange [0.5:" << max_r + 0.5 << "]\nset xtics 1,1," << max_r << " font \",7\"\n"
      << "set xlabel \"replicas R\" font \",9\"\nset ylabel \"MOPS\" font \",9\"\nset grid lc rgb \"#dddddd\"\n"
      << "unset key\nset tmargin 2.5\n";
-  gp << "set terminal pngcairo size 1900,900 font \"DejaVu Sans,9\"\nset output \"" << png_path << "\"\n"
+  const std::size_t width = std::max<std::size_t>(1900, 380 * links.size());
+  gp << "set terminal pngcairo size " << width << ",900 font \"DejaVu Sans,9\"\nset output \"" << png_path << "\"\n"
      << draw.str() << "set output\n";
-  gp << "set terminal svg size 1900,900 font \"DejaVu Sans,9\"\nset output \"" << svg_path << "\"\n"
+  gp << "set terminal svg size " << width << ",900 font \"DejaVu Sans,9\"\nset output \"" << svg_path << "\"\n"
      << draw.str() << "set output\n";
   return gp.str();
 }

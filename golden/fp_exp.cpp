@@ -57,7 +57,8 @@ std::uint32_t fp_exp(std::uint32_t a) {
   // Stage 3: split r, look up the tables, square r3, multiply the table values.
   const int i = static_cast<int>(r >> (FixedFracBits - exp_tables::T1StepLog2));
   const std::uint64_t r_low =
-      static_cast<std::uint64_t>(r - (static_cast<std::int64_t>(i) << (FixedFracBits - exp_tables::T1StepLog2)));
+      // i may be negative: a multiplication, not a left shift (undefined on a negative before C++20).
+      static_cast<std::uint64_t>(r - static_cast<std::int64_t>(i) * (std::int64_t{1} << (FixedFracBits - exp_tables::T1StepLog2)));
   const unsigned j = static_cast<unsigned>(r_low >> R3Bits);
   const std::uint64_t r3 = r_low & ((std::uint64_t{1} << R3Bits) - 1u);
   const std::uint64_t r3_sq = mul_hi64(r3, r3);
