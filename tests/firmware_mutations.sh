@@ -28,7 +28,7 @@ cp "$source_c" "$pristine"
 
 CFLAGS=(-std=c99 -O1 -Wall -Wextra -Wpedantic -I"$scratch/src")
 CXXFLAGS=(-std=c++17 -O1 -Wall -Wextra -I"$scratch/src")
-LIBS=(-lgtest_main -lgtest -pthread)
+LIBS=(-lgtest_main -lgtest -lz -pthread)  # -lz: core/crc32 is zlib's
 
 fail_setup() { echo "firmware_mutations: $*" >&2; exit 2; }
 
@@ -116,13 +116,40 @@ mutant "results checked before beats (the later invalid word named)" \
     return EMO_DESC_BYTES;
   }'
 mutant "unaligned descriptor pointer accepted" \
-'  if (offset % WORD_BYTES != 0u) {
-    return 0;
-  }' ''
+'if (offset % WORD_BYTES != 0u || bytes > EMO_ONCHIP_RAM_SIZE) {' 'if (bytes > EMO_ONCHIP_RAM_SIZE) {'
 mutant "descriptor at the end of RAM refused (off by one)" \
-'return offset <= EMO_ONCHIP_RAM_SIZE - DESCRIPTOR_BYTES;' 'return offset < EMO_ONCHIP_RAM_SIZE - DESCRIPTOR_BYTES;'
+'return offset <= EMO_ONCHIP_RAM_SIZE - bytes;' 'return offset < EMO_ONCHIP_RAM_SIZE - bytes;'
 mutant "descriptor pointer not checked" \
-'  if (!descriptor_fits_in_ram(pointer)) {' '  if (!descriptor_fits_in_ram(pointer) && 0) {'
+'  if (!block_fits_in_ram(pointer, DESCRIPTOR_BYTES)) {' '  if (!block_fits_in_ram(pointer, DESCRIPTOR_BYTES) && 0) {'
+mutant "FORM word not checked" \
+'  if (descriptor[EMO_DESC_FORM] != EMO_STREAM_FORM_PAPER &&' '  if (0 &&'
+mutant "FORM word not programmed" \
+'  IOWR(hal, EMO_STREAM_BASE, EMO_STREAM_FORM, descriptor[EMO_DESC_FORM]);
+' ''
+mutant "TBL1 served as an unknown command" \
+'    case EMO_CMD_LOAD_TABLE:
+      return load_table(hal, message->pointer);
+' ''
+mutant "table descriptor pointer not checked" \
+'  if (!block_fits_in_ram(pointer, TABLE_DESCRIPTOR_BYTES)) {' '  if (0) {'
+mutant "a table deeper than the port accepted (off by one)" \
+'entries > IORD(hal, EMO_TABLE_BASE, EMO_TABLE_DEPTH) ||' 'entries > IORD(hal, EMO_TABLE_BASE, EMO_TABLE_DEPTH) + 1u ||'
+mutant "table entries' address not checked" \
+'  if (!block_fits_in_ram(descriptor[EMO_TDESC_ADDRESS], entries * TABLE_ENTRY_BYTES)) {' '  if (0) {'
+mutant "table not cleared before the load" \
+'  set_state(hal, EMO_FW_STATE_LOAD_TABLE);
+  IOWR(hal, EMO_TABLE_BASE, EMO_TABLE_CONTROL, EMO_TABLE_CONTROL_CLEAR);' '  set_state(hal, EMO_FW_STATE_LOAD_TABLE);'
+mutant "the table's first word skipped" \
+'for (index = 0u; index < words; ++index) {' 'for (index = 1u; index < words; ++index) {'
+mutant "table port STATUS not checked" \
+'if ((IORD(hal, EMO_TABLE_BASE, EMO_TABLE_STATUS) & EMO_STATUS_ERROR) != 0u) {' 'if (0) {'
+mutant "table entry count not checked" \
+'} else if (IORD(hal, EMO_TABLE_BASE, EMO_TABLE_ENTRIES) != entries) {' '} else if (0) {'
+mutant "table CRC-32 not checked" \
+'} else if (IORD(hal, EMO_TABLE_BASE, EMO_TABLE_CRC) != descriptor[EMO_TDESC_CRC]) {' '} else if (0) {'
+mutant "a failed table load left loaded" \
+'    IOWR(hal, EMO_TABLE_BASE, EMO_TABLE_CONTROL, EMO_TABLE_CONTROL_CLEAR);
+    return make_response(EMO_RESP_ERR_TABLE, fault);' '    return make_response(EMO_RESP_ERR_TABLE, fault);'
 mutant "CRC programmed with the sequence number" \
 'EMO_STREAM_CRC, descriptor[EMO_DESC_CRC]' 'EMO_STREAM_CRC, descriptor[EMO_DESC_SEQUENCE]'
 mutant "host address high word programmed with the low word" \
@@ -221,12 +248,14 @@ command -v gcc >/dev/null && command -v g++ >/dev/null && command -v perl >/dev/
   fail_setup "needs gcc, g++ and perl"
 g++ "${CXXFLAGS[@]}" -c "$scratch/src/tests/test_firmware.cpp" -o "$scratch/test_firmware.o" ||
   fail_setup "tests/test_firmware.cpp does not build (libgtest-dev installed?)"
+# The fake table port computes CRC-32 as the platform's does.
+g++ "${CXXFLAGS[@]}" -c "$scratch/src/core/crc32.cpp" -o "$scratch/crc32.o" || fail_setup "core/crc32.cpp does not build"
 
 build_firmware() {  # the scratch copy's firmware as it stands into $binary; "$@": extra C flags
   local warnings="$scratch/warnings.txt"
   gcc "${CFLAGS[@]}" "$@" -c "$source_c" -o "$scratch/emo_firmware.o" 2>"$warnings" || return 1
   [[ $verbose == 1 && -s $warnings ]] && sed 's/^/      /' "$warnings"
-  g++ "$scratch/test_firmware.o" "$scratch/emo_firmware.o" "${LIBS[@]}" -o "$binary" || return 1
+  g++ "$scratch/test_firmware.o" "$scratch/crc32.o" "$scratch/emo_firmware.o" "${LIBS[@]}" -o "$binary" || return 1
 }
 
 binary="$scratch/test_firmware"
