@@ -63,6 +63,11 @@ std::vector<MulticoreMeasurement> measure_multicore(const std::vector<paper::Sce
         for (const auto& c : run.cores) cpus += (cpus.empty() ? "" : ", ") + std::to_string(c.cpu);
         m.setup_note = std::string(m.pinned ? "pinned to CPU " : "NOT all pinned, CPUs ") + cpus +
                        (m.realtime ? ", SCHED_FIFO granted" : ", normal priority (SCHED_FIFO refused or not asked)");
+        // The vector kernel reads compact blackboard regions where a cycle's tuples fit the table.
+        if (kernel == multicore::EmotionKernel::Vector) {
+          m.setup_note += "; compact blackboard in " + std::to_string(run.compact_cycles()) + " of " +
+                          std::to_string(run.cycles.size()) + " cycles";
+        }
         char buf[160];
         std::snprintf(buf, sizeof buf, " %zu core%s %s %.1f MOPS (t_e %.2f ms)%s", cores, cores == 1 ? "" : "s",
                       m.vector_target.empty() ? m.kernel.c_str() : m.vector_target.c_str(), m.median_mops,

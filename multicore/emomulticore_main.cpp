@@ -22,7 +22,7 @@ int run(int argc, char** argv) {
   std::uint64_t seed = 1, contributions = 0;
   unsigned cycles = 3;
   std::size_t cores = 1;
-  std::string kernel = "vector";
+  std::string kernel = "vector", blackboard = "compact";
   double period = 0;
   bool no_realtime = false;
   po::options_description opts(
@@ -40,11 +40,17 @@ int run(int argc, char** argv) {
       ("period", po::value(&period)->default_value(0), "release period in s (0: the scenario's Ta; 0.1 s for a CSV)")
       ("kernel", po::value(&kernel)->default_value("vector"),
        "how the cores evaluate emotions: vector (the SIMD kernel, best target) or scalar (one at a time)")
+      ("blackboard", po::value(&blackboard)->default_value("compact"),
+       "what the vector kernel reads: compact (each core's appraisals and parameter-table indices, 5 B a "
+       "contribution, where a cycle's tuples fit the table) or full (24 B a contribution)")
       ("no-realtime", po::bool_switch(&no_realtime), "do not ask for SCHED_FIFO")
       ("results", po::value(&results_path), "write the states as CSV (emotion,es,es_hex), cycles one after another");
   if (!cli::parse(opts, argc, argv)) return cli::ExitOk;
   if (kernel != "vector" && kernel != "scalar") {
     throw po::error("--kernel must be vector or scalar, not '" + kernel + "'");
+  }
+  if (blackboard != "compact" && blackboard != "full") {
+    throw po::error("--blackboard must be compact or full, not '" + blackboard + "'");
   }
   const workload::WorkloadRequest request{trace, scenario_name, seed, cycles, contributions};
   workload::check_request(request);
@@ -69,6 +75,7 @@ int run(int argc, char** argv) {
   config.period_s = period > 0 ? period : ta;
   config.realtime = !no_realtime;
   config.kernel = kernel == "vector" ? multicore::EmotionKernel::Vector : multicore::EmotionKernel::Scalar;
+  config.compact_blackboard = blackboard == "compact";
   const multicore::MulticoreRun run = multicore::run_periodic(config, all);
 
   std::printf("  %zu core(s), %s kernel%s%s, period %.3f ms, Worst Fit and blackboard of every cycle %.1f ms before the first\n"
@@ -93,7 +100,11 @@ int run(int argc, char** argv) {
     }
     std::printf("; states %s the golden model\n", equal ? "equal" : "DIFFER FROM");
   }
-  std::printf("  median %.1f MOPS, lowest %.1f MOPS on %zu core(s)\n", run.median_mops(), run.min_mops(), cores);
+  std::printf("  median %.1f MOPS, lowest %.1f MOPS on %zu core(s)", run.median_mops(), run.min_mops(), cores);
+  if (config.kernel == multicore::EmotionKernel::Vector) {
+    std::printf("; compact blackboard in %zu of %zu cycle(s)", run.compact_cycles(), run.cycles.size());
+  }
+  std::printf("\n");
 
   if (!results_path.empty()) {
     std::vector<std::uint64_t> ids;

@@ -357,16 +357,27 @@ TEST(MulticoreProcessor, AnUnwritableResultsFileIsOneLineAndExitOne) {
 TEST(MulticoreProcessor, TheToolsKernelsWriteTheSameStatesAndAnUnknownKernelIsRefused) {
   const std::string dir = ::testing::TempDir();
   const std::string trace = Traces + "agent_complex_relaxed_2.0.bin";
-  std::string files[2];
-  const char* kernels[2] = {"scalar", "vector"};
-  for (int k = 0; k < 2; ++k) {
-    files[k] = dir + "/multicore_kernel_" + kernels[k] + ".results.csv";
+  // The scalar model, and the vector kernel on compact and on full blackboard regions.
+  const char* modes[3] = {"--kernel scalar", "--kernel vector --blackboard compact", "--kernel vector --blackboard full"};
+  std::string files[3];
+  for (int k = 0; k < 3; ++k) {
+    files[k] = dir + "/multicore_kernel_" + std::to_string(k) + ".results.csv";
+    const std::string out = dir + "/multicore_kernel_" + std::to_string(k) + ".out";
     const std::string cmd = std::string(EMOMULTICORE_BINARY) + " --trace " + trace + " --cores 2 --period 0.005" +
-                            " --no-realtime --kernel " + kernels[k] + " --results " + files[k] + " > /dev/null";
+                            " --no-realtime " + modes[k] + " --results " + files[k] + " > " + out;
     ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    if (k > 0) {
+      // Every committed cycle fits the table: compact regions in all of them, or in none when asked.
+      const std::string text = read_file(out);
+      const std::size_t at = text.find("compact blackboard in ");
+      ASSERT_NE(at, std::string::npos) << text;
+      const std::string count = text.substr(at + 22, text.find(" of", at + 22) - at - 22);
+      EXPECT_EQ(count == "0", k == 2) << modes[k] << ": " << text.substr(at);
+    }
   }
   EXPECT_FALSE(read_file(files[0]).empty());
   EXPECT_EQ(read_file(files[0]), read_file(files[1]));
+  EXPECT_EQ(read_file(files[0]), read_file(files[2]));
   const std::string err = dir + "/multicore_bad_kernel.err";
   const std::string bad = std::string(EMOMULTICORE_BINARY) + " --trace " + trace + " --kernel simd > /dev/null 2> " + err;
   const int status = std::system(bad.c_str());
@@ -375,4 +386,10 @@ TEST(MulticoreProcessor, TheToolsKernelsWriteTheSameStatesAndAnUnknownKernelIsRe
   const std::string text = read_file(err);
   EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1) << text;
   EXPECT_NE(text.find("--kernel must be vector or scalar, not 'simd'"), std::string::npos) << text;
+  const std::string bad_board =
+      std::string(EMOMULTICORE_BINARY) + " --trace " + trace + " --blackboard half > /dev/null 2> " + err;
+  const int board_status = std::system(bad_board.c_str());
+  ASSERT_TRUE(WIFEXITED(board_status)) << bad_board;
+  EXPECT_EQ(WEXITSTATUS(board_status), 2) << bad_board;
+  EXPECT_NE(read_file(err).find("--blackboard must be compact or full, not 'half'"), std::string::npos) << read_file(err);
 }
