@@ -6,8 +6,8 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <array>
 #include <optional>
-#include <unordered_map>
 #include <vector>
 
 #include "core/attention_cycle.hpp"
@@ -34,10 +34,11 @@ inline constexpr std::size_t MaxTableDepth = 256;
 inline constexpr std::size_t TableIndexBytes = 1;
 static_assert(MaxTableDepth <= (std::size_t{1} << (8 * TableIndexBytes)), "an index must fit its bytes");
 
+// Looked up by open addressing in a fixed array four times the largest table: the CC and the
+// multicore blackboard ask it for every contribution of a cycle, millions of times.
 class ParameterTable {
  public:
-  ParameterTable() = default;
-  explicit ParameterTable(std::vector<ParameterTuple> entries);
+  ParameterTable() { slots_.fill(0); }
 
   std::size_t size() const { return entries_.size(); }
   bool empty() const { return entries_.empty(); }
@@ -46,25 +47,54 @@ class ParameterTable {
   // The load's bytes: every entry in index order, ParameterEntryBytes each.
   std::vector<std::uint8_t> bytes() const;
 
-  // Appends `tuple` if it is new; returns its index.
+  // The tuple's index, appended if it is new and the table has fewer than `depth` entries;
+  // nullopt when it is new and the table is full.
+  std::optional<std::uint16_t> find_or_add(const ParameterTuple& tuple, std::size_t depth = MaxTableDepth);
+  // The same; throws std::length_error when the table is full.
   std::uint16_t add(const ParameterTuple& tuple);
 
   friend bool operator==(const ParameterTable& l, const ParameterTable& r) { return l.entries_ == r.entries_; }
 
  private:
-  struct TupleHash {
-    std::size_t operator()(const ParameterTuple& t) const;
-  };
+  static constexpr std::size_t Slots = 4 * MaxTableDepth;
+  // The slot that holds the tuple, or the empty one where it would go.
+  std::size_t slot_of(const ParameterTuple& tuple) const;
+
   std::vector<ParameterTuple> entries_;
-  std::unordered_map<ParameterTuple, std::uint16_t, TupleHash> index_;
+  std::array<std::uint16_t, Slots> slots_;  // 0: empty; else the entry's index + 1
 };
 
-// Every contribution's table index, in the cycle's contribution order, when `table` holds every
-// tuple of the cycle; nullopt otherwise.
-std::optional<std::vector<std::uint16_t>> table_indices(const AttentionCycle& cycle, const ParameterTable& table);
+// Indexes contributions one after another into `table`, appending new tuples while it has fewer
+// than `depth` entries. The last tuple is remembered: contributions of one type come in runs (an
+// emotion's structure repeats), so most contributions cost a comparison, not a lookup.
+class ParameterIndexer {
+ public:
+  ParameterIndexer(ParameterTable& table, std::size_t depth) : table_(table), depth_(depth) {}
+  // nullopt: the contribution's tuple is new and the table full.
+  std::optional<std::uint16_t> index_of(const Contribution& c) {
+    const ParameterTuple tuple = parameters_of(c);
+    if (!has_last_ || tuple != last_) {
+      const std::optional<std::uint16_t> index = table_.find_or_add(tuple, depth_);
+      if (!index) return std::nullopt;
+      has_last_ = true;
+      last_ = tuple;
+      last_index_ = *index;
+    }
+    return last_index_;
+  }
 
-// The cycle's distinct tuples in the order they first appear, or nullopt when there are more than
-// `depth`.
-std::optional<ParameterTable> distinct_parameters(const AttentionCycle& cycle, std::size_t depth);
+ private:
+  ParameterTable& table_;
+  std::size_t depth_;
+  bool has_last_ = false;
+  ParameterTuple last_;
+  std::uint16_t last_index_ = 0;
+};
+
+// Every contribution's index into `table`, in the cycle's contribution order, appending the
+// cycle's new tuples while the table has fewer than `depth` entries (a table of `depth` equal to
+// its size only serves, it does not grow); nullopt, the table partly grown, when they do not fit.
+std::optional<std::vector<std::uint16_t>> index_cycle(const AttentionCycle& cycle, ParameterTable& table,
+                                                      std::size_t depth);
 
 }  // namespace emo

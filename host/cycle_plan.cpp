@@ -20,14 +20,18 @@ CyclePlan plan_cycle(const AttentionCycle& cycle, int replicas, std::uint32_t se
   std::optional<std::vector<std::uint16_t>> indices;
   std::string fallback;
   if (choice.form == StreamForm::Compact) {
+    // The loaded table serves if it holds every tuple of the cycle (it may not grow: that would
+    // be a load); else the cycle's own distinct tuples, if they fit.
     if (loaded && loaded->size() <= choice.table_depth) {
-      indices = table_indices(cycle, *loaded);
-      if (indices) table = *loaded;
+      ParameterTable kept = *loaded;
+      indices = index_cycle(cycle, kept, kept.size());
+      if (indices) table = std::move(kept);
     }
     if (!indices) {
-      if (std::optional<ParameterTable> distinct = distinct_parameters(cycle, choice.table_depth)) {
-        table = std::move(*distinct);
-        indices = table_indices(cycle, table);
+      ParameterTable fresh;
+      indices = index_cycle(cycle, fresh, choice.table_depth);
+      if (indices) {
+        table = std::move(fresh);
         load = true;
       } else {
         fallback = "more than " + std::to_string(choice.table_depth) +

@@ -249,3 +249,32 @@ TEST_F(LinkStreamErrors, BytesBeyondTheLastBeat) {
 
 }  // namespace
 }  // namespace emo
+
+// The parameter table of the compact stream: a tuple once, its index stable, no growth past the
+// depth; a table indexed at its own size serves only the tuples it holds.
+TEST(ParameterTable, HoldsEachTupleOnceAndGrowsOnlyToItsDepth) {
+  emo::ParameterTable table;
+  const emo::ParameterTuple a{1, 2, 3, 4, 5}, b{1, 2, 3, 4, 6}, c{0x7FC00000u, 0, 0, 0, 0};
+  EXPECT_EQ(table.find_or_add(a, 2), 0);
+  EXPECT_EQ(table.find_or_add(b, 2), 1);
+  EXPECT_EQ(table.find_or_add(a, 2), 0);
+  EXPECT_EQ(table.find_or_add(c, 2), std::nullopt);  // new, and the table is at its depth
+  EXPECT_EQ(table.size(), 2u);
+  EXPECT_EQ(table.index_of(b), 1);
+  EXPECT_EQ(table.index_of(c), std::nullopt);
+
+  emo::AttentionCycle cycle;
+  const emo::Contribution ca{9, 1, 2, 3, 4, 5}, cb{8, 1, 2, 3, 4, 6}, cc{7, 0x7FC00000u, 0, 0, 0, 0};
+  const emo::Contribution first[] = {ca, cb, ca};
+  cycle.add_emotion(0, first, 3);
+  const auto served = emo::index_cycle(cycle, table, table.size());
+  ASSERT_TRUE(served);
+  EXPECT_EQ(*served, (std::vector<std::uint16_t>{0, 1, 0}));
+  const emo::Contribution second[] = {cc};
+  cycle.add_emotion(1, second, 1);
+  emo::ParameterTable kept = table;
+  EXPECT_EQ(emo::index_cycle(cycle, kept, kept.size()), std::nullopt);  // it may not grow
+  emo::ParameterTable grown = table;
+  EXPECT_EQ(emo::index_cycle(cycle, grown, 3), (std::vector<std::uint16_t>{0, 1, 0, 2}));
+  EXPECT_EQ(grown.entries().back(), emo::parameters_of(cc));
+}
