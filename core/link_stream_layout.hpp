@@ -24,6 +24,8 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "core/beat.hpp"
@@ -38,6 +40,13 @@ inline constexpr std::uint16_t StreamVersionCompact = 3;
 // The paper's form carries every operand; the compact one the appraisal and a table index.
 enum class StreamForm { Paper, Compact };
 inline const char* stream_form_name(StreamForm form) { return form == StreamForm::Paper ? "paper" : "compact"; }
+// The form stream_form_name gives `name`; nullopt for any other text.
+inline std::optional<StreamForm> stream_form_from_name(const std::string& name) {
+  for (StreamForm form : {StreamForm::Paper, StreamForm::Compact}) {
+    if (name == stream_form_name(form)) return form;
+  }
+  return std::nullopt;
+}
 inline std::uint16_t stream_version(StreamForm form) {
   return form == StreamForm::Paper ? StreamVersion : StreamVersionCompact;
 }

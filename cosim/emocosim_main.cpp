@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <systemc>
 #include <vector>
@@ -258,10 +259,9 @@ int cmd_run(int argc, char** argv) {
     throw po::error("--replicas must be 1 to " + std::to_string(MaxReplicas) + ", got " + std::to_string(config.replicas));
   }
   config.skip_idle_rounds = !no_idle_skip;
-  if (stream_form != "paper" && stream_form != "compact") {
-    throw po::error("--stream must be paper or compact, got '" + stream_form + "'");
-  }
-  config.stream = stream_form == "compact" ? StreamForm::Compact : StreamForm::Paper;
+  const std::optional<StreamForm> form = stream_form_from_name(stream_form);
+  if (!form) throw po::error("--stream must be paper or compact, got '" + stream_form + "'");
+  config.stream = *form;
   if (table_depth < 1 || table_depth > MaxTableDepth) {
     throw po::error("--table-depth must be 1 to " + std::to_string(MaxTableDepth) + " (the processor's table), got " +
                     std::to_string(table_depth));

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -113,12 +114,11 @@ bool read_options(int argc, char** argv, SweepOptions& o) {
   o.replicas = cli::parse_replica_list("--replicas", o.replicas_text);
   std::istringstream streams(o.streams_text);
   for (std::string form; std::getline(streams, form, ',');) {
-    if (form != "paper" && form != "compact")
-      throw po::error("--streams: '" + form + "' is not a stream form (paper, compact)");
-    const StreamForm f = form == "paper" ? StreamForm::Paper : StreamForm::Compact;
-    if (std::find(o.forms.begin(), o.forms.end(), f) != o.forms.end())
+    const std::optional<StreamForm> f = stream_form_from_name(form);
+    if (!f) throw po::error("--streams: '" + form + "' is not a stream form (paper, compact)");
+    if (std::find(o.forms.begin(), o.forms.end(), *f) != o.forms.end())
       throw po::error("--streams names " + form + " twice");
-    o.forms.push_back(f);
+    o.forms.push_back(*f);
   }
   if (o.forms.empty()) throw po::error("--streams names no stream form");
   return true;
