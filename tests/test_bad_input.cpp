@@ -2,7 +2,6 @@
 // file, record or option, exit status 2 for bad input and 1 for a run that failed, never a crash, a
 // hang or a file left behind that a later step would take for a real output.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -13,6 +12,8 @@
 #include <vector>
 
 #include "workload/trace/binary_trace.hpp"
+
+#include "tests/shell_command.hpp"
 
 namespace emo {
 namespace {
@@ -44,11 +45,9 @@ Outcome run(const std::string& binary, const std::string& args) {
   const std::string out_path = ::testing::TempDir() + "bad_input_stdout.txt";
   const std::string cmd = binary + " " + args + " 2>&1 >" + quoted(out_path);
   Outcome o;
-  FILE* p = popen(cmd.c_str(), "r");
-  char buf[512];
-  while (p && fgets(buf, sizeof buf, p)) o.err += buf;
-  const int status = p ? pclose(p) : -1;
-  o.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  const test::ShellResult r = test::run_shell(cmd);
+  o.err = r.output;
+  o.status = r.status;
   o.out = read_file(out_path);
   return o;
 }

@@ -4,7 +4,6 @@
 // the CC loads the parameter table once while it serves, and falls back to the paper's form,
 // reported, when a cycle's distinct tuples do not fit the table it may use.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -13,23 +12,14 @@
 #include <string>
 #include <vector>
 
+#include "tests/shell_command.hpp"
+
 namespace {
 
 const std::string Traces = EMO_SOURCE_DIR "/workload/traces/";
 
-struct ShellRun {
-  int status;
-  std::string out;
-};
-
-ShellRun shell(const std::string& cmd) {
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  std::string out;
-  char buf[512];
-  while (p && fgets(buf, sizeof buf, p)) out += buf;
-  const int status = p ? pclose(p) : -1;
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+// The command's stdout and stderr together.
+emo::test::ShellResult shell(const std::string& cmd) { return emo::test::run_shell(cmd + " 2>&1"); }
 
 std::string slurp(const std::string& path) {
   std::ifstream in(path);
@@ -76,9 +66,9 @@ class CompactStream : public ::testing::TestWithParam<Source> {
     const Source& s = GetParam();
     if (!s.trace.empty()) return s.trace;
     const std::string path = scratch(s.name + ".bin");
-    const ShellRun g = shell(std::string(EMOTRACE_BINARY) + " generate --scenario " + s.scenario +
+    const emo::test::ShellResult g = shell(std::string(EMOTRACE_BINARY) + " generate --scenario " + s.scenario +
                         " --seed 11 --cycles 2 --contributions 30000 --out " + path);
-    EXPECT_EQ(g.status, 0) << g.out;
+    EXPECT_EQ(g.status, 0) << g.output;
     return path;
   }
 };
@@ -88,8 +78,8 @@ TEST_P(CompactStream, ResultsEqualThePaperFormsByteForByteAndTheGoldenModels) {
   const std::string path = trace();
   const std::string extra = s.csv ? " --allow-non-finite" : "";
   const std::string golden = scratch(s.name + "_golden.csv");
-  const ShellRun g = shell(std::string(EMOTRACE_BINARY) + " golden --trace " + path + extra + " --results " + golden);
-  ASSERT_EQ(g.status, 0) << g.out;
+  const emo::test::ShellResult g = shell(std::string(EMOTRACE_BINARY) + " golden --trace " + path + extra + " --results " + golden);
+  ASSERT_EQ(g.status, 0) << g.output;
   const std::string expected = slurp(golden);
   ASSERT_GT(expected.size(), 50u);
   for (int replicas : {1, 8}) {
@@ -97,10 +87,10 @@ TEST_P(CompactStream, ResultsEqualThePaperFormsByteForByteAndTheGoldenModels) {
     for (int compact = 0; compact < 2; ++compact) {
       const std::string tag = s.name + "_R" + std::to_string(replicas) + (compact ? "_compact" : "_paper");
       const std::string out = scratch(tag + ".csv"), json = scratch(tag + ".json");
-      const ShellRun r = shell(std::string(EMOCOSIM_BINARY) + " run --trace " + path + extra + " --replicas " +
+      const emo::test::ShellResult r = shell(std::string(EMOCOSIM_BINARY) + " run --trace " + path + extra + " --replicas " +
                           std::to_string(replicas) + " --no-progress --stream " + (compact ? "compact" : "paper") +
                           " --results " + out + " --json " + json);
-      ASSERT_EQ(r.status, 0) << tag << ": " << r.out;
+      ASSERT_EQ(r.status, 0) << tag << ": " << r.output;
       results[compact] = slurp(out);
       const std::string report = slurp(json);
       // Every cycle ran in the form asked for: a compact run that fell back would prove nothing.
@@ -130,10 +120,10 @@ TEST(CompactStreamFallback, TooManyTuplesForTheTableRunInThePapersFormReported) 
   const std::string out = scratch("fallback.csv"), json = scratch("fallback.json");
   const std::string golden = scratch("fallback_golden.csv");
   ASSERT_EQ(shell(std::string(EMOTRACE_BINARY) + " golden --trace " + trace + " --results " + golden).status, 0);
-  const ShellRun r = shell(std::string(EMOCOSIM_BINARY) + " run --trace " + trace +
+  const emo::test::ShellResult r = shell(std::string(EMOCOSIM_BINARY) + " run --trace " + trace +
                       " --stream compact --table-depth 4 --no-progress --results " + out + " --json " + json);
-  ASSERT_EQ(r.status, 0) << r.out;
-  EXPECT_NE(r.out.find("FALLBACK from compact: more than 4 distinct parameter tuples"), std::string::npos) << r.out;
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("FALLBACK from compact: more than 4 distinct parameter tuples"), std::string::npos) << r.output;
   const std::string report = slurp(json);
   for (const std::string& form : json_values(report, "form")) EXPECT_EQ(form, "\"paper\"");
   EXPECT_EQ(slurp(out), slurp(golden));

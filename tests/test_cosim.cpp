@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "cosim/link.hpp"
+#include "tests/shell_command.hpp"
 #include "cosim/platform.hpp"
 #include "paper/platform_presets.hpp"
 #include "paper/scenario.hpp"
@@ -389,13 +390,8 @@ struct CliResult {
 };
 
 CliResult emocosim(const std::string& args) {
-  const std::string cmd = std::string(EMOCOSIM_BINARY) + " " + args + " 2>&1 >/dev/null";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string err;
-  char buf[512];
-  while (p && fgets(buf, sizeof buf, p)) err += buf;
-  const int status = p ? pclose(p) : -1;
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, err};
+  const test::ShellResult r = test::run_shell(std::string(EMOCOSIM_BINARY) + " " + args + " 2>&1 >/dev/null");
+  return {r.status, r.output};
 }
 
 void expect_one_line_error(const std::string& args, const std::string& must_say) {

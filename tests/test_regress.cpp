@@ -3,7 +3,6 @@
 // command for the failure and the exit status must say exactly that.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -12,6 +11,8 @@
 #include <iterator>
 #include <sstream>
 #include <string>
+
+#include "tests/shell_command.hpp"
 
 namespace {
 
@@ -26,13 +27,8 @@ struct ToolRun {
 };
 
 ToolRun run_tool(const std::string& args) {
-  const std::string cmd = std::string(EMOREGRESS_BINARY) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[512];
-  while (p && fgets(buf, sizeof buf, p)) out += buf;
-  const int status = p ? pclose(p) : -1;
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+  const emo::test::ShellResult r = emo::test::run_shell(std::string(EMOREGRESS_BINARY) + " " + args + " 2>&1");
+  return {r.status, r.output};
 }
 
 // A suite that passes Math.Adds always and fails Math.Flips when EMOCOSIM_SEED is 2
