@@ -22,6 +22,7 @@
 #include "multicore/blackboard.hpp"
 #include "multicore/core_affinity.hpp"
 #include "multicore/multicore_processor.hpp"
+#include "tests/shell_command.hpp"
 #include "multicore/rate_monotonic.hpp"
 #include "multicore/worst_fit.hpp"
 #include "tests/test_seed.hpp"
@@ -338,18 +339,21 @@ TEST(MulticoreProcessor, StatesEqualTheCosimulatedRtlsResultsFile) {
   EXPECT_EQ(a, b);
 }
 
+// emomulticore `args` ends with `status` and one line on stderr that says `must_say`.
+void expect_one_line_failure(const std::string& args, int status, const std::string& must_say) {
+  const std::string cmd = std::string(EMOMULTICORE_BINARY) + " " + args + " 2>&1 > /dev/null";
+  const emo::test::ShellResult r = emo::test::run_shell(cmd);
+  EXPECT_EQ(r.status, status) << cmd;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  EXPECT_NE(r.output.find(must_say), std::string::npos) << r.output;
+}
+
 // A results file that cannot be written ends the run with one line naming it and status 1.
 TEST(MulticoreProcessor, AnUnwritableResultsFileIsOneLineAndExitOne) {
-  const std::string err = ::testing::TempDir() + "/multicore_unwritable.err";
-  const std::string cmd = std::string(EMOMULTICORE_BINARY) + " --trace " + Traces +
-                          "agent_simple_stressed_0.1.bin --cores 1 --period 0.005 --no-realtime"
-                          " --results /nonexistent-dir/r.csv > /dev/null 2> " + err;
-  const int status = std::system(cmd.c_str());
-  ASSERT_TRUE(WIFEXITED(status)) << cmd;
-  EXPECT_EQ(WEXITSTATUS(status), 1) << cmd;
-  const std::string text = read_file(err);
-  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1) << text;
-  EXPECT_NE(text.find("/nonexistent-dir/r.csv"), std::string::npos) << text;
+  expect_one_line_failure("--trace " + Traces +
+                              "agent_simple_stressed_0.1.bin --cores 1 --period 0.005 --no-realtime"
+                              " --results /nonexistent-dir/r.csv",
+                          1, "/nonexistent-dir/r.csv");
 }
 
 // emomulticore --kernel: scalar and vector write the same results file; anything else is refused
@@ -378,18 +382,7 @@ TEST(MulticoreProcessor, TheToolsKernelsWriteTheSameStatesAndAnUnknownKernelIsRe
   EXPECT_FALSE(read_file(files[0]).empty());
   EXPECT_EQ(read_file(files[0]), read_file(files[1]));
   EXPECT_EQ(read_file(files[0]), read_file(files[2]));
-  const std::string err = dir + "/multicore_bad_kernel.err";
-  const std::string bad = std::string(EMOMULTICORE_BINARY) + " --trace " + trace + " --kernel simd > /dev/null 2> " + err;
-  const int status = std::system(bad.c_str());
-  ASSERT_TRUE(WIFEXITED(status)) << bad;
-  EXPECT_EQ(WEXITSTATUS(status), 2) << bad;
-  const std::string text = read_file(err);
-  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1) << text;
-  EXPECT_NE(text.find("--kernel must be vector or scalar, not 'simd'"), std::string::npos) << text;
-  const std::string bad_board =
-      std::string(EMOMULTICORE_BINARY) + " --trace " + trace + " --blackboard half > /dev/null 2> " + err;
-  const int board_status = std::system(bad_board.c_str());
-  ASSERT_TRUE(WIFEXITED(board_status)) << bad_board;
-  EXPECT_EQ(WEXITSTATUS(board_status), 2) << bad_board;
-  EXPECT_NE(read_file(err).find("--blackboard must be compact or full, not 'half'"), std::string::npos) << read_file(err);
+  expect_one_line_failure("--trace " + trace + " --kernel simd", 2, "--kernel must be vector or scalar, not 'simd'");
+  expect_one_line_failure("--trace " + trace + " --blackboard half", 2,
+                          "--blackboard must be compact or full, not 'half'");
 }
