@@ -73,6 +73,13 @@ void HostCc::write(std::uint64_t address, const std::uint8_t* data, std::size_t 
   }
 }
 
+template <std::size_t N>
+void HostCc::write_words(std::uint64_t address, const std::array<std::uint32_t, N>& words) {
+  std::uint8_t bytes[4 * N];
+  for (std::size_t w = 0; w < N; ++w) le::store_u32(bytes + 4 * w, words[w]);
+  write(address, bytes, sizeof bytes);
+}
+
 void HostCc::write32(std::uint64_t address, std::uint32_t value) {
   std::uint8_t bytes[4];
   le::store_u32(bytes, value);
@@ -192,33 +199,33 @@ CycleRecord HostCc::run_cycle(std::size_t index, const AttentionCycle& cycle) {
   const double prep_wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - prep_started).count();
   if (config_.host_prep_s > 0) wait(sc_time(config_.host_prep_s, sc_core::SC_SEC));
-  const std::vector<std::uint8_t>& stream = plan.stream;
   memory_.expect(cycle.emotion_count() * ResultRecordBytes);
-  const auto descriptor = plan.descriptor(cycle.emotion_count(), HostResultBase);
-  std::uint8_t descriptor_bytes[4 * EMO_DESC_WORDS];
-  for (std::size_t w = 0; w < EMO_DESC_WORDS; ++w) le::store_u32(descriptor_bytes + 4 * w, descriptor[w]);
 
   const LinkDirectionStats link_before = link_.downstream();
   const sc_time first_byte = sc_core::sc_time_stamp();
   current_cycle_ = static_cast<std::uint32_t>(index);
   cycle_active_ = true;
+  // A changed parameter table goes first; the run only once it is loaded.
   std::uint64_t table_load_bytes = 0;
+  std::string error;
   if (plan.load_table && config_.faults.skip_table_load) {
     loaded_table_ = plan.table;  // the CC's view of the table goes out of step with the processor's
   } else if (plan.load_table) {
-    std::string error = load_table(plan, index);
+    error = load_table(plan, index);
     table_load_bytes = plan.table.size() * ParameterEntryBytes + 4 * EMO_TDESC_WORDS;
-    if (!error.empty()) {
-      cycle_active_ = false;
-      const sc_time now = sc_core::sc_time_stamp();
-      return {index,       std::move(plan),  config_.host_prep_s > 0 ? available : first_byte,
-              first_byte,  now,              prep_wall_s,
-              link_.downstream().busy - link_before.busy, std::move(error), table_load_bytes,
-              now - first_byte};
-    }
   }
   const sc_time table_loaded = sc_core::sc_time_stamp();
-  write(DescriptorAddress, descriptor_bytes, sizeof descriptor_bytes);
+  if (error.empty()) error = run_stream(plan, cycle.emotion_count(), index);
+  cycle_active_ = false;
+  const sc_time end = memory_.last_arrival() > first_byte ? memory_.last_arrival() : sc_core::sc_time_stamp();
+  const sc_time busy = link_.downstream().busy - link_before.busy;
+  return {index, std::move(plan), config_.host_prep_s > 0 ? available : first_byte, first_byte, end, prep_wall_s, busy,
+          std::move(error), table_load_bytes, table_loaded - first_byte};
+}
+
+std::string HostCc::run_stream(const host::CyclePlan& plan, std::size_t emotions, std::size_t index) {
+  const std::vector<std::uint8_t>& stream = plan.stream;
+  write_words(DescriptorAddress, plan.descriptor(emotions, HostResultBase));
   post(EMO_CMD_RUN_CYCLE, static_cast<std::uint32_t>(DescriptorAddress));
   for (std::size_t offset = 0; offset < stream.size(); offset += config_.host_chunk_bytes) {
     const std::size_t n = std::min(config_.host_chunk_bytes, stream.size() - offset);
@@ -229,31 +236,23 @@ CycleRecord HostCc::run_cycle(std::size_t index, const AttentionCycle& cycle) {
   const sc_time timeout = nios_period * (2.0 * emo_fw_stage_timeout(static_cast<std::uint32_t>(stream.size()))) +
                           link_.serialization(stream.size()) * 2.0 + sc_time(1, SC_MS);
   const Response r = wait_response(timeout);
-  cycle_active_ = false;
-  const sc_time end = memory_.last_arrival() > first_byte ? memory_.last_arrival() : sc_core::sc_time_stamp();
-
-  std::string error;
   if (!r.arrived) {
-    error = "timeout: no answer from the Nios II firmware to RUN1 of cycle " + std::to_string(index) + " within " +
-            (timeout).to_string() + " (" + firmware_situation() + ")";
-    fatal_ = error;
-  } else if (r.command != EMO_RESP_OK) {
-    error = describe_response(r) + " in cycle " + std::to_string(index) + " (" + firmware_situation() + ")";
+    fatal_ = "timeout: no answer from the Nios II firmware to RUN1 of cycle " + std::to_string(index) + " within " +
+             timeout.to_string() + " (" + firmware_situation() + ")";
+    return fatal_;
   }
-  const sc_time busy = link_.downstream().busy - link_before.busy;
-  return {index, std::move(plan), config_.host_prep_s > 0 ? available : first_byte, first_byte, end, prep_wall_s, busy,
-          std::move(error), table_load_bytes, table_loaded - first_byte};
+  if (r.command != EMO_RESP_OK) {
+    return describe_response(r) + " in cycle " + std::to_string(index) + " (" + firmware_situation() + ")";
+  }
+  return "";
 }
 
 std::string HostCc::load_table(const host::CyclePlan& plan, std::size_t index) {
   // Whatever happens next, the processor's table is no longer the one the CC last loaded.
   loaded_table_.reset();
   const std::vector<std::uint8_t> entries = plan.table.bytes();
-  const auto descriptor = plan.table_descriptor(static_cast<std::uint32_t>(TableAddress));
-  std::uint8_t descriptor_bytes[4 * EMO_TDESC_WORDS];
-  for (std::size_t w = 0; w < EMO_TDESC_WORDS; ++w) le::store_u32(descriptor_bytes + 4 * w, descriptor[w]);
   write(TableAddress, entries.data(), entries.size());
-  write(TableDescriptorAddress, descriptor_bytes, sizeof descriptor_bytes);
+  write_words(TableDescriptorAddress, plan.table_descriptor(static_cast<std::uint32_t>(TableAddress)));
   // The firmware copies the table word by word over the Avalon bus: a few Nios II cycles a word.
   const sc_time timeout = PingTimeout;
   const Response r = command(EMO_CMD_LOAD_TABLE, static_cast<std::uint32_t>(TableDescriptorAddress), timeout);

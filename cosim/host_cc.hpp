@@ -5,6 +5,7 @@
 // and accounted by whoever receives the cycle's record (the platform).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -79,11 +80,16 @@ class HostCc : public sc_core::sc_module {
   CycleRecord run_cycle(std::size_t index, const AttentionCycle& cycle);
   // TBL1: the plan's table into on-chip RAM, then the command; "" or what went wrong.
   std::string load_table(const host::CyclePlan& plan, std::size_t index);
+  // RUN1: the descriptor, the command and the stream, then the firmware's answer; "" or what went wrong.
+  std::string run_stream(const host::CyclePlan& plan, std::size_t emotions, std::size_t index);
   void post(std::uint32_t command, std::uint32_t pointer);
   Response wait_response(const sc_core::sc_time& timeout);
   Response command(std::uint32_t command, std::uint32_t pointer, const sc_core::sc_time& timeout);
   void write(std::uint64_t address, const std::uint8_t* data, std::size_t length);
   void write32(std::uint64_t address, std::uint32_t value);
+  // Words as the Nios II reads them (little-endian), in one write.
+  template <std::size_t N>
+  void write_words(std::uint64_t address, const std::array<std::uint32_t, N>& words);
   std::uint32_t read32(std::uint64_t address);
   std::string describe_response(const Response& r) const;
   std::string firmware_situation();
