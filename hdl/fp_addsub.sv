@@ -152,11 +152,9 @@ module fp_addsub
   // decision on add_round's own normalization.
   function automatic round_kind_t add_round_kind(input aligned_t al);
     round_in_t r;
-    logic      unused_sign;  // the sign does not enter the rounding decision
-    r           = add_normalize(al);
-    unused_sign = r.sign;
+    r = add_normalize(al);
     if (al.special || exact_zero(r.mag.sig, r.mag.sticky)) return '0;
-    return fp_round_kind(r.mag);
+    return fp_round_kind(r);
   endfunction
 
   round_kind_t round_kind;

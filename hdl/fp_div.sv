@@ -148,19 +148,12 @@ module fp_div
   // Cover points only (verilated for coverage): the operand and result classes, and
   // the rounding decision on round_quotient's own normalization. Halfway
   // quotients exist only below the normal range (a normal one would need 25 significant bits).
-  function automatic round_kind_t div_round_kind(input div_state_t last);
-    round_in_t r;
-    logic      unused_sign;  // the sign does not enter the rounding decision
-    if (last.special) return '0;
-    r           = div_normalize(last);
-    unused_sign = r.sign;
-    return fp_round_kind(r.mag);
-  endfunction
-
   round_kind_t round_kind;
   always_comb begin
     round_kind = '0;
-    if (valid_q[IterStages]) round_kind = div_round_kind(state_q[IterStages]);
+    if (valid_q[IterStages] && !state_q[IterStages].special) begin
+      round_kind = fp_round_kind(div_normalize(state_q[IterStages]));
+    end
   end
 
   fp_class_cover u_cover_a (.clk_i, .valid_i(en_i && valid_i), .bits_i(a_i));

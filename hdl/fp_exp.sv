@@ -231,19 +231,10 @@ module fp_exp
   // Cover points only (verilated for coverage): the operand and result classes, the rounding
   // decision on stage6's own normalization (never exact, so no ties), and
   // the clamp: the input ranges stage1 settles without computing, and the exponents just inside.
-  function automatic round_kind_t exp_round_kind(input s5_t p);
-    round_in_t r;
-    logic      unused_sign;  // the sign does not enter the rounding decision
-    if (p.c.special) return '0;
-    r           = exp_normalize(p);
-    unused_sign = r.sign;
-    return fp_round_kind(r.mag);
-  endfunction
-
   round_kind_t round_kind;
   always_comb begin
     round_kind = '0;
-    if (valid_q[Stages-1]) round_kind = exp_round_kind(s5_q);
+    if (valid_q[Stages-1] && !s5_q.c.special) round_kind = fp_round_kind(exp_normalize(s5_q));
   end
 
   fp_class_cover u_cover_a (.clk_i, .valid_i(en_i && valid_i), .bits_i(a_i));

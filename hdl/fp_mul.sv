@@ -105,19 +105,10 @@ module fp_mul
 `ifdef EMO_COVER_UNITS
   // Cover points only (verilated for coverage): the operand and result classes, and the rounding
   // decision on normalize_round's own normalization.
-  function automatic round_kind_t mul_round_kind(input product_t p);
-    round_in_t r;
-    logic      unused_sign;  // the sign does not enter the rounding decision
-    if (p.special) return '0;
-    r           = mul_normalize(p);
-    unused_sign = r.sign;
-    return fp_round_kind(r.mag);
-  endfunction
-
   round_kind_t round_kind;
   always_comb begin
     round_kind = '0;
-    if (valid_q) round_kind = mul_round_kind(prod_q);
+    if (valid_q && !prod_q.special) round_kind = fp_round_kind(mul_normalize(prod_q));
   end
 
   fp_class_cover u_cover_a (.clk_i, .valid_i(en_i && valid_i), .bits_i(a_i));

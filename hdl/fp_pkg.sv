@@ -132,12 +132,17 @@ package fp_pkg;
     logic tiny;      // below the normal range before rounding: a subnormal or zero result
   } round_kind_t;
 
-  // The sign does not enter the decision: it takes the magnitude only.
-  function automatic round_kind_t fp_round_kind(input round_mag_t r);
+  // What fp_round_pack decides for `in`, as the cover points see it. The sign does not enter the
+  // decision: only the magnitude is read.
+  function automatic round_kind_t fp_round_kind(input round_in_t in);
+    round_mag_t          r;
     round_mag_t          d;
     wide_exp_t           e;
     logic [ManWidth+1:0] rounded;
     round_kind_t         k;
+    logic                unused_sign;
+    unused_sign = in.sign;
+    r          = in.mag;
     k.tiny     = (r.exp < 1) || !r.sig[RoundSigWidth-1];
     d          = fp_denormalize(r);
     e          = d.exp;
