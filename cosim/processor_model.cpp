@@ -70,8 +70,12 @@ void ProcessorModel::cycle(const sc_time& t) {
   if (progress_ && stats_.evaluated_cycles % progress_every_ == 0) progress_(stats_.slots_used);
 }
 
+sc_time ProcessorModel::next_edge(const sc_time& at) const {
+  return std::max(next_rise_, period_ * std::ceil(at / period_));
+}
+
 void ProcessorModel::write_pending_table_entries() {
-  sc_time t = std::max(next_rise_, period_ * std::ceil(sc_core::sc_time_stamp() / period_));
+  sc_time t = next_edge(sc_core::sc_time_stamp());
   while (table_.has_pending_writes()) {
     const TableWrite w = table_.pop_write();
     dut_->present(nullptr);
@@ -84,8 +88,6 @@ void ProcessorModel::write_pending_table_entries() {
 }
 
 void ProcessorModel::run() {
-  // Clock edges fall on multiples of the period from time zero, and never before the last one.
-  auto next_edge = [this](const sc_time& at) { return std::max(next_rise_, period_ * std::ceil(at / period_)); };
   // No beat will come any more, and the results are out or nothing is in flight (a missing
   // result will never come: the firmware's timeout reports it).
   auto run_over = [this] {

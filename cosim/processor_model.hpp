@@ -65,6 +65,9 @@ class ProcessorModel : public sc_core::sc_module {
   // Clocks the table port's pending entries into the RTL, one an edge, while no stream runs (the
   // firmware loads the table between runs; the RTL asserts no write meets a compact beat).
   void write_pending_table_entries();
+  // The first clock edge at or after `at`: edges fall on multiples of the period from time zero,
+  // and never before the RTL's last one.
+  sc_core::sc_time next_edge(const sc_core::sc_time& at) const;
 
   std::unique_ptr<verilated::ProcessorDriver> dut_;
   sc_core::sc_time period_, lookahead_;
