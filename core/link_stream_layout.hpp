@@ -59,6 +59,10 @@ inline constexpr int BlockBeats = 8;
 // What the compact stream costs a contribution on the link when every slot is used: its record
 // and its slot's last flag (the paper's 24 B leave the flag out; at 5 B it is 2.5 % and counts).
 inline constexpr double CompactStreamBytesPerContribution = 4.0 + TableIndexBytes + 1.0 / 8.0;
+// A contribution's bytes on the link in either form, as the link ceilings count them.
+inline constexpr double link_bytes_per_contribution(StreamForm form) {
+  return form == StreamForm::Paper ? static_cast<double>(ContributionBytes) : CompactStreamBytesPerContribution;
+}
 
 // A valid slot's bytes in a block.
 inline constexpr std::size_t record_bytes(StreamForm form) {

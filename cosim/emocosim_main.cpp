@@ -173,7 +173,8 @@ int cmd_list(const std::vector<std::string>& args) {
       std::printf("  %-18s %.2f Gb/s, %d B packets + %d B, %.0f ns: %.1f M contributions/s (%.1f M compact). %s\n",
                   l.name.c_str(), l.bit_rate_bps / 1e9, l.max_payload_bytes, l.overhead_bytes, l.latency_ns,
                   paper::link_contribution_rate(l, ContributionBytes) / 1e6,
-                  paper::link_contribution_rate(l, CompactStreamBytesPerContribution) / 1e6, l.description.c_str());
+                  paper::link_contribution_rate(l, link_bytes_per_contribution(StreamForm::Compact)) / 1e6,
+                  l.description.c_str());
     }
   }
   if (all || what == "scenarios") {

@@ -191,7 +191,7 @@ PlatformReport run_platform(const PlatformConfig& config, const std::vector<Atte
   report.link_contribution_rate = paper::link_contribution_rate(paper::find_link(config.link), ContributionBytes);
   report.stream = config.stream;
   report.compact_link_contribution_rate =
-      paper::link_contribution_rate(paper::find_link(config.link), CompactStreamBytesPerContribution);
+      paper::link_contribution_rate(paper::find_link(config.link), link_bytes_per_contribution(StreamForm::Compact));
   report.latencies = measure_latencies(config.replicas);
 
   sc_core::sc_report_handler::set_actions("/IEEE_Std_1666/deprecated", sc_core::SC_DO_NOTHING);

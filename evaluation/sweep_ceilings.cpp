@@ -10,12 +10,8 @@ double compute_ceiling_mops(int replicas, double fmax_mhz, double utilization) {
   return static_cast<double>(replicas) * fmax_mhz * utilization;
 }
 
-double nominal_bytes_per_contribution(StreamForm form) {
-  return form == StreamForm::Paper ? static_cast<double>(ContributionBytes) : CompactStreamBytesPerContribution;
-}
-
 double link_ceiling_mops(const paper::LinkPreset& link, StreamForm form) {
-  return paper::link_contribution_rate(link, nominal_bytes_per_contribution(form)) / 1e6;
+  return paper::link_contribution_rate(link, link_bytes_per_contribution(form)) / 1e6;
 }
 
 Ceilings ceilings_for(const paper::DevicePreset& device, const paper::LinkPreset& link, int replicas,

@@ -15,10 +15,9 @@ namespace emo::evaluation {
 
 // R x Fmax x utilization, in MOPS (Fmax in MHz, utilization in [0, 1]).
 double compute_ceiling_mops(int replicas, double fmax_mhz, double utilization);
-// A contribution's bytes on the link in a stream form: the paper's 24 B (its flag bit left out, as
-// the paper counts), or the compact record and its flag bit.
-double nominal_bytes_per_contribution(StreamForm form);
-// The link preset's contribution rate at those bytes, in MOPS.
+// The link preset's contribution rate at a stream form's bytes per contribution
+// (core/link_stream_layout.hpp: the paper's 24 B, its flag bit left out as the paper counts, or the
+// compact record and its flag bit), in MOPS.
 double link_ceiling_mops(const paper::LinkPreset& link, StreamForm form = StreamForm::Paper);
 
 enum class Bound { Compute, Link };

@@ -28,7 +28,7 @@ double SweepResult::stream_bytes_per_contribution() const {
 
 double SweepResult::framed_link_mops() const {
   const double bytes = stream_bytes_per_contribution();
-  return bytes > 0 ? ceilings.link_mops * nominal_bytes_per_contribution(point.form) / bytes : 0.0;
+  return bytes > 0 ? ceilings.link_mops * link_bytes_per_contribution(point.form) / bytes : 0.0;
 }
 
 double SweepResult::fraction_of_framed_lower() const {
