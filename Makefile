@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # emocosim: the two commands are `make run` and `make test`; both set up what they need.
 #
 #   make deps    install the missing Debian packages with apt-get (nothing when all are there)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 add_executable(bench_fp_units bench_fp_units.cpp)
 target_link_libraries(bench_fp_units PRIVATE emo_tb emo_reference benchmark::benchmark emo_warnings)
 

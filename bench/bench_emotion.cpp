@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Golden emotion model speed, contributions per second: the scalar model, and the vectorised
 // kernel on every Highway target this CPU runs (the dispatched one first), on one core and on two
 // (each thread a half of the cycle); the ratio of each vector figure to the scalar one, measured

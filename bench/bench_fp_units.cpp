@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Simulation speed of each Verilated unit (operations per second through the RTL, one per
 // cycle), the golden models' speed, and the time of the exhaustive exp check.
 #include <benchmark/benchmark.h>

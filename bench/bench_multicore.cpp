@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The multicore emotional processor's throughput on this machine, its cores evaluating emotions
 // with the scalar golden model and with the vectorised kernel (the dispatched Highway target), on
 // full regions of the blackboard and on compact ones (the default), in the same run, beside the paper's i7-980X figures (§5: 25 MOPS single core, 46 dual, 91 quad).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The platform's cost over the RTL it wraps: one full complex/relaxed/2.0 attention cycle
 // (2 M contributions) on Stratix IV / PCIe with 8 replicas, through the whole SystemC platform,
 // and through the same Verilated processor driven by a bare C++ loop that offers each beat at the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What one replica-cycle of the Verilated processor costs, busy (every slot of every beat carries
 // a contribution) and bubble (no beat at all, as in a link-bound run), for R = 1, 8 and 16 and
 // for the ungated reference model, beside the golden model's cost per contribution: a replica

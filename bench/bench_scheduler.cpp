@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The host stream scheduler's time for one full complex attention cycle (2 M contributions) on
 // one core, against the tightest t_e budget of Table 4 (10 ms), and the agent simulator's time
 // to generate such a cycle.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The cost of dumping waves: the same stream through the Verilated processor (8 replicas) with no
 // dump, with a full FST dump, and with a full VCD dump (FST converted by fst2vcd).
 #include <chrono>

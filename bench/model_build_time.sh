@@ -1,4 +1,5 @@
 #!/bin/bash
+# SPDX-License-Identifier: Apache-2.0
 # The build time of one processor model per replica count given (default 1 8 16): verilate it and
 # compile its C++ on one core with the project's flags (build/hdl/processor_model_build.sh, written
 # by hdl/CMakeLists.txt), as a fresh build does; prints seconds and the generated C++'s size.

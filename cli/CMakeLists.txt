@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # What the command-line tools share: exit codes, --help, errors as one line, the replica list.
 find_package(Boost REQUIRED COMPONENTS program_options)
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What the project's command-line tools (emocosim, emotrace, emosched, emomulticore, emoreport,
 // emosweep) share: their exit codes, parsing with --help, the one place that turns an exception
 // into one line on stderr and an exit code, the replica-list option, numbers in option text, and

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The ground floor: the vocabulary every part shares (contributions, attention cycles, CRC-32, byte
 # order, digests, atomic output files) and the contracts between the parts (the processor's beat,
 # the link stream layout, the result record, the register map). It depends on nothing of ours.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A file that appears under its name only when complete: writers write a temporary file beside
 // the target and rename it over the target at commit, so a crash or an error never leaves a
 // half-written trace that a later run would take for a real one.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // One attention cycle's emotions: the unit the agent produces, a trace stores, the golden model
 // evaluates and the scheduler orders.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Little-endian packing for the trace and link formats, written out byte by byte so the bytes are
 // the same on any host.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The unit of work: one contribution's appraisal and parameters, as binary32 bit patterns
 // (docs/design.md §2). Every part of the project speaks it: the agent produces it, traces store
 // it, the host streams it, the RTL and the golden model evaluate it.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "core/crc32.hpp"
 
 #include <algorithm>

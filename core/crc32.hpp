@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // CRC-32 (ISO-HDLC, the polynomial of zlib's crc32), as the trace format and the link stream use
 // it (docs/design.md §6, §7).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The digest of a trace's golden results: 64-bit FNV-1a over the result bit patterns, each as
 // four little-endian bytes, in emotion order, cycle after cycle. Chosen because it is a dozen
 // lines anyone can re-implement to check a committed digest (offset basis 0xcbf29ce484222325,

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: Apache-2.0 */
 /* The platform's Avalon address map and register layout, shared by the Nios II firmware
  * (firmware/), the SystemC platform model (cosim/) and the host. Byte addresses; every register
  * is 32 bits. */

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The link stream: the bytes the CC sends across the link for one attention cycle, the contract
 // between the host's packer (host/link_stream) and the FPGA's stream engine (cosim/stream_format),
 // docs/design.md §6.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The parameter table of the compact stream (docs/design.md §6, "The compact stream"): the
 // distinct (x0, dx, y0, dy, w) of the contributions the CC sends, each a contribution type of the
 // agent's character. The CC loads it into the processor's table (hdl/emo_param_table) through the

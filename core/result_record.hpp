@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The result record the FPGA's result engine writes into host memory, one per emotion, in FIFO-out
 // order: 8 bytes, little-endian {tag u16, replica u8, reserved u8, es u32} (docs/design.md §6).
 #pragma once

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The SystemC TLM-2.0 platform model around the Verilated emotion processor, and emocosim.
 find_library(SYSTEMC_LIBRARY systemc REQUIRED)
 find_package(Boost REQUIRED COMPONENTS program_options)

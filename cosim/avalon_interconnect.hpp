@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // An Avalon-MM-like interconnect: any number of masters (the Nios II data master, the link's
 // host window) reach the slaves through one address map. Each access costs a fixed latency; an
 // address no slave decodes gets TLM_ADDRESS_ERROR_RESPONSE.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // emocosim: the co-simulation's command line. `emocosim --help` for the commands.
 #include <unistd.h>
 

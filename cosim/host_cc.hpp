@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The robot's control computer (CC) on the host side of the link, reduced to its protocol: for each
 // attention cycle it takes the host's plan (host/cycle_plan: schedule, stream, CRC-32, result
 // map), writes the command descriptor and posts RUN1 through the command mailbox, streams the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The CC's memory as the FPGA sees it across the link: where the result engine writes result
 // records. Remembers when the last byte arrived, which ends an attention cycle's t_e.
 #pragma once

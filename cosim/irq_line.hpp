@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A level-sensitive interrupt line between a device model and the Nios II (or, through an MSI,
 // the host). Devices set its level; waiters block on `changed`.
 #pragma once

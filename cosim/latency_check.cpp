@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "cosim/latency_check.hpp"
 
 #include "Vemo_contribution.h"

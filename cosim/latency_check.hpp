@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Measures the RTL's latencies on the Verilated modules themselves before a run, so that every
 // report states them and a run whose RTL does not meet the paper's figures fails.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A full-duplex serial link (PCIe or Ethernet) as a TLM-2.0 loosely-timed model.
 //
 // Timing comes from the preset: a write is cut into packets of at most max_payload bytes; each

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "cosim/mailbox.hpp"
 
 #include "core/emo_regs.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A register-level model of Altera's Avalon Mailbox (simple): Command, Pointer, Status,
 // Interrupt mask at byte offsets 0x0, 0x4, 0x8, 0xC (core/emo_regs.h). The sender writes
 // Pointer then Command (the Command write posts the message); the receiver reads Pointer then

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The Nios II running the firmware (firmware/emo_firmware.c) unchanged: the firmware's HAL
 // (IORD/IOWR) becomes TLM transactions on the Avalon interconnect, each costing the bus's
 // latency plus one Nios clock, and wait_irq blocks on the interrupt lines.

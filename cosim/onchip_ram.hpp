@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // On-chip RAM on the Avalon interconnect: where the CC leaves command descriptors.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The whole FPGA platform and the CC, wired (docs/design.md §6):
 //
 //   HostCc --link(downstream)--> Avalon interconnect --> on-chip RAM, mailboxes, stream engine

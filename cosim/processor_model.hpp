@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The Verilated emo_processor inside the platform, clocked at its preset's Fmax.
 //
 // One SystemC thread advances the RTL many cycles per activation in a plain C++ loop (an

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // How the platform's processor thread paces the Verilated processor.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Helpers for memory-mapped register targets: 32-bit aligned single-word accesses only.
 #pragma once
 

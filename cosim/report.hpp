@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The end-of-run report: in words for a terminal, and as JSON for scripts.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "cosim/result_engine.hpp"
 
 #include "core/emo_regs.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The result engine: drains FIFO-out and writes 8-byte result records into host memory over the
 // link, in bursts of `burst_records`. Registers at EMO_RESULT_BASE. It is always ready: a result
 // burst is small beside the stream that produced it, so FIFO-out never waits on the link here.

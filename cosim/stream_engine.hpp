@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The stream engine: takes the CC's packed beat stream from the link's receive window, checks
 // it (header sequence, beat count, length, CRC-32) and hands its beats to the processor's
 // FIFO-in, each no earlier than the moment its last byte arrived. Registers at EMO_STREAM_BASE.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The FPGA's side of the link stream: the stream engine's parser of the CC's stream (its layout is
 // core/link_stream_layout.hpp; the CC packs it in host/link_stream).
 #pragma once

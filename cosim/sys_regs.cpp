@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "cosim/sys_regs.hpp"
 
 #include "core/emo_regs.h"

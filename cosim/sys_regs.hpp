@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // System registers at EMO_SYS_BASE: the firmware's state and current command (so waveforms and
 // fault reports can name the stage), and the processor's replica count.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The parameter table port at EMO_TABLE_BASE (core/emo_regs.h): the firmware writes the processor's
 // parameter table through it word by word (docs/design.md §6, "The compact stream"). Each whole
 // entry becomes one write of the RTL's table port, which the processor model applies at its next

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The paper's questions answered by measurement: the platform comparison (emoreport)
 # and the replica sweep (emosweep), both driving emocosim runs as parallel child processes.
 # emoreport and emosweep run build/emocosim; `make build` builds it beside them.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The figure of the paper's Figs. 18-26: one panel per complexity x emotional state, the
 // platforms' capacities as bars and each speed's required MOPS as a horizontal line, written as
 // a self-contained gnuplot script (data inline) that draws a PNG and an SVG.

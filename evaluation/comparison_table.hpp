@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The platform comparison (paper §5): a capacity per platform and scenario, the verdicts under
 // docs/design.md §8's strict rule, the checks of the paper's text against them, and the Markdown and CSV
 // tables the report writes.

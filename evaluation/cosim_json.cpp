@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "evaluation/cosim_json.hpp"
 
 // Boost 1.74's JSON parser pulls in the old global bind placeholders and warns unless asked for them.

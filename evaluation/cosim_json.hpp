@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The figures a sweep or report point needs from `emocosim run --json`'s report.
 #pragma once
 

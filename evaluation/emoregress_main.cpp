@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // emoregress: the randomized suites over many seeds. Every test executable whose source takes its
 // seed from EMOCOSIM_SEED (tests/test_seed.hpp; the build lists them in randomized_suites.txt) runs
 // once per seed, the runs in parallel on the machine's cores; prints a table of suite x seed,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // emoreport: the paper's platform comparison (§5, Figs. 18-26) made by measurement. Runs this
 // machine's multicore processor on every scenario, co-simulates Stratix III / Ethernet and
 // Stratix IV / PCIe (emocosim, two processes at a time), and writes the Markdown and CSV tables

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // emosweep: the replica sweep. For each device and link preset and each replica count,
 // one co-simulated attention cycle of complex/relaxed/2.0 (emocosim, two processes at a time),
 // beside the compute and link ceilings; writes a CSV and the figure.

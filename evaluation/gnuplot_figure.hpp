@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A figure drawn by gnuplot from a script the program writes, as emoreport and emosweep draw theirs.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Runs independent command lines as child processes, at most `parallel` at a time (the sweep's
 // and the report's co-simulation points: each emocosim run elaborates its own SystemC design,
 // so separate processes are the only way to run them side by side).

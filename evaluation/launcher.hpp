@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Where the sweep's and the report's co-simulation points and the regression's suite x seed runs
 // go: on this machine (the job pool, the default) or as one Slurm job array on a cluster whose
 // nodes share the build and output folders. The tools plan their runs as Jobs, hand them to a

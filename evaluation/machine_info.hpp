@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A line describing the machine a measurement ran on, where this program's siblings are, and
 // how long and by which command line a run was made: what a report says about itself.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // This machine's multicore emotional processor as columns of the comparison: each scenario's
 // agent cycles run periodically on 1, 2, ... pinned cores, their emotions evaluated by the scalar
 // golden model and by the vectorised kernel, MOPS = contributions / t_e.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A number as printf would print it with `fmt` (one double conversion), for the report's tables,
 // CSVs and gnuplot scripts.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The rule of the paper's comparison (docs/design.md §8): a platform solves a scenario when its capacity
 // exceeds the scenario's required MOPS strictly; and the counts the paper summarizes.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The two ceilings a co-simulated sweep point must lie under (docs/design.md §4, §6): the processor's,
 // R x Fmax(R) x slot utilization (one contribution per replica per cycle, Fmax from the paper's
 // Tables 7/8, interpolated and extrapolated as paper/platform_presets says), and the link's

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Which points the replica sweep runs, and what each costs.
 //
 // A point's cost is the Verilated processor's: about one evaluation per replica per simulated

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A co-simulated sweep point beside its ceilings, and the sweep's CSV and figure.
 #pragma once
 

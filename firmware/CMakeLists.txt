@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The Nios II firmware as a static library: linked into the co-simulation, where the HAL turns
 # its register accesses into TLM transactions, and into the unit tests against a fake register
 # file. Built as strict C99, as it would be for the Nios II, with every warning an error.

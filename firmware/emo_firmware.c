@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: Apache-2.0 */
 /* The Nios II firmware of the emotion co-processor (see emo_firmware.h and README.md).
  *
  * One command at a time: IDLE (wait for the command mailbox) -> DECODE -> for a run, PROGRAM ->

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: Apache-2.0 */
 /* The Nios II firmware of the emotion co-processor: waits for the CC's commands on the command
  * mailbox, runs an attention cycle through the stream and result engines, and answers on the
  * response mailbox. It touches the hardware only through the emo_hal_t it is handed, so the same

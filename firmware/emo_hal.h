@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: Apache-2.0 */
 /* The firmware's register-access layer, in the manner of Altera's HAL IORD/IOWR: every device
  * access goes through it, so the same firmware runs on the Nios II, in the SystemC platform
  * (where each access is a TLM transaction on the Avalon interconnect) and in unit tests (a fake

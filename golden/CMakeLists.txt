@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Bit-exact models of the RTL (emo_golden) and the correctly rounded MPFR reference beside them.
 # The vectorised kernel is compiled for every x86 target Highway has and dispatched at run time.
 find_package(hwy 1.0 REQUIRED)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "golden/emotion_batch.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The bit-exact emotion model over many emotions at once, on the vectorised kernel
 // (vector_kernel.hpp): each block of contributions is evaluated across SIMD lanes, then every
 // emotion's contributions are summed in order from AccumulatorStart, as the accumulator does.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Bit-exact golden model of the emotion operator (docs/design.md §2): the exact sequence of rounded
 // binary32 operations that hdl/emo_tanh, emo_tanh_param, emo_contribution and emo_operator
 // perform, built from the bit-exact unit models.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The exhaustive check of the exp model: fp_exp(x) against the correctly rounded e^x for all
 // 2^32 binary32 inputs, split over threads.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // binary32 bit patterns and the rounding step shared with the RTL (fp_pkg::fp_round_pack).
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Bit-exact model of hdl/fp_exp.sv. Each step names the RTL stage that performs it.
 //
 // Algorithm (range reduction, two tables, a short polynomial), all in fixed point:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Shape of the exp unit's tables (see fp_exp_model.hpp for the algorithm).
 #pragma once
 

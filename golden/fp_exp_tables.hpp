@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Constants of the exp unit's algorithm, shared by the RTL (hdl/fp_exp_tables_pkg.sv) and the
 // bit-exact model. Both files are written by golden/tools/gen_exp_tables from MPFR; a test
 // regenerates them and fails when the committed copies differ.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Bit-exact models of the four binary32 units (hdl/fp_addsub, fp_mul, fp_div, fp_exp).
 //
 // add/sub/mul/div are the host's IEEE-754 binary32 arithmetic (the project is built with

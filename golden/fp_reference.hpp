@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Correctly rounded binary32 reference on MPFR: 24-bit precision, binary32 exponent range,
 // subnormalized, so that results are what an IEEE-754 binary32 unit must return. NaN results are
 // the canonical pattern. The constructor sets MPFR's exponent range, which Debian's MPFR keeps per

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The vectorised emotion kernel and its exp, compiled once per Highway target (foreach_target.h
 // re-includes this file for each), dispatched at run time. The numerics (docs/design.md §2, "The
 // vectorised kernel"):

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The vectorised emotion kernel (docs/design.md §2, "The vectorised kernel"): the contributions'
 // values c = w th*(a) evaluated across SIMD lanes, and the vectorisable correctly rounded binary32
 // exp under it, with the same bits as the scalar model (emotion_model.hpp, fp_exp) in every lane,

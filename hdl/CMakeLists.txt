@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Verilated models of the RTL: each top is its own class (V<module>, or V<module>_r<R> for the
 # processor with R replicas), all in one library so the Verilator runtime is linked once.
 # The RTL file list is hdl/files.f (paths relative to the repository root), shared with

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // c = w th*(a), steps A-I of docs/design.md §2, emo_pkg::ContributionLatency (117) stages.
 module emo_contribution
   import emo_pkg::*;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A synchronous FIFO with a ready/valid interface on both sides. The head is visible on data_o
 // whenever valid_o is high; a push and a pop may happen at the same edge. en_i low holds it.
 module emo_fifo #(

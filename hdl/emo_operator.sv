@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The emotion operator: contributions in, emotions out (docs/design.md §3). es_o leaves with
 // valid_o (the paper's new_es) and the emotion's tag emo_pkg::OperatorLatency (131) enabled cycles
 // after the contribution marked last_i.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The figures marked public reach C++ through Verilator (V<model>_emo_pkg.h): the platform and the
 // host's contract (core/beat.hpp) are checked against them at compile time, not copied by hand.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The emotion processor (docs/design.md §4, paper Fig. 14): Replicas emotion operators side by side
 // behind FIFO-in and FIFO-out. One input beat carries up to Replicas contribution slots (slot r
 // goes to replica r); one output beat carries the results that left the replicas in the same cycle.

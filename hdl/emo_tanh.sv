@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // th(u) = (e^(2u) - 1) / (e^(2u) + 1), steps C-F of docs/design.md §2, emo_pkg::TanhLatency (56)
 // stages.
 module emo_tanh

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // th*(a) = (th((a - x0) dx) - y0) dy, steps A-H of docs/design.md §2, emo_pkg::TanhParamLatency
 // (106) stages. dx, y0 and dy travel in delay lines to meet the result of the step that uses them.
 module emo_tanh_param

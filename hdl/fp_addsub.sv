@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Pipelined binary32 adder/subtracter: res_o = a_i + b_i, or a_i - b_i when sub_i.
 //
 // Stage 1 unpacks, orders the operands by magnitude and aligns the smaller one, keeping guard,

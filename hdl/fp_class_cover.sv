@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Cover points for the class of one binary32 value at a unit's port: a unit's special cases are
 // decided by its operands' classes, so each class must reach each port at least once. Holds only
 // cover properties; instantiated by the units when verilated for coverage (+define+EMO_COVER_UNITS).

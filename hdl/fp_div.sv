@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Pipelined binary32 divider: res_o = a_i / b_i.
 //
 // Radix-2 restoring digit recurrence, as in HardFloat's divider: after normalizing subnormal

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Pipelined binary32 exponential: res_o = e^a_i, correctly rounded for every input.
 //
 // Range reduction, two tables and a short polynomial, in the manner of FloPoCo's FPExp but carried

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Pipelined binary32 multiplier: res_o = a_i * b_i.
 //
 // Stage 1 unpacks and forms the exact 48-bit product of the significands. Stage 2 normalizes it

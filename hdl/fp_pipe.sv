@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A delay line of Depth register stages carrying a valid bit and a payload; en_i low holds every
 // stage. Balances a unit's logic stages up to its named latency, and aligns the emotion
 // operator's parameters with the units' results (the paper's "FIFO queues to adjust the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Shared constants, types and the final rounding step of the binary32 operator library.
 //
 // Latencies are those of the paper's Table 5 (Stratix III megafunctions). Every unit places its

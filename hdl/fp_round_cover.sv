@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Cover points for one unit's rounding step (round to nearest, ties to even): rounding bugs sit
 // in the carry of a round-up, in the tie's even choice, and at both ends of the exponent range.
 // Holds only cover properties; instantiated by the units when verilated for coverage

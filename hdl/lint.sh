@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: Apache-2.0
 # Lints every top that the build verilates with Verilator's -Wall and the waivers in
 # hdl/lint_waivers.vlt, twice: without --assert, and with --assert and the few waivers that only
 # the assertions need (hdl/lint_waivers_assert.vlt), as the build compiles them by default.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What the CC prepares for one attention cycle before its first byte leaves: the schedule, the
 // link stream and its CRC-32, the command descriptor the firmware reads, and the map that turns a
 // result's (replica, tag) back into its emotion (docs/design.md §5, §6). In the compact form also

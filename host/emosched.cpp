@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // emosched: the host's stream scheduler measured on agent cycles: its slot utilization for a list
 // of replica counts, on recorded traces or on cycles the agent simulator generates.
 #include <algorithm>

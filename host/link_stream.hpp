@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The CC's side of the link stream (core/link_stream_layout.hpp): packs a schedule's beats in the
 // link's encoding.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The host stream scheduler (docs/design.md §5): assigns each emotion of an attention cycle to one
 // (replica, lane) queue and emits the processor's input beats from those queues.
 //

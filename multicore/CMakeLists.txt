@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The multicore emotional processor (paper §4.3): Worst Fit partition, pinned workers, periodic
 # release, the bit-exact golden model; and the emomulticore tool.
 find_package(Boost REQUIRED COMPONENTS program_options)

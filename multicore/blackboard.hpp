@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The memory the cores share (paper §4.3's blackboard) for one attention cycle: the appraisals
 // and parameters the belief processes wrote, the Worst Fit partition of the emotion processes,
 // and the emotional states the processes write back.

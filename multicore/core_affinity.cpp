@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "multicore/core_affinity.hpp"
 
 #include <sched.h>

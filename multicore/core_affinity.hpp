@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Pinning a worker thread to one CPU (sched_setaffinity, as the paper's partitioned system does)
 // and asking for a real-time FIFO priority, with an honest account when either is refused.
 #pragma once

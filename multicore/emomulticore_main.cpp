@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // emomulticore: the multicore emotional processor on this machine. Replays a trace or generates
 // agent cycles, runs them periodically on N pinned cores and prints t_e and MOPS per cycle.
 #include <cstdio>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "multicore/multicore_processor.hpp"
 
 #include <time.h>

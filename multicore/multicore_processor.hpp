@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The paper's second implementation (§4.3) run for real: the emotional processes of each
 // attention cycle partitioned over N cores by Worst Fit, one worker thread per core pinned to
 // its CPU with sched_setaffinity, at a SCHED_FIFO priority when the system grants one, released

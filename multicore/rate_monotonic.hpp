@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Rate-monotonic priorities (paper §4.3: "each core implements a Rate Monotonic Scheduler").
 //
 // RM gives every periodic process a fixed priority from its period alone, the shorter period

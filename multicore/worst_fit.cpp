@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "multicore/worst_fit.hpp"
 
 #include <limits>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Worst Fit partitioning of the emotion processes over the cores (paper §4.3): each process, in
 // the order it was registered, goes to the core that is least loaded so far.
 #pragma once

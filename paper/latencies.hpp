@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The paper's latencies (Table 5 and §4.2.1, docs/design.md §2): what the RTL is held to cycle by
 // cycle. Written out here, not taken from emo_pkg, since the RTL's constants are what is checked.
 #pragma once

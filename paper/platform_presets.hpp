@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The devices, links and platforms a run can choose (docs/design.md §4, §6), with the figures behind them.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The 27 agent scenarios of the paper's Table 4 (docs/design.md §7): complexity x emotional state x speed.
 #pragma once
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Verification aids: operand and contribution classes, emotion streams, stall patterns, the
 # scoreboard and the result checker around it, the VCD reader, the latency probe.
 add_library(emo_tb STATIC operand_classes.cpp emotion_stream.cpp contribution_classes.cpp scoreboard.cpp

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Random contributions for the emotion RTL tests: typical characters and appraisals, and the
 // edge parameters the hardware must agree on with the golden model (dx = 0, huge and tiny dx,
 // appraisals far from x0 that saturate tanh both ways, subnormal results, NaN and inf).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "tb/emotion_stream.hpp"
 
 #include <deque>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Beat streams for the emotion RTL tests: emotions placed on (replica, lane) queues and emitted
 // as processor input beats under the scheduler's rule (beat n feeds lane n mod 14; an emotion's
 // contributions go to one (replica, lane), each a multiple of 14 beats after the last), shaped

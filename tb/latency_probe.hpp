@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The probe that the RTL tests and emocosim's pre-run check both drive into the Verilated units
 // to count their latencies. The figures the counts are held to are the paper's
 // (paper/latencies.hpp), not emo_pkg's: the RTL's constants are what is being checked.

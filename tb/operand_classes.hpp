@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Random binary32 operands drawn from every class a unit must handle: normals across all
 // exponents, subnormals, both zeros, infinities, NaNs of any payload, and pairs built to
 // overflow, underflow, land on the subnormal boundary, cancel, or give exact rounding ties.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "tb/result_checker.hpp"
 
 #include "core/result_record.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Checks what host memory received for one attention cycle: each result record is attributed to
 // its emotion by the CC's ResultMapper and compared bit for bit with the golden model. The end of
 // the data flow: workload -> host -> link -> firmware -> RTL -> here.

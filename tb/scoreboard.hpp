@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Checks emotion results against the golden model by (replica, tag), not by arrival order:
 // every emotion must come back exactly once, bit for bit.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // en_i patterns for testbenches: runs of enabled cycles and stalls of random length.
 #pragma once
 

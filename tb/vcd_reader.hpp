@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A small VCD reader for tests that read a waveform dump back: the signal names (scopes joined
 // with '.'), and each signal's value changes in time order.
 #pragma once

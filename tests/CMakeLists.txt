@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 include(GoogleTest)
 
 # emo_test(<name> <label> LIBS <libs...> [SLOW <gtest filter>] [TIMEOUT <s>] [SOURCES ...]

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The include graph runs one way: each folder's library code may include only the folders below it
 # in the data flow (docs/design.md §1). A tool's main (emotrace, emosched, emocosim...) composes
 # the layers and is not held to its folder's rule. Run by CTest as `layering`:

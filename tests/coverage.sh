@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: Apache-2.0
 # make coverage: RTL coverage of the Verilated models (line, branch, toggle and the cover
 # properties in hdl/) and gcov line coverage of firmware/ and cosim/, through the RTL tests and the
 # firmware, link-stream and platform tests, in one HTML report, with a one-screen summary.

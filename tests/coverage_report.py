@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: Apache-2.0
 """make coverage's helpers (tests/coverage.sh).
 
   coverage_report.py merge DAT_DIR MERGED.dat   sum the models' coverage files

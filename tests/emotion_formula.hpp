@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The emotion equations of docs/design.md §2 (eqs. 2-4) in double precision, written from the
 // document and deliberately not from golden/ (golden/emotion_reference is the project's own copy of
 // the same mathematics, so a slip shared by it and the model would go unseen), and a bound on how

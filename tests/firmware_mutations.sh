@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Mutation check of the firmware's tests: each mutant is firmware/emo_firmware.c with one
 # deliberate fault, built with tests/test_firmware.cpp in a scratch copy of the tree (the working
 # tree is only read), and every test case is run on it alone. A mutant is killed when at least one

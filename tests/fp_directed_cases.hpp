@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Directed cases whose results IEEE-754 fixes (round to nearest even, subnormals honoured,
 // canonical NaN): signed zeros, infinities, invalid operations, ties, the subnormal boundary.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A 32-bit pattern as the tests print it (0x3F800000), so that a bit-exact comparison that fails
 // shows the bits, not a rounded decimal.
 #pragma once

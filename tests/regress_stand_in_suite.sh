@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: Apache-2.0
 # A stand-in for a randomized gtest suite (make regress's tests): writes a gtest XML report where
 # --gtest_output=xml:PATH says, Math.Adds always passing and Math.Flips failing when EMOCOSIM_SEED
 # is 2, and exits as a gtest binary would.

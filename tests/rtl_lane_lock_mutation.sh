@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # The lane lock's mutation check (docs/design.md §4): emo_processor takes a beat only in a cycle
 # of its lane's phase; a processor that takes beats regardless of phase must fail the backpressure
 # tests, where gaps in FIFO-in put beats out of step with the phase. (Fed on every edge, beat n is

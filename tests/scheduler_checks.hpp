@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Independent checks of a scheduled stream, shared by the scheduler tests and the trace replay:
 // they look only at the beats (as the RTL would) and at the cycle, not at the schedule's
 // internals.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Runs a command line through the shell, as the tests that drive the tools do: its exit status and
 // what it wrote to the pipe (its stdout; redirect in the command line for its stderr).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The agent simulator: scenarios, the character file, determinism, cycle size, and the closed
 // loop (emotional states computed by the golden model drive what the agenda does).
 #include <gtest/gtest.h>

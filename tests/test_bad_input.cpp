@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The tools on bad input and on failed runs, run as a user runs them: one line on stderr naming the
 // file, record or option, exit status 2 for bad input and 1 for a run that failed, never a crash, a
 // hang or a file left behind that a later step would take for a real output.

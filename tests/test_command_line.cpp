@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // cli/: the replica list every tool reads, the exit code and the one stderr line each kind of
 // failure gets, and --help.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // workload/traces/handmade_edge_cases.results.csv, the committed results of the hand-made edge
 // cases, is what `emotrace golden --trace workload/traces/handmade_edge_cases.csv --results FILE`
 // writes: recomputed here through the golden model and through emotrace, it must come out byte for

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The compact stream end to end through emocosim (docs/design.md §6, "The compact stream"): for
 // every committed trace and for generated cycles of each complexity, on one replica and on eight,
 // the results file of a compact run equals the paper run's byte for byte and the golden model's;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The SystemC platform end to end: committed traces on the paper's presets with zero
 // mismatches, the link's timing against the arithmetic, faults reported rather than hidden, the
 // full-size link-bound figures, and emocosim's command line on bad input.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The emotion RTL (docs/design.md §2-§4): latencies counted on the modules themselves, bit-exact
 // agreement with the golden emotion model, and the processor under backpressure.
 #include <gtest/gtest.h>

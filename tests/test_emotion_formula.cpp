@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The golden emotion model against the mathematics of docs/design.md §2 (eqs. 2-4), computed in
 // double precision by tests/emotion_formula.hpp, which is written from the document and shares
 // no code with golden/. The other tests hold the RTL to the golden model bit for bit (test_emo_rtl:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The golden emotion model: the tanh block's special rules, the accumulator's identity, the
 // batch path (the vectorised kernel) against the scalar path, and the distance to the
 // double-precision reference.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The exp model is correctly rounded on every one of the 2^32 binary32 inputs.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The Nios II firmware (firmware/emo_firmware.c) run against a fake register file.
 //
 // The fake is the platform as the firmware sees it: on-chip RAM holding descriptors, the two

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The golden unit models against the correctly rounded MPFR reference, and against IEEE-754's
 // directed cases.
 #include <gtest/gtest.h>

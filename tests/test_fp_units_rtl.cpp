@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The Verilated units: latency counted in clock edges, one result per cycle, stalls that change
 // nothing, and bit-exact agreement with the golden models on a million operands each.
 #include <gtest/gtest.h>

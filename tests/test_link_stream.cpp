@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The link stream: what the CC packs (host/link_stream) parses back on the FPGA's side
 // (cosim/stream_format) into exactly the beats the scheduler emits unpacked, in any split of its
 // bytes; its size; chunked packing; and every framing error the stream engine must catch.

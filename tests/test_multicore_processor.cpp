@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The multicore emotional processor: Worst Fit, rate-monotonic priorities, pinning,
 // and states equal bit for bit to the golden model and to the co-simulated RTL's.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // emoregress (make regress) on a stand-in suite: a script that writes a gtest XML report and fails
 // one testcase under one seed. The table, the JUnit file with each testcase's seed, the replay
 // command for the failure and the exit status must say exactly that.

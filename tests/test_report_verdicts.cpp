@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The comparison report's logic on the paper's own capacities: the strict rule, the
 // paper's summary counts, the checks of §5's text, and the tables' shape.
 #include <gtest/gtest.h>

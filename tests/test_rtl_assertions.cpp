@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The RTL's SystemVerilog assertions fire, and only when they should. emo_fifo's handshake
 // assertions (no push into a full FIFO without a pop, no pop from an empty one) cannot be
 // violated through its ports, since ready_o and valid_o already follow the level; so the build

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The host stream scheduler: the stream's timing and completeness, results mapping back, the
 // chunked emitter, and slot utilization on full-size and smaller cycles.
 #include <gtest/gtest.h>

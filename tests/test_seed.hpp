@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The seed of a randomized test: EMOCOSIM_SEED from the environment (decimal or 0x hex), or a fixed
 // default, printed with the command that replays the test with it. An EMOCOSIM_SEED that is not a
 // number is refused (the test fails naming it), never read as 0.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The replica sweep's arithmetic: compute ceiling = R x Fmax(R) x utilization, link
 // ceiling = the link preset's contribution rate at 24 B, where each configuration turns
 // link-bound, and how the plan sizes its points.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A small replica sweep run for real: co-simulated points, run through the sweep's job
 // pool (one at a time here: the suite itself runs tests in parallel), lie under both ceilings,
 // and the link-bound ones close to the link's (the full-size figures, within a few percent of the lower ceiling, are measured by

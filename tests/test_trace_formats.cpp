@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The trace formats: binary and CSV round trips bit for bit, streaming in chunks, the results CSV
 // and its digest, atomic writes, and one test per kind of bad input, each checking that the
 // message names the file and the record.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The committed traces (workload/traces/): their golden results match the committed digests, the agent
 // regenerates them byte for byte, and the scheduler's stream is right on every cycle for every
 // replica count. The fuzz corpus (workload/trace/fuzz/corpus/) replayed through the fuzz target and the

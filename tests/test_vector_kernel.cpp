@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The vectorised kernel (golden/vector_kernel.hpp) on every Highway target this CPU can run, each
 // forced in turn: its exp equals the scalar model fp_exp on all 2^32 inputs, and its contribution
 // values and emotion states equal the scalar golden model bit for bit on the edge-case

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Waveforms: a dump read back holds every signal the shipped GTKWave views name, shows
 // a contribution's result leaving its replica 131 cycles after it entered, honours the window and
 // the depth filter; testbenches dump on request too.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Helpers for the trace tests: scratch files, and a byte-level builder of binary traces that
 // follows workload/trace/FORMAT.md on its own (so the reader is checked against the document, and bad
 // files can be made on purpose).

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The RTL's C++ face, which the platform and the testbenches both use: the clocked model, the
 # processor driver (every built replica count behind one interface), the unit harness and the
 # waveform dump. The probe wrapper (sv/) is the processor's simulation top.

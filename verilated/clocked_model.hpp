@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Owns a Verilated model with clk_i / rst_ni / en_i, resets it, and advances it one clock
 // period at a time. Inputs change while the clock is low; tick() makes one rising edge.
 // With EMOCOSIM_WAVE set it dumps its waves (wave_dump.hpp), one nominal nanosecond a cycle.

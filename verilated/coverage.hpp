@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Coverage builds only (EMO_COVERAGE, `make coverage`): a model's coverage counters live in the
 // model and are gone with it, so each owner writes its context's coverage just before the model
 // goes, into EMO_COVERAGE_DIR (nothing when unset). Two files a model: the points summed over

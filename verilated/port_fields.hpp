@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Reading and writing one field of a Verilated port, whatever C++ type Verilator chose for it
 // (CData/SData/IData/QData up to 64 bits, VlWide beyond). Fields never straddle a 32-bit word:
 // the processor's per-replica fields are 1, 16 or 32 bits wide at multiples of their width.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "verilated/processor_driver.hpp"
 
 #include <verilated.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A cycle-level handle on a Verilated emo_processor, chosen by replica count at run time.
 //
 // Each cycle: present the inputs (a beat or none, out_ready, en), settle(), read in_ready /

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Runs a beat stream through a ProcessorDriver with ready/valid handshakes on both FIFOs and
 // collects every result, with the cycle it was taken at.
 #pragma once

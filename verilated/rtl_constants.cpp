@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "verilated/rtl_constants.hpp"
 
 #include "Vemo_operator_emo_pkg.h"

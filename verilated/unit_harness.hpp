@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Drives one Verilated binary32 unit (fp_addsub, fp_mul, fp_div, fp_exp) cycle by cycle.
 //
 // Inputs change while the clock is low; a rising edge samples them. Results are taken only

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Waveform dumps of any Verilated model, on request: FST by default, VCD when the file name ends
 // in .vcd (written as FST, then converted with gtkwave's fst2vcd), with a window in cycles or
 // simulated time and a depth or scope filter. The file appears under its name only when

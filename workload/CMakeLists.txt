@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The workload: the agent that produces attention cycles, and the recorded traces that hold them
 # (workload/traces/ is their committed data).
 add_subdirectory(trace)

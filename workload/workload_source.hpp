@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The one way every tool and test turns "a trace file or a scenario" into attention cycles: read a
 // recorded trace (.bin or .csv), or run the agent simulator on a Table 4 scenario.
 #pragma once

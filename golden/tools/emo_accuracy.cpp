@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // How far the hardware's binary32 evaluation of the emotion equations is from the mathematics:
 // the bit-exact model against the double-precision reference, over a sweep of appraisals and
 // parameters and over random emotions.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Writes the constant tables of the exp unit, correctly rounded with MPFR, as a SystemVerilog
 // package and as a C++ include, so that the RTL and the bit-exact model use the same bits.
 //   gen_exp_tables SV_OUT INC_OUT

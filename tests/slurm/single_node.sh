@@ -1,4 +1,5 @@
 #!/bin/bash
+# SPDX-License-Identifier: Apache-2.0
 # A single-node Slurm on this machine (Debian 12, no systemd, no cgroup hierarchy, as root) for
 # the launcher's test: munged, slurmctld and slurmd on localhost with every file of theirs in DIR,
 # so that nothing of the machine's own (/etc/slurm, /run/munge) is touched or needed.

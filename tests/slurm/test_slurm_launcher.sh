@@ -1,4 +1,5 @@
 #!/bin/bash
+# SPDX-License-Identifier: Apache-2.0
 # The Slurm launcher for real: a single-node Slurm on this machine (single_node.sh), the QUICK
 # sweep (small) and the QUICK report through it against the local launcher's runs, failing and
 # cancelled tasks, a refused submission, no sbatch, emoregress's seeds as array tasks, and the

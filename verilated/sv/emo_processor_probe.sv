@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The processor as the platform and the testbenches simulate it: emo_processor unchanged, plus
 // a vector of ProbeWords 32-bit words that the simulation around it fills with whatever it wants
 // to see on the same time axis, so that it lands in the same waveform dump. The words drive

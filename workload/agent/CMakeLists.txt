@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The agent simulator (scenarios, character, methods, the closed loop) and the emotrace tool.
 find_package(Boost REQUIRED COMPONENTS program_options)
 

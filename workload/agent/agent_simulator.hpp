@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The agent simulator (docs/design.md §7): a deterministic, seeded simulation of the paper's multipurpose
 // robot whose agenda of problems produces one attention cycle of emotions after another.
 //

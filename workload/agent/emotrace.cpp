@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // emotrace: generate, inspect, convert and replay agent traces (build/emosched measures the
 // stream scheduler on them). Every failure is one line on stderr; the exit codes are cli/'s.
 #include <chrono>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "workload/agent/problem_methods.hpp"
 
 namespace emo::workload {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The robot's problem types and their solving methods (paper §3.2, §4.1): a sequence of stages,
 // each a decision point whose non-intrinsic emotions (1 to 6 contributions, the alternatives of
 // that stage) decide when to build the next sub-problem.

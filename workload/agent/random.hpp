@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The simulator's only source of randomness: xoshiro256** seeded through splitmix64, written
 // out here (not std::uniform_*_distribution, whose output the standard leaves to the library) so
 // the same seed gives the same trace bytes with any compiler and library.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Recorded agent traces: the binary format, the CSV contract, the results CSV and their digest.
 find_package(ZLIB REQUIRED)
 

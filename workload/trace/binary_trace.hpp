@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The recorded-trace binary format (workload/trace/FORMAT.md): versioned, little-endian, CRC-checked per
 // header and per chunk of at most ChunkEmotions emotions, so a reader holds one chunk at a time
 // and a 50 MB cycle never has to be in memory unless the caller wants it there.

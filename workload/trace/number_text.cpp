@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "workload/trace/number_text.hpp"
 
 #include <cerrno>

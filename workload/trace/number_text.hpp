@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // binary32 values as text, exactly: the CSV formats' numbers.
 #pragma once
 

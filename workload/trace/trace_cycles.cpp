@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "workload/trace/trace_cycles.hpp"
 
 #include "workload/trace/binary_trace.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Every cycle of a trace file, whichever its form, for the tools that walk a trace from end to end.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What a recorded trace says about where its cycles came from (docs/design.md §7).
 #pragma once
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The trace readers' libFuzzer target: a separate project, configured with clang by `make fuzz`
 # (the main build uses g++, which has no libFuzzer).
 #   cmake -S workload/trace/fuzz -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ && cmake --build build-fuzz

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer target for the binary and CSV trace readers: any input must either read or throw
 // TraceError; anything else (another exception, a crash, a sanitizer report, a huge
 // allocation) is a bug. Built by `make fuzz` with clang (workload/trace/fuzz/CMakeLists.txt); the g++
