@@ -50,12 +50,14 @@ void BM_ScalarEmotions(benchmark::State& state, const AttentionCycle* shared) {
     }
     benchmark::DoNotOptimize(acc);
   }
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * cycle.contribution_count()));
+  state.SetItemsProcessed(
+      static_cast<std::int64_t>(state.iterations() * cycle.contribution_count()));
   state.SetLabel("scalar");
 }
 
 // Thread t of n evaluates the emotions of the t-th n-th of the cycle (listed, as a core does).
-void BM_VectorEmotions(benchmark::State& state, const AttentionCycle* shared, golden::VectorKernel kernel) {
+void BM_VectorEmotions(benchmark::State& state, const AttentionCycle* shared,
+                       golden::VectorKernel kernel) {
   const AttentionCycle& cycle = *shared;
   const std::size_t n = cycle.emotion_count(), threads = static_cast<std::size_t>(state.threads());
   const std::size_t first = n * static_cast<std::size_t>(state.thread_index()) / threads;
@@ -79,7 +81,8 @@ void BM_VectorEmotions(benchmark::State& state, const AttentionCycle* shared, go
 // appraisals and each one's u8 index into the table, as the multicore blackboard's compact regions.
 struct CompactCycle {
   AttentionCycle cycle;
-  std::unique_ptr<golden::CompactParameterTable> table = std::make_unique<golden::CompactParameterTable>();
+  std::unique_ptr<golden::CompactParameterTable> table =
+      std::make_unique<golden::CompactParameterTable>();
   std::vector<std::uint32_t> a;
   std::vector<std::uint8_t> index;
 };
@@ -115,21 +118,26 @@ CompactCycle make_compact_cycle(std::size_t contributions, std::size_t tuples) {
 }
 
 // Thread t of n evaluates the t-th n-th of the compact cycle's emotions (a core's region).
-void BM_CompactEmotions(benchmark::State& state, const CompactCycle* shared, golden::VectorKernel kernel) {
+void BM_CompactEmotions(benchmark::State& state, const CompactCycle* shared,
+                        golden::VectorKernel kernel) {
   const CompactCycle& c = *shared;
-  const std::size_t n = c.cycle.emotion_count(), threads = static_cast<std::size_t>(state.threads());
+  const std::size_t n = c.cycle.emotion_count(),
+                    threads = static_cast<std::size_t>(state.threads());
   const std::size_t first = n * static_cast<std::size_t>(state.thread_index()) / threads;
   const std::size_t last = n * static_cast<std::size_t>(state.thread_index() + 1) / threads;
-  const golden::CompactRegion region{c.a.data(), c.index.data(), c.cycle.contribution_begins().data() + first,
-                                     last - first, c.table.get()};
+  const golden::CompactRegion region{c.a.data(), c.index.data(),
+                                     c.cycle.contribution_begins().data() + first, last - first,
+                                     c.table.get()};
   std::vector<std::uint32_t> out(last - first);
   for (auto _ : state) {
     kernel.compact_emotion_values(region, out.data());
     benchmark::DoNotOptimize(out.data());
   }
-  const std::size_t contributions = c.cycle.contribution_begins()[last] - c.cycle.contribution_begins()[first];
+  const std::size_t contributions =
+      c.cycle.contribution_begins()[last] - c.cycle.contribution_begins()[first];
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * contributions));
-  state.SetLabel(std::string(kernel.name) + ", compact, a table of " + std::to_string(c.table->size));
+  state.SetLabel(std::string(kernel.name) + ", compact, a table of " +
+                 std::to_string(c.table->size));
 }
 
 void BM_VerilatedProcessor(benchmark::State& state) {
@@ -147,13 +155,15 @@ void BM_VerilatedProcessor(benchmark::State& state) {
   for (auto _ : state) {
     auto dut = verilated::make_processor(replicas);
     verilated::ProcessorRunStats stats;
-    auto results = verilated::run_beats(*dut, stream.beats, emotions.size(), [](std::uint64_t) { return true; },
-                             [](std::uint64_t) { return true; }, stats, 1u << 30);
+    auto results = verilated::run_beats(
+        *dut, stream.beats, emotions.size(), [](std::uint64_t) { return true; },
+        [](std::uint64_t) { return true; }, stats, 1u << 30);
     benchmark::DoNotOptimize(results.data());
     cycles += stats.cycles;
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * contributions));
-  state.counters["cycles/s"] = benchmark::Counter(static_cast<double>(cycles), benchmark::Counter::kIsRate);
+  state.counters["cycles/s"] =
+      benchmark::Counter(static_cast<double>(cycles), benchmark::Counter::kIsRate);
   state.SetLabel("contributions/s through the Verilated processor");
 }
 
@@ -180,7 +190,8 @@ int main(int argc, char** argv) {
   using namespace emo;
   const std::vector<golden::VectorKernel> kernels = golden::runnable_vector_kernels();
   const AttentionCycle cycle = tb::make_cycle(1u << 20);  // 24 MB of records, shared by the threads
-  benchmark::RegisterBenchmark("BM_ScalarEmotions", tb::BM_ScalarEmotions, &cycle)->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("BM_ScalarEmotions", tb::BM_ScalarEmotions, &cycle)
+      ->Unit(benchmark::kMillisecond);
   for (const golden::VectorKernel& k : kernels) {
     for (int threads : {1, 2}) {
       const std::string name = "BM_VectorEmotions/" + std::string(k.name);
@@ -213,15 +224,18 @@ int main(int argc, char** argv) {
   const auto& rates = reporter.rates();
   const auto scalar = rates.find("BM_ScalarEmotions");
   if (scalar == rates.end() || scalar->second <= 0) return 0;  // filtered out
-  std::printf("golden model, M contributions/s (dispatched target %s; the scalar model %.1f on one core):\n",
-              golden::dispatched_vector_kernel().name, scalar->second / 1e6);
+  std::printf(
+      "golden model, M contributions/s (dispatched target %s; the scalar model %.1f on one "
+      "core):\n",
+      golden::dispatched_vector_kernel().name, scalar->second / 1e6);
   for (const golden::VectorKernel& k : kernels) {
     for (int threads : {1, 2}) {
       const std::string name = "BM_VectorEmotions/" + std::string(k.name) + "/real_time/threads:";
       const auto r = rates.find(name + std::to_string(threads));
       if (r == rates.end()) continue;
       std::printf("  vector %-6s %-9s %7.1f  x%.1f the scalar model on one core\n", k.name,
-                  threads == 1 ? "one core" : "two cores", r->second / 1e6, r->second / scalar->second);
+                  threads == 1 ? "one core" : "two cores", r->second / 1e6,
+                  r->second / scalar->second);
     }
   }
   for (const golden::VectorKernel& k : kernels) {
@@ -229,8 +243,10 @@ int main(int argc, char** argv) {
       const std::string name = "BM_CompactEmotions/" + std::string(k.name) + "/real_time/threads:";
       const auto r = rates.find(name + std::to_string(threads));
       if (r == rates.end()) continue;
-      std::printf("  compact %-6s %-9s %7.1f  x%.1f the scalar model on one core (19 tuples, u8 indices)\n", k.name,
-                  threads == 1 ? "one core" : "two cores", r->second / 1e6, r->second / scalar->second);
+      std::printf(
+          "  compact %-6s %-9s %7.1f  x%.1f the scalar model on one core (19 tuples, u8 indices)\n",
+          k.name, threads == 1 ? "one core" : "two cores", r->second / 1e6,
+          r->second / scalar->second);
     }
   }
   return 0;

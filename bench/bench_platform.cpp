@@ -39,7 +39,8 @@ int main() {
   const AttentionCycle& cycle = agent.cycle();
   PlatformConfig config;  // stratix4 / pcie-paper
   config.replicas = 8;
-  const double period_s = 1e-6 / paper::fmax_for(paper::find_device(config.device), config.replicas).mhz;
+  const double period_s =
+      1e-6 / paper::fmax_for(paper::find_device(config.device), config.replicas).mhz;
   const paper::LinkPreset& link = paper::find_link(config.link);
 
   // The bare loop: the same beats, each offered once its last byte has crossed the link.
@@ -60,8 +61,9 @@ int main() {
     beats.push_back(parsed[b].beat);
     offset += parsed[b].bytes;
     const double packets = std::ceil(static_cast<double>(offset) / link.max_payload_bytes);
-    const double arrival = (static_cast<double>(offset) + packets * link.overhead_bytes) * 8.0 / link.bit_rate_bps +
-                           link.latency_ns * 1e-9;
+    const double arrival =
+        (static_cast<double>(offset) + packets * link.overhead_bytes) * 8.0 / link.bit_rate_bps +
+        link.latency_ns * 1e-9;
     ready_cycle[b] = static_cast<std::uint64_t>(std::ceil(arrival / period_s));
   }
   auto dut = verilated::make_processor(config.replicas);
@@ -69,7 +71,9 @@ int main() {
   const auto bare_start = std::chrono::steady_clock::now();
   const auto results = verilated::run_beats(
       *dut, beats, cycle.emotion_count(),
-      [&](std::uint64_t c) { return bare_stats.beats_taken < beats.size() && c >= ready_cycle[bare_stats.beats_taken]; },
+      [&](std::uint64_t c) {
+        return bare_stats.beats_taken < beats.size() && c >= ready_cycle[bare_stats.beats_taken];
+      },
       [](std::uint64_t) { return true; }, bare_stats, 1ull << 40);
   const double bare_s = seconds_since(bare_start);
 
@@ -78,16 +82,23 @@ int main() {
   const double platform_s = seconds_since(platform_start);
 
   const double n = static_cast<double>(cycle.contribution_count());
-  std::printf("platform overhead, one complex/relaxed/2.0 cycle (%zu contributions), stratix4-pcie, 8 replicas\n",
-              cycle.contribution_count());
-  std::printf("  bare C++ loop   %8.2f s  %10.0f contributions/s  %llu cycles, %zu results\n", bare_s, n / bare_s,
-              static_cast<unsigned long long>(bare_stats.cycles), results.size());
+  std::printf(
+      "platform overhead, one complex/relaxed/2.0 cycle (%zu contributions), stratix4-pcie, 8 "
+      "replicas\n",
+      cycle.contribution_count());
+  std::printf("  bare C++ loop   %8.2f s  %10.0f contributions/s  %llu cycles, %zu results\n",
+              bare_s, n / bare_s, static_cast<unsigned long long>(bare_stats.cycles),
+              results.size());
   if (!report.cycles.empty()) {
-    std::printf("  SystemC platform %7.2f s  %10.0f contributions/s  %llu cycles (%llu evaluated), %s, t_e %.3f ms\n",
-                platform_s, n / platform_s, static_cast<unsigned long long>(report.cycles[0].processor_cycles),
-                static_cast<unsigned long long>(report.cycles[0].evaluated_cycles), report.ok() ? "PASS" : "FAIL",
-                report.cycles[0].t_e_s * 1e3);
+    std::printf(
+        "  SystemC platform %7.2f s  %10.0f contributions/s  %llu cycles (%llu evaluated), %s, t_e "
+        "%.3f ms\n",
+        platform_s, n / platform_s,
+        static_cast<unsigned long long>(report.cycles[0].processor_cycles),
+        static_cast<unsigned long long>(report.cycles[0].evaluated_cycles),
+        report.ok() ? "PASS" : "FAIL", report.cycles[0].t_e_s * 1e3);
   }
-  std::printf("  overhead        %7.1f %% (goal: under 30 %%)\n", 100.0 * (platform_s / bare_s - 1.0));
+  std::printf("  overhead        %7.1f %% (goal: under 30 %%)\n",
+              100.0 * (platform_s / bare_s - 1.0));
   return report.ok() ? 0 : 1;
 }

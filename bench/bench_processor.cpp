@@ -33,15 +33,16 @@ std::vector<Beat> dense_beats(int replicas, std::uint64_t count) {
   std::vector<Beat> beats(count);
   for (std::uint64_t b = 0; b < count; ++b) {
     for (int r = 0; r < replicas; ++r) {
-      beats[b].slots[r] = {true, true, true, static_cast<std::uint16_t>(b), tb::random_contribution(rng, {0.0, 0.0})};
+      beats[b].slots[r] = {true, true, true, static_cast<std::uint16_t>(b),
+                           tb::random_contribution(rng, {0.0, 0.0})};
     }
   }
   return beats;
 }
 
 // ns per replica-cycle of `cycles` cycles, offering `beats` (busy) or nothing (bubbles).
-double ns_per_replica_cycle(int replicas, verilated::StageGating gating, const std::vector<Beat>* beats,
-                            std::uint64_t cycles) {
+double ns_per_replica_cycle(int replicas, verilated::StageGating gating,
+                            const std::vector<Beat>* beats, std::uint64_t cycles) {
   double best = 1e300;
   for (int k = 0; k < Repeats; ++k) {
     auto dut = verilated::make_processor(replicas, gating);
@@ -79,8 +80,8 @@ void row(const std::string& model, int replicas, verilated::StageGating gating, 
   const std::vector<Beat> beats = dense_beats(replicas, 4096);
   const double busy = ns_per_replica_cycle(replicas, gating, &beats, BusyBeats);
   const double bubble = ns_per_replica_cycle(replicas, gating, nullptr, BubbleCycles);
-  std::printf("  %-26s %3d %12.1f %12.1f %14.1f %9.1f\n", model.c_str(), replicas, busy, bubble, golden_ns,
-              busy / golden_ns);
+  std::printf("  %-26s %3d %12.1f %12.1f %14.1f %9.1f\n", model.c_str(), replicas, busy, bubble,
+              golden_ns, busy / golden_ns);
   std::fflush(stdout);
 }
 
@@ -88,10 +89,13 @@ void row(const std::string& model, int replicas, verilated::StageGating gating, 
 
 int main() {
   const double golden_ns = golden_ns_per_contribution();
-  std::printf("bench_processor: ns per replica-cycle of the Verilated processor (best of %d), and the golden\n"
-              "model's ns per contribution (scalar, one core); ratio = busy / golden\n",
-              Repeats);
-  std::printf("  %-26s %3s %12s %12s %14s %9s\n", "model", "R", "busy ns", "bubble ns", "golden ns/c", "ratio");
+  std::printf(
+      "bench_processor: ns per replica-cycle of the Verilated processor (best of %d), and the "
+      "golden\n"
+      "model's ns per contribution (scalar, one core); ratio = busy / golden\n",
+      Repeats);
+  std::printf("  %-26s %3s %12s %12s %14s %9s\n", "model", "R", "busy ns", "bubble ns",
+              "golden ns/c", "ratio");
   const std::vector<int>& built = verilated::built_replica_counts();
   for (int r : {1, 8, 16}) {
     if (std::find(built.begin(), built.end(), r) == built.end()) continue;
@@ -101,6 +105,7 @@ int main() {
   if (std::find(built.begin(), built.end(), u) != built.end()) {
     row("emo_processor_r" + std::to_string(u), u, verilated::StageGating::Gated, golden_ns);
   }
-  row("emo_processor_ungated_r" + std::to_string(u) + " (ref)", u, verilated::StageGating::Ungated, golden_ns);
+  row("emo_processor_ungated_r" + std::to_string(u) + " (ref)", u, verilated::StageGating::Ungated,
+      golden_ns);
   return 0;
 }

@@ -62,7 +62,8 @@ void BM_ScheduleAndPackStream2M(benchmark::State& state) {
     benchmark::DoNotOptimize(buffer.data());
   }
   state.counters["contributions"] = static_cast<double>(cycle.contribution_count());
-  state.counters["bytes_per_contribution"] = static_cast<double>(bytes) / static_cast<double>(cycle.contribution_count());
+  state.counters["bytes_per_contribution"] =
+      static_cast<double>(bytes) / static_cast<double>(cycle.contribution_count());
 }
 
 // What the co-simulated CC does before a cycle's first byte (host::plan_cycle): the schedule,
@@ -86,7 +87,8 @@ void BM_StreamCrc2M(benchmark::State& state) {
 // The agent: bootstrap and build cycle 0 of complex/relaxed/2.0 (2 M contributions).
 void BM_AgentFirstComplexCycle(benchmark::State& state) {
   for (auto _ : state) {
-    emo::workload::AgentSimulator agent(emo::paper::parse_scenario("complex/relaxed/2.0"), emo::workload::default_character(), 1);
+    emo::workload::AgentSimulator agent(emo::paper::parse_scenario("complex/relaxed/2.0"),
+                                        emo::workload::default_character(), 1);
     benchmark::DoNotOptimize(agent.cycle().contribution_count());
   }
 }
@@ -94,7 +96,8 @@ void BM_AgentFirstComplexCycle(benchmark::State& state) {
 // The agent: one closed-loop step on a full complex cycle (golden evaluation of 2 M
 // contributions, decisions, appraisal moves, building the next cycle).
 void BM_AgentNextComplexCycle(benchmark::State& state) {
-  emo::workload::AgentSimulator agent(emo::paper::parse_scenario("complex/relaxed/2.0"), emo::workload::default_character(), 1);
+  emo::workload::AgentSimulator agent(emo::paper::parse_scenario("complex/relaxed/2.0"),
+                                      emo::workload::default_character(), 1);
   for (auto _ : state) {
     agent.advance();
     benchmark::DoNotOptimize(agent.cycle().contribution_count());
@@ -104,7 +107,13 @@ void BM_AgentNextComplexCycle(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_ScheduleAssign2M)->Arg(1)->Arg(4)->Arg(8)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_ScheduleAndPackStream2M)->Arg(1)->Arg(2)->Arg(4)->Arg(7)->Arg(8)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ScheduleAndPackStream2M)
+    ->Arg(1)
+    ->Arg(2)
+    ->Arg(4)
+    ->Arg(7)
+    ->Arg(8)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PlanCycle2M)->Arg(8)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StreamCrc2M)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ScheduleAndEmitBeats2M)->Arg(1)->Arg(4)->Arg(8)->Unit(benchmark::kMillisecond);

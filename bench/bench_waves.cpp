@@ -17,7 +17,8 @@ using namespace emo::tb;
 
 namespace {
 
-double run_once(const EmotionStream& stream, std::size_t emotions, const std::string& wave, std::uint64_t& bytes) {
+double run_once(const EmotionStream& stream, std::size_t emotions, const std::string& wave,
+                std::uint64_t& bytes) {
   auto dut = verilated::make_processor(8);
   if (!wave.empty()) {
     verilated::WaveOptions o;
@@ -26,8 +27,9 @@ double run_once(const EmotionStream& stream, std::size_t emotions, const std::st
   }
   verilated::ProcessorRunStats stats;
   const auto start = std::chrono::steady_clock::now();
-  auto results = verilated::run_beats(*dut, stream.beats, emotions, [](std::uint64_t) { return true; },
-                           [](std::uint64_t) { return true; }, stats, 1ull << 30);
+  auto results = verilated::run_beats(
+      *dut, stream.beats, emotions, [](std::uint64_t) { return true; },
+      [](std::uint64_t) { return true; }, stats, 1ull << 30);
   if (!wave.empty()) dut->close_wave();
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   bytes = wave.empty() ? 0 : std::filesystem::file_size(wave);
@@ -50,11 +52,13 @@ int main() {
   const std::string dir = std::filesystem::temp_directory_path().string();
   std::uint64_t bytes = 0;
   const double none = run_once(stream, emotions.size(), "", bytes);
-  std::printf("waveform dump cost, %zu contributions through 8 replicas (%zu beats)\n", contributions, stream.beats.size());
+  std::printf("waveform dump cost, %zu contributions through 8 replicas (%zu beats)\n",
+              contributions, stream.beats.size());
   std::printf("  no dump     %7.2f s\n", none);
   const double fst = run_once(stream, emotions.size(), dir + "/bench_waves.fst", bytes);
   std::printf("  full FST    %7.2f s  (%.1fx)  %8.1f MB\n", fst, fst / none, bytes / 1e6);
   const double vcd = run_once(stream, emotions.size(), dir + "/bench_waves.vcd", bytes);
-  std::printf("  full VCD    %7.2f s  (%.1fx)  %8.1f MB (written as FST, then fst2vcd)\n", vcd, vcd / none, bytes / 1e6);
+  std::printf("  full VCD    %7.2f s  (%.1fx)  %8.1f MB (written as FST, then fst2vcd)\n", vcd,
+              vcd / none, bytes / 1e6);
   return 0;
 }

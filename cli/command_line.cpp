@@ -23,7 +23,8 @@ po::options_description& add_help(po::options_description& options) {
   return options;
 }
 
-bool parse(po::options_description& options, const std::vector<std::string>& args, const Help& help) {
+bool parse(po::options_description& options, const std::vector<std::string>& args,
+           const Help& help) {
   if (!options.find_nothrow("help", false)) add_help(options);
   po::variables_map values;
   po::store(po::command_line_parser(args).options(options).run(), values);
@@ -43,12 +44,12 @@ int run_tool(const Tool& tool, const std::function<int()>& body) {
   try {
     return body();
   } catch (const po::error& e) {
-    std::cerr << tool.name << ": " << e.what() << (tool.usage_hint.empty() ? "" : " (" + tool.usage_hint + ")")
-              << "\n";
+    std::cerr << tool.name << ": " << e.what()
+              << (tool.usage_hint.empty() ? "" : " (" + tool.usage_hint + ")") << "\n";
     return ExitUsage;
   } catch (const workload::RequestError& e) {
-    std::cerr << tool.name << ": " << e.what() << (tool.usage_hint.empty() ? "" : " (" + tool.usage_hint + ")")
-              << "\n";
+    std::cerr << tool.name << ": " << e.what()
+              << (tool.usage_hint.empty() ? "" : " (" + tool.usage_hint + ")") << "\n";
     return ExitUsage;
   } catch (const workload::TraceError& e) {
     std::cerr << tool.name << ": " << e.what() << "\n";
@@ -62,8 +63,8 @@ int run_tool(const Tool& tool, const std::function<int()>& body) {
   }
 }
 
-int run_subcommand(const std::string& tool, const std::string& overview, const std::vector<Command>& commands,
-                   int argc, char** argv) {
+int run_subcommand(const std::string& tool, const std::string& overview,
+                   const std::vector<Command>& commands, int argc, char** argv) {
   const std::string first = argc < 2 ? "" : argv[1];
   if (argc < 2 || first == "--help" || first == "-h" || first == "help") {
     std::cout << overview;
@@ -87,18 +88,21 @@ int replica_count(const std::string& option, const std::string& text, const std:
   int value = 0;
   const std::errc error = std::from_chars(part.data(), part.data() + part.size(), value).ec;
   if (error != std::errc() || value < 1 || value > MaxReplicas)
-    throw std::invalid_argument(option + " '" + text + "': " + part + " is not in 1.." + std::to_string(MaxReplicas));
+    throw std::invalid_argument(option + " '" + text + "': " + part + " is not in 1.." +
+                                std::to_string(MaxReplicas));
   return value;
 }
 
 }  // namespace
 
-std::uint64_t parse_unsigned(const std::string& option, const std::string& text, const std::string& number) {
+std::uint64_t parse_unsigned(const std::string& option, const std::string& text,
+                             const std::string& number) {
   std::uint64_t value = 0;
   // Digits only: std::stoull would take "12x" as 12 and "-1" as 2^64 - 1.
   if (number.empty() || number.find_first_not_of("0123456789") != std::string::npos ||
       std::from_chars(number.data(), number.data() + number.size(), value).ec != std::errc())
-    throw std::invalid_argument(option + " '" + text + "': '" + number + "' is not a whole number in 0.." +
+    throw std::invalid_argument(option + " '" + text + "': '" + number +
+                                "' is not a whole number in 0.." +
                                 std::to_string(std::numeric_limits<std::uint64_t>::max()));
   return value;
 }
@@ -121,14 +125,16 @@ std::vector<int> parse_replica_list(const std::string& option, const std::string
   std::size_t start = 0;
   while (true) {
     const std::size_t comma = text.find(',', start);
-    const std::string part = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    const std::string part =
+        text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
     const std::size_t dots = part.find("..");
     if (dots == std::string::npos) {
       counts.push_back(replica_count(option, text, part));
     } else {
       const int low = replica_count(option, text, part.substr(0, dots));
       const int high = replica_count(option, text, part.substr(dots + 2));
-      if (low > high) throw std::invalid_argument(option + " '" + text + "': " + part + " is empty");
+      if (low > high)
+        throw std::invalid_argument(option + " '" + text + "': " + part + " is empty");
       for (int r = low; r <= high; ++r) counts.push_back(r);
     }
     if (comma == std::string::npos) return counts;

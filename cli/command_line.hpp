@@ -17,7 +17,8 @@ namespace po = boost::program_options;
 
 // Every tool exits with one of these, so that a script can tell a failed run from a bad call.
 inline constexpr int ExitOk = 0;
-inline constexpr int ExitFail = 1;   // a run that failed: a mismatch, a failed check, a runtime error
+inline constexpr int ExitFail =
+    1;  // a run that failed: a mismatch, a failed check, a runtime error
 inline constexpr int ExitUsage = 2;  // bad options or bad input: an unknown name, a malformed trace
 
 // What --help prints around the option list.
@@ -36,7 +37,8 @@ po::options_description& add_help(po::options_description& options);
 // added after the other options unless add_help has put it first. On --help, prints `help` and
 // the options and returns false: the caller returns ExitOk. Otherwise notifies (required options,
 // notifiers) and returns true. Throws po::error for bad options.
-bool parse(po::options_description& options, const std::vector<std::string>& args, const Help& help = {});
+bool parse(po::options_description& options, const std::vector<std::string>& args,
+           const Help& help = {});
 // The same for main's argc/argv (argv[0] is the program's name and is skipped).
 bool parse(po::options_description& options, int argc, char** argv, const Help& help = {});
 
@@ -63,8 +65,8 @@ struct Command {
 // No command or --help/-h/help: prints `overview` (ExitUsage without a command, else ExitOk).
 // An unknown command: "<tool>: unknown command '<name>' (<tool> --help lists them)", ExitUsage.
 // Otherwise the command under run_tool, its errors starting "<tool> <command>: ", no usage hint.
-int run_subcommand(const std::string& tool, const std::string& overview, const std::vector<Command>& commands,
-                   int argc, char** argv);
+int run_subcommand(const std::string& tool, const std::string& overview,
+                   const std::vector<Command>& commands, int argc, char** argv);
 
 // A list of replica counts: N, A..B, A,B,C or a mix ("1..4,8"), in the order given, each in
 // 1..MaxReplicas (core/beat.hpp). Throws std::invalid_argument with one line naming `option` and
@@ -74,7 +76,8 @@ std::vector<int> parse_replica_list(const std::string& option, const std::string
 // A whole decimal number in 0..2^64-1, nothing else: no sign, blank or suffix. Throws
 // std::invalid_argument with one line naming `option` and `text`, e.g.
 // "--inject-fault 'keep:12x': '12x' is not a whole number in 0..18446744073709551615".
-std::uint64_t parse_unsigned(const std::string& option, const std::string& text, const std::string& number);
+std::uint64_t parse_unsigned(const std::string& option, const std::string& text,
+                             const std::string& number);
 
 // Throws std::invalid_argument naming `option`, `path` and the reason when a file cannot be
 // written there (a missing or read-only folder, a folder under that name), so that a long run is

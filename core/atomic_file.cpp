@@ -31,11 +31,10 @@ void AtomicOutputFile::commit() {
   stream_.flush();
   const bool written = static_cast<bool>(stream_);
   stream_.close();
-  if (!written || stream_.fail())
-    throw std::runtime_error(path_ + ": write failed (disk full?)");
+  if (!written || stream_.fail()) throw std::runtime_error(path_ + ": write failed (disk full?)");
   if (std::rename(temporary_path_.c_str(), path_.c_str()) != 0)
-    throw std::runtime_error(path_ + ": cannot rename " + temporary_path_ + " into place: " +
-                             std::strerror(errno));
+    throw std::runtime_error(path_ + ": cannot rename " + temporary_path_ +
+                             " into place: " + std::strerror(errno));
   committed_ = true;
 }
 

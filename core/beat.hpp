@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // The processor's input beat: the contract between the host stream scheduler and the RTL
-// (hdl/emo_processor.sv), docs/design.md §4-§5. Beat n of a stream feeds lane n mod Lanes of every replica; slot r
-// goes to replica r.
+// (hdl/emo_processor.sv), docs/design.md §4-§5. Beat n of a stream feeds lane n mod Lanes of every
+// replica; slot r goes to replica r.
 #pragma once
 
 #include <array>

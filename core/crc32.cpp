@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "core/crc32.hpp"
 
-#include <algorithm>
 #include <zlib.h>
+#include <algorithm>
 
 namespace emo {
 

@@ -12,8 +12,9 @@
 //                flags, ceil(n R / 8) bytes, bit j R + r for slot r of the block's beat j; then
 //                the contributions of the block's valid slots, beat by beat and slot r ascending,
 //                each a, x0, dx, y0, dy, w as u32 (24 bytes, as in the paper, §4.2.2); in the
-//                compact form each a as u32 and its parameter table index (core/parameter_table.hpp)
-//                as a TableIndexBytes unsigned (5 bytes at the table's 256 entries).
+//                compact form each a as u32 and its parameter table index
+//                (core/parameter_table.hpp) as a TableIndexBytes unsigned (5 bytes at the table's
+//                256 entries).
 //
 // Everything else a beat carries follows from the queue table, which is why the stream costs only
 // one bit per slot over the paper's bare 24 bytes: queue (r, l) sends its contributions in beats
@@ -40,7 +41,9 @@ inline constexpr std::uint16_t StreamVersionCompact = 3;
 
 // The paper's form carries every operand; the compact one the appraisal and a table index.
 enum class StreamForm { Paper, Compact };
-inline const char* stream_form_name(StreamForm form) { return form == StreamForm::Paper ? "paper" : "compact"; }
+inline const char* stream_form_name(StreamForm form) {
+  return form == StreamForm::Paper ? "paper" : "compact";
+}
 // The form stream_form_name gives `name`; nullopt for any other text.
 inline std::optional<StreamForm> stream_form_from_name(const std::string& name) {
   for (StreamForm form : {StreamForm::Paper, StreamForm::Compact}) {
@@ -62,7 +65,8 @@ inline constexpr int BlockBeats = 8;
 inline constexpr double CompactStreamBytesPerContribution = 4.0 + TableIndexBytes + 1.0 / 8.0;
 // A contribution's bytes on the link in either form, as the link ceilings count them.
 inline constexpr double link_bytes_per_contribution(StreamForm form) {
-  return form == StreamForm::Paper ? static_cast<double>(ContributionBytes) : CompactStreamBytesPerContribution;
+  return form == StreamForm::Paper ? static_cast<double>(ContributionBytes)
+                                   : CompactStreamBytesPerContribution;
 }
 
 // A valid slot's bytes in a block.

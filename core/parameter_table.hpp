@@ -5,9 +5,9 @@
 // firmware's LOAD_TABLE command, and a compact beat names an entry by its index.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
-#include <array>
 #include <optional>
 #include <vector>
 
@@ -33,7 +33,8 @@ inline constexpr std::size_t ParameterEntryBytes = 20;
 // verilated/rtl_constants.cpp), and the bytes of an index in a compact slot.
 inline constexpr std::size_t MaxTableDepth = 256;
 inline constexpr std::size_t TableIndexBytes = 1;
-static_assert(MaxTableDepth <= (std::size_t{1} << (8 * TableIndexBytes)), "an index must fit its bytes");
+static_assert(MaxTableDepth <= (std::size_t{1} << (8 * TableIndexBytes)),
+              "an index must fit its bytes");
 
 // Looked up by open addressing in a fixed array four times the largest table: the CC and the
 // multicore blackboard ask it for every contribution of a cycle, millions of times.
@@ -50,11 +51,14 @@ class ParameterTable {
 
   // The tuple's index, appended if it is new and the table has fewer than `depth` entries;
   // nullopt when it is new and the table is full.
-  std::optional<std::uint16_t> find_or_add(const ParameterTuple& tuple, std::size_t depth = MaxTableDepth);
+  std::optional<std::uint16_t> find_or_add(const ParameterTuple& tuple,
+                                           std::size_t depth = MaxTableDepth);
   // The same; throws std::length_error when the table is full.
   std::uint16_t add(const ParameterTuple& tuple);
 
-  friend bool operator==(const ParameterTable& l, const ParameterTable& r) { return l.entries_ == r.entries_; }
+  friend bool operator==(const ParameterTable& l, const ParameterTable& r) {
+    return l.entries_ == r.entries_;
+  }
 
  private:
   static constexpr std::size_t Slots = 4 * MaxTableDepth;
@@ -95,7 +99,7 @@ class ParameterIndexer {
 // Every contribution's index into `table`, in the cycle's contribution order, appending the
 // cycle's new tuples while the table has fewer than `depth` entries (a table of `depth` equal to
 // its size only serves, it does not grow); nullopt, the table partly grown, when they do not fit.
-std::optional<std::vector<std::uint16_t>> index_cycle(const AttentionCycle& cycle, ParameterTable& table,
-                                                      std::size_t depth);
+std::optional<std::vector<std::uint16_t>> index_cycle(const AttentionCycle& cycle,
+                                                      ParameterTable& table, std::size_t depth);
 
 }  // namespace emo

@@ -3,7 +3,8 @@
 
 namespace emo::cosim {
 
-AvalonInterconnect::AvalonInterconnect(sc_core::sc_module_name name, sc_core::sc_time access_latency)
+AvalonInterconnect::AvalonInterconnect(sc_core::sc_module_name name,
+                                       sc_core::sc_time access_latency)
     : sc_module(name), masters("masters"), slaves("slaves"), access_latency_(access_latency) {
   masters.register_b_transport(this, &AvalonInterconnect::b_transport);
   masters.register_transport_dbg(this, &AvalonInterconnect::transport_dbg);
@@ -25,7 +26,8 @@ int AvalonInterconnect::decode(std::uint64_t address) const {
   return -1;
 }
 
-void AvalonInterconnect::b_transport(int, tlm::tlm_generic_payload& trans, sc_core::sc_time& delay) {
+void AvalonInterconnect::b_transport(int, tlm::tlm_generic_payload& trans,
+                                     sc_core::sc_time& delay) {
   const int port = decode(trans.get_address());
   if (port < 0) {
     ++decode_errors_;

@@ -46,20 +46,22 @@ Examples:
 `emocosim run --help` lists its options; build/emotrace records traces (emotrace generate).
 )";
 
-
 class ProgressBar {
  public:
-  explicit ProgressBar(bool enabled) : enabled_(enabled && isatty(STDERR_FILENO)), start_(clock::now()) {}
+  explicit ProgressBar(bool enabled)
+      : enabled_(enabled && isatty(STDERR_FILENO)), start_(clock::now()) {}
   void update(std::uint64_t done, std::uint64_t total) {
     if (!enabled_ || total == 0) return;
     const auto now = clock::now();
     // Only runs longer than a second get a bar, redrawn at most ten times a second.
-    if (now - start_ < std::chrono::seconds(1) || now - last_ < std::chrono::milliseconds(100)) return;
+    if (now - start_ < std::chrono::seconds(1) || now - last_ < std::chrono::milliseconds(100))
+      return;
     last_ = now;
     const double f = std::min(1.0, static_cast<double>(done) / static_cast<double>(total));
     const int width = 30, filled = static_cast<int>(f * width);
-    std::fprintf(stderr, "\r[%s%s] %5.1f %% of %llu contributions", std::string(filled, '#').c_str(),
-                 std::string(width - filled, ' ').c_str(), 100 * f, static_cast<unsigned long long>(total));
+    std::fprintf(stderr, "\r[%s%s] %5.1f %% of %llu contributions",
+                 std::string(filled, '#').c_str(), std::string(width - filled, ' ').c_str(),
+                 100 * f, static_cast<unsigned long long>(total));
     drawn_ = true;
   }
   // Clears the bar so that the report starts on a clean line.
@@ -77,7 +79,7 @@ class ProgressBar {
   bool drawn_ = false;
 };
 
-bool show_systemc_info = false;  // --verbose
+bool show_systemc_info = false;   // --verbose
 std::string systemc_error_shown;  // the last error line the handler wrote, before it threw
 
 // SystemC's reports as one line each on stderr, like the tool's own messages: warnings and errors
@@ -102,13 +104,14 @@ void handle_systemc_report(const sc_core::sc_report& report, const sc_core::sc_a
 FaultInjection parse_fault(const std::string& text) {
   const std::size_t colon = text.find(':');
   const std::string kind = text.substr(0, colon);
-  const bool counted = kind == "keep" || kind == "flip" || kind == "table-keep" || kind == "table-flip" ||
-                       kind == "processor-hang";
+  const bool counted = kind == "keep" || kind == "flip" || kind == "table-keep" ||
+                       kind == "table-flip" || kind == "processor-hang";
   if (counted != (colon != std::string::npos)) {
     throw po::error("--inject-fault '" + text + "': " +
                     (counted ? kind + " takes a count, " + kind + ":N" : kind + " takes no count"));
   }
-  const std::uint64_t n = counted ? cli::parse_unsigned("--inject-fault", text, text.substr(colon + 1)) : 0;
+  const std::uint64_t n =
+      counted ? cli::parse_unsigned("--inject-fault", text, text.substr(colon + 1)) : 0;
   using Report = FaultInjection::SystemcReport;
   FaultInjection faults;
   if (kind == "keep") faults.keep_stream_bytes = n;
@@ -117,7 +120,8 @@ FaultInjection parse_fault(const std::string& text) {
   else if (kind == "table-flip") faults.flip_table_byte = n;
   else if (kind == "table-skip") faults.skip_table_load = true;
   else if (kind == "nios-hang") faults.nios_hang_after_commands = 2;  // after PING, at RUN1
-  else if (kind == "processor-hang") faults.processor_hang_after_cycles = std::max<std::uint64_t>(n, 1);
+  else if (kind == "processor-hang")
+    faults.processor_hang_after_cycles = std::max<std::uint64_t>(n, 1);
   else if (kind == "unknown-command") faults.send_unknown_command = true;
   else if (kind == "systemc-info") faults.systemc_report = Report::Info;
   else if (kind == "systemc-warning") faults.systemc_report = Report::Warning;
@@ -132,13 +136,13 @@ FaultInjection parse_fault(const std::string& text) {
 std::string results_incomplete(const PlatformReport& report, std::size_t cycles) {
   for (const CycleReport& c : report.cycles) {
     if (c.missing != 0 || c.results.size() != c.emotions) {
-      return "cycle " + std::to_string(c.index) + " is missing " + std::to_string(c.missing) + " of " +
-             std::to_string(c.emotions) + " results";
+      return "cycle " + std::to_string(c.index) + " is missing " + std::to_string(c.missing) +
+             " of " + std::to_string(c.emotions) + " results";
     }
   }
   if (report.cycles.size() < cycles) {
-    return "the run stopped after " + std::to_string(report.cycles.size()) + " of " + std::to_string(cycles) +
-           " cycles";
+    return "the run stopped after " + std::to_string(report.cycles.size()) + " of " +
+           std::to_string(cycles) + " cycles";
   }
   return "";
 }
@@ -147,17 +151,20 @@ int cmd_list(const std::vector<std::string>& args) {
   const std::string what = args.empty() ? "all" : args.front();
   const bool all = what == "all";
   if (!all && what != "platforms" && what != "devices" && what != "links" && what != "scenarios") {
-    std::cerr << "emocosim list: unknown list '" << what << "' (platforms, devices, links, scenarios)\n";
+    std::cerr << "emocosim list: unknown list '" << what
+              << "' (platforms, devices, links, scenarios)\n";
     return cli::ExitUsage;
   }
   if (all || what == "platforms") {
     std::printf("platforms (--platform):\n");
     for (const auto& p : paper::platform_presets()) {
       const auto& d = paper::find_device(p.device);
-      const double link = paper::link_contribution_rate(paper::find_link(p.link), ContributionBytes) / 1e6;
-      std::printf("  %-24s %s + %s: link %.1f MOPS, compute %.0f MOPS at %d replicas. %s\n", p.name.c_str(),
-                  p.device.c_str(), p.link.c_str(), link, d.max_replicas * paper::fmax_for(d, d.max_replicas).mhz,
-                  d.max_replicas, p.description.c_str());
+      const double link =
+          paper::link_contribution_rate(paper::find_link(p.link), ContributionBytes) / 1e6;
+      std::printf("  %-24s %s + %s: link %.1f MOPS, compute %.0f MOPS at %d replicas. %s\n",
+                  p.name.c_str(), p.device.c_str(), p.link.c_str(), link,
+                  d.max_replicas * paper::fmax_for(d, d.max_replicas).mhz, d.max_replicas,
+                  p.description.c_str());
     }
   }
   if (all || what == "devices") {
@@ -171,23 +178,27 @@ int cmd_list(const std::vector<std::string>& args) {
   if (all || what == "links") {
     std::printf("links (--link):\n");
     for (const auto& l : paper::link_presets()) {
-      std::printf("  %-18s %.2f Gb/s, %d B packets + %d B, %.0f ns: %.1f M contributions/s (%.1f M compact). %s\n",
-                  l.name.c_str(), l.bit_rate_bps / 1e9, l.max_payload_bytes, l.overhead_bytes, l.latency_ns,
-                  paper::link_contribution_rate(l, ContributionBytes) / 1e6,
-                  paper::link_contribution_rate(l, link_bytes_per_contribution(StreamForm::Compact)) / 1e6,
-                  l.description.c_str());
+      std::printf(
+          "  %-18s %.2f Gb/s, %d B packets + %d B, %.0f ns: %.1f M contributions/s (%.1f M "
+          "compact). %s\n",
+          l.name.c_str(), l.bit_rate_bps / 1e9, l.max_payload_bytes, l.overhead_bytes, l.latency_ns,
+          paper::link_contribution_rate(l, ContributionBytes) / 1e6,
+          paper::link_contribution_rate(l, link_bytes_per_contribution(StreamForm::Compact)) / 1e6,
+          l.description.c_str());
     }
   }
   if (all || what == "scenarios") {
-    std::printf("scenarios (--scenario): complexity/state/speed, Mopc, required MOPS, t_e budget\n");
+    std::printf(
+        "scenarios (--scenario): complexity/state/speed, Mopc, required MOPS, t_e budget\n");
     for (const auto& s : paper::all_scenarios()) {
-      std::printf("  %-22s %.1f M  %3d MOPS  %7.3f ms\n", s.name().c_str(), s.contributions_per_cycle() / 1e6,
-                  s.required_mops(), s.budget_s() * 1e3);
+      std::printf("  %-22s %.1f M  %3d MOPS  %7.3f ms\n", s.name().c_str(),
+                  s.contributions_per_cycle() / 1e6, s.required_mops(), s.budget_s() * 1e3);
     }
   }
   std::printf("replica counts built into this binary:");
   for (int r : verilated::built_replica_counts()) std::printf(" %d", r);
-  std::printf("\nreplica counts this binary runs (a count without its own model on the next larger one):");
+  std::printf(
+      "\nreplica counts this binary runs (a count without its own model on the next larger one):");
   for (int r : verilated::runnable_replica_counts()) std::printf(" %d", r);
   std::printf("\n");
   return 0;
@@ -200,54 +211,73 @@ int cmd_run(int argc, char** argv) {
   std::uint64_t seed = 1, contributions = 0;
   unsigned cycles = 1;
   int replicas = 0;
-  bool allow_non_finite = false, no_progress = false, no_idle_skip = false, ungated_stages = false, verbose = false;
+  bool allow_non_finite = false, no_progress = false, no_idle_skip = false, ungated_stages = false,
+       verbose = false;
   std::string fault, wave, wave_from, wave_to, wave_scope, stream_form = "paper";
   std::size_t table_depth = MaxTableDepth;
   double host_prep_ms = 0;
   int wave_depth = 0;
-  opts.add_options()
-      ("trace", po::value(&trace), "replay a recorded trace (.bin or .csv)")
-      ("scenario", po::value(&scenario_name), "or generate cycles of a Table 4 scenario, e.g. complex/relaxed/2.0")
-      ("seed", po::value(&seed)->default_value(1), "the agent simulator's seed (with --scenario)")
-      ("cycles", po::value(&cycles)->default_value(1), "attention cycles to generate (with --scenario)")
-      ("contributions", po::value(&contributions)->default_value(0),
-       "contributions per generated cycle (0: the scenario's Mopc)")
-      ("platform", po::value(&platform_name)->default_value("stratix4-pcie"), "platform preset (emocosim list platforms)")
-      ("device", po::value(&device), "override the preset's device (stratix3, stratix4)")
-      ("link", po::value(&link), "override the preset's link (emocosim list links)")
-      ("replicas", po::value(&replicas)->default_value(0), "emotion operators (0: the device's maximum)")
-      ("stream", po::value(&stream_form)->default_value("paper"),
-       "the link stream's form: paper (every operand in each slot, 24 B, as in the paper) or compact (the "
-       "appraisal and a parameter table index, 5 B; the CC loads the table of distinct parameters first)")
-      ("table-depth", po::value(&table_depth)->default_value(MaxTableDepth),
-       "parameter table entries the CC may use with --stream compact (1 to the processor's 256); a cycle with "
-       "more distinct parameter tuples runs in the paper's form, reported")
-      ("results", po::value(&results_path), "write the hardware's results as CSV (emotion,es,es_hex)")
-      ("json", po::value(&json_path), "also write the report as JSON")
-      ("allow-non-finite", po::bool_switch(&allow_non_finite), "accept NaN/inf parameters in the trace")
-      ("no-progress", po::bool_switch(&no_progress), "no progress bar")
-      ("verbose", po::bool_switch(&verbose), "also print SystemC's info messages (its warnings and errors always are)")
-      ("host-prep-ms", po::value(&host_prep_ms)->default_value(0),
-       "count this much host preparation (schedule, pack) into each cycle's t_e, which then runs from the "
-       "moment the trace is available (0: the host prepares a cycle during the previous one)")
-      ("no-idle-skip", po::bool_switch(&no_idle_skip), "evaluate every processor cycle, idle rounds too "
-       "(the idle-round skip off: same results, cycles and t_e, slower)")
-      ("ungated-stages", po::bool_switch(&ungated_stages), "run the reference processor model whose stages compute "
-       "on every cycle (built for one replica count, EMO_UNGATED_REPLICAS; same results, cycles and t_e, slower)")
-      ("wave", po::value(&wave), "dump the processor and the platform's activity: FILE.fst (or FILE.vcd); "
-       "open it with the views in waves/ (make waves)")
-      ("wave-from", po::value(&wave_from), "start the dump at a cycle (5000) or a time (20us, 1.5ms)")
-      ("wave-to", po::value(&wave_to), "end the dump at a cycle or a time")
-      ("wave-depth", po::value(&wave_depth)->default_value(0), "hierarchy levels to dump (0: all)")
-      ("wave-scope", po::value(&wave_scope), "dump only this hierarchy, e.g. TOP.emo_processor_probe.u_processor")
-      ("inject-fault", po::value(&fault),
-       "for testing the platform: keep:N (the link loses stream bytes after N), flip:N (a bit of stream byte N), "
-       "table-keep:N, table-flip:N (the same for a parameter table load), table-skip (the CC skips its table "
-       "load), "
-       "nios-hang, processor-hang:N (after N cycles), unknown-command, systemc-info, systemc-warning, "
-       "systemc-error, systemc-fatal (a SystemC report mid-run)");
+  opts.add_options()("trace", po::value(&trace), "replay a recorded trace (.bin or .csv)")(
+      "scenario", po::value(&scenario_name),
+      "or generate cycles of a Table 4 scenario, e.g. complex/relaxed/2.0")(
+      "seed", po::value(&seed)->default_value(1), "the agent simulator's seed (with --scenario)")(
+      "cycles", po::value(&cycles)->default_value(1),
+      "attention cycles to generate (with --scenario)")(
+      "contributions", po::value(&contributions)->default_value(0),
+      "contributions per generated cycle (0: the scenario's Mopc)")(
+      "platform", po::value(&platform_name)->default_value("stratix4-pcie"),
+      "platform preset (emocosim list platforms)")(
+      "device", po::value(&device), "override the preset's device (stratix3, stratix4)")(
+      "link", po::value(&link), "override the preset's link (emocosim list links)")(
+      "replicas", po::value(&replicas)->default_value(0),
+      "emotion operators (0: the device's maximum)")(
+      "stream", po::value(&stream_form)->default_value("paper"),
+      "the link stream's form: paper (every operand in each slot, 24 B, as in the paper) or "
+      "compact (the "
+      "appraisal and a parameter table index, 5 B; the CC loads the table of distinct parameters "
+      "first)")("table-depth", po::value(&table_depth)->default_value(MaxTableDepth),
+                "parameter table entries the CC may use with --stream compact (1 to the "
+                "processor's 256); a cycle with "
+                "more distinct parameter tuples runs in the paper's form, reported")(
+      "results", po::value(&results_path),
+      "write the hardware's results as CSV (emotion,es,es_hex)")("json", po::value(&json_path),
+                                                                 "also write the report as JSON")(
+      "allow-non-finite", po::bool_switch(&allow_non_finite),
+      "accept NaN/inf parameters in the trace")("no-progress", po::bool_switch(&no_progress),
+                                                "no progress bar")(
+      "verbose", po::bool_switch(&verbose),
+      "also print SystemC's info messages (its warnings and errors always are)")(
+      "host-prep-ms", po::value(&host_prep_ms)->default_value(0),
+      "count this much host preparation (schedule, pack) into each cycle's t_e, which then runs "
+      "from the "
+      "moment the trace is available (0: the host prepares a cycle during the previous one)")(
+      "no-idle-skip", po::bool_switch(&no_idle_skip),
+      "evaluate every processor cycle, idle rounds too "
+      "(the idle-round skip off: same results, cycles and t_e, slower)")(
+      "ungated-stages", po::bool_switch(&ungated_stages),
+      "run the reference processor model whose stages compute "
+      "on every cycle (built for one replica count, EMO_UNGATED_REPLICAS; same results, cycles and "
+      "t_e, slower)")("wave", po::value(&wave),
+                      "dump the processor and the platform's activity: FILE.fst (or FILE.vcd); "
+                      "open it with the views in waves/ (make waves)")(
+      "wave-from", po::value(&wave_from),
+      "start the dump at a cycle (5000) or a time (20us, 1.5ms)")(
+      "wave-to", po::value(&wave_to), "end the dump at a cycle or a time")(
+      "wave-depth", po::value(&wave_depth)->default_value(0), "hierarchy levels to dump (0: all)")(
+      "wave-scope", po::value(&wave_scope),
+      "dump only this hierarchy, e.g. TOP.emo_processor_probe.u_processor")(
+      "inject-fault", po::value(&fault),
+      "for testing the platform: keep:N (the link loses stream bytes after N), flip:N (a bit of "
+      "stream byte N), "
+      "table-keep:N, table-flip:N (the same for a parameter table load), table-skip (the CC skips "
+      "its table "
+      "load), "
+      "nios-hang, processor-hang:N (after N cycles), unknown-command, systemc-info, "
+      "systemc-warning, "
+      "systemc-error, systemc-fatal (a SystemC report mid-run)");
   if (!cli::parse(opts, argc, argv)) return cli::ExitOk;
-  const workload::WorkloadRequest request{trace, scenario_name, seed, cycles, contributions, allow_non_finite};
+  const workload::WorkloadRequest request{trace,  scenario_name, seed,
+                                          cycles, contributions, allow_non_finite};
   workload::check_request(request);
 
   PlatformConfig config;
@@ -258,23 +288,26 @@ int cmd_run(int argc, char** argv) {
   paper::find_link(config.link);
   config.replicas = replicas == 0 ? dev.max_replicas : replicas;
   if (config.replicas < 1 || config.replicas > MaxReplicas) {
-    throw po::error("--replicas must be 1 to " + std::to_string(MaxReplicas) + ", got " + std::to_string(config.replicas));
+    throw po::error("--replicas must be 1 to " + std::to_string(MaxReplicas) + ", got " +
+                    std::to_string(config.replicas));
   }
   config.skip_idle_rounds = !no_idle_skip;
   const std::optional<StreamForm> form = stream_form_from_name(stream_form);
   if (!form) throw po::error("--stream must be paper or compact, got '" + stream_form + "'");
   config.stream = *form;
   if (table_depth < 1 || table_depth > MaxTableDepth) {
-    throw po::error("--table-depth must be 1 to " + std::to_string(MaxTableDepth) + " (the processor's table), got " +
-                    std::to_string(table_depth));
+    throw po::error("--table-depth must be 1 to " + std::to_string(MaxTableDepth) +
+                    " (the processor's table), got " + std::to_string(table_depth));
   }
   config.table_depth = table_depth;
   if (!(host_prep_ms >= 0 && host_prep_ms <= 1e6)) {
     throw po::error("--host-prep-ms must be 0 to 1000000, got " + std::to_string(host_prep_ms));
   }
   config.host_prep_s = host_prep_ms / 1e3;
-  config.stage_gating = ungated_stages ? verilated::StageGating::Ungated : verilated::StageGating::Gated;
-  verilated::make_processor(config.replicas, config.stage_gating);  // fails early, naming the built models
+  config.stage_gating =
+      ungated_stages ? verilated::StageGating::Ungated : verilated::StageGating::Gated;
+  verilated::make_processor(config.replicas,
+                            config.stage_gating);  // fails early, naming the built models
 
   if (!fault.empty()) config.faults = parse_fault(fault);
 
@@ -294,10 +327,13 @@ int cmd_run(int argc, char** argv) {
   if (!wave.empty()) cli::check_output_path("--wave", wave);
 
   RunContext context;
-  context.platform = platform_name + (device.empty() && link.empty() ? "" : " (" + config.device + "/" + config.link + ")");
+  context.platform =
+      platform_name +
+      (device.empty() && link.empty() ? "" : " (" + config.device + "/" + config.link + ")");
   if (!scenario_name.empty()) {
     std::fprintf(stderr, "emocosim: generating %u cycle(s) of %s with seed %llu\n", cycles,
-                 paper::parse_scenario(scenario_name).name().c_str(), static_cast<unsigned long long>(seed));
+                 paper::parse_scenario(scenario_name).name().c_str(),
+                 static_cast<unsigned long long>(seed));
   }
   const workload::Workload work = workload::load_workload(request);
   const std::vector<AttentionCycle>& all = work.cycles;

@@ -13,8 +13,8 @@
 
 namespace emo::cosim {
 
-using sc_core::sc_time;
 using sc_core::SC_MS;
+using sc_core::sc_time;
 
 namespace {
 
@@ -30,12 +30,18 @@ std::string hex32(std::uint32_t v) {
 
 const char* stream_error_name(std::uint32_t code) {
   switch (code) {
-    case EMO_STREAM_ERR_CRC: return "CRC-32 mismatch (corrupted transfer)";
-    case EMO_STREAM_ERR_SEQUENCE: return "sequence mismatch";
-    case EMO_STREAM_ERR_FORMAT: return "malformed stream";
-    case EMO_STREAM_ERR_REPLICAS: return "stream packed for more slots than the processor has";
-    case EMO_STREAM_ERR_INDEX: return "a compact slot names an entry beyond the loaded parameter table";
-    default: return "unknown error";
+    case EMO_STREAM_ERR_CRC:
+      return "CRC-32 mismatch (corrupted transfer)";
+    case EMO_STREAM_ERR_SEQUENCE:
+      return "sequence mismatch";
+    case EMO_STREAM_ERR_FORMAT:
+      return "malformed stream";
+    case EMO_STREAM_ERR_REPLICAS:
+      return "stream packed for more slots than the processor has";
+    case EMO_STREAM_ERR_INDEX:
+      return "a compact slot names an entry beyond the loaded parameter table";
+    default:
+      return "unknown error";
   }
 }
 
@@ -43,7 +49,8 @@ const char* stream_error_name(std::uint32_t code) {
 
 HostCc::HostCc(sc_core::sc_module_name name, const PlatformConfig& config,
                const std::vector<AttentionCycle>& cycles, Link& link, HostMemory& memory,
-               const IrqLine& response_irq, const StreamEngine& stream_view, const SysRegs& sys_view)
+               const IrqLine& response_irq, const StreamEngine& stream_view,
+               const SysRegs& sys_view)
     : sc_module(name),
       link_port("link_port"),
       config_(config),
@@ -69,8 +76,8 @@ void HostCc::write(std::uint64_t address, const std::uint8_t* data, std::size_t 
   link_port->b_transport(trans, delay);
   sc_core::wait(delay);
   if (trans.get_response_status() != tlm::TLM_OK_RESPONSE) {
-    throw std::runtime_error("link write to " + hex32(static_cast<std::uint32_t>(address)) + " failed: " +
-                             trans.get_response_string());
+    throw std::runtime_error("link write to " + hex32(static_cast<std::uint32_t>(address)) +
+                             " failed: " + trans.get_response_string());
   }
 }
 
@@ -99,7 +106,8 @@ std::uint32_t HostCc::read32(std::uint64_t address) {
   link_port->b_transport(trans, delay);
   sc_core::wait(delay);
   if (trans.get_response_status() != tlm::TLM_OK_RESPONSE) {
-    throw std::runtime_error("link read of " + hex32(static_cast<std::uint32_t>(address)) + " failed");
+    throw std::runtime_error("link read of " + hex32(static_cast<std::uint32_t>(address)) +
+                             " failed");
   }
   return value;
 }
@@ -124,37 +132,45 @@ HostCc::Response HostCc::wait_response(const sc_time& timeout) {
   return r;
 }
 
-HostCc::Response HostCc::command(std::uint32_t command, std::uint32_t pointer, const sc_time& timeout) {
+HostCc::Response HostCc::command(std::uint32_t command, std::uint32_t pointer,
+                                 const sc_time& timeout) {
   post(command, pointer);
   return wait_response(timeout);
 }
 
 std::string HostCc::firmware_situation() {
-  return "firmware state " + std::string(firmware_state_name(sys_view_.firmware_state())) + ", stream engine " +
-         std::to_string(stream_view_.beats_delivered()) + " beats delivered, " +
-         std::to_string(stream_view_.bytes_received()) + " bytes received";
+  return "firmware state " + std::string(firmware_state_name(sys_view_.firmware_state())) +
+         ", stream engine " + std::to_string(stream_view_.beats_delivered()) +
+         " beats delivered, " + std::to_string(stream_view_.bytes_received()) + " bytes received";
 }
 
 std::string HostCc::describe_response(const Response& r) const {
   switch (r.command) {
-    case EMO_RESP_OK: return "OK";
+    case EMO_RESP_OK:
+      return "OK";
     case EMO_RESP_ERR_TABLE:
       return std::string("parameter table load failed: ") +
-             (r.detail == EMO_TABLE_FAULT_CRC     ? "CRC-32 mismatch (corrupted transfer)"
-              : r.detail == EMO_TABLE_FAULT_SHORT ? "short load (the port holds fewer entries than sent)"
+             (r.detail == EMO_TABLE_FAULT_CRC ? "CRC-32 mismatch (corrupted transfer)"
+              : r.detail == EMO_TABLE_FAULT_SHORT
+                  ? "short load (the port holds fewer entries than sent)"
               : r.detail == EMO_TABLE_FAULT_REFUSED ? "the table port refused a word"
                                                     : "unknown fault " + hex32(r.detail));
-    case EMO_RESP_ERR_UNKNOWN_CMD: return "firmware error: unknown command " + hex32(r.detail);
+    case EMO_RESP_ERR_UNKNOWN_CMD:
+      return "firmware error: unknown command " + hex32(r.detail);
     case EMO_RESP_ERR_STREAM:
-      return "stream engine error: " + std::string(stream_error_name(EMO_STATUS_ERROR_CODE(r.detail))) +
-             " (status " + hex32(r.detail) + ")";
-    case EMO_RESP_ERR_RESULT: return "result engine error (status " + hex32(r.detail) + ")";
+      return "stream engine error: " +
+             std::string(stream_error_name(EMO_STATUS_ERROR_CODE(r.detail))) + " (status " +
+             hex32(r.detail) + ")";
+    case EMO_RESP_ERR_RESULT:
+      return "result engine error (status " + hex32(r.detail) + ")";
     case EMO_RESP_ERR_TIMEOUT:
       return "timeout in stage " + std::string(firmware_state_name(r.detail)) +
              (r.detail == EMO_FW_STATE_WAIT_STREAM ? " (the stream engine never completed)"
                                                    : " (the result engine never completed)");
-    case EMO_RESP_ERR_DESCRIPTOR: return "firmware refused the descriptor (word " + hex32(r.detail) + ")";
-    default: return "unexpected response " + hex32(r.command);
+    case EMO_RESP_ERR_DESCRIPTOR:
+      return "firmware refused the descriptor (word " + hex32(r.detail) + ")";
+    default:
+      return "unexpected response " + hex32(r.command);
   }
 }
 
@@ -169,10 +185,12 @@ void HostCc::run() {
     }
     if (fatal_.empty() && config_.faults.send_unknown_command) {
       const Response r = command(UnknownCommand, 0, PingTimeout);
-      fatal_ = r.arrived ? describe_response(r) : "timeout: no answer to command " + hex32(UnknownCommand);
+      fatal_ = r.arrived ? describe_response(r)
+                         : "timeout: no answer to command " + hex32(UnknownCommand);
     }
     bool last_ok = true;
-    for (std::size_t i = 0; i < cycles_.size() && (fatal_.empty() || config_.faults.send_unknown_command); ++i) {
+    for (std::size_t i = 0;
+         i < cycles_.size() && (fatal_.empty() || config_.faults.send_unknown_command); ++i) {
       CycleRecord record = run_cycle(i, cycles_[i]);
       last_ok = record.error.empty();
       if (done_) done_(cycles_[i], record);
@@ -195,8 +213,9 @@ CycleRecord HostCc::run_cycle(std::size_t index, const AttentionCycle& cycle) {
   // time on this machine is reported beside t_e either way.
   const sc_time available = sc_core::sc_time_stamp();
   const auto prep_started = std::chrono::steady_clock::now();
-  host::CyclePlan plan = host::plan_cycle(cycle, config_.replicas, ++sequence_, {config_.stream, config_.table_depth},
-                                         loaded_table_ ? &*loaded_table_ : nullptr);
+  host::CyclePlan plan =
+      host::plan_cycle(cycle, config_.replicas, ++sequence_, {config_.stream, config_.table_depth},
+                       loaded_table_ ? &*loaded_table_ : nullptr);
   const double prep_wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - prep_started).count();
   if (config_.host_prep_s > 0) wait(sc_time(config_.host_prep_s, sc_core::SC_SEC));
@@ -218,13 +237,23 @@ CycleRecord HostCc::run_cycle(std::size_t index, const AttentionCycle& cycle) {
   const sc_time table_loaded = sc_core::sc_time_stamp();
   if (error.empty()) error = run_stream(plan, cycle.emotion_count(), index);
   cycle_active_ = false;
-  const sc_time end = memory_.last_arrival() > first_byte ? memory_.last_arrival() : sc_core::sc_time_stamp();
+  const sc_time end =
+      memory_.last_arrival() > first_byte ? memory_.last_arrival() : sc_core::sc_time_stamp();
   const sc_time busy = link_.downstream().busy - link_before.busy;
-  return {index, std::move(plan), config_.host_prep_s > 0 ? available : first_byte, first_byte, end, prep_wall_s, busy,
-          std::move(error), table_load_bytes, table_loaded - first_byte};
+  return {index,
+          std::move(plan),
+          config_.host_prep_s > 0 ? available : first_byte,
+          first_byte,
+          end,
+          prep_wall_s,
+          busy,
+          std::move(error),
+          table_load_bytes,
+          table_loaded - first_byte};
 }
 
-std::string HostCc::run_stream(const host::CyclePlan& plan, std::size_t emotions, std::size_t index) {
+std::string HostCc::run_stream(const host::CyclePlan& plan, std::size_t emotions,
+                               std::size_t index) {
   const std::vector<std::uint8_t>& stream = plan.stream;
   write_words(DescriptorAddress, plan.descriptor(emotions, HostResultBase));
   post(EMO_CMD_RUN_CYCLE, static_cast<std::uint32_t>(DescriptorAddress));
@@ -234,16 +263,19 @@ std::string HostCc::run_stream(const host::CyclePlan& plan, std::size_t emotions
   }
   // The firmware gives each of its two stages emo_fw_stage_timeout() Nios cycles; wait longer.
   const sc_time nios_period(1e6 / config_.nios_mhz, sc_core::SC_PS);
-  const sc_time timeout = nios_period * (2.0 * emo_fw_stage_timeout(static_cast<std::uint32_t>(stream.size()))) +
-                          link_.serialization(stream.size()) * 2.0 + sc_time(1, SC_MS);
+  const sc_time timeout =
+      nios_period * (2.0 * emo_fw_stage_timeout(static_cast<std::uint32_t>(stream.size()))) +
+      link_.serialization(stream.size()) * 2.0 + sc_time(1, SC_MS);
   const Response r = wait_response(timeout);
   if (!r.arrived) {
-    fatal_ = "timeout: no answer from the Nios II firmware to RUN1 of cycle " + std::to_string(index) + " within " +
-             timeout.to_string() + " (" + firmware_situation() + ")";
+    fatal_ = "timeout: no answer from the Nios II firmware to RUN1 of cycle " +
+             std::to_string(index) + " within " + timeout.to_string() + " (" +
+             firmware_situation() + ")";
     return fatal_;
   }
   if (r.command != EMO_RESP_OK) {
-    return describe_response(r) + " in cycle " + std::to_string(index) + " (" + firmware_situation() + ")";
+    return describe_response(r) + " in cycle " + std::to_string(index) + " (" +
+           firmware_situation() + ")";
   }
   return "";
 }
@@ -253,14 +285,17 @@ std::string HostCc::load_table(const host::CyclePlan& plan, std::size_t index) {
   loaded_table_.reset();
   const std::vector<std::uint8_t> entries = plan.table.bytes();
   write(TableAddress, entries.data(), entries.size());
-  write_words(TableDescriptorAddress, plan.table_descriptor(static_cast<std::uint32_t>(TableAddress)));
+  write_words(TableDescriptorAddress,
+              plan.table_descriptor(static_cast<std::uint32_t>(TableAddress)));
   // The firmware copies the table word by word over the Avalon bus: a few Nios II cycles a word.
   const sc_time timeout = PingTimeout;
-  const Response r = command(EMO_CMD_LOAD_TABLE, static_cast<std::uint32_t>(TableDescriptorAddress), timeout);
+  const Response r =
+      command(EMO_CMD_LOAD_TABLE, static_cast<std::uint32_t>(TableDescriptorAddress), timeout);
   const std::string where = " loading the parameter table (" + std::to_string(plan.table.size()) +
                             " entries) of cycle " + std::to_string(index);
   if (!r.arrived) {
-    fatal_ = "timeout: no answer from the Nios II firmware to TBL1" + where + " (" + firmware_situation() + ")";
+    fatal_ = "timeout: no answer from the Nios II firmware to TBL1" + where + " (" +
+             firmware_situation() + ")";
     return fatal_;
   }
   if (r.command != EMO_RESP_OK) return describe_response(r) + where;

@@ -6,6 +6,7 @@
 // and accounted by whoever receives the cycle's record (the platform).
 #pragma once
 
+#include <tlm_utils/simple_initiator_socket.h>
 #include <array>
 #include <cstdint>
 #include <functional>
@@ -13,7 +14,6 @@
 #include <string>
 #include <systemc>
 #include <tlm>
-#include <tlm_utils/simple_initiator_socket.h>
 #include <vector>
 
 #include "core/attention_cycle.hpp"
@@ -47,10 +47,11 @@ struct CycleRecord {
   // t_e runs from `start` to `end`: the cycle's first stream byte, or, when the host's
   // preparation is counted (PlatformConfig::host_prep_s), the moment its trace was available.
   sc_core::sc_time start, first_byte, end;  // end: its last result in host memory
-  double host_prep_wall_s = 0;        // the CC's schedule + pack + CRC, in this machine's wall time
-  sc_core::sc_time link_busy;        // the downstream wire's busy time in between
-  std::string error;                 // the firmware's answer or a timeout; empty when OK
-  std::uint64_t table_load_bytes = 0;  // a parameter table load before the run: entries and descriptor
+  double host_prep_wall_s = 0;  // the CC's schedule + pack + CRC, in this machine's wall time
+  sc_core::sc_time link_busy;   // the downstream wire's busy time in between
+  std::string error;            // the firmware's answer or a timeout; empty when OK
+  std::uint64_t table_load_bytes =
+      0;  // a parameter table load before the run: entries and descriptor
   sc_core::sc_time table_load_time;  // from the cycle's first byte to the firmware's answer to TBL1
 };
 
@@ -63,7 +64,9 @@ class HostCc : public sc_core::sc_module {
          const IrqLine& response_irq, const StreamEngine& stream_view, const SysRegs& sys_view);
 
   // Called at the end of each cycle, while host memory still holds its results.
-  void on_cycle_done(std::function<void(const AttentionCycle&, CycleRecord&)> done) { done_ = std::move(done); }
+  void on_cycle_done(std::function<void(const AttentionCycle&, CycleRecord&)> done) {
+    done_ = std::move(done);
+  }
   const std::string& fatal_error() const { return fatal_; }
   bool finished() const { return finished_; }
   // The attention cycle in flight (for waveforms): its index, and whether it is between its
@@ -81,7 +84,8 @@ class HostCc : public sc_core::sc_module {
   CycleRecord run_cycle(std::size_t index, const AttentionCycle& cycle);
   // TBL1: the plan's table into on-chip RAM, then the command; "" or what went wrong.
   std::string load_table(const host::CyclePlan& plan, std::size_t index);
-  // RUN1: the descriptor, the command and the stream, then the firmware's answer; "" or what went wrong.
+  // RUN1: the descriptor, the command and the stream, then the firmware's answer; "" or what went
+  // wrong.
   std::string run_stream(const host::CyclePlan& plan, std::size_t emotions, std::size_t index);
   void post(std::uint32_t command, std::uint32_t pointer);
   Response wait_response(const sc_core::sc_time& timeout);
@@ -105,7 +109,8 @@ class HostCc : public sc_core::sc_module {
   std::string fatal_;
   bool finished_ = false;
   std::uint32_t sequence_ = 0;
-  std::optional<ParameterTable> loaded_table_;  // what the processor's table holds, as far as the CC knows
+  std::optional<ParameterTable>
+      loaded_table_;  // what the processor's table holds, as far as the CC knows
   std::uint32_t current_cycle_ = 0;
   bool cycle_active_ = false;
   std::function<void(const AttentionCycle&, CycleRecord&)> done_;

@@ -3,10 +3,10 @@
 // records. Remembers when the last byte arrived, which ends an attention cycle's t_e.
 #pragma once
 
+#include <tlm_utils/simple_target_socket.h>
 #include <cstdint>
 #include <systemc>
 #include <tlm>
-#include <tlm_utils/simple_target_socket.h>
 #include <vector>
 
 namespace emo::cosim {

@@ -27,20 +27,25 @@ std::vector<LatencyCheck> measure_latencies(int replicas) {
   auto drive = [](auto& m) { drive_contribution(m, ProbeContribution); };
   std::vector<LatencyCheck> out;
   out.push_back({"emo_tanh", PaperTanhLatency,
-                 verilated::measure_latency<Vemo_tanh>([](Vemo_tanh& m) { m.u_i = ProbeContribution.a; }, always_enabled)});
-  out.push_back({"emo_tanh_param", PaperTanhParamLatency, verilated::measure_latency<Vemo_tanh_param>(drive, always_enabled)});
-  out.push_back({"emo_contribution", PaperContributionLatency, verilated::measure_latency<Vemo_contribution>(drive, always_enabled)});
-  out.push_back({"emo_operator", PaperOperatorLatency, verilated::measure_latency<Vemo_operator>(
-                                                           [&](Vemo_operator& m) {
-                                                             drive(m);
-                                                             m.first_i = 1;
-                                                             m.last_i = 1;
-                                                           },
-                                                           always_enabled)});
+                 verilated::measure_latency<Vemo_tanh>(
+                     [](Vemo_tanh& m) { m.u_i = ProbeContribution.a; }, always_enabled)});
+  out.push_back({"emo_tanh_param", PaperTanhParamLatency,
+                 verilated::measure_latency<Vemo_tanh_param>(drive, always_enabled)});
+  out.push_back({"emo_contribution", PaperContributionLatency,
+                 verilated::measure_latency<Vemo_contribution>(drive, always_enabled)});
+  out.push_back({"emo_operator", PaperOperatorLatency,
+                 verilated::measure_latency<Vemo_operator>(
+                     [&](Vemo_operator& m) {
+                       drive(m);
+                       m.first_i = 1;
+                       m.last_i = 1;
+                     },
+                     always_enabled)});
   out.push_back({"emo_processor (R=" + std::to_string(replicas) + ")",
-                 static_cast<int>(verilated::processor_latency_cycles()), processor_latency(replicas, false)});
-  out.push_back({"compact beat",
-                 static_cast<int>(verilated::compact_processor_latency_cycles()), processor_latency(replicas, true)});
+                 static_cast<int>(verilated::processor_latency_cycles()),
+                 processor_latency(replicas, false)});
+  out.push_back({"compact beat", static_cast<int>(verilated::compact_processor_latency_cycles()),
+                 processor_latency(replicas, true)});
   return out;
 }
 

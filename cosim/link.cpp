@@ -6,8 +6,8 @@
 
 namespace emo::cosim {
 
-using sc_core::sc_time;
 using sc_core::SC_PS;
+using sc_core::sc_time;
 
 namespace {
 constexpr std::size_t MaxTrackedPackets = 1u << 16;
@@ -28,9 +28,10 @@ Link::Link(sc_core::sc_module_name name, const paper::LinkPreset& preset)
 }
 
 sc_time Link::serialization(std::uint64_t bytes) const {
-  const std::uint64_t packets =
-      std::max<std::uint64_t>(1, (bytes + preset_.max_payload_bytes - 1) / preset_.max_payload_bytes);
-  const double wire = static_cast<double>(bytes + packets * static_cast<std::uint64_t>(preset_.overhead_bytes));
+  const std::uint64_t packets = std::max<std::uint64_t>(
+      1, (bytes + preset_.max_payload_bytes - 1) / preset_.max_payload_bytes);
+  const double wire =
+      static_cast<double>(bytes + packets * static_cast<std::uint64_t>(preset_.overhead_bytes));
   return sc_time(wire * ps_per_byte_, SC_PS);
 }
 
@@ -45,14 +46,16 @@ Link::Activity Link::downstream_activity(const sc_time& t) {
   return a;
 }
 
-void Link::inject_truncation(std::uint64_t window_base, std::uint64_t window_size, std::uint64_t keep_bytes) {
+void Link::inject_truncation(std::uint64_t window_base, std::uint64_t window_size,
+                             std::uint64_t keep_bytes) {
   fault_window_ = window_base;
   fault_window_end_ = window_base + window_size;
   truncate_ = true;
   keep_bytes_ = keep_bytes;
 }
 
-void Link::inject_bit_flip(std::uint64_t window_base, std::uint64_t window_size, std::uint64_t offset) {
+void Link::inject_bit_flip(std::uint64_t window_base, std::uint64_t window_size,
+                           std::uint64_t offset) {
   fault_window_ = window_base;
   fault_window_end_ = window_base + window_size;
   flip_ = true;
@@ -65,16 +68,19 @@ void Link::carry(Direction& dir, tlm_utils::simple_initiator_socket<Link>& out,
   const std::uint64_t length = trans.get_data_length();
   const std::uint64_t max_payload = static_cast<std::uint64_t>(preset_.max_payload_bytes);
   const bool faults = apply_faults && trans.is_write() && (truncate_ || flip_) &&
-                      trans.get_address() >= fault_window_ && trans.get_address() < fault_window_end_;
+                      trans.get_address() >= fault_window_ &&
+                      trans.get_address() < fault_window_end_;
   std::vector<std::uint8_t> copy;
   sc_time completion = start;
   trans.set_response_status(tlm::TLM_OK_RESPONSE);
   // A read sends a request header and gets its data back in a completion.
   const std::uint64_t outbound = trans.is_write() ? length : 0;
-  for (std::uint64_t offset = 0; offset < std::max<std::uint64_t>(outbound, 1); offset += max_payload) {
+  for (std::uint64_t offset = 0; offset < std::max<std::uint64_t>(outbound, 1);
+       offset += max_payload) {
     const std::uint64_t chunk = trans.is_write() ? std::min(max_payload, length - offset) : length;
     const sc_time wire_start = std::max(start, dir.wire_free);
-    const std::uint64_t wire_bytes = (trans.is_write() ? chunk : 0) + static_cast<std::uint64_t>(preset_.overhead_bytes);
+    const std::uint64_t wire_bytes =
+        (trans.is_write() ? chunk : 0) + static_cast<std::uint64_t>(preset_.overhead_bytes);
     dir.wire_free = wire_start + sc_time(static_cast<double>(wire_bytes) * ps_per_byte_, SC_PS);
     dir.stats.busy += dir.wire_free - wire_start;
     dir.stats.wire_bytes += wire_bytes;
@@ -115,11 +121,13 @@ void Link::carry(Direction& dir, tlm_utils::simple_initiator_socket<Link>& out,
     out->b_transport(packet, annotated);
     // If the far side held the packet back (flow control: the call returned later in
     // simulated time), the wire could not go on before it took the packet.
-    if (sc_core::sc_time_stamp() > now) dir.wire_free = std::max(dir.wire_free, sc_core::sc_time_stamp());
+    if (sc_core::sc_time_stamp() > now)
+      dir.wire_free = std::max(dir.wire_free, sc_core::sc_time_stamp());
     const sc_time delivered = sc_core::sc_time_stamp() + annotated;
     dir.stats.last_arrival = std::max(dir.stats.last_arrival, delivered);
     completion = trans.is_write() ? dir.wire_free
-                                  : delivered + latency_ + sc_time(static_cast<double>(length) * ps_per_byte_, SC_PS);
+                                  : delivered + latency_ +
+                                        sc_time(static_cast<double>(length) * ps_per_byte_, SC_PS);
     if (packet.get_response_status() != tlm::TLM_OK_RESPONSE) {
       trans.set_response_status(packet.get_response_status());
       break;
@@ -137,6 +145,8 @@ void Link::fpga_transport(tlm::tlm_generic_payload& trans, sc_time& delay) {
   carry(up_, to_host, trans, delay, false);
 }
 
-unsigned int Link::host_dbg(tlm::tlm_generic_payload& trans) { return to_fpga->transport_dbg(trans); }
+unsigned int Link::host_dbg(tlm::tlm_generic_payload& trans) {
+  return to_fpga->transport_dbg(trans);
+}
 
 }  // namespace emo::cosim

@@ -9,12 +9,12 @@
 // come back. If the far side cannot take a packet yet (flow control), the wire waits.
 #pragma once
 
+#include <tlm_utils/simple_initiator_socket.h>
+#include <tlm_utils/simple_target_socket.h>
 #include <cstdint>
 #include <deque>
 #include <systemc>
 #include <tlm>
-#include <tlm_utils/simple_initiator_socket.h>
-#include <tlm_utils/simple_target_socket.h>
 
 #include "paper/platform_presets.hpp"
 
@@ -24,7 +24,7 @@ struct LinkDirectionStats {
   std::uint64_t payload_bytes = 0;
   std::uint64_t wire_bytes = 0;
   std::uint64_t packets = 0;
-  sc_core::sc_time busy = sc_core::SC_ZERO_TIME;      // time the wire carried bits
+  sc_core::sc_time busy = sc_core::SC_ZERO_TIME;  // time the wire carried bits
   sc_core::sc_time last_arrival = sc_core::SC_ZERO_TIME;
 };
 
@@ -56,7 +56,8 @@ class Link : public sc_core::sc_module {
   // Fault injection for tests, on host writes into the window [window_base, + window_size): lose
   // every byte after the first `keep_bytes`, or flip bit 0 of the byte at `offset` (counted across
   // writes).
-  void inject_truncation(std::uint64_t window_base, std::uint64_t window_size, std::uint64_t keep_bytes);
+  void inject_truncation(std::uint64_t window_base, std::uint64_t window_size,
+                         std::uint64_t keep_bytes);
   void inject_bit_flip(std::uint64_t window_base, std::uint64_t window_size, std::uint64_t offset);
 
  private:

@@ -5,12 +5,12 @@
 // Command (the Command read frees the mailbox). One message deep, as the Altera core.
 #pragma once
 
+#include <tlm_utils/simple_target_socket.h>
 #include <cstdint>
 #include <functional>
 #include <string>
 #include <systemc>
 #include <tlm>
-#include <tlm_utils/simple_target_socket.h>
 
 #include "cosim/irq_line.hpp"
 

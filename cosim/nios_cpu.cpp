@@ -44,7 +44,8 @@ void NiosCpu::access(tlm::tlm_command command, std::uint32_t address, std::uint3
     if (command == tlm::TLM_READ_COMMAND) value = 0xFFFFFFFFu;  // what an undecoded read returns
   }
   sc_core::wait(delay);
-  if (command == tlm::TLM_READ_COMMAND && address == EMO_MBOX_CMD_BASE + EMO_MBOX_COMMAND) ++commands_read_;
+  if (command == tlm::TLM_READ_COMMAND && address == EMO_MBOX_CMD_BASE + EMO_MBOX_COMMAND)
+    ++commands_read_;
 }
 
 std::uint32_t NiosCpu::read32(std::uint32_t address) {
@@ -53,7 +54,9 @@ std::uint32_t NiosCpu::read32(std::uint32_t address) {
   return value;
 }
 
-void NiosCpu::write32(std::uint32_t address, std::uint32_t value) { access(tlm::TLM_WRITE_COMMAND, address, value); }
+void NiosCpu::write32(std::uint32_t address, std::uint32_t value) {
+  access(tlm::TLM_WRITE_COMMAND, address, value);
+}
 
 std::uint32_t NiosCpu::wait_irq(std::uint32_t line_mask, std::uint32_t timeout_cycles) {
   hang_if_due();
@@ -87,7 +90,8 @@ std::uint32_t NiosCpu::hal_read32(void* context, std::uint32_t address) {
 void NiosCpu::hal_write32(void* context, std::uint32_t address, std::uint32_t value) {
   static_cast<NiosCpu*>(context)->write32(address, value);
 }
-std::uint32_t NiosCpu::hal_wait_irq(void* context, std::uint32_t line_mask, std::uint32_t timeout_cycles) {
+std::uint32_t NiosCpu::hal_wait_irq(void* context, std::uint32_t line_mask,
+                                    std::uint32_t timeout_cycles) {
   return static_cast<NiosCpu*>(context)->wait_irq(line_mask, timeout_cycles);
 }
 

@@ -4,11 +4,11 @@
 // latency plus one Nios clock, and wait_irq blocks on the interrupt lines.
 #pragma once
 
+#include <tlm_utils/simple_initiator_socket.h>
 #include <array>
 #include <cstdint>
 #include <systemc>
 #include <tlm>
-#include <tlm_utils/simple_initiator_socket.h>
 
 #include "cosim/irq_line.hpp"
 #include "firmware/emo_hal.h"
@@ -41,7 +41,8 @@ class NiosCpu : public sc_core::sc_module {
 
   static std::uint32_t hal_read32(void* context, std::uint32_t address);
   static void hal_write32(void* context, std::uint32_t address, std::uint32_t value);
-  static std::uint32_t hal_wait_irq(void* context, std::uint32_t line_mask, std::uint32_t timeout_cycles);
+  static std::uint32_t hal_wait_irq(void* context, std::uint32_t line_mask,
+                                    std::uint32_t timeout_cycles);
 
   sc_core::sc_time period_;
   std::array<const IrqLine*, NiosIrqLines> irq_;

@@ -27,6 +27,8 @@ unsigned int OnchipRam::transport_dbg(tlm::tlm_generic_payload& trans) {
   return static_cast<unsigned int>(length);
 }
 
-void OnchipRam::b_transport(tlm::tlm_generic_payload& trans, sc_core::sc_time&) { transport_dbg(trans); }
+void OnchipRam::b_transport(tlm::tlm_generic_payload& trans, sc_core::sc_time&) {
+  transport_dbg(trans);
+}
 
 }  // namespace emo::cosim

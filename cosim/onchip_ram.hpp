@@ -2,10 +2,10 @@
 // On-chip RAM on the Avalon interconnect: where the CC leaves command descriptors.
 #pragma once
 
+#include <tlm_utils/simple_target_socket.h>
 #include <cstdint>
 #include <systemc>
 #include <tlm>
-#include <tlm_utils/simple_target_socket.h>
 #include <vector>
 
 namespace emo::cosim {

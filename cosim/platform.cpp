@@ -27,8 +27,8 @@
 
 namespace emo::cosim {
 
-using sc_core::sc_time;
 using sc_core::SC_PS;
+using sc_core::sc_time;
 
 namespace {
 
@@ -43,7 +43,8 @@ constexpr std::uint64_t ProgressEveryCycles = 1u << 16;
 class Platform : public sc_core::sc_module {
  public:
   SC_HAS_PROCESS(Platform);
-  Platform(sc_core::sc_module_name name, const PlatformConfig& config, const std::vector<AttentionCycle>& cycles)
+  Platform(sc_core::sc_module_name name, const PlatformConfig& config,
+           const std::vector<AttentionCycle>& cycles)
       : sc_module(name),
         config_(config),
         nios_period_(1e6 / config.nios_mhz, SC_PS),
@@ -56,8 +57,8 @@ class Platform : public sc_core::sc_module {
         stream("stream_engine", stream_irq_, config.replicas, config.rx_buffer_bytes, table),
         results("result_engine", result_irq_, config.result_burst_records),
         sys("sys_regs", config.replicas),
-        processor("processor", verilated::make_processor(config.replicas, config.stage_gating), clock_period(config),
-                  link.latency(), stream, table, results),
+        processor("processor", verilated::make_processor(config.replicas, config.stage_gating),
+                  clock_period(config), link.latency(), stream, table, results),
         nios("nios", nios_period_, {&command_irq_, &stream_irq_, &result_irq_}),
         memory("host_memory", HostResultBase),
         host("cc", config, cycles, link, memory, response_irq_, stream, sys) {
@@ -76,23 +77,29 @@ class Platform : public sc_core::sc_module {
     link.to_host.bind(memory.port);
 
     const FaultInjection& f = config.faults;
-    if (f.keep_stream_bytes) link.inject_truncation(RxWindowBase, RxWindowSize, *f.keep_stream_bytes);
+    if (f.keep_stream_bytes)
+      link.inject_truncation(RxWindowBase, RxWindowSize, *f.keep_stream_bytes);
     if (f.flip_stream_byte) link.inject_bit_flip(RxWindowBase, RxWindowSize, *f.flip_stream_byte);
-    if (f.keep_table_bytes) link.inject_truncation(TableAddress, TableRegionBytes, *f.keep_table_bytes);
+    if (f.keep_table_bytes)
+      link.inject_truncation(TableAddress, TableRegionBytes, *f.keep_table_bytes);
     if (f.flip_table_byte) link.inject_bit_flip(TableAddress, TableRegionBytes, *f.flip_table_byte);
-    if (f.nios_hang_after_commands != 0) nios.inject_hang_after_commands(f.nios_hang_after_commands);
-    if (f.processor_hang_after_cycles != 0) processor.inject_hang_after(f.processor_hang_after_cycles);
+    if (f.nios_hang_after_commands != 0)
+      nios.inject_hang_after_commands(f.nios_hang_after_commands);
+    if (f.processor_hang_after_cycles != 0)
+      processor.inject_hang_after(f.processor_hang_after_cycles);
     if (f.systemc_report != FaultInjection::SystemcReport::None) SC_THREAD(issue_injected_report);
     processor.skip_idle_rounds(config.skip_idle_rounds);
 
     std::uint64_t total = 0;
     for (const auto& c : cycles) total += c.contribution_count();
     if (config.progress) {
-      processor.on_progress([this, total](std::uint64_t done) { config_.progress(done_before_ + done, total); },
-                            ProgressEveryCycles);
+      processor.on_progress(
+          [this, total](std::uint64_t done) { config_.progress(done_before_ + done, total); },
+          ProgressEveryCycles);
     }
     if (config.wave.enabled() && !processor.driver().wave_open()) {
-      processor.driver().open_wave(config.wave, static_cast<std::uint64_t>(clock_period(config).value()));
+      processor.driver().open_wave(config.wave,
+                                   static_cast<std::uint64_t>(clock_period(config).value()));
     }
     processor.probe_platform([this](const sc_time& t) {
       verilated::ProbeVector p{};
@@ -133,16 +140,26 @@ class Platform : public sc_core::sc_module {
     wait(sc_time(1, sc_core::SC_NS));
     constexpr const char* Type = "/emocosim/inject-fault";
     switch (config_.faults.systemc_report) {
-      case FaultInjection::SystemcReport::Info: SC_REPORT_INFO(Type, "an injected info report"); break;
-      case FaultInjection::SystemcReport::Warning: SC_REPORT_WARNING(Type, "an injected warning"); break;
-      case FaultInjection::SystemcReport::Error: SC_REPORT_ERROR(Type, "an injected error"); break;
-      case FaultInjection::SystemcReport::Fatal: SC_REPORT_FATAL(Type, "an injected fatal error"); break;
-      case FaultInjection::SystemcReport::None: break;
+      case FaultInjection::SystemcReport::Info:
+        SC_REPORT_INFO(Type, "an injected info report");
+        break;
+      case FaultInjection::SystemcReport::Warning:
+        SC_REPORT_WARNING(Type, "an injected warning");
+        break;
+      case FaultInjection::SystemcReport::Error:
+        SC_REPORT_ERROR(Type, "an injected error");
+        break;
+      case FaultInjection::SystemcReport::Fatal:
+        SC_REPORT_FATAL(Type, "an injected fatal error");
+        break;
+      case FaultInjection::SystemcReport::None:
+        break;
     }
   }
 
   static sc_time clock_period(const PlatformConfig& config) {
-    return sc_time(1e6 / paper::fmax_for(paper::find_device(config.device), config.replicas).mhz, SC_PS);
+    return sc_time(1e6 / paper::fmax_for(paper::find_device(config.device), config.replicas).mhz,
+                   SC_PS);
   }
 
  private:
@@ -180,23 +197,27 @@ bool PlatformReport::ok() const {
   return true;
 }
 
-PlatformReport run_platform(const PlatformConfig& config, const std::vector<AttentionCycle>& cycles) {
+PlatformReport run_platform(const PlatformConfig& config,
+                            const std::vector<AttentionCycle>& cycles) {
   const auto wall_start = std::chrono::steady_clock::now();
   PlatformReport report;
   report.device = config.device;
   report.link = config.link;
   report.replicas = config.replicas;
-  const paper::FmaxEstimate fmax = paper::fmax_for(paper::find_device(config.device), config.replicas);
+  const paper::FmaxEstimate fmax =
+      paper::fmax_for(paper::find_device(config.device), config.replicas);
   report.fmax_mhz = fmax.mhz;
   report.fmax_extrapolated = fmax.extrapolated;
-  report.link_contribution_rate = paper::link_contribution_rate(paper::find_link(config.link), ContributionBytes);
+  report.link_contribution_rate =
+      paper::link_contribution_rate(paper::find_link(config.link), ContributionBytes);
   report.stream = config.stream;
-  report.compact_link_contribution_rate =
-      paper::link_contribution_rate(paper::find_link(config.link), link_bytes_per_contribution(StreamForm::Compact));
+  report.compact_link_contribution_rate = paper::link_contribution_rate(
+      paper::find_link(config.link), link_bytes_per_contribution(StreamForm::Compact));
   report.latencies = measure_latencies(config.replicas);
 
   sc_core::sc_report_handler::set_actions("/IEEE_Std_1666/deprecated", sc_core::SC_DO_NOTHING);
-  sc_core::sc_report_handler::set_actions(sc_core::SC_INFO, sc_core::SC_DO_NOTHING);  // "stopped by user"
+  sc_core::sc_report_handler::set_actions(sc_core::SC_INFO,
+                                          sc_core::SC_DO_NOTHING);  // "stopped by user"
   const auto errors = [] {
     return sc_core::sc_report_handler::get_count(sc_core::SC_ERROR) +
            sc_core::sc_report_handler::get_count(sc_core::SC_FATAL);
@@ -211,7 +232,8 @@ PlatformReport run_platform(const PlatformConfig& config, const std::vector<Atte
     // The kernel hands on what a process threw; the cycles reported so far still stand.
     systemc_error = systemc_report_line(e);
   }
-  report.systemc_warnings = sc_core::sc_report_handler::get_count(sc_core::SC_WARNING) - warnings_before;
+  report.systemc_warnings =
+      sc_core::sc_report_handler::get_count(sc_core::SC_WARNING) - warnings_before;
   report.systemc_errors = errors() - errors_before;
   report.cycles = std::move(platform->reports);
   report.firmware_error = !systemc_error.empty() ? systemc_error : platform->host.fatal_error();
@@ -226,7 +248,8 @@ PlatformReport run_platform(const PlatformConfig& config, const std::vector<Atte
       report.firmware_error += (report.firmware_error.empty() ? "" : "; ") + std::string(e.what());
     }
   }
-  report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  report.wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return report;
 }
 

@@ -18,6 +18,7 @@
 
 namespace emo::cosim {
 
-PlatformReport run_platform(const PlatformConfig& config, const std::vector<AttentionCycle>& cycles);
+PlatformReport run_platform(const PlatformConfig& config,
+                            const std::vector<AttentionCycle>& cycles);
 
 }  // namespace emo::cosim

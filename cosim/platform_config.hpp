@@ -21,9 +21,9 @@ struct FaultInjection {
   std::optional<std::uint64_t> keep_table_bytes;   // the same for a parameter table load's bytes
   std::optional<std::uint64_t> flip_table_byte;
   bool skip_table_load = false;  // the CC takes its table for loaded without loading it
-  std::uint32_t nios_hang_after_commands = 0;      // the Nios II stops after reading n commands
-  std::uint64_t processor_hang_after_cycles = 0;   // the processor's clock stops
-  bool send_unknown_command = false;               // the CC sends a command the firmware lacks
+  std::uint32_t nios_hang_after_commands = 0;     // the Nios II stops after reading n commands
+  std::uint64_t processor_hang_after_cycles = 0;  // the processor's clock stops
+  bool send_unknown_command = false;              // the CC sends a command the firmware lacks
   // SystemC's report handler gets one report of this kind at the first nanosecond of the run.
   enum class SystemcReport { None, Info, Warning, Error, Fatal };
   SystemcReport systemc_report = SystemcReport::None;
@@ -33,11 +33,11 @@ struct PlatformConfig {
   std::string device = "stratix4";
   std::string link = "pcie-paper";
   int replicas = 8;
-  double nios_mhz = 100.0;                 // Nios II / Avalon clock
+  double nios_mhz = 100.0;                   // Nios II / Avalon clock
   std::size_t rx_buffer_bytes = 256 * 1024;  // the stream engine's receive buffer
   std::size_t host_chunk_bytes = 64 * 1024;  // the CC's DMA write size
   std::size_t result_burst_records = 32;
-  double budget_s = 0;                     // the scenario's t_e budget; 0 when none applies
+  double budget_s = 0;  // the scenario's t_e budget; 0 when none applies
   // A reduced cycle (fewer contributions than the scenario's Mopc) is held against the scenario's
   // required MOPS instead of the full cycle's budget; 0 when none applies.
   double required_mops = 0;
@@ -50,11 +50,12 @@ struct PlatformConfig {
   StreamForm stream = StreamForm::Paper;
   std::size_t table_depth = MaxTableDepth;
   FaultInjection faults;
-  verilated::WaveOptions wave;                    // dump the processor and the platform's activity
+  verilated::WaveOptions wave;  // dump the processor and the platform's activity
   // The simulation's shortcuts, each with a switch that turns it off; the suite requires the same
   // results, cycle counts and t_e both ways (docs/design.md §6).
   bool skip_idle_rounds = true;  // clock no whole 14-cycle round in which nothing is in flight
-  verilated::StageGating stage_gating = verilated::StageGating::Gated;  // Ungated: the reference model
+  verilated::StageGating stage_gating =
+      verilated::StageGating::Gated;  // Ungated: the reference model
   std::function<void(std::uint64_t done, std::uint64_t total)> progress;  // contributions
 };
 
@@ -65,22 +66,23 @@ struct CycleReport {
   StreamForm form = StreamForm::Paper;  // as run: the paper's when a compact cycle fell back
   std::string fallback;                 // why a cycle asked to be compact ran in the paper's form
   std::uint64_t table_entries = 0;      // the parameter table the cycle used (compact)
-  std::uint64_t table_load_bytes = 0;   // a table load before the cycle: its bytes on the link; 0 if none
-  double table_load_s = 0;              // and its time, which t_e includes
-  double t_e_s = 0;                  // CC's first byte (or trace available, host_prep_s) to its last result
-  double budget_s = 0;               // what t_e is held against; 0 when it is not (a reduced cycle)
-  double required_mops = 0;          // what a reduced cycle's MOPS is held against; 0 when not
-  bool budget_met = false;           // t_e <= budget_s, or for a reduced cycle MOPS >= required_mops
-  double host_prep_wall_s = 0;       // the CC's schedule and pack, this machine's wall time
-  double host_prep_counted_s = 0;    // the part of t_e that is host preparation (host_prep_s)
-  double mops = 0;                   // contributions / t_e, in millions per second
+  std::uint64_t table_load_bytes =
+      0;                     // a table load before the cycle: its bytes on the link; 0 if none
+  double table_load_s = 0;   // and its time, which t_e includes
+  double t_e_s = 0;          // CC's first byte (or trace available, host_prep_s) to its last result
+  double budget_s = 0;       // what t_e is held against; 0 when it is not (a reduced cycle)
+  double required_mops = 0;  // what a reduced cycle's MOPS is held against; 0 when not
+  bool budget_met = false;   // t_e <= budget_s, or for a reduced cycle MOPS >= required_mops
+  double host_prep_wall_s = 0;     // the CC's schedule and pack, this machine's wall time
+  double host_prep_counted_s = 0;  // the part of t_e that is host preparation (host_prep_s)
+  double mops = 0;                 // contributions / t_e, in millions per second
   std::uint64_t processor_cycles = 0, evaluated_cycles = 0, stall_cycles = 0;
   double slot_utilization = 0;       // contributions / (beats x R)
   double scheduler_utilization = 0;  // the same for the schedule as planned
   double link_utilization = 0;       // downstream wire busy / t_e
   std::uint64_t matched = 0, mismatched = 0, missing = 0, unexpected = 0;
-  std::vector<std::string> problems;  // scoreboard lines
-  std::string error;                  // a platform fault; empty when the cycle completed
+  std::vector<std::string> problems;   // scoreboard lines
+  std::string error;                   // a platform fault; empty when the cycle completed
   std::vector<std::uint32_t> results;  // es per emotion in input order (hardware's)
 };
 
@@ -95,9 +97,9 @@ struct PlatformReport {
   int replicas = 0;
   double fmax_mhz = 0;
   bool fmax_extrapolated = false;
-  double link_contribution_rate = 0;  // contributions/s the link carries at 24 B each
-  StreamForm stream = StreamForm::Paper;        // the form asked for
-  double compact_link_contribution_rate = 0;    // the same at the compact form's bytes
+  double link_contribution_rate = 0;          // contributions/s the link carries at 24 B each
+  StreamForm stream = StreamForm::Paper;      // the form asked for
+  double compact_link_contribution_rate = 0;  // the same at the compact form's bytes
   std::vector<LatencyCheck> latencies;
   std::vector<CycleReport> cycles;
   std::string firmware_error;  // the firmware or platform stopped answering

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // What the platform carries into the processor's waveform dump: the meaning of each probe word
-// (verilated::ProbeVector, tb/sv/emo_processor_probe's probe_i[index]). waves/platform.gtkw names the
-// words by these indices; keep the two in step (tests/test_waves.cpp reads them back).
+// (verilated::ProbeVector, tb/sv/emo_processor_probe's probe_i[index]). waves/platform.gtkw names
+// the words by these indices; keep the two in step (tests/test_waves.cpp reads them back).
 #pragma once
 
 #include <cstddef>

@@ -9,7 +9,8 @@ namespace emo::cosim {
 
 using sc_core::sc_time;
 
-ProcessorModel::ProcessorModel(sc_core::sc_module_name name, std::unique_ptr<verilated::ProcessorDriver> dut,
+ProcessorModel::ProcessorModel(sc_core::sc_module_name name,
+                               std::unique_ptr<verilated::ProcessorDriver> dut,
                                sc_time clock_period, sc_time lookahead, StreamEngine& stream,
                                TablePort& table, ResultEngine& results)
     : sc_module(name),
@@ -24,7 +25,8 @@ ProcessorModel::ProcessorModel(sc_core::sc_module_name name, std::unique_ptr<ver
   SC_THREAD(run);
 }
 
-void ProcessorModel::on_progress(std::function<void(std::uint64_t)> callback, std::uint64_t every_cycles) {
+void ProcessorModel::on_progress(std::function<void(std::uint64_t)> callback,
+                                 std::uint64_t every_cycles) {
   progress_ = std::move(callback);
   progress_every_ = every_cycles;
 }

@@ -31,7 +31,7 @@ struct ProcessorStats {
   std::uint64_t evaluated_cycles = 0;  // of which the RTL was evaluated (the rest were idle)
   std::uint64_t stall_cycles = 0;      // replicas held: FIFO-out full
   std::uint64_t beats_taken = 0;
-  std::uint64_t slots_used = 0;        // contributions taken into the replicas
+  std::uint64_t slots_used = 0;  // contributions taken into the replicas
   std::uint64_t results = 0;
   sc_core::sc_time first_beat = sc_core::SC_ZERO_TIME, last_result = sc_core::SC_ZERO_TIME;
 };

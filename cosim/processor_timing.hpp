@@ -10,7 +10,9 @@ namespace emo::cosim {
 
 // Once this many cycles have passed since the last contribution entered, nothing is left in
 // flight (the processor's latency in the slower, compact form and its two FIFO handshakes).
-inline std::uint64_t processor_idle_cycles() { return verilated::compact_processor_latency_cycles() + 2; }
+inline std::uint64_t processor_idle_cycles() {
+  return verilated::compact_processor_latency_cycles() + 2;
+}
 // Once every input has arrived the processor thread yields to SystemC this often, so that the
 // rest of the platform (and a progress bar) sees time pass.
 inline constexpr std::uint64_t FreeRunCycles = 4096;

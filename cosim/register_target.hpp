@@ -13,7 +13,8 @@ namespace emo::cosim {
 inline bool register_access(tlm::tlm_generic_payload& trans, std::uint64_t base_mask,
                             std::uint32_t& offset) {
   offset = static_cast<std::uint32_t>(trans.get_address() & base_mask);
-  if (trans.get_data_length() != 4 || (offset & 3u) != 0 || trans.get_byte_enable_ptr() != nullptr) {
+  if (trans.get_data_length() != 4 || (offset & 3u) != 0 ||
+      trans.get_byte_enable_ptr() != nullptr) {
     trans.set_response_status(tlm::TLM_BURST_ERROR_RESPONSE);
     return false;
   }

@@ -6,8 +6,9 @@
 
 namespace emo::cosim {
 
-CycleReport account_cycle(const AttentionCycle& cycle, const CycleRecord& record, const tb::ResultChecker& checker,
-                          const ProcessorStats& processor, int replicas, double budget_s, double required_mops) {
+CycleReport account_cycle(const AttentionCycle& cycle, const CycleRecord& record,
+                          const tb::ResultChecker& checker, const ProcessorStats& processor,
+                          int replicas, double budget_s, double required_mops) {
   CycleReport rep;
   rep.index = record.index;
   rep.emotions = cycle.emotion_count();
@@ -38,16 +39,18 @@ CycleReport account_cycle(const AttentionCycle& cycle, const CycleRecord& record
   rep.mops = rep.t_e_s > 0 ? static_cast<double>(rep.contributions) / rep.t_e_s / 1e6 : 0;
   // A full cycle is held against its budget; a reduced one against the throughput the budget
   // stands for (Mopc / budget), since its t_e says nothing about the full cycle's.
-  rep.budget_met = rep.error.empty() && (rep.required_mops > 0 ? rep.mops >= rep.required_mops
-                                                               : rep.budget_s > 0 && rep.t_e_s <= rep.budget_s);
+  rep.budget_met =
+      rep.error.empty() && (rep.required_mops > 0 ? rep.mops >= rep.required_mops
+                                                  : rep.budget_s > 0 && rep.t_e_s <= rep.budget_s);
   rep.link_utilization = rep.t_e_s > 0 ? record.link_busy.to_seconds() / rep.t_e_s : 0;
 
   rep.processor_cycles = processor.cycles;
   rep.evaluated_cycles = processor.evaluated_cycles;
   rep.stall_cycles = processor.stall_cycles;
-  rep.slot_utilization = processor.beats_taken == 0 ? 0.0
-                                                     : static_cast<double>(processor.slots_used) /
-                                                           (static_cast<double>(processor.beats_taken) * replicas);
+  rep.slot_utilization = processor.beats_taken == 0
+                             ? 0.0
+                             : static_cast<double>(processor.slots_used) /
+                                   (static_cast<double>(processor.beats_taken) * replicas);
   return rep;
 }
 
@@ -90,7 +93,8 @@ std::string systemc_report_line(const sc_core::sc_report& report) {
                          : s == sc_core::SC_WARNING ? "warning"
                          : s == sc_core::SC_ERROR   ? "error"
                                                     : "fatal error";
-  std::string line = std::string("SystemC ") + severity + " (" + report.get_msg_type() + "): " + report.get_msg();
+  std::string line =
+      std::string("SystemC ") + severity + " (" + report.get_msg_type() + "): " + report.get_msg();
   for (char& c : line) {
     if (c == '\n' || c == '\r') c = ' ';
   }
@@ -101,54 +105,67 @@ void print_report(std::ostream& out, const RunContext& context, const PlatformRe
   out << "emocosim report\n";
   out << "  input     " << context.source;
   if (context.seeded) out << " (seed " << context.seed << ")";
-  out << "\n  platform  " << context.platform << ": " << report.device << " over " << report.link << ", "
-      << report.replicas << " replica" << (report.replicas == 1 ? "" : "s") << " at " << fixed(report.fmax_mhz, 2)
-      << " MHz" << (report.fmax_extrapolated ? " (Fmax extrapolated beyond the paper's measurements)" : "") << "\n";
+  out << "\n  platform  " << context.platform << ": " << report.device << " over " << report.link
+      << ", " << report.replicas << " replica" << (report.replicas == 1 ? "" : "s") << " at "
+      << fixed(report.fmax_mhz, 2) << " MHz"
+      << (report.fmax_extrapolated ? " (Fmax extrapolated beyond the paper's measurements)" : "")
+      << "\n";
   out << "  ceilings  compute " << fixed(report.replicas * report.fmax_mhz, 1) << " MOPS, link "
-      << fixed(report.link_contribution_rate / 1e6, 1) << " MOPS at " << ContributionBytes << " B per contribution";
+      << fixed(report.link_contribution_rate / 1e6, 1) << " MOPS at " << ContributionBytes
+      << " B per contribution";
   if (report.stream == StreamForm::Compact) {
-    out << ", " << fixed(report.compact_link_contribution_rate / 1e6, 1) << " MOPS at the compact form's "
-        << CompactContributionBytes << " B";
+    out << ", " << fixed(report.compact_link_contribution_rate / 1e6, 1)
+        << " MOPS at the compact form's " << CompactContributionBytes << " B";
   }
   out << "\n  stream    "
-      << (report.stream == StreamForm::Compact ? "the compact form (appraisal and parameter table index per slot)"
-                                               : "the paper's form (every operand in each slot)")
+      << (report.stream == StreamForm::Compact
+              ? "the compact form (appraisal and parameter table index per slot)"
+              : "the paper's form (every operand in each slot)")
       << "\n";
   out << "  latencies";
   for (const auto& l : report.latencies) {
-    out << " " << l.what << " " << l.measured << (l.ok() ? "" : " (EXPECTED " + std::to_string(l.expected) + ")");
+    out << " " << l.what << " " << l.measured
+        << (l.ok() ? "" : " (EXPECTED " + std::to_string(l.expected) + ")");
     out << (&l == &report.latencies.back() ? "" : ",");
   }
   out << " cycles\n";
   for (const auto& c : report.cycles) {
-    out << "  cycle " << c.index << ": " << c.emotions << " emotions, " << c.contributions << " contributions, "
-        << c.beats << " beats\n";
-    out << "    results   " << c.matched << " match the golden model, " << c.mismatched << " mismatch, " << c.missing
-        << " missing, " << c.unexpected << " unexpected\n";
+    out << "  cycle " << c.index << ": " << c.emotions << " emotions, " << c.contributions
+        << " contributions, " << c.beats << " beats\n";
+    out << "    results   " << c.matched << " match the golden model, " << c.mismatched
+        << " mismatch, " << c.missing << " missing, " << c.unexpected << " unexpected\n";
     out << "    t_e       " << fixed(c.t_e_s * 1e3, 3) << " ms";
     if (c.budget_s > 0) {
-      out << " against a budget of " << fixed(c.budget_s * 1e3, 3) << " ms: " << (c.budget_met ? "met" : "MISSED");
+      out << " against a budget of " << fixed(c.budget_s * 1e3, 3)
+          << " ms: " << (c.budget_met ? "met" : "MISSED");
     }
     out << "\n    throughput " << fixed(c.mops, 1) << " MOPS (contributions / t_e)";
     if (c.required_mops > 0) {
-      out << " against the scenario's required " << fixed(c.required_mops, 0) << " MOPS: "
-          << (c.budget_met ? "met" : "MISSED") << " (a reduced cycle: its t_e is not held against the budget)";
+      out << " against the scenario's required " << fixed(c.required_mops, 0)
+          << " MOPS: " << (c.budget_met ? "met" : "MISSED")
+          << " (a reduced cycle: its t_e is not held against the budget)";
     }
-    out << "\n    host      preparation (schedule, pack, CRC) " << fixed(c.host_prep_wall_s * 1e3, 2)
-        << " ms of this machine's time, ";
+    out << "\n    host      preparation (schedule, pack, CRC) "
+        << fixed(c.host_prep_wall_s * 1e3, 2) << " ms of this machine's time, ";
     if (c.host_prep_counted_s > 0) {
-      out << fixed(c.host_prep_counted_s * 1e3, 3) << " ms counted into t_e (from the trace's availability)\n";
+      out << fixed(c.host_prep_counted_s * 1e3, 3)
+          << " ms counted into t_e (from the trace's availability)\n";
     } else {
-      out << "not in t_e (t_e runs from the stream's first byte: the host prepares a cycle during the previous one)\n";
+      out << "not in t_e (t_e runs from the stream's first byte: the host prepares a cycle during "
+             "the previous one)\n";
     }
-    out << "    processor " << c.processor_cycles << " cycles (" << c.evaluated_cycles << " evaluated), "
-        << c.stall_cycles << " stalled, slot utilization " << fixed(100 * c.slot_utilization, 2) << " % (schedule "
+    out << "    processor " << c.processor_cycles << " cycles (" << c.evaluated_cycles
+        << " evaluated), " << c.stall_cycles << " stalled, slot utilization "
+        << fixed(100 * c.slot_utilization, 2) << " % (schedule "
         << fixed(100 * c.scheduler_utilization, 2) << " %)\n";
     out << "    link      " << fixed(100 * c.link_utilization, 1) << " % busy, " << c.stream_bytes
         << " stream bytes";
     if (c.table_load_bytes > 0) out << " + " << c.table_load_bytes << " of a parameter table load";
     if (c.contributions > 0) {
-      out << ", " << fixed(static_cast<double>(c.stream_bytes + c.table_load_bytes) / static_cast<double>(c.contributions), 3)
+      out << ", "
+          << fixed(static_cast<double>(c.stream_bytes + c.table_load_bytes) /
+                       static_cast<double>(c.contributions),
+                   3)
           << " B per contribution";
     }
     out << "\n    form      " << stream_form_name(c.form);
@@ -167,54 +184,65 @@ void print_report(std::ostream& out, const RunContext& context, const PlatformRe
   }
   if (!report.wave_path.empty()) out << "  waves     " << report.wave_path << "\n";
   if (report.systemc_warnings || report.systemc_errors) {
-    out << "  systemc   " << report.systemc_warnings << " warning" << (report.systemc_warnings == 1 ? "" : "s") << ", "
-        << report.systemc_errors << " error" << (report.systemc_errors == 1 ? "" : "s") << " reported\n";
+    out << "  systemc   " << report.systemc_warnings << " warning"
+        << (report.systemc_warnings == 1 ? "" : "s") << ", " << report.systemc_errors << " error"
+        << (report.systemc_errors == 1 ? "" : "s") << " reported\n";
   }
   if (!report.firmware_error.empty()) out << "  ERROR: " << report.firmware_error << "\n";
-  out << "  verdict   " << (report.ok() ? "PASS" : "FAIL") << " (wall time " << fixed(report.wall_s, 2) << " s)\n";
+  out << "  verdict   " << (report.ok() ? "PASS" : "FAIL") << " (wall time "
+      << fixed(report.wall_s, 2) << " s)\n";
 }
 
 std::string report_json(const RunContext& context, const PlatformReport& report) {
   std::ostringstream j;
-  j << "{\n  \"source\": " << json_string(context.source) << ",\n  \"scenario\": " << json_string(context.scenario)
-    << ",\n  \"platform\": " << json_string(context.platform) << ",\n  \"device\": " << json_string(report.device)
+  j << "{\n  \"source\": " << json_string(context.source)
+    << ",\n  \"scenario\": " << json_string(context.scenario)
+    << ",\n  \"platform\": " << json_string(context.platform)
+    << ",\n  \"device\": " << json_string(report.device)
     << ",\n  \"link\": " << json_string(report.link) << ",\n  \"replicas\": " << report.replicas
     << ",\n  \"seed\": " << (context.seeded ? std::to_string(context.seed) : "null")
     << ",\n  \"fmax_mhz\": " << json_number(report.fmax_mhz)
     << ",\n  \"fmax_extrapolated\": " << (report.fmax_extrapolated ? "true" : "false")
     << ",\n  \"link_ceiling_mops\": " << json_number(report.link_contribution_rate / 1e6)
     << ",\n  \"stream\": " << json_string(stream_form_name(report.stream))
-    << ",\n  \"compact_link_ceiling_mops\": " << json_number(report.compact_link_contribution_rate / 1e6)
+    << ",\n  \"compact_link_ceiling_mops\": "
+    << json_number(report.compact_link_contribution_rate / 1e6)
     << ",\n  \"compute_ceiling_mops\": " << json_number(report.replicas * report.fmax_mhz)
     << ",\n  \"latencies\": [";
   for (std::size_t i = 0; i < report.latencies.size(); ++i) {
     const auto& l = report.latencies[i];
-    j << (i ? ", " : "") << "{\"module\": " << json_string(l.what) << ", \"expected\": " << l.expected
-      << ", \"measured\": " << l.measured << "}";
+    j << (i ? ", " : "") << "{\"module\": " << json_string(l.what)
+      << ", \"expected\": " << l.expected << ", \"measured\": " << l.measured << "}";
   }
   j << "],\n  \"cycles\": [";
   for (std::size_t i = 0; i < report.cycles.size(); ++i) {
     const auto& c = report.cycles[i];
     j << (i ? "," : "") << "\n    {\"index\": " << c.index << ", \"emotions\": " << c.emotions
       << ", \"contributions\": " << c.contributions << ", \"beats\": " << c.beats
-      << ", \"stream_bytes\": " << c.stream_bytes << ", \"form\": " << json_string(stream_form_name(c.form))
+      << ", \"stream_bytes\": " << c.stream_bytes
+      << ", \"form\": " << json_string(stream_form_name(c.form))
       << ", \"fallback\": " << json_string(c.fallback) << ", \"table_entries\": " << c.table_entries
-      << ", \"table_load_bytes\": " << c.table_load_bytes << ", \"table_load_s\": " << json_number(c.table_load_s)
-      << ", \"t_e_s\": " << json_number(c.t_e_s)
-      << ", \"budget_s\": " << json_number(c.budget_s) << ", \"budget_met\": " << (c.budget_met ? "true" : "false")
+      << ", \"table_load_bytes\": " << c.table_load_bytes
+      << ", \"table_load_s\": " << json_number(c.table_load_s)
+      << ", \"t_e_s\": " << json_number(c.t_e_s) << ", \"budget_s\": " << json_number(c.budget_s)
+      << ", \"budget_met\": " << (c.budget_met ? "true" : "false")
       << ", \"required_mops\": " << json_number(c.required_mops)
       << ", \"host_prep_wall_s\": " << json_number(c.host_prep_wall_s)
       << ", \"host_prep_counted_s\": " << json_number(c.host_prep_counted_s)
       << ", \"mops\": " << json_number(c.mops) << ", \"processor_cycles\": " << c.processor_cycles
-      << ", \"evaluated_cycles\": " << c.evaluated_cycles << ", \"stall_cycles\": " << c.stall_cycles
+      << ", \"evaluated_cycles\": " << c.evaluated_cycles
+      << ", \"stall_cycles\": " << c.stall_cycles
       << ", \"slot_utilization\": " << json_number(c.slot_utilization)
       << ", \"scheduler_utilization\": " << json_number(c.scheduler_utilization)
-      << ", \"link_utilization\": " << json_number(c.link_utilization) << ", \"matched\": " << c.matched
-      << ", \"mismatched\": " << c.mismatched << ", \"missing\": " << c.missing << ", \"unexpected\": " << c.unexpected
+      << ", \"link_utilization\": " << json_number(c.link_utilization)
+      << ", \"matched\": " << c.matched << ", \"mismatched\": " << c.mismatched
+      << ", \"missing\": " << c.missing << ", \"unexpected\": " << c.unexpected
       << ", \"error\": " << json_string(c.error) << "}";
   }
-  j << "\n  ],\n  \"error\": " << json_string(report.firmware_error) << ",\n  \"systemc_warnings\": "
-    << report.systemc_warnings << ",\n  \"systemc_errors\": " << report.systemc_errors << ",\n  \"ok\": " << (report.ok() ? "true" : "false")
+  j << "\n  ],\n  \"error\": " << json_string(report.firmware_error)
+    << ",\n  \"systemc_warnings\": " << report.systemc_warnings
+    << ",\n  \"systemc_errors\": " << report.systemc_errors
+    << ",\n  \"ok\": " << (report.ok() ? "true" : "false")
     << ",\n  \"wall_s\": " << json_number(report.wall_s) << "\n}\n";
   return j.str();
 }

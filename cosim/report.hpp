@@ -23,8 +23,9 @@ struct RunContext {
 
 // One cycle's figures from what the CC recorded, what the checker found and what the processor
 // did: t_e (first byte to last result), MOPS, the budget, slot and link utilization.
-CycleReport account_cycle(const AttentionCycle& cycle, const CycleRecord& record, const tb::ResultChecker& checker,
-                          const ProcessorStats& processor, int replicas, double budget_s, double required_mops);
+CycleReport account_cycle(const AttentionCycle& cycle, const CycleRecord& record,
+                          const tb::ResultChecker& checker, const ProcessorStats& processor,
+                          int replicas, double budget_s, double required_mops);
 
 // A SystemC report as one line: "SystemC error (<message type>): <message>".
 std::string systemc_report_line(const sc_core::sc_report& report);

@@ -43,21 +43,39 @@ void ResultEngine::reg_transport(tlm::tlm_generic_payload& trans, sc_time&) {
         status_ &= ~(v & (EMO_STATUS_DONE | EMO_STATUS_ERROR));
         irq_.set(false);
         break;
-      case EMO_RESULT_HOST_LO: host_address_ = (host_address_ & ~0xFFFFFFFFull) | v; break;
-      case EMO_RESULT_HOST_HI: host_address_ = (host_address_ & 0xFFFFFFFFull) | std::uint64_t{v} << 32; break;
-      case EMO_RESULT_COUNT: count_ = v; break;
-      default: break;
+      case EMO_RESULT_HOST_LO:
+        host_address_ = (host_address_ & ~0xFFFFFFFFull) | v;
+        break;
+      case EMO_RESULT_HOST_HI:
+        host_address_ = (host_address_ & 0xFFFFFFFFull) | std::uint64_t{v} << 32;
+        break;
+      case EMO_RESULT_COUNT:
+        count_ = v;
+        break;
+      default:
+        break;
     }
     return;
   }
   std::uint32_t v = 0;
   switch (offset) {
-    case EMO_RESULT_STATUS: v = status_; break;
-    case EMO_RESULT_HOST_LO: v = static_cast<std::uint32_t>(host_address_); break;
-    case EMO_RESULT_HOST_HI: v = static_cast<std::uint32_t>(host_address_ >> 32); break;
-    case EMO_RESULT_COUNT: v = count_; break;
-    case EMO_RESULT_COUNT_DONE: v = static_cast<std::uint32_t>(written_); break;
-    default: break;
+    case EMO_RESULT_STATUS:
+      v = status_;
+      break;
+    case EMO_RESULT_HOST_LO:
+      v = static_cast<std::uint32_t>(host_address_);
+      break;
+    case EMO_RESULT_HOST_HI:
+      v = static_cast<std::uint32_t>(host_address_ >> 32);
+      break;
+    case EMO_RESULT_COUNT:
+      v = count_;
+      break;
+    case EMO_RESULT_COUNT_DONE:
+      v = static_cast<std::uint32_t>(written_);
+      break;
+    default:
+      break;
   }
   set_payload_word(trans, v);
 }

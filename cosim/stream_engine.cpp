@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "cosim/stream_engine.hpp"
 
+#include "core/crc32.hpp"
 #include "core/emo_regs.h"
 #include "cosim/register_target.hpp"
-#include "core/crc32.hpp"
 
 namespace emo::cosim {
 
@@ -27,7 +27,9 @@ StreamEngine::StreamEngine(sc_core::sc_module_name name, IrqLine& irq, int proce
   dont_initialize();
 }
 
-bool StreamEngine::finished() const { return (status_ & (EMO_STATUS_DONE | EMO_STATUS_ERROR)) || aborted_; }
+bool StreamEngine::finished() const {
+  return (status_ & (EMO_STATUS_DONE | EMO_STATUS_ERROR)) || aborted_;
+}
 
 void StreamEngine::reset_stream() {
   parser_ = StreamParser(processor_replicas_);
@@ -56,28 +58,60 @@ void StreamEngine::reg_transport(tlm::tlm_generic_payload& trans, sc_time&) {
         if (!(status_ & EMO_STATUS_ERROR)) status_ &= ~0xFF00u;
         irq_.set(false);
         break;
-      case EMO_STREAM_REPLICAS: replicas_ = v; break;
-      case EMO_STREAM_BEATS: beats_ = v; break;
-      case EMO_STREAM_BYTES: bytes_ = v; break;
-      case EMO_STREAM_CRC: crc_expected_ = v; break;
-      case EMO_STREAM_SEQUENCE: sequence_ = v; break;
-      case EMO_STREAM_FORM: form_ = v; break;
-      default: break;
+      case EMO_STREAM_REPLICAS:
+        replicas_ = v;
+        break;
+      case EMO_STREAM_BEATS:
+        beats_ = v;
+        break;
+      case EMO_STREAM_BYTES:
+        bytes_ = v;
+        break;
+      case EMO_STREAM_CRC:
+        crc_expected_ = v;
+        break;
+      case EMO_STREAM_SEQUENCE:
+        sequence_ = v;
+        break;
+      case EMO_STREAM_FORM:
+        form_ = v;
+        break;
+      default:
+        break;
     }
     return;
   }
   std::uint32_t v = 0;
   switch (offset) {
-    case EMO_STREAM_STATUS: v = status_; break;
-    case EMO_STREAM_REPLICAS: v = replicas_; break;
-    case EMO_STREAM_BEATS: v = beats_; break;
-    case EMO_STREAM_BYTES: v = bytes_; break;
-    case EMO_STREAM_CRC: v = crc_expected_; break;
-    case EMO_STREAM_SEQUENCE: v = sequence_; break;
-    case EMO_STREAM_FORM: v = form_; break;
-    case EMO_STREAM_BEATS_DONE: v = static_cast<std::uint32_t>(beats_delivered_); break;
-    case EMO_STREAM_BYTES_DONE: v = static_cast<std::uint32_t>(bytes_received_); break;
-    default: break;
+    case EMO_STREAM_STATUS:
+      v = status_;
+      break;
+    case EMO_STREAM_REPLICAS:
+      v = replicas_;
+      break;
+    case EMO_STREAM_BEATS:
+      v = beats_;
+      break;
+    case EMO_STREAM_BYTES:
+      v = bytes_;
+      break;
+    case EMO_STREAM_CRC:
+      v = crc_expected_;
+      break;
+    case EMO_STREAM_SEQUENCE:
+      v = sequence_;
+      break;
+    case EMO_STREAM_FORM:
+      v = form_;
+      break;
+    case EMO_STREAM_BEATS_DONE:
+      v = static_cast<std::uint32_t>(beats_delivered_);
+      break;
+    case EMO_STREAM_BYTES_DONE:
+      v = static_cast<std::uint32_t>(bytes_received_);
+      break;
+    default:
+      break;
   }
   set_payload_word(trans, v);
 }
@@ -131,16 +165,22 @@ void StreamEngine::check_header() {
   const StreamHeader& h = *parser_.header();
   const sc_time now = sc_core::sc_time_stamp();
   if (h.sequence != sequence_) {
-    fail(EMO_STREAM_ERR_SEQUENCE, "stream sequence " + std::to_string(h.sequence) + ", expected " +
-                                      std::to_string(sequence_), now);
+    fail(
+        EMO_STREAM_ERR_SEQUENCE,
+        "stream sequence " + std::to_string(h.sequence) + ", expected " + std::to_string(sequence_),
+        now);
   } else if ((h.form == StreamForm::Compact) != (form_ == EMO_STREAM_FORM_COMPACT)) {
-    fail(EMO_STREAM_ERR_FORMAT, std::string("stream packed in the ") + stream_form_name(h.form) +
-                                    " form, programmed for the " +
-                                    (form_ == EMO_STREAM_FORM_COMPACT ? "compact" : "paper") + " one", now);
+    fail(EMO_STREAM_ERR_FORMAT,
+         std::string("stream packed in the ") + stream_form_name(h.form) +
+             " form, programmed for the " +
+             (form_ == EMO_STREAM_FORM_COMPACT ? "compact" : "paper") + " one",
+         now);
   } else if (h.beats != beats_ || h.replicas != replicas_) {
-    fail(EMO_STREAM_ERR_FORMAT, "stream header says " + std::to_string(h.beats) + " beats of " +
-                                    std::to_string(h.replicas) + " slots, programmed " +
-                                    std::to_string(beats_) + " of " + std::to_string(replicas_), now);
+    fail(EMO_STREAM_ERR_FORMAT,
+         "stream header says " + std::to_string(h.beats) + " beats of " +
+             std::to_string(h.replicas) + " slots, programmed " + std::to_string(beats_) + " of " +
+             std::to_string(replicas_),
+         now);
   }
 }
 
@@ -166,16 +206,18 @@ void StreamEngine::rx_transport(tlm::tlm_generic_payload& trans, sc_time& delay)
   bytes_received_ += length;
   trans.set_response_status(tlm::TLM_OK_RESPONSE);
   if (started_ && bytes_received_ > bytes_) {
-    fail(EMO_STREAM_ERR_FORMAT, "more bytes than the programmed " + std::to_string(bytes_), arrival);
+    fail(EMO_STREAM_ERR_FORMAT, "more bytes than the programmed " + std::to_string(bytes_),
+         arrival);
     return;
   }
   const std::uint64_t consumed_before = parser_.bytes_consumed();
   parsed_.clear();
   parser_.set_table_entries(table_.entries());
   if (!parser_.feed(data, length, parsed_)) {
-    const std::uint32_t code = parser_.error() == StreamParser::Error::Replicas ? EMO_STREAM_ERR_REPLICAS
-                               : parser_.error() == StreamParser::Error::Index ? EMO_STREAM_ERR_INDEX
-                                                                               : EMO_STREAM_ERR_FORMAT;
+    const std::uint32_t code =
+        parser_.error() == StreamParser::Error::Replicas ? EMO_STREAM_ERR_REPLICAS
+        : parser_.error() == StreamParser::Error::Index  ? EMO_STREAM_ERR_INDEX
+                                                         : EMO_STREAM_ERR_FORMAT;
     fail(code, parser_.error_text(), arrival);
     return;
   }

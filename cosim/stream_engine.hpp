@@ -7,12 +7,12 @@
 // (the link's flow control), which the processor frees as FIFO-in takes beats.
 #pragma once
 
+#include <tlm_utils/simple_target_socket.h>
 #include <cstdint>
 #include <deque>
 #include <string>
 #include <systemc>
 #include <tlm>
-#include <tlm_utils/simple_target_socket.h>
 
 #include "core/beat.hpp"
 #include "core/emo_regs.h"

@@ -69,7 +69,7 @@ class StreamParser {
   std::vector<QueueState> queues_;
   Part part_ = Part::Header;
   std::vector<std::uint8_t> partial_;
-  std::vector<std::uint8_t> flags_;  // the current block's last flags
+  std::vector<std::uint8_t> flags_;     // the current block's last flags
   std::size_t flag_bytes_pending_ = 0;  // counted towards the block's first beat
   std::uint64_t beats_parsed_ = 0;
   std::uint64_t bytes_ = 0;

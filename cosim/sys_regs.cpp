@@ -30,16 +30,26 @@ void SysRegs::b_transport(tlm::tlm_generic_payload& trans, sc_core::sc_time&) {
 
 const char* firmware_state_name(std::uint32_t state) {
   switch (state) {
-    case EMO_FW_STATE_BOOT: return "BOOT";
-    case EMO_FW_STATE_IDLE: return "IDLE";
-    case EMO_FW_STATE_DECODE: return "DECODE";
-    case EMO_FW_STATE_PROGRAM: return "PROGRAM";
-    case EMO_FW_STATE_WAIT_STREAM: return "WAIT_STREAM";
-    case EMO_FW_STATE_WAIT_RESULTS: return "WAIT_RESULTS";
-    case EMO_FW_STATE_REPORT: return "REPORT";
-    case EMO_FW_STATE_HALTED: return "HALTED";
-    case EMO_FW_STATE_LOAD_TABLE: return "LOAD_TABLE";
-    default: return "UNKNOWN";
+    case EMO_FW_STATE_BOOT:
+      return "BOOT";
+    case EMO_FW_STATE_IDLE:
+      return "IDLE";
+    case EMO_FW_STATE_DECODE:
+      return "DECODE";
+    case EMO_FW_STATE_PROGRAM:
+      return "PROGRAM";
+    case EMO_FW_STATE_WAIT_STREAM:
+      return "WAIT_STREAM";
+    case EMO_FW_STATE_WAIT_RESULTS:
+      return "WAIT_RESULTS";
+    case EMO_FW_STATE_REPORT:
+      return "REPORT";
+    case EMO_FW_STATE_HALTED:
+      return "HALTED";
+    case EMO_FW_STATE_LOAD_TABLE:
+      return "LOAD_TABLE";
+    default:
+      return "UNKNOWN";
   }
 }
 

@@ -3,10 +3,10 @@
 // fault reports can name the stage), and the processor's replica count.
 #pragma once
 
+#include <tlm_utils/simple_target_socket.h>
 #include <cstdint>
 #include <systemc>
 #include <tlm>
-#include <tlm_utils/simple_target_socket.h>
 
 namespace emo::cosim {
 

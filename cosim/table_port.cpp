@@ -36,7 +36,8 @@ void TablePort::take_word(std::uint32_t word) {
   words_[word_count_++] = word;
   if (word_count_ < EMO_TABLE_ENTRY_WORDS) return;
   word_count_ = 0;
-  pending_.push_back({static_cast<std::uint16_t>(entries_), {words_[0], words_[1], words_[2], words_[3], words_[4]}});
+  pending_.push_back({static_cast<std::uint16_t>(entries_),
+                      {words_[0], words_[1], words_[2], words_[3], words_[4]}});
   ++entries_;
   write_event_.notify(sc_core::SC_ZERO_TIME);
 }
@@ -52,11 +53,20 @@ void TablePort::reg_transport(tlm::tlm_generic_payload& trans, sc_core::sc_time&
   }
   std::uint32_t v = 0;
   switch (offset) {
-    case EMO_TABLE_ENTRIES: v = entries_; break;
-    case EMO_TABLE_CRC: v = crc_; break;
-    case EMO_TABLE_DEPTH: v = depth_; break;
-    case EMO_TABLE_STATUS: v = refused_ ? EMO_STATUS_ERROR : 0u; break;
-    default: break;
+    case EMO_TABLE_ENTRIES:
+      v = entries_;
+      break;
+    case EMO_TABLE_CRC:
+      v = crc_;
+      break;
+    case EMO_TABLE_DEPTH:
+      v = depth_;
+      break;
+    case EMO_TABLE_STATUS:
+      v = refused_ ? EMO_STATUS_ERROR : 0u;
+      break;
+    default:
+      break;
   }
   set_payload_word(trans, v);
 }

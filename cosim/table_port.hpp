@@ -7,11 +7,11 @@
 // is not below the count.
 #pragma once
 
+#include <tlm_utils/simple_target_socket.h>
 #include <cstdint>
 #include <deque>
 #include <systemc>
 #include <tlm>
-#include <tlm_utils/simple_target_socket.h>
 
 #include "core/emo_regs.h"
 #include "core/parameter_table.hpp"

@@ -12,15 +12,16 @@
 namespace emo::evaluation {
 
 struct FigureBar {
-  std::string column_key;  // a column of the report
-  std::string short_label; // under the bar
-  std::string color;       // "#1f77b4"
+  std::string column_key;   // a column of the report
+  std::string short_label;  // under the bar
+  std::string color;        // "#1f77b4"
 };
 
 // A panel's bar for a measured column is its lowest capacity over the panel's three scenarios
 // (the figures of one complexity differ by a fraction of a percent; the lowest is the one a
 // designer can count on). Throws std::out_of_range for a key the report lacks.
-std::string comparison_figure_gnuplot(const ComparisonReport& report, const std::vector<FigureBar>& bars,
+std::string comparison_figure_gnuplot(const ComparisonReport& report,
+                                      const std::vector<FigureBar>& bars,
                                       const std::string& png_path, const std::string& svg_path);
 
 }  // namespace emo::evaluation

@@ -27,7 +27,8 @@ std::size_t scenario_index(const std::vector<paper::Scenario>& scenarios, const 
 }
 
 // The measured column standing for `platform`, if the report has one.
-const CapacityColumn* measured_column_for(const ComparisonReport& report, paper::PaperPlatform platform) {
+const CapacityColumn* measured_column_for(const ComparisonReport& report,
+                                          paper::PaperPlatform platform) {
   for (const auto& c : report.columns) {
     if (c.measured && c.stands_for && *c.stands_for == platform) return &c;
   }
@@ -37,7 +38,7 @@ const CapacityColumn* measured_column_for(const ComparisonReport& report, paper:
 // The paper's Stratix III platform as the presets define it: what its 10 GbE link carries at
 // the paper's 24 B per contribution, in which datagrams, and what its replicas could compute.
 struct EthernetPlatformFacts {
-  double link_rate_m;   // M contributions/s
+  double link_rate_m;  // M contributions/s
   int payload_bytes, overhead_bytes;
   int replicas;
   double compute_mops;  // R x Fmax(R)
@@ -48,22 +49,24 @@ EthernetPlatformFacts stratix3_ethernet_facts() {
   const paper::LinkPreset& link = paper::find_link(platform.link);
   const paper::DevicePreset& device = paper::find_device(platform.device);
   const int replicas = device.max_replicas;
-  return {paper::link_contribution_rate(link, static_cast<double>(ContributionBytes)) / 1e6, link.max_payload_bytes,
-          link.overhead_bytes, replicas, replicas * paper::fmax_for(device, replicas).mhz};
+  return {paper::link_contribution_rate(link, static_cast<double>(ContributionBytes)) / 1e6,
+          link.max_payload_bytes, link.overhead_bytes, replicas,
+          replicas * paper::fmax_for(device, replicas).mhz};
 }
 
-// Why a column's verdict differs from the text's: the two cases docs/design.md §8 and the text itself
-// raise, explained; anything else gets the arithmetic, so that a surprise is never silent.
-std::string disagreement_reason(const ComparisonReport& report, const CapacityColumn& column, std::size_t s,
-                                const paper::ClaimAssertion& claim) {
+// Why a column's verdict differs from the text's: the two cases docs/design.md §8 and the text
+// itself raise, explained; anything else gets the arithmetic, so that a surprise is never silent.
+std::string disagreement_reason(const ComparisonReport& report, const CapacityColumn& column,
+                                std::size_t s, const paper::ClaimAssertion& claim) {
   const paper::Scenario& scenario = report.scenarios[s];
   const double capacity = column.capacity_mops[s];
   const int required = scenario.required_mops();
   const CapacityColumn* measured_s3 = measured_column_for(report, paper::PaperPlatform::StratixIII);
   std::ostringstream why;
-  if (claim.platform == paper::PaperPlatform::StratixIII && scenario.name() == "complex/stressed/2.0" &&
-      !column.measured) {
-    why << "Table 9's 40 MOPS exceeds 39 strictly, so by the paper's own Stratix III figure it solves this "
+  if (claim.platform == paper::PaperPlatform::StratixIII &&
+      scenario.name() == "complex/stressed/2.0" && !column.measured) {
+    why << "Table 9's 40 MOPS exceeds 39 strictly, so by the paper's own Stratix III figure it "
+           "solves this "
            "scenario, yet the text says only Dual, Quad and Stratix IV do (docs/design.md §8). ";
     if (measured_s3) {
       const double measured = measured_s3->capacity_mops[s];
@@ -71,36 +74,52 @@ std::string disagreement_reason(const ComparisonReport& report, const CapacityCo
       const EthernetPlatformFacts eth = stratix3_ethernet_facts();
       why << "The co-simulation sides with " << (solves ? "Table 9" : "the text")
           << ": Stratix III behind 10 Gb/s Ethernet is link-bound at " << mops_text(measured)
-          << " MOPS, the link carrying at most " << format("%.1f", eth.link_rate_m) << " M contributions/s ("
-          << ContributionBytes << " B each in " << eth.payload_bytes << " B UDP datagrams paying "
-          << eth.overhead_bytes << " B of Ethernet/IP/UDP framing and gap) less the stream's own framing; its "
-          << eth.replicas << " replicas could do " << format("%.0f", std::floor(eth.compute_mops)) << " MOPS. ";
+          << " MOPS, the link carrying at most " << format("%.1f", eth.link_rate_m)
+          << " M contributions/s (" << ContributionBytes << " B each in " << eth.payload_bytes
+          << " B UDP datagrams paying " << eth.overhead_bytes
+          << " B of Ethernet/IP/UDP framing and gap) less the stream's own framing; its "
+          << eth.replicas << " replicas could do " << format("%.0f", std::floor(eth.compute_mops))
+          << " MOPS. ";
       if (solves) {
-        why << "That is " << format("%.1f", (measured / required - 1) * 100) << " % above " << required
-            << ", so it solves the scenario; the text's verdict needs a platform that loses more than "
+        why << "That is " << format("%.1f", (measured / required - 1) * 100) << " % above "
+            << required
+            << ", so it solves the scenario; the text's verdict needs a platform that loses more "
+               "than "
             << format("%.1f", (1 - required / eth.link_rate_m) * 100)
-            << " % of the link's rate (to framing, DMA gaps or a slower clock), which this one does not.";
+            << " % of the link's rate (to framing, DMA gaps or a slower clock), which this one "
+               "does not.";
       } else {
-        why << "Table 9's 40 is the link's rate rounded up; a platform that delivers what the link allows is under "
-            << required << ", which is the text's verdict (and the '38 MOPS' the text quotes for Stratix III elsewhere).";
+        why << "Table 9's 40 is the link's rate rounded up; a platform that delivers what the link "
+               "allows is under "
+            << required
+            << ", which is the text's verdict (and the '38 MOPS' the text quotes for Stratix III "
+               "elsewhere).";
       }
     }
     return why.str();
   }
-  if (claim.platform == paper::PaperPlatform::StratixIII && scenario.name() == "complex/normal/1.0" && !claim.solves) {
-    why << "The text contradicts itself: one sentence has Stratix III solving 'complex problem and normal agent at "
-           "1m/s - 38MOPS', the next has Dual-Core solving it where Stratix III cannot, at 33 MOPS. Table 4 says "
+  if (claim.platform == paper::PaperPlatform::StratixIII &&
+      scenario.name() == "complex/normal/1.0" && !claim.solves) {
+    why << "The text contradicts itself: one sentence has Stratix III solving 'complex problem and "
+           "normal agent at "
+           "1m/s - 38MOPS', the next has Dual-Core solving it where Stratix III cannot, at 33 "
+           "MOPS. Table 4 says "
            "33 MOPS; "
         << mops_text(capacity) << " MOPS exceeds it, so Stratix III solves it"
         << (column.measured ? " as measured" : " by the paper's own figure")
-        << ". The '38 MOPS' is no Table 4 figure for this scenario; the sentence may quote a platform's throughput "
+        << ". The '38 MOPS' is no Table 4 figure for this scenario; the sentence may quote a "
+           "platform's throughput "
            "rather than the requirement";
-    if (measured_s3) why << " (the co-simulated Stratix III delivers " << mops_text(measured_s3->capacity_mops[s]) << ")";
+    if (measured_s3)
+      why << " (the co-simulated Stratix III delivers " << mops_text(measured_s3->capacity_mops[s])
+          << ")";
     why << ".";
     return why.str();
   }
-  why << column.label << " has " << mops_text(capacity) << " MOPS against " << required << " required: "
-      << (capacity_solves(capacity, required) ? "strictly more, so it solves it" : "not strictly more, so it does not");
+  why << column.label << " has " << mops_text(capacity) << " MOPS against " << required
+      << " required: "
+      << (capacity_solves(capacity, required) ? "strictly more, so it solves it"
+                                              : "not strictly more, so it does not");
   if (column.measured && s < column.t_e_s.size() && column.t_e_s[s] > 0) {
     why << " (t_e " << format("%.3f", column.t_e_s[s] * 1e3) << " ms against a budget of "
         << format("%.3f", scenario.budget_s() * 1e3) << " ms)";
@@ -126,9 +145,10 @@ std::vector<std::string> verdict_changes(const ComparisonReport& report) {
       const bool by_measure = capacity_solves(measured->capacity_mops[s], required);
       if (by_paper == by_measure) continue;
       ++changed;
-      out.push_back(report.scenarios[s].name() + " (" + std::to_string(required) + " MOPS): " + paper.label +
-                    (by_paper ? " solves it, " : " does not solve it, ") + measured->label + " at " +
-                    mops_text(measured->capacity_mops[s]) + (by_measure ? " does." : " does not."));
+      out.push_back(
+          report.scenarios[s].name() + " (" + std::to_string(required) + " MOPS): " + paper.label +
+          (by_paper ? " solves it, " : " does not solve it, ") + measured->label + " at " +
+          mops_text(measured->capacity_mops[s]) + (by_measure ? " does." : " does not."));
     }
     if (changed == 0) {
       out.push_back(paper.label + " and " + measured->label + " reach the same verdict on all " +
@@ -158,11 +178,14 @@ std::string paper_counts_sentence(const ComparisonReport& report) {
     const SolvedCount n = report.solved(*column);
     all_equal = all_equal && n.solved == stated.solved;
     counts.push_back(label + " " + std::to_string(n.solved) + "/" + std::to_string(n.total) +
-                     (n.solved == stated.solved ? "" : " (the paper says " + std::to_string(stated.solved) + ")"));
+                     (n.solved == stated.solved
+                          ? ""
+                          : " (the paper says " + std::to_string(stated.solved) + ")"));
     for (std::size_t s = 0; s < report.scenarios.size(); ++s) {
       if (column->capacity_mops[s] == report.scenarios[s].required_mops()) {
-        ties.push_back(label + "'s " + mops_text(column->capacity_mops[s]) + " MOPS does not solve " +
-                       report.scenarios[s].name() + "'s " + std::to_string(report.scenarios[s].required_mops()));
+        ties.push_back(label + "'s " + mops_text(column->capacity_mops[s]) +
+                       " MOPS does not solve " + report.scenarios[s].name() + "'s " +
+                       std::to_string(report.scenarios[s].required_mops()));
       }
     }
   }
@@ -227,7 +250,8 @@ std::vector<Disagreement> find_disagreements(const ComparisonReport& report) {
   return out;
 }
 
-std::vector<std::string> quoted_requirement_mismatches(const std::vector<paper::Scenario>& scenarios) {
+std::vector<std::string> quoted_requirement_mismatches(
+    const std::vector<paper::Scenario>& scenarios) {
   std::vector<std::string> out;
   for (const auto& q : paper::paper_quoted_requirements()) {
     const std::size_t s = scenario_index(scenarios, q.scenario);
@@ -244,12 +268,17 @@ std::vector<std::string> quoted_requirement_mismatches(const std::vector<paper::
 std::string comparison_markdown(const ComparisonReport& report, const std::string& figure_name) {
   std::ostringstream md;
   md << "# Platform comparison: the 27 scenarios of Table 4 on every platform\n\n"
-     << "Made by `" << report.command << "`" << (report.provenance.empty() ? "" : " (" + report.provenance + ")")
-     << " on " << report.machine << " in " << format("%.0f", report.run_time_s) << " s. A platform solves a scenario when its capacity exceeds the scenario's required MOPS strictly "
-        "(docs/design.md §8); measured capacities are contributions / t_e of the run named in the CSV.\n\n";
+     << "Made by `" << report.command << "`"
+     << (report.provenance.empty() ? "" : " (" + report.provenance + ")") << " on "
+     << report.machine << " in " << format("%.0f", report.run_time_s)
+     << " s. A platform solves a scenario when its capacity exceeds the scenario's required MOPS "
+        "strictly "
+        "(docs/design.md §8); measured capacities are contributions / t_e of the run named in the "
+        "CSV.\n\n";
   md << "![capacity bars against each scenario's requirement](" << figure_name << ")\n\n";
 
-  md << "## Summary, next to the paper's\n\n| platform | capacity (MOPS) | solved here | the paper says |\n|---|---|---|---|\n";
+  md << "## Summary, next to the paper's\n\n| platform | capacity (MOPS) | solved here | the paper "
+        "says |\n|---|---|---|---|\n";
   for (const auto& column : report.columns) {
     double lo = column.capacity_mops.front(), hi = lo;
     for (double v : column.capacity_mops) {
@@ -267,17 +296,20 @@ std::string comparison_markdown(const ComparisonReport& report, const std::strin
     }
     if (column.measured && column.stands_for) {
       for (const auto& p : paper::paper_summary()) {
-        if (p.platform == *column.stands_for) paper = std::to_string(p.solved) + "/27 at " +
-                                                      mops_text(paper::paper_platform(p.platform).capacity_mops);
+        if (p.platform == *column.stands_for)
+          paper = std::to_string(p.solved) + "/27 at " +
+                  mops_text(paper::paper_platform(p.platform).capacity_mops);
       }
     }
     md << "| " << column.label << " | "
-       << (hi - lo < 0.05 ? mops_text(lo) : mops_text(lo) + " to " + mops_text(hi)) << " | " << n.solved << "/"
-       << n.total << " (" << format("%.1f", n.percent()) << " %) | " << (paper.empty() ? "-" : paper) << " |\n";
+       << (hi - lo < 0.05 ? mops_text(lo) : mops_text(lo) + " to " + mops_text(hi)) << " | "
+       << n.solved << "/" << n.total << " (" << format("%.1f", n.percent()) << " %) | "
+       << (paper.empty() ? "-" : paper) << " |\n";
   }
   md << "\n" << paper_counts_sentence(report) << "\n\n";
 
-  md << "## Scenario by scenario\n\nEach cell: capacity in MOPS, and whether it solves the scenario.\n\n"
+  md << "## Scenario by scenario\n\nEach cell: capacity in MOPS, and whether it solves the "
+        "scenario.\n\n"
      << "| scenario | Mopc | required MOPS | t_e budget (ms) |";
   for (const auto& column : report.columns) md << " " << column.label << " |";
   md << "\n|---|---|---|---|";
@@ -285,8 +317,8 @@ std::string comparison_markdown(const ComparisonReport& report, const std::strin
   md << "\n";
   for (std::size_t s = 0; s < report.scenarios.size(); ++s) {
     const paper::Scenario& sc = report.scenarios[s];
-    md << "| " << sc.name() << " | " << format("%.1f M", sc.contributions_per_cycle() / 1e6) << " | "
-       << sc.required_mops() << " | " << format("%.3f", sc.budget_s() * 1e3) << " |";
+    md << "| " << sc.name() << " | " << format("%.1f M", sc.contributions_per_cycle() / 1e6)
+       << " | " << sc.required_mops() << " | " << format("%.3f", sc.budget_s() * 1e3) << " |";
     for (const auto& column : report.columns) {
       const double v = column.capacity_mops[s];
       md << " " << mops_text(v) << " " << yes_no(capacity_solves(v, sc.required_mops())) << " |";
@@ -296,18 +328,20 @@ std::string comparison_markdown(const ComparisonReport& report, const std::strin
 
   md << "\n## Where our measurement and the paper's text disagree\n\n";
   const std::vector<Disagreement> disagreements = find_disagreements(report);
-  if (disagreements.empty()) md << "Nowhere: every sentence of §5 holds for every column standing for its platform.\n";
+  if (disagreements.empty())
+    md << "Nowhere: every sentence of §5 holds for every column standing for its platform.\n";
   for (const auto& d : disagreements) {
-    md << "- **" << d.scenario << ", " << d.column << "** (" << d.required_mops << " MOPS required): the text says it "
-       << (d.text_says_solves ? "solves" : "does not solve") << " it (\"" << d.quote << "\"); "
-       << mops_text(d.capacity_mops) << " MOPS " << (d.verdict_solves ? "does" : "does not") << ". " << d.reason
-       << "\n";
+    md << "- **" << d.scenario << ", " << d.column << "** (" << d.required_mops
+       << " MOPS required): the text says it " << (d.text_says_solves ? "solves" : "does not solve")
+       << " it (\"" << d.quote << "\"); " << mops_text(d.capacity_mops) << " MOPS "
+       << (d.verdict_solves ? "does" : "does not") << ". " << d.reason << "\n";
   }
   for (const auto& q : quoted_requirement_mismatches(report.scenarios)) md << "- " << q << "\n";
   md << "- Capacities: the paper's Stratix III and Stratix IV bars are Table 9's link rates ("
      << mops_text(paper::paper_platform(paper::PaperPlatform::StratixIII).capacity_mops) << " and "
      << mops_text(paper::paper_platform(paper::PaperPlatform::StratixIV).capacity_mops)
-     << " MOPS); the co-simulated platforms deliver what the summary above shows, just under them: 10 Gb/s Ethernet "
+     << " MOPS); the co-simulated platforms deliver what the summary above shows, just under them: "
+        "10 Gb/s Ethernet "
         "carries "
      << format("%.1f", stratix3_ethernet_facts().link_rate_m) << " M contributions/s, not "
      << mops_text(paper::paper_platform(paper::PaperPlatform::StratixIII).capacity_mops)
@@ -315,8 +349,10 @@ std::string comparison_markdown(const ComparisonReport& report, const std::strin
      << " B per contribution (docs/design.md §6).\n";
   for (const auto& d : verdict_changes(report)) md << "- " << d << "\n";
 
-  md << "\n## Marginal verdicts\n\nMeasured capacities within 5 % of a scenario's requirement, where a small "
-        "change of platform (framing, a clock) or, for this machine, of its load would turn the verdict:\n\n";
+  md << "\n## Marginal verdicts\n\nMeasured capacities within 5 % of a scenario's requirement, "
+        "where a small "
+        "change of platform (framing, a clock) or, for this machine, of its load would turn the "
+        "verdict:\n\n";
   int marginal = 0;
   for (const auto& column : report.columns) {
     if (!column.measured) continue;
@@ -325,32 +361,35 @@ std::string comparison_markdown(const ComparisonReport& report, const std::strin
       const double margin = (column.capacity_mops[s] - required) / required;
       if (std::abs(margin) >= 0.05) continue;
       ++marginal;
-      md << "- " << report.scenarios[s].name() << " (" << required << " MOPS): " << column.label << " at "
-         << mops_text(column.capacity_mops[s]) << " (" << format("%+.1f", margin * 100) << " %), "
-         << (margin > 0 ? "solved" : "not solved") << "\n";
+      md << "- " << report.scenarios[s].name() << " (" << required << " MOPS): " << column.label
+         << " at " << mops_text(column.capacity_mops[s]) << " (" << format("%+.1f", margin * 100)
+         << " %), " << (margin > 0 ? "solved" : "not solved") << "\n";
     }
   }
   if (marginal == 0) md << "- none\n";
 
   md << "\n## How each column was made\n\n";
-  for (const auto& column : report.columns) md << "- **" << column.label << "**: " << column.source << "\n";
+  for (const auto& column : report.columns)
+    md << "- **" << column.label << "**: " << column.source << "\n";
   for (const auto& m : report.method) md << "- " << m << "\n";
   return md.str();
 }
 
 std::string comparison_csv(const ComparisonReport& report) {
   std::ostringstream csv;
-  csv << "scenario,complexity,state,speed_mps,mopc,required_mops,budget_ms,column,label,measured,capacity_mops,"
+  csv << "scenario,complexity,state,speed_mps,mopc,required_mops,budget_ms,column,label,measured,"
+         "capacity_mops,"
          "t_e_ms,solved,measured_on\n";
   for (std::size_t s = 0; s < report.scenarios.size(); ++s) {
     const paper::Scenario& sc = report.scenarios[s];
     for (const auto& column : report.columns) {
       const double t_e = s < column.t_e_s.size() ? column.t_e_s[s] : 0.0;
-      csv << sc.name() << "," << paper::complexity_name(sc.complexity) << "," << paper::state_name(sc.state) << ","
-          << format("%.1f", sc.speed_mps()) << "," << sc.contributions_per_cycle() << "," << sc.required_mops()
-          << "," << format("%.6f", sc.budget_s() * 1e3) << "," << column.key << ",\"" << column.label << "\","
-          << (column.measured ? 1 : 0) << "," << format("%.4f", column.capacity_mops[s]) << ","
-          << (t_e > 0 ? format("%.6f", t_e * 1e3) : "") << ","
+      csv << sc.name() << "," << paper::complexity_name(sc.complexity) << ","
+          << paper::state_name(sc.state) << "," << format("%.1f", sc.speed_mps()) << ","
+          << sc.contributions_per_cycle() << "," << sc.required_mops() << ","
+          << format("%.6f", sc.budget_s() * 1e3) << "," << column.key << ",\"" << column.label
+          << "\"," << (column.measured ? 1 : 0) << "," << format("%.4f", column.capacity_mops[s])
+          << "," << (t_e > 0 ? format("%.6f", t_e * 1e3) : "") << ","
           << (capacity_solves(column.capacity_mops[s], sc.required_mops()) ? 1 : 0) << ","
           << (s < column.measured_on.size() ? column.measured_on[s] : "") << "\n";
     }

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // The platform comparison (paper §5): a capacity per platform and scenario, the verdicts under
-// docs/design.md §8's strict rule, the checks of the paper's text against them, and the Markdown and CSV
-// tables the report writes.
+// docs/design.md §8's strict rule, the checks of the paper's text against them, and the Markdown
+// and CSV tables the report writes.
 #pragma once
 
 #include <optional>
@@ -15,9 +15,9 @@
 namespace emo::evaluation {
 
 struct CapacityColumn {
-  std::string key;    // "single", "stratix3-cosim", "multicore-2", ...
-  std::string label;  // what the table's header says
-  std::string source; // where the figure comes from, in a sentence
+  std::string key;     // "single", "stratix3-cosim", "multicore-2", ...
+  std::string label;   // what the table's header says
+  std::string source;  // where the figure comes from, in a sentence
   bool measured = false;
   // The paper platform this column stands for, when the paper's text makes claims about it.
   std::optional<paper::PaperPlatform> stands_for;
@@ -57,11 +57,13 @@ struct ComparisonReport {
 // with the reason (docs/design.md §8's Stratix III / 39-MOPS case among them).
 std::vector<Disagreement> find_disagreements(const ComparisonReport& report);
 // Text that quotes a requirement other than Table 4's.
-std::vector<std::string> quoted_requirement_mismatches(const std::vector<paper::Scenario>& scenarios);
+std::vector<std::string> quoted_requirement_mismatches(
+    const std::vector<paper::Scenario>& scenarios);
 
 // The report in Markdown: summary against the paper's, scenario by scenario, disagreements, method.
 std::string comparison_markdown(const ComparisonReport& report, const std::string& figure_name);
-// One row per scenario and column: scenario,complexity,state,speed_mps,mopc,required_mops,budget_ms,
+// One row per scenario and column:
+// scenario,complexity,state,speed_mps,mopc,required_mops,budget_ms,
 // column,label,measured,capacity_mops,t_e_ms,solved,measured_on
 std::string comparison_csv(const ComparisonReport& report);
 

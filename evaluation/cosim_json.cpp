@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "evaluation/cosim_json.hpp"
 
-// Boost 1.74's JSON parser pulls in the old global bind placeholders and warns unless asked for them.
+// Boost 1.74's JSON parser pulls in the old global bind placeholders and warns unless asked for
+// them.
 #define BOOST_BIND_GLOBAL_PLACEHOLDERS
 #include <boost/property_tree/json_parser.hpp>
 #include <boost/property_tree/ptree.hpp>
@@ -63,16 +64,19 @@ CosimPoint read_cosim_json(const std::string& path) {
 CosimPoint read_reused_cosim_json(const std::string& path, const CosimSettings& expected) {
   const CosimPoint p = read_cosim_json(path);
   auto refuse = [&](const std::string& what, const std::string& has, const std::string& wanted) {
-    throw std::invalid_argument(path + ": reused report made with " + what + " " + has + ", this run asks for " +
-                                wanted + " (delete it, or run without --reuse)");
+    throw std::invalid_argument(path + ": reused report made with " + what + " " + has +
+                                ", this run asks for " + wanted +
+                                " (delete it, or run without --reuse)");
   };
   if (p.scenario != expected.scenario) refuse("scenario", p.scenario, expected.scenario);
   if (p.device != expected.device) refuse("device", p.device, expected.device);
   if (p.link != expected.link) refuse("link", p.link, expected.link);
-  if (p.replicas != expected.replicas) refuse("replicas", std::to_string(p.replicas), std::to_string(expected.replicas));
+  if (p.replicas != expected.replicas)
+    refuse("replicas", std::to_string(p.replicas), std::to_string(expected.replicas));
   if (p.stream != expected.stream) refuse("stream", p.stream, expected.stream);
   if (!p.seeded) refuse("a trace file", "(no seed)", "seed " + std::to_string(expected.seed));
-  if (p.seed != expected.seed) refuse("seed", std::to_string(p.seed), std::to_string(expected.seed));
+  if (p.seed != expected.seed)
+    refuse("seed", std::to_string(p.seed), std::to_string(expected.seed));
   return p;
 }
 

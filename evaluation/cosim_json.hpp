@@ -16,10 +16,10 @@ struct CosimPoint {
   std::uint64_t seed = 0;        // the agent simulator's, when seeded
   double fmax_mhz = 0;
   bool fmax_extrapolated = false;
-  double link_ceiling_mops = 0;  // the link preset's contribution rate at 24 B
+  double link_ceiling_mops = 0;          // the link preset's contribution rate at 24 B
   double compact_link_ceiling_mops = 0;  // and at the compact stream's bytes (0 in older reports)
-  bool ok = false;               // every result matched, every latency check passed
-  std::string error;             // the platform's fault, if any
+  bool ok = false;                       // every result matched, every latency check passed
+  std::string error;                     // the platform's fault, if any
   // Cycle 0 (the points run one cycle each):
   std::uint64_t emotions = 0, contributions = 0, beats = 0, stream_bytes = 0;
   std::uint64_t processor_cycles = 0, mismatched = 0;

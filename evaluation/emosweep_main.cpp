@@ -6,8 +6,8 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <optional>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -55,9 +55,11 @@ EmocosimModels emocosim_models(const std::string& emocosim, const std::string& s
   std::string line;
   EmocosimModels models;
   const std::string built_tag = "replica counts built into this binary:";
-  const std::string runs_tag = "replica counts this binary runs (a count without its own model on the next larger one):";
+  const std::string runs_tag =
+      "replica counts this binary runs (a count without its own model on the next larger one):";
   while (std::getline(in, line)) {
-    for (auto [tag, counts] : {std::pair{&built_tag, &models.built}, std::pair{&runs_tag, &models.runs}}) {
+    for (auto [tag, counts] :
+         {std::pair{&built_tag, &models.built}, std::pair{&runs_tag, &models.runs}}) {
       if (line.rfind(*tag, 0) != 0) continue;
       std::istringstream nums(line.substr(tag->size()));
       int n;
@@ -69,13 +71,15 @@ EmocosimModels emocosim_models(const std::string& emocosim, const std::string& s
 }
 
 struct SweepOptions {
-  std::string out_dir = "build/sweep", emocosim, command_label, replicas_text, streams_text = "paper,compact";
+  std::string out_dir = "build/sweep", emocosim, command_label, replicas_text,
+              streams_text = "paper,compact";
   std::vector<StreamForm> forms;
   std::vector<int> replicas;  // --replicas, or the default for the run's size
   bool quick = false, reuse = false, plan_only = false;
   unsigned jobs = 2;
   std::uint64_t seed = 1;
-  std::uint64_t contributions = 0;  // --contributions: every point's cycle (0: full, quick QuickContributions)
+  std::uint64_t contributions =
+      0;  // --contributions: every point's cycle (0: full, quick QuickContributions)
   LauncherOptions launcher;
 };
 
@@ -87,21 +91,25 @@ constexpr std::uint64_t QuickContributions = 250'000;
 bool read_options(int argc, char** argv, SweepOptions& o) {
   po::options_description opts("emosweep: the replica sweep. Options");
   cli::add_help(opts);
-  opts.add_options()
-      ("out", po::value(&o.out_dir)->default_value(o.out_dir), "output folder")
-      ("quick", po::bool_switch(&o.quick), "R = 1, 2, 4, 7, 8, 12, 16 on an eighth-size cycle (a few minutes)")
-      ("replicas", po::value(&o.replicas_text), "replica counts, e.g. 1..16 or 1,4,8 (default 1..8,10,12,14,16)")
-      ("streams", po::value(&o.streams_text)->default_value(o.streams_text),
-       "stream forms, a comma-separated list of paper (24 B a contribution, as in the paper) and compact "
-       "(5 B and a parameter table on the chip)")
-      ("contributions", po::value(&o.contributions)->default_value(0),
-       "contributions in every point's cycle (0: the full 2 M, quick 250 k)")
-      ("jobs", po::value(&o.jobs)->default_value(2), "co-simulations at a time (at most 2 on this machine)")
-      ("seed", po::value(&o.seed)->default_value(1), "the agent simulator's seed")
-      ("emocosim", po::value(&o.emocosim), "the emocosim binary (default: beside emosweep)")
-      ("reuse", po::bool_switch(&o.reuse), "reuse JSON reports already in OUT/points")
-      ("plan-only", po::bool_switch(&o.plan_only), "print the points, their sizes and estimated costs, and stop")
-      ("command", po::value(&o.command_label), "how the outputs say they were made");
+  opts.add_options()("out", po::value(&o.out_dir)->default_value(o.out_dir), "output folder")(
+      "quick", po::bool_switch(&o.quick),
+      "R = 1, 2, 4, 7, 8, 12, 16 on an eighth-size cycle (a few minutes)")(
+      "replicas", po::value(&o.replicas_text),
+      "replica counts, e.g. 1..16 or 1,4,8 (default 1..8,10,12,14,16)")(
+      "streams", po::value(&o.streams_text)->default_value(o.streams_text),
+      "stream forms, a comma-separated list of paper (24 B a contribution, as in the paper) and "
+      "compact "
+      "(5 B and a parameter table on the chip)")(
+      "contributions", po::value(&o.contributions)->default_value(0),
+      "contributions in every point's cycle (0: the full 2 M, quick 250 k)")(
+      "jobs", po::value(&o.jobs)->default_value(2),
+      "co-simulations at a time (at most 2 on this machine)")(
+      "seed", po::value(&o.seed)->default_value(1), "the agent simulator's seed")(
+      "emocosim", po::value(&o.emocosim), "the emocosim binary (default: beside emosweep)")(
+      "reuse", po::bool_switch(&o.reuse), "reuse JSON reports already in OUT/points")(
+      "plan-only", po::bool_switch(&o.plan_only),
+      "print the points, their sizes and estimated costs, and stop")(
+      "command", po::value(&o.command_label), "how the outputs say they were made");
   add_launcher_options(opts, o.launcher);
   if (!cli::parse(opts, argc, argv)) return false;
   if (o.jobs < 1) throw po::error("--jobs must be at least 1");
@@ -129,10 +137,10 @@ bool read_options(int argc, char** argv, SweepOptions& o) {
 // assembling step reads each point's JSON where the plan put it.
 struct SweepPlan {
   SweepPlanRule rule;
-  std::vector<int> skipped;        // replica counts asked for that emocosim cannot run
+  std::vector<int> skipped;  // replica counts asked for that emocosim cannot run
   std::vector<SweepPoint> points;
-  std::vector<std::string> json;   // each point's report
-  std::vector<Job> jobs;           // the runs that make them (--reuse leaves out those there)
+  std::vector<std::string> json;  // each point's report
+  std::vector<Job> jobs;          // the runs that make them (--reuse leaves out those there)
 };
 
 SweepPlan plan_points(const SweepOptions& o) {
@@ -153,7 +161,8 @@ SweepPlan plan_points(const SweepOptions& o) {
   for (const SweepPoint& p : plan.points) {
     const std::string form = stream_form_name(p.form);
     const std::string stem = p.device + "_" + p.link + "_r" + std::to_string(p.replicas) + "_n" +
-                             std::to_string(p.contributions) + (p.form == StreamForm::Paper ? "" : "_" + form);
+                             std::to_string(p.contributions) +
+                             (p.form == StreamForm::Paper ? "" : "_" + form);
     const std::string json = o.out_dir + "/points/" + stem + ".json";
     plan.json.push_back(json);
     if (o.reuse && fs::exists(json)) {
@@ -161,15 +170,17 @@ SweepPlan plan_points(const SweepOptions& o) {
       read_reused_cosim_json(json, {SweepScenario, p.device, p.link, p.replicas, o.seed, form});
       continue;
     }
-    plan.jobs.push_back({p.device + " + " + p.link + (p.form == StreamForm::Paper ? "" : " " + form) + " R=" +
-                             std::to_string(p.replicas) +
-                             (p.full_size ? "" : " (" + std::to_string(p.contributions / 1000) + " k contributions)"),
-                         {o.emocosim, "run", "--scenario", SweepScenario, "--seed", std::to_string(o.seed),
-                          "--contributions", p.full_size ? "0" : std::to_string(p.contributions), "--device", p.device,
-                          "--link", p.link, "--replicas", std::to_string(p.replicas), "--stream", form, "--json", json,
-                          "--no-progress"},
-                         o.out_dir + "/points/" + stem + ".log",
-                         p.estimated_replica_cycles / p.replicas * models.model_for(p.replicas)});
+    plan.jobs.push_back(
+        {p.device + " + " + p.link + (p.form == StreamForm::Paper ? "" : " " + form) +
+             " R=" + std::to_string(p.replicas) +
+             (p.full_size ? ""
+                          : " (" + std::to_string(p.contributions / 1000) + " k contributions)"),
+         {o.emocosim, "run", "--scenario", SweepScenario, "--seed", std::to_string(o.seed),
+          "--contributions", p.full_size ? "0" : std::to_string(p.contributions), "--device",
+          p.device, "--link", p.link, "--replicas", std::to_string(p.replicas), "--stream", form,
+          "--json", json, "--no-progress"},
+         o.out_dir + "/points/" + stem + ".log",
+         p.estimated_replica_cycles / p.replicas * models.model_for(p.replicas)});
   }
   return plan;
 }
@@ -182,11 +193,12 @@ void print_plan(const SweepOptions& o, const SweepPlan& plan, const Launcher& la
   }
   const auto contributions = static_cast<unsigned long long>(
       plan.points.empty() ? plan.rule.full_contributions : plan.points.front().contributions);
-  std::printf("emosweep: %s of %s, seed %llu, %zu points, each on a %s cycle of %llu contributions, "
-              "%.3g replica-cycles in all, %s (%s)\n",
-              o.quick ? "QUICK sweep" : "sweep", SweepScenario, static_cast<unsigned long long>(o.seed),
-              plan.points.size(), reduced == 0 ? "full-size" : "reduced", contributions, cost,
-              launcher.description().c_str(), machine_description().c_str());
+  std::printf(
+      "emosweep: %s of %s, seed %llu, %zu points, each on a %s cycle of %llu contributions, "
+      "%.3g replica-cycles in all, %s (%s)\n",
+      o.quick ? "QUICK sweep" : "sweep", SweepScenario, static_cast<unsigned long long>(o.seed),
+      plan.points.size(), reduced == 0 ? "full-size" : "reduced", contributions, cost,
+      launcher.description().c_str(), machine_description().c_str());
   if (!plan.skipped.empty()) {
     std::printf("  not run by %s, skipped: R =", o.emocosim.c_str());
     for (int r : plan.skipped) std::printf(" %d", r);
@@ -194,19 +206,22 @@ void print_plan(const SweepOptions& o, const SweepPlan& plan, const Launcher& la
   }
   if (!o.plan_only) return;
   for (const auto& p : plan.points) {
-    std::printf("  %-9s %-18s %-7s R=%-2d %8llu contributions%s  %.3g replica-cycles\n", p.device.c_str(),
-                p.link.c_str(), stream_form_name(p.form), p.replicas, static_cast<unsigned long long>(p.contributions), p.full_size ? " (full)" : "         ",
-                p.estimated_replica_cycles);
+    std::printf("  %-9s %-18s %-7s R=%-2d %8llu contributions%s  %.3g replica-cycles\n",
+                p.device.c_str(), p.link.c_str(), stream_form_name(p.form), p.replicas,
+                static_cast<unsigned long long>(p.contributions),
+                p.full_size ? " (full)" : "         ", p.estimated_replica_cycles);
   }
 }
 
 // False when a run failed; each failure has had its line on stderr.
 // A failed point leaves the others' JSON in OUT/points, which --reuse takes up.
-bool run_points(const SweepPlan& plan, Launcher& launcher, std::chrono::steady_clock::time_point start) {
+bool run_points(const SweepPlan& plan, Launcher& launcher,
+                std::chrono::steady_clock::time_point start) {
   std::size_t finished = 0;
   const auto results = launcher.run(plan.jobs, [&](std::size_t, const JobResult& r) {
-    std::printf("  [%zu/%zu %5.0f s] %s: %s, %.1f s\n", ++finished, plan.jobs.size(), seconds_since(start),
-                r.name.c_str(), failure_text(r).empty() ? "ok" : "FAILED", r.wall_s);
+    std::printf("  [%zu/%zu %5.0f s] %s: %s, %.1f s\n", ++finished, plan.jobs.size(),
+                seconds_since(start), r.name.c_str(), failure_text(r).empty() ? "ok" : "FAILED",
+                r.wall_s);
     std::fflush(stdout);
   });
   return report_failures("emosweep", plan.jobs, results);
@@ -216,7 +231,8 @@ std::vector<SweepResult> assemble_sweep(const SweepPlan& plan) {
   std::vector<SweepResult> sweep;
   for (std::size_t i = 0; i < plan.points.size(); ++i) {
     const CosimPoint measured = read_cosim_json(plan.json[i]);
-    if (!measured.ok) throw std::runtime_error(plan.json[i] + ": the run reports a failure: " + measured.error);
+    if (!measured.ok)
+      throw std::runtime_error(plan.json[i] + ": the run reports a failure: " + measured.error);
     sweep.push_back(evaluate_sweep_point(plan.points[i], measured));
   }
   return sweep;
@@ -224,8 +240,8 @@ std::vector<SweepResult> assemble_sweep(const SweepPlan& plan) {
 
 void write_sweep(const SweepOptions& o, const std::vector<SweepResult>& sweep) {
   write_text_file(o.out_dir + "/sweep.csv", sweep_csv(sweep));
-  const std::string subtitle =
-      std::string(o.quick ? "QUICK: " : "") + "one cycle of " + SweepScenario + ", seed " + std::to_string(o.seed);
+  const std::string subtitle = std::string(o.quick ? "QUICK: " : "") + "one cycle of " +
+                               SweepScenario + ", seed " + std::to_string(o.seed);
   draw_figure(o.out_dir, "sweep", [&](const std::string& png, const std::string& svg) {
     return sweep_figure_gnuplot(sweep, png, svg, subtitle);
   });
@@ -256,24 +272,31 @@ void print_configuration(const std::string& device, const std::string& link, Str
       hi = std::max(hi, r.fraction_of_lower());
     }
   }
-  std::printf("  %-40s %-17s %-20s %-20s %s\n", (device + " + " + link + ", " + stream_form_name(form)).c_str(),
-              first ? ("R=" + std::to_string(first)).c_str() : "never", percent_range(lo, hi).c_str(),
-              percent_range(all_lo, all_hi).c_str(), percent_range(framed_lo, framed_hi).c_str());
+  std::printf("  %-40s %-17s %-20s %-20s %s\n",
+              (device + " + " + link + ", " + stream_form_name(form)).c_str(),
+              first ? ("R=" + std::to_string(first)).c_str() : "never",
+              percent_range(lo, hi).c_str(), percent_range(all_lo, all_hi).c_str(),
+              percent_range(framed_lo, framed_hi).c_str());
 }
 
 bool every_point_under_both(const std::vector<SweepResult>& sweep) {
-  return std::all_of(sweep.begin(), sweep.end(), [](const SweepResult& r) { return r.under_both(); });
+  return std::all_of(sweep.begin(), sweep.end(),
+                     [](const SweepResult& r) { return r.under_both(); });
 }
 
-void print_summary(const SweepOptions& o, const SweepPlanRule& rule, const std::vector<SweepResult>& sweep,
-                   double elapsed_s) {
-  std::printf("configuration                              link-bound from   MOPS / lower ceiling: full-size points; all points;"
-              " / min(compute, the link at the stream's bytes per contribution)\n");
+void print_summary(const SweepOptions& o, const SweepPlanRule& rule,
+                   const std::vector<SweepResult>& sweep, double elapsed_s) {
+  std::printf(
+      "configuration                              link-bound from   MOPS / lower ceiling: "
+      "full-size points; all points;"
+      " / min(compute, the link at the stream's bytes per contribution)\n");
   for (const auto& device : rule.devices)
     for (const auto& link : rule.links)
       for (StreamForm form : rule.forms) print_configuration(device, link, form, sweep);
-  std::printf("every point under both ceilings: %s\n", every_point_under_both(sweep) ? "yes" : "NO");
-  std::printf("wrote %s/sweep.csv, sweep.png, sweep.svg (%s)\n", o.out_dir.c_str(), o.command_label.c_str());
+  std::printf("every point under both ceilings: %s\n",
+              every_point_under_both(sweep) ? "yes" : "NO");
+  std::printf("wrote %s/sweep.csv, sweep.png, sweep.svg (%s)\n", o.out_dir.c_str(),
+              o.command_label.c_str());
   std::printf("emosweep: run time %s\n", run_time_text(elapsed_s).c_str());
 }
 

@@ -22,7 +22,7 @@ struct JobResult {
   int exit_status = -1;  // the child's exit status; -1 if it could not start or was killed
   std::string failure;   // "killed by signal 9", "cannot start: ..." when it did not exit normally
   double wall_s = 0;
-  std::string where;     // where it ran when not on this machine: "slurm job 812, task 3"
+  std::string where;  // where it ran when not on this machine: "slurm job 812, task 3"
 };
 
 // Why a job did not succeed, for its error line: its failure, or "exit N"; empty when it did.
@@ -31,7 +31,8 @@ std::string failure_text(const JobResult& r);
 // Runs every job, starting the next as soon as one ends, the costliest first (ties in the jobs'
 // order) so that the slots finish close together, and returns the results in the jobs' order.
 // `on_done` (optional) is called in the parent as each job ends, with its index.
-std::vector<JobResult> run_jobs(const std::vector<Job>& jobs, unsigned parallel,
-                                const std::function<void(std::size_t, const JobResult&)>& on_done = {});
+std::vector<JobResult> run_jobs(
+    const std::vector<Job>& jobs, unsigned parallel,
+    const std::function<void(std::size_t, const JobResult&)>& on_done = {});
 
 }  // namespace emo::evaluation

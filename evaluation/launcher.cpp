@@ -23,27 +23,30 @@ namespace fs = std::filesystem;
 namespace emo::evaluation {
 
 void add_launcher_options(po::options_description& options, LauncherOptions& o) {
-  options.add_options()
-      ("launcher", po::value(&o.kind)->default_value(o.kind),
-       "where the runs go: local (this machine, --jobs at a time) or slurm (one sbatch job array, a task per run; "
-       "the cluster's nodes must share the build and output folders)")
-      ("slurm-partition", po::value(&o.slurm_partition), "with --launcher slurm: the partition (default: the cluster's)")
-      ("slurm-max-tasks", po::value(&o.slurm_max_tasks)->default_value(0),
-       "with --launcher slurm: array tasks at a time, the %N of --array (0: as many as Slurm gives)")
-      ("slurm-args", po::value(&o.slurm_args),
-       "with --launcher slurm: more sbatch options, split at blanks, e.g. \"--time=30 --mem=2G\"");
+  options.add_options()("launcher", po::value(&o.kind)->default_value(o.kind),
+                        "where the runs go: local (this machine, --jobs at a time) or slurm (one "
+                        "sbatch job array, a task per run; "
+                        "the cluster's nodes must share the build and output folders)")(
+      "slurm-partition", po::value(&o.slurm_partition),
+      "with --launcher slurm: the partition (default: the cluster's)")(
+      "slurm-max-tasks", po::value(&o.slurm_max_tasks)->default_value(0),
+      "with --launcher slurm: array tasks at a time, the %N of --array (0: as many as Slurm "
+      "gives)")(
+      "slurm-args", po::value(&o.slurm_args),
+      "with --launcher slurm: more sbatch options, split at blanks, e.g. \"--time=30 --mem=2G\"");
 }
 
 void check_launcher_options(const LauncherOptions& o) {
-  if (o.kind != "local" && o.kind != "slurm") throw po::error("--launcher '" + o.kind + "': not local or slurm");
+  if (o.kind != "local" && o.kind != "slurm")
+    throw po::error("--launcher '" + o.kind + "': not local or slurm");
   if (o.kind == "slurm") {
     // These are how the launcher finds its tasks and their outputs; given again, sbatch would take
     // the user's and the launcher would wait for files that never come.
     std::istringstream words(o.slurm_args);
     for (std::string w; words >> w;) {
-      for (const auto& [long_name, short_name] : {std::pair{"--array", "-a"}, std::pair{"--output", "-o"},
-                                                  std::pair{"--chdir", "-D"}, std::pair{"--wait", "-W"},
-                                                  std::pair{"--parsable", ""}}) {
+      for (const auto& [long_name, short_name] :
+           {std::pair{"--array", "-a"}, std::pair{"--output", "-o"}, std::pair{"--chdir", "-D"},
+            std::pair{"--wait", "-W"}, std::pair{"--parsable", ""}}) {
         const std::string l = long_name, sh = short_name;
         if (w == l || w.rfind(l + "=", 0) == 0 || (!sh.empty() && w.rfind(sh, 0) == 0)) {
           throw po::error("--slurm-args '" + o.slurm_args + "': " + l + " is the launcher's own");
@@ -64,11 +67,14 @@ namespace {
 class LocalLauncher : public Launcher {
  public:
   explicit LocalLauncher(unsigned parallel) : parallel_(parallel) {}
-  std::vector<JobResult> run(const std::vector<Job>& jobs,
-                             const std::function<void(std::size_t, const JobResult&)>& on_done) override {
+  std::vector<JobResult> run(
+      const std::vector<Job>& jobs,
+      const std::function<void(std::size_t, const JobResult&)>& on_done) override {
     return run_jobs(jobs, parallel_, on_done);
   }
-  std::string description() const override { return std::to_string(parallel_) + " at a time on this machine"; }
+  std::string description() const override {
+    return std::to_string(parallel_) + " at a time on this machine";
+  }
 
  private:
   unsigned parallel_;
@@ -113,7 +119,8 @@ std::string read_file(const std::string& path) {
   return text.str();
 }
 
-// sbatch's errors as one line: "invalid partition specified: nope; Batch job submission failed: ...".
+// sbatch's errors as one line: "invalid partition specified: nope; Batch job submission failed:
+// ...".
 std::string one_line(const std::string& text) {
   std::istringstream lines(text);
   std::string line, joined;
@@ -149,7 +156,8 @@ class InterruptGuard {
   InterruptGuard& operator=(const InterruptGuard&) = delete;
 
  private:
-  struct sigaction old_int_ {}, old_term_ {};
+  struct sigaction old_int_ {
+  }, old_term_{};
 };
 
 class SlurmLauncher : public Launcher {
@@ -157,8 +165,9 @@ class SlurmLauncher : public Launcher {
   SlurmLauncher(LauncherOptions o, std::string dir, std::string name)
       : o_(std::move(o)), dir_(std::move(dir)), name_(std::move(name)) {}
 
-  std::vector<JobResult> run(const std::vector<Job>& jobs,
-                             const std::function<void(std::size_t, const JobResult&)>& on_done) override {
+  std::vector<JobResult> run(
+      const std::vector<Job>& jobs,
+      const std::function<void(std::size_t, const JobResult&)>& on_done) override {
     std::vector<JobResult> results(jobs.size());
     if (jobs.empty()) return results;
     // A status file left by an earlier array would be taken for this one's.
@@ -182,8 +191,9 @@ class SlurmLauncher : public Launcher {
     const JobResult submitted = run_jobs({sbatch}, 1)[0];
     const std::string job_id = parse_job_id(read_file(sbatch.log_path));
     if (!failure_text(submitted).empty() || job_id.empty()) {
-      throw std::runtime_error("slurm: sbatch refused job array " + name_ + " (" + std::to_string(jobs.size()) +
-                               " tasks, " + failure_text(submitted) + "): " + one_line(read_file(sbatch.log_path)));
+      throw std::runtime_error("slurm: sbatch refused job array " + name_ + " (" +
+                               std::to_string(jobs.size()) + " tasks, " + failure_text(submitted) +
+                               "): " + one_line(read_file(sbatch.log_path)));
     }
 
     // Not sbatch --wait: it polls the controller at intervals that grow to tens of seconds, longer
@@ -200,8 +210,9 @@ class SlurmLauncher : public Launcher {
       if (interrupted) {
         // Left alone, the array would go on writing into the outputs after the tool has gone.
         run_jobs({{"scancel", {"scancel", job_id}, dir_ + "/scancel.log"}}, 1);
-        throw std::runtime_error("slurm: interrupted by signal " + std::to_string(interrupted) + ": job " + job_id +
-                                 " (" + name_ + ") cancelled; " + finished_text(done) + ", their outputs kept");
+        throw std::runtime_error("slurm: interrupted by signal " + std::to_string(interrupted) +
+                                 ": job " + job_id + " (" + name_ + ") cancelled; " +
+                                 finished_text(done) + ", their outputs kept");
       }
       if (std::all_of(done.begin(), done.end(), [](bool d) { return d; })) break;
       if (Clock::now() - last_squeue < SqueueInterval) continue;
@@ -210,8 +221,9 @@ class SlurmLauncher : public Launcher {
       const TasksLeft left = tasks_left(job_id, squeue_error);
       squeue_failures = left == TasksLeft::Unknown ? squeue_failures + 1 : 0;
       if (squeue_failures > MaxSqueueFailures) {
-        throw std::runtime_error("slurm: job " + job_id + " (" + name_ + "): squeue fails (" + squeue_error + "); " +
-                                 finished_text(done) + ", their outputs kept");
+        throw std::runtime_error("slurm: job " + job_id + " (" + name_ + "): squeue fails (" +
+                                 squeue_error + "); " + finished_text(done) +
+                                 ", their outputs kept");
       }
       if (left != TasksLeft::None) {
         none_left = false;
@@ -227,15 +239,19 @@ class SlurmLauncher : public Launcher {
       JobResult& r = results[job_of_task[t]];
       r.where = where(job_id, t);
       // Cancelled, out of time or its node lost: Slurm's own output of the task says which.
-      r.failure = "ended without an exit status, see " + dir_ + "/slurm-" + job_id + "_" + std::to_string(t) + ".out";
+      r.failure = "ended without an exit status, see " + dir_ + "/slurm-" + job_id + "_" +
+                  std::to_string(t) + ".out";
       if (on_done) on_done(job_of_task[t], r);
     }
     return results;
   }
 
   std::string description() const override {
-    return "a Slurm job array on " + (o_.slurm_partition.empty() ? "the default partition" : "partition " + o_.slurm_partition) +
-           (o_.slurm_max_tasks ? ", at most " + std::to_string(o_.slurm_max_tasks) + " at a time" : "");
+    return "a Slurm job array on " +
+           (o_.slurm_partition.empty() ? "the default partition"
+                                       : "partition " + o_.slurm_partition) +
+           (o_.slurm_max_tasks ? ", at most " + std::to_string(o_.slurm_max_tasks) + " at a time"
+                               : "");
   }
 
  private:
@@ -273,8 +289,8 @@ class SlurmLauncher : public Launcher {
   }
 
   static std::string finished_text(const std::vector<bool>& done) {
-    return std::to_string(std::count(done.begin(), done.end(), true)) + " of " + std::to_string(done.size()) +
-           " tasks finished";
+    return std::to_string(std::count(done.begin(), done.end(), true)) + " of " +
+           std::to_string(done.size()) + " tasks finished";
   }
 
   static std::string where(const std::string& job_id, std::size_t task) {
@@ -293,8 +309,13 @@ class SlurmLauncher : public Launcher {
     j.log_path = dir_ + "/sbatch.log";
     std::string array = "--array=0-" + std::to_string(tasks - 1);
     if (o_.slurm_max_tasks) array += "%" + std::to_string(o_.slurm_max_tasks);
-    j.argv = {"sbatch", "--parsable", "--job-name=" + name_, array, "--cpus-per-task=1",
-              "--chdir=" + fs::current_path().string(), "--output=" + dir_ + "/slurm-%A_%a.out"};
+    j.argv = {"sbatch",
+              "--parsable",
+              "--job-name=" + name_,
+              array,
+              "--cpus-per-task=1",
+              "--chdir=" + fs::current_path().string(),
+              "--output=" + dir_ + "/slurm-%A_%a.out"};
     if (!o_.slurm_partition.empty()) j.argv.push_back("--partition=" + o_.slurm_partition);
     std::istringstream extra(o_.slurm_args);
     for (std::string word; extra >> word;) j.argv.push_back(word);
@@ -303,8 +324,8 @@ class SlurmLauncher : public Launcher {
     return j;
   }
 
-  void collect(const std::vector<Job>& jobs, const std::vector<std::size_t>& job_of_task, const std::string& job_id, std::vector<bool>& done,
-               std::vector<JobResult>& results,
+  void collect(const std::vector<Job>& jobs, const std::vector<std::size_t>& job_of_task,
+               const std::string& job_id, std::vector<bool>& done, std::vector<JobResult>& results,
                const std::function<void(std::size_t, const JobResult&)>& on_done) const {
     for (std::size_t t = 0; t < done.size(); ++t) {
       if (done[t]) continue;
@@ -318,7 +339,8 @@ class SlurmLauncher : public Launcher {
       r.wall_s = end - start;
       r.where = where(job_id, t);
       // bash's "command not found": the node does not see the program (a folder not shared?).
-      if (status == 127) r.failure = "cannot start " + jobs[job_of_task[t]].argv[0] + " on the node";
+      if (status == 127)
+        r.failure = "cannot start " + jobs[job_of_task[t]].argv[0] + " on the node";
       if (on_done) on_done(job_of_task[t], r);
     }
   }
@@ -329,21 +351,25 @@ class SlurmLauncher : public Launcher {
 
 }  // namespace
 
-std::unique_ptr<Launcher> make_launcher(const LauncherOptions& o, unsigned parallel, const std::string& work_dir,
-                                        const std::string& job_name) {
+std::unique_ptr<Launcher> make_launcher(const LauncherOptions& o, unsigned parallel,
+                                        const std::string& work_dir, const std::string& job_name) {
   check_launcher_options(o);
   if (o.kind == "local") return std::make_unique<LocalLauncher>(parallel);
-  if (!on_path("sbatch")) throw std::runtime_error("--launcher slurm: sbatch is not on PATH (is this a Slurm submit host?)");
+  if (!on_path("sbatch"))
+    throw std::runtime_error(
+        "--launcher slurm: sbatch is not on PATH (is this a Slurm submit host?)");
   return std::make_unique<SlurmLauncher>(o, work_dir, job_name);
 }
 
-bool report_failures(const std::string& tool, const std::vector<Job>& jobs, const std::vector<JobResult>& results) {
+bool report_failures(const std::string& tool, const std::vector<Job>& jobs,
+                     const std::vector<JobResult>& results) {
   bool ok = true;
   for (std::size_t j = 0; j < results.size(); ++j) {
     const std::string why = failure_text(results[j]);
     if (why.empty()) continue;
-    std::fprintf(stderr, "%s: %s failed (%s%s); see %s\n", tool.c_str(), jobs[j].name.c_str(), why.c_str(),
-                 results[j].where.empty() ? "" : ("; " + results[j].where).c_str(), jobs[j].log_path.c_str());
+    std::fprintf(stderr, "%s: %s failed (%s%s); see %s\n", tool.c_str(), jobs[j].name.c_str(),
+                 why.c_str(), results[j].where.empty() ? "" : ("; " + results[j].where).c_str(),
+                 jobs[j].log_path.c_str());
     ok = false;
   }
   return ok;

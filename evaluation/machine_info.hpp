@@ -8,7 +8,8 @@
 
 namespace emo::evaluation {
 
-// "2-core AMD EPYC 7B13 (Linux)": the CPU model from /proc/cpuinfo and the CPUs this process may use.
+// "2-core AMD EPYC 7B13 (Linux)": the CPU model from /proc/cpuinfo and the CPUs this process may
+// use.
 std::string machine_description();
 // The directory holding the running executable (build/, where emocosim sits beside emoreport).
 std::string executable_directory();

@@ -22,18 +22,17 @@ double median(std::vector<double> v) {
 }
 }  // namespace
 
-std::vector<MulticoreMeasurement> measure_multicore(const std::vector<paper::Scenario>& scenarios,
-                                                    const std::vector<std::size_t>& core_counts,
-                                                    const std::vector<multicore::EmotionKernel>& kernels,
-                                                    std::uint64_t seed, unsigned cycles,
-                                                    std::uint64_t contributions, bool realtime,
-                                                    void (*progress)(const std::string&)) {
+std::vector<MulticoreMeasurement> measure_multicore(
+    const std::vector<paper::Scenario>& scenarios, const std::vector<std::size_t>& core_counts,
+    const std::vector<multicore::EmotionKernel>& kernels, std::uint64_t seed, unsigned cycles,
+    std::uint64_t contributions, bool realtime, void (*progress)(const std::string&)) {
   std::vector<MulticoreMeasurement> out;
   for (const paper::Scenario& scenario : scenarios) {
     // The agent runs before the measurement, never beside it: it would compete for the cores.
     const std::vector<AttentionCycle> all =
-        workload::load_workload(
-        workload::WorkloadRequest::from_scenario(scenario.name(), seed, std::max(1u, cycles), contributions)).cycles;
+        workload::load_workload(workload::WorkloadRequest::from_scenario(
+                                    scenario.name(), seed, std::max(1u, cycles), contributions))
+            .cycles;
     std::vector<std::vector<std::uint32_t>> golden;
     for (const AttentionCycle& cycle : all) golden.push_back(golden::golden_results(cycle));
     std::string line = scenario.name() + ":";
@@ -63,16 +62,19 @@ std::vector<MulticoreMeasurement> measure_multicore(const std::vector<paper::Sce
         std::string cpus;
         for (const auto& c : run.cores) cpus += (cpus.empty() ? "" : ", ") + std::to_string(c.cpu);
         m.setup_note = std::string(m.pinned ? "pinned to CPU " : "NOT all pinned, CPUs ") + cpus +
-                       (m.realtime ? ", SCHED_FIFO granted" : ", normal priority (SCHED_FIFO refused or not asked)");
+                       (m.realtime ? ", SCHED_FIFO granted"
+                                   : ", normal priority (SCHED_FIFO refused or not asked)");
         // The vector kernel reads compact blackboard regions where a cycle's tuples fit the table.
         if (kernel == multicore::EmotionKernel::Vector) {
-          m.setup_note += "; compact blackboard in " + std::to_string(run.compact_cycles()) + " of " +
-                          std::to_string(run.cycles.size()) + " cycles";
+          m.setup_note += "; compact blackboard in " + std::to_string(run.compact_cycles()) +
+                          " of " + std::to_string(run.cycles.size()) + " cycles";
         }
         char buf[160];
-        std::snprintf(buf, sizeof buf, " %zu core%s %s %.1f MOPS (t_e %.2f ms)%s", cores, cores == 1 ? "" : "s",
-                      m.vector_target.empty() ? m.kernel.c_str() : m.vector_target.c_str(), m.median_mops,
-                      m.median_t_e_s * 1e3, m.states_equal_golden ? "" : " STATES DIFFER");
+        std::snprintf(buf, sizeof buf, " %zu core%s %s %.1f MOPS (t_e %.2f ms)%s", cores,
+                      cores == 1 ? "" : "s",
+                      m.vector_target.empty() ? m.kernel.c_str() : m.vector_target.c_str(),
+                      m.median_mops, m.median_t_e_s * 1e3,
+                      m.states_equal_golden ? "" : " STATES DIFFER");
         line += buf;
         out.push_back(std::move(m));
       }
@@ -84,15 +86,17 @@ std::vector<MulticoreMeasurement> measure_multicore(const std::vector<paper::Sce
 
 std::string multicore_measurements_csv(const std::vector<MulticoreMeasurement>& measurements) {
   std::ostringstream csv;
-  csv << "scenario,cores,kernel,vector_target,median_t_e_s,median_mops,min_mops,states_equal_golden,pinned,realtime,"
+  csv << "scenario,cores,kernel,vector_target,median_t_e_s,median_mops,min_mops,states_equal_"
+         "golden,pinned,realtime,"
          "setup_note,seed,cycles\n";
   for (const auto& m : measurements) {
     char buf[128];
     std::snprintf(buf, sizeof buf, "%.9g,%.9g,%.9g", m.median_t_e_s, m.median_mops, m.min_mops);
     std::string note = m.setup_note;
     for (char& c : note) c = c == ',' ? ';' : c;  // one field, no quoting needed
-    csv << m.scenario << "," << m.cores << "," << m.kernel << "," << m.vector_target << "," << buf << "," << m.states_equal_golden << "," << m.pinned << ","
-        << m.realtime << "," << note << "," << m.seed << "," << m.cycles << "\n";
+    csv << m.scenario << "," << m.cores << "," << m.kernel << "," << m.vector_target << "," << buf
+        << "," << m.states_equal_golden << "," << m.pinned << "," << m.realtime << "," << note
+        << "," << m.seed << "," << m.cycles << "\n";
   }
   return csv.str();
 }
@@ -114,9 +118,10 @@ std::vector<MulticoreMeasurement> read_multicore_measurements_csv(const std::str
       else f.back() += c;
     }
     if (f.size() != 13) {
-      throw std::runtime_error(path + ": line " + std::to_string(number) + ": expected 13 fields, found " +
-                               std::to_string(f.size()) +
-                               " (a file from an older emoreport has no kernel and vector_target, or no seed and cycles)");
+      throw std::runtime_error(path + ": line " + std::to_string(number) +
+                               ": expected 13 fields, found " + std::to_string(f.size()) +
+                               " (a file from an older emoreport has no kernel and vector_target, "
+                               "or no seed and cycles)");
     }
     MulticoreMeasurement m;
     try {

@@ -17,8 +17,8 @@ struct MulticoreMeasurement {
   std::string scenario;
   std::size_t cores = 0;
   std::string kernel = "scalar";  // multicore::kernel_name: "scalar" or "vector"
-  std::string vector_target;      // the vector kernel's Highway target ("AVX3", ...); empty for scalar
-  double median_t_e_s = 0;  // over the cycles
+  std::string vector_target;  // the vector kernel's Highway target ("AVX3", ...); empty for scalar
+  double median_t_e_s = 0;    // over the cycles
   double median_mops = 0;
   double min_mops = 0;
   bool states_equal_golden = false;  // every cycle's states equal emo::golden_results bit for bit
@@ -31,12 +31,10 @@ struct MulticoreMeasurement {
 // Generates `cycles` closed-loop agent cycles of each scenario (seed, full size unless
 // contributions > 0), runs them at the scenario's Ta on each core count with each kernel and
 // checks the states. `progress` gets one line per scenario.
-std::vector<MulticoreMeasurement> measure_multicore(const std::vector<paper::Scenario>& scenarios,
-                                                    const std::vector<std::size_t>& core_counts,
-                                                    const std::vector<multicore::EmotionKernel>& kernels,
-                                                    std::uint64_t seed, unsigned cycles,
-                                                    std::uint64_t contributions, bool realtime,
-                                                    void (*progress)(const std::string&));
+std::vector<MulticoreMeasurement> measure_multicore(
+    const std::vector<paper::Scenario>& scenarios, const std::vector<std::size_t>& core_counts,
+    const std::vector<multicore::EmotionKernel>& kernels, std::uint64_t seed, unsigned cycles,
+    std::uint64_t contributions, bool realtime, void (*progress)(const std::string&));
 
 // The measurements as CSV (scenario,cores,kernel,vector_target,median_t_e_s,median_mops,min_mops,
 // states_equal_golden,pinned,realtime,setup_note,seed,cycles), so that a report can be redrawn

@@ -5,12 +5,16 @@
 
 namespace emo::evaluation {
 
-bool capacity_solves(double capacity_mops, double required_mops) { return capacity_mops > required_mops; }
+bool capacity_solves(double capacity_mops, double required_mops) {
+  return capacity_mops > required_mops;
+}
 
-SolvedCount count_solved(const std::vector<double>& capacities, const std::vector<paper::Scenario>& scenarios) {
+SolvedCount count_solved(const std::vector<double>& capacities,
+                         const std::vector<paper::Scenario>& scenarios) {
   if (capacities.size() != scenarios.size()) {
-    throw std::invalid_argument("count_solved: " + std::to_string(capacities.size()) + " capacities for " +
-                                std::to_string(scenarios.size()) + " scenarios");
+    throw std::invalid_argument("count_solved: " + std::to_string(capacities.size()) +
+                                " capacities for " + std::to_string(scenarios.size()) +
+                                " scenarios");
   }
   SolvedCount count;
   count.total = static_cast<int>(scenarios.size());

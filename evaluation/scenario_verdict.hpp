@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// The rule of the paper's comparison (docs/design.md §8): a platform solves a scenario when its capacity
-// exceeds the scenario's required MOPS strictly; and the counts the paper summarizes.
+// The rule of the paper's comparison (docs/design.md §8): a platform solves a scenario when its
+// capacity exceeds the scenario's required MOPS strictly; and the counts the paper summarizes.
 #pragma once
 
 #include <string>
@@ -21,7 +21,8 @@ struct SolvedCount {
 };
 
 // capacities[i] is the platform's capacity on scenarios[i].
-SolvedCount count_solved(const std::vector<double>& capacities, const std::vector<paper::Scenario>& scenarios);
+SolvedCount count_solved(const std::vector<double>& capacities,
+                         const std::vector<paper::Scenario>& scenarios);
 // The same capacity on every scenario (the paper's bars).
 SolvedCount count_solved(double capacity_mops, const std::vector<paper::Scenario>& scenarios);
 

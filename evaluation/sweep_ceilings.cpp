@@ -15,8 +15,8 @@ double link_ceiling_mops(const paper::LinkPreset& link, StreamForm form) {
   return paper::link_contribution_rate(link, link_bytes_per_contribution(form)) / 1e6;
 }
 
-Ceilings ceilings_for(const paper::DevicePreset& device, const paper::LinkPreset& link, int replicas,
-                      double utilization, StreamForm form) {
+Ceilings ceilings_for(const paper::DevicePreset& device, const paper::LinkPreset& link,
+                      int replicas, double utilization, StreamForm form) {
   const paper::FmaxEstimate fmax = paper::fmax_for(device, replicas);
   Ceilings c;
   c.fmax_mhz = fmax.mhz;
@@ -26,8 +26,8 @@ Ceilings ceilings_for(const paper::DevicePreset& device, const paper::LinkPreset
   return c;
 }
 
-int first_link_bound_replicas(const paper::DevicePreset& device, const paper::LinkPreset& link, int max_replicas,
-                              const std::vector<double>& utilization) {
+int first_link_bound_replicas(const paper::DevicePreset& device, const paper::LinkPreset& link,
+                              int max_replicas, const std::vector<double>& utilization) {
   if (static_cast<int>(utilization.size()) < max_replicas) {
     throw std::invalid_argument("first_link_bound_replicas: need a utilization for each of 1.." +
                                 std::to_string(max_replicas) + " replicas");

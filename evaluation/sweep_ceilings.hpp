@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
-// The two ceilings a co-simulated sweep point must lie under (docs/design.md §4, §6): the processor's,
-// R x Fmax(R) x slot utilization (one contribution per replica per cycle, Fmax from the paper's
-// Tables 7/8, interpolated and extrapolated as paper/platform_presets says), and the link's
-// contribution rate at the stream form's bytes per contribution (24 B in the paper's form, 5 B
-// and a flag bit in the compact one, core/link_stream_layout.hpp).
+// The two ceilings a co-simulated sweep point must lie under (docs/design.md §4, §6): the
+// processor's, R x Fmax(R) x slot utilization (one contribution per replica per cycle, Fmax from
+// the paper's Tables 7/8, interpolated and extrapolated as paper/platform_presets says), and the
+// link's contribution rate at the stream form's bytes per contribution (24 B in the paper's form, 5
+// B and a flag bit in the compact one, core/link_stream_layout.hpp).
 #pragma once
 
 #include <string>
@@ -34,13 +34,13 @@ struct Ceilings {
   Bound bound() const { return link_mops < compute_mops ? Bound::Link : Bound::Compute; }
 };
 
-Ceilings ceilings_for(const paper::DevicePreset& device, const paper::LinkPreset& link, int replicas,
-                      double utilization, StreamForm form = StreamForm::Paper);
+Ceilings ceilings_for(const paper::DevicePreset& device, const paper::LinkPreset& link,
+                      int replicas, double utilization, StreamForm form = StreamForm::Paper);
 
 // The smallest replica count in [1, max_replicas] at which the configuration is link-bound, with
 // utilization[r-1] the slot utilization at r replicas; 0 when it never is.
-int first_link_bound_replicas(const paper::DevicePreset& device, const paper::LinkPreset& link, int max_replicas,
-                              const std::vector<double>& utilization);
+int first_link_bound_replicas(const paper::DevicePreset& device, const paper::LinkPreset& link,
+                              int max_replicas, const std::vector<double>& utilization);
 
 const char* bound_name(Bound bound);
 

@@ -22,15 +22,18 @@ double estimated_replica_cycles(const std::string& device, const std::string& li
 }
 
 std::vector<SweepPoint> plan_sweep(const SweepPlanRule& rule) {
-  if (rule.devices.empty() || rule.links.empty() || rule.forms.empty() || rule.replica_counts.empty()) {
-    throw std::invalid_argument("plan_sweep: the rule names no device, link, stream form or replica count");
+  if (rule.devices.empty() || rule.links.empty() || rule.forms.empty() ||
+      rule.replica_counts.empty()) {
+    throw std::invalid_argument(
+        "plan_sweep: the rule names no device, link, stream form or replica count");
   }
   if (rule.contributions > rule.full_contributions) {
     throw std::invalid_argument("plan_sweep: a cycle of " + std::to_string(rule.contributions) +
                                 " contributions is larger than the full one (" +
                                 std::to_string(rule.full_contributions) + ")");
   }
-  const std::uint64_t contributions = rule.contributions > 0 ? rule.contributions : rule.full_contributions;
+  const std::uint64_t contributions =
+      rule.contributions > 0 ? rule.contributions : rule.full_contributions;
   std::vector<SweepPoint> points;
   for (const auto& device : rule.devices) {
     paper::find_device(device);
@@ -46,7 +49,8 @@ std::vector<SweepPoint> plan_sweep(const SweepPlanRule& rule) {
           p.replicas = r;
           p.contributions = contributions;
           p.full_size = contributions == rule.full_contributions;
-          p.estimated_replica_cycles = estimated_replica_cycles(device, link, r, contributions, form);
+          p.estimated_replica_cycles =
+              estimated_replica_cycles(device, link, r, contributions, form);
           points.push_back(std::move(p));
         }
       }

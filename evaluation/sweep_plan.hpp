@@ -21,7 +21,7 @@ struct SweepPlanRule {
   std::vector<std::string> devices;  // device presets
   std::vector<std::string> links;    // link presets
   std::vector<StreamForm> forms = {StreamForm::Paper};
-  std::vector<int> replica_counts;   // e.g. 1..16
+  std::vector<int> replica_counts;               // e.g. 1..16
   std::uint64_t full_contributions = 2'000'000;  // complex/relaxed/2.0's Mopc
   std::uint64_t contributions = 0;               // the cycle every point runs; 0: full size
 };
@@ -30,7 +30,7 @@ struct SweepPoint {
   std::string device, link;
   StreamForm form = StreamForm::Paper;
   int replicas = 0;
-  std::uint64_t contributions = 0;  // of the cycle the point simulates
+  std::uint64_t contributions = 0;      // of the cycle the point simulates
   bool full_size = false;               // contributions == the rule's full_contributions
   double estimated_replica_cycles = 0;  // at the size it runs
 };
@@ -39,9 +39,9 @@ struct SweepPoint {
 double estimated_replica_cycles(const std::string& device, const std::string& link, int replicas,
                                 std::uint64_t contributions, StreamForm form = StreamForm::Paper);
 
-// Every device x link x stream form x replica count of the rule, in that order, each on the rule's cycle size.
-// Throws std::invalid_argument for an unknown preset (naming the known ones), an empty rule or
-// a cycle larger than the full one.
+// Every device x link x stream form x replica count of the rule, in that order, each on the rule's
+// cycle size. Throws std::invalid_argument for an unknown preset (naming the known ones), an empty
+// rule or a cycle larger than the full one.
 std::vector<SweepPoint> plan_sweep(const SweepPlanRule& rule);
 
 }  // namespace emo::evaluation

@@ -23,7 +23,8 @@ bool SweepResult::under_both() const {
 }
 
 double SweepResult::stream_bytes_per_contribution() const {
-  return measured.contributions ? static_cast<double>(measured.stream_bytes) / static_cast<double>(measured.contributions)
+  return measured.contributions ? static_cast<double>(measured.stream_bytes) /
+                                      static_cast<double>(measured.contributions)
                                 : 0.0;
 }
 
@@ -34,7 +35,8 @@ double SweepResult::framed_link_mops() const {
 
 double SweepResult::fraction_of_framed_lower() const {
   const double framed = framed_link_mops();
-  const double lower = framed > 0 && framed < ceilings.compute_mops ? framed : ceilings.compute_mops;
+  const double lower =
+      framed > 0 && framed < ceilings.compute_mops ? framed : ceilings.compute_mops;
   return measured.mops / lower;
 }
 
@@ -42,46 +44,54 @@ SweepResult evaluate_sweep_point(const SweepPoint& point, const CosimPoint& meas
   SweepResult r;
   r.point = point;
   r.measured = measured;
-  r.ceilings = ceilings_for(paper::find_device(point.device), paper::find_link(point.link), point.replicas,
-                            measured.scheduler_utilization, point.form);
+  r.ceilings = ceilings_for(paper::find_device(point.device), paper::find_link(point.link),
+                            point.replicas, measured.scheduler_utilization, point.form);
   return r;
 }
 
 std::string sweep_csv(const std::vector<SweepResult>& results) {
   std::ostringstream csv;
-  csv << "device,link,stream,replicas,device_max_replicas,contributions,full_size,fmax_mhz,fmax_extrapolated,"
-         "slot_utilization,compute_ceiling_mops,link_ceiling_mops,bound,measured_mops,fraction_of_lower,under_both,"
-         "t_e_ms,processor_cycles,link_utilization,stream_bytes_per_contribution,framed_link_mops,fraction_of_framed_lower,wall_s\n";
+  csv << "device,link,stream,replicas,device_max_replicas,contributions,full_size,fmax_mhz,fmax_"
+         "extrapolated,"
+         "slot_utilization,compute_ceiling_mops,link_ceiling_mops,bound,measured_mops,fraction_of_"
+         "lower,under_both,"
+         "t_e_ms,processor_cycles,link_utilization,stream_bytes_per_contribution,framed_link_mops,"
+         "fraction_of_framed_lower,wall_s\n";
   for (const auto& r : results) {
-    csv << r.point.device << "," << r.point.link << "," << stream_form_name(r.point.form) << "," << r.point.replicas << ","
-        << paper::find_device(r.point.device).max_replicas << "," << r.point.contributions << ","
-        << (r.point.full_size ? 1 : 0) << "," << num(r.ceilings.fmax_mhz, "%.4f") << ","
-        << (r.ceilings.fmax_extrapolated ? 1 : 0) << "," << num(r.measured.scheduler_utilization, "%.6f") << ","
+    csv << r.point.device << "," << r.point.link << "," << stream_form_name(r.point.form) << ","
+        << r.point.replicas << "," << paper::find_device(r.point.device).max_replicas << ","
+        << r.point.contributions << "," << (r.point.full_size ? 1 : 0) << ","
+        << num(r.ceilings.fmax_mhz, "%.4f") << "," << (r.ceilings.fmax_extrapolated ? 1 : 0) << ","
+        << num(r.measured.scheduler_utilization, "%.6f") << ","
         << num(r.ceilings.compute_mops, "%.3f") << "," << num(r.ceilings.link_mops, "%.3f") << ","
         << bound_name(r.ceilings.bound()) << "," << num(r.measured.mops, "%.3f") << ","
         << num(r.fraction_of_lower(), "%.5f") << "," << (r.under_both() ? 1 : 0) << ","
         << num(r.measured.t_e_s * 1e3, "%.6f") << "," << r.measured.processor_cycles << ","
-        << num(r.measured.link_utilization, "%.4f") << "," << num(r.stream_bytes_per_contribution(), "%.4f") << ","
-        << num(r.framed_link_mops(), "%.3f") << "," << num(r.fraction_of_framed_lower(), "%.5f") << ","
-        << num(r.measured.wall_s, "%.2f") << "\n";
+        << num(r.measured.link_utilization, "%.4f") << ","
+        << num(r.stream_bytes_per_contribution(), "%.4f") << ","
+        << num(r.framed_link_mops(), "%.3f") << "," << num(r.fraction_of_framed_lower(), "%.5f")
+        << "," << num(r.measured.wall_s, "%.2f") << "\n";
   }
   return csv.str();
 }
 
-std::string sweep_figure_gnuplot(const std::vector<SweepResult>& results, const std::string& png_path,
-                                 const std::string& svg_path, const std::string& subtitle) {
+std::string sweep_figure_gnuplot(const std::vector<SweepResult>& results,
+                                 const std::string& png_path, const std::string& svg_path,
+                                 const std::string& subtitle) {
   // Panels in the order the results first name each device and link.
   std::vector<std::string> devices, links;
   for (const auto& r : results) {
-    if (std::find(devices.begin(), devices.end(), r.point.device) == devices.end()) devices.push_back(r.point.device);
-    if (std::find(links.begin(), links.end(), r.point.link) == links.end()) links.push_back(r.point.link);
+    if (std::find(devices.begin(), devices.end(), r.point.device) == devices.end())
+      devices.push_back(r.point.device);
+    if (std::find(links.begin(), links.end(), r.point.link) == links.end())
+      links.push_back(r.point.link);
   }
   std::ostringstream gp, draw;
   gp << "# Made by emosweep: the replica sweep. Run: gnuplot THIS_FILE\n";
   int max_r = 1;
   double y_max = 10, y_min = 1e9;
-  const bool any_reduced =
-      std::any_of(results.begin(), results.end(), [](const SweepResult& r) { return !r.point.full_size; });
+  const bool any_reduced = std::any_of(results.begin(), results.end(),
+                                       [](const SweepResult& r) { return !r.point.full_size; });
   for (const auto& r : results) {
     max_r = std::max(max_r, r.point.replicas);
     y_max = std::max({y_max, r.ceilings.compute_mops, r.ceilings.link_mops});
@@ -89,18 +99,24 @@ std::string sweep_figure_gnuplot(const std::vector<SweepResult>& results, const 
   }
   int panel = 0;
   draw << "set multiplot layout " << devices.size() << "," << links.size()
-       << " title \"Replica sweep: co-simulated MOPS (points; black: the paper's 24 B stream, green: the compact 5 B one) "
-          "under the compute ceiling R x Fmax(R) x utilization (solid) and each form's link ceiling (dashed; dotted: at "
-          "the bytes the stream really spent). " << subtitle
-       << "\\n" << (any_reduced ? "circle: full-size cycle, triangle: reduced cycle" : "every point on a full-size cycle")
+       << " title \"Replica sweep: co-simulated MOPS (points; black: the paper's 24 B stream, "
+          "green: the compact 5 B one) "
+          "under the compute ceiling R x Fmax(R) x utilization (solid) and each form's link "
+          "ceiling (dashed; dotted: at "
+          "the bytes the stream really spent). "
+       << subtitle << "\\n"
+       << (any_reduced ? "circle: full-size cycle, triangle: reduced cycle"
+                       : "every point on a full-size cycle")
        << "; filled: Fmax from the paper's Tables 7/8 "
-          "(measured or interpolated), open: extrapolated; grey dotted: the device's capacity; arrow: first "
+          "(measured or interpolated), open: extrapolated; grey dotted: the device's capacity; "
+          "arrow: first "
           "link-bound R\" font \",11\"\n";
   // Each stream form its own data, drawn in its own colour; the compact form's link ceiling is
   // what its points run into.
   std::vector<StreamForm> forms;
   for (const auto& r : results) {
-    if (std::find(forms.begin(), forms.end(), r.point.form) == forms.end()) forms.push_back(r.point.form);
+    if (std::find(forms.begin(), forms.end(), r.point.form) == forms.end())
+      forms.push_back(r.point.form);
   }
   auto colour = [](StreamForm f) { return f == StreamForm::Paper ? "#000000" : "#2ca02c"; };
   auto link_colour = [](StreamForm f) { return f == StreamForm::Paper ? "#d62728" : "#2ca02c"; };
@@ -115,55 +131,73 @@ std::string sweep_figure_gnuplot(const std::vector<SweepResult>& results, const 
         const StreamForm form = forms[f];
         std::vector<const SweepResult*> rs;
         for (const auto& r : results) {
-          if (r.point.device == device && r.point.link == link && r.point.form == form) rs.push_back(&r);
+          if (r.point.device == device && r.point.link == link && r.point.form == form)
+            rs.push_back(&r);
         }
-        std::sort(rs.begin(), rs.end(), [](auto a, auto b) { return a->point.replicas < b->point.replicas; });
+        std::sort(rs.begin(), rs.end(),
+                  [](auto a, auto b) { return a->point.replicas < b->point.replicas; });
         // columns: R compute link measured point_type framed_link
         const std::string block = "$S" + std::to_string(panel) + "_" + stream_form_name(form);
         gp << block << " << EOD\n";
         int first_link_bound = 0;
         for (const SweepResult* r : rs) {
-          // gnuplot point types 7/6: filled/open circle (full size), 9/8: filled/open triangle (reduced).
+          // gnuplot point types 7/6: filled/open circle (full size), 9/8: filled/open triangle
+          // (reduced).
           const int type = r->point.full_size ? (r->ceilings.fmax_extrapolated ? 6 : 7)
                                               : (r->ceilings.fmax_extrapolated ? 8 : 9);
-          gp << r->point.replicas << " " << num(r->ceilings.compute_mops) << " " << num(r->ceilings.link_mops) << " "
-             << num(r->measured.mops) << " " << type << " " << num(r->framed_link_mops()) << "\n";
-          if (!first_link_bound && r->ceilings.bound() == Bound::Link) first_link_bound = r->point.replicas;
+          gp << r->point.replicas << " " << num(r->ceilings.compute_mops) << " "
+             << num(r->ceilings.link_mops) << " " << num(r->measured.mops) << " " << type << " "
+             << num(r->framed_link_mops()) << "\n";
+          if (!first_link_bound && r->ceilings.bound() == Bound::Link)
+            first_link_bound = r->point.replicas;
         }
         if (rs.empty()) gp << "1 1 1 1 7 1\n";
         gp << "EOD\n";
         const double y = 0.96 - 0.07 * static_cast<double>(f);
         const std::string name = stream_form_name(form);
         if (first_link_bound) {
-          draw << "set arrow from " << first_link_bound << ", graph " << y - 0.03 << " to " << first_link_bound
-               << ", graph " << y - 0.14 << " head filled size screen 0.008,20 lc rgb \"" << link_colour(form)
+          draw << "set arrow from " << first_link_bound << ", graph " << y - 0.03 << " to "
+               << first_link_bound << ", graph " << y - 0.14
+               << " head filled size screen 0.008,20 lc rgb \"" << link_colour(form)
                << "\" lw 1.5\n"
                << "set label \"" << name << ": link-bound from R=" << first_link_bound << "\" at "
-               << first_link_bound << ", graph " << y << " center font \",8\" tc rgb \"" << link_colour(form) << "\"\n";
+               << first_link_bound << ", graph " << y << " center font \",8\" tc rgb \""
+               << link_colour(form) << "\"\n";
         } else {
           draw << "set label \"" << name << ": compute-bound throughout\" at graph 0.5, graph " << y
                << " center font \",8\" tc rgb \"" << link_colour(form) << "\"\n";
         }
-        if (f == 0) plots += block + " using 1:2 with lines lw 2 lc rgb \"#1f77b4\" title \"compute\", \\\n     ";
-        plots += block + " using 1:3 with lines lw 2 dt 2 lc rgb \"" + link_colour(form) + "\" title \"link, " + name +
-                 "\", \\\n     " + block + " using 1:6 with lines lw 1 dt 3 lc rgb \"#ff7f0e\" notitle, \\\n     " +
-                 block + " using 1:4:5 with points pt variable ps 1.1 lc rgb \"" + colour(form) + "\" notitle, \\\n     ";
+        if (f == 0)
+          plots +=
+              block + " using 1:2 with lines lw 2 lc rgb \"#1f77b4\" title \"compute\", \\\n     ";
+        plots += block + " using 1:3 with lines lw 2 dt 2 lc rgb \"" + link_colour(form) +
+                 "\" title \"link, " + name + "\", \\\n     " + block +
+                 " using 1:6 with lines lw 1 dt 3 lc rgb \"#ff7f0e\" notitle, \\\n     " + block +
+                 " using 1:4:5 with points pt variable ps 1.1 lc rgb \"" + colour(form) +
+                 "\" notitle, \\\n     ";
       }
-      draw << "plot " << plots << "NaN with points pt 7 lc rgb \"#000000\" title \"co-sim, full size\""
-           << (any_reduced ? ", \\\n     NaN with points pt 9 lc rgb \"#000000\" title \"co-sim, reduced cycle\"" : "")
+      draw << "plot " << plots
+           << "NaN with points pt 7 lc rgb \"#000000\" title \"co-sim, full size\""
+           << (any_reduced ? ", \\\n     NaN with points pt 9 lc rgb \"#000000\" title \"co-sim, "
+                             "reduced cycle\""
+                           : "")
            << "\n";
       ++panel;
     }
   }
   draw << "unset multiplot\n";
-  gp << "set logscale y\nset yrange [" << num(std::max(1.0, y_min * 0.6)) << ":" << num(y_max * 1.6) << "]\n"
+  gp << "set logscale y\nset yrange [" << num(std::max(1.0, y_min * 0.6)) << ":" << num(y_max * 1.6)
+     << "]\n"
      << "set xrange [0.5:" << max_r + 0.5 << "]\nset xtics 1,1," << max_r << " font \",7\"\n"
-     << "set xlabel \"replicas R\" font \",9\"\nset ylabel \"MOPS\" font \",9\"\nset grid lc rgb \"#dddddd\"\n"
+     << "set xlabel \"replicas R\" font \",9\"\nset ylabel \"MOPS\" font \",9\"\nset grid lc rgb "
+        "\"#dddddd\"\n"
      << "unset key\nset tmargin 2.5\n";
   const std::size_t width = std::max<std::size_t>(1900, 380 * links.size());
-  gp << "set terminal pngcairo size " << width << ",900 font \"DejaVu Sans,9\"\nset output \"" << png_path << "\"\n"
+  gp << "set terminal pngcairo size " << width << ",900 font \"DejaVu Sans,9\"\nset output \""
+     << png_path << "\"\n"
      << draw.str() << "set output\n";
-  gp << "set terminal svg size " << width << ",900 font \"DejaVu Sans,9\"\nset output \"" << svg_path << "\"\n"
+  gp << "set terminal svg size " << width << ",900 font \"DejaVu Sans,9\"\nset output \""
+     << svg_path << "\"\n"
      << draw.str() << "set output\n";
   return gp.str();
 }

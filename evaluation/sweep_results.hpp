@@ -40,7 +40,8 @@ std::string sweep_csv(const std::vector<SweepResult>& results);
 // One panel per device x link: measured MOPS against R beside the compute ceiling curve and the
 // link ceiling, open markers where Fmax is extrapolated, triangles for reduced-size cycles, a
 // line where the configuration turns link-bound and one at the device's capacity.
-std::string sweep_figure_gnuplot(const std::vector<SweepResult>& results, const std::string& png_path,
-                                 const std::string& svg_path, const std::string& subtitle);
+std::string sweep_figure_gnuplot(const std::vector<SweepResult>& results,
+                                 const std::string& png_path, const std::string& svg_path,
+                                 const std::string& subtitle);
 
 }  // namespace emo::evaluation

@@ -13,10 +13,10 @@
 #include "core/emo_regs.h"
 #include "firmware/emo_hal.h"
 
-#define WORD_BYTES       4u
-#define DESCRIPTOR_BYTES (EMO_DESC_WORDS * WORD_BYTES)
+#define WORD_BYTES             4u
+#define DESCRIPTOR_BYTES       (EMO_DESC_WORDS * WORD_BYTES)
 #define TABLE_DESCRIPTOR_BYTES (EMO_TDESC_WORDS * WORD_BYTES)
-#define TABLE_ENTRY_BYTES (EMO_TABLE_ENTRY_WORDS * WORD_BYTES)
+#define TABLE_ENTRY_BYTES      (EMO_TABLE_ENTRY_WORDS * WORD_BYTES)
 
 /* first_invalid_word's answer for a valid descriptor: no word has this index. */
 #define DESCRIPTOR_VALID EMO_DESC_WORDS
@@ -61,11 +61,11 @@ static fw_response_t make_response(uint32_t code, uint32_t detail) {
   return response;
 }
 
-static void set_state(const emo_hal_t *hal, uint32_t state) {
+static void set_state(const emo_hal_t* hal, uint32_t state) {
   IOWR(hal, EMO_SYS_BASE, EMO_SYS_FW_STATE, state);
 }
 
-static uint32_t wait_irq(const emo_hal_t *hal, uint32_t line_mask, uint32_t timeout_cycles) {
+static uint32_t wait_irq(const emo_hal_t* hal, uint32_t line_mask, uint32_t timeout_cycles) {
   return hal->wait_irq(hal->context, line_mask, timeout_cycles);
 }
 
@@ -82,19 +82,19 @@ uint32_t emo_fw_stage_timeout(uint32_t stream_bytes) {
 
 /* ---- Boot and the command mailbox --------------------------------------------------------- */
 
-static void boot(const emo_hal_t *hal) {
+static void boot(const emo_hal_t* hal) {
   set_state(hal, EMO_FW_STATE_BOOT);
   /* The IDLE loop sleeps on the command mailbox's line, which only rises with this enabled. */
   IOWR(hal, EMO_MBOX_CMD_BASE, EMO_MBOX_INTMASK, EMO_MBOX_INT_MESSAGE);
 }
 
-static void halt(const emo_hal_t *hal) {
+static void halt(const emo_hal_t* hal) {
   /* Nothing serves the mailbox any more: stop it interrupting a processor that has stopped. */
   IOWR(hal, EMO_MBOX_CMD_BASE, EMO_MBOX_INTMASK, 0u);
   set_state(hal, EMO_FW_STATE_HALTED);
 }
 
-static mailbox_message_t receive_command(const emo_hal_t *hal) {
+static mailbox_message_t receive_command(const emo_hal_t* hal) {
   mailbox_message_t message;
   set_state(hal, EMO_FW_STATE_IDLE);
   /* Re-check STATUS after every wake-up: the line says a message may be there, STATUS says it
@@ -112,7 +112,7 @@ static mailbox_message_t receive_command(const emo_hal_t *hal) {
 
 /* ---- The response mailbox ----------------------------------------------------------------- */
 
-static void wait_for_response_space(const emo_hal_t *hal) {
+static void wait_for_response_space(const emo_hal_t* hal) {
   /* The response mailbox is full while the CC has not read our previous response. Overwriting
    * it would lose that response and dropping ours would lose this one, and the CC owns the only
    * way out, so wait for as long as it takes. The response mailbox has no interrupt line to the
@@ -123,7 +123,7 @@ static void wait_for_response_space(const emo_hal_t *hal) {
   }
 }
 
-static void respond(const emo_hal_t *hal, fw_response_t response) {
+static void respond(const emo_hal_t* hal, fw_response_t response) {
   set_state(hal, EMO_FW_STATE_REPORT);
   wait_for_response_space(hal);
   /* POINTER then COMMAND: writing COMMAND posts the message, so the detail must be there. */
@@ -144,7 +144,7 @@ static int block_fits_in_ram(uint32_t pointer, uint32_t bytes) {
   return offset <= EMO_ONCHIP_RAM_SIZE - bytes;
 }
 
-static void read_descriptor(const emo_hal_t *hal, uint32_t pointer,
+static void read_descriptor(const emo_hal_t* hal, uint32_t pointer,
                             uint32_t descriptor[EMO_DESC_WORDS]) {
   uint32_t index;
   for (index = 0u; index < EMO_DESC_WORDS; ++index) {
@@ -154,7 +154,8 @@ static void read_descriptor(const emo_hal_t *hal, uint32_t pointer,
 
 /* The index of the first descriptor word the engines cannot be programmed with, or
  * DESCRIPTOR_VALID. SEQUENCE, CRC and the host address take any value. */
-static uint32_t first_invalid_word(const emo_hal_t *hal, const uint32_t descriptor[EMO_DESC_WORDS]) {
+static uint32_t first_invalid_word(const emo_hal_t* hal,
+                                   const uint32_t descriptor[EMO_DESC_WORDS]) {
   const uint32_t replicas = descriptor[EMO_DESC_REPLICAS];
   if (replicas == 0u || replicas > EMO_FW_MAX_REPLICAS ||
       replicas > IORD(hal, EMO_SYS_BASE, EMO_SYS_REPLICAS)) {
@@ -178,7 +179,7 @@ static uint32_t first_invalid_word(const emo_hal_t *hal, const uint32_t descript
 
 /* ---- The engines -------------------------------------------------------------------------- */
 
-static void program_engines(const emo_hal_t *hal, const uint32_t descriptor[EMO_DESC_WORDS]) {
+static void program_engines(const emo_hal_t* hal, const uint32_t descriptor[EMO_DESC_WORDS]) {
   /* Clear the last run's DONE/ERROR first, or the waits below would take them for this run's. */
   IOWR(hal, EMO_STREAM_BASE, EMO_STREAM_STATUS, STATUS_CLEAR_ALL);
   IOWR(hal, EMO_RESULT_BASE, EMO_RESULT_STATUS, STATUS_CLEAR_ALL);
@@ -200,7 +201,7 @@ static void program_engines(const emo_hal_t *hal, const uint32_t descriptor[EMO_
   IOWR(hal, EMO_STREAM_BASE, EMO_STREAM_CONTROL, EMO_CONTROL_START | EMO_CONTROL_IRQ_ENABLE);
 }
 
-static void abort_engines(const emo_hal_t *hal) {
+static void abort_engines(const emo_hal_t* hal) {
   /* The stream first: stop feeding the processor before its reader goes away. */
   IOWR(hal, EMO_STREAM_BASE, EMO_STREAM_CONTROL, EMO_CONTROL_ABORT);
   IOWR(hal, EMO_RESULT_BASE, EMO_RESULT_CONTROL, EMO_CONTROL_ABORT);
@@ -209,8 +210,8 @@ static void abort_engines(const emo_hal_t *hal) {
 /* Waits until the stage's engine is DONE (returns 1) or has failed (returns 0 with *failure
  * set): ERROR in its STATUS, a wait that times out, or a line that keeps waking the firmware
  * while the engine is still busy. The stream and result engines share the STATUS layout. */
-static int wait_for_engine(const emo_hal_t *hal, const engine_stage_t *stage, uint32_t timeout,
-                           fw_response_t *failure) {
+static int wait_for_engine(const emo_hal_t* hal, const engine_stage_t* stage, uint32_t timeout,
+                           fw_response_t* failure) {
   uint32_t spurious_wakeups = 0u;
   set_state(hal, stage->wait_state);
   for (;;) {
@@ -248,7 +249,7 @@ static engine_stage_t make_stage(uint32_t base, uint32_t status_offset, uint32_t
 }
 
 /* EMO_CMD_RUN_CYCLE: one attention cycle through the stream and result engines. */
-static fw_response_t run_cycle(const emo_hal_t *hal, uint32_t pointer) {
+static fw_response_t run_cycle(const emo_hal_t* hal, uint32_t pointer) {
   const engine_stage_t stream = make_stage(EMO_STREAM_BASE, EMO_STREAM_STATUS, EMO_IRQ_STREAM,
                                            EMO_FW_STATE_WAIT_STREAM, EMO_RESP_ERR_STREAM);
   const engine_stage_t result = make_stage(EMO_RESULT_BASE, EMO_RESULT_STATUS, EMO_IRQ_RESULT,
@@ -286,7 +287,7 @@ static fw_response_t run_cycle(const emo_hal_t *hal, uint32_t pointer) {
 /* EMO_CMD_LOAD_TABLE: copies the entries the CC left in on-chip RAM into the table port, then
  * checks what the port took against the descriptor. A load that fails leaves the table empty, so
  * that no compact stream can use half a table: the stream engine refuses every index then. */
-static fw_response_t load_table(const emo_hal_t *hal, uint32_t pointer) {
+static fw_response_t load_table(const emo_hal_t* hal, uint32_t pointer) {
   uint32_t descriptor[EMO_TDESC_WORDS];
   uint32_t index;
   uint32_t entries;
@@ -331,7 +332,7 @@ static fw_response_t load_table(const emo_hal_t *hal, uint32_t pointer) {
 
 /* ---- The main loop ------------------------------------------------------------------------ */
 
-static fw_response_t serve(const emo_hal_t *hal, const mailbox_message_t *message) {
+static fw_response_t serve(const emo_hal_t* hal, const mailbox_message_t* message) {
   switch (message->command) {
     case EMO_CMD_RUN_CYCLE:
       return run_cycle(hal, message->pointer);
@@ -346,7 +347,7 @@ static fw_response_t serve(const emo_hal_t *hal, const mailbox_message_t *messag
   }
 }
 
-int emo_firmware_run(const emo_hal_t *hal) {
+int emo_firmware_run(const emo_hal_t* hal) {
   boot(hal);
   for (;;) {
     const mailbox_message_t message = receive_command(hal);

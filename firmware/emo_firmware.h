@@ -48,7 +48,7 @@ uint32_t emo_fw_stage_timeout(uint32_t stream_bytes);
 
 /* The firmware's main loop: boots, then serves commands until EMO_CMD_SHUTDOWN, after which it
  * returns 0. Every command gets exactly one response. */
-int emo_firmware_run(const emo_hal_t *hal);
+int emo_firmware_run(const emo_hal_t* hal);
 
 #ifdef __cplusplus
 }

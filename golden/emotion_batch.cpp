@@ -22,7 +22,8 @@ std::uint32_t sum_in_order(const std::uint32_t* values, std::size_t count) {
 
 // An emotion too large for one block (the RTL takes at most six contributions; the model any
 // number): its contributions in block-sized pieces, the sum carried from piece to piece.
-std::uint32_t long_emotion_value(const Contribution* contributions, std::size_t count, const VectorKernel& kernel) {
+std::uint32_t long_emotion_value(const Contribution* contributions, std::size_t count,
+                                 const VectorKernel& kernel) {
   std::uint32_t values[BlockContributions];
   float sum = float_of(AccumulatorStart);
   for (std::size_t first = 0; first < count; first += BlockContributions) {
@@ -43,7 +44,8 @@ struct Block {
 
 // The sums of a block's `emotions` emotions into out; the kernel's vector sums take the first
 // six contributions, so an emotion with more is summed again here, whole.
-void block_sums(const Block& block, std::size_t emotions, std::uint32_t* out, const VectorKernel& kernel) {
+void block_sums(const Block& block, std::size_t emotions, std::uint32_t* out,
+                const VectorKernel& kernel) {
   kernel.emotion_sums(block.values, block.offsets, block.counts, emotions, out);
   for (std::size_t k = 0; k < emotions; ++k) {
     if (block.counts[k] > MaxContributionsPerEmotion) {
@@ -69,13 +71,15 @@ void ContributionBatch::add_emotion(const Contribution* contributions, std::size
   offsets.push_back(a.size());
 }
 
-std::vector<std::uint32_t> batch_contribution_values(const ContributionBatch& batch, const VectorKernel& kernel) {
+std::vector<std::uint32_t> batch_contribution_values(const ContributionBatch& batch,
+                                                     const VectorKernel& kernel) {
   std::vector<std::uint32_t> out(batch.contributions());
   kernel.column_contribution_values(batch.columns(), out.size(), out.data());
   return out;
 }
 
-std::vector<std::uint32_t> batch_emotion_values(const ContributionBatch& batch, const VectorKernel& kernel) {
+std::vector<std::uint32_t> batch_emotion_values(const ContributionBatch& batch,
+                                                const VectorKernel& kernel) {
   const std::vector<std::uint32_t> c = batch_contribution_values(batch, kernel);
   std::vector<std::uint32_t> out(batch.emotions());
   for (std::size_t e = 0; e < out.size(); ++e) {
@@ -88,8 +92,9 @@ namespace {
 
 // Evaluates, in place, the emotions first, first + 1, ... of the cycle while they fit in a block
 // (at least one, of at most a block's contributions); returns how many.
-std::size_t consecutive_emotion_values(const AttentionCycle& cycle, std::size_t first, std::size_t count,
-                                       Block& block, std::uint32_t* out, const VectorKernel& kernel) {
+std::size_t consecutive_emotion_values(const AttentionCycle& cycle, std::size_t first,
+                                       std::size_t count, Block& block, std::uint32_t* out,
+                                       const VectorKernel& kernel) {
   const std::vector<std::uint32_t>& begins = cycle.contribution_begins();
   std::size_t taken = 0;
   while (taken < count && taken < BlockContributions &&
@@ -98,21 +103,23 @@ std::size_t consecutive_emotion_values(const AttentionCycle& cycle, std::size_t 
     block.counts[taken] = begins[first + taken + 1] - begins[first + taken];
     ++taken;
   }
-  kernel.contribution_values(cycle.contributions().data() + begins[first], begins[first + taken] - begins[first],
-                             block.values);
+  kernel.contribution_values(cycle.contributions().data() + begins[first],
+                             begins[first + taken] - begins[first], block.values);
   block_sums(block, taken, out, kernel);
   return taken;
 }
 
 }  // namespace
 
-std::vector<std::uint32_t> cycle_emotion_values(const AttentionCycle& cycle, const VectorKernel& kernel) {
+std::vector<std::uint32_t> cycle_emotion_values(const AttentionCycle& cycle,
+                                                const VectorKernel& kernel) {
   std::vector<std::uint32_t> out(cycle.emotion_count());
   cycle_emotion_values(cycle, out.data(), kernel);
   return out;
 }
 
-void cycle_emotion_values(const AttentionCycle& cycle, std::uint32_t* out, const VectorKernel& kernel) {
+void cycle_emotion_values(const AttentionCycle& cycle, std::uint32_t* out,
+                          const VectorKernel& kernel) {
   auto block = std::make_unique<Block>();
   const std::size_t count = cycle.emotion_count();
   std::size_t e = 0;
@@ -126,8 +133,8 @@ void cycle_emotion_values(const AttentionCycle& cycle, std::uint32_t* out, const
   }
 }
 
-void listed_emotion_values(const AttentionCycle& cycle, const std::uint32_t* emotions, std::size_t count,
-                           std::uint32_t* out, const VectorKernel& kernel) {
+void listed_emotion_values(const AttentionCycle& cycle, const std::uint32_t* emotions,
+                           std::size_t count, std::uint32_t* out, const VectorKernel& kernel) {
   auto block = std::make_unique<Block>();
   const EmotionSource source{cycle.contributions().data(), cycle.contribution_begins().data(),
                              cycle.contribution_count()};
@@ -155,9 +162,11 @@ void listed_emotion_values(const AttentionCycle& cycle, const std::uint32_t* emo
       next += consecutive_emotion_values(cycle, emotions[next], length, *block, out + next, kernel);
       continue;
     }
-    const std::size_t taken = kernel.gather_emotions(source, emotions + next, count - next, BlockContributions,
-                                                     block->records, block->offsets, block->counts);
-    kernel.contribution_values(block->records, block->offsets[taken - 1] + block->counts[taken - 1], block->values);
+    const std::size_t taken =
+        kernel.gather_emotions(source, emotions + next, count - next, BlockContributions,
+                               block->records, block->offsets, block->counts);
+    kernel.contribution_values(block->records, block->offsets[taken - 1] + block->counts[taken - 1],
+                               block->values);
     block_sums(*block, taken, out + next, kernel);
     next += taken;
   }

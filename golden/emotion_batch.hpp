@@ -29,27 +29,30 @@ struct ContributionBatch {
   std::size_t contributions() const { return a.size(); }
   std::size_t emotions() const { return offsets.size() - 1; }
   void add_emotion(const Contribution* contributions, std::size_t count);
-  ContributionColumns columns() const { return {a.data(), x0.data(), dx.data(), y0.data(), dy.data(), w.data()}; }
+  ContributionColumns columns() const {
+    return {a.data(), x0.data(), dx.data(), y0.data(), dy.data(), w.data()};
+  }
 };
 
 // Every contribution's c = w th*(a), as binary32 bit patterns.
-std::vector<std::uint32_t> batch_contribution_values(const ContributionBatch& batch,
-                                                     const VectorKernel& kernel = dispatched_vector_kernel());
+std::vector<std::uint32_t> batch_contribution_values(
+    const ContributionBatch& batch, const VectorKernel& kernel = dispatched_vector_kernel());
 
 // Every emotion's s, in order.
-std::vector<std::uint32_t> batch_emotion_values(const ContributionBatch& batch,
-                                                const VectorKernel& kernel = dispatched_vector_kernel());
+std::vector<std::uint32_t> batch_emotion_values(
+    const ContributionBatch& batch, const VectorKernel& kernel = dispatched_vector_kernel());
 
 // Every emotion's s of a cycle, in order: golden_results on the kernel.
-std::vector<std::uint32_t> cycle_emotion_values(const AttentionCycle& cycle,
-                                                const VectorKernel& kernel = dispatched_vector_kernel());
+std::vector<std::uint32_t> cycle_emotion_values(
+    const AttentionCycle& cycle, const VectorKernel& kernel = dispatched_vector_kernel());
 // The same into out[0 .. cycle.emotion_count()).
 void cycle_emotion_values(const AttentionCycle& cycle, std::uint32_t* out,
                           const VectorKernel& kernel = dispatched_vector_kernel());
 
 // The s of the cycle's emotions emotions[0 .. count) into out[0 .. count), in that order (the
 // multicore processor's core evaluating the processes Worst Fit gave it).
-void listed_emotion_values(const AttentionCycle& cycle, const std::uint32_t* emotions, std::size_t count,
-                           std::uint32_t* out, const VectorKernel& kernel = dispatched_vector_kernel());
+void listed_emotion_values(const AttentionCycle& cycle, const std::uint32_t* emotions,
+                           std::size_t count, std::uint32_t* out,
+                           const VectorKernel& kernel = dispatched_vector_kernel());
 
 }  // namespace emo::golden

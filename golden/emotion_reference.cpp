@@ -15,7 +15,9 @@ double reference_tanh_param(const Contribution& c) {
   return (std::tanh((value(c.a) - value(c.x0)) * value(c.dx)) - value(c.y0)) * value(c.dy);
 }
 
-double reference_contribution(const Contribution& c) { return reference_tanh_param(c) * value(c.w); }
+double reference_contribution(const Contribution& c) {
+  return reference_tanh_param(c) * value(c.w);
+}
 
 double reference_emotion(const Contribution* contributions, std::size_t count) {
   double sum = 0.0;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
-// The emotion equations (docs/design.md §2, paper eqs. 2-4) in double precision, on the exact values of
-// the binary32 inputs: the mathematics the hardware's binary32 evaluation is measured against.
+// The emotion equations (docs/design.md §2, paper eqs. 2-4) in double precision, on the exact
+// values of the binary32 inputs: the mathematics the hardware's binary32 evaluation is measured
+// against.
 #pragma once
 
 #include <cstddef>

@@ -63,7 +63,8 @@ ExpExhaustiveResult check_exp_range(std::uint64_t begin, std::uint64_t end, unsi
         acc.mismatches += r.mismatches;
         acc.mpfr_calls += r.mpfr_calls;
         for (const auto& m : r.first_mismatches) {
-          if (acc.first_mismatches.size() < MaxReportedMismatches) acc.first_mismatches.push_back(m);
+          if (acc.first_mismatches.size() < MaxReportedMismatches)
+            acc.first_mismatches.push_back(m);
         }
       }
     });

@@ -24,10 +24,10 @@ using u128 = unsigned __int128;
 // Inputs with |x| < 2^-26 round to exactly 1; with |x| >= 2^7 they overflow or underflow.
 constexpr int MinExpField = Bias - 26;
 constexpr int MaxExpField = Bias + 7;
-constexpr int FixedFracBits = 64;   // X and r are Q64
-constexpr int KViewShift = 50;      // X >> 50 is the Q14 view used to pick k
+constexpr int FixedFracBits = 64;  // X and r are Q64
+constexpr int KViewShift = 50;     // X >> 50 is the Q14 view used to pick k
 constexpr int R3Bits = 64 - exp_tables::T2StepLog2;
-constexpr int StickyBits = 63 - 24; // below the guard bit of a Q63 value in [1, 2)
+constexpr int StickyBits = 63 - 24;  // below the guard bit of a Q63 value in [1, 2)
 
 std::uint64_t mul_hi64(std::uint64_t a, std::uint64_t b) {
   return static_cast<std::uint64_t>((static_cast<u128>(a) * b) >> 64);
@@ -58,8 +58,11 @@ std::uint32_t fp_exp(std::uint32_t a) {
   // Stage 3: split r, look up the tables, square r3, multiply the table values.
   const int i = static_cast<int>(r >> (FixedFracBits - exp_tables::T1StepLog2));
   const std::uint64_t r_low =
-      // i may be negative: a multiplication, not a left shift (undefined on a negative before C++20).
-      static_cast<std::uint64_t>(r - static_cast<std::int64_t>(i) * (std::int64_t{1} << (FixedFracBits - exp_tables::T1StepLog2)));
+      // i may be negative: a multiplication, not a left shift (undefined on a negative before
+      // C++20).
+      static_cast<std::uint64_t>(r -
+                                 static_cast<std::int64_t>(i) *
+                                     (std::int64_t{1} << (FixedFracBits - exp_tables::T1StepLog2)));
   const unsigned j = static_cast<unsigned>(r_low >> R3Bits);
   const std::uint64_t r3 = r_low & ((std::uint64_t{1} << R3Bits) - 1u);
   const std::uint64_t r3_sq = mul_hi64(r3, r3);
@@ -69,8 +72,8 @@ std::uint32_t fp_exp(std::uint32_t a) {
   // Stage 4: the polynomial e^r3 - 1.
   const std::uint64_t r3_cu = mul_hi64(r3_sq, r3);
   const std::uint64_t r3_qu = mul_hi64(r3_sq, r3_sq);
-  const std::uint64_t poly =
-      r3 + (r3_sq >> 1) + mul_hi64(r3_cu, exp_tables::Inv6Q64) + mul_hi64(r3_qu, exp_tables::Inv24Q64);
+  const std::uint64_t poly = r3 + (r3_sq >> 1) + mul_hi64(r3_cu, exp_tables::Inv6Q64) +
+                             mul_hi64(r3_qu, exp_tables::Inv24Q64);
 
   // Stage 5: e^r in Q63.
   std::uint64_t e_r = t12 + mul_hi64(t12, poly);

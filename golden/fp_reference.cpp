@@ -40,10 +40,18 @@ std::uint32_t Binary32Reference::binary(BinaryOp op, std::uint32_t a, std::uint3
   return finish(op(r_, a_, b_, MPFR_RNDN));
 }
 
-std::uint32_t Binary32Reference::add(std::uint32_t a, std::uint32_t b) { return binary(mpfr_add, a, b); }
-std::uint32_t Binary32Reference::sub(std::uint32_t a, std::uint32_t b) { return binary(mpfr_sub, a, b); }
-std::uint32_t Binary32Reference::mul(std::uint32_t a, std::uint32_t b) { return binary(mpfr_mul, a, b); }
-std::uint32_t Binary32Reference::div(std::uint32_t a, std::uint32_t b) { return binary(mpfr_div, a, b); }
+std::uint32_t Binary32Reference::add(std::uint32_t a, std::uint32_t b) {
+  return binary(mpfr_add, a, b);
+}
+std::uint32_t Binary32Reference::sub(std::uint32_t a, std::uint32_t b) {
+  return binary(mpfr_sub, a, b);
+}
+std::uint32_t Binary32Reference::mul(std::uint32_t a, std::uint32_t b) {
+  return binary(mpfr_mul, a, b);
+}
+std::uint32_t Binary32Reference::div(std::uint32_t a, std::uint32_t b) {
+  return binary(mpfr_div, a, b);
+}
 
 std::uint32_t Binary32Reference::exp(std::uint32_t a) {
   mpfr_set_flt(a_, float_of(a), MPFR_RNDN);

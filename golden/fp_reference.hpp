@@ -5,8 +5,8 @@
 // thread: use one instance per thread.
 #pragma once
 
-#include <cstdint>
 #include <mpfr.h>
+#include <cstdint>
 
 namespace emo::golden {
 

@@ -24,9 +24,9 @@
 #endif
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "golden/vector_kernel.cpp"
+#include <hwy/cache_control.h>
 #include <hwy/foreach_target.h>  // must come before highway.h
 #include <hwy/highway.h>
-#include <hwy/cache_control.h>
 
 #include <algorithm>
 #include <array>
@@ -87,7 +87,8 @@ HWY_INLINE hn::Vec<DD> ExpInDouble(DD dd, hn::Vec<DD> x) {
   const auto shifter = hn::Set(dd, RoundingShifter);
   const auto k_shifted = hn::Add(hn::Mul(x, hn::Set(dd, SixtyFourByLn2)), shifter);
   const auto k = hn::Sub(k_shifted, shifter);
-  const auto r = hn::Sub(hn::Sub(x, hn::Mul(k, hn::Set(dd, Ln2By64High))), hn::Mul(k, hn::Set(dd, Ln2By64Low)));
+  const auto r = hn::Sub(hn::Sub(x, hn::Mul(k, hn::Set(dd, Ln2By64High))),
+                         hn::Mul(k, hn::Set(dd, Ln2By64Low)));
   // 1 + r + r^2/2 + r^3/6 + r^4/24 in Estrin's scheme (a dependency chain of 4 operations).
   const auto r2 = hn::Mul(r, r);
   const auto low = hn::Add(hn::Set(dd, 1.0), r);
@@ -96,10 +97,11 @@ HWY_INLINE hn::Vec<DD> ExpInDouble(DD dd, hn::Vec<DD> x) {
   // k's integer sits in the low bits of k_shifted: its low 6 bits pick 2^(j/64), the rest plus
   // 1023 is 2^floor(k/64)'s exponent field.
   const auto k_bits = hn::BitCast(du, k_shifted);
-  const auto table_value =
-      hn::GatherIndex(dd, ExpTable(), hn::BitCast(di, hn::And(k_bits, hn::Set(du, std::uint64_t{63}))));
-  const auto two_to_k = hn::BitCast(
-      dd, hn::ShiftLeft<52>(hn::Add(hn::ShiftRight<TableBits>(k_bits), hn::Set(du, std::uint64_t{1023}))));
+  const auto table_value = hn::GatherIndex(
+      dd, ExpTable(), hn::BitCast(di, hn::And(k_bits, hn::Set(du, std::uint64_t{63}))));
+  const auto two_to_k =
+      hn::BitCast(dd, hn::ShiftLeft<52>(hn::Add(hn::ShiftRight<TableBits>(k_bits),
+                                                hn::Set(du, std::uint64_t{1023}))));
   return hn::Mul(hn::Mul(table_value, p), two_to_k);
 }
 
@@ -118,7 +120,9 @@ HWY_INLINE void ExpRoundedBothWays(DF df, hn::Vec<DF> x, hn::Vec<DF>& below, hn:
   const hn::Rebind<double, decltype(dh)> dd;
   const auto y_low = ExpInDouble(dd, hn::PromoteTo(dd, hn::LowerHalf(dh, x)));
   const auto y_high = ExpInDouble(dd, hn::PromoteTo(dd, hn::UpperHalf(dh, x)));
-  const auto round = [&](auto y, double factor) { return hn::DemoteTo(dh, hn::Mul(y, hn::Set(dd, factor))); };
+  const auto round = [&](auto y, double factor) {
+    return hn::DemoteTo(dh, hn::Mul(y, hn::Set(dd, factor)));
+  };
   below = hn::Combine(df, round(y_high, BelowFactor), round(y_low, BelowFactor));
   above = hn::Combine(df, round(y_high, AboveFactor), round(y_low, AboveFactor));
 #endif
@@ -139,12 +143,14 @@ HWY_INLINE hn::Vec<DF> ExpLanes(DF df, hn::Vec<DF> x) {
     const auto underflows = hn::Lt(x, hn::Set(df, UnderflowBelow));
     const auto overflows = hn::Gt(x, hn::Set(df, float_of(LargestFiniteArgument)));
     ExpRoundedBothWays(df, hn::IfThenZeroElse(hn::Or(underflows, overflows), x), below, above);
-    result = hn::IfThenElse(overflows, hn::BitCast(df, hn::Set(du, PosInf)), hn::IfThenZeroElse(underflows, below));
+    result = hn::IfThenElse(overflows, hn::BitCast(df, hn::Set(du, PosInf)),
+                            hn::IfThenZeroElse(underflows, below));
   }
   // NaN lanes give the same NaN both ways, so only a real rounding ambiguity differs.
   const auto ambiguous = hn::Ne(hn::BitCast(du, below), hn::BitCast(du, above));
   if (HWY_UNLIKELY(!hn::AllFalse(du, ambiguous))) {
-    HWY_ALIGN std::uint32_t args[hn::MaxLanes(du)], values[hn::MaxLanes(du)], flags[hn::MaxLanes(du)];
+    HWY_ALIGN std::uint32_t args[hn::MaxLanes(du)], values[hn::MaxLanes(du)],
+        flags[hn::MaxLanes(du)];
     hn::Store(hn::BitCast(du, x), du, args);
     hn::Store(hn::BitCast(du, result), du, values);
     hn::Store(hn::VecFromMask(du, ambiguous), du, flags);
@@ -169,7 +175,8 @@ HWY_INLINE V ContributionLanes(DF df, V a, V x0, V dx, V y0, V dy, V w) {
   const auto negative_clamp = hn::Set(df, -float_of(TanhClampBits));
   const auto u = hn::Mul(hn::Sub(a, x0), dx);
   auto v = hn::Mul(u, hn::Set(df, 2.0f));
-  v = hn::IfThenElse(hn::Gt(v, clamp), clamp, hn::IfThenElse(hn::Lt(v, negative_clamp), negative_clamp, v));
+  v = hn::IfThenElse(hn::Gt(v, clamp), clamp,
+                     hn::IfThenElse(hn::Lt(v, negative_clamp), negative_clamp, v));
   const auto e = ExpLanes</*kArgumentsInRange=*/true>(df, v);
   const auto one = hn::Set(df, 1.0f);
   const auto th = hn::Div(hn::Sub(e, one), hn::Add(e, one));
@@ -184,9 +191,11 @@ HWY_INLINE hn::Vec<DF> ContributionLanesOfRecords(DF df, const Contribution* in)
   const hn::RebindToUnsigned<DF> du;
 #if HWY_TARGET == HWY_SCALAR
   // One lane: each field is a one-lane load.
-  const auto field = [&](const std::uint32_t& word) { return hn::BitCast(df, hn::LoadU(du, &word)); };
-  return ContributionLanes(df, field(in->a), field(in->x0), field(in->dx), field(in->y0), field(in->dy),
-                           field(in->w));
+  const auto field = [&](const std::uint32_t& word) {
+    return hn::BitCast(df, hn::LoadU(du, &word));
+  };
+  return ContributionLanes(df, field(in->a), field(in->x0), field(in->dx), field(in->y0),
+                           field(in->dy), field(in->w));
 #else
   const hn::Repartition<std::uint64_t, DF> d64;
   static_assert(sizeof(Contribution) == 3 * sizeof(std::uint64_t), "six 32-bit words");
@@ -200,7 +209,8 @@ HWY_INLINE hn::Vec<DF> ContributionLanesOfRecords(DF df, const Contribution* in)
   const auto odd = [&](auto low, auto high) {
     return hn::BitCast(df, hn::ConcatOdd(du, hn::BitCast(du, high), hn::BitCast(du, low)));
   };
-  return ContributionLanes(df, even(p0, q0), odd(p0, q0), even(p1, q1), odd(p1, q1), even(p2, q2), odd(p2, q2));
+  return ContributionLanes(df, even(p0, q0), odd(p0, q0), even(p1, q1), odd(p1, q1), even(p2, q2),
+                           odd(p2, q2));
 #endif
 }
 
@@ -210,7 +220,8 @@ void ExpOfBits(const std::uint32_t* in, std::uint32_t* out, std::size_t count) {
   const std::size_t lanes = hn::Lanes(df);
   std::size_t i = 0;
   for (; i + lanes <= count; i += lanes) {
-    const auto e = ExpLanes</*kArgumentsInRange=*/false>(df, hn::BitCast(df, hn::LoadU(du, in + i)));
+    const auto e =
+        ExpLanes</*kArgumentsInRange=*/false>(df, hn::BitCast(df, hn::LoadU(du, in + i)));
     hn::StoreU(hn::BitCast(du, CanonicalNans(df, e)), du, out + i);
   }
   if (i < count) {
@@ -232,7 +243,8 @@ void ContributionValuesOfRecords(const Contribution* in, std::size_t count, std:
   for (; i + lanes <= count; i += lanes) {
     // Records read straight from a cycle stream from memory: keep the lines some way ahead coming.
     const auto* ahead = reinterpret_cast<const std::uint8_t*>(in + i) + RecordPrefetchBytes;
-    for (std::size_t line = 0; line < lanes * sizeof(Contribution); line += 64) hwy::Prefetch(ahead + line);
+    for (std::size_t line = 0; line < lanes * sizeof(Contribution); line += 64)
+      hwy::Prefetch(ahead + line);
     hn::StoreU(hn::BitCast(du, ContributionLanesOfRecords(df, in + i)), du, out + i);
   }
   if (i < count) {
@@ -245,7 +257,8 @@ void ContributionValuesOfRecords(const Contribution* in, std::size_t count, std:
   }
 }
 
-void ContributionValuesOfColumns(const ContributionColumns& in, std::size_t count, std::uint32_t* out) {
+void ContributionValuesOfColumns(const ContributionColumns& in, std::size_t count,
+                                 std::uint32_t* out) {
   const hn::ScalableTag<float> df;
   const hn::RebindToUnsigned<decltype(df)> du;
   const std::size_t lanes = hn::Lanes(df);
@@ -254,8 +267,8 @@ void ContributionValuesOfColumns(const ContributionColumns& in, std::size_t coun
   };
   std::size_t i = 0;
   for (; i + lanes <= count; i += lanes) {
-    const auto c = ContributionLanes(df, load(in.a, i), load(in.x0, i), load(in.dx, i), load(in.y0, i),
-                                     load(in.dy, i), load(in.w, i));
+    const auto c = ContributionLanes(df, load(in.a, i), load(in.x0, i), load(in.dx, i),
+                                     load(in.y0, i), load(in.dy, i), load(in.w, i));
     hn::StoreU(hn::BitCast(du, c), du, out + i);
   }
   if (i < count) {
@@ -271,9 +284,9 @@ void ContributionValuesOfColumns(const ContributionColumns& in, std::size_t coun
 
 constexpr std::size_t PrefetchDistance = 256;  // emotions
 
-std::size_t GatherEmotions(const EmotionSource& source, const std::uint32_t* emotions, std::size_t count,
-                           std::size_t capacity, Contribution* records, std::uint32_t* offsets,
-                           std::uint32_t* counts) {
+std::size_t GatherEmotions(const EmotionSource& source, const std::uint32_t* emotions,
+                           std::size_t count, std::size_t capacity, Contribution* records,
+                           std::uint32_t* offsets, std::uint32_t* counts) {
   // An emotion of up to six contributions is copied as whole byte vectors (144 bytes rounded up:
   // three on AVX-512), which needs no loop on its size; the next emotion overwrites the excess.
   const hn::ScalableTag<std::uint8_t> d8;
@@ -281,13 +294,15 @@ std::size_t GatherEmotions(const EmotionSource& source, const std::uint32_t* emo
   constexpr std::size_t EmotionBytes = MaxContributionsPerEmotion * sizeof(Contribution);
   const std::size_t copy_vectors = (EmotionBytes + vector_bytes - 1) / vector_bytes;
   static_assert(GatherSlack * sizeof(Contribution) >= 192, "room for three 64-byte vectors");
-  const auto* source_end = reinterpret_cast<const std::uint8_t*>(source.contributions + source.contribution_count);
+  const auto* source_end =
+      reinterpret_cast<const std::uint8_t*>(source.contributions + source.contribution_count);
   std::size_t filled = 0, k = 0;
   for (; k < count && k < capacity; ++k) {
     // The emotions a core gets are scattered over the cycle (Worst Fit alternates them), which
     // the hardware prefetcher follows badly: ask for one some way ahead, its three cache lines.
     if (k + PrefetchDistance < count) {
-      const Contribution* later = source.contributions + source.begins[emotions[k + PrefetchDistance]];
+      const Contribution* later =
+          source.contributions + source.begins[emotions[k + PrefetchDistance]];
       const auto* ahead = reinterpret_cast<const std::uint8_t*>(later);
       hwy::Prefetch(ahead);
       hwy::Prefetch(ahead + 64);
@@ -322,13 +337,14 @@ HWY_INLINE hn::Vec<DF> SumLanes(DF df, const float* values, hn::Vec<hn::RebindTo
   auto sum = nothing;
   for (int i = 0; i < static_cast<int>(MaxContributionsPerEmotion); ++i) {
     const auto c = hn::GatherIndex(df, values, hn::Add(offset, hn::Set(di, i)));
-    sum = hn::Add(sum, hn::IfThenElse(hn::RebindMask(df, hn::Gt(count, hn::Set(di, i))), c, nothing));
+    sum =
+        hn::Add(sum, hn::IfThenElse(hn::RebindMask(df, hn::Gt(count, hn::Set(di, i))), c, nothing));
   }
   return CanonicalNans(df, sum);
 }
 
-void EmotionSums(const std::uint32_t* values, const std::uint32_t* offsets, const std::uint32_t* counts,
-                 std::size_t emotions, std::uint32_t* out) {
+void EmotionSums(const std::uint32_t* values, const std::uint32_t* offsets,
+                 const std::uint32_t* counts, std::size_t emotions, std::uint32_t* out) {
   const hn::ScalableTag<float> df;
   const hn::RebindToSigned<decltype(df)> di;
   const hn::RebindToUnsigned<decltype(df)> du;
@@ -337,7 +353,8 @@ void EmotionSums(const std::uint32_t* values, const std::uint32_t* offsets, cons
   const auto load = [&](const std::uint32_t* p) { return hn::BitCast(di, hn::LoadU(du, p)); };
   std::size_t k = 0;
   for (; k + lanes <= emotions; k += lanes) {
-    hn::StoreU(hn::BitCast(du, SumLanes(df, floats, load(offsets + k), load(counts + k))), du, out + k);
+    hn::StoreU(hn::BitCast(du, SumLanes(df, floats, load(offsets + k), load(counts + k))), du,
+               out + k);
   }
   if (k < emotions) {
     // Padding lanes sum nothing from offset 0.
@@ -345,7 +362,8 @@ void EmotionSums(const std::uint32_t* values, const std::uint32_t* offsets, cons
                             sums[hn::MaxLanes(du)];
     std::copy(offsets + k, offsets + emotions, tail_offsets);
     std::copy(counts + k, counts + emotions, tail_counts);
-    hn::Store(hn::BitCast(du, SumLanes(df, floats, load(tail_offsets), load(tail_counts))), du, sums);
+    hn::Store(hn::BitCast(du, SumLanes(df, floats, load(tail_offsets), load(tail_counts))), du,
+              sums);
     std::copy(sums, sums + (emotions - k), out + k);
   }
 }
@@ -357,7 +375,8 @@ void EmotionSums(const std::uint32_t* values, const std::uint32_t* offsets, cons
 // table; a small one is faster looked up in registers (TableLookup below).
 struct TableGather {
   template <class DF>
-  HWY_INLINE hn::Vec<DF> operator()(DF df, const std::uint32_t* words, hn::Vec<hn::RebindToSigned<DF>> entry,
+  HWY_INLINE hn::Vec<DF> operator()(DF df, const std::uint32_t* words,
+                                    hn::Vec<hn::RebindToSigned<DF>> entry,
                                     std::size_t column) const {
     (void)column;
     return hn::GatherIndex(df, reinterpret_cast<const float*>(words), entry);
@@ -379,14 +398,17 @@ struct TableLookup {
       }
     }
   }
-  HWY_INLINE hn::Vec<DF> operator()(DF df, const std::uint32_t* words, hn::Vec<hn::RebindToSigned<DF>> entry,
+  HWY_INLINE hn::Vec<DF> operator()(DF df, const std::uint32_t* words,
+                                    hn::Vec<hn::RebindToSigned<DF>> entry,
                                     std::size_t column) const {
     (void)words;
     const hn::RebindToSigned<DF> di;
-    const auto within = hn::IndicesFromVec(df, hn::And(entry, hn::Set(di, static_cast<std::int32_t>(hn::Lanes(df) - 1))));
+    const auto within = hn::IndicesFromVec(
+        df, hn::And(entry, hn::Set(di, static_cast<std::int32_t>(hn::Lanes(df) - 1))));
     auto value = hn::TableLookupLanes(columns[column][0], within);
     for (std::size_t v = 1; v < kVectors; ++v) {
-      const auto reached = hn::RebindMask(df, hn::Gt(entry, hn::Set(di, static_cast<std::int32_t>(v * hn::Lanes(df) - 1))));
+      const auto reached = hn::RebindMask(
+          df, hn::Gt(entry, hn::Set(di, static_cast<std::int32_t>(v * hn::Lanes(df) - 1))));
       value = hn::IfThenElse(reached, hn::TableLookupLanes(columns[column][v], within), value);
     }
     return value;
@@ -395,20 +417,22 @@ struct TableLookup {
 
 template <class DF, class Parameters>
 HWY_INLINE hn::Vec<DF> CompactLanes(DF df, const std::uint32_t* a, const std::uint8_t* index,
-                                    const CompactParameterTable& table, const Parameters& parameters) {
+                                    const CompactParameterTable& table,
+                                    const Parameters& parameters) {
   const hn::RebindToUnsigned<DF> du;
   const hn::RebindToSigned<DF> di;
   const hn::Rebind<std::uint8_t, DF> d8;
   const auto entry = hn::BitCast(di, hn::PromoteTo(du, hn::LoadU(d8, index)));
-  return ContributionLanes(df, hn::BitCast(df, hn::LoadU(du, a)), parameters(df, table.x0, entry, 0),
-                           parameters(df, table.dx, entry, 1), parameters(df, table.y0, entry, 2),
-                           parameters(df, table.dy, entry, 3), parameters(df, table.w, entry, 4));
+  return ContributionLanes(df, hn::BitCast(df, hn::LoadU(du, a)),
+                           parameters(df, table.x0, entry, 0), parameters(df, table.dx, entry, 1),
+                           parameters(df, table.y0, entry, 2), parameters(df, table.dy, entry, 3),
+                           parameters(df, table.w, entry, 4));
 }
 
 template <class DF, class Parameters>
-HWY_INLINE void CompactValuesWith(DF df, const std::uint32_t* a, const std::uint8_t* index, std::size_t count,
-                                  const CompactParameterTable& table, const Parameters& parameters,
-                                  std::uint32_t* out) {
+HWY_INLINE void CompactValuesWith(DF df, const std::uint32_t* a, const std::uint8_t* index,
+                                  std::size_t count, const CompactParameterTable& table,
+                                  const Parameters& parameters, std::uint32_t* out) {
   const hn::RebindToUnsigned<DF> du;
   const std::size_t lanes = hn::Lanes(df);
   std::size_t i = 0;
@@ -437,11 +461,20 @@ void CompactContributionValues(const std::uint32_t* a, const std::uint8_t* index
   const std::size_t vectors = (std::max<std::size_t>(table.size, 1) + lanes - 1) / lanes;
 #if HWY_TARGET != HWY_SCALAR
   switch (vectors) {
-    case 1: return CompactValuesWith(df, a, index, count, table, TableLookup<decltype(df), 1>(df, table), out);
-    case 2: return CompactValuesWith(df, a, index, count, table, TableLookup<decltype(df), 2>(df, table), out);
-    case 3: return CompactValuesWith(df, a, index, count, table, TableLookup<decltype(df), 3>(df, table), out);
-    case 4: return CompactValuesWith(df, a, index, count, table, TableLookup<decltype(df), 4>(df, table), out);
-    default: break;
+    case 1:
+      return CompactValuesWith(df, a, index, count, table, TableLookup<decltype(df), 1>(df, table),
+                               out);
+    case 2:
+      return CompactValuesWith(df, a, index, count, table, TableLookup<decltype(df), 2>(df, table),
+                               out);
+    case 3:
+      return CompactValuesWith(df, a, index, count, table, TableLookup<decltype(df), 3>(df, table),
+                               out);
+    case 4:
+      return CompactValuesWith(df, a, index, count, table, TableLookup<decltype(df), 4>(df, table),
+                               out);
+    default:
+      break;
   }
   static_assert(MaxLookupVectors == 4, "a case per vector count");
 #else
@@ -461,8 +494,8 @@ HWY_INLINE float SumInOrder(float sum, const std::uint32_t* values, std::size_t 
 
 // The sums of emotions begins[0 .. emotions) of a block whose values start at contribution
 // `base`: lane j sums emotion j's first six (SumLanes); an emotion of more is summed again whole.
-void CompactSums(const std::uint32_t* values, const std::uint32_t* begins, std::uint32_t base, std::size_t emotions,
-                 std::uint32_t* out) {
+void CompactSums(const std::uint32_t* values, const std::uint32_t* begins, std::uint32_t base,
+                 std::size_t emotions, std::uint32_t* out) {
   const hn::ScalableTag<float> df;
   const hn::RebindToSigned<decltype(df)> di;
   const hn::RebindToUnsigned<decltype(df)> du;
@@ -470,9 +503,11 @@ void CompactSums(const std::uint32_t* values, const std::uint32_t* begins, std::
   const auto* floats = reinterpret_cast<const float*>(values);
   const auto sums = [&](const std::uint32_t* b, std::uint32_t* to) {
     const auto first = hn::Sub(hn::LoadU(du, b), hn::Set(du, base));
-    const auto count = hn::BitCast(di, hn::Sub(hn::Sub(hn::LoadU(du, b + 1), hn::Set(du, base)), first));
+    const auto count =
+        hn::BitCast(di, hn::Sub(hn::Sub(hn::LoadU(du, b + 1), hn::Set(du, base)), first));
     hn::StoreU(hn::BitCast(du, SumLanes(df, floats, hn::BitCast(di, first), count)), du, to);
-    return !hn::AllFalse(di, hn::Gt(count, hn::Set(di, static_cast<std::int32_t>(MaxContributionsPerEmotion))));
+    return !hn::AllFalse(
+        di, hn::Gt(count, hn::Set(di, static_cast<std::int32_t>(MaxContributionsPerEmotion))));
   };
   const auto resum_long = [&](const std::uint32_t* b, std::size_t n, std::uint32_t* to) {
     for (std::size_t j = 0; j < n; ++j) {
@@ -509,7 +544,8 @@ void CompactEmotionValues(const CompactRegion& region, std::uint32_t* out) {
       float sum = float_of(AccumulatorStart);
       for (std::uint32_t from = base; from < begins[first + 1]; from += CompactBlock) {
         const std::size_t count = std::min<std::size_t>(CompactBlock, begins[first + 1] - from);
-        CompactContributionValues(region.a + from, region.index + from, count, *region.table, values);
+        CompactContributionValues(region.a + from, region.index + from, count, *region.table,
+                                  values);
         sum = SumInOrder(sum, values, count);
       }
       out[first] = canonical(sum);
@@ -517,9 +553,11 @@ void CompactEmotionValues(const CompactRegion& region, std::uint32_t* out) {
       continue;
     }
     // The block: the emotions from `first` whose contributions all lie within CompactBlock of base.
-    const std::uint32_t* end = std::upper_bound(begins + first + 1, begins + n + 1, base + CompactBlock);
+    const std::uint32_t* end =
+        std::upper_bound(begins + first + 1, begins + n + 1, base + CompactBlock);
     const std::size_t last = static_cast<std::size_t>(end - 1 - begins);
-    CompactContributionValues(region.a + base, region.index + base, begins[last] - base, *region.table, values);
+    CompactContributionValues(region.a + base, region.index + base, begins[last] - base,
+                              *region.table, values);
     CompactSums(values, begins + first, base, last - first, out + first);
     first = last;
   }

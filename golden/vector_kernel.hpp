@@ -71,24 +71,28 @@ struct VectorKernel {
   // out[i] = fp_exp(in[i]): binary32 bit patterns in and out.
   void (*exp)(const std::uint32_t* in, std::uint32_t* out, std::size_t count) = nullptr;
   // out[i] = contribution_value(in[i]), contributions as the cycle stores them.
-  void (*contribution_values)(const Contribution* in, std::size_t count, std::uint32_t* out) = nullptr;
+  void (*contribution_values)(const Contribution* in, std::size_t count,
+                              std::uint32_t* out) = nullptr;
   // The same from columns.
-  void (*column_contribution_values)(const ContributionColumns& in, std::size_t count, std::uint32_t* out) = nullptr;
+  void (*column_contribution_values)(const ContributionColumns& in, std::size_t count,
+                                     std::uint32_t* out) = nullptr;
   // Copies the contributions of emotions[0], emotions[1], ... one after another into `records`
   // while they fit in `capacity` contributions (and at most `capacity` emotions); returns how many
   // emotions it took, with each one's offset in `records` and its count. `records` must hold
   // capacity + GatherSlack contributions.
-  std::size_t (*gather_emotions)(const EmotionSource& source, const std::uint32_t* emotions, std::size_t count,
-                                 std::size_t capacity, Contribution* records, std::uint32_t* offsets,
-                                 std::uint32_t* counts) = nullptr;
+  std::size_t (*gather_emotions)(const EmotionSource& source, const std::uint32_t* emotions,
+                                 std::size_t count, std::size_t capacity, Contribution* records,
+                                 std::uint32_t* offsets, std::uint32_t* counts) = nullptr;
   // out[k] = AccumulatorStart + values[offsets[k]] + values[offsets[k] + 1] + ..., over the first
   // min(counts[k], 6) values, in order, canonical; values must be readable up to offsets[k] + 6.
-  void (*emotion_sums)(const std::uint32_t* values, const std::uint32_t* offsets, const std::uint32_t* counts,
-                       std::size_t emotions, std::uint32_t* out) = nullptr;
+  void (*emotion_sums)(const std::uint32_t* values, const std::uint32_t* offsets,
+                       const std::uint32_t* counts, std::size_t emotions,
+                       std::uint32_t* out) = nullptr;
   // out[i] = contribution_value of (a[i], the table's entry index[i]), i < count: the parameters
   // gathered from the table across lanes.
-  void (*compact_contribution_values)(const std::uint32_t* a, const std::uint8_t* index, std::size_t count,
-                                      const CompactParameterTable& table, std::uint32_t* out) = nullptr;
+  void (*compact_contribution_values)(const std::uint32_t* a, const std::uint8_t* index,
+                                      std::size_t count, const CompactParameterTable& table,
+                                      std::uint32_t* out) = nullptr;
   // out[k] = emotion_value of the region's emotion k, k < emotion_count, bit for bit (any number
   // of contributions per emotion, none included).
   void (*compact_emotion_values)(const CompactRegion& region, std::uint32_t* out) = nullptr;

@@ -10,11 +10,11 @@
 
 namespace emo::host {
 
-CyclePlan plan_cycle(const AttentionCycle& cycle, int replicas, std::uint32_t sequence, const StreamChoice& choice,
-                     const ParameterTable* loaded) {
+CyclePlan plan_cycle(const AttentionCycle& cycle, int replicas, std::uint32_t sequence,
+                     const StreamChoice& choice, const ParameterTable* loaded) {
   if (choice.table_depth < 1 || choice.table_depth > MaxTableDepth)
-    throw std::invalid_argument("a table depth must be 1 to " + std::to_string(MaxTableDepth) + ", got " +
-                                std::to_string(choice.table_depth));
+    throw std::invalid_argument("a table depth must be 1 to " + std::to_string(MaxTableDepth) +
+                                ", got " + std::to_string(choice.table_depth));
   Schedule schedule = make_schedule(cycle, replicas);
   ParameterTable table;
   bool load = false;
@@ -36,20 +36,25 @@ CyclePlan plan_cycle(const AttentionCycle& cycle, int replicas, std::uint32_t se
         load = true;
       } else {
         fallback = "more than " + std::to_string(choice.table_depth) +
-                   " distinct parameter tuples for a table of " + std::to_string(choice.table_depth) + " entries";
+                   " distinct parameter tuples for a table of " +
+                   std::to_string(choice.table_depth) + " entries";
       }
     }
   }
-  std::vector<std::uint8_t> stream = pack_stream(cycle, schedule, sequence, indices ? &*indices : nullptr);
+  std::vector<std::uint8_t> stream =
+      pack_stream(cycle, schedule, sequence, indices ? &*indices : nullptr);
   const std::uint32_t crc = crc32(stream.data(), stream.size());
   ResultMapper results(cycle, schedule);
   const StreamForm form = indices ? StreamForm::Compact : StreamForm::Paper;
-  return {sequence,         std::move(schedule), std::move(stream), crc, std::move(results), form,
-          std::move(table), load,                std::move(fallback)};
+  return {sequence,           std::move(schedule),
+          std::move(stream),  crc,
+          std::move(results), form,
+          std::move(table),   load,
+          std::move(fallback)};
 }
 
-std::array<std::uint32_t, EMO_DESC_WORDS> CyclePlan::descriptor(std::size_t emotions,
-                                                                std::uint64_t host_result_base) const {
+std::array<std::uint32_t, EMO_DESC_WORDS> CyclePlan::descriptor(
+    std::size_t emotions, std::uint64_t host_result_base) const {
   std::array<std::uint32_t, EMO_DESC_WORDS> d{};
   d[EMO_DESC_SEQUENCE] = sequence;
   d[EMO_DESC_REPLICAS] = static_cast<std::uint32_t>(schedule.replicas());
@@ -63,7 +68,8 @@ std::array<std::uint32_t, EMO_DESC_WORDS> CyclePlan::descriptor(std::size_t emot
   return d;
 }
 
-std::array<std::uint32_t, EMO_TDESC_WORDS> CyclePlan::table_descriptor(std::uint32_t address) const {
+std::array<std::uint32_t, EMO_TDESC_WORDS> CyclePlan::table_descriptor(
+    std::uint32_t address) const {
   const std::vector<std::uint8_t> bytes = table.bytes();
   std::array<std::uint32_t, EMO_TDESC_WORDS> d{};
   d[EMO_TDESC_ENTRIES] = static_cast<std::uint32_t>(table.size());

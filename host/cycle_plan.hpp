@@ -36,7 +36,8 @@ struct CyclePlan {
   std::string fallback;     // why a cycle asked to be compact is packed in the paper's form
 
   // The RUN1 descriptor (core/emo_regs.h, EMO_DESC_*), results to go to `host_result_base`.
-  std::array<std::uint32_t, EMO_DESC_WORDS> descriptor(std::size_t emotions, std::uint64_t host_result_base) const;
+  std::array<std::uint32_t, EMO_DESC_WORDS> descriptor(std::size_t emotions,
+                                                       std::uint64_t host_result_base) const;
   // The TBL1 descriptor (EMO_TDESC_*) of `table`, its entries at `address` in on-chip RAM.
   std::array<std::uint32_t, EMO_TDESC_WORDS> table_descriptor(std::uint32_t address) const;
 };

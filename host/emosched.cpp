@@ -36,15 +36,19 @@ int command_utilization(const std::vector<std::string>& args) {
   std::vector<std::string> traces;
   std::string scenario_name, replicas_text;
   std::uint64_t seed = 0, contributions = 0;
-  opts.add_options()
-      ("trace", po::value(&traces)->multitoken(), "trace file(s): every cycle is scheduled")
-      ("scenario", po::value(&scenario_name), "generate cycle 0 of this scenario instead, or 'all' for the 27")
-      ("seed", po::value(&seed)->default_value(1), "seed for --scenario")
-      ("contributions", po::value(&contributions)->default_value(0), "contributions per generated cycle; 0 = the scenario's Mopc")
-      ("replicas", po::value(&replicas_text)->default_value("1..8"), "replica counts: N, A..B or A,B,C");
+  opts.add_options()("trace", po::value(&traces)->multitoken(),
+                     "trace file(s): every cycle is scheduled")(
+      "scenario", po::value(&scenario_name),
+      "generate cycle 0 of this scenario instead, or 'all' for the 27")(
+      "seed", po::value(&seed)->default_value(1), "seed for --scenario")(
+      "contributions", po::value(&contributions)->default_value(0),
+      "contributions per generated cycle; 0 = the scenario's Mopc")(
+      "replicas", po::value(&replicas_text)->default_value("1..8"),
+      "replica counts: N, A..B or A,B,C");
   if (!cli::parse(opts, args,
-                  cli::subcommand_help("emosched utilization",
-                                       "slot utilization = contributions / (beats x R) of the stream scheduler")))
+                  cli::subcommand_help(
+                      "emosched utilization",
+                      "slot utilization = contributions / (beats x R) of the stream scheduler")))
     return cli::ExitOk;
   const std::vector<int> replicas = cli::parse_replica_list("--replicas", replicas_text);
   if (traces.empty() == scenario_name.empty())
@@ -74,9 +78,10 @@ int command_utilization(const std::vector<std::string>& args) {
     }
   }
   for (const std::string& t : traces)
-    workload::for_each_trace_cycle(t, workload::ReadOptions{}, [&](std::uint32_t index, const AttentionCycle& c) {
-      row(t.substr(t.find_last_of('/') + 1) + " #" + std::to_string(index), c);
-    });
+    workload::for_each_trace_cycle(
+        t, workload::ReadOptions{}, [&](std::uint32_t index, const AttentionCycle& c) {
+          row(t.substr(t.find_last_of('/') + 1) + " #" + std::to_string(index), c);
+        });
   std::printf("worst: %.4f%%\n", 100.0 * worst);
   return cli::ExitOk;
 }
@@ -84,5 +89,6 @@ int command_utilization(const std::vector<std::string>& args) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return cli::run_subcommand("emosched", Overview, {{"utilization", command_utilization}}, argc, argv);
+  return cli::run_subcommand("emosched", Overview, {{"utilization", command_utilization}}, argc,
+                             argv);
 }

@@ -21,8 +21,8 @@ constexpr std::uint32_t PrefetchAhead = 128;  // contributions, 48 cache lines: 
 
 }  // namespace
 
-StreamPacker::StreamPacker(const AttentionCycle& cycle, const Schedule& schedule, std::uint32_t sequence,
-                           const std::vector<std::uint16_t>* table_indices)
+StreamPacker::StreamPacker(const AttentionCycle& cycle, const Schedule& schedule,
+                           std::uint32_t sequence, const std::vector<std::uint16_t>* table_indices)
     : cycle_(cycle),
       schedule_(schedule),
       sequence_(sequence),
@@ -104,13 +104,16 @@ void StreamPacker::pack_full_blocks(std::uint8_t* out, std::uint64_t first, std:
   const std::size_t flag_bytes = block_flag_bytes(BlockBeats, replicas());
   const std::size_t block_size = full_block_bytes_;
   const Contribution* contributions = cycle_.contributions().data();
-  const std::uint32_t last_contribution = static_cast<std::uint32_t>(cycle_.contribution_count() - 1);
-  for (std::uint64_t k = first; k < end; ++k) std::memset(out + (k - first) * block_size, 0, flag_bytes);
+  const std::uint32_t last_contribution =
+      static_cast<std::uint32_t>(cycle_.contribution_count() - 1);
+  for (std::uint64_t k = first; k < end; ++k)
+    std::memset(out + (k - first) * block_size, 0, flag_bytes);
   const std::uint64_t first_beat = first * BlockBeats, end_beat = end * BlockBeats;
   for (int r = 0; r < replicas(); ++r) {
     for (int lane = 0; lane < Lanes; ++lane) {
       QueueCursor c = cursors_[queue_index(r, lane)];
-      for (std::uint64_t beat = next_beat_of_lane(first_beat, lane); beat < end_beat; beat += Lanes) {
+      for (std::uint64_t beat = next_beat_of_lane(first_beat, lane); beat < end_beat;
+           beat += Lanes) {
         const std::uint64_t local = beat - first_beat;
         std::uint8_t* block = out + (local / BlockBeats) * block_size;
         const std::size_t slot = (local % BlockBeats) * r_count + static_cast<std::size_t>(r);
@@ -119,7 +122,8 @@ void StreamPacker::pack_full_blocks(std::uint8_t* out, std::uint64_t first, std:
         // hardware prefetcher to get ahead of: ask for the lines ahead of the burst.
         __builtin_prefetch(contributions + std::min(c.next + PrefetchAhead, last_contribution));
         write_record(block + flag_bytes + slot * record_bytes_, c.next);
-        block[slot / 8] = static_cast<std::uint8_t>(block[slot / 8] | static_cast<unsigned>(last) << (slot % 8));
+        block[slot / 8] =
+            static_cast<std::uint8_t>(block[slot / 8] | static_cast<unsigned>(last) << (slot % 8));
         c.advance(last);
       }
       cursors_[queue_index(r, lane)] = c;
@@ -153,8 +157,9 @@ std::size_t StreamPacker::pack(std::uint8_t* out, std::size_t capacity) {
   if (!prefix_written_) {
     const std::size_t prefix = stream_prefix_bytes(replicas());
     if (capacity < prefix)
-      throw std::invalid_argument("stream buffer of " + std::to_string(capacity) + " bytes cannot hold the " +
-                                  std::to_string(prefix) + "-byte stream header");
+      throw std::invalid_argument("stream buffer of " + std::to_string(capacity) +
+                                  " bytes cannot hold the " + std::to_string(prefix) +
+                                  "-byte stream header");
     write_prefix(out);
     prefix_written_ = true;
     written = prefix;
@@ -168,8 +173,9 @@ std::size_t StreamPacker::pack(std::uint8_t* out, std::size_t capacity) {
     next_block_ = end;
     if (next_block_ < full_blocks_) {
       if (written == 0)
-        throw std::invalid_argument("stream buffer of " + std::to_string(capacity) + " bytes cannot hold a " +
-                                    std::to_string(full_size) + "-byte block");
+        throw std::invalid_argument("stream buffer of " + std::to_string(capacity) +
+                                    " bytes cannot hold a " + std::to_string(full_size) +
+                                    "-byte block");
       return written;
     }
   }
@@ -177,8 +183,8 @@ std::size_t StreamPacker::pack(std::uint8_t* out, std::size_t capacity) {
     const std::size_t size = block_bytes(next_block_);
     if (size > capacity - written) {
       if (written == 0)
-        throw std::invalid_argument("stream buffer of " + std::to_string(capacity) + " bytes cannot hold a " +
-                                    std::to_string(size) + "-byte block");
+        throw std::invalid_argument("stream buffer of " + std::to_string(capacity) +
+                                    " bytes cannot hold a " + std::to_string(size) + "-byte block");
       break;
     }
     pack_tail_block(out + written, next_block_);
@@ -188,12 +194,14 @@ std::size_t StreamPacker::pack(std::uint8_t* out, std::size_t capacity) {
   return written;
 }
 
-std::vector<std::uint8_t> pack_stream(const AttentionCycle& cycle, const Schedule& schedule, std::uint32_t sequence,
+std::vector<std::uint8_t> pack_stream(const AttentionCycle& cycle, const Schedule& schedule,
+                                      std::uint32_t sequence,
                                       const std::vector<std::uint16_t>* table_indices) {
   StreamPacker packer(cycle, schedule, sequence, table_indices);
   std::vector<std::uint8_t> stream(packer.stream_bytes());
   const std::size_t n = packer.pack(stream.data(), stream.size());
-  if (n != stream.size() || !packer.done()) throw std::logic_error("the stream's size was miscounted");
+  if (n != stream.size() || !packer.done())
+    throw std::logic_error("the stream's size was miscounted");
   return stream;
 }
 

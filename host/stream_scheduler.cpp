@@ -20,9 +20,9 @@ bool fill_queues(const std::vector<std::uint32_t>& offsets, std::uint64_t capaci
     if (start == emotions) continue;
     // The last boundary whose offset is within capacity of this queue's start.
     const std::uint64_t limit = offsets[start] + capacity;
-    const auto after = std::upper_bound(offsets.begin() + static_cast<std::ptrdiff_t>(start),
-                                        offsets.end(), limit,
-                                        [](std::uint64_t v, std::uint32_t o) { return v < o; });
+    const auto after =
+        std::upper_bound(offsets.begin() + static_cast<std::ptrdiff_t>(start), offsets.end(), limit,
+                         [](std::uint64_t v, std::uint32_t o) { return v < o; });
     start = static_cast<std::size_t>(after - offsets.begin()) - 1;
   }
   first_emotion[queues] = static_cast<std::uint32_t>(emotions);
@@ -41,7 +41,8 @@ Schedule make_schedule(const AttentionCycle& cycle, int replicas) {
   const std::vector<std::uint32_t>& offsets = cycle.contribution_begins();
   if (const auto e = first_misshapen_emotion(cycle))
     throw std::invalid_argument("emotion " + std::to_string(*e) + " has " +
-                                std::to_string(cycle.contribution_count(*e)) + " contributions (1 to 6 allowed)");
+                                std::to_string(cycle.contribution_count(*e)) +
+                                " contributions (1 to 6 allowed)");
 
   Schedule s;
   s.replicas_ = replicas;
@@ -54,9 +55,11 @@ Schedule make_schedule(const AttentionCycle& cycle, int replicas) {
   while (!fill_queues(offsets, capacity, queues, s.queue_emotion_begin_)) ++capacity;
 
   s.queue_contribution_begin_.resize(queues + 1);
-  for (int q = 0; q <= queues; ++q) s.queue_contribution_begin_[q] = offsets[s.queue_emotion_begin_[q]];
+  for (int q = 0; q <= queues; ++q)
+    s.queue_contribution_begin_[q] = offsets[s.queue_emotion_begin_[q]];
   s.beat_count_ = 0;
-  for (int q = 0; q < queues; ++q) s.beat_count_ = std::max(s.beat_count_, queue_end_beat(q, s.queue_contributions(q)));
+  for (int q = 0; q < queues; ++q)
+    s.beat_count_ = std::max(s.beat_count_, queue_end_beat(q, s.queue_contributions(q)));
   return s;
 }
 
@@ -83,7 +86,9 @@ std::vector<QueueCursor> queue_cursors(const AttentionCycle& cycle, const Schedu
   std::vector<QueueCursor> cursors(schedule.queue_count());
   for (int q = 0; q < schedule.queue_count(); ++q) {
     const std::uint32_t e = schedule.queue_first_emotion(q);
-    cursors[q] = {begins[e], static_cast<std::uint32_t>(begins[e] + schedule.queue_contributions(q)), begins + e + 1};
+    cursors[q] = {begins[e],
+                  static_cast<std::uint32_t>(begins[e] + schedule.queue_contributions(q)),
+                  begins + e + 1};
   }
   return cursors;
 }
@@ -122,7 +127,8 @@ std::size_t BeatEmitter::emit(Beat* out, std::size_t capacity) {
         lane_beat->slots[r] = s;
         c.advance(last);
       }
-      for (std::uint64_t i = sending; i < visits; ++i, lane_beat += Lanes) lane_beat->slots[r] = Slot{};
+      for (std::uint64_t i = sending; i < visits; ++i, lane_beat += Lanes)
+        lane_beat->slots[r] = Slot{};
       cursors_[queue_index(r, lane)] = c;
     }
   }
@@ -144,7 +150,8 @@ ResultMapper::ResultMapper(const AttentionCycle& cycle, const Schedule& schedule
   // Replica of every emotion, from the queues' contiguous runs.
   std::vector<std::uint8_t> replica(emotions);
   for (int q = 0; q < schedule.queue_count(); ++q)
-    for (std::uint32_t e = schedule.queue_first_emotion(q); e < schedule.queue_first_emotion(q + 1); ++e)
+    for (std::uint32_t e = schedule.queue_first_emotion(q); e < schedule.queue_first_emotion(q + 1);
+         ++e)
       replica[e] = static_cast<std::uint8_t>(q / Lanes);
   auto key_of = [&](std::size_t e) { return replica[e] * Tags + (e & 0xFFFFu); };
   begin_.assign(keys + 1, 0);
@@ -176,8 +183,8 @@ std::optional<std::uint32_t> ResultMapper::try_resolve(int replica, std::uint16_
 std::uint32_t ResultMapper::resolve(int replica, std::uint16_t tag) {
   const std::optional<std::uint32_t> e = try_resolve(replica, tag);
   if (!e)
-    throw std::out_of_range("no outstanding emotion with tag " + std::to_string(tag) + " in replica " +
-                            std::to_string(replica));
+    throw std::out_of_range("no outstanding emotion with tag " + std::to_string(tag) +
+                            " in replica " + std::to_string(replica));
   return *e;
 }
 

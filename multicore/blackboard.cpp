@@ -23,7 +23,8 @@ CycleBlackboard::CycleBlackboard(const AttentionCycle& cycle, std::size_t cores,
       appraisals_of_core_(cores),
       states_of_core_(cores),
       table_(std::make_unique<golden::CompactParameterTable>()) {
-  for (std::size_t c = 0; c < cores; ++c) states_of_core_[c].assign(partition_.processes_of_core[c].size(), 0);
+  for (std::size_t c = 0; c < cores; ++c)
+    states_of_core_[c].assign(partition_.processes_of_core[c].size(), 0);
   if (form == RegionForm::Compact && fill_compact_regions()) return;
   for (std::size_t c = 0; c < cores; ++c) {
     const std::vector<std::uint32_t>& processes = partition_.processes_of_core[c];
@@ -35,7 +36,8 @@ CycleBlackboard::CycleBlackboard(const AttentionCycle& cycle, std::size_t cores,
 }
 
 bool CycleBlackboard::fill_compact_regions() {
-  static_assert(golden::CompactTableEntries == MaxTableDepth, "the kernel's table is the CC's parameter table");
+  static_assert(golden::CompactTableEntries == MaxTableDepth,
+                "the kernel's table is the CC's parameter table");
   const std::size_t cores = partition_.processes_of_core.size();
   compact_of_core_.resize(cores);
   ParameterTable table;
@@ -80,7 +82,8 @@ bool CycleBlackboard::fill_compact_regions() {
 
 golden::CompactRegion CycleBlackboard::compact_region_of_core(std::size_t core) const {
   const CompactCoreRegion& region = compact_of_core_.at(core);
-  return {region.a.data(), region.index.data(), region.begins.data(), region.begins.size() - 1, table_.get()};
+  return {region.a.data(), region.index.data(), region.begins.data(), region.begins.size() - 1,
+          table_.get()};
 }
 
 std::vector<std::uint32_t> CycleBlackboard::states_in_emotion_order() const {

@@ -41,21 +41,26 @@ class CycleBlackboard {
  public:
   // Partitions the cycle's emotion processes over `cores` by Worst Fit on their contributions
   // and fills each core's region in `form`, so that nothing is allocated while the cores run.
-  CycleBlackboard(const AttentionCycle& cycle, std::size_t cores, RegionForm form = RegionForm::Full);
+  CycleBlackboard(const AttentionCycle& cycle, std::size_t cores,
+                  RegionForm form = RegionForm::Full);
 
   const AttentionCycle& cycle() const { return *cycle_; }
   // Whether the regions are compact (asked for, and the cycle's tuples fit the table).
   bool compact() const { return compact_; }
   // Core c's processes' contributions, emotion k being its k-th process (partition's order);
   // empty when the regions are compact.
-  const AttentionCycle& appraisals_of_core(std::size_t core) const { return appraisals_of_core_[core]; }
+  const AttentionCycle& appraisals_of_core(std::size_t core) const {
+    return appraisals_of_core_[core];
+  }
   // The same, compact (only when compact()): the table is the cycle's, shared by the cores.
   golden::CompactRegion compact_region_of_core(std::size_t core) const;
   // The cycle's distinct tuples (size 0 unless compact()).
   const golden::CompactParameterTable& parameter_table() const { return *table_; }
   const CorePartition& partition() const { return partition_; }
   std::vector<std::uint32_t>& states_of_core(std::size_t core) { return states_of_core_[core]; }
-  const std::vector<std::uint32_t>& states_of_core(std::size_t core) const { return states_of_core_[core]; }
+  const std::vector<std::uint32_t>& states_of_core(std::size_t core) const {
+    return states_of_core_[core];
+  }
 
   // Every emotion's state in the cycle's emotion order (read by the behaviour processes).
   std::vector<std::uint32_t> states_in_emotion_order() const;

@@ -43,7 +43,8 @@ PriorityOutcome request_fifo_priority(int priority) {
   param.sched_priority = priority;
   // pid 0: the calling thread (Linux schedules threads, not processes).
   if (sched_setscheduler(0, SCHED_FIFO, &param) != 0) {
-    outcome.note = std::string("SCHED_FIFO refused (") + std::strerror(errno) + "): normal priority (SCHED_OTHER)";
+    outcome.note = std::string("SCHED_FIFO refused (") + std::strerror(errno) +
+                   "): normal priority (SCHED_OTHER)";
     return outcome;
   }
   outcome.realtime = true;

@@ -24,7 +24,8 @@ struct PriorityOutcome {
   int priority = 0;
   std::string note;  // e.g. "SCHED_FIFO refused (Operation not permitted): normal priority"
 };
-// Asks SCHED_FIFO at `priority` for the calling thread; on refusal it stays SCHED_OTHER and says so.
+// Asks SCHED_FIFO at `priority` for the calling thread; on refusal it stays SCHED_OTHER and says
+// so.
 PriorityOutcome request_fifo_priority(int priority);
 
 // The CPU the calling thread is on right now.

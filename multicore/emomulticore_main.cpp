@@ -27,25 +27,31 @@ int run(int argc, char** argv) {
   double period = 0;
   bool no_realtime = false;
   po::options_description opts(
-      "emomulticore: the emotional processes of each attention cycle partitioned over N cores by Worst Fit,\n"
+      "emomulticore: the emotional processes of each attention cycle partitioned over N cores by "
+      "Worst Fit,\n"
       "each worker pinned (sched_setaffinity) at SCHED_FIFO when granted, released every period;\n"
       "bit-exact golden model. Options");
   cli::add_help(opts);
-  opts.add_options()
-      ("trace", po::value(&trace), "replay a recorded trace (.bin or .csv)")
-      ("scenario", po::value(&scenario_name), "or generate cycles of a Table 4 scenario, e.g. complex/relaxed/2.0")
-      ("seed", po::value(&seed)->default_value(1), "the agent simulator's seed (with --scenario)")
-      ("cycles", po::value(&cycles)->default_value(3), "attention cycles to generate (with --scenario)")
-      ("contributions", po::value(&contributions)->default_value(0), "contributions per generated cycle (0: Mopc)")
-      ("cores", po::value(&cores)->default_value(1), "emotion cores (worker threads, one per CPU)")
-      ("period", po::value(&period)->default_value(0), "release period in s (0: the scenario's Ta; 0.1 s for a CSV)")
-      ("kernel", po::value(&kernel)->default_value("vector"),
-       "how the cores evaluate emotions: vector (the SIMD kernel, best target) or scalar (one at a time)")
-      ("blackboard", po::value(&blackboard)->default_value("compact"),
-       "what the vector kernel reads: compact (each core's appraisals and parameter-table indices, 5 B a "
-       "contribution, where a cycle's tuples fit the table) or full (24 B a contribution)")
-      ("no-realtime", po::bool_switch(&no_realtime), "do not ask for SCHED_FIFO")
-      ("results", po::value(&results_path), "write the states as CSV (emotion,es,es_hex), cycles one after another");
+  opts.add_options()("trace", po::value(&trace), "replay a recorded trace (.bin or .csv)")(
+      "scenario", po::value(&scenario_name),
+      "or generate cycles of a Table 4 scenario, e.g. complex/relaxed/2.0")(
+      "seed", po::value(&seed)->default_value(1), "the agent simulator's seed (with --scenario)")(
+      "cycles", po::value(&cycles)->default_value(3),
+      "attention cycles to generate (with --scenario)")(
+      "contributions", po::value(&contributions)->default_value(0),
+      "contributions per generated cycle (0: Mopc)")("cores", po::value(&cores)->default_value(1),
+                                                     "emotion cores (worker threads, one per CPU)")(
+      "period", po::value(&period)->default_value(0),
+      "release period in s (0: the scenario's Ta; 0.1 s for a CSV)")(
+      "kernel", po::value(&kernel)->default_value("vector"),
+      "how the cores evaluate emotions: vector (the SIMD kernel, best target) or scalar (one at a "
+      "time)")("blackboard", po::value(&blackboard)->default_value("compact"),
+               "what the vector kernel reads: compact (each core's appraisals and parameter-table "
+               "indices, 5 B a "
+               "contribution, where a cycle's tuples fit the table) or full (24 B a contribution)")(
+      "no-realtime", po::bool_switch(&no_realtime), "do not ask for SCHED_FIFO")(
+      "results", po::value(&results_path),
+      "write the states as CSV (emotion,es,es_hex), cycles one after another");
   if (!cli::parse(opts, argc, argv)) return cli::ExitOk;
   if (kernel != "vector" && kernel != "scalar") {
     throw po::error("--kernel must be vector or scalar, not '" + kernel + "'");
@@ -59,7 +65,8 @@ int run(int argc, char** argv) {
   double budget = 0, ta = 0.1;
   if (!scenario_name.empty()) {
     std::printf("emomulticore: generating %u cycle(s) of %s with seed %llu\n", cycles,
-                paper::parse_scenario(scenario_name).name().c_str(), static_cast<unsigned long long>(seed));
+                paper::parse_scenario(scenario_name).name().c_str(),
+                static_cast<unsigned long long>(seed));
     std::fflush(stdout);
   }
   const workload::Workload work = workload::load_workload(request);
@@ -75,35 +82,42 @@ int run(int argc, char** argv) {
   config.cores = cores;
   config.period_s = period > 0 ? period : ta;
   config.realtime = !no_realtime;
-  config.kernel = kernel == "vector" ? multicore::EmotionKernel::Vector : multicore::EmotionKernel::Scalar;
+  config.kernel =
+      kernel == "vector" ? multicore::EmotionKernel::Vector : multicore::EmotionKernel::Scalar;
   config.compact_blackboard = blackboard == "compact";
   const multicore::MulticoreRun run = multicore::run_periodic(config, all);
 
-  std::printf("  %zu core(s), %s kernel%s%s, period %.3f ms, Worst Fit and blackboard of every cycle %.1f ms before the first\n"
-              "  release%s\n",
-              cores, kernel.c_str(), run.vector_target.empty() ? "" : " on ", run.vector_target.c_str(),
-              config.period_s * 1e3, run.partition_s * 1e3,
-              run.oversubscribed ? " (more cores than CPUs: oversubscribed)" : "");
-  for (std::size_t c = 0; c < run.cores.size(); ++c) std::printf("  core %zu: %s\n", c, run.cores[c].note.c_str());
+  std::printf(
+      "  %zu core(s), %s kernel%s%s, period %.3f ms, Worst Fit and blackboard of every cycle %.1f "
+      "ms before the first\n"
+      "  release%s\n",
+      cores, kernel.c_str(), run.vector_target.empty() ? "" : " on ", run.vector_target.c_str(),
+      config.period_s * 1e3, run.partition_s * 1e3,
+      run.oversubscribed ? " (more cores than CPUs: oversubscribed)" : "");
+  for (std::size_t c = 0; c < run.cores.size(); ++c)
+    std::printf("  core %zu: %s\n", c, run.cores[c].note.c_str());
   bool all_equal = true;
   for (std::size_t k = 0; k < run.cycles.size(); ++k) {
     const auto& c = run.cycles[k];
     const bool equal = run.states[k] == golden::golden_results(all[k]);
     all_equal = all_equal && equal;
     std::printf("  cycle %zu: %llu emotions, %llu contributions, t_e %.3f ms", k,
-                static_cast<unsigned long long>(c.emotions), static_cast<unsigned long long>(c.contributions),
-                c.t_e_s * 1e3);
-    if (budget > 0) std::printf(" (budget %.3f ms: %s)", budget * 1e3, c.t_e_s <= budget ? "met" : "MISSED");
+                static_cast<unsigned long long>(c.emotions),
+                static_cast<unsigned long long>(c.contributions), c.t_e_s * 1e3);
+    if (budget > 0)
+      std::printf(" (budget %.3f ms: %s)", budget * 1e3, c.t_e_s <= budget ? "met" : "MISSED");
     std::printf(", %.1f MOPS, deadline Ta %s; per core", c.mops, c.deadline_met ? "met" : "MISSED");
     for (const auto& t : c.cores) {
-      std::printf(" [%llu contributions, %.3f ms]", static_cast<unsigned long long>(t.contributions),
-                  (t.finish_s - t.start_s) * 1e3);
+      std::printf(" [%llu contributions, %.3f ms]",
+                  static_cast<unsigned long long>(t.contributions), (t.finish_s - t.start_s) * 1e3);
     }
     std::printf("; states %s the golden model\n", equal ? "equal" : "DIFFER FROM");
   }
-  std::printf("  median %.1f MOPS, lowest %.1f MOPS on %zu core(s)", run.median_mops(), run.min_mops(), cores);
+  std::printf("  median %.1f MOPS, lowest %.1f MOPS on %zu core(s)", run.median_mops(),
+              run.min_mops(), cores);
   if (config.kernel == multicore::EmotionKernel::Vector) {
-    std::printf("; compact blackboard in %zu of %zu cycle(s)", run.compact_cycles(), run.cycles.size());
+    std::printf("; compact blackboard in %zu of %zu cycle(s)", run.compact_cycles(),
+                run.cycles.size());
   }
   std::printf("\n");
 

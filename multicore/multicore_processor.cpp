@@ -34,8 +34,7 @@ void sleep_until(Nanoseconds when) {
   timespec ts{};
   ts.tv_sec = static_cast<time_t>(when / 1000000000);
   ts.tv_nsec = static_cast<long>(when % 1000000000);
-  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
-  }
+  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {}
 }
 
 // The workers pin themselves, report ready, and wait here for the common start instant.
@@ -95,10 +94,13 @@ double seconds(Nanoseconds ns) { return static_cast<double>(ns) * 1e-9; }
 
 }  // namespace
 
-const char* kernel_name(EmotionKernel kernel) { return kernel == EmotionKernel::Vector ? "vector" : "scalar"; }
+const char* kernel_name(EmotionKernel kernel) {
+  return kernel == EmotionKernel::Vector ? "vector" : "scalar";
+}
 
 std::size_t MulticoreRun::compact_cycles() const {
-  return static_cast<std::size_t>(std::count_if(cycles.begin(), cycles.end(), [](const CycleTiming& c) { return c.compact; }));
+  return static_cast<std::size_t>(
+      std::count_if(cycles.begin(), cycles.end(), [](const CycleTiming& c) { return c.compact; }));
 }
 
 double MulticoreRun::median_mops() const {
@@ -124,16 +126,20 @@ bool MulticoreRun::all_realtime() const {
   return std::all_of(cores.begin(), cores.end(), [](const CoreSetup& c) { return c.realtime; });
 }
 
-MulticoreRun run_periodic(const MulticoreConfig& config, const std::vector<AttentionCycle>& cycles) {
-  if (config.cores < 1) throw std::invalid_argument("the multicore processor needs at least one core");
-  if (!(config.period_s > 0)) throw std::invalid_argument("the attention cycle period must be positive");
+MulticoreRun run_periodic(const MulticoreConfig& config,
+                          const std::vector<AttentionCycle>& cycles) {
+  if (config.cores < 1)
+    throw std::invalid_argument("the multicore processor needs at least one core");
+  if (!(config.period_s > 0))
+    throw std::invalid_argument("the attention cycle period must be positive");
   const std::size_t cores = config.cores;
 
   MulticoreRun run;
   std::vector<int> cpus = config.cpus;
   if (cpus.empty()) {
     const std::vector<int> allowed = allowed_cpus();
-    for (std::size_t c = 0; c < cores; ++c) cpus.push_back(allowed.empty() ? 0 : allowed[c % allowed.size()]);
+    for (std::size_t c = 0; c < cores; ++c)
+      cpus.push_back(allowed.empty() ? 0 : allowed[c % allowed.size()]);
     run.oversubscribed = allowed.size() < cores;
   } else if (cpus.size() != cores) {
     throw std::invalid_argument("give one CPU per core (" + std::to_string(cores) + "), got " +
@@ -145,13 +151,16 @@ MulticoreRun run_periodic(const MulticoreConfig& config, const std::vector<Atten
   const Nanoseconds partition_start = monotonic_now();
   std::vector<std::unique_ptr<CycleBlackboard>> boards;
   boards.reserve(cycles.size());
-  const RegionForm form =
-      config.kernel == EmotionKernel::Vector && config.compact_blackboard ? RegionForm::Compact : RegionForm::Full;
-  for (const auto& cycle : cycles) boards.push_back(std::make_unique<CycleBlackboard>(cycle, cores, form));
+  const RegionForm form = config.kernel == EmotionKernel::Vector && config.compact_blackboard
+                              ? RegionForm::Compact
+                              : RegionForm::Full;
+  for (const auto& cycle : cycles)
+    boards.push_back(std::make_unique<CycleBlackboard>(cycle, cores, form));
   run.partition_s = seconds(monotonic_now() - partition_start);
 
-  const golden::VectorKernel vector_kernel =
-      config.vector_kernel.contribution_values ? config.vector_kernel : golden::dispatched_vector_kernel();
+  const golden::VectorKernel vector_kernel = config.vector_kernel.contribution_values
+                                                 ? config.vector_kernel
+                                                 : golden::dispatched_vector_kernel();
   run.vector_target = config.kernel == EmotionKernel::Vector ? vector_kernel.name : "";
 
   const Nanoseconds period = static_cast<Nanoseconds>(config.period_s * 1e9);

@@ -50,11 +50,11 @@ struct CoreCycleTiming {
 };
 
 struct CycleTiming {
-  double release_s = 0;  // nominal release, from the run's start
-  double t_e_s = 0;      // release to the last core's finish
-  double mops = 0;       // contributions / t_e, millions per second
-  bool deadline_met = false;  // t_e <= period (the job finished before the next release)
-  bool compact = false;       // the cores read compact regions
+  double release_s = 0;               // nominal release, from the run's start
+  double t_e_s = 0;                   // release to the last core's finish
+  double mops = 0;                    // contributions / t_e, millions per second
+  bool deadline_met = false;          // t_e <= period (the job finished before the next release)
+  bool compact = false;               // the cores read compact regions
   std::size_t parameter_entries = 0;  // the compact regions' table entries (0 when full)
   std::uint64_t emotions = 0, contributions = 0;
   std::vector<CoreCycleTiming> cores;
@@ -75,7 +75,7 @@ struct MulticoreRun {
   // before the first release.
   double partition_s = 0;
   bool oversubscribed = false;  // more cores than CPUs to pin them to
-  std::string vector_target;    // the vector kernel's Highway target ("AVX3", ...); empty for scalar
+  std::string vector_target;  // the vector kernel's Highway target ("AVX3", ...); empty for scalar
 
   // Cycles whose cores read compact regions (the others, of more distinct tuples than the
   // table holds, or run with full regions, read full ones).

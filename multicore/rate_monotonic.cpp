@@ -8,19 +8,22 @@ namespace emo::multicore {
 
 std::vector<std::uint32_t> rate_monotonic_order(const std::vector<PeriodicProcess>& processes) {
   std::vector<PeriodicProcess> sorted = processes;
-  std::stable_sort(sorted.begin(), sorted.end(),
-                   [](const PeriodicProcess& a, const PeriodicProcess& b) { return a.period_s < b.period_s; });
+  std::stable_sort(
+      sorted.begin(), sorted.end(),
+      [](const PeriodicProcess& a, const PeriodicProcess& b) { return a.period_s < b.period_s; });
   std::vector<std::uint32_t> order;
   order.reserve(sorted.size());
   for (const auto& p : sorted) order.push_back(p.process);
   return order;
 }
 
-int rate_monotonic_priority(double period_s, const std::vector<double>& periods, int lowest, int highest) {
+int rate_monotonic_priority(double period_s, const std::vector<double>& periods, int lowest,
+                            int highest) {
   std::vector<double> distinct = periods;
   std::sort(distinct.begin(), distinct.end());
   distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
-  const auto shorter = std::lower_bound(distinct.begin(), distinct.end(), period_s) - distinct.begin();
+  const auto shorter =
+      std::lower_bound(distinct.begin(), distinct.end(), period_s) - distinct.begin();
   return std::max(lowest, highest - static_cast<int>(shorter));
 }
 

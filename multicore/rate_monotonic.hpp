@@ -25,7 +25,8 @@ std::vector<std::uint32_t> rate_monotonic_order(const std::vector<PeriodicProces
 
 // The SCHED_FIFO priority for a period among `periods`: the distinct periods are ranked, the
 // shortest gets `highest`, each longer one the next lower level, never below `lowest`.
-int rate_monotonic_priority(double period_s, const std::vector<double>& periods, int lowest, int highest);
+int rate_monotonic_priority(double period_s, const std::vector<double>& periods, int lowest,
+                            int highest);
 
 // Liu and Layland's sufficient bound for n periodic processes under RM: n (2^(1/n) - 1).
 double liu_layland_bound(std::size_t processes);

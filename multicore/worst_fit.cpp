@@ -12,7 +12,8 @@ CorePartition partition_worst_fit(const std::vector<std::uint64_t>& loads, std::
     throw std::invalid_argument("Worst Fit needs 1 to 65535 cores, got " + std::to_string(cores));
   }
   if (loads.size() > std::numeric_limits<std::uint32_t>::max()) {
-    throw std::invalid_argument("Worst Fit: too many processes (" + std::to_string(loads.size()) + ")");
+    throw std::invalid_argument("Worst Fit: too many processes (" + std::to_string(loads.size()) +
+                                ")");
   }
   CorePartition partition;
   partition.processes_of_core.resize(cores);
@@ -28,7 +29,8 @@ CorePartition partition_worst_fit(const std::vector<std::uint64_t>& loads, std::
       if (partition.load_of_core[c] < partition.load_of_core[least]) least = c;
     }
     partition.core_of_process[p] = static_cast<std::uint16_t>(least);
-    partition.slot_of_process[p] = static_cast<std::uint32_t>(partition.processes_of_core[least].size());
+    partition.slot_of_process[p] =
+        static_cast<std::uint32_t>(partition.processes_of_core[least].size());
     partition.processes_of_core[least].push_back(static_cast<std::uint32_t>(p));
     partition.load_of_core[least] += loads[p];
   }

@@ -6,10 +6,10 @@
 namespace emo::paper {
 
 // Table 5: the floating-point units' pipeline depths, in cycles.
-inline constexpr int PaperAddSubLatency = 14;      // ADD_SUB
-inline constexpr int PaperMulLatency = 11;         // MULT
-inline constexpr int PaperExpLatency = 17;         // EXP
-inline constexpr int PaperDivLatency = 14;         // DIV
+inline constexpr int PaperAddSubLatency = 14;  // ADD_SUB
+inline constexpr int PaperMulLatency = 11;     // MULT
+inline constexpr int PaperExpLatency = 17;     // EXP
+inline constexpr int PaperDivLatency = 14;     // DIV
 
 // §4.2.1: the tanh block (steps C-F), the parameterised tanh (A-H), the contribution (A-I) and the
 // emotion operator with its accumulator (A-J).

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// What the paper says about the comparison (§5, Figs. 18-26, Table 9; docs/design.md §8), as data: the
-// five platforms' capacities, its summary counts, and every sentence of §5 that says which
+// What the paper says about the comparison (§5, Figs. 18-26, Table 9; docs/design.md §8), as data:
+// the five platforms' capacities, its summary counts, and every sentence of §5 that says which
 // platform solves which scenario, so that the report can check each one against Table 4, the
 // paper's own capacities and our measurements instead of restating them.
 #pragma once

@@ -25,10 +25,14 @@ FmaxEstimate fmax_for(const DevicePreset& device, int replicas) {
 
 const std::vector<DevicePreset>& device_presets() {
   static const std::vector<DevicePreset> devices = {
-      {"stratix3", "Altera Stratix III, paper Table 7 (384 DSP elements, 51 per operator)",
-       {{1, 265.67}, {4, 253.42}, {7, 209.64}}, 7},
-      {"stratix4", "Altera Stratix IV, paper Table 8 (1288 DSP elements, 51 per operator)",
-       {{1, 311.53}, {4, 269.54}, {8, 230.47}}, 8},
+      {"stratix3",
+       "Altera Stratix III, paper Table 7 (384 DSP elements, 51 per operator)",
+       {{1, 265.67}, {4, 253.42}, {7, 209.64}},
+       7},
+      {"stratix4",
+       "Altera Stratix IV, paper Table 8 (1288 DSP elements, 51 per operator)",
+       {{1, 311.53}, {4, 269.54}, {8, 230.47}},
+       8},
   };
   return devices;
 }
@@ -47,11 +51,14 @@ const std::vector<LinkPreset>& link_presets() {
        40e9, TlpPayload, 0, PcieLatencyNs},
       {"ethernet-10g",
        "10 Gb/s Ethernet, UDP datagrams of 216 B (9 contributions) paying 66 B each: 8 preamble, "
-       "14 Ethernet header, 20 IPv4, 8 UDP, 4 FCS, 12 inter-frame gap (docs/design.md §6: 39.9 M/s)",
+       "14 Ethernet header, 20 IPv4, 8 UDP, 4 FCS, 12 inter-frame gap (docs/design.md §6: 39.9 "
+       "M/s)",
        10e9, 216, 66, 5000.0},
       {"ethernet-10g-jumbo",
-       "10 Gb/s Ethernet with jumbo frames: a 9000 B MTU leaves 8972 B of UDP payload per datagram, paying "
-       "the same 66 B (docs/design.md §6: the compact stream makes the per-datagram overhead matter)",
+       "10 Gb/s Ethernet with jumbo frames: a 9000 B MTU leaves 8972 B of UDP payload per "
+       "datagram, paying "
+       "the same 66 B (docs/design.md §6: the compact stream makes the per-datagram overhead "
+       "matter)",
        10e9, 8972, 66, 5000.0},
       {"pcie-gen2-x8", "PCIe 2.0 x8: 8 lanes x 5 GT/s x 8b/10b = 32 Gb/s, 256 B TLPs + 24 B",
        8 * 5e9 * 8.0 / 10.0, TlpPayload, TlpOverhead, PcieLatencyNs},
@@ -70,8 +77,8 @@ const std::vector<PlatformPreset>& platform_presets() {
       {"stratix3-ethernet", "the paper's Stratix III over 10 Gb/s Ethernet (40 MOPS)", "stratix3",
        "ethernet-10g"},
       {"stratix4-ethernet", "Stratix IV over 10 Gb/s Ethernet", "stratix4", "ethernet-10g"},
-      {"stratix3-ethernet-jumbo", "Stratix III over 10 Gb/s Ethernet with 9000 B jumbo frames", "stratix3",
-       "ethernet-10g-jumbo"},
+      {"stratix3-ethernet-jumbo", "Stratix III over 10 Gb/s Ethernet with 9000 B jumbo frames",
+       "stratix3", "ethernet-10g-jumbo"},
       {"stratix3-pcie", "Stratix III over the paper's PCIe figure", "stratix3", "pcie-paper"},
       {"stratix4-pcie-gen2-x8", "Stratix IV GX over PCIe 2.0 x8 (its hard IP's widest)", "stratix4",
        "pcie-gen2-x8"},
@@ -91,12 +98,17 @@ const T& find_named(const std::vector<T>& all, const std::string& name, const ch
   }
   std::string known;
   for (const auto& p : all) known += (known.empty() ? "" : ", ") + p.name;
-  throw std::invalid_argument("unknown " + std::string(what) + " '" + name + "' (known: " + known + ")");
+  throw std::invalid_argument("unknown " + std::string(what) + " '" + name + "' (known: " + known +
+                              ")");
 }
 }  // namespace
 
-const DevicePreset& find_device(const std::string& name) { return find_named(device_presets(), name, "device"); }
-const LinkPreset& find_link(const std::string& name) { return find_named(link_presets(), name, "link"); }
+const DevicePreset& find_device(const std::string& name) {
+  return find_named(device_presets(), name, "device");
+}
+const LinkPreset& find_link(const std::string& name) {
+  return find_named(link_presets(), name, "link");
+}
 const PlatformPreset& find_platform(const std::string& name) {
   return find_named(platform_presets(), name, "platform");
 }

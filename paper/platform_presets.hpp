@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// The devices, links and platforms a run can choose (docs/design.md §4, §6), with the figures behind them.
+// The devices, links and platforms a run can choose (docs/design.md §4, §6), with the figures
+// behind them.
 #pragma once
 
 #include <string>

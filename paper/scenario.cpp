@@ -25,7 +25,9 @@ int index_of(const char* const* names, int count, const std::string& text) {
 }
 }  // namespace
 
-std::string complexity_name(Complexity complexity) { return ComplexityNames[static_cast<int>(complexity)]; }
+std::string complexity_name(Complexity complexity) {
+  return ComplexityNames[static_cast<int>(complexity)];
+}
 std::string state_name(EmotionalState state) { return StateNames[static_cast<int>(state)]; }
 
 std::string Scenario::name() const {

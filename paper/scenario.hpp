@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// The 27 agent scenarios of the paper's Table 4 (docs/design.md §7): complexity x emotional state x speed.
+// The 27 agent scenarios of the paper's Table 4 (docs/design.md §7): complexity x emotional state x
+// speed.
 #pragma once
 
 #include <cstdint>
@@ -25,7 +26,8 @@ struct Scenario {
   int required_mops() const;
   // t_e budget = Mopc / required MOPS (docs/design.md §7).
   double budget_s() const;
-  // Table 3's band of epsilon = t_e / Ta: relaxed [0, 0.1), normal [0.1, 0.25], stressed [0.25, 0.4].
+  // Table 3's band of epsilon = t_e / Ta: relaxed [0, 0.1), normal [0.1, 0.25], stressed [0.25,
+  // 0.4].
   double epsilon_low() const;
   double epsilon_high() const;
   // The paper gives Ta only as a range (0.1 s to 0.5 s, by speed and obstacles). The project

@@ -40,10 +40,16 @@ Contribution random_contribution(std::mt19937_64& rng, const ContributionMix& mi
   if (!edge(rng)) return c;
 
   switch (std::uniform_int_distribution<int>(0, 7)(rng)) {
-    case 0: c.dx = pick(rng, {0u, NegZero}); break;                            // dx = 0
-    case 1: c.dx = pick(rng, {0x7E967699u, MaxFinite, 0x501502F9u, 0xD01502F9u}); break;  // huge
-    case 2: c.dx = pick(rng, {MinSubnormal, MaxSubnormal, MinNormal, 0x0DA24260u}); break;  // tiny
-    case 3:  // appraisal far from x0: tanh saturates at +1 or -1
+    case 0:
+      c.dx = pick(rng, {0u, NegZero});
+      break;  // dx = 0
+    case 1:
+      c.dx = pick(rng, {0x7E967699u, MaxFinite, 0x501502F9u, 0xD01502F9u});
+      break;  // huge
+    case 2:
+      c.dx = pick(rng, {MinSubnormal, MaxSubnormal, MinNormal, 0x0DA24260u});
+      break;  // tiny
+    case 3:   // appraisal far from x0: tanh saturates at +1 or -1
       c.a = pick(rng, {0x49742400u, 0xC9742400u, 0x42C80000u, 0xC2C80000u});
       break;
     case 4:  // subnormal or underflowing results
@@ -56,7 +62,9 @@ Contribution random_contribution(std::mt19937_64& rng, const ContributionMix& mi
       break;
     case 6:  // every field drawn from all bit patterns that are finite
       for (std::uint32_t* f : {&c.a, &c.x0, &c.dx, &c.y0, &c.dy, &c.w}) {
-        do { *f = static_cast<std::uint32_t>(rng()); } while ((*f & 0x7F800000u) == 0x7F800000u);
+        do {
+          *f = static_cast<std::uint32_t>(rng());
+        } while ((*f & 0x7F800000u) == 0x7F800000u);
       }
       break;
     default:  // random exponents near 1 for the arguments: the tanh block's whole range

@@ -12,7 +12,7 @@
 namespace emo::tb {
 
 struct ContributionMix {
-  double edge_probability = 0.25;      // a contribution with at least one edge parameter
+  double edge_probability = 0.25;        // a contribution with at least one edge parameter
   double non_finite_probability = 0.02;  // of those, NaN or inf somewhere
 };
 

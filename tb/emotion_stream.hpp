@@ -15,8 +15,8 @@
 namespace emo::tb {
 
 struct StreamShape {
-  double bubble_probability = 0.0;    // a slot stays empty although its lane has work
-  double same_lane_probability = 0.0; // the next emotion joins the previous one's (replica, lane)
+  double bubble_probability = 0.0;     // a slot stays empty although its lane has work
+  double same_lane_probability = 0.0;  // the next emotion joins the previous one's (replica, lane)
 };
 
 struct PlacedEmotion {

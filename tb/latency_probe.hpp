@@ -44,10 +44,10 @@ void drive_contribution(Model& m, const Contribution& c) {
 // One beat with `c` as a one-contribution emotion in every replica's slot (tag = replica), run
 // through a fresh processor with nothing held back: every result with the edge it left at (the
 // beat is taken at edge 1).
-// In the compact form the contribution's parameters are first written to table entry 0 (table writes
-// are edges before the beat's, so the beat is still taken at edge 1 of the count).
-inline std::vector<verilated::ProcessorResult> run_probe_beat(int replicas, const Contribution& c = ProbeContribution,
-                                                              bool compact = false) {
+// In the compact form the contribution's parameters are first written to table entry 0 (table
+// writes are edges before the beat's, so the beat is still taken at edge 1 of the count).
+inline std::vector<verilated::ProcessorResult> run_probe_beat(
+    int replicas, const Contribution& c = ProbeContribution, bool compact = false) {
   auto dut = verilated::make_processor(replicas);
   if (compact) {
     dut->write_table(0, parameters_of(c));
@@ -58,11 +58,13 @@ inline std::vector<verilated::ProcessorResult> run_probe_beat(int replicas, cons
   Beat beat;
   beat.compact = compact;
   for (int r = 0; r < replicas; ++r) {
-    beat.slots[r] = {true, true, true, static_cast<std::uint16_t>(r), compact ? Contribution{c.a} : c, 0};
+    beat.slots[r] = {
+        true, true, true, static_cast<std::uint16_t>(r), compact ? Contribution{c.a} : c, 0};
   }
   verilated::ProcessorRunStats stats;
-  return verilated::run_beats(*dut, {beat}, static_cast<std::size_t>(replicas), [](std::uint64_t) { return true; },
-                   [](std::uint64_t) { return true; }, stats, 1000);
+  return verilated::run_beats(
+      *dut, {beat}, static_cast<std::size_t>(replicas), [](std::uint64_t) { return true; },
+      [](std::uint64_t) { return true; }, stats, 1000);
 }
 
 }  // namespace emo::tb

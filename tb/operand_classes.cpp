@@ -37,14 +37,22 @@ std::uint32_t random_operand(OperandClass c, std::mt19937_64& rng) {
   const std::uint32_t sign = rng() & 1u;
   const std::uint32_t frac = static_cast<std::uint32_t>(rng()) & 0x7FFFFFu;
   switch (c) {
-    case OperandClass::AnyBits: return static_cast<std::uint32_t>(rng());
-    case OperandClass::Normal: return pack(sign, uniform(rng, 1, 254), frac);
-    case OperandClass::Subnormal: return pack(sign, 0, frac == 0 ? 1 : frac);
-    case OperandClass::Zero: return pack(sign, 0, 0);
-    case OperandClass::Infinity: return pack(sign, 255, 0);
-    case OperandClass::Nan: return pack(sign, 255, frac == 0 ? 1 : frac);
-    case OperandClass::FewBits: return pack(sign, uniform(rng, 1, 254), few_bit_fraction(rng));
-    case OperandClass::Count: break;
+    case OperandClass::AnyBits:
+      return static_cast<std::uint32_t>(rng());
+    case OperandClass::Normal:
+      return pack(sign, uniform(rng, 1, 254), frac);
+    case OperandClass::Subnormal:
+      return pack(sign, 0, frac == 0 ? 1 : frac);
+    case OperandClass::Zero:
+      return pack(sign, 0, 0);
+    case OperandClass::Infinity:
+      return pack(sign, 255, 0);
+    case OperandClass::Nan:
+      return pack(sign, 255, frac == 0 ? 1 : frac);
+    case OperandClass::FewBits:
+      return pack(sign, uniform(rng, 1, 254), few_bit_fraction(rng));
+    case OperandClass::Count:
+      break;
   }
   return 0;
 }
@@ -66,15 +74,18 @@ std::pair<std::uint32_t, std::uint32_t> random_operand_pair(UnitKind unit, std::
   const std::uint32_t a = (rng() & 1u) ? random_operand(OperandClass::Normal, rng)
                                        : random_operand(OperandClass::FewBits, rng);
   const std::uint32_t sign = rng() & 1u;
-  const std::uint32_t frac = (rng() & 1u) ? static_cast<std::uint32_t>(rng()) & 0x7FFFFFu
-                                          : few_bit_fraction(rng);
+  const std::uint32_t frac =
+      (rng() & 1u) ? static_cast<std::uint32_t>(rng()) & 0x7FFFFFu : few_bit_fraction(rng);
   const int ea = static_cast<int>((a >> 23) & 0xFFu);
   switch (unit) {
     case UnitKind::AddSub: {
       switch (uniform(rng, 0, 4)) {
-        case 0: return {a, a ^ 0x80000000u};                          // exact cancellation
-        case 1: return {a, (a ^ 0x80000000u) + uniform(rng, 0, 7) - 3};  // near cancellation
-        case 2: return {a, with_exponent(sign, ea - static_cast<int>(uniform(rng, 0, 27)), frac)};
+        case 0:
+          return {a, a ^ 0x80000000u};  // exact cancellation
+        case 1:
+          return {a, (a ^ 0x80000000u) + uniform(rng, 0, 7) - 3};  // near cancellation
+        case 2:
+          return {a, with_exponent(sign, ea - static_cast<int>(uniform(rng, 0, 27)), frac)};
         case 3: {  // both small: sums and differences in and around the subnormal range
           return {with_exponent(rng() & 1u, static_cast<int>(uniform(rng, 0, 3)), frac),
                   with_exponent(sign, static_cast<int>(uniform(rng, 0, 3)),
@@ -111,7 +122,8 @@ std::uint32_t random_exp_input(std::mt19937_64& rng) {
   const std::uint32_t sign = rng() & 1u;
   const std::uint32_t frac = static_cast<std::uint32_t>(rng()) & 0x7FFFFFu;
   switch (uniform(rng, 0, 5)) {
-    case 0: return static_cast<std::uint32_t>(rng());
+    case 0:
+      return static_cast<std::uint32_t>(rng());
     case 1:  // every exponent that gives a result other than 1, 0 or inf
       return pack(sign, uniform(rng, 127 - 27, 127 + 7), frac);
     case 2: {  // the overflow (88.72), subnormal (-87.34) and underflow (-103.97) thresholds
@@ -123,8 +135,10 @@ std::uint32_t random_exp_input(std::mt19937_64& rng) {
     case 3: {  // around +-2^-24 and +-2^-25, where the result leaves 1
       return pack(sign, uniform(rng, 127 - 26, 127 - 23), frac);
     }
-    case 4: return random_operand(OperandClass::Subnormal, rng);
-    default: return pack(sign, uniform(rng, 0, 255), frac);
+    case 4:
+      return random_operand(OperandClass::Subnormal, rng);
+    default:
+      return pack(sign, uniform(rng, 0, 255), frac);
   }
 }
 

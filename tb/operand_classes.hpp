@@ -12,13 +12,13 @@
 namespace emo::tb {
 
 enum class OperandClass : int {
-  AnyBits,        // uniform over all 2^32 patterns
-  Normal,         // uniform exponent 1..254
+  AnyBits,  // uniform over all 2^32 patterns
+  Normal,   // uniform exponent 1..254
   Subnormal,
   Zero,
   Infinity,
   Nan,
-  FewBits,        // significand with only a few leading bits set: exact results and ties
+  FewBits,  // significand with only a few leading bits set: exact results and ties
   Count
 };
 

@@ -20,7 +20,8 @@ void ResultChecker::check_records(const std::uint8_t* records, std::size_t count
     const ResultRecord rec = unpack_result(records + i * ResultRecordBytes);
     const std::size_t attributed = board_.arrival_order().size();
     board_.check(rec.replica, rec.tag, rec.es);
-    if (board_.arrival_order().size() > attributed) results_[board_.arrival_order().back()] = rec.es;
+    if (board_.arrival_order().size() > attributed)
+      results_[board_.arrival_order().back()] = rec.es;
   }
 }
 

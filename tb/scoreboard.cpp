@@ -18,7 +18,8 @@ EmotionScoreboard::EmotionScoreboard(std::vector<std::uint32_t> expected,
                                      const std::vector<std::uint16_t>& tag,
                                      const std::vector<std::size_t>& completion_order)
     : expected_(std::move(expected)) {
-  auto pending = std::make_shared<std::map<std::pair<int, std::uint16_t>, std::deque<std::size_t>>>();
+  auto pending =
+      std::make_shared<std::map<std::pair<int, std::uint16_t>, std::deque<std::size_t>>>();
   for (std::size_t i = 0; i < expected_.size(); ++i) {
     const std::size_t e = completion_order.empty() ? i : completion_order[i];
     (*pending)[{replica[e], tag[e]}].push_back(e);
@@ -33,7 +34,8 @@ EmotionScoreboard::EmotionScoreboard(std::vector<std::uint32_t> expected,
   arrival_.reserve(expected_.size());
 }
 
-EmotionScoreboard::EmotionScoreboard(std::vector<std::uint32_t> expected, ResultAttribution attribute)
+EmotionScoreboard::EmotionScoreboard(std::vector<std::uint32_t> expected,
+                                     ResultAttribution attribute)
     : expected_(std::move(expected)), attribute_(std::move(attribute)) {
   arrival_.reserve(expected_.size());
 }
@@ -56,8 +58,8 @@ bool EmotionScoreboard::check(int replica, std::uint16_t tag, std::uint32_t es) 
   arrival_.push_back(e);
   if (es != expected_[e]) {
     ++mismatched_;
-    std::snprintf(line, sizeof line, "emotion %zu (replica %d tag %u): es 0x%08X, golden 0x%08X",
-                  e, replica, static_cast<unsigned>(tag), es, expected_[e]);
+    std::snprintf(line, sizeof line, "emotion %zu (replica %d tag %u): es 0x%08X, golden 0x%08X", e,
+                  replica, static_cast<unsigned>(tag), es, expected_[e]);
     note(line);
     return false;
   }

@@ -49,7 +49,9 @@ VcdDump VcdDump::read(const std::string& path) {
           words >> kind >> name;
           scope.push_back(name);
         } else if (w == "$upscope") {
-          if (scope.empty()) throw std::runtime_error(path + ": line " + std::to_string(line) + ": $upscope without scope");
+          if (scope.empty())
+            throw std::runtime_error(path + ": line " + std::to_string(line) +
+                                     ": $upscope without scope");
           scope.pop_back();
         } else if (w == "$var") {
           std::string kind, width, id, name;
@@ -71,7 +73,8 @@ VcdDump VcdDump::read(const std::string& path) {
       time = std::stoull(text.substr(1));
     } else if (c == 'b' || c == 'B' || c == 'r' || c == 'R') {
       const auto space = text.find(' ');
-      if (space == std::string::npos) throw std::runtime_error(path + ": line " + std::to_string(line) + ": bad vector change");
+      if (space == std::string::npos)
+        throw std::runtime_error(path + ": line " + std::to_string(line) + ": bad vector change");
       dump.by_id_[text.substr(space + 1)].push_back({time, text.substr(1, space - 1)});
     } else if (c == '0' || c == '1' || c == 'x' || c == 'z' || c == 'X' || c == 'Z') {
       dump.by_id_[text.substr(1)].push_back({time, std::string(1, c)});

@@ -33,19 +33,26 @@ enum class Formula {
 
 inline const char* formula_name(Formula f) {
   switch (f) {
-    case Formula::Correct: return "the formula";
-    case Formula::DividesByDx: return "(a - x0) / dx";
-    case Formula::SwapsY0AndDy: return "y0 and dy swapped";
-    case Formula::ScalesBeforeShift: return "th dy - y0";
-    case Formula::OmitsW: return "no weight";
-    case Formula::HalvesTanhArgument: return "e^u instead of e^(2u)";
-    case Formula::NegatesAppraisal: return "x0 - a";
+    case Formula::Correct:
+      return "the formula";
+    case Formula::DividesByDx:
+      return "(a - x0) / dx";
+    case Formula::SwapsY0AndDy:
+      return "y0 and dy swapped";
+    case Formula::ScalesBeforeShift:
+      return "th dy - y0";
+    case Formula::OmitsW:
+      return "no weight";
+    case Formula::HalvesTanhArgument:
+      return "e^u instead of e^(2u)";
+    case Formula::NegatesAppraisal:
+      return "x0 - a";
   }
   return "?";
 }
 
-inline constexpr Formula WrongFormulas[] = {Formula::DividesByDx, Formula::SwapsY0AndDy,
-                                            Formula::ScalesBeforeShift, Formula::OmitsW,
+inline constexpr Formula WrongFormulas[] = {Formula::DividesByDx,        Formula::SwapsY0AndDy,
+                                            Formula::ScalesBeforeShift,  Formula::OmitsW,
                                             Formula::HalvesTanhArgument, Formula::NegatesAppraisal};
 
 inline double real_of(std::uint32_t bits) {
@@ -92,10 +99,10 @@ inline double rounding_error(double x) {
 
 // |TB(u) - th(u)| for a binary32 u, TB being steps C-F, given |th(u)| <= t_max. e = exp(2u)
 // correctly rounded is e^(2u)(1 + r), |r| <= 2^-24, which moves (e - 1)/(e + 1) by at most
-// 2^-24 * 2e / (e + 1)^2 <= 2^-25; rounding n = e - 1, then m = e + 1, moves the quotient by at most
-// 2^-24 |t| each; the quotient's own rounding adds half an ulp of a value that is at most 1 (n <= m)
-// and exact at 1. The clamp of |2u| at 32 returns +-1 where th is within 2.6e-14 of it. The factor
-// covers the second-order terms.
+// 2^-24 * 2e / (e + 1)^2 <= 2^-25; rounding n = e - 1, then m = e + 1, moves the quotient by at
+// most 2^-24 |t| each; the quotient's own rounding adds half an ulp of a value that is at most 1 (n
+// <= m) and exact at 1. The clamp of |2u| at 32 returns +-1 where th is within 2.6e-14 of it. The
+// factor covers the second-order terms.
 inline double tanh_block_error(double t_max) {
   const double quotient = std::fmin(t_max + 0x1p-22, std::nextafter(1.0, 0.0));
   return (0x1p-25 + 0x1p-23 * t_max) * (1.0 + 0x1p-20) + rounding_error(quotient);
@@ -113,17 +120,18 @@ inline ContributionBound contribution_bound(const Contribution& k) {
   const double d = std::fabs(real_of(k.a) - real_of(k.x0));
   const double d_error = rounding_error(d);  // A
   const double u = d * std::fabs(dx);
-  const double u_error = d_error * std::fabs(dx) + rounding_error(u + d_error * std::fabs(dx));  // B
+  const double u_error =
+      d_error * std::fabs(dx) + rounding_error(u + d_error * std::fabs(dx));  // B
   // th moves by at most the largest slope sech^2 on [u - u_error, u + u_error] times the distance,
   // and never by more than 2. C (2u) is exact.
   const double nearest = std::fmax(0.0, u - u_error);
   const double slope = 1.0 / (std::cosh(nearest) * std::cosh(nearest));
   const double t_error = std::fmin(2.0, u_error * slope) + tanh_block_error(std::tanh(u + u_error));
   const double shifted = std::fabs(th((real_of(k.a) - real_of(k.x0)) * dx) - real_of(k.y0));
-  const double shifted_error = t_error + rounding_error(shifted + t_error);                   // D-G
+  const double shifted_error = t_error + rounding_error(shifted + t_error);  // D-G
   const double th_star = shifted * dy, th_star_error = shifted_error * dy;
-  const double th_star_bound = th_star_error + rounding_error(th_star + th_star_error);       // H
-  const double c_bound = th_star_bound * w + rounding_error((th_star + th_star_bound) * w);   // I
+  const double th_star_bound = th_star_error + rounding_error(th_star + th_star_error);      // H
+  const double c_bound = th_star_bound * w + rounding_error((th_star + th_star_bound) * w);  // I
   return {th_star_bound, c_bound};
 }
 

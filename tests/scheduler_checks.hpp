@@ -42,7 +42,8 @@ inline StreamCheck check_stream(const AttentionCycle& cycle, const std::vector<B
     for (int r = 0; r < MaxReplicas; ++r) {
       const Slot& s = beats[n].slots[r];
       if (r >= replicas) {
-        if (s.valid) ADD_FAILURE() << "beat " << n << " slot " << r << " valid beyond R=" << replicas;
+        if (s.valid)
+          ADD_FAILURE() << "beat " << n << " slot " << r << " valid beyond R=" << replicas;
         continue;
       }
       Open& o = open[static_cast<std::size_t>(r) * Lanes + lane];
@@ -53,7 +54,8 @@ inline StreamCheck check_stream(const AttentionCycle& cycle, const std::vector<B
       ++result.contributions_seen;
       if (s.first) {
         if (o.active) {
-          ADD_FAILURE() << "emotion " << s.tag << " starts at beat " << n << " inside emotion " << o.tag;
+          ADD_FAILURE() << "emotion " << s.tag << " starts at beat " << n << " inside emotion "
+                        << o.tag;
           return result;
         }
         o = Open{true, s.tag, 0, n};
@@ -67,7 +69,8 @@ inline StreamCheck check_stream(const AttentionCycle& cycle, const std::vector<B
           return result;
         }
         if (s.tag != o.tag) ADD_FAILURE() << "tag changes inside an emotion at beat " << n;
-        if (n != o.last_beat + Lanes) ADD_FAILURE() << "contributions not 14 beats apart at beat " << n;
+        if (n != o.last_beat + Lanes)
+          ADD_FAILURE() << "contributions not 14 beats apart at beat " << n;
       }
       const std::size_t e = o.tag;
       if (o.next >= cycle.contribution_count(e)) {
@@ -80,7 +83,8 @@ inline StreamCheck check_stream(const AttentionCycle& cycle, const std::vector<B
       o.last_beat = n;
       const bool should_be_last = o.next == cycle.contribution_count(e);
       if (s.last != should_be_last)
-        ADD_FAILURE() << "emotion " << e << ": last flag " << s.last << " at contribution " << o.next - 1;
+        ADD_FAILURE() << "emotion " << e << ": last flag " << s.last << " at contribution "
+                      << o.next - 1;
       if (s.last) {
         o.active = false;
         ++seen[e];
@@ -109,14 +113,16 @@ inline void check_results_map_back(const AttentionCycle& cycle, const host::Sche
     std::uint32_t es;
   };
   const int replicas = schedule.replicas();
-  std::vector<std::uint32_t> sums(static_cast<std::size_t>(replicas) * Lanes, golden::AccumulatorStart);
+  std::vector<std::uint32_t> sums(static_cast<std::size_t>(replicas) * Lanes,
+                                  golden::AccumulatorStart);
   std::vector<Result> results;
   for (std::size_t n = 0; n < beats.size(); ++n)
     for (int r = 0; r < replicas; ++r) {
       const Slot& s = beats[n].slots[r];
       if (!s.valid) continue;
       std::uint32_t& sum = sums[static_cast<std::size_t>(r) * Lanes + n % Lanes];
-      sum = golden::fp_add(s.first ? golden::AccumulatorStart : sum, golden::contribution_value(s.c));
+      sum =
+          golden::fp_add(s.first ? golden::AccumulatorStart : sum, golden::contribution_value(s.c));
       if (s.last) results.push_back(Result{n + 131, r, s.tag, sum});
     }
   std::stable_sort(results.begin(), results.end(),

@@ -37,8 +37,8 @@ TEST(AgentScenario, AllTwentySevenByNameWithTheirBudgets) {
   EXPECT_EQ(paper::parse_scenario("simple/stressed/0.1").required_mops(), 3);
   EXPECT_EQ(paper::parse_scenario("normal/normal/1").required_mops(), 17);
   EXPECT_DOUBLE_EQ(paper::parse_scenario("normal/stressed/2.0").epsilon_low(), 0.25);
-  for (const char* bad : {"", "complex", "complex/relaxed", "complex/relaxed/3.0", "hard/relaxed/1.0",
-                          "complex/calm/1.0", "complex/relaxed/1.0/x"})
+  for (const char* bad : {"", "complex", "complex/relaxed", "complex/relaxed/3.0",
+                          "hard/relaxed/1.0", "complex/calm/1.0", "complex/relaxed/1.0/x"})
     EXPECT_THROW(paper::parse_scenario(bad), std::invalid_argument) << bad;
 }
 
@@ -50,7 +50,8 @@ std::string read_text(const std::string& path) {
 }
 
 TEST(AgentCharacter, ShippedFileIsTheCompiledInDefaultAndParses) {
-  const std::string path = std::string(EMOCOSIM_SOURCE_DIR) + "/workload/agent/default_character.ini";
+  const std::string path =
+      std::string(EMOCOSIM_SOURCE_DIR) + "/workload/agent/default_character.ini";
   EXPECT_EQ(read_text(path), workload::default_character_text());
   const workload::Character c = workload::load_character(path);
   EXPECT_EQ(c.of(workload::Appraisal::Importance).w, golden::bits_of(0.30f));
@@ -111,8 +112,8 @@ void expect_size(const AttentionCycle& cycle, std::uint64_t target, const std::s
   const double per_emotion =
       static_cast<double>(contributions) / static_cast<double>(cycle.emotion_count());
   std::printf("%s: %llu contributions (Mopc %llu), %.4f per emotion\n", what.c_str(),
-              static_cast<unsigned long long>(contributions), static_cast<unsigned long long>(target),
-              per_emotion);
+              static_cast<unsigned long long>(contributions),
+              static_cast<unsigned long long>(target), per_emotion);
   EXPECT_NEAR(per_emotion, 3.98, 0.01) << what;
   for (std::size_t e = 0; e < cycle.emotion_count(); ++e) {
     const std::size_t n = cycle.contribution_count(e);
@@ -123,21 +124,24 @@ void expect_size(const AttentionCycle& cycle, std::uint64_t target, const std::s
 TEST(AgentSimulator, FullSizeCyclesHoldTheirMopcWithinAHundredthOfAPercent) {
   const std::uint64_t seed = test::test_seed("agent full-size cycles");
   for (const char* name : {"simple/normal/0.1", "normal/stressed/2.0"}) {
-    workload::AgentSimulator agent(paper::parse_scenario(name), workload::default_character(), seed);
+    workload::AgentSimulator agent(paper::parse_scenario(name), workload::default_character(),
+                                   seed);
     const std::uint64_t target = paper::parse_scenario(name).contributions_per_cycle();
     for (int k = 0; k < 3; ++k) {
       expect_size(agent.cycle(), target, std::string(name) + " cycle " + std::to_string(k));
       agent.advance();
     }
   }
-  workload::AgentSimulator complex(paper::parse_scenario("complex/normal/1.0"), workload::default_character(), seed);
+  workload::AgentSimulator complex(paper::parse_scenario("complex/normal/1.0"),
+                                   workload::default_character(), seed);
   expect_size(complex.cycle(), 2000000, "complex/normal/1.0 cycle 0");
   complex.advance();
   expect_size(complex.cycle(), 2000000, "complex/normal/1.0 cycle 1");
 }
 
 TEST(AgentSimulator, EvaluatesEachCycleWithTheGoldenModel) {
-  workload::AgentSimulator agent(paper::parse_scenario("simple/relaxed/1.0"), workload::default_character(), 3, 5000);
+  workload::AgentSimulator agent(paper::parse_scenario("simple/relaxed/1.0"),
+                                 workload::default_character(), 3, 5000);
   const AttentionCycle before = agent.cycle();
   agent.advance();
   EXPECT_EQ(agent.last_results(), golden::golden_results(before));
@@ -145,7 +149,8 @@ TEST(AgentSimulator, EvaluatesEachCycleWithTheGoldenModel) {
 
 TEST(AgentSimulator, TheAgendaGrowsAndShrinksThroughTheLoop) {
   const std::uint64_t seed = test::test_seed("agent loop");
-  workload::AgentSimulator agent(paper::parse_scenario("normal/normal/1.0"), workload::default_character(), seed, 60000);
+  workload::AgentSimulator agent(paper::parse_scenario("normal/normal/1.0"),
+                                 workload::default_character(), seed, 60000);
   std::uint64_t fired = 0, spawned = 0, solved = 0, abandoned = 0;
   std::uint32_t depth = 0;
   std::uint64_t types_seen[workload::ProblemTypeCount] = {};
@@ -198,7 +203,8 @@ TEST(AgentSimulator, EmotionalStatesDecideWhatHappens) {
 // intrinsic emotions (confidence on observations and opportunity, contributions 1 and 5, which
 // change with the distance travelled) change more at 2 m/s than at 0.1 m/s.
 double mean_appraisal_change(const char* scenario) {
-  workload::AgentSimulator agent(paper::parse_scenario(scenario), workload::default_character(), 21, 30000);
+  workload::AgentSimulator agent(paper::parse_scenario(scenario), workload::default_character(), 21,
+                                 30000);
   const AttentionCycle before = agent.cycle();
   agent.advance();
   const AttentionCycle& after = agent.cycle();
@@ -225,7 +231,8 @@ TEST(AgentSimulator, AppraisalsMoveWithTheRobotsSpeed) {
 }
 
 TEST(AgentSimulator, TraceHeaderDescribesTheRun) {
-  workload::AgentSimulator agent(paper::parse_scenario("complex/relaxed/2.0"), workload::default_character(), 5, 1000);
+  workload::AgentSimulator agent(paper::parse_scenario("complex/relaxed/2.0"),
+                                 workload::default_character(), 5, 1000);
   const workload::TraceHeader h = agent.trace_header();
   EXPECT_EQ(h.scenario, "complex/relaxed/2.0");
   EXPECT_EQ(h.seed, 5u);

@@ -22,7 +22,8 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::string Traces = EMO_SOURCE_DIR "/workload/traces/";
-const std::string SmallTrace = Traces + "agent_simple_stressed_0.1.bin";  // 3 cycles of ~1500 contributions
+const std::string SmallTrace =
+    Traces + "agent_simple_stressed_0.1.bin";  // 3 cycles of ~1500 contributions
 
 struct Outcome {
   int status = -1;  // the exit status; -1 when killed by a signal (an abort, a crash)
@@ -53,14 +54,20 @@ Outcome run(const std::string& binary, const std::string& args) {
   return o;
 }
 
-Outcome emocosim(const std::string& args) { return run(EMOCOSIM_BINARY, "run --no-progress " + args); }
+Outcome emocosim(const std::string& args) {
+  return run(EMOCOSIM_BINARY, "run --no-progress " + args);
+}
 
-std::size_t lines(const std::string& text) { return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')); }
+std::size_t lines(const std::string& text) {
+  return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+}
 
-void expect_refused(const Outcome& o, int status, const std::vector<std::string>& must_say, const std::string& what) {
+void expect_refused(const Outcome& o, int status, const std::vector<std::string>& must_say,
+                    const std::string& what) {
   EXPECT_EQ(o.status, status) << what << ": " << o.err;
   EXPECT_EQ(lines(o.err), 1u) << what << ": " << o.err;
-  for (const std::string& s : must_say) EXPECT_NE(o.err.find(s), std::string::npos) << what << ": " << o.err;
+  for (const std::string& s : must_say)
+    EXPECT_NE(o.err.find(s), std::string::npos) << what << ": " << o.err;
 }
 
 // A fresh, empty folder of the test's own.
@@ -82,33 +89,40 @@ TEST(BadInput, ATraceWithNothingToRunIsRefusedNamingTheFileAndRecord) {
   const std::string dir = fresh_dir("empty_traces");
   const std::string header_only = dir + "/header_only.csv";
   std::ofstream(header_only) << "emotion,a,x0,dx,y0,dy,w\n";
-  expect_refused(emocosim("--trace " + header_only), 2, {"header_only.csv: line 2: no emotions"}, "header-only CSV");
+  expect_refused(emocosim("--trace " + header_only), 2, {"header_only.csv: line 2: no emotions"},
+                 "header-only CSV");
 
   const workload::TraceHeader header = workload::BinaryTraceReader(SmallTrace).header();
   const std::string no_cycles = dir + "/no_cycles.bin";
   workload::write_binary_trace(no_cycles, header, {});
-  expect_refused(emocosim("--trace " + no_cycles), 2, {"no_cycles.bin: header: no attention cycles"}, "0 cycles");
+  expect_refused(emocosim("--trace " + no_cycles), 2,
+                 {"no_cycles.bin: header: no attention cycles"}, "0 cycles");
 
   const std::string empty_second = dir + "/empty_second.bin";
-  workload::write_binary_trace(empty_second, header, {workload::read_binary_trace(SmallTrace).at(0), AttentionCycle()});
+  workload::write_binary_trace(empty_second, header,
+                               {workload::read_binary_trace(SmallTrace).at(0), AttentionCycle()});
   expect_refused(emocosim("--trace " + empty_second), 2, {"empty_second.bin: cycle 1: no emotions"},
                  "an empty second cycle");
 }
 
 TEST(BadInput, InjectFaultTakesOnlyAWholeNumberThatFits) {
-  for (const std::string fault : {"keep:abc", "keep:99999999999999999999999", "keep:18446744073709551616", "keep:-1",
-                                  "keep:5x", "keep:", "flip: 3", "keep", "nios-hang:3", "bogus"}) {
-    expect_refused(emocosim("--trace " + SmallTrace + " --replicas 1 --inject-fault " + quoted(fault)), 2,
-                   {"--inject-fault '" + fault + "'"}, fault);
+  for (const std::string fault :
+       {"keep:abc", "keep:99999999999999999999999", "keep:18446744073709551616", "keep:-1",
+        "keep:5x", "keep:", "flip: 3", "keep", "nios-hang:3", "bogus"}) {
+    expect_refused(
+        emocosim("--trace " + SmallTrace + " --replicas 1 --inject-fault " + quoted(fault)), 2,
+        {"--inject-fault '" + fault + "'"}, fault);
   }
 }
 
 TEST(BadInput, WaveBoundsBeyondTheRepresentableRangeAreRefused) {
   const std::string wave = ::testing::TempDir() + "bad_input_bounds.fst";
-  for (const std::string bound : {"--wave-from 1e30", "--wave-from 18446744073709551616", "--wave-to 1e300s",
-                                  "--wave-to 1e8s", "--wave-from 2e19ps"}) {
-    expect_refused(emocosim("--trace " + SmallTrace + " --replicas 1 --wave " + wave + " " + bound), 2,
-                   {bound.substr(0, bound.find(' ')) + " '" + bound.substr(bound.find(' ') + 1) + "' is beyond"},
+  for (const std::string bound : {"--wave-from 1e30", "--wave-from 18446744073709551616",
+                                  "--wave-to 1e300s", "--wave-to 1e8s", "--wave-from 2e19ps"}) {
+    expect_refused(emocosim("--trace " + SmallTrace + " --replicas 1 --wave " + wave + " " + bound),
+                   2,
+                   {bound.substr(0, bound.find(' ')) + " '" + bound.substr(bound.find(' ') + 1) +
+                    "' is beyond"},
                    bound);
   }
   EXPECT_FALSE(fs::exists(wave));
@@ -117,32 +131,37 @@ TEST(BadInput, WaveBoundsBeyondTheRepresentableRangeAreRefused) {
 TEST(BadInput, AWavePathThatNeedsQuotingIsConvertedToVcd) {
   const std::string dir = fresh_dir("wave_quoting");
   const std::string vcd = dir + "/it's $HOME and \"q\".vcd";
-  const Outcome o = emocosim("--trace " + SmallTrace + " --replicas 1 --wave " + quoted(vcd) + " --wave-to 300");
+  const Outcome o =
+      emocosim("--trace " + SmallTrace + " --replicas 1 --wave " + quoted(vcd) + " --wave-to 300");
   ASSERT_EQ(o.status, 0) << o.err;
   EXPECT_EQ(o.err, "");
   EXPECT_NE(read_file(vcd).find("$enddefinitions"), std::string::npos) << vcd;
-  EXPECT_EQ(files_in(dir), std::vector<std::string>{fs::path(vcd).filename().string()}) << "nothing but the VCD";
+  EXPECT_EQ(files_in(dir), std::vector<std::string>{fs::path(vcd).filename().string()})
+      << "nothing but the VCD";
 }
 
 TEST(BadInput, ReplicaListsAreCheckedBeforeTheyAreExpanded) {
-  expect_refused(run(EMOSCHED_BINARY, "utilization --trace " + SmallTrace + " --replicas 1..2147483647"), 2,
-                 {"--replicas '1..2147483647': 2147483647 is not in 1..16"}, "emosched");
+  expect_refused(
+      run(EMOSCHED_BINARY, "utilization --trace " + SmallTrace + " --replicas 1..2147483647"), 2,
+      {"--replicas '1..2147483647': 2147483647 is not in 1..16"}, "emosched");
   for (const std::string text : {"abc", "1..2147483647", "4,,8", "0"}) {
-    expect_refused(run(EMOSWEEP_BINARY, "--plan-only --replicas " + quoted(text)), 2, {"emosweep: --replicas '" + text + "'"},
-                   "emosweep " + text);
+    expect_refused(run(EMOSWEEP_BINARY, "--plan-only --replicas " + quoted(text)), 2,
+                   {"emosweep: --replicas '" + text + "'"}, "emosweep " + text);
   }
 }
 
 TEST(BadInput, ConvertMeetingABadCycleLeavesNothingBehind) {
   const std::string dir = fresh_dir("convert");
   std::string bytes = read_file(SmallTrace);
-  bytes[bytes.size() - 10] = static_cast<char>(bytes[bytes.size() - 10] ^ 0x10);  // in the last cycle's chunk
+  bytes[bytes.size() - 10] =
+      static_cast<char>(bytes[bytes.size() - 10] ^ 0x10);  // in the last cycle's chunk
   const std::string in = ::testing::TempDir() + "bad_input_bad_last_cycle.bin";
   std::ofstream(in, std::ios::binary) << bytes;
   // Cycle 0 is good and is the one asked for; the bad cycle 2 comes after it.
   for (const std::string out : {"/out.csv", "/out.bin"}) {
-    expect_refused(run(EMOTRACE_BINARY, "convert --in " + in + " --out " + dir + out + " --cycle 0"), 2,
-                   {"bad_input_bad_last_cycle.bin: cycle 2, chunk 0: checksum mismatch"}, out);
+    expect_refused(
+        run(EMOTRACE_BINARY, "convert --in " + in + " --out " + dir + out + " --cycle 0"), 2,
+        {"bad_input_bad_last_cycle.bin: cycle 2, chunk 0: checksum mismatch"}, out);
     EXPECT_EQ(files_in(dir), std::vector<std::string>{}) << out;
   }
 }
@@ -155,7 +174,8 @@ TEST(BadInput, UnwritableOutputsAreRefusedBeforeTheRun) {
     const Outcome o = emocosim("--trace " + SmallTrace + " --replicas 1 " + option + " " + file);
     expect_refused(o, 2, {option + " " + file + ":"}, option);
     EXPECT_EQ(o.out, "") << option << ": refused after the run, not before it";
-    const Outcome folder = emocosim("--trace " + SmallTrace + " --replicas 1 " + option + " " + dir);
+    const Outcome folder =
+        emocosim("--trace " + SmallTrace + " --replicas 1 " + option + " " + dir);
     expect_refused(folder, 2, {option + " " + dir + ": is a folder"}, option + " a folder");
     EXPECT_EQ(folder.out, "") << option;
   }
@@ -167,11 +187,13 @@ TEST(BadInput, ResultsOfAFailedRunAreNotWrittenWithGaps) {
   const std::string results = dir + "/results.csv", json = dir + "/report.json";
   // The link loses the stream after 20 000 bytes: cycle 0 times out with results missing.
   const Outcome o =
-      emocosim("--trace " + SmallTrace + " --replicas 1 --inject-fault keep:20000 --results " + results + " --json " + json);
+      emocosim("--trace " + SmallTrace + " --replicas 1 --inject-fault keep:20000 --results " +
+               results + " --json " + json);
   expect_refused(o, 1, {"--results " + results + " not written: cycle 0 is missing"}, "keep:20000");
   EXPECT_NE(o.out.find("verdict   FAIL"), std::string::npos) << o.out;
   EXPECT_FALSE(fs::exists(results));
-  EXPECT_NE(read_file(json).find("\"ok\": false"), std::string::npos) << "the report is written all the same";
+  EXPECT_NE(read_file(json).find("\"ok\": false"), std::string::npos)
+      << "the report is written all the same";
 }
 
 TEST(BadInput, SystemcReportsAreCountedAndAnErrorFailsTheRun) {
@@ -183,22 +205,29 @@ TEST(BadInput, SystemcReportsAreCountedAndAnErrorFailsTheRun) {
 
   const Outcome verbose = emocosim(run_small + "--verbose");
   EXPECT_EQ(verbose.status, 0) << verbose.err;
-  EXPECT_NE(verbose.err.find("emocosim: SystemC info (/OSCI/SystemC): Simulation stopped by user.\n"),
-            std::string::npos)
+  EXPECT_NE(
+      verbose.err.find("emocosim: SystemC info (/OSCI/SystemC): Simulation stopped by user.\n"),
+      std::string::npos)
       << verbose.err;
 
   const std::string json = ::testing::TempDir() + "bad_input_systemc.json";
   const Outcome warning = emocosim(run_small + "--inject-fault systemc-warning --json " + json);
   EXPECT_EQ(warning.status, 0) << "a warning does not fail the run: " << warning.err;
-  EXPECT_EQ(warning.err, "emocosim: SystemC warning (/emocosim/inject-fault): an injected warning\n");
-  EXPECT_NE(warning.out.find("systemc   1 warning, 0 errors reported"), std::string::npos) << warning.out;
-  EXPECT_NE(read_file(json).find("\"systemc_warnings\": 1,\n  \"systemc_errors\": 0"), std::string::npos);
+  EXPECT_EQ(warning.err,
+            "emocosim: SystemC warning (/emocosim/inject-fault): an injected warning\n");
+  EXPECT_NE(warning.out.find("systemc   1 warning, 0 errors reported"), std::string::npos)
+      << warning.out;
+  EXPECT_NE(read_file(json).find("\"systemc_warnings\": 1,\n  \"systemc_errors\": 0"),
+            std::string::npos);
 
   for (const std::string kind : {"error", "fatal"}) {
     const Outcome failed = emocosim(run_small + "--inject-fault systemc-" + kind);
     const std::string severity = kind == "fatal" ? "fatal error" : "error";
-    expect_refused(failed, 1, {"emocosim: SystemC " + severity + " (/emocosim/inject-fault): an injected"}, kind);
-    EXPECT_NE(failed.out.find("systemc   0 warnings, 1 error reported"), std::string::npos) << failed.out;
+    expect_refused(failed, 1,
+                   {"emocosim: SystemC " + severity + " (/emocosim/inject-fault): an injected"},
+                   kind);
+    EXPECT_NE(failed.out.find("systemc   0 warnings, 1 error reported"), std::string::npos)
+        << failed.out;
     EXPECT_NE(failed.out.find("verdict   FAIL"), std::string::npos) << failed.out;
   }
 
@@ -206,7 +235,8 @@ TEST(BadInput, SystemcReportsAreCountedAndAnErrorFailsTheRun) {
   EXPECT_EQ(info.status, 0);
   EXPECT_EQ(info.err, "");
   const Outcome info_verbose = emocosim(run_small + "--inject-fault systemc-info --verbose");
-  EXPECT_NE(info_verbose.err.find("emocosim: SystemC info (/emocosim/inject-fault): an injected info report\n"),
+  EXPECT_NE(info_verbose.err.find(
+                "emocosim: SystemC info (/emocosim/inject-fault): an injected info report\n"),
             std::string::npos)
       << info_verbose.err;
 }

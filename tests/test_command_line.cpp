@@ -37,7 +37,8 @@ std::string refusal(const std::string& text, const std::string& option = "--repl
 }
 
 TEST(ReplicaList, RefusesWithOneLineNamingTheOptionAndTheText) {
-  for (const std::string text : {"", "abc", "8x", " 8", "-1", "1,,2", "1,", "1..", "..4", "1...4", "1..2..3", "+3"}) {
+  for (const std::string text :
+       {"", "abc", "8x", " 8", "-1", "1,,2", "1,", "1..", "..4", "1...4", "1..2..3", "+3"}) {
     const std::string message = refusal(text);
     EXPECT_EQ(message, "--replicas '" + text + "': expected N, A..B or A,B,C") << text;
   }
@@ -52,14 +53,16 @@ TEST(ReplicaList, RefusesWithOneLineNamingTheOptionAndTheText) {
 
 TEST(Unsigned, TakesOnlyAWholeNumberThatFits) {
   EXPECT_EQ(cli::parse_unsigned("--n", "keep:0", "0"), 0u);
-  EXPECT_EQ(cli::parse_unsigned("--n", "keep:18446744073709551615", "18446744073709551615"), ~std::uint64_t{0});
-  for (const std::string number : {"", "-1", "+1", " 1", "1 ", "12x", "0x10", "1e3", "18446744073709551616"}) {
+  EXPECT_EQ(cli::parse_unsigned("--n", "keep:18446744073709551615", "18446744073709551615"),
+            ~std::uint64_t{0});
+  for (const std::string number :
+       {"", "-1", "+1", " 1", "1 ", "12x", "0x10", "1e3", "18446744073709551616"}) {
     try {
       cli::parse_unsigned("--n", "keep:" + number, number);
       ADD_FAILURE() << "accepted '" << number << "'";
     } catch (const std::invalid_argument& e) {
-      EXPECT_EQ(std::string(e.what()),
-                "--n 'keep:" + number + "': '" + number + "' is not a whole number in 0..18446744073709551615");
+      EXPECT_EQ(std::string(e.what()), "--n 'keep:" + number + "': '" + number +
+                                           "' is not a whole number in 0..18446744073709551615");
     }
   }
 }
@@ -79,7 +82,9 @@ TEST(OutputPath, RefusesAFolderOrAnUnwritablePlaceAndLeavesNothing) {
     return "";
   };
   EXPECT_EQ(refusal(dir), "--out " + dir + ": is a folder, not a file");
-  EXPECT_EQ(refusal(dir + "/missing/x.csv").rfind("--out " + dir + "/missing/x.csv: cannot create ", 0), 0u)
+  EXPECT_EQ(
+      refusal(dir + "/missing/x.csv").rfind("--out " + dir + "/missing/x.csv: cannot create ", 0),
+      0u)
       << refusal(dir + "/missing/x.csv");
   EXPECT_EQ(refusal(""), "--out: an empty path");
 }
@@ -94,16 +99,20 @@ std::pair<int, std::string> run_throwing(const cli::Tool& tool, const Thrown& th
 
 TEST(RunTool, MapsEachFailureToItsExitCodeAndOneLine) {
   const cli::Tool tool{"emotest"};
-  EXPECT_EQ(run_throwing(tool, po::error("--jobs must be at least 1")),
-            std::make_pair(cli::ExitUsage, std::string("emotest: --jobs must be at least 1 (--help for the options)\n")));
+  EXPECT_EQ(
+      run_throwing(tool, po::error("--jobs must be at least 1")),
+      std::make_pair(cli::ExitUsage,
+                     std::string("emotest: --jobs must be at least 1 (--help for the options)\n")));
   EXPECT_EQ(run_throwing(tool, workload::TraceError("a.bin", "cycle 0", "truncated")),
             std::make_pair(cli::ExitUsage, std::string("emotest: a.bin: cycle 0: truncated\n")));
   EXPECT_EQ(run_throwing(tool, std::invalid_argument("unknown scenario 'x'")),
             std::make_pair(cli::ExitUsage, std::string("emotest: unknown scenario 'x'\n")));
   EXPECT_EQ(run_throwing(tool, std::runtime_error("cannot write out.csv")),
             std::make_pair(cli::ExitFail, std::string("emotest: cannot write out.csv\n")));
-  EXPECT_EQ(run_throwing(cli::Tool{"emotest", "emotest --help"}, po::error("bad")).second, "emotest: bad (emotest --help)\n");
-  EXPECT_EQ(run_throwing(cli::Tool{"emotest go", ""}, po::error("bad")).second, "emotest go: bad\n");
+  EXPECT_EQ(run_throwing(cli::Tool{"emotest", "emotest --help"}, po::error("bad")).second,
+            "emotest: bad (emotest --help)\n");
+  EXPECT_EQ(run_throwing(cli::Tool{"emotest go", ""}, po::error("bad")).second,
+            "emotest go: bad\n");
   EXPECT_EQ(cli::run_tool(tool, [] { return cli::ExitFail; }), cli::ExitFail);
   EXPECT_EQ(cli::run_tool(tool, [] { return cli::ExitOk; }), cli::ExitOk);
 }

@@ -51,8 +51,8 @@ std::string first_difference(const std::string& got, const std::string& want) {
     const bool more_w = static_cast<bool>(std::getline(w, wl));
     if (!more_g && !more_w) return "(same lines; line ends differ)";
     if (gl != wl || more_g != more_w)
-      return "line " + std::to_string(line) + ": got '" + (more_g ? gl : "(end)") + "', committed '" +
-             (more_w ? wl : "(end)") + "'";
+      return "line " + std::to_string(line) + ": got '" + (more_g ? gl : "(end)") +
+             "', committed '" + (more_w ? wl : "(end)") + "'";
   }
 }
 
@@ -63,7 +63,8 @@ TEST(CommittedResults, TheGoldenModelRecomputesTheHandmadeResultsBitForBit) {
   ASSERT_EQ(committed.size(), cycle.emotion_count());
   for (std::size_t e = 0; e < committed.size(); ++e) {
     EXPECT_EQ(committed[e].emotion, cycle.emotion_id(e)) << "row " << e + 2;
-    EXPECT_EQ(test::hex(committed[e].es), test::hex(results[e])) << "emotion " << cycle.emotion_id(e);
+    EXPECT_EQ(test::hex(committed[e].es), test::hex(results[e]))
+        << "emotion " << cycle.emotion_id(e);
   }
   // Written the way emotrace writes it: the same bytes, so the committed file is that writer's.
   const std::string path = scratch("golden.csv");

@@ -67,8 +67,9 @@ class CompactStream : public ::testing::TestWithParam<Source> {
     const Source& s = GetParam();
     if (!s.trace.empty()) return s.trace;
     const std::string path = scratch(s.name + ".bin");
-    const emo::test::ShellResult g = shell(std::string(EMOTRACE_BINARY) + " generate --scenario " + s.scenario +
-                        " --seed 11 --cycles 2 --contributions 30000 --out " + path);
+    const emo::test::ShellResult g =
+        shell(std::string(EMOTRACE_BINARY) + " generate --scenario " + s.scenario +
+              " --seed 11 --cycles 2 --contributions 30000 --out " + path);
     EXPECT_EQ(g.status, 0) << g.output;
     return path;
   }
@@ -79,18 +80,21 @@ TEST_P(CompactStream, ResultsEqualThePaperFormsByteForByteAndTheGoldenModels) {
   const std::string path = trace();
   const std::string extra = s.csv ? " --allow-non-finite" : "";
   const std::string golden = scratch(s.name + "_golden.csv");
-  const emo::test::ShellResult g = shell(std::string(EMOTRACE_BINARY) + " golden --trace " + path + extra + " --results " + golden);
+  const emo::test::ShellResult g = shell(std::string(EMOTRACE_BINARY) + " golden --trace " + path +
+                                         extra + " --results " + golden);
   ASSERT_EQ(g.status, 0) << g.output;
   const std::string expected = slurp(golden);
   ASSERT_GT(expected.size(), 50u);
   for (int replicas : {1, 8}) {
     std::string results[2];
     for (int compact = 0; compact < 2; ++compact) {
-      const std::string tag = s.name + "_R" + std::to_string(replicas) + (compact ? "_compact" : "_paper");
+      const std::string tag =
+          s.name + "_R" + std::to_string(replicas) + (compact ? "_compact" : "_paper");
       const std::string out = scratch(tag + ".csv"), json = scratch(tag + ".json");
-      const emo::test::ShellResult r = shell(std::string(EMOCOSIM_BINARY) + " run --trace " + path + extra + " --replicas " +
-                          std::to_string(replicas) + " --no-progress --stream " + (compact ? "compact" : "paper") +
-                          " --results " + out + " --json " + json);
+      const emo::test::ShellResult r =
+          shell(std::string(EMOCOSIM_BINARY) + " run --trace " + path + extra + " --replicas " +
+                std::to_string(replicas) + " --no-progress --stream " +
+                (compact ? "compact" : "paper") + " --results " + out + " --json " + json);
       ASSERT_EQ(r.status, 0) << tag << ": " << r.output;
       results[compact] = slurp(out);
       const std::string report = slurp(json);
@@ -103,11 +107,14 @@ TEST_P(CompactStream, ResultsEqualThePaperFormsByteForByteAndTheGoldenModels) {
         const std::vector<std::string> loads = json_values(report, "table_load_bytes");
         ASSERT_FALSE(loads.empty()) << tag;
         EXPECT_NE(loads.front(), "0") << tag;
-        for (std::size_t c = 1; c < loads.size(); ++c) EXPECT_EQ(loads[c], "0") << tag << " cycle " << c;
+        for (std::size_t c = 1; c < loads.size(); ++c)
+          EXPECT_EQ(loads[c], "0") << tag << " cycle " << c;
       }
     }
-    EXPECT_EQ(results[1], results[0]) << s.name << " R=" << replicas << ": the compact run's results differ";
-    EXPECT_EQ(results[0], expected) << s.name << " R=" << replicas << ": the results differ from the golden model's";
+    EXPECT_EQ(results[1], results[0])
+        << s.name << " R=" << replicas << ": the compact run's results differ";
+    EXPECT_EQ(results[0], expected)
+        << s.name << " R=" << replicas << ": the results differ from the golden model's";
   }
 }
 
@@ -120,11 +127,17 @@ TEST(CompactStreamFallback, TooManyTuplesForTheTableRunInThePapersFormReported) 
   const std::string trace = Traces + "agent_normal_normal_1.0.bin";
   const std::string out = scratch("fallback.csv"), json = scratch("fallback.json");
   const std::string golden = scratch("fallback_golden.csv");
-  ASSERT_EQ(shell(std::string(EMOTRACE_BINARY) + " golden --trace " + trace + " --results " + golden).status, 0);
-  const emo::test::ShellResult r = shell(std::string(EMOCOSIM_BINARY) + " run --trace " + trace +
-                      " --stream compact --table-depth 4 --no-progress --results " + out + " --json " + json);
+  ASSERT_EQ(
+      shell(std::string(EMOTRACE_BINARY) + " golden --trace " + trace + " --results " + golden)
+          .status,
+      0);
+  const emo::test::ShellResult r =
+      shell(std::string(EMOCOSIM_BINARY) + " run --trace " + trace +
+            " --stream compact --table-depth 4 --no-progress --results " + out + " --json " + json);
   ASSERT_EQ(r.status, 0) << r.output;
-  EXPECT_NE(r.output.find("FALLBACK from compact: more than 4 distinct parameter tuples"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("FALLBACK from compact: more than 4 distinct parameter tuples"),
+            std::string::npos)
+      << r.output;
   const std::string report = slurp(json);
   for (const std::string& form : json_values(report, "form")) EXPECT_EQ(form, "\"paper\"");
   EXPECT_EQ(slurp(out), slurp(golden));

@@ -9,6 +9,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <tlm_utils/simple_initiator_socket.h>
+#include <tlm_utils/simple_target_socket.h>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -20,15 +22,13 @@
 #include <string>
 #include <systemc>
 #include <tlm>
-#include <tlm_utils/simple_initiator_socket.h>
-#include <tlm_utils/simple_target_socket.h>
 #include <vector>
 
 #include "cosim/link.hpp"
-#include "tests/shell_command.hpp"
 #include "cosim/platform.hpp"
 #include "paper/platform_presets.hpp"
 #include "paper/scenario.hpp"
+#include "tests/shell_command.hpp"
 #include "verilated/processor_driver.hpp"
 #include "workload/agent/agent_simulator.hpp"
 #include "workload/trace/csv_trace.hpp"
@@ -65,11 +65,13 @@ std::string in_child(Body body) {
   close(fds[1]);
   std::string out;
   char buf[4096];
-  for (ssize_t n; (n = read(fds[0], buf, sizeof buf)) > 0;) out.append(buf, static_cast<std::size_t>(n));
+  for (ssize_t n; (n = read(fds[0], buf, sizeof buf)) > 0;)
+    out.append(buf, static_cast<std::size_t>(n));
   close(fds[0]);
   int status = 0;
   waitpid(pid, &status, 0);
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) out += "child_status=" + std::to_string(status) + "\n";
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    out += "child_status=" + std::to_string(status) + "\n";
   return out;
 }
 
@@ -96,11 +98,16 @@ std::string summarize(const PlatformReport& r) {
   for (std::size_t i = 0; i < r.cycles.size(); ++i) {
     const auto& c = r.cycles[i];
     const std::string p = "c" + std::to_string(i) + ".";
-    o << p << "emotions=" << c.emotions << "\n" << p << "matched=" << c.matched << "\n"
-      << p << "mismatched=" << c.mismatched << "\n" << p << "missing=" << c.missing << "\n"
-      << p << "unexpected=" << c.unexpected << "\n" << p << "t_e=" << c.t_e_s << "\n"
-      << p << "mops=" << c.mops << "\n" << p << "stream_bytes=" << c.stream_bytes << "\n"
-      << p << "form=" << stream_form_name(c.form) << "\n" << p << "table_load_bytes=" << c.table_load_bytes << "\n"
+    o << p << "emotions=" << c.emotions << "\n"
+      << p << "matched=" << c.matched << "\n"
+      << p << "mismatched=" << c.mismatched << "\n"
+      << p << "missing=" << c.missing << "\n"
+      << p << "unexpected=" << c.unexpected << "\n"
+      << p << "t_e=" << c.t_e_s << "\n"
+      << p << "mops=" << c.mops << "\n"
+      << p << "stream_bytes=" << c.stream_bytes << "\n"
+      << p << "form=" << stream_form_name(c.form) << "\n"
+      << p << "table_load_bytes=" << c.table_load_bytes << "\n"
       << p << "error=" << c.error << "\n";
   }
   return o.str();
@@ -108,7 +115,9 @@ std::string summarize(const PlatformReport& r) {
 
 std::vector<AttentionCycle> load(const std::string& name) {
   // The hand-made CSV trace holds NaN and infinite parameters on purpose.
-  return workload::load_workload(workload::WorkloadRequest::from_trace(Traces + name, workload::is_csv_path(name))).cycles;
+  return workload::load_workload(
+             workload::WorkloadRequest::from_trace(Traces + name, workload::is_csv_path(name)))
+      .cycles;
 }
 
 Summary run_in_child(const PlatformConfig& config, const std::vector<AttentionCycle>& cycles) {
@@ -130,7 +139,8 @@ void expect_all_matched(const Summary& s, std::size_t expected_cycles, const std
   ASSERT_EQ(s.at("cycles"), std::to_string(expected_cycles)) << what;
   for (std::size_t i = 0; i < expected_cycles; ++i) {
     const std::string p = "c" + std::to_string(i) + ".";
-    EXPECT_EQ(s.at(p + "matched"), s.at(p + "emotions")) << what << " cycle " << i << ": " << s.at(p + "error");
+    EXPECT_EQ(s.at(p + "matched"), s.at(p + "emotions"))
+        << what << " cycle " << i << ": " << s.at(p + "error");
     EXPECT_EQ(s.at(p + "mismatched"), "0") << what << " cycle " << i;
     EXPECT_EQ(s.at(p + "missing"), "0") << what << " cycle " << i;
     EXPECT_EQ(s.at(p + "unexpected"), "0") << what << " cycle " << i;
@@ -157,8 +167,8 @@ TEST_P(CosimEndToEnd, EveryEmotionOnceAndBitExact) {
 
 std::vector<EndToEndCase> end_to_end_cases() {
   std::vector<EndToEndCase> out;
-  for (const char* t : {"agent_simple_stressed_0.1.bin", "agent_normal_normal_1.0.bin", "agent_complex_relaxed_2.0.bin",
-                        "handmade_edge_cases.csv"}) {
+  for (const char* t : {"agent_simple_stressed_0.1.bin", "agent_normal_normal_1.0.bin",
+                        "agent_complex_relaxed_2.0.bin", "handmade_edge_cases.csv"}) {
     for (const char* p : {"stratix4-pcie", "stratix3-ethernet"}) {
       for (int r : {1, 8}) out.push_back({t, p, r});
     }
@@ -180,15 +190,16 @@ INSTANTIATE_TEST_SUITE_P(CommittedTraces, CosimEndToEnd, ::testing::ValuesIn(end
 struct LinkBench : sc_core::sc_module {
   tlm_utils::simple_initiator_socket<LinkBench> out{"out"};
   tlm_utils::simple_target_socket<LinkBench> sink{"sink"};
-  tlm_utils::simple_initiator_socket<LinkBench> unused_up{"unused_up"};      // the upstream direction,
-  tlm_utils::simple_target_socket<LinkBench> unused_host{"unused_host"};   // bound but idle
+  tlm_utils::simple_initiator_socket<LinkBench> unused_up{"unused_up"};   // the upstream direction,
+  tlm_utils::simple_target_socket<LinkBench> unused_host{"unused_host"};  // bound but idle
   Link link;
   std::uint64_t bytes;
   std::size_t write_size;
   sc_core::sc_time last_arrival;
   std::uint64_t received = 0;
 
-  LinkBench(sc_core::sc_module_name name, const paper::LinkPreset& preset, std::uint64_t total, std::size_t chunk)
+  LinkBench(sc_core::sc_module_name name, const paper::LinkPreset& preset, std::uint64_t total,
+            std::size_t chunk)
       : sc_module(name), link("link", preset), bytes(total), write_size(chunk) {
     out.bind(link.from_host);
     link.to_fpga.bind(sink);
@@ -228,7 +239,8 @@ double expected_seconds(const paper::LinkPreset& link, std::uint64_t bytes, std:
     const std::uint64_t n = std::min<std::uint64_t>(chunk, bytes - sent);
     packets += (n + link.max_payload_bytes - 1) / link.max_payload_bytes;
   }
-  const double wire_bits = 8.0 * static_cast<double>(bytes + packets * static_cast<std::uint64_t>(link.overhead_bytes));
+  const double wire_bits =
+      8.0 * static_cast<double>(bytes + packets * static_cast<std::uint64_t>(link.overhead_bytes));
   return wire_bits / link.bit_rate_bps + link.latency_ns * 1e-9;
 }
 
@@ -246,12 +258,14 @@ TEST(CosimLinkTiming, TwoMillionContributionsMatchTheArithmetic) {
       o << "seconds=" << bench.last_arrival.to_seconds() << "\nreceived=" << bench.received << "\n";
       return o.str();
     }));
-    ASSERT_TRUE(s.count("seconds")) << name << ": " << (s.count("exception") ? s.at("exception") : "no answer");
+    ASSERT_TRUE(s.count("seconds"))
+        << name << ": " << (s.count("exception") ? s.at("exception") : "no answer");
     const double expected = expected_seconds(preset, Bytes, Chunk);
     const double measured = std::stod(s.at("seconds"));
     EXPECT_EQ(s.at("received"), std::to_string(Bytes)) << name;
     // The model keeps time in picoseconds per packet: it may round by at most 1 ps a packet.
-    const double packets = std::ceil(static_cast<double>(Bytes) / preset.max_payload_bytes) + Bytes / Chunk;
+    const double packets =
+        std::ceil(static_cast<double>(Bytes) / preset.max_payload_bytes) + Bytes / Chunk;
     EXPECT_NEAR(measured, expected, packets * 1e-12) << name;
     if (std::string(name) == "pcie-paper") {
       // 2 M x 24 B / (40 Gb/s) = 9.6 ms, plus the one-way latency.
@@ -267,7 +281,8 @@ TEST(CosimFaults, ShortTransferEndsInAStreamTimeout) {
   c.faults.keep_stream_bytes = 20000;
   const Summary s = run_in_child(c, {small_trace().front()});
   EXPECT_EQ(s.at("ok"), "0");
-  EXPECT_NE(s.at("c0.error").find("timeout in stage WAIT_STREAM"), std::string::npos) << s.at("c0.error");
+  EXPECT_NE(s.at("c0.error").find("timeout in stage WAIT_STREAM"), std::string::npos)
+      << s.at("c0.error");
   EXPECT_NE(s.at("c0.error").find("bytes received"), std::string::npos) << s.at("c0.error");
 }
 
@@ -293,7 +308,8 @@ TEST(CosimFaults, AFlippedTableBitIsAReportedTableFault) {
   c.faults.flip_table_byte = 7;
   const Summary s = run_in_child(c, {small_trace().front()});
   EXPECT_EQ(s.at("ok"), "0");
-  EXPECT_NE(s.at("c0.error").find("parameter table load failed: CRC-32 mismatch"), std::string::npos)
+  EXPECT_NE(s.at("c0.error").find("parameter table load failed: CRC-32 mismatch"),
+            std::string::npos)
       << s.at("c0.error");
   EXPECT_EQ(s.at("c0.matched"), "0");  // nothing ran on the bad table
 }
@@ -303,7 +319,8 @@ TEST(CosimFaults, AShortTableLoadIsAReportedTableFault) {
   c.faults.keep_table_bytes = 50;  // two and a half of the entries
   const Summary s = run_in_child(c, {small_trace().front()});
   EXPECT_EQ(s.at("ok"), "0");
-  EXPECT_NE(s.at("c0.error").find("parameter table load failed"), std::string::npos) << s.at("c0.error");
+  EXPECT_NE(s.at("c0.error").find("parameter table load failed"), std::string::npos)
+      << s.at("c0.error");
 }
 
 TEST(CosimFaults, AnIndexBeyondTheLoadedTableIsRefusedByTheStreamEngine) {
@@ -311,8 +328,9 @@ TEST(CosimFaults, AnIndexBeyondTheLoadedTableIsRefusedByTheStreamEngine) {
   c.faults.skip_table_load = true;
   const Summary s = run_in_child(c, {small_trace().front()});
   EXPECT_EQ(s.at("ok"), "0");
-  EXPECT_NE(s.at("c0.error").find("a compact slot names an entry beyond the loaded parameter table"),
-            std::string::npos)
+  EXPECT_NE(
+      s.at("c0.error").find("a compact slot names an entry beyond the loaded parameter table"),
+      std::string::npos)
       << s.at("c0.error");
 }
 
@@ -321,7 +339,8 @@ TEST(CosimFaults, HungFirmwareEndsInAHostTimeout) {
   c.faults.nios_hang_after_commands = 2;  // answers PING, then stops at RUN1
   const Summary s = run_in_child(c, {small_trace().front()});
   EXPECT_EQ(s.at("ok"), "0");
-  EXPECT_NE(s.at("c0.error").find("no answer from the Nios II firmware"), std::string::npos) << s.at("c0.error");
+  EXPECT_NE(s.at("c0.error").find("no answer from the Nios II firmware"), std::string::npos)
+      << s.at("c0.error");
   // It stopped right after taking the command, so its state register still says so.
   EXPECT_NE(s.at("c0.error").find("firmware state IDLE"), std::string::npos) << s.at("c0.error");
 }
@@ -331,7 +350,8 @@ TEST(CosimFaults, HungProcessorEndsInAFirmwareTimeoutNamingTheStage) {
   c.faults.processor_hang_after_cycles = 300;
   const Summary s = run_in_child(c, {small_trace().front()});
   EXPECT_EQ(s.at("ok"), "0");
-  EXPECT_NE(s.at("c0.error").find("timeout in stage WAIT_STREAM"), std::string::npos) << s.at("c0.error");
+  EXPECT_NE(s.at("c0.error").find("timeout in stage WAIT_STREAM"), std::string::npos)
+      << s.at("c0.error");
 }
 
 TEST(CosimFaults, UnknownCommandGetsAnErrorStatus) {
@@ -345,7 +365,8 @@ TEST(CosimFaults, UnknownCommandGetsAnErrorStatus) {
 }
 
 std::vector<AttentionCycle> full_complex_cycle() {
-  workload::AgentSimulator agent(paper::parse_scenario("complex/relaxed/2.0"), workload::default_character(), 1);
+  workload::AgentSimulator agent(paper::parse_scenario("complex/relaxed/2.0"),
+                                 workload::default_character(), 1);
   return {agent.cycle()};
 }
 
@@ -359,11 +380,14 @@ void expect_link_bound(const std::string& platform, int replicas, double paper_m
   EXPECT_NEAR(mops, paper_mops, 0.02 * paper_mops) << platform;
   // t_e is the stream's wire time plus little more: the link is the bottleneck.
   const paper::LinkPreset& link = paper::find_link(config.link);
-  const double wire = expected_seconds(link, std::stoull(s.at("c0.stream_bytes")), config.host_chunk_bytes);
+  const double wire =
+      expected_seconds(link, std::stoull(s.at("c0.stream_bytes")), config.host_chunk_bytes);
   EXPECT_NEAR(std::stod(s.at("c0.t_e")), wire, 0.01 * wire) << platform;
 }
 
-TEST(CosimFullSize, ComplexRelaxedOnStratix4PcieIsLinkBoundAt208) { expect_link_bound("stratix4-pcie", 8, 208.0); }
+TEST(CosimFullSize, ComplexRelaxedOnStratix4PcieIsLinkBoundAt208) {
+  expect_link_bound("stratix4-pcie", 8, 208.0);
+}
 
 // The compact stream lifts Stratix IV / PCIe's link ceiling about five times: at least 4.5 x the
 // paper's 208 MOPS, within 2 % of the compact stream's own link ceiling (below the compute one).
@@ -391,7 +415,8 @@ struct CliResult {
 };
 
 CliResult emocosim(const std::string& args) {
-  const test::ShellResult r = test::run_shell(std::string(EMOCOSIM_BINARY) + " " + args + " 2>&1 >/dev/null");
+  const test::ShellResult r =
+      test::run_shell(std::string(EMOCOSIM_BINARY) + " " + args + " 2>&1 >/dev/null");
   return {r.status, r.output};
 }
 
@@ -404,15 +429,18 @@ void expect_one_line_error(const std::string& args, const std::string& must_say)
 
 TEST(EmocosimCli, BadInputGetsOneLineAndExitTwo) {
   expect_one_line_error("run --trace /nonexistent/t.bin --no-progress", "/nonexistent/t.bin");
-  expect_one_line_error("run --trace " + Traces + "agent_simple_stressed_0.1.bin --replicas 17", "--replicas");
-  // A count beyond the largest model this build has (EMO_PROCESSOR_REPLICAS): named, with the built ones.
+  expect_one_line_error("run --trace " + Traces + "agent_simple_stressed_0.1.bin --replicas 17",
+                        "--replicas");
+  // A count beyond the largest model this build has (EMO_PROCESSOR_REPLICAS): named, with the built
+  // ones.
   const int largest = verilated::built_replica_counts().back();
   if (largest < MaxReplicas) {
     expect_one_line_error("run --trace " + Traces + "agent_simple_stressed_0.1.bin --replicas " +
                               std::to_string(largest + 1),
                           std::to_string(largest + 1) + " replicas");
   }
-  expect_one_line_error("run --trace " + Traces + "agent_simple_stressed_0.1.bin --platform nope", "unknown platform 'nope'");
+  expect_one_line_error("run --trace " + Traces + "agent_simple_stressed_0.1.bin --platform nope",
+                        "unknown platform 'nope'");
   expect_one_line_error("run --scenario complex/angry/2.0", "complex/angry/2.0");
   expect_one_line_error("run", "exactly one of --trace");
   expect_one_line_error("frobnicate", "unknown command 'frobnicate'");
@@ -429,7 +457,8 @@ TEST(EmocosimCli, BadInputGetsOneLineAndExitTwo) {
   expect_one_line_error("run --trace " + corrupt + " --no-progress", "corrupt.bin");
   // NaN parameters are refused unless asked for.
   const std::string with_nan = ::testing::TempDir() + "with_nan.csv";
-  std::ofstream(with_nan) << "emotion,a,x0,dx,y0,dy,w\n0,0.5,0.5,3,-1,0.5,0.3\n1,nan,0.5,3,-1,0.5,0.3\n";
+  std::ofstream(with_nan)
+      << "emotion,a,x0,dx,y0,dy,w\n0,0.5,0.5,3,-1,0.5,0.3\n1,nan,0.5,3,-1,0.5,0.3\n";
   expect_one_line_error("run --trace " + with_nan + " --no-progress", "with_nan.csv");
 }
 
@@ -450,7 +479,8 @@ double json_cycle_field(const std::string& path, const std::string& field) {
 TEST(EmocosimCli, TheHostsPreparationIsReportedAndCountedOnlyWhenAsked) {
   const std::string plain = ::testing::TempDir() + "prep_plain.json";
   const std::string counted = ::testing::TempDir() + "prep_counted.json";
-  const std::string base = "run --scenario complex/relaxed/2.0 --contributions 20000 --no-progress --json ";
+  const std::string base =
+      "run --scenario complex/relaxed/2.0 --contributions 20000 --no-progress --json ";
   const CliResult a = emocosim(base + plain);
   ASSERT_EQ(a.status, 0) << a.err;
   const CliResult b = emocosim(base + counted + " --host-prep-ms 2.5");
@@ -463,7 +493,8 @@ TEST(EmocosimCli, TheHostsPreparationIsReportedAndCountedOnlyWhenAsked) {
   EXPECT_NEAR(json_cycle_field(counted, "t_e_s") - json_cycle_field(plain, "t_e_s"), 0.0025, 20e-9);
   // The same for the processor's cycles: 2.5 ms is no whole number of its periods, so the bytes
   // can arrive one edge earlier or later relative to its clock.
-  EXPECT_NEAR(json_cycle_field(counted, "processor_cycles"), json_cycle_field(plain, "processor_cycles"), 1.0);
+  EXPECT_NEAR(json_cycle_field(counted, "processor_cycles"),
+              json_cycle_field(plain, "processor_cycles"), 1.0);
 
   // 20 000 contributions of a 2 M scenario: no t_e budget, the required 200 MOPS instead.
   EXPECT_EQ(json_cycle_field(plain, "budget_s"), 0.0);
@@ -471,8 +502,10 @@ TEST(EmocosimCli, TheHostsPreparationIsReportedAndCountedOnlyWhenAsked) {
   const double mops = json_cycle_field(plain, "mops");
   std::ifstream in(plain);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  EXPECT_NE(text.find(mops >= 200.0 ? "\"budget_met\": true" : "\"budget_met\": false"), std::string::npos);
-  // With 2.5 ms of preparation counted in, 20 000 contributions cannot reach 200 MOPS (8 M/s at most).
+  EXPECT_NE(text.find(mops >= 200.0 ? "\"budget_met\": true" : "\"budget_met\": false"),
+            std::string::npos);
+  // With 2.5 ms of preparation counted in, 20 000 contributions cannot reach 200 MOPS (8 M/s at
+  // most).
   std::ifstream in2(counted);
   const std::string text2((std::istreambuf_iterator<char>(in2)), std::istreambuf_iterator<char>());
   EXPECT_NE(text2.find("\"budget_met\": false"), std::string::npos);
@@ -484,10 +517,12 @@ TEST(EmocosimCli, ResultsCsvEqualsTheGoldenResults) {
   const std::string out = ::testing::TempDir() + "emocosim_results.csv";
   const std::string golden = ::testing::TempDir() + "golden_results.csv";
   const std::string trace = Traces + "agent_normal_normal_1.0.bin";
-  const CliResult run = emocosim("run --trace " + trace + " --replicas 8 --no-progress --results " + out);
+  const CliResult run =
+      emocosim("run --trace " + trace + " --replicas 8 --no-progress --results " + out);
   ASSERT_EQ(run.status, 0) << run.err;
-  const int g = std::system((std::string(EMOTRACE_BINARY) + " golden --trace " + trace + " --results " + golden +
-                             " > /dev/null").c_str());
+  const int g = std::system((std::string(EMOTRACE_BINARY) + " golden --trace " + trace +
+                             " --results " + golden + " > /dev/null")
+                                .c_str());
   ASSERT_EQ(g, 0);
   std::ifstream a(out), b(golden);
   const std::string sa((std::istreambuf_iterator<char>(a)), std::istreambuf_iterator<char>());
@@ -500,15 +535,18 @@ TEST(EmocosimCli, ResultsCsvEqualsTheGoldenResults) {
 // and on several (test_committed_results holds the golden model and emotrace to the same file).
 TEST(EmocosimCli, HandmadeResultsCsvIsTheCommittedFile) {
   std::ifstream committed_in(Traces + "handmade_edge_cases.results.csv");
-  const std::string committed((std::istreambuf_iterator<char>(committed_in)), std::istreambuf_iterator<char>());
+  const std::string committed((std::istreambuf_iterator<char>(committed_in)),
+                              std::istreambuf_iterator<char>());
   ASSERT_GT(committed.size(), 100u);
   for (int replicas : {1, 8}) {
-    const std::string out = ::testing::TempDir() + "emocosim_handmade_R" + std::to_string(replicas) + ".csv";
+    const std::string out =
+        ::testing::TempDir() + "emocosim_handmade_R" + std::to_string(replicas) + ".csv";
     const CliResult run = emocosim("run --trace " + Traces + "handmade_edge_cases.csv --replicas " +
                                    std::to_string(replicas) + " --no-progress --results " + out);
     ASSERT_EQ(run.status, 0) << run.err;
     std::ifstream in(out);
-    const std::string written((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string written((std::istreambuf_iterator<char>(in)),
+                              std::istreambuf_iterator<char>());
     EXPECT_EQ(written, committed) << "R=" << replicas;
     std::remove(out.c_str());
   }
@@ -516,7 +554,8 @@ TEST(EmocosimCli, HandmadeResultsCsvIsTheCommittedFile) {
 
 // The simulation's shortcuts (the idle-round skip, the units' valid-gated stages) each have a
 // switch that turns them off; a mixed workload must give the same results, the same processor
-// cycles and the same t_e either way: link-bound with idle rounds between cycles, and compute-bound.
+// cycles and the same t_e either way: link-bound with idle rounds between cycles, and
+// compute-bound.
 std::string exact_summary(const PlatformReport& r) {
   std::ostringstream o;
   o << "ok=" << r.ok() << "\ncycles=" << r.cycles.size() << "\n";
@@ -527,10 +566,14 @@ std::string exact_summary(const PlatformReport& r) {
     char t_e[64];
     std::snprintf(t_e, sizeof t_e, "%a", c.t_e_s);
     const std::string p = "c" + std::to_string(i) + ".";
-    o << p << "matched=" << c.matched << "\n" << p << "emotions=" << c.emotions << "\n"
-      << p << "results=" << digest << "\n" << p << "t_e=" << t_e << "\n"
-      << p << "processor_cycles=" << c.processor_cycles << "\n" << p << "evaluated=" << c.evaluated_cycles << "\n"
-      << p << "stalls=" << c.stall_cycles << "\n" << p << "error=" << c.error << "\n";
+    o << p << "matched=" << c.matched << "\n"
+      << p << "emotions=" << c.emotions << "\n"
+      << p << "results=" << digest << "\n"
+      << p << "t_e=" << t_e << "\n"
+      << p << "processor_cycles=" << c.processor_cycles << "\n"
+      << p << "evaluated=" << c.evaluated_cycles << "\n"
+      << p << "stalls=" << c.stall_cycles << "\n"
+      << p << "error=" << c.error << "\n";
   }
   return o.str();
 }
@@ -556,12 +599,15 @@ TEST(CosimShortcuts, OffGiveTheSameResultsCyclesAndTe) {
     PlatformConfig config = config_for(k.platform, k.replicas);
     if (!k.link.empty()) config.link = k.link;
     config.faults.keep_stream_bytes = k.keep_stream_bytes;
-    const std::string what = k.platform + (k.link.empty() ? "" : "/" + k.link) + " R=" +
-                             std::to_string(k.replicas) + (k.keep_stream_bytes ? " (stream cut)" : "");
-    const Summary fast = parse(in_child([&] { return exact_summary(run_platform(config, cycles)); }));
+    const std::string what = k.platform + (k.link.empty() ? "" : "/" + k.link) +
+                             " R=" + std::to_string(k.replicas) +
+                             (k.keep_stream_bytes ? " (stream cut)" : "");
+    const Summary fast =
+        parse(in_child([&] { return exact_summary(run_platform(config, cycles)); }));
     PlatformConfig no_skip = config;
     no_skip.skip_idle_rounds = false;
-    const Summary every = parse(in_child([&] { return exact_summary(run_platform(no_skip, cycles)); }));
+    const Summary every =
+        parse(in_child([&] { return exact_summary(run_platform(no_skip, cycles)); }));
     ASSERT_EQ(fast.at("ok"), k.keep_stream_bytes ? "0" : "1") << what;
     ASSERT_EQ(every.at("ok"), fast.at("ok")) << what << " without the idle-round skip";
     ASSERT_EQ(every.at("cycles"), fast.at("cycles")) << what;
@@ -571,22 +617,28 @@ TEST(CosimShortcuts, OffGiveTheSameResultsCyclesAndTe) {
       const std::string p = "c" + std::to_string(i) + ".";
       for (const char* key : {"matched", "results", "t_e", "processor_cycles", "stalls", "error"})
         EXPECT_EQ(fast.at(p + key), every.at(p + key)) << what << " cycle " << i << ": " << key;
-      EXPECT_EQ(every.at(p + "evaluated"), every.at(p + "processor_cycles")) << what << ": every cycle evaluated";
-      skipped += std::stoull(fast.at(p + "processor_cycles")) - std::stoull(fast.at(p + "evaluated"));
+      EXPECT_EQ(every.at(p + "evaluated"), every.at(p + "processor_cycles"))
+          << what << ": every cycle evaluated";
+      skipped +=
+          std::stoull(fast.at(p + "processor_cycles")) - std::stoull(fast.at(p + "evaluated"));
     }
     if (k.replicas == ungated) {
       PlatformConfig reference_config = config;
       reference_config.stage_gating = verilated::StageGating::Ungated;
-      const Summary reference = parse(in_child([&] { return exact_summary(run_platform(reference_config, cycles)); }));
+      const Summary reference =
+          parse(in_child([&] { return exact_summary(run_platform(reference_config, cycles)); }));
       ASSERT_EQ(reference.at("cycles"), fast.at("cycles")) << what << " ungated";
       for (std::size_t i = 0; i < ran; ++i) {
         const std::string p = "c" + std::to_string(i) + ".";
-        for (const char* key : {"matched", "results", "t_e", "processor_cycles", "evaluated", "stalls", "error"})
-          EXPECT_EQ(fast.at(p + key), reference.at(p + key)) << what << " ungated, cycle " << i << ": " << key;
+        for (const char* key :
+             {"matched", "results", "t_e", "processor_cycles", "evaluated", "stalls", "error"})
+          EXPECT_EQ(fast.at(p + key), reference.at(p + key))
+              << what << " ungated, cycle " << i << ": " << key;
       }
     }
   }
-  EXPECT_GT(skipped, 0u) << "the skip did skip idle rounds somewhere (it would otherwise be untested)";
+  EXPECT_GT(skipped, 0u)
+      << "the skip did skip idle rounds somewhere (it would otherwise be untested)";
 }
 
 }  // namespace

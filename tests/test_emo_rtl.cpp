@@ -41,16 +41,19 @@ TEST(EmoRtlLatency, TanhIs56) {
 
 TEST(EmoRtlLatency, TanhParamIs106) {
   auto present = [](Vemo_tanh_param& m) { drive_contribution(m, ProbeContribution); };
-  EXPECT_EQ(verilated::measure_latency<Vemo_tanh_param>(present, always_enabled), PaperTanhParamLatency);
+  EXPECT_EQ(verilated::measure_latency<Vemo_tanh_param>(present, always_enabled),
+            PaperTanhParamLatency);
   RandomStalls stalls(test::test_seed("tanh_param latency stalls"), 4, 6);
   EXPECT_EQ(verilated::measure_latency<Vemo_tanh_param>(present, stalls), PaperTanhParamLatency);
 }
 
 TEST(EmoRtlLatency, ContributionIs117) {
   auto present = [](Vemo_contribution& m) { drive_contribution(m, ProbeContribution); };
-  EXPECT_EQ(verilated::measure_latency<Vemo_contribution>(present, always_enabled), PaperContributionLatency);
+  EXPECT_EQ(verilated::measure_latency<Vemo_contribution>(present, always_enabled),
+            PaperContributionLatency);
   RandomStalls stalls(test::test_seed("contribution latency stalls"), 4, 6);
-  EXPECT_EQ(verilated::measure_latency<Vemo_contribution>(present, stalls), PaperContributionLatency);
+  EXPECT_EQ(verilated::measure_latency<Vemo_contribution>(present, stalls),
+            PaperContributionLatency);
 }
 
 TEST(EmoRtlLatency, OperatorIs131AfterLast) {
@@ -60,7 +63,8 @@ TEST(EmoRtlLatency, OperatorIs131AfterLast) {
     m.last_i = 1;
     m.tag_i = 0x1234;
   };
-  EXPECT_EQ(verilated::measure_latency<Vemo_operator>(present, always_enabled), PaperOperatorLatency);
+  EXPECT_EQ(verilated::measure_latency<Vemo_operator>(present, always_enabled),
+            PaperOperatorLatency);
   RandomStalls stalls(test::test_seed("operator latency stalls"), 4, 6);
   EXPECT_EQ(verilated::measure_latency<Vemo_operator>(present, stalls), PaperOperatorLatency);
 }
@@ -108,12 +112,14 @@ TEST(EmoRtlLatency, ACompactBeatAddsTheTableReadForEveryReplicaCount) {
     const auto results = run_probe_beat(replicas, ProbeContribution, true);
     ASSERT_EQ(results.size(), static_cast<std::size_t>(replicas)) << replicas << " replicas";
     for (const auto& r : results) {
-      EXPECT_EQ(r.cycle - 1, static_cast<std::uint64_t>(PaperOperatorLatency + ProcessorFifoStages + 1))
+      EXPECT_EQ(r.cycle - 1,
+                static_cast<std::uint64_t>(PaperOperatorLatency + ProcessorFifoStages + 1))
           << replicas << " replicas, replica " << r.replica;
       EXPECT_EQ(hex(r.es), hex(golden::contribution_value(ProbeContribution)));
     }
   }
-  EXPECT_EQ(verilated::compact_processor_latency_cycles(), verilated::processor_latency_cycles() + 1);
+  EXPECT_EQ(verilated::compact_processor_latency_cycles(),
+            verilated::processor_latency_cycles() + 1);
 }
 
 TEST(EmoRtlBitExact, ContributionOnAMillionInputs) {
@@ -134,8 +140,8 @@ TEST(EmoRtlBitExact, ContributionOnAMillionInputs) {
     const std::uint32_t expected = golden::contribution_value(c);
     if (m.c_o != expected && ++mismatches <= 10) {
       ADD_FAILURE() << "contribution a=" << hex(c.a) << " x0=" << hex(c.x0) << " dx=" << hex(c.dx)
-                    << " y0=" << hex(c.y0) << " dy=" << hex(c.dy) << " w=" << hex(c.w)
-                    << ": RTL " << hex(m.c_o) << ", golden " << hex(expected);
+                    << " y0=" << hex(c.y0) << " dy=" << hex(c.dy) << " w=" << hex(c.w) << ": RTL "
+                    << hex(m.c_o) << ", golden " << hex(expected);
     }
   }
   EXPECT_EQ(mismatches, 0) << "of " << Count;
@@ -173,9 +179,9 @@ EmotionScoreboard scoreboard_for(const EmotionSet& set, const EmotionStream& str
 }
 
 void expect_all_matched(const EmotionScoreboard& board, const std::string& what) {
-  EXPECT_TRUE(board.all_matched()) << what << ": " << board.matched() << " matched, "
-                                   << board.mismatched() << " mismatched, " << board.unexpected()
-                                   << " unexpected, " << board.missing() << " missing";
+  EXPECT_TRUE(board.all_matched())
+      << what << ": " << board.matched() << " matched, " << board.mismatched() << " mismatched, "
+      << board.unexpected() << " unexpected, " << board.missing() << " missing";
   for (const auto& p : board.problems()) ADD_FAILURE() << what << ": " << p;
 }
 
@@ -229,7 +235,8 @@ TEST(EmoRtlBitExact, OperatorAllLanesBusy) {
 TEST(EmoRtlBitExact, OperatorBubblesRunsAndSingles) {
   const auto set = random_emotions(100'000, 0.4, test::test_seed("operator shaped emotions"));
   RandomStalls stalls(test::test_seed("operator stalls"), 60, 9);
-  run_operator(set, {0.15, 0.3}, test::test_seed("operator stream"), stalls, "bubbles, same-lane runs, singles, stalls");
+  run_operator(set, {0.15, 0.3}, test::test_seed("operator stream"), stalls,
+               "bubbles, same-lane runs, singles, stalls");
 }
 
 // A 10^5-emotion stream like the others (docs/design.md §9), in runs of emotions on one lane, 20
@@ -243,12 +250,10 @@ TEST(EmoRtlBitExact, OperatorLongRunsOnOneLane) {
   EXPECT_GE(longest, 100u);
 }
 
-std::vector<verilated::ProcessorResult> run_processor(int replicas, const EmotionSet& set,
-                                           const EmotionStream& stream, double offer_probability,
-                                           double ready_probability, std::uint64_t seed,
-                                           verilated::ProcessorRunStats& stats,
-                                           verilated::StageGating gating = verilated::StageGating::Gated,
-                                           int model_replicas = 0) {
+std::vector<verilated::ProcessorResult> run_processor(
+    int replicas, const EmotionSet& set, const EmotionStream& stream, double offer_probability,
+    double ready_probability, std::uint64_t seed, verilated::ProcessorRunStats& stats,
+    verilated::StageGating gating = verilated::StageGating::Gated, int model_replicas = 0) {
   auto dut = verilated::make_processor(replicas, gating, model_replicas);
   std::mt19937_64 rng(seed);
   // Bursts: the source offers for a random run of cycles, then pauses.
@@ -265,13 +270,15 @@ std::vector<verilated::ProcessorResult> run_processor(int replicas, const Emotio
   };
   auto out_ready = [&](std::uint64_t) { return ready_probability >= 1.0 || ready(rng); };
   const std::uint64_t limit = (stream.beats.size() + 1000) * 20;
-  return verilated::run_beats(*dut, stream.beats, set.emotions.size(), offer, out_ready, stats, limit);
+  return verilated::run_beats(*dut, stream.beats, set.emotions.size(), offer, out_ready, stats,
+                              limit);
 }
 
 // Two runs' results, one by one: the same replica, tag and bits, and with `same_cycles` the same
 // edge; the first difference named.
 ::testing::AssertionResult same_results(const std::vector<verilated::ProcessorResult>& a,
-                                        const std::vector<verilated::ProcessorResult>& b, bool same_cycles) {
+                                        const std::vector<verilated::ProcessorResult>& b,
+                                        bool same_cycles) {
   if (a.size() != b.size()) {
     return ::testing::AssertionFailure() << a.size() << " results against " << b.size();
   }
@@ -279,9 +286,9 @@ std::vector<verilated::ProcessorResult> run_processor(int replicas, const Emotio
     if (a[i].replica != b[i].replica || a[i].tag != b[i].tag || a[i].es != b[i].es ||
         (same_cycles && a[i].cycle != b[i].cycle)) {
       return ::testing::AssertionFailure()
-             << "result " << i << ": replica " << a[i].replica << " tag " << a[i].tag << " es " << hex(a[i].es)
-             << " at edge " << a[i].cycle << " against replica " << b[i].replica << " tag " << b[i].tag << " es "
-             << hex(b[i].es) << " at edge " << b[i].cycle;
+             << "result " << i << ": replica " << a[i].replica << " tag " << a[i].tag << " es "
+             << hex(a[i].es) << " at edge " << a[i].cycle << " against replica " << b[i].replica
+             << " tag " << b[i].tag << " es " << hex(b[i].es) << " at edge " << b[i].cycle;
     }
   }
   return ::testing::AssertionSuccess();
@@ -312,11 +319,13 @@ std::uint64_t edge_of_last_emotion_end(const std::vector<Beat>& beats) {
 TEST_P(EmoProcessorRtl, HundredThousandEmotionsBitExact) {
   const int replicas = GetParam();
   const std::size_t emotions = has_own_model(replicas) ? 100'000 : 20'000;
-  const auto set = random_emotions(emotions, 0.15,
-                                   test::test_seed("processor emotions R=" + std::to_string(replicas)));
-  const auto stream = build_emotion_stream(set.emotions, replicas, {0.05, 0.1}, test::test_seed("processor stream"));
+  const auto set = random_emotions(
+      emotions, 0.15, test::test_seed("processor emotions R=" + std::to_string(replicas)));
+  const auto stream = build_emotion_stream(set.emotions, replicas, {0.05, 0.1},
+                                           test::test_seed("processor stream"));
   verilated::ProcessorRunStats stats;
-  const auto results = run_processor(replicas, set, stream, 1.0, 1.0, test::test_seed("processor pattern"), stats);
+  const auto results =
+      run_processor(replicas, set, stream, 1.0, 1.0, test::test_seed("processor pattern"), stats);
   EXPECT_FALSE(stats.timed_out);
   EXPECT_EQ(stats.beats_taken, stream.beats.size());
   EXPECT_EQ(stats.stall_cycles, 0u);
@@ -324,7 +333,8 @@ TEST_P(EmoProcessorRtl, HundredThousandEmotionsBitExact) {
   // every edge (the scheduler put the beats in lane order), so the last emotion leaves exactly the
   // processor's latency after the edge that took its last contribution. A processor that took a
   // beat only every other phase, or paused between emotions, would take more edges.
-  EXPECT_EQ(stats.cycles, edge_of_last_emotion_end(stream.beats) + verilated::processor_latency_cycles());
+  EXPECT_EQ(stats.cycles,
+            edge_of_last_emotion_end(stream.beats) + verilated::processor_latency_cycles());
   EmotionScoreboard board = scoreboard_for(set, stream);
   for (const auto& r : results) board.check(r.replica, r.tag, r.es);
   expect_all_matched(board, std::to_string(replicas) + " replicas");
@@ -332,11 +342,14 @@ TEST_P(EmoProcessorRtl, HundredThousandEmotionsBitExact) {
 
 TEST_P(EmoProcessorRtl, BackpressureChangesNothing) {
   const int replicas = GetParam();
-  const auto set = random_emotions(has_own_model(replicas) ? 20'000 : 5'000, 0.15,
-                                   test::test_seed("backpressure emotions R=" + std::to_string(replicas)));
-  const auto stream = build_emotion_stream(set.emotions, replicas, {0.05, 0.1}, test::test_seed("backpressure stream"));
+  const auto set =
+      random_emotions(has_own_model(replicas) ? 20'000 : 5'000, 0.15,
+                      test::test_seed("backpressure emotions R=" + std::to_string(replicas)));
+  const auto stream = build_emotion_stream(set.emotions, replicas, {0.05, 0.1},
+                                           test::test_seed("backpressure stream"));
   verilated::ProcessorRunStats smooth_stats, rough_stats;
-  const auto smooth = run_processor(replicas, set, stream, 1.0, 1.0, test::test_seed("smooth pattern"), smooth_stats);
+  const auto smooth = run_processor(replicas, set, stream, 1.0, 1.0,
+                                    test::test_seed("smooth pattern"), smooth_stats);
   // FIFO-out refuses 35 % of cycles; FIFO-in is fed in random bursts.
   const auto rough = run_processor(replicas, set, stream, 0.7, 0.65,
                                    test::test_seed("backpressure pattern"), rough_stats);
@@ -359,7 +372,8 @@ TEST_P(EmoProcessorRtl, CompactBeatsReadTheTableBitExactAtFullRate) {
   ParameterTable table;
   while (table.size() < MaxTableDepth) table.add(parameters_of(random_contribution(rng)));
   const std::size_t count = has_own_model(replicas) ? 20'000 : 5'000;
-  EmotionSet set = random_emotions(count, 0.15, test::test_seed("compact emotions R=" + std::to_string(replicas)));
+  EmotionSet set = random_emotions(
+      count, 0.15, test::test_seed("compact emotions R=" + std::to_string(replicas)));
   std::uniform_int_distribution<std::size_t> pick(0, MaxTableDepth - 1);
   for (std::size_t e = 0; e < count; ++e) {
     for (Contribution& c : set.emotions[e]) {
@@ -368,7 +382,8 @@ TEST_P(EmoProcessorRtl, CompactBeatsReadTheTableBitExactAtFullRate) {
     }
     set.golden[e] = golden::emotion_value(set.emotions[e]);
   }
-  const auto paper = build_emotion_stream(set.emotions, replicas, {0.05, 0.1}, test::test_seed("compact stream"));
+  const auto paper =
+      build_emotion_stream(set.emotions, replicas, {0.05, 0.1}, test::test_seed("compact stream"));
   EmotionStream compact = paper;
   for (Beat& b : compact.beats) {
     b.compact = true;
@@ -392,7 +407,8 @@ TEST_P(EmoProcessorRtl, CompactBeatsReadTheTableBitExactAtFullRate) {
   for (const EmotionStream* stream : streams) {
     const bool is_compact = stream == &compact;
     verilated::ProcessorRunStats stats;
-    const auto results = verilated::run_beats(*dut, stream->beats, count, always, always, stats, limit);
+    const auto results =
+        verilated::run_beats(*dut, stream->beats, count, always, always, stats, limit);
     EXPECT_FALSE(stats.timed_out);
     EXPECT_EQ(stats.cycles, edge_of_last_emotion_end(stream->beats) +
                                 (is_compact ? verilated::compact_processor_latency_cycles()
@@ -400,7 +416,8 @@ TEST_P(EmoProcessorRtl, CompactBeatsReadTheTableBitExactAtFullRate) {
         << "stream " << form;
     EmotionScoreboard board = scoreboard_for(set, *stream);
     for (const auto& r : results) board.check(r.replica, r.tag, r.es);
-    expect_all_matched(board, std::to_string(replicas) + " replicas, stream " + std::to_string(form++) +
+    expect_all_matched(board, std::to_string(replicas) + " replicas, stream " +
+                                  std::to_string(form++) +
                                   (is_compact ? " (compact)" : " (paper)"));
   }
 }
@@ -411,7 +428,8 @@ TEST_P(EmoProcessorRtl, CompactBeatsReadTheTableBitExactAtFullRate) {
 TEST(EmoProcessorStageGating, GatedAndUngatedGiveTheSameResultsOnTheSameCycles) {
   const int replicas = verilated::ungated_replica_count();
   const auto set = random_emotions(20'000, 0.3, test::test_seed("stage gating emotions"));
-  const auto stream = build_emotion_stream(set.emotions, replicas, {0.2, 0.3}, test::test_seed("stage gating stream"));
+  const auto stream = build_emotion_stream(set.emotions, replicas, {0.2, 0.3},
+                                           test::test_seed("stage gating stream"));
   for (const double ready : {1.0, 0.6}) {
     const std::uint64_t pattern = test::test_seed("stage gating pattern");
     verilated::ProcessorRunStats gated_stats, ungated_stats;
@@ -441,14 +459,17 @@ TEST(EmoProcessorSizeClass, ACountOnALargerModelEqualsItsOwnModel) {
   for (std::size_t small = 1; small < built.size(); ++small) {
     const int replicas = built[small - 1];
     const int model = built[small];
-    const auto set = random_emotions(5'000, 0.3, test::test_seed("size class R=" + std::to_string(replicas)));
-    const auto stream = build_emotion_stream(set.emotions, replicas, {0.2, 0.3}, test::test_seed("size class stream"));
+    const auto set =
+        random_emotions(5'000, 0.3, test::test_seed("size class R=" + std::to_string(replicas)));
+    const auto stream = build_emotion_stream(set.emotions, replicas, {0.2, 0.3},
+                                             test::test_seed("size class stream"));
     const std::uint64_t pattern = test::test_seed("size class pattern");
     verilated::ProcessorRunStats own_stats, larger_stats;
     const auto own = run_processor(replicas, set, stream, 0.6, 0.7, pattern, own_stats);
     const auto larger = run_processor(replicas, set, stream, 0.6, 0.7, pattern, larger_stats,
                                       verilated::StageGating::Gated, model);
-    const std::string what = std::to_string(replicas) + " replicas on the " + std::to_string(model) + "-replica model";
+    const std::string what =
+        std::to_string(replicas) + " replicas on the " + std::to_string(model) + "-replica model";
     EXPECT_FALSE(own_stats.timed_out) << what;
     EXPECT_GT(own_stats.stall_cycles, 0u) << what << ": backpressure did stall";
     EXPECT_EQ(own_stats.cycles, larger_stats.cycles) << what;
@@ -465,8 +486,10 @@ TEST(EmoProcessorSizeClass, ACountOnALargerModelEqualsItsOwnModel) {
   }
 }
 
-// Every count the binary runs, 1 to 16: those with a model of their own and those run on a larger one.
-INSTANTIATE_TEST_SUITE_P(Replicas, EmoProcessorRtl, ::testing::ValuesIn(verilated::runnable_replica_counts()),
+// Every count the binary runs, 1 to 16: those with a model of their own and those run on a larger
+// one.
+INSTANTIATE_TEST_SUITE_P(Replicas, EmoProcessorRtl,
+                         ::testing::ValuesIn(verilated::runnable_replica_counts()),
                          [](const auto& info) { return "R" + std::to_string(info.param); });
 
 }  // namespace

@@ -33,7 +33,8 @@ std::string describe(const Contribution& c) {
   std::ostringstream o;
   o.precision(9);
   o << "a=" << test::real_of(c.a) << " x0=" << test::real_of(c.x0) << " dx=" << test::real_of(c.dx)
-    << " y0=" << test::real_of(c.y0) << " dy=" << test::real_of(c.dy) << " w=" << test::real_of(c.w);
+    << " y0=" << test::real_of(c.y0) << " dy=" << test::real_of(c.dy)
+    << " w=" << test::real_of(c.w);
   return o.str();
 }
 
@@ -54,12 +55,14 @@ struct Distance {
     if (distance > bound + test::ReferenceSlack && outside++ == 0) {
       std::ostringstream o;
       o.precision(9);
-      o << where() << ": " << test::hex(binary32) << " = " << golden::float_of(binary32) << ", exact "
-        << exact << ", distance " << distance << " over the bound " << bound;
+      o << where() << ": " << test::hex(binary32) << " = " << golden::float_of(binary32)
+        << ", exact " << exact << ", distance " << distance << " over the bound " << bound;
       first_outside = o.str();
     }
   }
-  double outside_share() const { return static_cast<double>(outside) / static_cast<double>(points); }
+  double outside_share() const {
+    return static_cast<double>(outside) / static_cast<double>(points);
+  }
 };
 
 void expect_within(const Distance& d, const std::string& what) {
@@ -78,7 +81,7 @@ void expect_caught(const Distance& d, Formula slip, double at_least, const std::
 }
 
 Contribution contribution(float a, float x0, float dx, float y0, float dy, float w) {
-  return {golden::bits_of(a), golden::bits_of(x0), golden::bits_of(dx),
+  return {golden::bits_of(a),  golden::bits_of(x0), golden::bits_of(dx),
           golden::bits_of(y0), golden::bits_of(dy), golden::bits_of(w)};
 }
 
@@ -86,7 +89,7 @@ Contribution contribution(float a, float x0, float dx, float y0, float dy, float
 // so drawing them there would make the sample depend on the compiler).
 template <class A, class X0, class Dx, class Y0, class Dy, class W>
 Contribution draw(std::mt19937_64& rng, A& a, X0& x0, Dx& dx, Y0& y0, Dy& dy, W& w) {
-  return Contribution{golden::bits_of(a(rng)), golden::bits_of(x0(rng)), golden::bits_of(dx(rng)),
+  return Contribution{golden::bits_of(a(rng)),  golden::bits_of(x0(rng)), golden::bits_of(dx(rng)),
                       golden::bits_of(y0(rng)), golden::bits_of(dy(rng)), golden::bits_of(w(rng))};
 }
 
@@ -179,7 +182,8 @@ TEST(EmotionFormula, ContributionsWithinTheirBound) {
     const Contribution c = draw(rng, a, x0, dx, y0, dy, w);
     const test::ContributionBound bound = test::contribution_bound(c);
     const test::ContributionMath exact = test::formula(c);
-    random_th_star.add(golden::tanh_param(c), exact.th_star, bound.th_star, [&] { return describe(c); });
+    random_th_star.add(golden::tanh_param(c), exact.th_star, bound.th_star,
+                       [&] { return describe(c); });
     random_c.add(golden::contribution_value(c), exact.c, bound.c, [&] { return describe(c); });
   }
   expect_within(random_th_star, "th* on random contributions");
@@ -208,7 +212,8 @@ TEST(EmotionFormula, EmotionsWithinTheirBound) {
     };
     correct.add(s, test::emotion_formula(e.data(), e.size()), bound, where);
     for (std::size_t k = 0; k < slips.size(); ++k)
-      slips[k].add(s, test::emotion_formula(e.data(), e.size(), test::WrongFormulas[k]), bound, where);
+      slips[k].add(s, test::emotion_formula(e.data(), e.size(), test::WrongFormulas[k]), bound,
+                   where);
   }
   expect_within(correct, "random emotions");
   std::printf("  (docs quote 1.1e-6 for whole emotions)\n");

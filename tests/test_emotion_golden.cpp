@@ -34,8 +34,8 @@ TEST(EmotionGolden, TanhSaturatesToExactlyOneInsteadOfNan) {
 }
 
 TEST(EmotionGolden, AppraisalAtThresholdGivesMinusY0TimesDy) {
-  const Contribution c{golden::bits_of(0.5f), golden::bits_of(0.5f), golden::bits_of(7.0f), golden::bits_of(0.25f), golden::bits_of(2.0f),
-                       golden::bits_of(0.75f)};
+  const Contribution c{golden::bits_of(0.5f),  golden::bits_of(0.5f), golden::bits_of(7.0f),
+                       golden::bits_of(0.25f), golden::bits_of(2.0f), golden::bits_of(0.75f)};
   EXPECT_EQ(golden::float_of(golden::tanh_param(c)), -0.5f);
   EXPECT_EQ(golden::float_of(golden::contribution_value(c)), -0.375f);
 }
@@ -70,7 +70,8 @@ TEST(EmotionGolden, BatchPathEqualsScalarModel) {
   int mismatches = 0;
   for (std::size_t i = 0; i < scalar.size(); ++i) {
     if (batched[i] != scalar[i] && ++mismatches <= 10) {
-      ADD_FAILURE() << "emotion " << i << ": batch " << hex(batched[i]) << ", scalar " << hex(scalar[i]);
+      ADD_FAILURE() << "emotion " << i << ": batch " << hex(batched[i]) << ", scalar "
+                    << hex(scalar[i]);
     }
   }
   EXPECT_EQ(mismatches, 0);
@@ -82,8 +83,10 @@ TEST(EmotionGolden, TanhBlockIsCloseToTanhInAbsoluteTerms) {
   double worst = 0.0;
   for (int i = -200000; i <= 200000; ++i) {
     const float u = static_cast<float>(i) / 20000.0f;
-    worst = std::max(worst, std::fabs(static_cast<double>(golden::float_of(golden::tanh_block(golden::bits_of(u)))) -
-                                      std::tanh(static_cast<double>(u))));
+    worst = std::max(
+        worst,
+        std::fabs(static_cast<double>(golden::float_of(golden::tanh_block(golden::bits_of(u)))) -
+                  std::tanh(static_cast<double>(u))));
   }
   EXPECT_LT(worst, 3 * 0x1p-24);
   EXPECT_GT(worst, 0.0) << "binary32 evaluation cannot be exact everywhere";

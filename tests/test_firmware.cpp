@@ -25,8 +25,8 @@
 #include <string>
 #include <vector>
 
-#include "core/emo_regs.h"
 #include "core/crc32.hpp"
+#include "core/emo_regs.h"
 #include "firmware/emo_firmware.h"
 #include "firmware/emo_hal.h"
 #include "tests/hex_text.hpp"
@@ -68,12 +68,12 @@ enum class Outcome { Done, Error, Never };
 
 struct EngineScript {
   Outcome outcome = Outcome::Done;
-  int ticks = 1;                   // wait_irq calls after START until the outcome; 0: at START
-  std::uint32_t error_code = 0;    // Error: STATUS[15:8]
-  bool stuck_line = false;         // the interrupt line is asserted even while busy
-  bool count_done_set = false;     // result engine: report count_done instead of COUNT
+  int ticks = 1;                 // wait_irq calls after START until the outcome; 0: at START
+  std::uint32_t error_code = 0;  // Error: STATUS[15:8]
+  bool stuck_line = false;       // the interrupt line is asserted even while busy
+  bool count_done_set = false;   // result engine: report count_done instead of COUNT
   std::uint32_t count_done = 0;
-  bool error_with_done = false;    // Error: DONE is set beside ERROR
+  bool error_with_done = false;  // Error: DONE is set beside ERROR
 };
 
 // A stream or result engine: CONTROL, W1C STATUS, configuration registers.
@@ -121,7 +121,9 @@ class FakePlatform {
   FakePlatform() : ram_(EMO_ONCHIP_RAM_SIZE / kWordBytes, 0) {}
 
   // ---- scripting ----
-  void send(std::uint32_t command, std::uint32_t pointer = 0) { queue_.push_back({command, pointer}); }
+  void send(std::uint32_t command, std::uint32_t pointer = 0) {
+    queue_.push_back({command, pointer});
+  }
   // The first queued command is already in the mailbox when the firmware boots.
   void deliver_now() { deliver_next(); }
   void put_descriptor(std::uint32_t pointer, const std::vector<std::uint32_t>& words) {
@@ -135,8 +137,8 @@ class FakePlatform {
     std::uint32_t depth = 256;
     std::vector<std::uint32_t> words;
     int clears = 0;
-    bool refuse = false;                       // STATUS says a word was refused
-    std::size_t keep_words = SIZE_MAX;         // words beyond this many are lost (a short load)
+    bool refuse = false;                // STATUS says a word was refused
+    std::size_t keep_words = SIZE_MAX;  // words beyond this many are lost (a short load)
     std::uint32_t crc() const {
       std::vector<std::uint8_t> bytes;
       for (std::uint32_t w : words)
@@ -145,8 +147,8 @@ class FakePlatform {
     }
   } table;
   std::uint32_t sys_replicas = 8;
-  int resp_full_ticks = 0;  // the response mailbox is full for this many more ticks
-  int resp_hold_ticks = 0;  // after each response the CC takes this many ticks to read it
+  int resp_full_ticks = 0;     // the response mailbox is full for this many more ticks
+  int resp_hold_ticks = 0;     // after each response the CC takes this many ticks to read it
   int idle_false_wakeups = 0;  // waits on the command line that return with no message pending
 
   // ---- observations ----
@@ -184,7 +186,8 @@ class FakePlatform {
   int writes_to_engines() const {
     int n = 0;
     for (const Access& a : log)
-      if (a.op == Op::Write && (in(a.address, EMO_STREAM_BASE) || in(a.address, EMO_RESULT_BASE))) ++n;
+      if (a.op == Op::Write && (in(a.address, EMO_STREAM_BASE) || in(a.address, EMO_RESULT_BASE)))
+        ++n;
     return n;
   }
 
@@ -327,11 +330,16 @@ class FakePlatform {
     }
     if (in(address, EMO_TABLE_BASE)) {
       switch (address - EMO_TABLE_BASE) {
-        case EMO_TABLE_ENTRIES: return static_cast<std::uint32_t>(table.words.size() / EMO_TABLE_ENTRY_WORDS);
-        case EMO_TABLE_CRC: return table.crc();
-        case EMO_TABLE_DEPTH: return table.depth;
-        case EMO_TABLE_STATUS: return table.refuse ? EMO_STATUS_ERROR : 0u;
-        default: break;
+        case EMO_TABLE_ENTRIES:
+          return static_cast<std::uint32_t>(table.words.size() / EMO_TABLE_ENTRY_WORDS);
+        case EMO_TABLE_CRC:
+          return table.crc();
+        case EMO_TABLE_DEPTH:
+          return table.depth;
+        case EMO_TABLE_STATUS:
+          return table.refuse ? EMO_STATUS_ERROR : 0u;
+        default:
+          break;
       }
     }
     if (in(address, EMO_STREAM_BASE))
@@ -421,8 +429,12 @@ class FakePlatform {
     return asserted;
   }
 
-  static std::uint32_t read_cb(void* c, std::uint32_t a) { return static_cast<FakePlatform*>(c)->read32(a); }
-  static void write_cb(void* c, std::uint32_t a, std::uint32_t v) { static_cast<FakePlatform*>(c)->write32(a, v); }
+  static std::uint32_t read_cb(void* c, std::uint32_t a) {
+    return static_cast<FakePlatform*>(c)->read32(a);
+  }
+  static void write_cb(void* c, std::uint32_t a, std::uint32_t v) {
+    static_cast<FakePlatform*>(c)->write32(a, v);
+  }
   static std::uint32_t wait_cb(void* c, std::uint32_t m, std::uint32_t t) {
     return static_cast<FakePlatform*>(c)->wait_irq(m, t);
   }
@@ -473,7 +485,8 @@ class Firmware : public ::testing::Test {
     EXPECT_EQ(fake.overwrites, 0) << "a response was written over an unread one";
     EXPECT_EQ(fake.empty_command_reads, 0) << "COMMAND read with no message pending";
     EXPECT_TRUE(fake.bad_addresses.empty())
-        << fake.bad_addresses.size() << " bad accesses, the first at " << hex(fake.bad_addresses.at(0));
+        << fake.bad_addresses.size() << " bad accesses, the first at "
+        << hex(fake.bad_addresses.at(0));
     ASSERT_FALSE(fake.states.empty());
     EXPECT_EQ(fake.states.back(), EMO_FW_STATE_HALTED);
   }
@@ -507,7 +520,8 @@ TEST_F(Firmware, BootsWithTheMessageInterruptEnabledBeforeWaiting) {
   EXPECT_EQ(fake.log[0].op, Op::Write);
   EXPECT_EQ(fake.log[0].address, EMO_SYS_BASE + EMO_SYS_FW_STATE);
   EXPECT_EQ(fake.log[0].value, EMO_FW_STATE_BOOT);
-  const long enable = fake.index_of_write(EMO_MBOX_CMD_BASE + EMO_MBOX_INTMASK, EMO_MBOX_INT_MESSAGE);
+  const long enable =
+      fake.index_of_write(EMO_MBOX_CMD_BASE + EMO_MBOX_INTMASK, EMO_MBOX_INT_MESSAGE);
   ASSERT_GE(enable, 0);
   for (long i = 0; i < enable; ++i) EXPECT_NE(fake.log[static_cast<std::size_t>(i)].op, Op::Wait);
   ASSERT_GE(fake.states.size(), 2u);
@@ -576,7 +590,8 @@ TEST_F(Firmware, UnknownCommandGetsAnErrorWithTheCommandAndServingGoesOn) {
   fake.send(EMO_CMD_PING, 7);
   fake.send(EMO_CMD_SHUTDOWN);
   run();
-  EXPECT_EQ(fake.responses, (std::vector<Message>{{EMO_RESP_ERR_UNKNOWN_CMD, 0x12345678u}, ok(7), ok(0)}));
+  EXPECT_EQ(fake.responses,
+            (std::vector<Message>{{EMO_RESP_ERR_UNKNOWN_CMD, 0x12345678u}, ok(7), ok(0)}));
   EXPECT_EQ(fake.writes_to_engines(), 0);
   EXPECT_EQ(fake.ram_reads, 0);
 }
@@ -586,10 +601,12 @@ TEST_F(Firmware, EachCommandServedIsShownInTheCommandRegisterBeforeDecoding) {
   fake.send(0xBADC0DEu, 2);
   fake.send(EMO_CMD_SHUTDOWN);
   run();
-  EXPECT_EQ(fake.fw_commands, (std::vector<std::uint32_t>{EMO_CMD_PING, 0xBADC0DEu, EMO_CMD_SHUTDOWN}));
+  EXPECT_EQ(fake.fw_commands,
+            (std::vector<std::uint32_t>{EMO_CMD_PING, 0xBADC0DEu, EMO_CMD_SHUTDOWN}));
   const long shown = fake.index_of_write(EMO_SYS_BASE + EMO_SYS_FW_COMMAND, 0xBADC0DEu);
   ASSERT_GE(shown, 0);
-  EXPECT_EQ(fake.log.at(static_cast<std::size_t>(shown) + 1).address, EMO_SYS_BASE + EMO_SYS_FW_STATE);
+  EXPECT_EQ(fake.log.at(static_cast<std::size_t>(shown) + 1).address,
+            EMO_SYS_BASE + EMO_SYS_FW_STATE);
   EXPECT_EQ(fake.log.at(static_cast<std::size_t>(shown) + 1).value, EMO_FW_STATE_DECODE);
 }
 
@@ -622,24 +639,26 @@ TEST_F(Firmware, RunProgramsExactlyTheDescriptorAndStartsTheResultEngineFirst) {
   ASSERT_EQ(fake.stream.starts, 1);
   ASSERT_EQ(fake.result.starts, 1);
   // What the engines held when they were started.
-  EXPECT_EQ(fake.stream.at_start, (std::map<std::uint32_t, std::uint32_t>{
-                                      {EMO_STREAM_REPLICAS, d.replicas},
-                                      {EMO_STREAM_BEATS, d.beats},
-                                      {EMO_STREAM_BYTES, d.bytes},
-                                      {EMO_STREAM_CRC, d.crc},
-                                      {EMO_STREAM_SEQUENCE, d.sequence},
-                                      {EMO_STREAM_FORM, d.form}}));
-  EXPECT_EQ(fake.result.at_start, (std::map<std::uint32_t, std::uint32_t>{
-                                      {EMO_RESULT_HOST_LO, d.host_lo},
-                                      {EMO_RESULT_HOST_HI, d.host_hi},
-                                      {EMO_RESULT_COUNT, d.results}}));
+  EXPECT_EQ(fake.stream.at_start,
+            (std::map<std::uint32_t, std::uint32_t>{{EMO_STREAM_REPLICAS, d.replicas},
+                                                    {EMO_STREAM_BEATS, d.beats},
+                                                    {EMO_STREAM_BYTES, d.bytes},
+                                                    {EMO_STREAM_CRC, d.crc},
+                                                    {EMO_STREAM_SEQUENCE, d.sequence},
+                                                    {EMO_STREAM_FORM, d.form}}));
+  EXPECT_EQ(fake.result.at_start,
+            (std::map<std::uint32_t, std::uint32_t>{{EMO_RESULT_HOST_LO, d.host_lo},
+                                                    {EMO_RESULT_HOST_HI, d.host_hi},
+                                                    {EMO_RESULT_COUNT, d.results}}));
   // Nothing reprogrammed after the start.
   EXPECT_EQ(fake.stream.config, fake.stream.at_start);
   EXPECT_EQ(fake.result.config, fake.result.at_start);
   // Both started with their interrupt enabled, the result engine first.
   const std::uint32_t start = EMO_CONTROL_START | EMO_CONTROL_IRQ_ENABLE;
-  EXPECT_EQ(fake.result.start_index, fake.index_of_write(EMO_RESULT_BASE + EMO_RESULT_CONTROL, start));
-  EXPECT_EQ(fake.stream.start_index, fake.index_of_write(EMO_STREAM_BASE + EMO_STREAM_CONTROL, start));
+  EXPECT_EQ(fake.result.start_index,
+            fake.index_of_write(EMO_RESULT_BASE + EMO_RESULT_CONTROL, start));
+  EXPECT_EQ(fake.stream.start_index,
+            fake.index_of_write(EMO_STREAM_BASE + EMO_STREAM_CONTROL, start));
   EXPECT_LT(fake.result.start_index, fake.stream.start_index);
   // Both engines' DONE and ERROR cleared before either is started.
   const std::uint32_t clear = EMO_STATUS_DONE | EMO_STATUS_ERROR;
@@ -678,8 +697,10 @@ TEST_F(Firmware, RunWaitsForTheStreamThenTheResultsThenAnswersWithCountDone) {
   for (std::size_t i = 0; i < fake.log.size(); ++i) {
     const Access& a = fake.log[i];
     if (a.op == Op::Wait && a.mask == kStreamLine) last_stream_wait = static_cast<long>(i);
-    if (a.op == Op::Wait && a.mask == kResultLine && first_result_wait < 0) first_result_wait = static_cast<long>(i);
-    if (a.op == Op::Write && a.address == EMO_MBOX_RESP_BASE + EMO_MBOX_COMMAND && answer < 0) answer = static_cast<long>(i);
+    if (a.op == Op::Wait && a.mask == kResultLine && first_result_wait < 0)
+      first_result_wait = static_cast<long>(i);
+    if (a.op == Op::Write && a.address == EMO_MBOX_RESP_BASE + EMO_MBOX_COMMAND && answer < 0)
+      answer = static_cast<long>(i);
   }
   EXPECT_LT(last_stream_wait, first_result_wait);
   EXPECT_GT(answer, fake.result.finish_index);
@@ -702,15 +723,15 @@ TEST_F(Firmware, StatesOfARunAreIdleDecodeProgramWaitStreamWaitResultsReport) {
   fake.send(EMO_CMD_SHUTDOWN);
   run();
   EXPECT_EQ(fake.states,
-            (std::vector<std::uint32_t>{EMO_FW_STATE_BOOT, EMO_FW_STATE_IDLE, EMO_FW_STATE_DECODE,
-                                        EMO_FW_STATE_PROGRAM, EMO_FW_STATE_WAIT_STREAM,
-                                        EMO_FW_STATE_WAIT_RESULTS, EMO_FW_STATE_REPORT,
-                                        EMO_FW_STATE_IDLE, EMO_FW_STATE_DECODE, EMO_FW_STATE_REPORT,
-                                        EMO_FW_STATE_HALTED}));
+            (std::vector<std::uint32_t>{
+                EMO_FW_STATE_BOOT, EMO_FW_STATE_IDLE, EMO_FW_STATE_DECODE, EMO_FW_STATE_PROGRAM,
+                EMO_FW_STATE_WAIT_STREAM, EMO_FW_STATE_WAIT_RESULTS, EMO_FW_STATE_REPORT,
+                EMO_FW_STATE_IDLE, EMO_FW_STATE_DECODE, EMO_FW_STATE_REPORT, EMO_FW_STATE_HALTED}));
   // Each response is posted in REPORT; the engines are programmed in PROGRAM.
   for (std::uint32_t s : fake.state_at_response) EXPECT_EQ(s, EMO_FW_STATE_REPORT);
   const long program = fake.index_of_write(EMO_SYS_BASE + EMO_SYS_FW_STATE, EMO_FW_STATE_PROGRAM);
-  const long wait_stream = fake.index_of_write(EMO_SYS_BASE + EMO_SYS_FW_STATE, EMO_FW_STATE_WAIT_STREAM);
+  const long wait_stream =
+      fake.index_of_write(EMO_SYS_BASE + EMO_SYS_FW_STATE, EMO_FW_STATE_WAIT_STREAM);
   EXPECT_LT(program, fake.result.start_index);
   EXPECT_LT(fake.stream.start_index, wait_stream);
 }
@@ -769,7 +790,8 @@ TEST_F(Firmware, AStreamThatNeverFinishesTimesOutNamingWaitStream) {
   fake.send(EMO_CMD_SHUTDOWN);
   fake.stream.scripts.push_back({Outcome::Never, 1});
   run();
-  EXPECT_EQ(fake.responses, (std::vector<Message>{{EMO_RESP_ERR_TIMEOUT, EMO_FW_STATE_WAIT_STREAM}, ok(0)}));
+  EXPECT_EQ(fake.responses,
+            (std::vector<Message>{{EMO_RESP_ERR_TIMEOUT, EMO_FW_STATE_WAIT_STREAM}, ok(0)}));
   const auto waits = fake.waits_on(kStreamLine);
   ASSERT_EQ(waits.size(), 1u);  // one timed-out wait ends the stage
   EXPECT_EQ(waits[0].timeout, emo_fw_stage_timeout(d.bytes));
@@ -783,7 +805,8 @@ TEST_F(Firmware, ResultsThatNeverFinishTimeOutNamingWaitResults) {
   fake.send(EMO_CMD_SHUTDOWN);
   fake.result.scripts.push_back({Outcome::Never, 1});
   run();
-  EXPECT_EQ(fake.responses, (std::vector<Message>{{EMO_RESP_ERR_TIMEOUT, EMO_FW_STATE_WAIT_RESULTS}, ok(0)}));
+  EXPECT_EQ(fake.responses,
+            (std::vector<Message>{{EMO_RESP_ERR_TIMEOUT, EMO_FW_STATE_WAIT_RESULTS}, ok(0)}));
   EXPECT_EQ(fake.waits_on(kResultLine).size(), 1u);
   EXPECT_EQ(fake.stream.aborts, 1);
   EXPECT_EQ(fake.result.aborts, 1);
@@ -843,25 +866,30 @@ TEST_P(FirmwareDescriptor, IsRejectedWithTheWordIndexAndNothingProgrammed) {
   fake.send(EMO_CMD_PING, 5);
   fake.send(EMO_CMD_SHUTDOWN);
   run();
-  EXPECT_EQ(fake.responses, (std::vector<Message>{{EMO_RESP_ERR_DESCRIPTOR, p.expected_index}, ok(5), ok(0)}));
+  EXPECT_EQ(fake.responses,
+            (std::vector<Message>{{EMO_RESP_ERR_DESCRIPTOR, p.expected_index}, ok(5), ok(0)}));
   EXPECT_EQ(fake.writes_to_engines(), 0);
   for (std::uint32_t s : fake.states) EXPECT_NE(s, EMO_FW_STATE_PROGRAM);
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Words, FirmwareDescriptor,
-    ::testing::Values(
-        BadDescriptor{"ReplicasZero", EMO_DESC_REPLICAS, 0, 8, EMO_DESC_REPLICAS},
-        // The processor claims 32: only the firmware's own limit of 16 can reject 17.
-        BadDescriptor{"ReplicasSeventeen", EMO_DESC_REPLICAS, 17, 32, EMO_DESC_REPLICAS},
-        BadDescriptor{"ReplicasMoreThanTheProcessorHas", EMO_DESC_REPLICAS, 5, 4, EMO_DESC_REPLICAS},
-        BadDescriptor{"BeatsZero", EMO_DESC_BEATS, 0, 8, EMO_DESC_BEATS},
-        BadDescriptor{"BytesZero", EMO_DESC_BYTES, 0, 8, EMO_DESC_BYTES},
-        BadDescriptor{"ResultsZero", EMO_DESC_RESULTS, 0, 8, EMO_DESC_RESULTS},
-        BadDescriptor{"FormUnknown", EMO_DESC_FORM, 2, 8, EMO_DESC_FORM},
-        // Two invalid words: the first is named.
-        BadDescriptor{"BeatsAndResultsZero", EMO_DESC_BEATS, 0, 8, EMO_DESC_BEATS, EMO_DESC_RESULTS}),
-    [](const ::testing::TestParamInfo<BadDescriptor>& info) { return std::string(info.param.name); });
+    ::testing::Values(BadDescriptor{"ReplicasZero", EMO_DESC_REPLICAS, 0, 8, EMO_DESC_REPLICAS},
+                      // The processor claims 32: only the firmware's own limit of 16 can reject 17.
+                      BadDescriptor{"ReplicasSeventeen", EMO_DESC_REPLICAS, 17, 32,
+                                    EMO_DESC_REPLICAS},
+                      BadDescriptor{"ReplicasMoreThanTheProcessorHas", EMO_DESC_REPLICAS, 5, 4,
+                                    EMO_DESC_REPLICAS},
+                      BadDescriptor{"BeatsZero", EMO_DESC_BEATS, 0, 8, EMO_DESC_BEATS},
+                      BadDescriptor{"BytesZero", EMO_DESC_BYTES, 0, 8, EMO_DESC_BYTES},
+                      BadDescriptor{"ResultsZero", EMO_DESC_RESULTS, 0, 8, EMO_DESC_RESULTS},
+                      BadDescriptor{"FormUnknown", EMO_DESC_FORM, 2, 8, EMO_DESC_FORM},
+                      // Two invalid words: the first is named.
+                      BadDescriptor{"BeatsAndResultsZero", EMO_DESC_BEATS, 0, 8, EMO_DESC_BEATS,
+                                    EMO_DESC_RESULTS}),
+    [](const ::testing::TestParamInfo<BadDescriptor>& info) {
+      return std::string(info.param.name);
+    });
 
 class FirmwarePointer : public Firmware, public ::testing::WithParamInterface<std::uint32_t> {};
 
@@ -870,18 +898,19 @@ TEST_P(FirmwarePointer, OutsideRamOrUnalignedIsRejectedWithoutReadingIt) {
   fake.send(EMO_CMD_PING, 6);
   fake.send(EMO_CMD_SHUTDOWN);
   run();
-  EXPECT_EQ(fake.responses,
-            (std::vector<Message>{{EMO_RESP_ERR_DESCRIPTOR, EMO_FW_DETAIL_BAD_POINTER}, ok(6), ok(0)}));
+  EXPECT_EQ(
+      fake.responses,
+      (std::vector<Message>{{EMO_RESP_ERR_DESCRIPTOR, EMO_FW_DETAIL_BAD_POINTER}, ok(6), ok(0)}));
   EXPECT_EQ(fake.ram_reads, 0);
   EXPECT_EQ(fake.writes_to_engines(), 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Pointers, FirmwarePointer,
-    ::testing::Values(EMO_ONCHIP_RAM_BASE + EMO_ONCHIP_RAM_SIZE - kDescriptorBytes + 4,  // 7 words of room:
-                                                                   // the 8th is the command mailbox
-                      EMO_ONCHIP_RAM_BASE + EMO_ONCHIP_RAM_SIZE,
-                      EMO_STREAM_BASE,
+    ::testing::Values(EMO_ONCHIP_RAM_BASE + EMO_ONCHIP_RAM_SIZE - kDescriptorBytes +
+                          4,  // 7 words of room:
+                              // the 8th is the command mailbox
+                      EMO_ONCHIP_RAM_BASE + EMO_ONCHIP_RAM_SIZE, EMO_STREAM_BASE,
                       0xFFFFFFFCu,  // pointer + 32 wraps to inside the RAM
                       EMO_ONCHIP_RAM_BASE + 0x102u),
     [](const ::testing::TestParamInfo<std::uint32_t>& info) { return "At" + hex(info.param); });
@@ -917,7 +946,9 @@ INSTANTIATE_TEST_SUITE_P(
                       GoodDescriptor{"AtTheStartOfRam", 7, 8, EMO_ONCHIP_RAM_BASE},
                       GoodDescriptor{"AtTheEndOfRam", 7, 8,
                                      EMO_ONCHIP_RAM_BASE + EMO_ONCHIP_RAM_SIZE - kDescriptorBytes}),
-    [](const ::testing::TestParamInfo<GoodDescriptor>& info) { return std::string(info.param.name); });
+    [](const ::testing::TestParamInfo<GoodDescriptor>& info) {
+      return std::string(info.param.name);
+    });
 
 // ---- several commands and the response mailbox --------------------------------------------------
 
@@ -934,12 +965,19 @@ TEST_F(Firmware, SeveralCommandsInARowAreEachAnsweredOnceInOrder) {
   send_run(b, 0x400);  // after the failed run: the engines work again
   fake.send(EMO_CMD_PING, 3);
   fake.send(EMO_CMD_SHUTDOWN);
-  fake.stream.scripts = {{Outcome::Done, 1}, {Outcome::Error, 2, EMO_STREAM_ERR_SEQUENCE}, {Outcome::Done, 3}};
+  fake.stream.scripts = {
+      {Outcome::Done, 1}, {Outcome::Error, 2, EMO_STREAM_ERR_SEQUENCE}, {Outcome::Done, 3}};
   run();
   EXPECT_EQ(fake.responses,
-            (std::vector<Message>{ok(a.results), ok(1), {EMO_RESP_ERR_UNKNOWN_CMD, 0xFFFFFFFFu},
-                                  {EMO_RESP_ERR_STREAM, EMO_STATUS_ERROR | (EMO_STREAM_ERR_SEQUENCE << 8)},
-                                  {EMO_RESP_ERR_DESCRIPTOR, EMO_DESC_BYTES}, ok(b.results), ok(3), ok(0)}));
+            (std::vector<Message>{
+                ok(a.results),
+                ok(1),
+                {EMO_RESP_ERR_UNKNOWN_CMD, 0xFFFFFFFFu},
+                {EMO_RESP_ERR_STREAM, EMO_STATUS_ERROR | (EMO_STREAM_ERR_SEQUENCE << 8)},
+                {EMO_RESP_ERR_DESCRIPTOR, EMO_DESC_BYTES},
+                ok(b.results),
+                ok(3),
+                ok(0)}));
   EXPECT_EQ(fake.commands_left(), 0u);
   EXPECT_EQ(fake.stream.starts, 3);
   EXPECT_EQ(fake.result.starts, 3);
@@ -971,7 +1009,8 @@ class FirmwareTable : public Firmware {
  protected:
   // Three entries whose every word is distinct, in on-chip RAM, and their descriptor.
   void SetUp() override {
-    for (std::uint32_t i = 0; i < 3 * EMO_TABLE_ENTRY_WORDS; ++i) entries.push_back(0x3F000000u + 17u * i);
+    for (std::uint32_t i = 0; i < 3 * EMO_TABLE_ENTRY_WORDS; ++i)
+      entries.push_back(0x3F000000u + 17u * i);
     fake.put_descriptor(kTableAt, entries);
     std::vector<std::uint8_t> bytes;
     for (std::uint32_t w : entries)
@@ -993,7 +1032,8 @@ TEST_F(FirmwareTable, CopiesEveryWordInOrderAndAnswersWithTheEntries) {
   EXPECT_EQ(fake.responses, (std::vector<Message>{ok(3), ok(0)}));
   EXPECT_EQ(fake.table.words, entries);
   EXPECT_EQ(fake.table.clears, 1);  // once, before the first word
-  EXPECT_NE(std::find(fake.states.begin(), fake.states.end(), EMO_FW_STATE_LOAD_TABLE), fake.states.end());
+  EXPECT_NE(std::find(fake.states.begin(), fake.states.end(), EMO_FW_STATE_LOAD_TABLE),
+            fake.states.end());
   EXPECT_EQ(fake.writes_to_engines(), 0);
 }
 
@@ -1001,7 +1041,8 @@ TEST_F(FirmwareTable, ACorruptedTableIsReportedAndLeftEmpty) {
   descriptor[EMO_TDESC_CRC] ^= 1u;  // as if one bit of the entries had flipped on the link
   send_load();
   run();
-  EXPECT_EQ(fake.responses, (std::vector<Message>{{EMO_RESP_ERR_TABLE, EMO_TABLE_FAULT_CRC}, ok(0)}));
+  EXPECT_EQ(fake.responses,
+            (std::vector<Message>{{EMO_RESP_ERR_TABLE, EMO_TABLE_FAULT_CRC}, ok(0)}));
   EXPECT_TRUE(fake.table.words.empty());
   EXPECT_EQ(fake.table.clears, 2);
 }
@@ -1010,7 +1051,8 @@ TEST_F(FirmwareTable, AShortLoadIsReportedAndLeftEmpty) {
   fake.table.keep_words = 2 * EMO_TABLE_ENTRY_WORDS + 3;  // the third entry never arrives whole
   send_load();
   run();
-  EXPECT_EQ(fake.responses, (std::vector<Message>{{EMO_RESP_ERR_TABLE, EMO_TABLE_FAULT_SHORT}, ok(0)}));
+  EXPECT_EQ(fake.responses,
+            (std::vector<Message>{{EMO_RESP_ERR_TABLE, EMO_TABLE_FAULT_SHORT}, ok(0)}));
   EXPECT_TRUE(fake.table.words.empty());
 }
 
@@ -1018,7 +1060,8 @@ TEST_F(FirmwareTable, ARefusedWordIsReported) {
   fake.table.refuse = true;
   send_load();
   run();
-  EXPECT_EQ(fake.responses, (std::vector<Message>{{EMO_RESP_ERR_TABLE, EMO_TABLE_FAULT_REFUSED}, ok(0)}));
+  EXPECT_EQ(fake.responses,
+            (std::vector<Message>{{EMO_RESP_ERR_TABLE, EMO_TABLE_FAULT_REFUSED}, ok(0)}));
   EXPECT_TRUE(fake.table.words.empty());
 }
 
@@ -1030,7 +1073,8 @@ struct BadTableDescriptor {
 
 void PrintTo(const BadTableDescriptor& p, std::ostream* os) { *os << p.name; }
 
-class FirmwareTableDescriptor : public FirmwareTable, public ::testing::WithParamInterface<BadTableDescriptor> {};
+class FirmwareTableDescriptor : public FirmwareTable,
+                                public ::testing::WithParamInterface<BadTableDescriptor> {};
 
 TEST_P(FirmwareTableDescriptor, IsRejectedWithoutTouchingTheTable) {
   const BadTableDescriptor& p = GetParam();
@@ -1039,7 +1083,8 @@ TEST_P(FirmwareTableDescriptor, IsRejectedWithoutTouchingTheTable) {
   fake.table.depth = p.depth;
   send_load();
   run();
-  EXPECT_EQ(fake.responses, (std::vector<Message>{{EMO_RESP_ERR_DESCRIPTOR, p.expected_detail}, ok(0)}));
+  EXPECT_EQ(fake.responses,
+            (std::vector<Message>{{EMO_RESP_ERR_DESCRIPTOR, p.expected_detail}, ok(0)}));
   EXPECT_EQ(fake.table.clears, 0);
   EXPECT_TRUE(fake.table.words.empty());
 }
@@ -1051,17 +1096,22 @@ INSTANTIATE_TEST_SUITE_P(
         BadTableDescriptor{"MoreEntriesThanTheTableHolds", 5, kTableAt, 4, EMO_TDESC_ENTRIES},
         BadTableDescriptor{"UnalignedEntries", 3, kTableAt + 2, 256, EMO_TDESC_ADDRESS},
         // The last entry would end 4 bytes past the RAM.
-        BadTableDescriptor{"EntriesRunPastTheRam", 3,
-                           EMO_ONCHIP_RAM_BASE + EMO_ONCHIP_RAM_SIZE - 3 * 4 * EMO_TABLE_ENTRY_WORDS + 4, 256,
-                           EMO_TDESC_ADDRESS},
-        BadTableDescriptor{"EntriesOutsideTheRam", 3, EMO_ONCHIP_RAM_BASE + EMO_ONCHIP_RAM_SIZE, 256,
-                           EMO_TDESC_ADDRESS}),
-    [](const ::testing::TestParamInfo<BadTableDescriptor>& info) { return std::string(info.param.name); });
+        BadTableDescriptor{
+            "EntriesRunPastTheRam", 3,
+            EMO_ONCHIP_RAM_BASE + EMO_ONCHIP_RAM_SIZE - 3 * 4 * EMO_TABLE_ENTRY_WORDS + 4, 256,
+            EMO_TDESC_ADDRESS},
+        BadTableDescriptor{"EntriesOutsideTheRam", 3, EMO_ONCHIP_RAM_BASE + EMO_ONCHIP_RAM_SIZE,
+                           256, EMO_TDESC_ADDRESS}),
+    [](const ::testing::TestParamInfo<BadTableDescriptor>& info) {
+      return std::string(info.param.name);
+    });
 
 TEST_F(FirmwareTable, ADescriptorPointerOutsideTheRamIsRejected) {
-  fake.send(EMO_CMD_LOAD_TABLE, EMO_ONCHIP_RAM_BASE + EMO_ONCHIP_RAM_SIZE - 8);  // 12 bytes do not fit
+  fake.send(EMO_CMD_LOAD_TABLE,
+            EMO_ONCHIP_RAM_BASE + EMO_ONCHIP_RAM_SIZE - 8);  // 12 bytes do not fit
   fake.send(EMO_CMD_SHUTDOWN);
   run();
-  EXPECT_EQ(fake.responses, (std::vector<Message>{{EMO_RESP_ERR_DESCRIPTOR, EMO_FW_DETAIL_BAD_POINTER}, ok(0)}));
+  EXPECT_EQ(fake.responses,
+            (std::vector<Message>{{EMO_RESP_ERR_DESCRIPTOR, EMO_FW_DETAIL_BAD_POINTER}, ok(0)}));
   EXPECT_EQ(fake.table.clears, 0);
 }

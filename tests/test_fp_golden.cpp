@@ -22,22 +22,33 @@ using emo::test::hex;
 
 std::uint32_t golden(test::Op op, std::uint32_t a, std::uint32_t b) {
   switch (op) {
-    case test::Op::Add: return golden::fp_add(a, b);
-    case test::Op::Sub: return golden::fp_sub(a, b);
-    case test::Op::Mul: return golden::fp_mul(a, b);
-    case test::Op::Div: return golden::fp_div(a, b);
-    case test::Op::Exp: return golden::fp_exp(a);
+    case test::Op::Add:
+      return golden::fp_add(a, b);
+    case test::Op::Sub:
+      return golden::fp_sub(a, b);
+    case test::Op::Mul:
+      return golden::fp_mul(a, b);
+    case test::Op::Div:
+      return golden::fp_div(a, b);
+    case test::Op::Exp:
+      return golden::fp_exp(a);
   }
   return 0;
 }
 
-std::uint32_t reference(golden::Binary32Reference& ref, test::Op op, std::uint32_t a, std::uint32_t b) {
+std::uint32_t reference(golden::Binary32Reference& ref, test::Op op, std::uint32_t a,
+                        std::uint32_t b) {
   switch (op) {
-    case test::Op::Add: return ref.add(a, b);
-    case test::Op::Sub: return ref.sub(a, b);
-    case test::Op::Mul: return ref.mul(a, b);
-    case test::Op::Div: return ref.div(a, b);
-    case test::Op::Exp: return ref.exp(a);
+    case test::Op::Add:
+      return ref.add(a, b);
+    case test::Op::Sub:
+      return ref.sub(a, b);
+    case test::Op::Mul:
+      return ref.mul(a, b);
+    case test::Op::Div:
+      return ref.div(a, b);
+    case test::Op::Exp:
+      return ref.exp(a);
   }
   return 0;
 }
@@ -65,10 +76,18 @@ void expect_golden_equals_mpfr(test::Op op, tb::UnitKind kind, const char* name)
   EXPECT_EQ(mismatches, 0) << "of " << OperandsPerUnit << " operand pairs";
 }
 
-TEST(FpGolden, AddEqualsMpfr) { expect_golden_equals_mpfr(test::Op::Add, tb::UnitKind::AddSub, "add"); }
-TEST(FpGolden, SubEqualsMpfr) { expect_golden_equals_mpfr(test::Op::Sub, tb::UnitKind::AddSub, "sub"); }
-TEST(FpGolden, MulEqualsMpfr) { expect_golden_equals_mpfr(test::Op::Mul, tb::UnitKind::Mul, "mul"); }
-TEST(FpGolden, DivEqualsMpfr) { expect_golden_equals_mpfr(test::Op::Div, tb::UnitKind::Div, "div"); }
+TEST(FpGolden, AddEqualsMpfr) {
+  expect_golden_equals_mpfr(test::Op::Add, tb::UnitKind::AddSub, "add");
+}
+TEST(FpGolden, SubEqualsMpfr) {
+  expect_golden_equals_mpfr(test::Op::Sub, tb::UnitKind::AddSub, "sub");
+}
+TEST(FpGolden, MulEqualsMpfr) {
+  expect_golden_equals_mpfr(test::Op::Mul, tb::UnitKind::Mul, "mul");
+}
+TEST(FpGolden, DivEqualsMpfr) {
+  expect_golden_equals_mpfr(test::Op::Div, tb::UnitKind::Div, "div");
+}
 
 }  // namespace
 }  // namespace emo

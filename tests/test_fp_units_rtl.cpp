@@ -37,22 +37,26 @@ std::vector<verilated::FpOperands> random_pairs(UnitKind kind, std::size_t n, st
 }
 
 template <>
-std::vector<verilated::FpOperands> random_operands<verilated::AddSubUnit>(std::size_t n, std::uint64_t seed) {
+std::vector<verilated::FpOperands> random_operands<verilated::AddSubUnit>(std::size_t n,
+                                                                          std::uint64_t seed) {
   return random_pairs(UnitKind::AddSub, n, seed);
 }
 
 template <>
-std::vector<verilated::FpOperands> random_operands<verilated::MulUnit>(std::size_t n, std::uint64_t seed) {
+std::vector<verilated::FpOperands> random_operands<verilated::MulUnit>(std::size_t n,
+                                                                       std::uint64_t seed) {
   return random_pairs(UnitKind::Mul, n, seed);
 }
 
 template <>
-std::vector<verilated::FpOperands> random_operands<verilated::DivUnit>(std::size_t n, std::uint64_t seed) {
+std::vector<verilated::FpOperands> random_operands<verilated::DivUnit>(std::size_t n,
+                                                                       std::uint64_t seed) {
   return random_pairs(UnitKind::Div, n, seed);
 }
 
 template <>
-std::vector<verilated::FpOperands> random_operands<verilated::ExpUnit>(std::size_t n, std::uint64_t seed) {
+std::vector<verilated::FpOperands> random_operands<verilated::ExpUnit>(std::size_t n,
+                                                                       std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::vector<verilated::FpOperands> ops(n);
   // A sweep over every exponent field first, then random inputs of every class.
@@ -84,13 +88,17 @@ std::vector<verilated::FpOperands> directed_operands() {
 template <class Unit>
 class FpUnitRtl : public ::testing::Test {};
 
-using Units = ::testing::Types<verilated::AddSubUnit, verilated::MulUnit, verilated::DivUnit, verilated::ExpUnit>;
+using Units = ::testing::Types<verilated::AddSubUnit, verilated::MulUnit, verilated::DivUnit,
+                               verilated::ExpUnit>;
 TYPED_TEST_SUITE(FpUnitRtl, Units);
 
 template <class Unit, class EnableSource>
 int measured_latency(EnableSource&& enable) {
   return verilated::measure_latency<typename Unit::Model>(
-      [](typename Unit::Model& m) { Unit::drive(m, {0x3F800000, 0x40000000, false}); }, enable);
+      [](typename Unit::Model& m) {
+        Unit::drive(m, {0x3F800000, 0x40000000, false});
+      },
+      enable);
 }
 
 TYPED_TEST(FpUnitRtl, LatencyEqualsPaperTable5) {
@@ -133,8 +141,8 @@ TYPED_TEST(FpUnitRtl, MillionOperandsBitExactWithGolden) {
   for (std::size_t i = 0; i < ops.size(); ++i) {
     const std::uint32_t expected = TypeParam::golden(ops[i]);
     if (results[i] != expected && ++mismatches <= 10) {
-      ADD_FAILURE() << TypeParam::Name << (ops[i].sub ? " sub" : "") << "(" << hex(ops[i].a)
-                    << ", " << hex(ops[i].b) << "): RTL " << hex(results[i]) << ", golden "
+      ADD_FAILURE() << TypeParam::Name << (ops[i].sub ? " sub" : "") << "(" << hex(ops[i].a) << ", "
+                    << hex(ops[i].b) << "): RTL " << hex(results[i]) << ", golden "
                     << hex(expected);
     }
   }

@@ -21,7 +21,8 @@ using cosim::StreamParser;
 
 // Emotions of `min_n` to `max_n` contributions with random bit patterns (the stream carries bits,
 // not numbers).
-AttentionCycle random_cycle(std::size_t emotions, std::uint64_t seed, std::size_t min_n = 1, std::size_t max_n = 6) {
+AttentionCycle random_cycle(std::size_t emotions, std::uint64_t seed, std::size_t min_n = 1,
+                            std::size_t max_n = 6) {
   workload::SeededRandom random(seed);
   AttentionCycle cycle;
   std::vector<Contribution> cs;
@@ -50,7 +51,8 @@ std::vector<ParsedBeat> parse_in_pieces(const std::vector<std::uint8_t>& stream,
   return beats;
 }
 
-void expect_same_beats(const std::vector<Beat>& expected, const std::vector<ParsedBeat>& parsed, int replicas) {
+void expect_same_beats(const std::vector<Beat>& expected, const std::vector<ParsedBeat>& parsed,
+                       int replicas) {
   ASSERT_EQ(parsed.size(), expected.size());
   for (std::size_t b = 0; b < expected.size(); ++b) {
     for (int r = 0; r < MaxReplicas; ++r) {
@@ -83,14 +85,16 @@ TEST(LinkStream, ParsesBackToTheSchedulersBeatsInAnySplitForEveryReplicaCount) {
     EXPECT_EQ(parser.bytes_consumed(), stream.size());
     expect_same_beats(host::emit_all_beats(cycle, schedule), parsed, r);
     // Every byte after the prefix is some beat's.
-    const std::size_t beat_bytes = std::accumulate(parsed.begin(), parsed.end(), std::size_t{0},
-                                                   [](std::size_t s, const ParsedBeat& b) { return s + b.bytes; });
+    const std::size_t beat_bytes =
+        std::accumulate(parsed.begin(), parsed.end(), std::size_t{0},
+                        [](std::size_t s, const ParsedBeat& b) { return s + b.bytes; });
     EXPECT_EQ(stream_prefix_bytes(r) + beat_bytes, stream.size());
   }
 }
 
 TEST(LinkStream, TagsWrapAt65536AsTheEmotionIndex) {
-  const AttentionCycle cycle = random_cycle(70000, test::test_seed("two-contribution emotions"), 1, 2);
+  const AttentionCycle cycle =
+      random_cycle(70000, test::test_seed("two-contribution emotions"), 1, 2);
   const host::Schedule schedule = host::make_schedule(cycle, 1);
   StreamParser parser(1);
   std::vector<ParsedBeat> parsed;
@@ -107,9 +111,11 @@ TEST(LinkStream, CostsAtMostOneBitPerSlotOverTheBareContributions) {
   for (int r : {1, 2, 8, 16}) {
     const host::Schedule schedule = host::make_schedule(cycle, r);
     host::StreamPacker packer(cycle, schedule, 1);
-    const std::uint64_t framing = packer.stream_bytes() - stream_prefix_bytes(r) - ContributionBytes * cycle.contribution_count();
+    const std::uint64_t framing = packer.stream_bytes() - stream_prefix_bytes(r) -
+                                  ContributionBytes * cycle.contribution_count();
     const std::uint64_t blocks = (schedule.beat_count() + BlockBeats - 1) / BlockBeats;
-    EXPECT_LE(framing, schedule.beat_count() * static_cast<std::uint64_t>(r) / 8 + blocks) << "R=" << r;
+    EXPECT_LE(framing, schedule.beat_count() * static_cast<std::uint64_t>(r) / 8 + blocks)
+        << "R=" << r;
     EXPECT_EQ(packer.stream_bytes(), host::pack_stream(cycle, schedule, 1).size()) << "R=" << r;
   }
 }
@@ -121,7 +127,8 @@ TEST(LinkStream, ChunkedPackingEqualsPackingAtOnce) {
     const std::vector<std::uint8_t> whole = host::pack_stream(cycle, schedule, 3);
     host::StreamPacker packer(cycle, schedule, 3);
     std::vector<std::uint8_t> buffer(packer.largest_piece_bytes() + 1000), joined;
-    while (std::size_t n = packer.pack(buffer.data(), buffer.size())) joined.insert(joined.end(), buffer.begin(), buffer.begin() + n);
+    while (std::size_t n = packer.pack(buffer.data(), buffer.size()))
+      joined.insert(joined.end(), buffer.begin(), buffer.begin() + n);
     EXPECT_TRUE(packer.done());
     EXPECT_EQ(joined, whole) << "R=" << r;
     host::StreamPacker tiny(cycle, schedule, 3);
@@ -160,7 +167,8 @@ Damaged parse(const std::vector<std::uint8_t>& stream, int max_replicas = MaxRep
 class LinkStreamErrors : public ::testing::Test {
  protected:
   // Every emotion has 6 contributions, so merging two is always too long.
-  const AttentionCycle cycle = random_cycle(400, test::test_seed("six-contribution emotions"), 6, 6);
+  const AttentionCycle cycle =
+      random_cycle(400, test::test_seed("six-contribution emotions"), 6, 6);
   const int replicas = 3;
   const host::Schedule schedule = host::make_schedule(cycle, replicas);
   const std::vector<std::uint8_t> stream = host::pack_stream(cycle, schedule, 7);
@@ -203,8 +211,10 @@ TEST_F(LinkStreamErrors, LastFlagOnAnEmptySlot) {
   s[f.byte] = static_cast<std::uint8_t>(s[f.byte] | 1u << f.bit);
   const Damaged d = parse(s);
   EXPECT_EQ(d.error, StreamParser::Error::Framing);
-  EXPECT_NE(d.text.find("last flag on empty slot " + std::to_string(empty) + " of beat " + std::to_string(beat)),
-            std::string::npos) << d.text;
+  EXPECT_NE(d.text.find("last flag on empty slot " + std::to_string(empty) + " of beat " +
+                        std::to_string(beat)),
+            std::string::npos)
+      << d.text;
 }
 
 TEST_F(LinkStreamErrors, AnEmotionOfMoreThanSixContributions) {
@@ -217,12 +227,14 @@ TEST_F(LinkStreamErrors, AnEmotionOfMoreThanSixContributions) {
   EXPECT_EQ(d.error, StreamParser::Error::Framing);
   // The sixth contribution without a last flag is already one too few: the error names it.
   EXPECT_NE(d.text.find("more than 6 contributions at slot 0 of beat " + std::to_string(beat)),
-            std::string::npos) << d.text;
+            std::string::npos)
+      << d.text;
 }
 
 TEST(LinkStreamQueueEnd, AQueueEndingInsideAnEmotion) {
   // Emotions of 2 contributions: queue 0's final one loses its last flag and the queue ends.
-  const AttentionCycle cycle = random_cycle(300, test::test_seed("two-contribution emotions"), 2, 2);
+  const AttentionCycle cycle =
+      random_cycle(300, test::test_seed("two-contribution emotions"), 2, 2);
   const int replicas = 2;
   const host::Schedule schedule = host::make_schedule(cycle, replicas);
   const std::vector<std::uint8_t> stream = host::pack_stream(cycle, schedule, 1);
@@ -237,7 +249,8 @@ TEST(LinkStreamQueueEnd, AQueueEndingInsideAnEmotion) {
   s[f.byte] = static_cast<std::uint8_t>(s[f.byte] & ~(1u << f.bit));
   const Damaged d = parse(s);
   EXPECT_EQ(d.error, StreamParser::Error::Framing);
-  EXPECT_NE(d.text.find("queue 0 ends inside an emotion at slot 0 of beat " + std::to_string(beat)), std::string::npos)
+  EXPECT_NE(d.text.find("queue 0 ends inside an emotion at slot 0 of beat " + std::to_string(beat)),
+            std::string::npos)
       << d.text;
 }
 
@@ -265,7 +278,8 @@ TEST(ParameterTable, HoldsEachTupleOnceAndGrowsOnlyToItsDepth) {
   EXPECT_EQ(table.index_of(c), std::nullopt);
 
   emo::AttentionCycle cycle;
-  const emo::Contribution ca{9, 1, 2, 3, 4, 5}, cb{8, 1, 2, 3, 4, 6}, cc{7, 0x7FC00000u, 0, 0, 0, 0};
+  const emo::Contribution ca{9, 1, 2, 3, 4, 5}, cb{8, 1, 2, 3, 4, 6},
+      cc{7, 0x7FC00000u, 0, 0, 0, 0};
   const emo::Contribution first[] = {ca, cb, ca};
   cycle.add_emotion(0, first, 3);
   const auto served = emo::index_cycle(cycle, table, table.size());

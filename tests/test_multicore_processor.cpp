@@ -23,14 +23,14 @@
 #include "multicore/blackboard.hpp"
 #include "multicore/core_affinity.hpp"
 #include "multicore/multicore_processor.hpp"
-#include "tests/shell_command.hpp"
 #include "multicore/rate_monotonic.hpp"
 #include "multicore/worst_fit.hpp"
+#include "tests/shell_command.hpp"
 #include "tests/test_seed.hpp"
 #include "tests/trace_test_files.hpp"
 #include "workload/agent/agent_simulator.hpp"
-#include "workload/workload_source.hpp"
 #include "workload/trace/csv_trace.hpp"
+#include "workload/workload_source.hpp"
 
 using namespace emo;
 using namespace emo::multicore;
@@ -48,7 +48,6 @@ MulticoreConfig test_config(std::size_t cores, EmotionKernel kernel = EmotionKer
   config.kernel = kernel;
   return config;
 }
-
 
 // The ways a core can read its region: the vector kernel on compact regions (the default) or on
 // full ones, and the scalar model (always full).
@@ -76,8 +75,12 @@ AttentionCycle cycle_of_distinct_tuples(std::size_t tuples) {
     for (Contribution& c : e) {
       const std::size_t k = t++ % tuples;
       const float f = static_cast<float>(k);
-      c = {golden::bits_of(0.01f * static_cast<float>(t % 97)), golden::bits_of(0.5f), golden::bits_of(3.0f + f),
-           golden::bits_of(-0.25f), golden::bits_of(0.5f), golden::bits_of(0.3f)};
+      c = {golden::bits_of(0.01f * static_cast<float>(t % 97)),
+           golden::bits_of(0.5f),
+           golden::bits_of(3.0f + f),
+           golden::bits_of(-0.25f),
+           golden::bits_of(0.5f),
+           golden::bits_of(0.3f)};
     }
     cycle.add_emotion(cycle.emotion_count(), e);
   }
@@ -93,7 +96,8 @@ std::vector<Contribution> rebuilt_contributions(const CycleBlackboard& board, st
   for (std::uint32_t i = r.begins[0]; i < r.begins[r.emotion_count]; ++i) {
     const std::uint8_t k = r.index[i];
     EXPECT_LT(k, r.table->size);
-    out.push_back({r.a[i], r.table->x0[k], r.table->dx[k], r.table->y0[k], r.table->dy[k], r.table->w[k]});
+    out.push_back(
+        {r.a[i], r.table->x0[k], r.table->dx[k], r.table->y0[k], r.table->dy[k], r.table->w[k]});
   }
   return out;
 }
@@ -122,7 +126,9 @@ TEST(MulticoreWorstFit, TiesGoToTheLowestCoreAndOneCoreTakesAll) {
 }
 
 TEST(MulticoreWorstFit, AnAgentCycleIsBalancedWithinOneProcess) {
-  const auto cycles = workload::load_workload(workload::WorkloadRequest::from_trace(Traces + "agent_complex_relaxed_2.0.bin")).cycles;
+  const auto cycles = workload::load_workload(workload::WorkloadRequest::from_trace(
+                                                  Traces + "agent_complex_relaxed_2.0.bin"))
+                          .cycles;
   for (std::size_t cores : {2u, 3u, 4u}) {
     const CycleBlackboard board(cycles.front(), cores);
     std::uint64_t lo = ~0ull, hi = 0, total = 0;
@@ -137,26 +143,34 @@ TEST(MulticoreWorstFit, AnAgentCycleIsBalancedWithinOneProcess) {
 }
 
 TEST(MulticoreBlackboard, CompactRegionsHoldEachCoresContributionsInItsWorstFitOrder) {
-  const auto cycles = workload::load_workload(workload::WorkloadRequest::from_trace(Traces + "agent_complex_relaxed_2.0.bin")).cycles;
+  const auto cycles = workload::load_workload(workload::WorkloadRequest::from_trace(
+                                                  Traces + "agent_complex_relaxed_2.0.bin"))
+                          .cycles;
   for (const AttentionCycle& cycle : cycles) {
     std::set<std::array<std::uint32_t, 5>> tuples;
-    for (const Contribution& c : cycle.contributions()) tuples.insert({c.x0, c.dx, c.y0, c.dy, c.w});
+    for (const Contribution& c : cycle.contributions())
+      tuples.insert({c.x0, c.dx, c.y0, c.dy, c.w});
     for (std::size_t cores : {1u, 2u, 3u}) {
-      const CycleBlackboard full(cycle, cores, RegionForm::Full), compact(cycle, cores, RegionForm::Compact);
+      const CycleBlackboard full(cycle, cores, RegionForm::Full),
+          compact(cycle, cores, RegionForm::Compact);
       EXPECT_FALSE(full.compact());
       ASSERT_TRUE(compact.compact());
       EXPECT_EQ(compact.parameter_table().size, tuples.size());
       EXPECT_EQ(compact.partition().processes_of_core, full.partition().processes_of_core);
       for (std::size_t c = 0; c < cores; ++c) {
-        EXPECT_EQ(compact.appraisals_of_core(c).contribution_count(), 0u) << "a compact board copies no records";
+        EXPECT_EQ(compact.appraisals_of_core(c).contribution_count(), 0u)
+            << "a compact board copies no records";
         std::vector<std::uint32_t> begins;
         const std::vector<Contribution> rebuilt = rebuilt_contributions(compact, c, begins);
-        EXPECT_EQ(rebuilt, full.appraisals_of_core(c).contributions()) << cores << " cores, core " << c;
-        EXPECT_EQ(begins, full.appraisals_of_core(c).contribution_begins()) << cores << " cores, core " << c;
+        EXPECT_EQ(rebuilt, full.appraisals_of_core(c).contributions())
+            << cores << " cores, core " << c;
+        EXPECT_EQ(begins, full.appraisals_of_core(c).contribution_begins())
+            << cores << " cores, core " << c;
       }
     }
   }
-  std::printf("an agent cycle of %zu contributions: a table of %zu entries\n", cycles.front().contribution_count(),
+  std::printf("an agent cycle of %zu contributions: a table of %zu entries\n",
+              cycles.front().contribution_count(),
               CycleBlackboard(cycles.front(), 1, RegionForm::Compact).parameter_table().size);
 }
 
@@ -172,8 +186,9 @@ TEST(MulticoreBlackboard, ACycleOfMoreTuplesThanTheTableHoldsGetsFullRegionsAndT
   EXPECT_EQ(a.parameter_table().size, golden::CompactTableEntries);
   EXPECT_FALSE(b.compact());
   EXPECT_EQ(b.parameter_table().size, 0u);
-  EXPECT_EQ(b.appraisals_of_core(0).contribution_count() + b.appraisals_of_core(1).contribution_count(),
-            overflows.contribution_count());
+  EXPECT_EQ(
+      b.appraisals_of_core(0).contribution_count() + b.appraisals_of_core(1).contribution_count(),
+      overflows.contribution_count());
   ASSERT_TRUE(c.compact());
   EXPECT_EQ(c.parameter_table().size, 1u);
   for (std::size_t cores : {1u, 2u}) {
@@ -192,10 +207,12 @@ TEST(MulticoreBlackboard, ACycleOfMoreTuplesThanTheTableHoldsGetsFullRegionsAndT
 }
 
 TEST(MulticoreRateMonotonic, ShorterPeriodsRunFirstAndEqualPeriodsKeepTheirOrder) {
-  const std::vector<PeriodicProcess> processes = {{0, 0.2}, {1, 0.1}, {2, 0.2}, {3, 0.05}, {4, 0.1}};
+  const std::vector<PeriodicProcess> processes = {
+      {0, 0.2}, {1, 0.1}, {2, 0.2}, {3, 0.05}, {4, 0.1}};
   EXPECT_EQ(rate_monotonic_order(processes), (std::vector<std::uint32_t>{3, 1, 4, 0, 2}));
   // One period, as in every scenario: RM leaves the assignment order alone.
-  EXPECT_EQ(rate_monotonic_order({{7, 0.1}, {3, 0.1}, {5, 0.1}}), (std::vector<std::uint32_t>{7, 3, 5}));
+  EXPECT_EQ(rate_monotonic_order({{7, 0.1}, {3, 0.1}, {5, 0.1}}),
+            (std::vector<std::uint32_t>{7, 3, 5}));
   const std::vector<double> periods = {0.2, 0.1, 0.2, 0.05};
   EXPECT_EQ(rate_monotonic_priority(0.05, periods, 1, 50), 50);
   EXPECT_EQ(rate_monotonic_priority(0.1, periods, 1, 50), 49);
@@ -219,12 +236,15 @@ TEST(MulticoreAffinity, AWorkerIsPinnedToTheCpuItAskedFor) {
 }
 
 TEST(MulticoreProcessor, StatesEqualTheGoldenModelOnEveryCommittedTrace) {
-  for (const char* name : {"agent_simple_stressed_0.1.bin", "agent_normal_normal_1.0.bin", "agent_complex_relaxed_2.0.bin"}) {
-    const auto cycles = workload::load_workload(workload::WorkloadRequest::from_trace(Traces + name)).cycles;
+  for (const char* name : {"agent_simple_stressed_0.1.bin", "agent_normal_normal_1.0.bin",
+                           "agent_complex_relaxed_2.0.bin"}) {
+    const auto cycles =
+        workload::load_workload(workload::WorkloadRequest::from_trace(Traces + name)).cycles;
     for (std::size_t cores : {1u, 2u, 3u}) {
       for (const ReadMode& mode : ReadModes) {
         const MulticoreRun run = run_periodic(test_config(cores, mode), cycles);
-        const std::string what = std::string(name) + ", " + std::to_string(cores) + " cores, " + mode.name;
+        const std::string what =
+            std::string(name) + ", " + std::to_string(cores) + " cores, " + mode.name;
         EXPECT_EQ(run.vector_target.empty(), mode.kernel == EmotionKernel::Scalar) << what;
         // The agent's cycles fit the table.
         EXPECT_EQ(run.compact_cycles(), mode.compact ? cycles.size() : 0u) << what;
@@ -247,7 +267,8 @@ TEST(MulticoreProcessor, StatesEqualTheGoldenModelOnEdgeCasesAndAGeneratedCycle)
   std::vector<AttentionCycle> cycles;
   cycles.push_back(workload::read_csv_trace(Traces + "handmade_edge_cases.csv"));
   const std::uint64_t seed = test::test_seed("multicore generated cycle");
-  workload::AgentSimulator agent(paper::parse_scenario("normal/relaxed/1.0"), workload::default_character(), seed, 30000);
+  workload::AgentSimulator agent(paper::parse_scenario("normal/relaxed/1.0"),
+                                 workload::default_character(), seed, 30000);
   cycles.push_back(agent.cycle());
   agent.advance();
   cycles.push_back(agent.cycle());
@@ -263,7 +284,9 @@ TEST(MulticoreProcessor, StatesEqualTheGoldenModelOnEdgeCasesAndAGeneratedCycle)
 
 // The processor's cores on each Highway target in turn (forced, not the dispatched one).
 TEST(MulticoreProcessor, StatesEqualTheGoldenModelOnEveryVectorTarget) {
-  const auto cycles = workload::load_workload(workload::WorkloadRequest::from_trace(Traces + "agent_complex_relaxed_2.0.bin")).cycles;
+  const auto cycles = workload::load_workload(workload::WorkloadRequest::from_trace(
+                                                  Traces + "agent_complex_relaxed_2.0.bin"))
+                          .cycles;
   for (const golden::VectorKernel& target : golden::runnable_vector_kernels()) {
     MulticoreConfig config = test_config(2);
     config.vector_kernel = target;
@@ -277,7 +300,9 @@ TEST(MulticoreProcessor, StatesEqualTheGoldenModelOnEveryVectorTarget) {
 }
 
 TEST(MulticoreProcessor, ReleasesArePeriodic) {
-  const auto cycles = workload::load_workload(workload::WorkloadRequest::from_trace(Traces + "agent_normal_normal_1.0.bin")).cycles;
+  const auto cycles = workload::load_workload(workload::WorkloadRequest::from_trace(
+                                                  Traces + "agent_normal_normal_1.0.bin"))
+                          .cycles;
   MulticoreConfig config = test_config(2);
   config.period_s = 0.02;
   const MulticoreRun run = run_periodic(config, cycles);
@@ -297,7 +322,9 @@ TEST(MulticoreProcessor, ReleasesArePeriodic) {
 // unchanged. A forked child gives up the right first: as root it becomes nobody (which drops
 // CAP_SYS_NICE), and with RLIMIT_RTPRIO 0 no unprivileged thread may ask for a real-time policy.
 TEST(MulticoreProcessor, RefusedRealtimePriorityFallsBackToNormalAndSaysSo) {
-  const auto cycles = workload::load_workload(workload::WorkloadRequest::from_trace(Traces + "agent_simple_stressed_0.1.bin")).cycles;
+  const auto cycles = workload::load_workload(workload::WorkloadRequest::from_trace(
+                                                  Traces + "agent_simple_stressed_0.1.bin"))
+                          .cycles;
   const auto expected = golden::golden_results(cycles.front());
   const pid_t child = fork();
   ASSERT_GE(child, 0);
@@ -328,12 +355,15 @@ TEST(MulticoreProcessor, RefusedRealtimePriorityFallsBackToNormalAndSaysSo) {
 TEST(MulticoreProcessor, StatesEqualTheCosimulatedRtlsResultsFile) {
   const std::string trace = Traces + "agent_normal_normal_1.0.bin";
   const std::string dir = ::testing::TempDir();
-  const std::string rtl = dir + "/multicore_rtl.results.csv", mc = dir + "/multicore_mc.results.csv";
+  const std::string rtl = dir + "/multicore_rtl.results.csv",
+                    mc = dir + "/multicore_mc.results.csv";
   const std::string cosim = std::string(EMOCOSIM_BINARY) + " run --trace " + trace +
-                            " --platform stratix4-pcie --replicas 2 --no-progress --results " + rtl + " > /dev/null";
+                            " --platform stratix4-pcie --replicas 2 --no-progress --results " +
+                            rtl + " > /dev/null";
   ASSERT_EQ(std::system(cosim.c_str()), 0) << cosim;
   const std::string multicore = std::string(EMOMULTICORE_BINARY) + " --trace " + trace +
-                                " --cores 2 --period 0.005 --no-realtime --results " + mc + " > /dev/null";
+                                " --cores 2 --period 0.005 --no-realtime --results " + mc +
+                                " > /dev/null";
   ASSERT_EQ(std::system(multicore.c_str()), 0) << multicore;
   const std::string a = read_file(rtl), b = read_file(mc);
   EXPECT_FALSE(a.empty());
@@ -363,16 +393,19 @@ TEST(MulticoreProcessor, TheToolsKernelsWriteTheSameStatesAndAnUnknownKernelIsRe
   const std::string dir = ::testing::TempDir();
   const std::string trace = Traces + "agent_complex_relaxed_2.0.bin";
   // The scalar model, and the vector kernel on compact and on full blackboard regions.
-  const char* modes[3] = {"--kernel scalar", "--kernel vector --blackboard compact", "--kernel vector --blackboard full"};
+  const char* modes[3] = {"--kernel scalar", "--kernel vector --blackboard compact",
+                          "--kernel vector --blackboard full"};
   std::string files[3];
   for (int k = 0; k < 3; ++k) {
     files[k] = dir + "/multicore_kernel_" + std::to_string(k) + ".results.csv";
     const std::string out = dir + "/multicore_kernel_" + std::to_string(k) + ".out";
-    const std::string cmd = std::string(EMOMULTICORE_BINARY) + " --trace " + trace + " --cores 2 --period 0.005" +
-                            " --no-realtime " + modes[k] + " --results " + files[k] + " > " + out;
+    const std::string cmd = std::string(EMOMULTICORE_BINARY) + " --trace " + trace +
+                            " --cores 2 --period 0.005" + " --no-realtime " + modes[k] +
+                            " --results " + files[k] + " > " + out;
     ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
     if (k > 0) {
-      // Every committed cycle fits the table: compact regions in all of them, or in none when asked.
+      // Every committed cycle fits the table: compact regions in all of them, or in none when
+      // asked.
       const std::string text = read_file(out);
       const std::size_t at = text.find("compact blackboard in ");
       ASSERT_NE(at, std::string::npos) << text;
@@ -383,7 +416,8 @@ TEST(MulticoreProcessor, TheToolsKernelsWriteTheSameStatesAndAnUnknownKernelIsRe
   EXPECT_FALSE(read_file(files[0]).empty());
   EXPECT_EQ(read_file(files[0]), read_file(files[1]));
   EXPECT_EQ(read_file(files[0]), read_file(files[2]));
-  expect_one_line_failure("--trace " + trace + " --kernel simd", 2, "--kernel must be vector or scalar, not 'simd'");
+  expect_one_line_failure("--trace " + trace + " --kernel simd", 2,
+                          "--kernel must be vector or scalar, not 'simd'");
   expect_one_line_failure("--trace " + trace + " --blackboard half", 2,
                           "--blackboard must be compact or full, not 'half'");
 }

@@ -4,7 +4,6 @@
 // command for the failure and the exit status must say exactly that.
 #include <gtest/gtest.h>
 
-
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -28,7 +27,8 @@ struct ToolRun {
 };
 
 ToolRun run_tool(const std::string& args) {
-  const emo::test::ShellResult r = emo::test::run_shell(std::string(EMOREGRESS_BINARY) + " " + args + " 2>&1");
+  const emo::test::ShellResult r =
+      emo::test::run_shell(std::string(EMOREGRESS_BINARY) + " " + args + " 2>&1");
   return {r.status, r.output};
 }
 
@@ -36,7 +36,8 @@ ToolRun run_tool(const std::string& args) {
 // (tests/regress_stand_in_suite.sh, shared with the Slurm launcher's test).
 std::string write_stand_in_suite(const std::string& dir) {
   const std::string path = dir + "/fake_suite.sh";
-  std::filesystem::copy_file(STAND_IN_SUITE, path, std::filesystem::copy_options::overwrite_existing);
+  std::filesystem::copy_file(STAND_IN_SUITE, path,
+                             std::filesystem::copy_options::overwrite_existing);
   std::filesystem::permissions(path, std::filesystem::perms::owner_all);
   return path;
 }
@@ -64,11 +65,13 @@ TEST(Regress, TheTableTheJunitAndTheReplayCommandSayWhichSeedFailed) {
   std::filesystem::create_directories(dir);
   const std::string suite = write_stand_in_suite(dir);
   std::ofstream(dir + "/suites.txt") << "fake " << suite << "\n";
-  const ToolRun r = run_tool("--seeds 3 --jobs 2 --suites " + dir + "/suites.txt --out " + dir + "/out");
+  const ToolRun r =
+      run_tool("--seeds 3 --jobs 2 --suites " + dir + "/suites.txt --out " + dir + "/out");
   EXPECT_EQ(r.status, 1) << r.out;
   // The table: seed 1 and 3 pass both, seed 2 one of two.
   EXPECT_EQ(table_row(r.out, "fake"), "2/2 1/2 2/2") << r.out;
-  EXPECT_NE(r.out.find("FAILED Math.Flips seed 2; replay: EMOCOSIM_SEED=2 " + suite + " --gtest_filter=Math.Flips"),
+  EXPECT_NE(r.out.find("FAILED Math.Flips seed 2; replay: EMOCOSIM_SEED=2 " + suite +
+                       " --gtest_filter=Math.Flips"),
             std::string::npos)
       << r.out;
   EXPECT_EQ(r.out.find("FAILED Math.Adds"), std::string::npos) << r.out;
@@ -79,7 +82,8 @@ TEST(Regress, TheTableTheJunitAndTheReplayCommandSayWhichSeedFailed) {
   EXPECT_NE(junit.find("<failure message=\"flipped under seed 2\"/>"), std::string::npos) << junit;
 
   // Every seed passing: exit 0.
-  const ToolRun ok = run_tool("--seeds 1 --first-seed 5 --suites " + dir + "/suites.txt --out " + dir + "/out5");
+  const ToolRun ok =
+      run_tool("--seeds 1 --first-seed 5 --suites " + dir + "/suites.txt --out " + dir + "/out5");
   EXPECT_EQ(ok.status, 0) << ok.out;
   EXPECT_NE(ok.out.find("every test passed with every seed"), std::string::npos) << ok.out;
 }

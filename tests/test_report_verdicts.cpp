@@ -25,13 +25,15 @@ namespace {
 ComparisonReport paper_only_report() {
   ComparisonReport report;
   report.scenarios = paper::all_scenarios();
-  for (const auto& p : paper::paper_platforms()) report.columns.push_back(paper_column(p, report.scenarios.size()));
+  for (const auto& p : paper::paper_platforms())
+    report.columns.push_back(paper_column(p, report.scenarios.size()));
   report.machine = "test";
   report.command = "test";
   return report;
 }
 
-CapacityColumn measured_column(const std::string& key, paper::PaperPlatform platform, double mops, std::size_t n) {
+CapacityColumn measured_column(const std::string& key, paper::PaperPlatform platform, double mops,
+                               std::size_t n) {
   CapacityColumn c;
   c.key = key;
   c.label = key;
@@ -52,19 +54,30 @@ TEST(ReportVerdicts, ACapacityMustExceedTheRequirementStrictly) {
   // The case that makes the single core's 15: its 25 MOPS against simple/relaxed/1.0's 25.
   const paper::Scenario s = paper::parse_scenario("simple/relaxed/1.0");
   ASSERT_EQ(s.required_mops(), 25);
-  EXPECT_FALSE(capacity_solves(paper::paper_platform(paper::PaperPlatform::SingleCore).capacity_mops, s.required_mops()));
+  EXPECT_FALSE(capacity_solves(
+      paper::paper_platform(paper::PaperPlatform::SingleCore).capacity_mops, s.required_mops()));
 }
 
 TEST(ReportVerdicts, ThePapersCapacitiesGiveItsSummary) {
   const auto scenarios = paper::all_scenarios();
   ASSERT_EQ(scenarios.size(), 27u);
-  EXPECT_EQ(count_solved(paper::paper_platform(paper::PaperPlatform::QuadCore).capacity_mops, scenarios).solved, 24);
-  EXPECT_EQ(count_solved(paper::paper_platform(paper::PaperPlatform::SingleCore).capacity_mops, scenarios).solved, 15);
-  EXPECT_EQ(count_solved(paper::paper_platform(paper::PaperPlatform::StratixIV).capacity_mops, scenarios).solved, 27);
+  EXPECT_EQ(
+      count_solved(paper::paper_platform(paper::PaperPlatform::QuadCore).capacity_mops, scenarios)
+          .solved,
+      24);
+  EXPECT_EQ(
+      count_solved(paper::paper_platform(paper::PaperPlatform::SingleCore).capacity_mops, scenarios)
+          .solved,
+      15);
+  EXPECT_EQ(
+      count_solved(paper::paper_platform(paper::PaperPlatform::StratixIV).capacity_mops, scenarios)
+          .solved,
+      27);
   // Every summary the paper states, and its percentage to within its rounding (15/27 = 55.6 %,
   // which the paper writes 55 %).
   for (const auto& summary : paper::paper_summary()) {
-    const SolvedCount n = count_solved(paper::paper_platform(summary.platform).capacity_mops, scenarios);
+    const SolvedCount n =
+        count_solved(paper::paper_platform(summary.platform).capacity_mops, scenarios);
     EXPECT_EQ(n.solved, summary.solved) << summary.quote;
     EXPECT_LT(std::abs(n.percent() - summary.percent), 1.0) << summary.quote;
   }
@@ -72,12 +85,14 @@ TEST(ReportVerdicts, ThePapersCapacitiesGiveItsSummary) {
 
 TEST(ReportVerdicts, TheOtherBarsCountAsTheTableSays) {
   const auto scenarios = paper::all_scenarios();
-  // 40 MOPS exceeds every requirement up to 39: 20 of the 27; 46 the same set (none lies in 40..45).
+  // 40 MOPS exceeds every requirement up to 39: 20 of the 27; 46 the same set (none lies
+  // in 40..45).
   EXPECT_EQ(count_solved(40, scenarios).solved, 20);
   EXPECT_EQ(count_solved(46, scenarios).solved, 20);
   // Just under 39 loses complex/stressed/2.0.
   EXPECT_EQ(count_solved(38.4, scenarios).solved, 19);
-  EXPECT_EQ(count_solved(200, scenarios).solved, 26);  // 200 does not exceed complex/relaxed/2.0's 200
+  EXPECT_EQ(count_solved(200, scenarios).solved,
+            26);  // 200 does not exceed complex/relaxed/2.0's 200
 }
 
 TEST(ReportVerdicts, ThePapersTextDisagreesWithItsOwnCapacitiesInExactlyTheKnownPlaces) {
@@ -97,8 +112,10 @@ TEST(ReportVerdicts, ThePapersTextDisagreesWithItsOwnCapacitiesInExactlyTheKnown
 
 TEST(ReportVerdicts, AMeasuredStratixIIIUnder39SidesWithTheText) {
   ComparisonReport report = paper_only_report();
-  report.columns.push_back(measured_column("s3", paper::PaperPlatform::StratixIII, 38.4, report.scenarios.size()));
-  report.columns.push_back(measured_column("s4", paper::PaperPlatform::StratixIV, 200.9, report.scenarios.size()));
+  report.columns.push_back(
+      measured_column("s3", paper::PaperPlatform::StratixIII, 38.4, report.scenarios.size()));
+  report.columns.push_back(
+      measured_column("s4", paper::PaperPlatform::StratixIV, 200.9, report.scenarios.size()));
   const auto d = find_disagreements(report);
   // The paper bar's two, and the measured column's complex/normal/1.0 (38.4 > 33 solves it).
   ASSERT_EQ(d.size(), 3u);
@@ -115,7 +132,8 @@ TEST(ReportVerdicts, AMeasuredStratixIIIUnder39SidesWithTheText) {
 
 TEST(ReportVerdicts, AMeasuredStratixIIIOver39SidesWithTable9AndIsListed) {
   ComparisonReport report = paper_only_report();
-  report.columns.push_back(measured_column("s3", paper::PaperPlatform::StratixIII, 39.7, report.scenarios.size()));
+  report.columns.push_back(
+      measured_column("s3", paper::PaperPlatform::StratixIII, 39.7, report.scenarios.size()));
   const auto d = find_disagreements(report);
   // The paper bar's two, and the measured column's complex/stressed/2.0 (39.7 > 39 solves it
   // where the text says it does not) and complex/normal/1.0.
@@ -133,9 +151,11 @@ TEST(ReportVerdicts, AMeasuredStratixIIIOver39SidesWithTable9AndIsListed) {
 
 TEST(ReportVerdicts, AMeasuredStratixIVUnder200WouldBeListed) {
   ComparisonReport report = paper_only_report();
-  report.columns.push_back(measured_column("s4", paper::PaperPlatform::StratixIV, 199.5, report.scenarios.size()));
+  report.columns.push_back(
+      measured_column("s4", paper::PaperPlatform::StratixIV, 199.5, report.scenarios.size()));
   const auto d = find_disagreements(report);
-  const auto it = std::find_if(d.begin(), d.end(), [](const Disagreement& x) { return x.column == "s4"; });
+  const auto it =
+      std::find_if(d.begin(), d.end(), [](const Disagreement& x) { return x.column == "s4"; });
   ASSERT_NE(it, d.end());
   EXPECT_EQ(it->scenario, "complex/relaxed/2.0");
   EXPECT_TRUE(it->text_says_solves);
@@ -152,12 +172,15 @@ TEST(ReportVerdicts, TheTextsQuotedRequirementsThatDifferFromTable4AreListed) {
 
 TEST(ReportVerdicts, TheTablesHaveARowPerScenario) {
   ComparisonReport report = paper_only_report();
-  report.columns.push_back(measured_column("s3", paper::PaperPlatform::StratixIII, 38.4, report.scenarios.size()));
+  report.columns.push_back(
+      measured_column("s3", paper::PaperPlatform::StratixIII, 38.4, report.scenarios.size()));
   const std::string csv = comparison_csv(report);
-  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 27 * static_cast<long>(report.columns.size()));
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'),
+            1 + 27 * static_cast<long>(report.columns.size()));
   EXPECT_EQ(csv.rfind("scenario,complexity,state,", 0), 0u);
   const std::string md = comparison_markdown(report, "figure.png");
-  for (const auto& s : report.scenarios) EXPECT_NE(md.find("| " + s.name() + " |"), std::string::npos) << s.name();
+  for (const auto& s : report.scenarios)
+    EXPECT_NE(md.find("| " + s.name() + " |"), std::string::npos) << s.name();
   EXPECT_NE(md.find("![capacity bars"), std::string::npos);
 }
 
@@ -167,36 +190,43 @@ TEST(ReportVerdicts, TheTablesHaveARowPerScenario) {
 TEST(ReportVerdicts, ThePapersCountsAreComputedFromTheColumns) {
   ComparisonReport report = paper_only_report();
   const std::string md = comparison_markdown(report, "figure.png");
-  EXPECT_NE(md.find("The paper's counts are reproduced from its own capacities: Quad core 24/27, Single core "
-                    "15/27, Stratix IV 27/27. The rule is strict: Single core's 25.0 MOPS does not solve "
-                    "simple/relaxed/1.0's 25."),
-            std::string::npos)
+  EXPECT_NE(
+      md.find(
+          "The paper's counts are reproduced from its own capacities: Quad core 24/27, Single core "
+          "15/27, Stratix IV 27/27. The rule is strict: Single core's 25.0 MOPS does not solve "
+          "simple/relaxed/1.0's 25."),
+      std::string::npos)
       << md.substr(0, 2000);
 
   for (auto& c : report.columns) {
-    if (!c.measured && c.stands_for == paper::PaperPlatform::SingleCore) c.capacity_mops.assign(c.capacity_mops.size(), 30.5);
+    if (!c.measured && c.stands_for == paper::PaperPlatform::SingleCore)
+      c.capacity_mops.assign(c.capacity_mops.size(), 30.5);
   }
   int solved_at_30_5 = 0;
   for (const auto& s : report.scenarios) solved_at_30_5 += 30.5 > s.required_mops() ? 1 : 0;
   ASSERT_NE(solved_at_30_5, 15);
   const std::string changed = comparison_markdown(report, "figure.png");
   EXPECT_NE(changed.find("are not all reproduced"), std::string::npos);
-  EXPECT_NE(changed.find("Single core " + std::to_string(solved_at_30_5) + "/27 (the paper says 15)"),
-            std::string::npos);
-  EXPECT_EQ(changed.find("The rule is strict"), std::string::npos) << "no capacity equals a requirement now";
+  EXPECT_NE(
+      changed.find("Single core " + std::to_string(solved_at_30_5) + "/27 (the paper says 15)"),
+      std::string::npos);
+  EXPECT_EQ(changed.find("The rule is strict"), std::string::npos)
+      << "no capacity equals a requirement now";
 }
 
 // The figures in the report's prose come from the presets: the Ethernet link's contribution rate
 // and datagram, the Stratix III replicas' compute ceiling.
 TEST(ReportVerdicts, TheProsesFiguresComeFromThePresets) {
   ComparisonReport report = paper_only_report();
-  report.columns.push_back(measured_column("s3", paper::PaperPlatform::StratixIII, 39.66, report.scenarios.size()));
+  report.columns.push_back(
+      measured_column("s3", paper::PaperPlatform::StratixIII, 39.66, report.scenarios.size()));
   const std::string md = comparison_markdown(report, "figure.png");
   const auto& platform = paper::find_platform("stratix3-ethernet");
   const auto& link = paper::find_link(platform.link);
   const auto& device = paper::find_device(platform.device);
   char rate[32], compute[32];
-  std::snprintf(rate, sizeof rate, "%.1f M contributions/s", paper::link_contribution_rate(link, 24) / 1e6);
+  std::snprintf(rate, sizeof rate, "%.1f M contributions/s",
+                paper::link_contribution_rate(link, 24) / 1e6);
   std::snprintf(compute, sizeof compute, "%d replicas could do %.0f MOPS", device.max_replicas,
                 std::floor(device.max_replicas * paper::fmax_for(device, device.max_replicas).mhz));
   EXPECT_NE(md.find(rate), std::string::npos) << rate;
@@ -255,7 +285,8 @@ TEST(ReportVerdicts, MulticoreMeasurementsSurviveTheirCsv) {
   EXPECT_TRUE(back[0].states_equal_golden);
   EXPECT_TRUE(back[0].pinned);
   EXPECT_FALSE(back[0].realtime);
-  EXPECT_EQ(back[0].setup_note, "pinned to CPU 0; 1; normal priority");  // commas kept out of the field
+  EXPECT_EQ(back[0].setup_note,
+            "pinned to CPU 0; 1; normal priority");  // commas kept out of the field
   EXPECT_EQ(back[1].scenario, m[1].scenario);
   // A kernel the report does not know is refused, naming the line.
   {
@@ -268,7 +299,8 @@ TEST(ReportVerdicts, MulticoreMeasurementsSurviveTheirCsv) {
     read_multicore_measurements_csv(path);
     ADD_FAILURE() << "a row with kernel 'simd' was read";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("line 2: kernel 'simd' is neither scalar nor vector"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("line 2: kernel 'simd' is neither scalar nor vector"),
+              std::string::npos)
         << e.what();
   }
 }

@@ -73,8 +73,8 @@ TEST(SchedulerStream, ChunkedEmissionEqualsEmittingAllAtOnce) {
       for (int r = 0; r < 5; ++r) {
         const Slot& a = all.at(n).slots[r];
         const Slot& b = buffer[i].slots[r];
-        ASSERT_TRUE(a.valid == b.valid && a.first == b.first && a.last == b.last && a.tag == b.tag &&
-                    a.c == b.c)
+        ASSERT_TRUE(a.valid == b.valid && a.first == b.first && a.last == b.last &&
+                    a.tag == b.tag && a.c == b.c)
             << "beat " << n << " slot " << r;
       }
   }
@@ -141,8 +141,8 @@ double expect_utilization(const AttentionCycle& cycle, double bound, const std::
   for (int r = 1; r <= 8; ++r) {
     const host::Schedule s = host::make_schedule(cycle, r);
     // Independent of the schedule's own figure: contributions / (beats x R).
-    const double u = static_cast<double>(cycle.contribution_count()) /
-                     (static_cast<double>(s.beat_count()) * r);
+    const double u =
+        static_cast<double>(cycle.contribution_count()) / (static_cast<double>(s.beat_count()) * r);
     EXPECT_DOUBLE_EQ(u, s.utilization());
     EXPECT_GE(u, bound) << what << " R=" << r;
     worst = std::min(worst, u);
@@ -156,7 +156,8 @@ constexpr double FullSizeWorstUtilization = 0.9993;
 
 TEST(SchedulerUtilization, FullSizeComplexRelaxedFastCycle) {
   const std::uint64_t seed = test::test_seed("utilization complex/relaxed/2.0");
-  workload::AgentSimulator agent(paper::parse_scenario("complex/relaxed/2.0"), workload::default_character(), seed);
+  workload::AgentSimulator agent(paper::parse_scenario("complex/relaxed/2.0"),
+                                 workload::default_character(), seed);
   expect_utilization(agent.cycle(), FullSizeWorstUtilization, "complex/relaxed/2.0 cycle 0");
   agent.advance();
   expect_utilization(agent.cycle(), FullSizeWorstUtilization, "complex/relaxed/2.0 cycle 1");
@@ -188,10 +189,12 @@ INSTANTIATE_TEST_SUITE_P(Complexities, SchedulerUtilizationEveryScenario,
 
 TEST(SchedulerUtilization, SmallerCyclesForEveryReplicaCount) {
   // 100 k contributions, a twentieth of a complex cycle: still at least 99 % for R = 1..8.
-  workload::AgentSimulator agent(paper::parse_scenario("normal/normal/1.0"), workload::default_character(),
+  workload::AgentSimulator agent(paper::parse_scenario("normal/normal/1.0"),
+                                 workload::default_character(),
                                  test::test_seed("utilization normal/normal/1.0 at 100 k"), 100000);
   expect_utilization(agent.cycle(), 0.99, "normal/normal/1.0 at 100k");
-  expect_utilization(random_cycle(40000, test::test_seed("utilization random cycle")), 0.99, "random 40000 emotions");
+  expect_utilization(random_cycle(40000, test::test_seed("utilization random cycle")), 0.99,
+                     "random 40000 emotions");
 }
 
 }  // namespace

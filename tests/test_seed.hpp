@@ -20,7 +20,8 @@ inline constexpr std::uint64_t DefaultSeed = 20261214;
 // The seed EMOCOSIM_SEED's text names; throws std::invalid_argument for anything but a whole
 // unsigned 64-bit number.
 inline std::uint64_t parse_seed(const std::string& text) {
-  const bool digits = !text.empty() && text.find_first_not_of("0123456789abcdefABCDEFxX") == std::string::npos &&
+  const bool digits = !text.empty() &&
+                      text.find_first_not_of("0123456789abcdefABCDEFxX") == std::string::npos &&
                       text[0] != '-' && text[0] != '+';
   char* end = nullptr;
   errno = 0;
@@ -36,7 +37,8 @@ inline std::uint64_t test_seed(const std::string& what) {
   if (const char* env = std::getenv("EMOCOSIM_SEED")) seed = parse_seed(env);
   std::string replay = "EMOCOSIM_SEED=" + std::to_string(seed);
   if (const auto* info = ::testing::UnitTest::GetInstance()->current_test_info()) {
-    replay += " ctest --test-dir build -R '^" + std::string(info->test_suite_name()) + "\\." + info->name() + "$'";
+    replay += " ctest --test-dir build -R '^" + std::string(info->test_suite_name()) + "\\." +
+              info->name() + "$'";
   }
   std::cout << "[seed] " << what << ": " << seed << " (replay: " << replay << ")\n";
   return seed;

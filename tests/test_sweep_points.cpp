@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 // A small replica sweep run for real: co-simulated points, run through the sweep's job
 // pool (one at a time here: the suite itself runs tests in parallel), lie under both ceilings,
-// and the link-bound ones close to the link's (the full-size figures, within a few percent of the lower ceiling, are measured by
-// `make sweep` and recorded in docs/results.md: they take minutes, not a test's seconds).
+// and the link-bound ones close to the link's (the full-size figures, within a few percent of the
+// lower ceiling, are measured by `make sweep` and recorded in docs/results.md: they take minutes,
+// not a test's seconds).
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -37,12 +38,13 @@ TEST(SweepPoints, CosimulatedPointsLieUnderBothCeilings) {
   // paper's two links, one with extrapolated Fmax beyond the device, and the compact stream on the
   // paper's PCIe and on jumbo-frame 10 GbE.
   using emo::StreamForm;
-  const std::vector<SmallPoint> points = {{"stratix3", "pcie-gen4-x16", 1},
-                                          {"stratix4", "pcie-paper", 8},
-                                          {"stratix3", "ethernet-10g", 2},
-                                          {"stratix4", "pcie-gen3-x8", 16},
-                                          {"stratix4", "pcie-paper", 8, StreamForm::Compact},
-                                          {"stratix3", "ethernet-10g-jumbo", 7, StreamForm::Compact}};
+  const std::vector<SmallPoint> points = {
+      {"stratix3", "pcie-gen4-x16", 1},
+      {"stratix4", "pcie-paper", 8},
+      {"stratix3", "ethernet-10g", 2},
+      {"stratix4", "pcie-gen3-x8", 16},
+      {"stratix4", "pcie-paper", 8, StreamForm::Compact},
+      {"stratix3", "ethernet-10g-jumbo", 7, StreamForm::Compact}};
   const std::string dir = ::testing::TempDir();
   std::vector<Job> jobs;
   std::vector<SweepPoint> plan;
@@ -51,12 +53,13 @@ TEST(SweepPoints, CosimulatedPointsLieUnderBothCeilings) {
     // would be a large part of a 20 k cycle's t_e, so it runs ten times the contributions.
     const std::uint64_t contributions = p.form == StreamForm::Compact ? 200'000 : 20'000;
     const std::string form = emo::stream_form_name(p.form);
-    const std::string stem =
-        dir + "/sweep_point_" + p.device + "_" + p.link + "_" + std::to_string(p.replicas) + "_" + form;
+    const std::string stem = dir + "/sweep_point_" + p.device + "_" + p.link + "_" +
+                             std::to_string(p.replicas) + "_" + form;
     jobs.push_back({stem,
-                    {EMOCOSIM_BINARY, "run", "--scenario", "complex/relaxed/2.0", "--seed", "1", "--contributions",
-                     std::to_string(contributions), "--device", p.device, "--link", p.link, "--replicas",
-                     std::to_string(p.replicas), "--stream", form, "--json", stem + ".json", "--no-progress"},
+                    {EMOCOSIM_BINARY, "run", "--scenario", "complex/relaxed/2.0", "--seed", "1",
+                     "--contributions", std::to_string(contributions), "--device", p.device,
+                     "--link", p.link, "--replicas", std::to_string(p.replicas), "--stream", form,
+                     "--json", stem + ".json", "--no-progress"},
                     stem + ".log"});
     SweepPoint sp;
     sp.device = p.device;
@@ -68,8 +71,8 @@ TEST(SweepPoints, CosimulatedPointsLieUnderBothCeilings) {
   }
   const auto results = run_jobs(jobs, 1);
   for (std::size_t i = 0; i < points.size(); ++i) {
-    ASSERT_EQ(results[i].exit_status, 0) << jobs[i].name << ": " << results[i].failure << " (log " << jobs[i].log_path
-                                         << ")";
+    ASSERT_EQ(results[i].exit_status, 0)
+        << jobs[i].name << ": " << results[i].failure << " (log " << jobs[i].log_path << ")";
     const CosimPoint measured = read_cosim_json(jobs[i].name + ".json");
     ASSERT_TRUE(measured.ok) << measured.error;
     EXPECT_EQ(measured.mismatched, 0u);
@@ -79,8 +82,9 @@ TEST(SweepPoints, CosimulatedPointsLieUnderBothCeilings) {
     EXPECT_TRUE(r.under_both()) << jobs[i].name << ": " << measured.mops << " MOPS, compute "
                                 << r.ceilings.compute_mops << ", link " << r.ceilings.link_mops;
     // The JSON's own ceilings agree with the sweep's arithmetic.
-    const double json_link = points[i].form == StreamForm::Paper ? measured.link_ceiling_mops
-                                                                  : measured.compact_link_ceiling_mops;
+    const double json_link = points[i].form == StreamForm::Paper
+                                 ? measured.link_ceiling_mops
+                                 : measured.compact_link_ceiling_mops;
     EXPECT_NEAR(json_link, r.ceilings.link_mops, 1e-6 * r.ceilings.link_mops);
     EXPECT_NEAR(measured.fmax_mhz, r.ceilings.fmax_mhz, 1e-6);
     EXPECT_EQ(measured.fmax_extrapolated, r.ceilings.fmax_extrapolated);
@@ -90,7 +94,8 @@ TEST(SweepPoints, CosimulatedPointsLieUnderBothCeilings) {
       EXPECT_GT(r.fraction_of_lower(), 0.90) << jobs[i].name;
     }
   }
-  EXPECT_EQ(evaluate_sweep_point(plan[0], read_cosim_json(jobs[0].name + ".json")).ceilings.bound(), Bound::Compute);
+  EXPECT_EQ(evaluate_sweep_point(plan[0], read_cosim_json(jobs[0].name + ".json")).ceilings.bound(),
+            Bound::Compute);
 }
 
 // Throughput where the processor is the limit: a compute-bound configuration must reach its
@@ -98,18 +103,19 @@ TEST(SweepPoints, CosimulatedPointsLieUnderBothCeilings) {
 // pipeline (a fixed few hundred cycles against the N / R = 100 000 of the cycle: under 1 % here).
 // A processor that took a beat only every other cycle would reach half of it.
 TEST(SweepPoints, ComputeBoundPointsReachTheComputeCeiling) {
-  const std::vector<SmallPoint> points = {{"stratix3", "pcie-gen4-x16", 1}, {"stratix4", "pcie-gen4-x16", 4}};
+  const std::vector<SmallPoint> points = {{"stratix3", "pcie-gen4-x16", 1},
+                                          {"stratix4", "pcie-gen4-x16", 4}};
   const std::string dir = ::testing::TempDir();
   for (const auto& p : points) {
     const std::string stem = dir + "/compute_point_" + p.device + "_" + std::to_string(p.replicas);
     const std::uint64_t contributions = 100'000 * static_cast<std::uint64_t>(p.replicas);
-    const auto r = run_jobs({{stem,
-                              {EMOCOSIM_BINARY, "run", "--scenario", "complex/relaxed/2.0", "--seed", "1",
-                               "--contributions", std::to_string(contributions), "--device", p.device, "--link",
-                               p.link, "--replicas", std::to_string(p.replicas), "--json", stem + ".json",
-                               "--no-progress"},
-                              stem + ".log"}},
-                            1);
+    const auto r = run_jobs(
+        {{stem,
+          {EMOCOSIM_BINARY, "run", "--scenario", "complex/relaxed/2.0", "--seed", "1",
+           "--contributions", std::to_string(contributions), "--device", p.device, "--link", p.link,
+           "--replicas", std::to_string(p.replicas), "--json", stem + ".json", "--no-progress"},
+          stem + ".log"}},
+        1);
     ASSERT_EQ(r[0].exit_status, 0) << stem << ": " << r[0].failure << " (log " << stem << ".log)";
     const CosimPoint measured = read_cosim_json(stem + ".json");
     ASSERT_TRUE(measured.ok) << measured.error;
@@ -120,8 +126,9 @@ TEST(SweepPoints, ComputeBoundPointsReachTheComputeCeiling) {
     sp.contributions = contributions;
     const SweepResult result = evaluate_sweep_point(sp, measured);
     ASSERT_EQ(result.ceilings.bound(), Bound::Compute) << stem;
-    EXPECT_GT(result.fraction_of_lower(), 0.99) << stem << ": " << measured.mops << " MOPS against a compute ceiling of "
-                                                << result.ceilings.compute_mops;
+    EXPECT_GT(result.fraction_of_lower(), 0.99)
+        << stem << ": " << measured.mops << " MOPS against a compute ceiling of "
+        << result.ceilings.compute_mops;
     EXPECT_LE(result.fraction_of_lower(), 1.0) << stem;
   }
 }
@@ -133,14 +140,17 @@ TEST(SweepReuse, APointOfAnotherSeedIsRefusedBeforeAnythingRuns) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir + "/points");
   const std::string point = dir + "/points/stratix3_pcie-paper_r1_n20000.json";
-  const auto made = run_jobs({{"seed 2 point",
-                               {EMOCOSIM_BINARY, "run", "--scenario", "complex/relaxed/2.0", "--seed", "2",
-                                "--contributions", "20000", "--device", "stratix3", "--link", "pcie-paper",
-                                "--replicas", "1", "--json", point, "--no-progress"},
-                               dir + "/made.log"}},
-                             1);
+  const auto made =
+      run_jobs({{"seed 2 point",
+                 {EMOCOSIM_BINARY, "run", "--scenario", "complex/relaxed/2.0", "--seed", "2",
+                  "--contributions", "20000", "--device", "stratix3", "--link", "pcie-paper",
+                  "--replicas", "1", "--json", point, "--no-progress"},
+                 dir + "/made.log"}},
+               1);
   ASSERT_EQ(made[0].exit_status, 0);
-  EXPECT_EQ(read_reused_cosim_json(point, {"complex/relaxed/2.0", "stratix3", "pcie-paper", 1, 2}).seed, 2u);
+  EXPECT_EQ(
+      read_reused_cosim_json(point, {"complex/relaxed/2.0", "stratix3", "pcie-paper", 1, 2}).seed,
+      2u);
   try {
     read_reused_cosim_json(point, {"complex/relaxed/2.0", "stratix3", "pcie-paper", 1, 1});
     FAIL() << "a seed-2 report was taken for seed 1";
@@ -148,21 +158,26 @@ TEST(SweepReuse, APointOfAnotherSeedIsRefusedBeforeAnythingRuns) {
     EXPECT_NE(std::string(e.what()).find(point), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("seed 2"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(read_reused_cosim_json(point, {"complex/relaxed/2.0", "stratix3", "pcie-paper", 2, 2}),
-               std::invalid_argument);
+  EXPECT_THROW(
+      read_reused_cosim_json(point, {"complex/relaxed/2.0", "stratix3", "pcie-paper", 2, 2}),
+      std::invalid_argument);
 
   // The tool: exit 2 and one line, and no point run (the log of the first job would be there).
   const std::string log = dir + "/emosweep.log";
-  const auto r = run_jobs({{"emosweep --reuse",
-                            {EMOSWEEP_BINARY, "--quick", "--replicas", "1", "--contributions", "20000", "--seed", "1",
-                             "--reuse", "--out", dir, "--emocosim", EMOCOSIM_BINARY},
-                            log}},
-                          1);
+  const auto r =
+      run_jobs({{"emosweep --reuse",
+                 {EMOSWEEP_BINARY, "--quick", "--replicas", "1", "--contributions", "20000",
+                  "--seed", "1", "--reuse", "--out", dir, "--emocosim", EMOCOSIM_BINARY},
+                 log}},
+               1);
   EXPECT_EQ(r[0].exit_status, 2);
   std::ifstream in(log);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  EXPECT_NE(text.find(point + ": reused report made with seed 2, this run asks for 1"), std::string::npos) << text;
-  EXPECT_FALSE(std::filesystem::exists(dir + "/points/stratix4_pcie-paper_r1_n20000.log")) << "a point ran";
+  EXPECT_NE(text.find(point + ": reused report made with seed 2, this run asks for 1"),
+            std::string::npos)
+      << text;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/points/stratix4_pcie-paper_r1_n20000.log"))
+      << "a point ran";
 }
 
 // emoreport --reuse: multicore measurements made with another seed are refused, naming the file.
@@ -193,15 +208,17 @@ TEST(ReportReuse, MulticoreMeasurementsOfAnotherSeedAreRefused) {
   ASSERT_EQ(read_multicore_measurements_csv(csv).front().seed, 2u);
   const std::string log = dir + "/emoreport.log";
   const auto r = run_jobs({{"emoreport --reuse",
-                            {EMOREPORT_BINARY, "--quick", "--seed", "1", "--reuse", "--out", dir, "--emocosim",
-                             EMOCOSIM_BINARY},
+                            {EMOREPORT_BINARY, "--quick", "--seed", "1", "--reuse", "--out", dir,
+                             "--emocosim", EMOCOSIM_BINARY},
                             log}},
                           1);
   EXPECT_EQ(r[0].exit_status, 2);
   std::ifstream in(log);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  EXPECT_NE(text.find(csv + ": reused measurements made with seed 2 and 2 cycles, this run asks for seed 1"),
-            std::string::npos)
+  EXPECT_NE(
+      text.find(csv +
+                ": reused measurements made with seed 2 and 2 cycles, this run asks for seed 1"),
+      std::string::npos)
       << text;
   EXPECT_TRUE(!std::filesystem::exists(dir + "/cosim") || std::filesystem::is_empty(dir + "/cosim"))
       << "a co-simulation ran";

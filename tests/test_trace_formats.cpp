@@ -32,7 +32,7 @@ AttentionCycle sample_cycle(std::size_t emotions) {
     for (std::size_t i = 0; i <= e % 6; ++i) {
       bits = bits * 1664525u + 1013904223u;
       Contribution c;
-      c.a = (bits & 0x807FFFFFu) | 0x3E000000u;     // normal values around 0.1-0.5
+      c.a = (bits & 0x807FFFFFu) | 0x3E000000u;       // normal values around 0.1-0.5
       c.x0 = e % 7 == 0 ? 0x00000001u : 0x3f000000u;  // smallest subnormal
       c.dx = 0x40400000u;
       c.y0 = e % 5 == 0 ? 0x80000000u : 0xbf800000u;  // -0.0
@@ -54,7 +54,8 @@ workload::TraceHeader sample_header() {
   h.epsilon_low = 0.1;
   h.epsilon_high = 0.25;
   h.target_contributions = 1000000;
-  h.character = {workload::CharacterEntry{"importance", 1, 2, 3, 4, 5}, workload::CharacterEntry{"urgency", 6, 7, 8, 9, 10}};
+  h.character = {workload::CharacterEntry{"importance", 1, 2, 3, 4, 5},
+                 workload::CharacterEntry{"urgency", 6, 7, 8, 9, 10}};
   return h;
 }
 
@@ -73,7 +74,8 @@ std::string error_of(F f) {
 
 TEST(TraceBinary, RoundTripIsBitExactWithHeader) {
   const std::string path = scratch_path("roundtrip.bin");
-  const std::vector<AttentionCycle> cycles = {sample_cycle(10000), sample_cycle(1), AttentionCycle{}};
+  const std::vector<AttentionCycle> cycles = {sample_cycle(10000), sample_cycle(1),
+                                              AttentionCycle{}};
   workload::write_binary_trace(path, sample_header(), cycles);
   workload::TraceHeader header;
   const std::vector<AttentionCycle> back = workload::read_binary_trace(path, &header);
@@ -81,7 +83,8 @@ TEST(TraceBinary, RoundTripIsBitExactWithHeader) {
   expected.cycle_count = 3;
   EXPECT_EQ(header, expected);
   ASSERT_EQ(back.size(), cycles.size());
-  for (std::size_t k = 0; k < cycles.size(); ++k) EXPECT_TRUE(back[k] == cycles[k]) << "cycle " << k;
+  for (std::size_t k = 0; k < cycles.size(); ++k)
+    EXPECT_TRUE(back[k] == cycles[k]) << "cycle " << k;
   std::remove(path.c_str());
 }
 
@@ -350,7 +353,8 @@ TEST_F(BadBinaryTrace, CycleCountsDisagreeWithChunks) {
   b.header(1);
   b.cycle(0, 2, 5);  // says 5 contributions, the chunk holds 3
   b.chunk({1, 2});
-  expect(read_error(b), "cycle 0", "counts disagree: the cycle header says 5 contributions, its chunks hold 3");
+  expect(read_error(b), "cycle 0",
+         "counts disagree: the cycle header says 5 contributions, its chunks hold 3");
 }
 
 TEST_F(BadBinaryTrace, CycleEmotionCountTooSmallForItsChunks) {
@@ -366,13 +370,15 @@ TEST_F(BadBinaryTrace, ChunkCountsDisagreeWithRecords) {
   b.header(1);
   b.cycle(0, 2, 4);
   b.chunk({1, 2}, 2);  // the chunk header claims 2 contributions, the records hold 3
-  expect(read_error(b), "cycle 0, chunk 0", "counts disagree: the chunk header says 2 contributions, its records hold more");
+  expect(read_error(b), "cycle 0, chunk 0",
+         "counts disagree: the chunk header says 2 contributions, its records hold more");
   TraceBytes c;
   c.header(1);
   c.cycle(0, 2, 4);
   c.chunk({1, 2}, 4);  // claims 4, holds 3, and another chunk's bytes follow
   c.cycle(1, 1, 1);
-  expect(read_error(c), "cycle 0, chunk 0", "counts disagree: the chunk header says 4 contributions, its records hold 3");
+  expect(read_error(c), "cycle 0, chunk 0",
+         "counts disagree: the chunk header says 4 contributions, its records hold 3");
 }
 
 TEST_F(BadBinaryTrace, NonFiniteRefusedUnlessAllowed) {
@@ -434,7 +440,8 @@ TEST_F(BadCsvTrace, TrailingGarbageInANumber) {
 }
 
 TEST_F(BadCsvTrace, OverflowingNumber) {
-  expect(read_error(header_ + "1,1e39,0.5,3,-1,0.5,0.3\n"), 2, "field a: '1e39' overflows binary32");
+  expect(read_error(header_ + "1,1e39,0.5,3,-1,0.5,0.3\n"), 2,
+         "field a: '1e39' overflows binary32");
 }
 
 TEST_F(BadCsvTrace, NegativeOrNonIntegerEmotionId) {
@@ -473,8 +480,7 @@ TEST_F(BadCsvTrace, StreamedReaderReportsTheSameLine) {
   std::vector<Contribution> cs;
   // The bad row is read ahead while finishing emotion 1.
   const std::string message = error_of([&] {
-    while (reader.next_emotion(id, cs)) {
-    }
+    while (reader.next_emotion(id, cs)) {}
   });
   expect(message, 4, "field w");
 }

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
-// The committed traces (workload/traces/): their golden results match the committed digests, the agent
-// regenerates them byte for byte, and the scheduler's stream is right on every cycle for every
-// replica count. The fuzz corpus (workload/trace/fuzz/corpus/) replayed through the fuzz target and the
-// readers. The emotrace and emosched tools' output, one-line errors and exit status (2 for bad
-// input, cli/).
+// The committed traces (workload/traces/): their golden results match the committed digests, the
+// agent regenerates them byte for byte, and the scheduler's stream is right on every cycle for
+// every replica count. The fuzz corpus (workload/trace/fuzz/corpus/) replayed through the fuzz
+// target and the readers. The emotrace and emosched tools' output, one-line errors and exit status
+// (2 for bad input, cli/).
 #include <gtest/gtest.h>
 
 #include <dirent.h>
@@ -31,7 +31,9 @@ const std::string Root = EMOCOSIM_SOURCE_DIR;
 
 using test::CommittedTrace;
 
-std::vector<CommittedTrace> committed_traces() { return test::committed_traces(Root + "/workload/traces"); }
+std::vector<CommittedTrace> committed_traces() {
+  return test::committed_traces(Root + "/workload/traces");
+}
 
 std::vector<AttentionCycle> load(const std::string& path, workload::TraceHeader* header = nullptr) {
   if (workload::is_csv_path(path)) return {workload::read_csv_trace(path)};
@@ -68,8 +70,9 @@ TEST(TraceReplay, TheAgentRegeneratesEachCommittedTraceByteForByte) {
     if (workload::is_csv_path(t.file)) continue;
     const std::string path = Root + "/workload/traces/" + t.file;
     const workload::TraceHeader h = workload::BinaryTraceReader(path).header();
-    workload::AgentSimulator agent(paper::parse_scenario(h.scenario), workload::Character::from_entries(h.character), h.seed,
-                         h.target_contributions);
+    workload::AgentSimulator agent(paper::parse_scenario(h.scenario),
+                                   workload::Character::from_entries(h.character), h.seed,
+                                   h.target_contributions);
     const std::string again = test::scratch_path("regenerated.bin");
     workload::BinaryTraceWriter writer(again, agent.trace_header());
     for (std::uint32_t k = 0; k < h.cycle_count; ++k) {
@@ -115,7 +118,8 @@ TEST(TraceFuzzCorpus, EveryFileGoesThroughTheFuzzTargetWithoutEscapingErrors) {
   ASSERT_GE(files.size(), 20u);
   for (const std::string& f : files) {
     const std::string bytes = test::read_file(Root + "/workload/trace/fuzz/corpus/" + f);
-    EXPECT_NO_THROW(LLVMFuzzerTestOneInput(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()))
+    EXPECT_NO_THROW(
+        LLVMFuzzerTestOneInput(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()))
         << f;
   }
 }
@@ -160,7 +164,9 @@ TEST(EmotraceTool, BadTraceGivesOneLineNamingFileAndRecordAndExitTwo) {
   const RunResult r = run_emotrace("golden --trace " + bad);
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  EXPECT_NE(r.err.find(bad + ": cycle 0, chunk 0, emotion 1 (id 101): 0 contributions"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(bad + ": cycle 0, chunk 0, emotion 1 (id 101): 0 contributions"),
+            std::string::npos)
+      << r.err;
   const std::string bad_csv = Root + "/workload/trace/fuzz/corpus/bad_number.csv";
   const RunResult c = run_emotrace("info --trace " + bad_csv);
   EXPECT_EQ(c.status, 2);
@@ -171,7 +177,9 @@ TEST(EmotraceTool, BadTraceGivesOneLineNamingFileAndRecordAndExitTwo) {
 
 TEST(EmotraceTool, GoldenWritesResultsWhoseDigestIsTheCommittedOne) {
   const std::string results = test::scratch_path("results.csv");
-  const RunResult r = run_emotrace("golden --trace " + Root + "/workload/traces/agent_normal_normal_1.0.bin --results " + results);
+  const RunResult r =
+      run_emotrace("golden --trace " + Root +
+                   "/workload/traces/agent_normal_normal_1.0.bin --results " + results);
   EXPECT_EQ(r.status, 0) << r.err;
   const std::vector<workload::EmotionResult> rows = workload::read_results_csv(results);
   ResultsDigest digest;
@@ -186,8 +194,12 @@ TEST(EmotraceTool, GoldenWritesResultsWhoseDigestIsTheCommittedOne) {
 
 TEST(EmotraceTool, GenerateIsDeterministicAndPrintsItsSeed) {
   const std::string a = test::scratch_path("gen_a.bin"), b = test::scratch_path("gen_b.bin");
-  const RunResult ra = run_emotrace("generate --scenario simple/relaxed/1.0 --seed 99 --cycles 2 --contributions 3000 --out " + a);
-  const RunResult rb = run_emotrace("generate --scenario simple/relaxed/1.0 --seed 99 --cycles 2 --contributions 3000 --out " + b);
+  const RunResult ra = run_emotrace(
+      "generate --scenario simple/relaxed/1.0 --seed 99 --cycles 2 --contributions 3000 --out " +
+      a);
+  const RunResult rb = run_emotrace(
+      "generate --scenario simple/relaxed/1.0 --seed 99 --cycles 2 --contributions 3000 --out " +
+      b);
   EXPECT_EQ(ra.status, 0) << ra.err;
   EXPECT_NE(ra.out.find("seed 99"), std::string::npos) << ra.out;
   EXPECT_TRUE(test::read_file(a) == test::read_file(b));
@@ -205,13 +217,17 @@ TEST(EmoschedTool, UtilizationNamesEachReplicaCountAndTheWorst) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.err, "");
   const std::string header = r.out.substr(0, r.out.find('\n'));
-  for (const char* column : {"R=1 ", "R=4 ", "R=5 ", "R=8 "}) EXPECT_NE(header.find(column), std::string::npos) << header;
+  for (const char* column : {"R=1 ", "R=4 ", "R=5 ", "R=8 "})
+    EXPECT_NE(header.find(column), std::string::npos) << header;
   EXPECT_EQ(header.find("R=2 "), std::string::npos) << header;
   const std::vector<AttentionCycle> cycles = workload::read_binary_trace(trace);
   double worst = 1;
   for (std::size_t k = 0; k < cycles.size(); ++k) {
-    EXPECT_NE(r.out.find("\nagent_normal_normal_1.0.bin #" + std::to_string(k) + " "), std::string::npos) << r.out;
-    for (int replicas : {1, 4, 5, 8}) worst = std::min(worst, host::make_schedule(cycles[k], replicas).utilization());
+    EXPECT_NE(r.out.find("\nagent_normal_normal_1.0.bin #" + std::to_string(k) + " "),
+              std::string::npos)
+        << r.out;
+    for (int replicas : {1, 4, 5, 8})
+      worst = std::min(worst, host::make_schedule(cycles[k], replicas).utilization());
   }
   char worst_line[64];
   std::snprintf(worst_line, sizeof worst_line, "\nworst: %.4f%%\n", 100 * worst);

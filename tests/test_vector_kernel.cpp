@@ -57,7 +57,8 @@ TEST(VectorKernel, TheDispatchedTargetIsTheBestRunnableOneAndTheScalarFallbackIs
   EXPECT_STREQ(kernels().back().name, "SCALAR");
   EXPECT_EQ(kernels().back().float_lanes, 1u);
   // Forcing a target really selects it: the targets found are distinct.
-  for (std::size_t i = 1; i < kernels().size(); ++i) EXPECT_NE(kernels()[i].target, kernels()[i - 1].target);
+  for (std::size_t i = 1; i < kernels().size(); ++i)
+    EXPECT_NE(kernels()[i].target, kernels()[i - 1].target);
 }
 
 // ---- exp on every input ------------------------------------------------------------------------
@@ -74,8 +75,8 @@ struct TargetExpCheck {
 constexpr std::size_t ReportedMismatches = 8;
 
 // Inputs [begin, end) of every target against fp_exp, computed once per chunk.
-std::vector<TargetExpCheck> check_exp_slice(std::uint64_t begin, std::uint64_t end, std::uint64_t stride,
-                                            std::uint64_t chunk) {
+std::vector<TargetExpCheck> check_exp_slice(std::uint64_t begin, std::uint64_t end,
+                                            std::uint64_t stride, std::uint64_t chunk) {
   std::vector<TargetExpCheck> checks(kernels().size());
   std::vector<std::uint32_t> in(chunk), scalar(chunk), vector(chunk);
   for (std::uint64_t lo = begin; lo < end; lo += stride) {
@@ -88,7 +89,8 @@ std::vector<TargetExpCheck> check_exp_slice(std::uint64_t begin, std::uint64_t e
       kernels()[t].exp(in.data(), vector.data(), n);
       for (std::size_t i = 0; i < n; ++i) {
         if (vector[i] == scalar[i]) continue;
-        if (checks[t].first.size() < ReportedMismatches) checks[t].first.push_back({in[i], vector[i], scalar[i]});
+        if (checks[t].first.size() < ReportedMismatches)
+          checks[t].first.push_back({in[i], vector[i], scalar[i]});
         ++checks[t].mismatches;
       }
     }
@@ -104,7 +106,8 @@ TEST(VectorExp, EqualsTheScalarModelOnAllInputsForEveryTarget) {
   std::vector<std::thread> workers;
   // Interleaved chunks, so that every thread gets its share of the costly exponents.
   for (unsigned w = 0; w < threads; ++w) {
-    workers.emplace_back([&, w] { partial[w] = check_exp_slice(w * Chunk, All, threads * Chunk, Chunk); });
+    workers.emplace_back(
+        [&, w] { partial[w] = check_exp_slice(w * Chunk, All, threads * Chunk, Chunk); });
   }
   for (auto& w : workers) w.join();
   for (std::size_t t = 0; t < kernels().size(); ++t) {
@@ -116,7 +119,8 @@ TEST(VectorExp, EqualsTheScalarModelOnAllInputsForEveryTarget) {
                       << ", the scalar model gives " << hex(m.scalar);
       }
     }
-    std::printf("%s: 2^32 inputs, %llu mismatches\n", kernels()[t].name, static_cast<unsigned long long>(mismatches));
+    std::printf("%s: 2^32 inputs, %llu mismatches\n", kernels()[t].name,
+                static_cast<unsigned long long>(mismatches));
     EXPECT_EQ(mismatches, 0u) << kernels()[t].name;
   }
 }
@@ -126,7 +130,8 @@ TEST(VectorExp, EqualsTheScalarModelOnSpecialInputsInEveryLane) {
   const std::vector<std::uint32_t> centres = {
       0x00000000u, 0x80000000u, 0x00000001u, 0x807FFFFFu, 0x00800000u,  // zeros, subnormals
       0x7F800000u, 0xFF800000u, 0x7F800001u, 0xFFC00000u, 0x7FFFFFFFu,  // inf, NaNs
-      0x42B17217u, 0xC2CFF1B5u, 0xC2AEAC50u,  // last finite result, underflow to 0, first subnormal result
+      0x42B17217u, 0xC2CFF1B5u, 0xC2AEAC50u,  // last finite result, underflow to 0, first subnormal
+                                              // result
       0x32800000u, 0xB2800000u, 0x3F800000u, 0xBF800000u,  // |x| = 2^-26, +-1
       0x42000000u, 0xC2000000u, 0x43000000u, 0xC3160000u,  // the tanh clamp, 128, -150
       0x7F7FFFFFu, 0xFF7FFFFFu};
@@ -146,7 +151,8 @@ TEST(VectorExp, EqualsTheScalarModelOnSpecialInputsInEveryLane) {
         std::vector<std::uint32_t> out(count + 1, 0xDEADBEEFu);
         k.exp(in.data(), out.data(), count);
         for (std::size_t i = 0; i < count; ++i) {
-          ASSERT_EQ(hex(out[i]), hex(golden::fp_exp(in[i]))) << k.name << ": exp(" << hex(in[i]) << ")";
+          ASSERT_EQ(hex(out[i]), hex(golden::fp_exp(in[i])))
+              << k.name << ": exp(" << hex(in[i]) << ")";
         }
         ASSERT_EQ(out[count], 0xDEADBEEFu) << k.name << " wrote past the end";
       }
@@ -166,17 +172,32 @@ std::vector<Contribution> edge_case_contributions() {
   const std::vector<Contribution> bases = {
       {bits_of(0.5f), bits_of(0.5f), bits_of(3.0f), bits_of(-1.0f), bits_of(0.5f), bits_of(0.3f)},
       {bits_of(0.9f), bits_of(0.1f), bits_of(17.5f), bits_of(1.0f), bits_of(1.0f), bits_of(2.0f)},
-      {bits_of(0.25f), bits_of(0.75f), bits_of(-8.0f), bits_of(0.5f), bits_of(2.0f), bits_of(-0.125f)},
+      {bits_of(0.25f), bits_of(0.75f), bits_of(-8.0f), bits_of(0.5f), bits_of(2.0f),
+       bits_of(-0.125f)},
   };
-  const std::vector<std::uint32_t> specials = {
-      Nan, NegativeNan, SignallingNan, 0x7FFFFFFFu, Inf, NegativeInf, 0x00000000u, 0x80000000u,
-      Subnormal, LargestSubnormal, bits_of(1e30f), bits_of(-1e30f), bits_of(3.4028235e38f), bits_of(1e-38f),
-      bits_of(17.4f), bits_of(-17.4f), bits_of(16.0f), bits_of(1e-20f)};
+  const std::vector<std::uint32_t> specials = {Nan,
+                                               NegativeNan,
+                                               SignallingNan,
+                                               0x7FFFFFFFu,
+                                               Inf,
+                                               NegativeInf,
+                                               0x00000000u,
+                                               0x80000000u,
+                                               Subnormal,
+                                               LargestSubnormal,
+                                               bits_of(1e30f),
+                                               bits_of(-1e30f),
+                                               bits_of(3.4028235e38f),
+                                               bits_of(1e-38f),
+                                               bits_of(17.4f),
+                                               bits_of(-17.4f),
+                                               bits_of(16.0f),
+                                               bits_of(1e-20f)};
   std::vector<Contribution> out = bases;
   for (const Contribution& base : bases) {
     for (std::uint32_t Contribution::*field :
-         {&Contribution::a, &Contribution::x0, &Contribution::dx, &Contribution::y0, &Contribution::dy,
-          &Contribution::w}) {
+         {&Contribution::a, &Contribution::x0, &Contribution::dx, &Contribution::y0,
+          &Contribution::dy, &Contribution::w}) {
       for (const std::uint32_t s : specials) {
         Contribution c = base;
         c.*field = s;
@@ -196,13 +217,14 @@ std::vector<Contribution> edge_case_contributions() {
     out.push_back(subnormal_result);
   }
   // The committed hand-made case: a - x0 overflows to inf, then inf * dx.
-  out.push_back({bits_of(3.4028235e38f), bits_of(-3.4028235e38f), bits_of(1.0f), 0, bits_of(1.0f), bits_of(1.0f)});
+  out.push_back({bits_of(3.4028235e38f), bits_of(-3.4028235e38f), bits_of(1.0f), 0, bits_of(1.0f),
+                 bits_of(1.0f)});
   return out;
 }
 
 std::string describe(const Contribution& c) {
-  return "(a " + hex(c.a) + ", x0 " + hex(c.x0) + ", dx " + hex(c.dx) + ", y0 " + hex(c.y0) + ", dy " + hex(c.dy) +
-         ", w " + hex(c.w) + ")";
+  return "(a " + hex(c.a) + ", x0 " + hex(c.x0) + ", dx " + hex(c.dx) + ", y0 " + hex(c.y0) +
+         ", dy " + hex(c.dy) + ", w " + hex(c.w) + ")";
 }
 
 TEST(VectorKernel, ContributionValuesEqualTheScalarModelOnEdgeCasesInEveryLaneAndTail) {
@@ -215,7 +237,8 @@ TEST(VectorKernel, ContributionValuesEqualTheScalarModelOnEdgeCasesInEveryLaneAn
         std::vector<std::uint32_t> out(count + 1, 0xDEADBEEFu);
         k.contribution_values(in.data(), count, out.data());
         for (std::size_t i = 0; i < count; ++i) {
-          ASSERT_EQ(hex(out[i]), hex(golden::contribution_value(in[i]))) << k.name << ": " << describe(in[i]);
+          ASSERT_EQ(hex(out[i]), hex(golden::contribution_value(in[i])))
+              << k.name << ": " << describe(in[i]);
         }
         ASSERT_EQ(out[count], 0xDEADBEEFu) << k.name << " wrote past the end";
       }
@@ -230,14 +253,15 @@ Contribution random_contribution(std::mt19937_64& rng) {
     const auto word = [&] { return static_cast<std::uint32_t>(rng()); };
     return {word(), word(), word(), word(), word(), word()};
   }
-  return {bits_of(unit(rng)),          bits_of(unit(rng)),          bits_of(20.0f * signed_unit(rng)),
-          bits_of(signed_unit(rng)),   bits_of(2.0f * unit(rng)),   bits_of(2.0f * signed_unit(rng))};
+  return {bits_of(unit(rng)),        bits_of(unit(rng)),        bits_of(20.0f * signed_unit(rng)),
+          bits_of(signed_unit(rng)), bits_of(2.0f * unit(rng)), bits_of(2.0f * signed_unit(rng))};
 }
 
 // Emotions of 1 to 6 contributions, drawn from the edge cases and from random ones.
 AttentionCycle edge_case_cycle(std::mt19937_64& rng, std::size_t emotions) {
   const std::vector<Contribution> cases = edge_case_contributions();
-  std::uniform_int_distribution<std::size_t> size(1, MaxContributionsPerEmotion), pick(0, cases.size() - 1);
+  std::uniform_int_distribution<std::size_t> size(1, MaxContributionsPerEmotion),
+      pick(0, cases.size() - 1);
   std::bernoulli_distribution from_cases(0.5);
   AttentionCycle cycle;
   std::vector<Contribution> e;
@@ -258,15 +282,16 @@ golden::ContributionBatch batch_of(const AttentionCycle& cycle) {
 }
 
 // The three ways in (a whole cycle, listed emotions, columns) against golden_results.
-void expect_every_path_equals_golden(const AttentionCycle& cycle, const VectorKernel& k, const std::string& what) {
+void expect_every_path_equals_golden(const AttentionCycle& cycle, const VectorKernel& k,
+                                     const std::string& what) {
   const std::vector<std::uint32_t> golden = golden::golden_results(cycle);
   const auto report = [&](const std::vector<std::uint32_t>& got, const char* path) {
     ASSERT_EQ(got.size(), golden.size());
     int shown = 0;
     for (std::size_t e = 0; e < golden.size(); ++e) {
       if (got[e] != golden[e] && ++shown <= 5) {
-        ADD_FAILURE() << k.name << ", " << path << ", " << what << ": emotion " << e << " gives " << hex(got[e])
-                      << ", golden_results " << hex(golden[e]);
+        ADD_FAILURE() << k.name << ", " << path << ", " << what << ": emotion " << e << " gives "
+                      << hex(got[e]) << ", golden_results " << hex(golden[e]);
       }
     }
   };
@@ -288,7 +313,8 @@ TEST(VectorKernel, EmotionStatesEqualTheScalarModelOnEdgeCasesForEverySizeAround
   for (const VectorKernel& k : kernels()) {
     // Batches of 0 to 3 vector widths and one more emotion, so every tail length comes up.
     for (std::size_t emotions = 0; emotions <= 3 * k.float_lanes + 1; ++emotions) {
-      expect_every_path_equals_golden(edge_case_cycle(rng, emotions), k, std::to_string(emotions) + " emotions");
+      expect_every_path_equals_golden(edge_case_cycle(rng, emotions), k,
+                                      std::to_string(emotions) + " emotions");
     }
     // One large cycle: many blocks of the batch path.
     expect_every_path_equals_golden(edge_case_cycle(rng, 20000), k, "20000 emotions");
@@ -303,7 +329,8 @@ TEST(VectorKernel, OneContributionEmotionsAreTheirContributionAndEmptyOnesTheAcc
   for (const VectorKernel& k : kernels()) {
     const std::vector<std::uint32_t> s = golden::cycle_emotion_values(cycle, k);
     for (std::size_t i = 0; i < cases.size(); ++i) {
-      ASSERT_EQ(hex(s[i]), hex(golden::contribution_value(cases[i]))) << k.name << ": " << describe(cases[i]);
+      ASSERT_EQ(hex(s[i]), hex(golden::contribution_value(cases[i])))
+          << k.name << ": " << describe(cases[i]);
     }
     EXPECT_EQ(hex(s.back()), hex(golden::AccumulatorStart)) << k.name;
   }
@@ -316,7 +343,8 @@ TEST(VectorKernel, AnEmotionLongerThanABlockIsSummedInOrder) {
   AttentionCycle cycle;
   cycle.add_emotion(0, e);
   cycle.add_emotion(1, e.data(), 3);
-  for (const VectorKernel& k : kernels()) expect_every_path_equals_golden(cycle, k, "a 5000-contribution emotion");
+  for (const VectorKernel& k : kernels())
+    expect_every_path_equals_golden(cycle, k, "a 5000-contribution emotion");
 }
 
 // ---- the compact region: appraisals and a parameter table ------------------------------------
@@ -324,7 +352,8 @@ TEST(VectorKernel, AnEmotionLongerThanABlockIsSummedInOrder) {
 // A compact form of contributions: the table of their distinct tuples in first-appearance order
 // (found here with a std::map, apart from the blackboard's own indexer) and each one's index.
 struct CompactForm {
-  std::unique_ptr<golden::CompactParameterTable> table = std::make_unique<golden::CompactParameterTable>();
+  std::unique_ptr<golden::CompactParameterTable> table =
+      std::make_unique<golden::CompactParameterTable>();
   std::vector<std::uint32_t> a;
   std::vector<std::uint8_t> index;
   std::vector<std::uint32_t> begins{0};
@@ -378,15 +407,29 @@ std::vector<Tuple> tuple_pool(std::mt19937_64& rng) {
 
 // Appraisals that are special values, saturate tanh, or are typical.
 std::vector<std::uint32_t> edge_case_appraisals() {
-  return {bits_of(0.5f), bits_of(0.9f), bits_of(0.1f), Nan, NegativeNan, SignallingNan, Inf, NegativeInf, 0u,
-          0x80000000u, Subnormal, LargestSubnormal, bits_of(1e30f), bits_of(-1e30f), bits_of(3.4028235e38f),
+  return {bits_of(0.5f),
+          bits_of(0.9f),
+          bits_of(0.1f),
+          Nan,
+          NegativeNan,
+          SignallingNan,
+          Inf,
+          NegativeInf,
+          0u,
+          0x80000000u,
+          Subnormal,
+          LargestSubnormal,
+          bits_of(1e30f),
+          bits_of(-1e30f),
+          bits_of(3.4028235e38f),
           bits_of(17.4f)};
 }
 
 // Contributions over exactly `entries` tuples of the pool (the later pool entries, every special
 // value among them, are taken from the end when the table is small), each tuple with several
 // appraisals, shuffled so that every entry comes up in every lane.
-std::vector<Contribution> contributions_over(const std::vector<Tuple>& pool, std::size_t entries, std::mt19937_64& rng) {
+std::vector<Contribution> contributions_over(const std::vector<Tuple>& pool, std::size_t entries,
+                                             std::mt19937_64& rng) {
   const std::vector<std::uint32_t> appraisals = edge_case_appraisals();
   std::vector<Contribution> out;
   for (std::size_t t = 0; t < entries; ++t) {
@@ -402,8 +445,16 @@ std::vector<Contribution> contributions_over(const std::vector<Tuple>& pool, std
 // The table sizes that reach each way of reading it: one entry, one vector, just over, the
 // largest looked up in registers (4 vectors), just over (gathered), the whole table.
 std::vector<std::size_t> table_sizes(const VectorKernel& k) {
-  std::set<std::size_t> sizes = {1, 2, k.float_lanes, k.float_lanes + 1, 2 * k.float_lanes + 1, 4 * k.float_lanes,
-                                 4 * k.float_lanes + 1, 19, 255, golden::CompactTableEntries};
+  std::set<std::size_t> sizes = {1,
+                                 2,
+                                 k.float_lanes,
+                                 k.float_lanes + 1,
+                                 2 * k.float_lanes + 1,
+                                 4 * k.float_lanes,
+                                 4 * k.float_lanes + 1,
+                                 19,
+                                 255,
+                                 golden::CompactTableEntries};
   return {sizes.begin(), sizes.end()};
 }
 
@@ -424,8 +475,8 @@ TEST(CompactKernel, ContributionValuesEqualTheScalarModelOnEdgeCasesForEveryTabl
         for (std::size_t count = in.size() - start - std::min(in.size() - start, k.float_lanes);
              count <= in.size() - start; ++count) {
           std::vector<std::uint32_t> out(count + 1, 0xDEADBEEFu);
-          k.compact_contribution_values(form->a.data() + start, form->index.data() + start, count, *form->table,
-                                        out.data());
+          k.compact_contribution_values(form->a.data() + start, form->index.data() + start, count,
+                                        *form->table, out.data());
           for (std::size_t i = 0; i < count; ++i) {
             ASSERT_EQ(hex(out[i]), hex(golden::contribution_value(in[start + i])))
                 << k.name << ", a table of " << entries << ": " << describe(in[start + i]);
@@ -439,10 +490,11 @@ TEST(CompactKernel, ContributionValuesEqualTheScalarModelOnEdgeCasesForEveryTabl
 
 // Emotions of 0 to 8 contributions (more than the RTL's six, and none, as the model allows) over
 // a table of `entries` tuples.
-AttentionCycle compact_edge_case_cycle(const std::vector<Tuple>& pool, std::size_t entries, std::size_t emotions,
-                                       std::mt19937_64& rng) {
+AttentionCycle compact_edge_case_cycle(const std::vector<Tuple>& pool, std::size_t entries,
+                                       std::size_t emotions, std::mt19937_64& rng) {
   const std::vector<Contribution> cases = contributions_over(pool, entries, rng);
-  std::uniform_int_distribution<std::size_t> size(0, MaxContributionsPerEmotion + 2), pick(0, cases.size() - 1);
+  std::uniform_int_distribution<std::size_t> size(0, MaxContributionsPerEmotion + 2),
+      pick(0, cases.size() - 1);
   AttentionCycle cycle;
   std::vector<Contribution> e;
   for (std::size_t id = 0; id < emotions; ++id) {
@@ -454,7 +506,8 @@ AttentionCycle compact_edge_case_cycle(const std::vector<Tuple>& pool, std::size
   return cycle;
 }
 
-void expect_compact_equals_golden(const AttentionCycle& cycle, const VectorKernel& k, const std::string& what) {
+void expect_compact_equals_golden(const AttentionCycle& cycle, const VectorKernel& k,
+                                  const std::string& what) {
   const std::optional<CompactForm> form = compact_form(cycle);
   ASSERT_TRUE(form.has_value()) << what;
   const std::vector<std::uint32_t> golden = golden::golden_results(cycle);
@@ -463,8 +516,8 @@ void expect_compact_equals_golden(const AttentionCycle& cycle, const VectorKerne
   int shown = 0;
   for (std::size_t e = 0; e < golden.size(); ++e) {
     if (out[e] != golden[e] && ++shown <= 5) {
-      ADD_FAILURE() << k.name << ", compact, " << what << ": emotion " << e << " gives " << hex(out[e])
-                    << ", golden_results " << hex(golden[e]);
+      ADD_FAILURE() << k.name << ", compact, " << what << ": emotion " << e << " gives "
+                    << hex(out[e]) << ", golden_results " << hex(golden[e]);
     }
   }
   EXPECT_EQ(out.back(), 0xDEADBEEFu) << k.name << " wrote past the end, " << what;
@@ -475,11 +528,13 @@ void expect_compact_equals_golden(const AttentionCycle& cycle, const VectorKerne
     --tail.emotion_count;
     std::vector<std::uint32_t> rest(tail.emotion_count);
     k.compact_emotion_values(tail, rest.data());
-    EXPECT_TRUE(std::equal(rest.begin(), rest.end(), golden.begin() + 1)) << k.name << ", from emotion 1, " << what;
+    EXPECT_TRUE(std::equal(rest.begin(), rest.end(), golden.begin() + 1))
+        << k.name << ", from emotion 1, " << what;
   }
 }
 
-TEST(CompactKernel, EmotionStatesEqualTheScalarModelForEveryTableSizeAndEverySizeAroundTheVectorWidth) {
+TEST(CompactKernel,
+     EmotionStatesEqualTheScalarModelForEveryTableSizeAndEverySizeAroundTheVectorWidth) {
   std::mt19937_64 rng(test::test_seed("compact kernel emotions"));
   const std::vector<Tuple> pool = tuple_pool(rng);
   for (const VectorKernel& k : kernels()) {
@@ -491,7 +546,8 @@ TEST(CompactKernel, EmotionStatesEqualTheScalarModelForEveryTableSizeAndEverySiz
                                      std::to_string(emotions) + " emotions" + table);
       }
       // Many blocks.
-      expect_compact_equals_golden(compact_edge_case_cycle(pool, entries, 3000, rng), k, "3000 emotions" + table);
+      expect_compact_equals_golden(compact_edge_case_cycle(pool, entries, 3000, rng), k,
+                                   "3000 emotions" + table);
     }
   }
 }
@@ -526,7 +582,8 @@ TEST(CompactKernel, OneContributionEmotionsDxZeroAndAnEmotionLongerThanABlock) {
     std::vector<std::uint32_t> s(cycle.emotion_count());
     k.compact_emotion_values(form->region(), s.data());
     for (std::size_t i = 0; i < cases.size(); ++i) {
-      ASSERT_EQ(hex(s[i]), hex(golden::contribution_value(cases[i]))) << k.name << ": " << describe(cases[i]);
+      ASSERT_EQ(hex(s[i]), hex(golden::contribution_value(cases[i])))
+          << k.name << ": " << describe(cases[i]);
     }
     EXPECT_EQ(hex(s.back()), hex(golden::AccumulatorStart)) << k.name;
   }
@@ -541,9 +598,9 @@ TEST(VectorKernel, EveryCommittedTraceGivesTheGoldenResultsAndTheCommittedDigest
   ASSERT_GE(traces.size(), 4u);
   for (const test::CommittedTrace& t : traces) {
     const std::string path = Traces + t.file;
-    const std::vector<AttentionCycle> cycles = workload::is_csv_path(path)
-                                                   ? std::vector<AttentionCycle>{workload::read_csv_trace(path)}
-                                                   : workload::read_binary_trace(path);
+    const std::vector<AttentionCycle> cycles =
+        workload::is_csv_path(path) ? std::vector<AttentionCycle>{workload::read_csv_trace(path)}
+                                    : workload::read_binary_trace(path);
     ASSERT_EQ(cycles.size(), t.cycles) << t.file;
     for (const VectorKernel& k : kernels()) {
       ResultsDigest digest;
@@ -564,9 +621,9 @@ TEST(CompactKernel, EveryCommittedTraceGivesTheGoldenResultsOnEveryTarget) {
   std::size_t compact_cycles = 0;
   for (const test::CommittedTrace& t : traces) {
     const std::string path = Traces + t.file;
-    const std::vector<AttentionCycle> cycles = workload::is_csv_path(path)
-                                                   ? std::vector<AttentionCycle>{workload::read_csv_trace(path)}
-                                                   : workload::read_binary_trace(path);
+    const std::vector<AttentionCycle> cycles =
+        workload::is_csv_path(path) ? std::vector<AttentionCycle>{workload::read_csv_trace(path)}
+                                    : workload::read_binary_trace(path);
     for (std::size_t c = 0; c < cycles.size(); ++c) {
       if (!compact_form(cycles[c])) continue;
       ++compact_cycles;
@@ -575,7 +632,8 @@ TEST(CompactKernel, EveryCommittedTraceGivesTheGoldenResultsOnEveryTarget) {
       }
     }
   }
-  std::printf("%zu committed cycles fit a table of %zu\n", compact_cycles, golden::CompactTableEntries);
+  std::printf("%zu committed cycles fit a table of %zu\n", compact_cycles,
+              golden::CompactTableEntries);
   EXPECT_GE(compact_cycles, 3u);
 }
 

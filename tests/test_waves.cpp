@@ -36,10 +36,15 @@ const VcdDump& platform_dump() {
   static const VcdDump dump = [] {
     // CTest runs each test of this file as a process of its own, several at a time: a dump per
     // process, or one test would read a file another is still writing.
-    const std::string path = ::testing::TempDir() + "emocosim_waves." + std::to_string(getpid()) + ".vcd";
-    const int status = run("run --trace " + Source + "/workload/traces/agent_complex_relaxed_2.0.bin --platform stratix4-pcie "
-                           "--replicas 2 --no-progress --wave " + path + " --wave-to 40us");
-    if (status != 0) throw std::runtime_error("emocosim --wave failed with status " + std::to_string(status));
+    const std::string path =
+        ::testing::TempDir() + "emocosim_waves." + std::to_string(getpid()) + ".vcd";
+    const int status =
+        run("run --trace " + Source +
+            "/workload/traces/agent_complex_relaxed_2.0.bin --platform stratix4-pcie "
+            "--replicas 2 --no-progress --wave " +
+            path + " --wave-to 40us");
+    if (status != 0)
+      throw std::runtime_error("emocosim --wave failed with status " + std::to_string(status));
     return VcdDump::read(path);
   }();
   return dump;
@@ -47,7 +52,9 @@ const VcdDump& platform_dump() {
 
 std::string find_suffix(const VcdDump& d, const std::string& suffix) {
   for (const auto& n : d.names()) {
-    if (n.size() >= suffix.size() && n.compare(n.size() - suffix.size(), suffix.size(), suffix) == 0) return n;
+    if (n.size() >= suffix.size() &&
+        n.compare(n.size() - suffix.size(), suffix.size(), suffix) == 0)
+      return n;
   }
   return "";
 }
@@ -66,7 +73,8 @@ TEST(Waves, ShippedViewsNameOnlySignalsTheDumpHas) {
     const std::string path = Source + "/waves/" + view;
     const auto signals = gtkw_signals(path);
     EXPECT_GT(signals.size(), 20u) << view;
-    for (const auto& m : missing_signals(dump, path)) ADD_FAILURE() << view << " names " << m << ", not in the dump";
+    for (const auto& m : missing_signals(dump, path))
+      ADD_FAILURE() << view << " names " << m << ", not in the dump";
   }
 }
 
@@ -115,7 +123,8 @@ TEST(Waves, AContributionsResultLeavesItsReplica131CyclesLater) {
 
 // The dump's signal for one of the platform's probe words (tb/sv/emo_processor_probe's probe_i).
 std::string probe_word(const VcdDump& d, cosim::PlatformProbe word) {
-  return find_suffix(d, "emo_processor_probe.probe_i[" + std::to_string(cosim::probe_index(word)) + "]");
+  return find_suffix(
+      d, "emo_processor_probe.probe_i[" + std::to_string(cosim::probe_index(word)) + "]");
 }
 
 TEST(Waves, PlatformActivityIsInTheDump) {
@@ -146,11 +155,15 @@ TEST(Waves, ThePlatformViewShowsEveryProbeWord) {
 
 TEST(Waves, WindowAndDepthLimitTheDump) {
   const std::string path = ::testing::TempDir() + "window.vcd";
-  ASSERT_EQ(run("run --trace " + Source + "/workload/traces/agent_complex_relaxed_2.0.bin --platform stratix4-pcie --replicas 2 "
-                "--no-progress --wave " + path + " --wave-from 10us --wave-to 12us --wave-depth 2"),
-            0);
+  ASSERT_EQ(
+      run("run --trace " + Source +
+          "/workload/traces/agent_complex_relaxed_2.0.bin --platform stratix4-pcie --replicas 2 "
+          "--no-progress --wave " +
+          path + " --wave-from 10us --wave-to 12us --wave-depth 2"),
+      0);
   const VcdDump d = VcdDump::read(path);
-  for (const auto& n : d.names()) EXPECT_EQ(n.find("u_operator"), std::string::npos) << n << " is below depth 2";
+  for (const auto& n : d.names())
+    EXPECT_EQ(n.find("u_operator"), std::string::npos) << n << " is below depth 2";
   const std::string clk = find_suffix(d, "clk_i");
   ASSERT_FALSE(clk.empty());
   const auto& ch = d.changes(clk);
@@ -161,17 +174,22 @@ TEST(Waves, WindowAndDepthLimitTheDump) {
 
 TEST(Waves, FstByDefaultAndBadWindowsRefused) {
   const std::string fst = ::testing::TempDir() + "default.fst";
-  ASSERT_EQ(run("run --trace " + Source + "/workload/traces/agent_simple_stressed_0.1.bin --replicas 1 --no-progress --wave " +
-                fst + " --wave-to 2000"),
-            0);
+  ASSERT_EQ(
+      run("run --trace " + Source +
+          "/workload/traces/agent_simple_stressed_0.1.bin --replicas 1 --no-progress --wave " +
+          fst + " --wave-to 2000"),
+      0);
   std::ifstream in(fst, std::ios::binary);
   ASSERT_TRUE(in.good());
   EXPECT_EQ(in.get(), 0) << "an FST file starts with its header block (type 0)";
   EXPECT_FALSE(std::filesystem::exists(fst + ".partial.fst"));
-  EXPECT_EQ(run("run --trace " + Source + "/workload/traces/agent_simple_stressed_0.1.bin --replicas 1 --wave " + fst +
+  EXPECT_EQ(run("run --trace " + Source +
+                "/workload/traces/agent_simple_stressed_0.1.bin --replicas 1 --wave " + fst +
                 " --wave-from 5furlongs"),
             2);
-  EXPECT_EQ(run("run --trace " + Source + "/workload/traces/agent_simple_stressed_0.1.bin --replicas 1 --wave-to 10us"), 2);
+  EXPECT_EQ(run("run --trace " + Source +
+                "/workload/traces/agent_simple_stressed_0.1.bin --replicas 1 --wave-to 10us"),
+            2);
 }
 
 TEST(Waves, TestbenchesDumpOnRequest) {

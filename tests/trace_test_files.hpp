@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Helpers for the trace tests: scratch files, and a byte-level builder of binary traces that
-// follows workload/trace/FORMAT.md on its own (so the reader is checked against the document, and bad
-// files can be made on purpose).
+// follows workload/trace/FORMAT.md on its own (so the reader is checked against the document, and
+// bad files can be made on purpose).
 #pragma once
 
 #include <unistd.h>
@@ -37,10 +37,20 @@ inline bool file_exists(const std::string& path) { return std::ifstream(path).go
 class TraceBytes {
  public:
   void u8(std::uint8_t v) { bytes_.push_back(static_cast<char>(v)); }
-  void u16(std::uint16_t v) { for (int i = 0; i < 2; ++i) u8(static_cast<std::uint8_t>(v >> (8 * i))); }
-  void u32(std::uint32_t v) { for (int i = 0; i < 4; ++i) u8(static_cast<std::uint8_t>(v >> (8 * i))); }
-  void u64(std::uint64_t v) { for (int i = 0; i < 8; ++i) u8(static_cast<std::uint8_t>(v >> (8 * i))); }
-  void f64(double d) { std::uint64_t b; std::memcpy(&b, &d, 8); u64(b); }
+  void u16(std::uint16_t v) {
+    for (int i = 0; i < 2; ++i) u8(static_cast<std::uint8_t>(v >> (8 * i)));
+  }
+  void u32(std::uint32_t v) {
+    for (int i = 0; i < 4; ++i) u8(static_cast<std::uint8_t>(v >> (8 * i)));
+  }
+  void u64(std::uint64_t v) {
+    for (int i = 0; i < 8; ++i) u8(static_cast<std::uint8_t>(v >> (8 * i)));
+  }
+  void f64(double d) {
+    std::uint64_t b;
+    std::memcpy(&b, &d, 8);
+    u64(b);
+  }
   void text(const std::string& s) { bytes_ += s; }
   std::size_t size() const { return bytes_.size(); }
   // CRC-32 of bytes [from, end) appended.
@@ -70,7 +80,8 @@ class TraceBytes {
     u16(1);
     u8(4);
     text("test");
-    for (std::uint32_t v : {0x3f000000u, 0x40400000u, 0xbf800000u, 0x3f000000u, 0x3e99999au}) u32(v);
+    for (std::uint32_t v : {0x3f000000u, 0x40400000u, 0xbf800000u, 0x3f000000u, 0x3e99999au})
+      u32(v);
     const std::uint32_t total = static_cast<std::uint32_t>(size() - start + 4);
     for (int i = 0; i < 4; ++i) bytes_[size_at + i] = static_cast<char>(total >> (8 * i));
     crc_from(start);
@@ -99,7 +110,8 @@ class TraceBytes {
       u8(static_cast<std::uint8_t>(c));
       for (unsigned i = 0; i < c; ++i) {
         u32(bad_bits ? bad_bits : 0x3f000000u);  // a
-        for (std::uint32_t v : {0x3f000000u, 0x40400000u, 0xbf800000u, 0x3f000000u, 0x3e99999au}) u32(v);
+        for (std::uint32_t v : {0x3f000000u, 0x40400000u, 0xbf800000u, 0x3f000000u, 0x3e99999au})
+          u32(v);
       }
     }
     crc_from(start, crc_tamper);

@@ -17,10 +17,12 @@ namespace emo::verilated {
 template <class Model>
 class ClockedModel {
  public:
-  explicit ClockedModel(const char* name) : ClockedModel(name, WaveOptions::from_environment(name)) {}
+  explicit ClockedModel(const char* name)
+      : ClockedModel(name, WaveOptions::from_environment(name)) {}
 
   ClockedModel(const char* name, const WaveOptions& wave)
-      : context_(context_for(wave.enabled())), model_(std::make_unique<Model>(context_.get(), name)) {
+      : context_(context_for(wave.enabled())),
+        model_(std::make_unique<Model>(context_.get(), name)) {
     if (wave.enabled()) wave_.open(*model_, wave);
     model_->clk_i = 0;
     model_->en_i = 1;

@@ -26,8 +26,8 @@ inline void write_coverage([[maybe_unused]] VerilatedContext& context) {
   const char* dir = std::getenv("EMO_COVERAGE_DIR");
   if (dir == nullptr || *dir == '\0') return;
   static std::atomic<unsigned> sequence{0};
-  const std::string stem = std::string(dir) + "/" + std::to_string(::getpid()) + "_" +
-                           std::to_string(sequence++);
+  const std::string stem =
+      std::string(dir) + "/" + std::to_string(::getpid()) + "_" + std::to_string(sequence++);
   VerilatedCovContext* coverage = context.coveragep();
   coverage->write((stem + ".dat").c_str());
   coverage->clearNonMatch("v_user");

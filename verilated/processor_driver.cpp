@@ -18,7 +18,8 @@ namespace {
 constexpr unsigned TagWidth = 16;
 constexpr unsigned WordWidth = 32;
 constexpr unsigned IndexWidth = 8;  // emo_processor's IndexW at MaxTableDepth entries
-static_assert(MaxTableDepth == 1u << IndexWidth, "the index port is log2 of the table's depth wide");
+static_assert(MaxTableDepth == 1u << IndexWidth,
+              "the index port is log2 of the table's depth wide");
 
 template <class Model, int Replicas>
 class VerilatedProcessor final : public ProcessorDriver {
@@ -121,7 +122,7 @@ class VerilatedProcessor final : public ProcessorDriver {
   void tick_at(std::uint64_t rise_time_ps) override {
     model_->clk_i = 1;
     model_->eval();
-    model_->table_we_i = 0;  // a write lasts one edge
+    model_->table_we_i = 0;                                 // a write lasts one edge
     const std::uint64_t cycle = rise_time_ps / period_ps_;  // the clock's cycle since time 0
     wave_.sample(cycle, rise_time_ps);
     // Nothing in the RTL acts on the falling edge, so its evaluation can wait for the next
@@ -201,7 +202,8 @@ std::unique_ptr<ProcessorDriver> make_model(int replicas, const char* name) {
 
 }  // namespace
 
-std::unique_ptr<ProcessorDriver> make_processor(int replicas, StageGating gating, int model_replicas) {
+std::unique_ptr<ProcessorDriver> make_processor(int replicas, StageGating gating,
+                                                int model_replicas) {
   if (gating == StageGating::Ungated) {
     const int model = ungated_replica_count();
     if (replicas < 1 || replicas > model || (model_replicas != 0 && model_replicas != model)) {
@@ -209,7 +211,8 @@ std::unique_ptr<ProcessorDriver> make_processor(int replicas, StageGating gating
                                   " replicas, which cannot run " + std::to_string(replicas) +
                                   " (set EMO_UNGATED_REPLICAS)");
     }
-#define EMO_MAKE_UNGATED(R) return make_model<Vemo_processor_ungated_r##R, R>(replicas, "emo_processor_ungated_r" #R);
+#define EMO_MAKE_UNGATED(R) \
+  return make_model<Vemo_processor_ungated_r##R, R>(replicas, "emo_processor_ungated_r" #R);
     EMO_UNGATED_PROCESSOR_MODEL(EMO_MAKE_UNGATED)
 #undef EMO_MAKE_UNGATED
   }
@@ -228,9 +231,10 @@ std::unique_ptr<ProcessorDriver> make_processor(int replicas, StageGating gating
     EMO_FOR_EACH_PROCESSOR_MODEL(EMO_MAKE_GATED)
 #undef EMO_MAKE_GATED
   }
-  throw std::invalid_argument("no emo_processor model can run " + std::to_string(replicas) + " replicas" +
-                              (model_replicas != 0 ? " on a model of " + std::to_string(model_replicas) : "") +
-                              " in this build (built: " + built_list() + "; set EMO_PROCESSOR_REPLICAS)");
+  throw std::invalid_argument(
+      "no emo_processor model can run " + std::to_string(replicas) + " replicas" +
+      (model_replicas != 0 ? " on a model of " + std::to_string(model_replicas) : "") +
+      " in this build (built: " + built_list() + "; set EMO_PROCESSOR_REPLICAS)");
 }
 
 }  // namespace emo::verilated

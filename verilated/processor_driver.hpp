@@ -29,10 +29,10 @@ struct ResultBeat {
 };
 
 struct ProcessorObservation {
-  bool stall = false;        // the replicas held this cycle: FIFO-out full
-  unsigned in_level = 0;     // beats in FIFO-in
-  unsigned out_level = 0;    // beats in FIFO-out
-  unsigned phase = 0;        // the lane the replicas take next
+  bool stall = false;      // the replicas held this cycle: FIFO-out full
+  unsigned in_level = 0;   // beats in FIFO-in
+  unsigned out_level = 0;  // beats in FIFO-out
+  unsigned phase = 0;      // the lane the replicas take next
 };
 
 // Words that the simulation around the processor carries into its waveform dump, beside the
@@ -49,11 +49,11 @@ class ProcessorDriver {
   // larger model whose other replicas are held idle (their slots are never valid).
   virtual int replicas() const = 0;
   virtual int model_replicas() const = 0;
-  virtual void present(const Beat* beat) = 0;   // nullptr: in_valid low
+  virtual void present(const Beat* beat) = 0;  // nullptr: in_valid low
   // One entry of the parameter table, written at the next tick() (core/parameter_table.hpp).
   virtual void write_table(std::uint16_t index, const ParameterTuple& entry) = 0;
   virtual void set_out_ready(bool ready) = 0;
-  virtual void settle() = 0;                    // evaluate combinational outputs
+  virtual void settle() = 0;  // evaluate combinational outputs
   virtual bool in_ready() const = 0;
   virtual bool out_valid() const = 0;
   virtual void read_results(ResultBeat& beat) const = 0;
@@ -91,7 +91,8 @@ enum class StageGating { Gated, Ungated };
 // replicas (0: the count's own model, or else the smallest larger one). Throws
 // std::invalid_argument naming the built counts when no model can run it. With EMOCOSIM_WAVE set
 // it dumps its waves.
-std::unique_ptr<ProcessorDriver> make_processor(int replicas, StageGating gating = StageGating::Gated,
+std::unique_ptr<ProcessorDriver> make_processor(int replicas,
+                                                StageGating gating = StageGating::Gated,
                                                 int model_replicas = 0);
 // The replica count of the one ungated model in the build.
 int ungated_replica_count();

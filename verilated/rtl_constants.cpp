@@ -13,9 +13,12 @@ static_assert(Vemo_operator_emo_pkg::MaxReplicas == static_cast<unsigned>(MaxRep
               "core/beat.hpp's MaxReplicas is the RTL's (emo_pkg::MaxReplicas)");
 
 static_assert(Vemo_operator_emo_pkg::DefaultTableDepth == MaxTableDepth,
-              "core/parameter_table.hpp's MaxTableDepth is the processor's table (emo_pkg::DefaultTableDepth)");
+              "core/parameter_table.hpp's MaxTableDepth is the processor's table "
+              "(emo_pkg::DefaultTableDepth)");
 
 std::uint64_t processor_latency_cycles() { return Vemo_operator_emo_pkg::ProcessorLatency; }
-std::uint64_t compact_processor_latency_cycles() { return Vemo_operator_emo_pkg::CompactProcessorLatency; }
+std::uint64_t compact_processor_latency_cycles() {
+  return Vemo_operator_emo_pkg::CompactProcessorLatency;
+}
 
 }  // namespace emo::verilated

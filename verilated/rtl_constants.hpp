@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
-// The RTL's figures that C++ relies on, read from hdl/emo_pkg.sv through Verilator (emo_pkg's public
-// parameters, in every model that imports it); verilated/rtl_constants.cpp also checks the ground
-// floor's contract (core/beat.hpp) against them at compile time, so that a change to the RTL that
-// the C++ side does not follow fails the build, not a run. (The Verilated headers stay in that one
-// file: they must not meet SystemC's in the platform's translation units.)
+// The RTL's figures that C++ relies on, read from hdl/emo_pkg.sv through Verilator (emo_pkg's
+// public parameters, in every model that imports it); verilated/rtl_constants.cpp also checks the
+// ground floor's contract (core/beat.hpp) against them at compile time, so that a change to the RTL
+// that the C++ side does not follow fails the build, not a run. (The Verilated headers stay in that
+// one file: they must not meet SystemC's in the platform's translation units.)
 #pragma once
 
 #include <cstdint>

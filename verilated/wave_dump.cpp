@@ -6,8 +6,8 @@
 
 #include <fcntl.h>
 #include <spawn.h>
-#include <unistd.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <charconv>
@@ -23,7 +23,8 @@ namespace emo::verilated {
 namespace {
 
 bool ends_with(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 std::string env(const char* name) {
@@ -66,7 +67,8 @@ WaveBound WaveBound::parse(const std::string& text, const std::string& what) {
   }
   const std::string unit = text.substr(used);
   if (used == 0 || value < 0 || !std::isfinite(value)) {
-    throw std::invalid_argument(what + " '" + text + "' is not a cycle count or a time such as 20us");
+    throw std::invalid_argument(what + " '" + text +
+                                "' is not a cycle count or a time such as 20us");
   }
   // 2^64, exact as a double: a value at or past it has no uint64 to be cast to.
   constexpr double Beyond = 18446744073709551616.0;
@@ -78,7 +80,8 @@ WaveBound WaveBound::parse(const std::string& text, const std::string& what) {
     const std::string largest = "the largest cycle count, " + std::to_string(~std::uint64_t{0});
     // Plain digits are read as an integer, not through the double: 2^64 - 1 has no exact double.
     if (text.find_first_not_of("0123456789") == std::string::npos) {
-      if (std::from_chars(text.data(), text.data() + text.size(), b.cycles).ec != std::errc()) throw too_large(largest);
+      if (std::from_chars(text.data(), text.data() + text.size(), b.cycles).ec != std::errc())
+        throw too_large(largest);
       return b;
     }
     if (!(value < Beyond)) throw too_large(largest);
@@ -103,8 +106,12 @@ WaveBound WaveBound::parse(const std::string& text, const std::string& what) {
 }
 
 bool WaveOptions::in_window(std::uint64_t cycle, std::uint64_t time_ps) const {
-  auto after = [&](const WaveBound& b) { return b.is_time ? time_ps >= b.time_ps : cycle >= b.cycles; };
-  auto before = [&](const WaveBound& b) { return b.is_time ? time_ps <= b.time_ps : cycle <= b.cycles; };
+  auto after = [&](const WaveBound& b) {
+    return b.is_time ? time_ps >= b.time_ps : cycle >= b.cycles;
+  };
+  auto before = [&](const WaveBound& b) {
+    return b.is_time ? time_ps <= b.time_ps : cycle <= b.cycles;
+  };
   return (!from.set || after(from)) && (!to.set || before(to));
 }
 

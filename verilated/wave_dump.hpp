@@ -30,10 +30,11 @@ struct WaveBound {
 };
 
 struct WaveOptions {
-  std::string path;   // empty: no dump
+  std::string path;  // empty: no dump
   WaveBound from, to;
-  int depth = 0;      // hierarchy levels below the top; 0: all
-  std::string scope;  // only this hierarchy (e.g. "TOP.emo_processor_probe.u_processor"); empty: all
+  int depth = 0;  // hierarchy levels below the top; 0: all
+  std::string
+      scope;  // only this hierarchy (e.g. "TOP.emo_processor_probe.u_processor"); empty: all
 
   bool enabled() const { return !path.empty(); }
   bool in_window(std::uint64_t cycle, std::uint64_t time_ps) const;
@@ -56,7 +57,8 @@ class WaveDump {
   void open(const Attach& attach, const WaveOptions& options, const std::string& top);
   template <class Model>
   void open(Model& model, const WaveOptions& options) {
-    open([&model](VerilatedFstC* fst, int levels) { model.trace(fst, levels); }, options, model.name());
+    open([&model](VerilatedFstC* fst, int levels) { model.trace(fst, levels); }, options,
+         model.name());
   }
 
   bool is_open() const { return fst_ != nullptr; }

@@ -18,7 +18,8 @@ void refuse_empty(const std::vector<AttentionCycle>& cycles, const std::string& 
   if (cycles.empty()) throw TraceError(path, "header", "no attention cycles: nothing to run");
   for (std::size_t k = 0; k < cycles.size(); ++k) {
     if (cycles[k].emotion_count() != 0) continue;
-    if (is_csv_path(path)) throw TraceError(path, "line 2", "no emotions: the header is the only line");
+    if (is_csv_path(path))
+      throw TraceError(path, "line 2", "no emotions: the header is the only line");
     throw TraceError(path, "cycle " + std::to_string(k), "no emotions: nothing to run");
   }
 }
@@ -61,7 +62,8 @@ Workload load_workload(const WorkloadRequest& request) {
   w.budget_s = scenario.budget_s();
   w.attention_cycle_s = scenario.attention_cycle_s();
   w.required_mops = scenario.required_mops();
-  w.reduced = request.contributions > 0 && request.contributions < scenario.contributions_per_cycle();
+  w.reduced =
+      request.contributions > 0 && request.contributions < scenario.contributions_per_cycle();
   AgentSimulator agent(scenario, default_character(), request.seed, request.contributions);
   w.cycles = agent.record_cycles(request.cycles);
   return w;

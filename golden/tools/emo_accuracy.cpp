@@ -40,8 +40,10 @@ void tanh_bands() {
     const char* name;
     double lo, hi;
     double max_abs = 0.0, max_rel = 0.0;
-  } bands[] = {{"|u| < 2^-12", 0.0, 0x1p-12}, {"2^-12 <= |u| < 2^-6", 0x1p-12, 0x1p-6},
-               {"2^-6 <= |u| < 0.5", 0x1p-6, 0.5}, {"0.5 <= |u| < 9", 0.5, 9.0}};
+  } bands[] = {{"|u| < 2^-12", 0.0, 0x1p-12},
+               {"2^-12 <= |u| < 2^-6", 0x1p-12, 0x1p-6},
+               {"2^-6 <= |u| < 0.5", 0x1p-6, 0.5},
+               {"0.5 <= |u| < 9", 0.5, 9.0}};
   for (auto& band : bands) {
     // 2^16 points per band, log-spaced over the band, both signs.
     const double lo = band.lo > 0 ? band.lo : 0x1p-30;
@@ -52,7 +54,8 @@ void tanh_bands() {
         const double exact = std::tanh(static_cast<double>(float_of(ub)));
         const double hw = float_of(emo::golden::tanh_block(ub));
         band.max_abs = std::max(band.max_abs, std::fabs(hw - exact));
-        if (exact != 0.0) band.max_rel = std::max(band.max_rel, std::fabs(hw - exact) / std::fabs(exact));
+        if (exact != 0.0)
+          band.max_rel = std::max(band.max_rel, std::fabs(hw - exact) / std::fabs(exact));
       }
     }
   }
@@ -72,8 +75,8 @@ void tanh_param_sweep() {
         for (float dy : {0.5f, 1.0f, 2.0f}) {
           for (int i = 0; i <= 12288; ++i) {
             const float a = -1.0f + static_cast<float>(i) / 4096.0f;
-            const Contribution c{bits_of(a), bits_of(x0), bits_of(dx), bits_of(y0), bits_of(dy),
-                                 bits_of(1.0f)};
+            const Contribution c{bits_of(a),  bits_of(x0), bits_of(dx),
+                                 bits_of(y0), bits_of(dy), bits_of(1.0f)};
             const double err = std::fabs(static_cast<double>(float_of(emo::golden::tanh_param(c))) -
                                          emo::golden::reference_tanh_param(c));
             worst.update(err, (static_cast<double>(a) - x0) * dx, c);
@@ -83,11 +86,13 @@ void tanh_param_sweep() {
       }
     }
   }
-  std::printf("\nth*(a) = (th((a - x0) dx) - y0) dy over a in [-1, 2] step 2^-12, x0 in {0 .. 0.75},\n"
-              "dx in {0.5 .. 50}, y0 in {-0.5, 0, 0.5}, dy in {0.5, 1, 2} (%zu points):\n", points);
+  std::printf(
+      "\nth*(a) = (th((a - x0) dx) - y0) dy over a in [-1, 2] step 2^-12, x0 in {0 .. 0.75},\n"
+      "dx in {0.5 .. 50}, y0 in {-0.5, 0, 0.5}, dy in {0.5, 1, 2} (%zu points):\n",
+      points);
   std::printf("  max abs error %.3e at a=%.6g x0=%g dx=%g y0=%g dy=%g (u = %.3e)\n", worst.error,
-              float_of(worst.c.a), float_of(worst.c.x0), float_of(worst.c.dx),
-              float_of(worst.c.y0), float_of(worst.c.dy), worst.at_u);
+              float_of(worst.c.a), float_of(worst.c.x0), float_of(worst.c.dx), float_of(worst.c.y0),
+              float_of(worst.c.dy), worst.at_u);
 }
 
 void emotion_sweep(std::uint64_t seed, std::size_t emotions) {
@@ -100,17 +105,19 @@ void emotion_sweep(std::uint64_t seed, std::size_t emotions) {
   for (std::size_t n = 0; n < emotions; ++n) {
     e.resize(static_cast<std::size_t>(size(rng)));
     for (auto& c : e) {
-      c = {bits_of(unit(rng)), bits_of(unit(rng)), bits_of(dxs(rng)), bits_of(y0s(rng)),
-           bits_of(dys(rng)), bits_of(ws(rng))};
+      c = {bits_of(unit(rng)), bits_of(unit(rng)), bits_of(dxs(rng)),
+           bits_of(y0s(rng)),  bits_of(dys(rng)),  bits_of(ws(rng))};
     }
     const double exact = emo::golden::reference_emotion(e.data(), e.size());
-    const double err = std::fabs(static_cast<double>(float_of(emo::golden::emotion_value(e))) - exact);
+    const double err =
+        std::fabs(static_cast<double>(float_of(emo::golden::emotion_value(e))) - exact);
     worst = std::max(worst, err);
     if (std::fabs(exact) > 1e-3) worst_rel = std::max(worst_rel, err / std::fabs(exact));
   }
-  std::printf("\nwhole emotions: %zu random emotions of 1-6 contributions (seed %llu; a, x0 in [0,1],\n"
-              "dx in [0.5, 25], y0 in [-1, 1], dy in [0.25, 2], w in [-1, 1]):\n",
-              emotions, static_cast<unsigned long long>(seed));
+  std::printf(
+      "\nwhole emotions: %zu random emotions of 1-6 contributions (seed %llu; a, x0 in [0,1],\n"
+      "dx in [0.5, 25], y0 in [-1, 1], dy in [0.25, 2], w in [-1, 1]):\n",
+      emotions, static_cast<unsigned long long>(seed));
   std::printf("  max abs error %.3e, max rel error %.3e where |s| > 1e-3\n", worst, worst_rel);
 }
 
@@ -125,7 +132,8 @@ int main(int argc, char** argv) {
       char* end = nullptr;
       const unsigned long long v = std::strtoull(argv[++i], &end, 10);
       if (end == argv[i] || *end != '\0' || (arg == "--emotions" && v == 0)) {
-        std::fprintf(stderr, "emo_accuracy: %s needs a positive integer, got '%s'\n", arg.c_str(), argv[i]);
+        std::fprintf(stderr, "emo_accuracy: %s needs a positive integer, got '%s'\n", arg.c_str(),
+                     argv[i]);
         return 2;
       }
       (arg == "--seed" ? seed : emotions) = static_cast<std::size_t>(v);

@@ -140,8 +140,8 @@ bool write_atomically(const std::string& path, const std::string& text) {
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
   if (ec) {
-    std::cerr << "gen_exp_tables: cannot rename " << tmp << " to " << path << ": "
-              << ec.message() << "\n";
+    std::cerr << "gen_exp_tables: cannot rename " << tmp << " to " << path << ": " << ec.message()
+              << "\n";
     return false;
   }
   return true;
@@ -154,7 +154,8 @@ int main(int argc, char** argv) {
     std::cerr << "usage: gen_exp_tables SV_PACKAGE_OUT CPP_INCLUDE_OUT\n";
     return 2;
   }
-  const auto t1 = exp_table(emo::exp_tables::T1Size, emo::exp_tables::T1Offset, emo::exp_tables::T1StepLog2);
+  const auto t1 =
+      exp_table(emo::exp_tables::T1Size, emo::exp_tables::T1Offset, emo::exp_tables::T1StepLog2);
   const auto t2 = exp_table(emo::exp_tables::T2Size, 0, emo::exp_tables::T2StepLog2);
   const auto c = constants();
   if (!write_atomically(argv[1], sv_package(t1, t2, c))) return 1;

@@ -21,17 +21,17 @@ std::uint8_t child_level(ProblemType parent, std::uint8_t parent_level, ProblemT
 
 // How the loop reads emotional states (all fractions of an emotion's full range, i.e. of the sum
 // of its weights, since every th* of the shipped character lies in [0, 1]).
-constexpr float AttendedShare = 0.25f;    // of the agenda, the most motivated first
-constexpr float FireFraction = 0.55f;     // a decision point fires above this share of its range
-constexpr float AbandonLevel = 0.28f;     // intrinsic state under which a problem loses interest
+constexpr float AttendedShare = 0.25f;  // of the agenda, the most motivated first
+constexpr float FireFraction = 0.55f;   // a decision point fires above this share of its range
+constexpr float AbandonLevel = 0.28f;   // intrinsic state under which a problem loses interest
 constexpr std::uint8_t AbandonPatience = 20;  // cycles of low interest before it leaves
-constexpr float MonitorSetback = 0.1f;    // progress a leaf loses when the robot reacts
+constexpr float MonitorSetback = 0.1f;        // progress a leaf loses when the robot reacts
 // Appraisal dynamics.
 constexpr float SpatialNoisePerMetre = 0.25f;
 constexpr float TemporalNoisePerSecond = 0.02f;
 constexpr float UrgencyPerSecond = 1.0f / 60.0f;  // deadlines about a minute away
 constexpr float BatteryPerSecond = 0.0005f;
-constexpr float ImportancePropagation = 1.0f;     // a sub-problem inherits its parent's importance
+constexpr float ImportancePropagation = 1.0f;  // a sub-problem inherits its parent's importance
 constexpr float BootstrapDescent = 0.8f;
 // Closed-loop cycles run after the bootstrap before cycle 0, so that cycle 0 already carries the
 // scenario's dynamics (speed, Ta) rather than only the bootstrap's draw.
@@ -53,18 +53,18 @@ int first_alternative(ProblemType type, std::uint8_t level) {
 
 }  // namespace
 
-AgentSimulator::AgentSimulator(const paper::Scenario& scenario, Character character, std::uint64_t seed,
-                               std::uint64_t target_contributions)
+AgentSimulator::AgentSimulator(const paper::Scenario& scenario, Character character,
+                               std::uint64_t seed, std::uint64_t target_contributions)
     : scenario_(scenario),
       character_(std::move(character)),
       seed_(seed),
       target_(target_contributions ? target_contributions : scenario.contributions_per_cycle()),
       // The scenario is mixed into the seed: the same seed gives different agents in different
       // scenarios (and the same agent in the same scenario).
-      random_(seed ^ (0x9e3779b97f4a7c15ull * static_cast<std::uint64_t>(
-                                                    1 + 9 * static_cast<int>(scenario.complexity) +
-                                                    3 * static_cast<int>(scenario.state) +
-                                                    scenario.speed_index))) {
+      random_(seed ^ (0x9e3779b97f4a7c15ull *
+                      static_cast<std::uint64_t>(1 + 9 * static_cast<int>(scenario.complexity) +
+                                                 3 * static_cast<int>(scenario.state) +
+                                                 scenario.speed_index))) {
   const float ta = static_cast<float>(scenario_.attention_cycle_s());
   const float metres_per_cycle = static_cast<float>(scenario_.speed_mps()) * ta;
   spatial_step_ = SpatialNoisePerMetre * metres_per_cycle;
@@ -97,7 +97,9 @@ int AgentSimulator::registered_alternatives(const Problem& p) const {
 }
 
 const Decision& AgentSimulator::registered_decision(const Problem& p, int alternative) const {
-  return method_of(p.type).stage[p.stage].decisions[alternative + first_alternative(p.type, p.level)];
+  return method_of(p.type)
+      .stage[p.stage]
+      .decisions[alternative + first_alternative(p.type, p.level)];
 }
 
 std::uint32_t AgentSimulator::load_of_stage(ProblemType type, std::uint8_t stage,
@@ -283,8 +285,7 @@ void AgentSimulator::decide() {
       ranking.push_back(static_cast<std::uint64_t>(ordered(p.intrinsic_es)) << 32 |
                         (0xFFFFFFFFu - static_cast<std::uint32_t>(i)));
   }
-  const std::size_t attended =
-      static_cast<std::size_t>(static_cast<float>(alive) * AttendedShare);
+  const std::size_t attended = static_cast<std::size_t>(static_cast<float>(alive) * AttendedShare);
   if (attended > 0 && attended < ranking.size())
     std::nth_element(ranking.begin(), ranking.begin() + static_cast<std::ptrdiff_t>(attended - 1),
                      ranking.end(), std::greater<std::uint64_t>());
@@ -337,8 +338,7 @@ void AgentSimulator::decide() {
     }
   }
   admit_growth(requests);
-  while (add_service()) {
-  }
+  while (add_service()) {}
 }
 
 // Growth is admitted most motivated first while the agenda's contributions stay within the
@@ -394,8 +394,7 @@ void AgentSimulator::move_appraisals() {
     if (p.parent >= 0)
       in[0] = ImportancePropagation * problems_[p.parent].intrinsic[0] +
               temporal_step_ * random_.symmetric();
-    else
-      in[0] += temporal_step_ * random_.symmetric();
+    else in[0] += temporal_step_ * random_.symmetric();
     in[1] += spatial_step_ * random_.symmetric();
     const Method& m = method_of(p.type);
     const float method_confidence =
@@ -438,7 +437,8 @@ void AgentSimulator::move_appraisals() {
 
 void AgentSimulator::build_cycle() {
   cycle_.clear();
-  cycle_.reserve(static_cast<std::size_t>(target_ / 3 + 16), static_cast<std::size_t>(target_ + 64));
+  cycle_.reserve(static_cast<std::size_t>(target_ / 3 + 16),
+                 static_cast<std::size_t>(target_ + 64));
   Contribution buffer[6];
   std::uint64_t problems = 0;
   std::uint64_t by_type[ProblemTypeCount] = {};

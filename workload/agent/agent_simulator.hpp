@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
-// The agent simulator (docs/design.md §7): a deterministic, seeded simulation of the paper's multipurpose
-// robot whose agenda of problems produces one attention cycle of emotions after another.
+// The agent simulator (docs/design.md §7): a deterministic, seeded simulation of the paper's
+// multipurpose robot whose agenda of problems produces one attention cycle of emotions after
+// another.
 //
 // Closed loop: each cycle's emotions are evaluated with the bit-exact golden model, and those
 // emotional states decide what happens next -
@@ -38,7 +39,7 @@ struct AgentStatistics {
   std::uint64_t abandoned = 0;
   std::uint64_t new_services = 0;
   std::uint64_t growth_deferred = 0;  // growth refused this cycle for lack of processor
-  std::uint32_t max_depth = 0;       // of the agenda tree (a service is depth 0)
+  std::uint32_t max_depth = 0;        // of the agenda tree (a service is depth 0)
 };
 
 class AgentSimulator {

@@ -14,11 +14,26 @@ namespace emo::workload {
 namespace {
 
 constexpr const char* AppraisalNames[AppraisalCount] = {
-    "importance",      "confidence_observation", "confidence_method", "confidence_processor",
-    "urgency",         "opportunity",            "request_priority",  "distance_to_goal",
-    "battery_level",   "load_security",          "localization_quality", "device_fault",
-    "map_confidence",  "dirt_level",             "obstacle_proximity", "intruder_evidence",
-    "path_clearance",  "refinement_gain",        "collision_risk",    "motor_load",
+    "importance",
+    "confidence_observation",
+    "confidence_method",
+    "confidence_processor",
+    "urgency",
+    "opportunity",
+    "request_priority",
+    "distance_to_goal",
+    "battery_level",
+    "load_security",
+    "localization_quality",
+    "device_fault",
+    "map_confidence",
+    "dirt_level",
+    "obstacle_proximity",
+    "intruder_evidence",
+    "path_clearance",
+    "refinement_gain",
+    "collision_risk",
+    "motor_load",
 };
 constexpr const char* KeyNames[5] = {"x0", "dx", "y0", "dy", "w"};
 
@@ -37,11 +52,16 @@ std::string trim(const std::string& s) {
 
 std::uint32_t& field(ContributionParameters& p, int key) {
   switch (key) {
-    case 0: return p.x0;
-    case 1: return p.dx;
-    case 2: return p.y0;
-    case 3: return p.dy;
-    default: return p.w;
+    case 0:
+      return p.x0;
+    case 1:
+      return p.dx;
+    case 2:
+      return p.y0;
+    case 3:
+      return p.dy;
+    default:
+      return p.w;
   }
 }
 
@@ -161,8 +181,8 @@ Character parse_character(const std::string& text, const std::string& name) {
       throw std::runtime_error(name + ": section [" + AppraisalNames[i] + "] missing");
     for (int k = 0; k < 5; ++k)
       if (!seen[i][k])
-        throw std::runtime_error(name + ": [" + AppraisalNames[i] + "] lacks key '" +
-                                 KeyNames[k] + "'");
+        throw std::runtime_error(name + ": [" + AppraisalNames[i] + "] lacks key '" + KeyNames[k] +
+                                 "'");
     c.set(static_cast<Appraisal>(i), params[i]);
   }
   return c;
@@ -184,7 +204,8 @@ const std::string& default_character_text() {
 }
 
 Character default_character() {
-  return parse_character(default_character_text(), "workload/agent/default_character.ini (built in)");
+  return parse_character(default_character_text(),
+                         "workload/agent/default_character.ini (built in)");
 }
 
 }  // namespace emo::workload

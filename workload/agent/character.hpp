@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
-// The agent's character (docs/design.md §7, paper §3.2): the x0, dx, y0, dy, w of every contribution type,
-// read from a readable INI file (workload/agent/default_character.ini is the shipped default).
+// The agent's character (docs/design.md §7, paper §3.2): the x0, dx, y0, dy, w of every
+// contribution type, read from a readable INI file (workload/agent/default_character.ini is the
+// shipped default).
 #pragma once
 
 #include <array>

@@ -43,9 +43,9 @@ inline constexpr int MaxStages = 4;
 struct Decision {
   const char* name;  // "Generate New Path"
   Response response;
-  ProblemType child;      // for Spawn and Delegate
-  std::uint8_t repeats;   // a Spawn stage is done after this many solved sub-problems
-  std::uint8_t size;      // contributions, 1 to 6
+  ProblemType child;     // for Spawn and Delegate
+  std::uint8_t repeats;  // a Spawn stage is done after this many solved sub-problems
+  std::uint8_t size;     // contributions, 1 to 6
   Appraisal appraisals[6];
 };
 

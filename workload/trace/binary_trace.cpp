@@ -150,7 +150,8 @@ void BinaryTraceWriter::write_header() {
 void BinaryTraceWriter::write_cycle(const AttentionCycle& cycle) {
   if (const auto e = first_misshapen_emotion(cycle))
     throw std::invalid_argument("emotion " + std::to_string(cycle.emotion_id(*e)) + " has " +
-                                std::to_string(cycle.contribution_count(*e)) + " contributions (1 to 6 allowed)");
+                                std::to_string(cycle.contribution_count(*e)) +
+                                " contributions (1 to 6 allowed)");
   std::vector<unsigned char>& out = buffer_;
   out.clear();
   le::put_u32(out, CycleMagic);
@@ -163,9 +164,9 @@ void BinaryTraceWriter::write_cycle(const AttentionCycle& cycle) {
 
   for (std::size_t begin = 0; begin < cycle.emotion_count(); begin += ChunkEmotions) {
     const std::size_t end = std::min(cycle.emotion_count(), begin + ChunkEmotions);
-    const std::size_t contributions =
-        cycle.first_contribution(end - 1) + cycle.contribution_count(end - 1) -
-        cycle.first_contribution(begin);
+    const std::size_t contributions = cycle.first_contribution(end - 1) +
+                                      cycle.contribution_count(end - 1) -
+                                      cycle.first_contribution(begin);
     out.clear();
     le::put_u32(out, ChunkMagic);
     le::put_u32(out, static_cast<std::uint32_t>(end - begin));
@@ -232,8 +233,8 @@ void BinaryTraceReader::read_header() {
   unsigned char fixed[16];
   read_exact(fixed, sizeof fixed, "header", "the file header");
   if (std::memcmp(fixed, FileMagic, sizeof FileMagic) != 0)
-    fail("header", "not an emotion trace: magic is " + quoted_magic(fixed, 8) +
-                       ", expected 'EMOTRACE'");
+    fail("header",
+         "not an emotion trace: magic is " + quoted_magic(fixed, 8) + ", expected 'EMOTRACE'");
   const std::uint32_t version = le::get_u32(fixed + 8);
   if (version != TraceFormatVersion)
     fail("header", "unsupported format version " + std::to_string(version) +
@@ -264,8 +265,8 @@ void BinaryTraceReader::read_header() {
   header_.epsilon_low = le::get_f64(need(8, "epsilon low"));
   header_.epsilon_high = le::get_f64(need(8, "epsilon high"));
   header_.target_contributions = le::get_u64(need(8, "target contributions"));
-  for (double v : {header_.attention_cycle_s, header_.budget_s, header_.epsilon_low,
-                   header_.epsilon_high})
+  for (double v :
+       {header_.attention_cycle_s, header_.budget_s, header_.epsilon_low, header_.epsilon_high})
     if (!std::isfinite(v)) fail("header", "Ta, budget and epsilon band must be finite");
   const std::uint16_t scenario_size = le::get_u16(need(2, "scenario length"));
   const unsigned char* scenario = need(scenario_size, "scenario");
@@ -302,8 +303,7 @@ std::string BinaryTraceReader::cycle_record() const {
 bool BinaryTraceReader::next_cycle(CycleInfo& info) {
   if (in_cycle_) {
     AttentionCycle skipped;
-    while (next_chunk(skipped)) {
-    }
+    while (next_chunk(skipped)) {}
   }
   if (cycles_started_ == header_.cycle_count) {
     if (input_->peek() != std::char_traits<char>::eof())
@@ -357,10 +357,9 @@ bool BinaryTraceReader::next_chunk(AttentionCycle& chunk) {
   if (!in_cycle_) return false;
   if (emotions_read_ == current_.emotion_count) {
     if (contributions_read_ != current_.contribution_count)
-      fail(cycle_record(), "counts disagree: the cycle header says " +
-                               std::to_string(current_.contribution_count) +
-                               " contributions, its chunks hold " +
-                               std::to_string(contributions_read_));
+      fail(cycle_record(),
+           "counts disagree: the cycle header says " + std::to_string(current_.contribution_count) +
+               " contributions, its chunks hold " + std::to_string(contributions_read_));
     in_cycle_ = false;
     return false;
   }
@@ -391,8 +390,8 @@ bool BinaryTraceReader::next_chunk(AttentionCycle& chunk) {
   if (crc != stored_crc) {
     // A chunk whose header counts disagree with its records puts its checksum somewhere else;
     // say so rather than just "checksum mismatch" when the records show it.
-    const std::string disagreement = count_disagreement(
-        chunk_bytes_.data() + ChunkHeaderBytes, body, emotions, contributions);
+    const std::string disagreement =
+        count_disagreement(chunk_bytes_.data() + ChunkHeaderBytes, body, emotions, contributions);
     if (!disagreement.empty()) fail(record, disagreement);
     fail(record, "checksum mismatch at byte " + std::to_string(chunk_offset) + " (stored " +
                      format_hex32(stored_crc) + ", computed " + format_hex32(crc) + ")");

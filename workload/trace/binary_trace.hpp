@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
-// The recorded-trace binary format (workload/trace/FORMAT.md): versioned, little-endian, CRC-checked per
-// header and per chunk of at most ChunkEmotions emotions, so a reader holds one chunk at a time
-// and a 50 MB cycle never has to be in memory unless the caller wants it there.
+// The recorded-trace binary format (workload/trace/FORMAT.md): versioned, little-endian,
+// CRC-checked per header and per chunk of at most ChunkEmotions emotions, so a reader holds one
+// chunk at a time and a 50 MB cycle never has to be in memory unless the caller wants it there.
 #pragma once
 
 #include <cstddef>
@@ -53,7 +53,8 @@ class BinaryTraceReader {
  public:
   explicit BinaryTraceReader(const std::string& path, ReadOptions options = {});
   // For in-memory input (the fuzz target); `name` is what messages call the file.
-  BinaryTraceReader(std::unique_ptr<std::istream> input, std::string name, ReadOptions options = {});
+  BinaryTraceReader(std::unique_ptr<std::istream> input, std::string name,
+                    ReadOptions options = {});
 
   const TraceHeader& header() const { return header_; }
 
@@ -91,7 +92,8 @@ class BinaryTraceReader {
 // Whole-trace conveniences for small traces and tests.
 void write_binary_trace(const std::string& path, const TraceHeader& header,
                         const std::vector<AttentionCycle>& cycles);
-std::vector<AttentionCycle> read_binary_trace(const std::string& path, TraceHeader* header = nullptr,
+std::vector<AttentionCycle> read_binary_trace(const std::string& path,
+                                              TraceHeader* header = nullptr,
                                               ReadOptions options = {});
 
 }  // namespace emo::workload

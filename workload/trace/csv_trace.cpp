@@ -24,8 +24,8 @@ std::size_t split_fields(std::string_view line, std::array<std::string_view, N>&
   std::size_t start = 0;
   while (true) {
     const std::size_t comma = line.find(',', start);
-    const std::string_view field =
-        line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start);
+    const std::string_view field = line.substr(
+        start, comma == std::string_view::npos ? std::string_view::npos : comma - start);
     if (count < N) fields[count] = field;
     ++count;
     if (comma == std::string_view::npos) break;
@@ -61,14 +61,14 @@ void CsvTraceReader::fail(std::uint64_t line, const std::string& what) const {
 }
 
 void CsvTraceReader::read_header() {
-  if (!std::getline(*input_, line_)) fail(1, "empty file: expected the header '" +
-                                                 std::string(TraceCsvHeader) + "'");
+  if (!std::getline(*input_, line_))
+    fail(1, "empty file: expected the header '" + std::string(TraceCsvHeader) + "'");
   line_number_ = 1;
   strip_line_end(line_);
   if (line_.size() >= 3 && line_.compare(0, 3, "\xEF\xBB\xBF") == 0) line_.erase(0, 3);  // BOM
   if (line_ != TraceCsvHeader)
-    fail(1, "header must be '" + std::string(TraceCsvHeader) + "', found '" +
-                line_.substr(0, 80) + "'");
+    fail(1, "header must be '" + std::string(TraceCsvHeader) + "', found '" + line_.substr(0, 80) +
+                "'");
 }
 
 bool CsvTraceReader::read_row() {
@@ -84,8 +84,8 @@ bool CsvTraceReader::read_row() {
     std::array<std::string_view, 7> fields;
     const std::size_t count = split_fields(line_, fields);
     if (count != 7)
-      fail(line_number_, std::to_string(count) + " fields, expected 7 (" +
-                             std::string(TraceCsvHeader) + ")");
+      fail(line_number_,
+           std::to_string(count) + " fields, expected 7 (" + std::string(TraceCsvHeader) + ")");
     std::string reason;
     if (!parse_emotion_id(fields[0], row_id_, reason)) fail(line_number_, reason);
     std::uint32_t values[6];
@@ -94,8 +94,7 @@ bool CsvTraceReader::read_row() {
         fail(line_number_, std::string("field ") + FieldNames[i + 1] + ": " + reason);
       if (!options_.allow_non_finite && !is_finite_bits(values[i]))
         fail(line_number_, std::string("field ") + FieldNames[i + 1] + ": non-finite value '" +
-                               std::string(fields[i + 1]) +
-                               "' (refused unless allow_non_finite)");
+                               std::string(fields[i + 1]) + "' (refused unless allow_non_finite)");
     }
     row_ = Contribution{values[0], values[1], values[2], values[3], values[4], values[5]};
     row_line_ = line_number_;
@@ -158,8 +157,8 @@ void write_results_csv(const std::string& path, const std::vector<std::uint64_t>
   std::ofstream& out = file.stream();
   out << ResultsCsvHeader << '\n';
   for (std::size_t i = 0; i < results.size(); ++i)
-    out << emotion_ids[i] << ',' << format_binary32(results[i]) << ','
-        << format_hex32(results[i]) << '\n';
+    out << emotion_ids[i] << ',' << format_binary32(results[i]) << ',' << format_hex32(results[i])
+        << '\n';
   file.commit();
 }
 
@@ -170,8 +169,9 @@ std::vector<EmotionResult> read_results_csv(const std::string& path) {
   if (!std::getline(in, line)) throw TraceError(path, line_record(1), "empty file");
   strip_line_end(line);
   if (line != ResultsCsvHeader)
-    throw TraceError(path, line_record(1), "header must be '" + std::string(ResultsCsvHeader) +
-                                               "', found '" + line.substr(0, 80) + "'");
+    throw TraceError(path, line_record(1),
+                     "header must be '" + std::string(ResultsCsvHeader) + "', found '" +
+                         line.substr(0, 80) + "'");
   std::vector<EmotionResult> results;
   std::uint64_t number = 1;
   while (std::getline(in, line)) {
@@ -206,9 +206,9 @@ std::vector<EmotionResult> read_results_csv(const std::string& path) {
                        "field es_hex: '" + std::string(hex) + "' is not eight hex digits");
     const bool both_nan = golden::is_nan_bits(es) && golden::is_nan_bits(bits);
     if (es != bits && !both_nan)
-      throw TraceError(path, line_record(number),
-                       "es " + std::string(fields[1]) + " and es_hex " + std::string(hex) +
-                           " disagree");
+      throw TraceError(
+          path, line_record(number),
+          "es " + std::string(fields[1]) + " and es_hex " + std::string(hex) + " disagree");
     r.es = bits;
     results.push_back(r);
   }

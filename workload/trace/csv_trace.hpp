@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// The CSV forms of a trace cycle and of its results (the interchange contract, workload/trace/FORMAT.md):
+// The CSV forms of a trace cycle and of its results (the interchange contract,
+// workload/trace/FORMAT.md):
 //   trace:   emotion,a,x0,dx,y0,dy,w     one row per contribution, an emotion's rows consecutive
 //   results: emotion,es,es_hex           one row per emotion, in the trace's order
 #pragma once

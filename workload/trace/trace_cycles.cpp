@@ -6,8 +6,9 @@
 
 namespace emo::workload {
 
-TraceHeader for_each_trace_cycle(const std::string& path, ReadOptions options,
-                                 const std::function<void(std::uint32_t index, const AttentionCycle& cycle)>& visit) {
+TraceHeader for_each_trace_cycle(
+    const std::string& path, ReadOptions options,
+    const std::function<void(std::uint32_t index, const AttentionCycle& cycle)>& visit) {
   if (is_csv_path(path)) {
     const AttentionCycle cycle = read_csv_trace(path, options);
     TraceHeader header;

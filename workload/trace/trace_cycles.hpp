@@ -16,7 +16,8 @@ namespace emo::workload {
 // read one cycle at a time, so a trace of full-size cycles never has to fit in memory at once.
 // Returns the binary trace's header; a CSV trace has none, so its header says only "1 cycle".
 // Throws TraceError as the readers do.
-TraceHeader for_each_trace_cycle(const std::string& path, ReadOptions options,
-                                 const std::function<void(std::uint32_t index, const AttentionCycle& cycle)>& visit);
+TraceHeader for_each_trace_cycle(
+    const std::string& path, ReadOptions options,
+    const std::function<void(std::uint32_t index, const AttentionCycle& cycle)>& visit);
 
 }  // namespace emo::workload

@@ -25,7 +25,7 @@ struct TraceHeader {
   double epsilon_low = 0, epsilon_high = 0;  // the scenario's emotional-state band
   std::uint64_t target_contributions = 0;    // contributions per cycle the agent aims at
   std::vector<CharacterEntry> character;
-  std::uint32_t cycle_count = 0;             // set by the writer when it finishes
+  std::uint32_t cycle_count = 0;  // set by the writer when it finishes
 
   bool operator==(const TraceHeader& o) const {
     return scenario == o.scenario && seed == o.seed && attention_cycle_s == o.attention_cycle_s &&
