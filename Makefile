@@ -17,7 +17,7 @@ CMAKE_BUILD_TYPE ?= Release
 DEBIAN_PACKAGES := build-essential cmake pkg-config verilator libsystemc-dev libhwy-dev \
                    libboost-program-options-dev libgtest-dev libbenchmark-dev gtkwave \
                    libmpfr-dev libgmp-dev zlib1g-dev \
-                   clang-14 libclang-rt-14-dev ccache
+                   clang-14 libclang-rt-14-dev ccache clang-format
 # make report and make sweep draw their figures with gnuplot.
 DEBIAN_PACKAGES += gnuplot-nox
 # make coverage writes its HTML report with lcov's genhtml (and reads gcov's counts with lcov);
@@ -60,9 +60,9 @@ $(BUILD_DIR)/CMakeCache.txt: | deps
 build: deps $(BUILD_DIR)/CMakeCache.txt
 	cmake --build $(BUILD_DIR) -j $(JOBS)
 
-# Also writes $(BUILD_DIR)/junit.xml (CTest's JUnit report, one testcase per test) for CI dashboards.
+# The mutation checks (label mutation) are make regress's. Also writes $(BUILD_DIR)/junit.xml (CTest's JUnit report, one testcase per test) for CI dashboards.
 test: deps-test build
-	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS) --output-junit junit.xml
+	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS) -LE mutation --output-junit junit.xml
 
 # The default scenario: one attention cycle of complex/relaxed/2.0 (2 M contributions, a 10 ms
 # t_e budget) on the paper's Stratix IV over PCIe with 8 replicas.
@@ -85,8 +85,10 @@ waves: build
 # parallel: a suite x seed table, build/regress/junit.xml with each testcase's seed, and the
 # command that replays each failure.
 SEEDS ?= 4
+# Then the mutation checks (ctest -L mutation): each fails when a mutant survives its tests.
 regress: build
 	$(BUILD_DIR)/emoregress --seeds $(SEEDS) --build $(BUILD_DIR) $(REGRESS_ARGS)
+	cd $(BUILD_DIR) && ctest --output-on-failure -L mutation
 
 bench: build
 	@for b in $(BUILD_DIR)/bench/bench_*; do echo "== $$b"; $$b || exit 1; done
@@ -122,7 +124,7 @@ fuzz: deps
 # The paper's platform comparison (27 scenarios x single/dual/quad core, the co-simulated Stratix
 # III / Ethernet and Stratix IV / PCIe, this machine's multicore processor) and the replica sweep
 # (every device x link preset, R = 1..8, 10, 12, 14, 16, every point a full-size cycle), measured
-# here; each prints its run time. QUICK=1 is the short variant (under a minute each): eighth-size
+# here; each prints its run time. QUICK=1 is the short variant: eighth-size
 # cycles, fewer points. Outputs in build/report, build/sweep.
 # REPORT_ARGS / SWEEP_ARGS pass more options, e.g. SWEEP_ARGS="--launcher slurm --slurm-partition P"
 # to run the points as a Slurm job array on a cluster whose nodes share this folder.

@@ -142,4 +142,18 @@ std::vector<int> parse_replica_list(const std::string& option, const std::string
   }
 }
 
+void add_workload_options(po::options_description& options, workload::WorkloadRequest& request,
+                          unsigned default_cycles) {
+  options.add_options()                                                               //
+      ("trace", po::value(&request.trace), "replay a recorded trace (.bin or .csv)")  //
+      ("scenario", po::value(&request.scenario),
+       "or generate cycles of a Table 4 scenario, e.g. complex/relaxed/2.0")  //
+      ("seed", po::value(&request.seed)->default_value(1),
+       "the agent simulator's seed (with --scenario)")  //
+      ("cycles", po::value(&request.cycles)->default_value(default_cycles),
+       "attention cycles to generate (with --scenario)")  //
+      ("contributions", po::value(&request.contributions)->default_value(0),
+       "contributions per generated cycle (0: the scenario's Mopc)");
+}
+
 }  // namespace emo::cli

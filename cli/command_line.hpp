@@ -11,6 +11,10 @@
 #include <string>
 #include <vector>
 
+namespace emo::workload {
+struct WorkloadRequest;
+}
+
 namespace emo::cli {
 
 namespace po = boost::program_options;
@@ -83,5 +87,10 @@ std::uint64_t parse_unsigned(const std::string& option, const std::string& text,
 // written there (a missing or read-only folder, a folder under that name), so that a long run is
 // refused before it starts instead of failing at its end. Leaves nothing behind.
 void check_output_path(const std::string& option, const std::string& path);
+
+// The options every tool that runs attention cycles reads them by: --trace, or --scenario with
+// --seed, --cycles (default `default_cycles`) and --contributions, into `request`.
+void add_workload_options(po::options_description& options, workload::WorkloadRequest& request,
+                          unsigned default_cycles);
 
 }  // namespace emo::cli

@@ -70,8 +70,9 @@
 #define EMO_STREAM_ERR_CRC      1u /* the received bytes do not match EMO_STREAM_CRC */
 #define EMO_STREAM_ERR_SEQUENCE 2u /* the stream header's sequence is not EMO_STREAM_SEQUENCE */
 #define EMO_STREAM_ERR_FORMAT   3u /* a beat record is malformed or the beats overrun the length */
-#define EMO_STREAM_ERR_REPLICAS 4u /* the stream is packed for more slots than the processor has \
-                                    */
+#define EMO_STREAM_ERR_REPLICAS                                    \
+  4u /* the stream is packed for more slots than the processor has \
+      */
 #define EMO_STREAM_ERR_INDEX \
   5u /* a compact slot names an entry beyond the loaded parameter table */
 
@@ -128,8 +129,9 @@
 #define EMO_RESP_ERR_STREAM      0x45520002u /* POINTER: stream STATUS (error code in [15:8]) */
 #define EMO_RESP_ERR_RESULT      0x45520003u /* POINTER: result STATUS */
 #define EMO_RESP_ERR_TIMEOUT     0x45520004u /* POINTER: EMO_FW_STATE_* of the stage that timed out */
-#define EMO_RESP_ERR_DESCRIPTOR  0x45520005u /* POINTER: the descriptor word index that is invalid \
-                                              */
+#define EMO_RESP_ERR_DESCRIPTOR                                                              \
+  0x45520005u                          /* POINTER: the descriptor word index that is invalid \
+                                        */
 #define EMO_RESP_ERR_TABLE 0x45520006u /* POINTER: EMO_TABLE_FAULT_*; the table is left empty */
 
 /* Why a table load failed. */

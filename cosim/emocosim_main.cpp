@@ -40,7 +40,7 @@ Commands:
 
 Examples:
   emocosim run --scenario complex/relaxed/2.0 --platform stratix4-pcie --replicas 8
-  emocosim run --trace workload/traces/small.bin --platform stratix3-ethernet --replicas 1 --results out.csv
+  emocosim run --trace workload/traces/agent_simple_stressed_0.1.bin --platform stratix3-ethernet --replicas 1 --results out.csv
   emocosim list platforms
 
 `emocosim run --help` lists its options; build/emotrace records traces (emotrace generate).
@@ -204,170 +204,126 @@ int cmd_list(const std::vector<std::string>& args) {
   return 0;
 }
 
-int cmd_run(int argc, char** argv) {
-  po::options_description opts("emocosim run options");
-  cli::add_help(opts);
-  std::string trace, scenario_name, platform_name, device, link, results_path, json_path;
-  std::uint64_t seed = 1, contributions = 0;
-  unsigned cycles = 1;
+// What `emocosim run` was told, as given on the command line.
+struct RunOptions {
+  workload::WorkloadRequest request;
+  std::string platform_name, device, link, results_path, json_path;
   int replicas = 0;
-  bool allow_non_finite = false, no_progress = false, no_idle_skip = false, ungated_stages = false,
-       verbose = false;
+  bool no_progress = false, no_idle_skip = false, ungated_stages = false, verbose = false;
   std::string fault, wave, wave_from, wave_to, wave_scope, stream_form = "paper";
   std::size_t table_depth = MaxTableDepth;
   double host_prep_ms = 0;
   int wave_depth = 0;
-  opts.add_options()("trace", po::value(&trace), "replay a recorded trace (.bin or .csv)")(
-      "scenario", po::value(&scenario_name),
-      "or generate cycles of a Table 4 scenario, e.g. complex/relaxed/2.0")(
-      "seed", po::value(&seed)->default_value(1), "the agent simulator's seed (with --scenario)")(
-      "cycles", po::value(&cycles)->default_value(1),
-      "attention cycles to generate (with --scenario)")(
-      "contributions", po::value(&contributions)->default_value(0),
-      "contributions per generated cycle (0: the scenario's Mopc)")(
-      "platform", po::value(&platform_name)->default_value("stratix4-pcie"),
-      "platform preset (emocosim list platforms)")(
-      "device", po::value(&device), "override the preset's device (stratix3, stratix4)")(
-      "link", po::value(&link), "override the preset's link (emocosim list links)")(
-      "replicas", po::value(&replicas)->default_value(0),
-      "emotion operators (0: the device's maximum)")(
-      "stream", po::value(&stream_form)->default_value("paper"),
-      "the link stream's form: paper (every operand in each slot, 24 B, as in the paper) or "
-      "compact (the "
-      "appraisal and a parameter table index, 5 B; the CC loads the table of distinct parameters "
-      "first)")("table-depth", po::value(&table_depth)->default_value(MaxTableDepth),
-                "parameter table entries the CC may use with --stream compact (1 to the "
-                "processor's 256); a cycle with "
-                "more distinct parameter tuples runs in the paper's form, reported")(
-      "results", po::value(&results_path),
-      "write the hardware's results as CSV (emotion,es,es_hex)")("json", po::value(&json_path),
-                                                                 "also write the report as JSON")(
-      "allow-non-finite", po::bool_switch(&allow_non_finite),
-      "accept NaN/inf parameters in the trace")("no-progress", po::bool_switch(&no_progress),
-                                                "no progress bar")(
-      "verbose", po::bool_switch(&verbose),
-      "also print SystemC's info messages (its warnings and errors always are)")(
-      "host-prep-ms", po::value(&host_prep_ms)->default_value(0),
-      "count this much host preparation (schedule, pack) into each cycle's t_e, which then runs "
-      "from the "
-      "moment the trace is available (0: the host prepares a cycle during the previous one)")(
-      "no-idle-skip", po::bool_switch(&no_idle_skip),
-      "evaluate every processor cycle, idle rounds too "
-      "(the idle-round skip off: same results, cycles and t_e, slower)")(
-      "ungated-stages", po::bool_switch(&ungated_stages),
-      "run the reference processor model whose stages compute "
-      "on every cycle (built for one replica count, EMO_UNGATED_REPLICAS; same results, cycles and "
-      "t_e, slower)")("wave", po::value(&wave),
-                      "dump the processor and the platform's activity: FILE.fst (or FILE.vcd); "
-                      "open it with the views in waves/ (make waves)")(
-      "wave-from", po::value(&wave_from),
-      "start the dump at a cycle (5000) or a time (20us, 1.5ms)")(
-      "wave-to", po::value(&wave_to), "end the dump at a cycle or a time")(
-      "wave-depth", po::value(&wave_depth)->default_value(0), "hierarchy levels to dump (0: all)")(
-      "wave-scope", po::value(&wave_scope),
-      "dump only this hierarchy, e.g. TOP.emo_processor_probe.u_processor")(
-      "inject-fault", po::value(&fault),
-      "for testing the platform: keep:N (the link loses stream bytes after N), flip:N (a bit of "
-      "stream byte N), "
-      "table-keep:N, table-flip:N (the same for a parameter table load), table-skip (the CC skips "
-      "its table "
-      "load), "
-      "nios-hang, processor-hang:N (after N cycles), unknown-command, systemc-info, "
-      "systemc-warning, "
-      "systemc-error, systemc-fatal (a SystemC report mid-run)");
-  if (!cli::parse(opts, argc, argv)) return cli::ExitOk;
-  const workload::WorkloadRequest request{trace,  scenario_name, seed,
-                                          cycles, contributions, allow_non_finite};
-  workload::check_request(request);
+};
 
+void add_run_options(po::options_description& opts, RunOptions& o) {
+  cli::add_workload_options(opts, o.request, 1);
+  opts.add_options()  //
+      ("platform", po::value(&o.platform_name)->default_value("stratix4-pcie"),
+       "platform preset (emocosim list platforms)")                                          //
+      ("device", po::value(&o.device), "override the preset's device (stratix3, stratix4)")  //
+      ("link", po::value(&o.link), "override the preset's link (emocosim list links)")       //
+      ("replicas", po::value(&o.replicas)->default_value(0),
+       "emotion operators (0: the device's maximum)")  //
+      ("stream", po::value(&o.stream_form)->default_value("paper"),
+       "the link stream's form: paper (every operand in each slot, 24 B, as in the paper) or "
+       "compact (the appraisal and a parameter table index, 5 B; the CC loads the table of "
+       "distinct parameters first)")  //
+      ("table-depth", po::value(&o.table_depth)->default_value(MaxTableDepth),
+       "parameter table entries the CC may use with --stream compact (1 to the processor's 256); "
+       "a cycle with more distinct parameter tuples runs in the paper's form, reported")  //
+      ("results", po::value(&o.results_path),
+       "write the hardware's results as CSV (emotion,es,es_hex)")         //
+      ("json", po::value(&o.json_path), "also write the report as JSON")  //
+      ("allow-non-finite", po::bool_switch(&o.request.allow_non_finite),
+       "accept NaN/inf parameters in the trace")                           //
+      ("no-progress", po::bool_switch(&o.no_progress), "no progress bar")  //
+      ("verbose", po::bool_switch(&o.verbose),
+       "also print SystemC's info messages (its warnings and errors always are)")  //
+      ("host-prep-ms", po::value(&o.host_prep_ms)->default_value(0),
+       "count this much host preparation (schedule, pack) into each cycle's t_e, which then runs "
+       "from the moment the trace is available (0: the host prepares a cycle during the previous "
+       "one)")  //
+      ("no-idle-skip", po::bool_switch(&o.no_idle_skip),
+       "evaluate every processor cycle, idle rounds too (the idle-round skip off: same results, "
+       "cycles and t_e, slower)")  //
+      ("ungated-stages", po::bool_switch(&o.ungated_stages),
+       "run the reference processor model whose stages compute on every cycle (built for one "
+       "replica count, EMO_UNGATED_REPLICAS; same results, cycles and t_e, slower)")  //
+      ("wave", po::value(&o.wave),
+       "dump the processor and the platform's activity: FILE.fst (or FILE.vcd); open it with the "
+       "views in waves/ (make waves)")  //
+      ("wave-from", po::value(&o.wave_from),
+       "start the dump at a cycle (5000) or a time (20us, 1.5ms)")             //
+      ("wave-to", po::value(&o.wave_to), "end the dump at a cycle or a time")  //
+      ("wave-depth", po::value(&o.wave_depth)->default_value(0),
+       "hierarchy levels to dump (0: all)")  //
+      ("wave-scope", po::value(&o.wave_scope),
+       "dump only this hierarchy, e.g. TOP.emo_processor_probe.u_processor")  //
+      ("inject-fault", po::value(&o.fault),
+       "for testing the platform: keep:N (the link loses stream bytes after N), flip:N (a bit of "
+       "stream byte N), table-keep:N, table-flip:N (the same for a parameter table load), "
+       "table-skip (the CC skips its table load), nios-hang, processor-hang:N (after N cycles), "
+       "unknown-command, systemc-info, systemc-warning, systemc-error, systemc-fatal (a SystemC "
+       "report mid-run)");
+}
+
+// The platform as the options ask for it; throws po::error naming the option that is out of
+// range. The workload's budget and the progress callback are set by the caller.
+PlatformConfig platform_config(const RunOptions& o) {
   PlatformConfig config;
-  const paper::PlatformPreset& preset = paper::find_platform(platform_name);
-  config.device = device.empty() ? preset.device : device;
-  config.link = link.empty() ? preset.link : link;
+  const paper::PlatformPreset& preset = paper::find_platform(o.platform_name);
+  config.device = o.device.empty() ? preset.device : o.device;
+  config.link = o.link.empty() ? preset.link : o.link;
   const paper::DevicePreset& dev = paper::find_device(config.device);
   paper::find_link(config.link);
-  config.replicas = replicas == 0 ? dev.max_replicas : replicas;
+  config.replicas = o.replicas == 0 ? dev.max_replicas : o.replicas;
   if (config.replicas < 1 || config.replicas > MaxReplicas) {
     throw po::error("--replicas must be 1 to " + std::to_string(MaxReplicas) + ", got " +
                     std::to_string(config.replicas));
   }
-  config.skip_idle_rounds = !no_idle_skip;
-  const std::optional<StreamForm> form = stream_form_from_name(stream_form);
-  if (!form) throw po::error("--stream must be paper or compact, got '" + stream_form + "'");
+  config.skip_idle_rounds = !o.no_idle_skip;
+  const std::optional<StreamForm> form = stream_form_from_name(o.stream_form);
+  if (!form) throw po::error("--stream must be paper or compact, got '" + o.stream_form + "'");
   config.stream = *form;
-  if (table_depth < 1 || table_depth > MaxTableDepth) {
+  if (o.table_depth < 1 || o.table_depth > MaxTableDepth) {
     throw po::error("--table-depth must be 1 to " + std::to_string(MaxTableDepth) +
-                    " (the processor's table), got " + std::to_string(table_depth));
+                    " (the processor's table), got " + std::to_string(o.table_depth));
   }
-  config.table_depth = table_depth;
-  if (!(host_prep_ms >= 0 && host_prep_ms <= 1e6)) {
-    throw po::error("--host-prep-ms must be 0 to 1000000, got " + std::to_string(host_prep_ms));
+  config.table_depth = o.table_depth;
+  if (!(o.host_prep_ms >= 0 && o.host_prep_ms <= 1e6)) {
+    throw po::error("--host-prep-ms must be 0 to 1000000, got " + std::to_string(o.host_prep_ms));
   }
-  config.host_prep_s = host_prep_ms / 1e3;
+  config.host_prep_s = o.host_prep_ms / 1e3;
   config.stage_gating =
-      ungated_stages ? verilated::StageGating::Ungated : verilated::StageGating::Gated;
-  verilated::make_processor(config.replicas,
-                            config.stage_gating);  // fails early, naming the built models
+      o.ungated_stages ? verilated::StageGating::Ungated : verilated::StageGating::Gated;
+  // Fails early, naming the built models.
+  verilated::make_processor(config.replicas, config.stage_gating);
 
-  if (!fault.empty()) config.faults = parse_fault(fault);
+  if (!o.fault.empty()) config.faults = parse_fault(o.fault);
 
-  if (!wave.empty()) {
-    if (wave_depth < 0) throw po::error("--wave-depth must be 0 or more");
-    config.wave.path = wave;
-    config.wave.from = verilated::WaveBound::parse(wave_from, "--wave-from");
-    config.wave.to = verilated::WaveBound::parse(wave_to, "--wave-to");
-    config.wave.depth = wave_depth;
-    config.wave.scope = wave_scope;
-  } else if (!wave_from.empty() || !wave_to.empty() || !wave_scope.empty()) {
+  if (!o.wave.empty()) {
+    if (o.wave_depth < 0) throw po::error("--wave-depth must be 0 or more");
+    config.wave.path = o.wave;
+    config.wave.from = verilated::WaveBound::parse(o.wave_from, "--wave-from");
+    config.wave.to = verilated::WaveBound::parse(o.wave_to, "--wave-to");
+    config.wave.depth = o.wave_depth;
+    config.wave.scope = o.wave_scope;
+  } else if (!o.wave_from.empty() || !o.wave_to.empty() || !o.wave_scope.empty()) {
     throw po::error("--wave-from, --wave-to and --wave-scope need --wave FILE");
   }
-  // A run can take minutes: an output it could not write at its end is refused now.
-  if (!results_path.empty()) cli::check_output_path("--results", results_path);
-  if (!json_path.empty()) cli::check_output_path("--json", json_path);
-  if (!wave.empty()) cli::check_output_path("--wave", wave);
+  return config;
+}
 
-  RunContext context;
-  context.platform =
-      platform_name +
-      (device.empty() && link.empty() ? "" : " (" + config.device + "/" + config.link + ")");
-  if (!scenario_name.empty()) {
-    std::fprintf(stderr, "emocosim: generating %u cycle(s) of %s with seed %llu\n", cycles,
-                 paper::parse_scenario(scenario_name).name().c_str(),
-                 static_cast<unsigned long long>(seed));
-  }
-  const workload::Workload work = workload::load_workload(request);
-  const std::vector<AttentionCycle>& all = work.cycles;
-  context.source = work.source;
-  context.scenario = work.scenario;
-  context.seed = work.seed;
-  context.seeded = work.seeded;
-  config.budget_s = work.budget_s;
-  config.required_mops = work.reduced ? work.required_mops : 0;
-
-  ProgressBar bar(!no_progress);
-  config.progress = [&bar](std::uint64_t done, std::uint64_t total) { bar.update(done, total); };
-  show_systemc_info = verbose;
-  sc_core::sc_report_handler::set_handler(handle_systemc_report);
-  PlatformReport report;
-  try {
-    report = run_platform(config, all);
-  } catch (const sc_core::sc_report& e) {
-    // Thrown before the simulation ran (while the platform was built): no report to print.
-    bar.finish();
-    const std::string line = cosim::systemc_report_line(e);
-    if (line == systemc_error_shown) return cli::ExitFail;
-    throw std::runtime_error(line);
-  }
-  bar.finish();
-
+// The report on stdout, then the JSON and results files asked for; the exit status.
+int write_outputs(const RunOptions& o, const RunContext& context, const PlatformReport& report,
+                  const std::vector<AttentionCycle>& all) {
   print_report(std::cout, context, report);
-  if (!json_path.empty()) {
-    write_text_file(json_path, report_json(context, report));
-  }
-  if (!results_path.empty()) {
+  if (!o.json_path.empty()) write_text_file(o.json_path, report_json(context, report));
+  if (!o.results_path.empty()) {
     const std::string gap = results_incomplete(report, all.size());
     if (!gap.empty()) {
-      std::cerr << "emocosim: --results " << results_path << " not written: " << gap << "\n";
+      std::cerr << "emocosim: --results " << o.results_path << " not written: " << gap << "\n";
       return cli::ExitFail;
     }
     std::vector<std::uint64_t> ids;
@@ -376,9 +332,58 @@ int cmd_run(int argc, char** argv) {
       ids.insert(ids.end(), all[k].emotion_ids().begin(), all[k].emotion_ids().end());
       es.insert(es.end(), report.cycles[k].results.begin(), report.cycles[k].results.end());
     }
-    workload::write_results_csv(results_path, ids, es);
+    workload::write_results_csv(o.results_path, ids, es);
   }
   return report.ok() ? cli::ExitOk : cli::ExitFail;
+}
+
+int cmd_run(int argc, char** argv) {
+  po::options_description opts("emocosim run options");
+  cli::add_help(opts);
+  RunOptions o;
+  add_run_options(opts, o);
+  if (!cli::parse(opts, argc, argv)) return cli::ExitOk;
+  const workload::WorkloadRequest& request = o.request;
+  workload::check_request(request);
+  PlatformConfig config = platform_config(o);
+  // A run can take minutes: an output it could not write at its end is refused now.
+  if (!o.results_path.empty()) cli::check_output_path("--results", o.results_path);
+  if (!o.json_path.empty()) cli::check_output_path("--json", o.json_path);
+  if (!o.wave.empty()) cli::check_output_path("--wave", o.wave);
+
+  RunContext context;
+  context.platform =
+      o.platform_name +
+      (o.device.empty() && o.link.empty() ? "" : " (" + config.device + "/" + config.link + ")");
+  if (!request.scenario.empty()) {
+    std::fprintf(stderr, "emocosim: generating %u cycle(s) of %s with seed %llu\n", request.cycles,
+                 paper::parse_scenario(request.scenario).name().c_str(),
+                 static_cast<unsigned long long>(request.seed));
+  }
+  const workload::Workload work = workload::load_workload(request);
+  context.source = work.source;
+  context.scenario = work.scenario;
+  context.seed = work.seed;
+  context.seeded = work.seeded;
+  config.budget_s = work.budget_s;
+  config.required_mops = work.reduced ? work.required_mops : 0;
+
+  ProgressBar bar(!o.no_progress);
+  config.progress = [&bar](std::uint64_t done, std::uint64_t total) { bar.update(done, total); };
+  show_systemc_info = o.verbose;
+  sc_core::sc_report_handler::set_handler(handle_systemc_report);
+  PlatformReport report;
+  try {
+    report = run_platform(config, work.cycles);
+  } catch (const sc_core::sc_report& e) {
+    // Thrown before the simulation ran (while the platform was built): no report to print.
+    bar.finish();
+    const std::string line = cosim::systemc_report_line(e);
+    if (line == systemc_error_shown) return cli::ExitFail;
+    throw std::runtime_error(line);
+  }
+  bar.finish();
+  return write_outputs(o, context, report, work.cycles);
 }
 
 }  // namespace

@@ -46,31 +46,11 @@ Link::Activity Link::downstream_activity(const sc_time& t) {
   return a;
 }
 
-void Link::inject_truncation(std::uint64_t window_base, std::uint64_t window_size,
-                             std::uint64_t keep_bytes) {
-  fault_window_ = window_base;
-  fault_window_end_ = window_base + window_size;
-  truncate_ = true;
-  keep_bytes_ = keep_bytes;
-}
-
-void Link::inject_bit_flip(std::uint64_t window_base, std::uint64_t window_size,
-                           std::uint64_t offset) {
-  fault_window_ = window_base;
-  fault_window_end_ = window_base + window_size;
-  flip_ = true;
-  flip_offset_ = offset;
-}
-
 void Link::carry(Direction& dir, tlm_utils::simple_initiator_socket<Link>& out,
-                 tlm::tlm_generic_payload& trans, sc_time& delay, bool apply_faults) {
+                 tlm::tlm_generic_payload& trans, sc_time& delay) {
   const sc_time start = sc_core::sc_time_stamp() + delay;
   const std::uint64_t length = trans.get_data_length();
   const std::uint64_t max_payload = static_cast<std::uint64_t>(preset_.max_payload_bytes);
-  const bool faults = apply_faults && trans.is_write() && (truncate_ || flip_) &&
-                      trans.get_address() >= fault_window_ &&
-                      trans.get_address() < fault_window_end_;
-  std::vector<std::uint8_t> copy;
   sc_time completion = start;
   trans.set_response_status(tlm::TLM_OK_RESPONSE);
   // A read sends a request header and gets its data back in a completion.
@@ -100,22 +80,6 @@ void Link::carry(Direction& dir, tlm_utils::simple_initiator_socket<Link>& out,
     packet.set_data_length(static_cast<unsigned int>(chunk));
     packet.set_streaming_width(static_cast<unsigned int>(chunk));
     packet.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
-    std::uint64_t deliver = chunk;
-    if (faults) {
-      copy.assign(trans.get_data_ptr() + offset, trans.get_data_ptr() + offset + chunk);
-      packet.set_data_ptr(copy.data());
-      if (flip_ && flip_offset_ >= window_offset_ && flip_offset_ < window_offset_ + chunk) {
-        copy[flip_offset_ - window_offset_] ^= 1u;
-      }
-      if (truncate_) {
-        deliver = keep_bytes_ > window_offset_ ? std::min(chunk, keep_bytes_ - window_offset_) : 0;
-        packet.set_data_length(static_cast<unsigned int>(deliver));
-        packet.set_streaming_width(static_cast<unsigned int>(deliver));
-      }
-      window_offset_ += chunk;
-    }
-    if (deliver == 0 && trans.is_write()) continue;  // lost on the wire
-
     const sc_time now = sc_core::sc_time_stamp();
     sc_time annotated = arrival > now ? arrival - now : sc_core::SC_ZERO_TIME;
     out->b_transport(packet, annotated);
@@ -138,11 +102,11 @@ void Link::carry(Direction& dir, tlm_utils::simple_initiator_socket<Link>& out,
 }
 
 void Link::host_transport(tlm::tlm_generic_payload& trans, sc_time& delay) {
-  carry(down_, to_fpga, trans, delay, true);
+  carry(down_, to_fpga, trans, delay);
 }
 
 void Link::fpga_transport(tlm::tlm_generic_payload& trans, sc_time& delay) {
-  carry(up_, to_host, trans, delay, false);
+  carry(up_, to_host, trans, delay);
 }
 
 unsigned int Link::host_dbg(tlm::tlm_generic_payload& trans) {

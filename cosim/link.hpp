@@ -53,13 +53,6 @@ class Link : public sc_core::sc_module {
   };
   Activity downstream_activity(const sc_core::sc_time& t);
 
-  // Fault injection for tests, on host writes into the window [window_base, + window_size): lose
-  // every byte after the first `keep_bytes`, or flip bit 0 of the byte at `offset` (counted across
-  // writes).
-  void inject_truncation(std::uint64_t window_base, std::uint64_t window_size,
-                         std::uint64_t keep_bytes);
-  void inject_bit_flip(std::uint64_t window_base, std::uint64_t window_size, std::uint64_t offset);
-
  private:
   struct Direction {
     sc_core::sc_time wire_free = sc_core::SC_ZERO_TIME;
@@ -74,20 +67,13 @@ class Link : public sc_core::sc_module {
   void fpga_transport(tlm::tlm_generic_payload& trans, sc_core::sc_time& delay);
   unsigned int host_dbg(tlm::tlm_generic_payload& trans);
   void carry(Direction& dir, tlm_utils::simple_initiator_socket<Link>& out,
-             tlm::tlm_generic_payload& trans, sc_core::sc_time& delay, bool apply_faults);
+             tlm::tlm_generic_payload& trans, sc_core::sc_time& delay);
 
   paper::LinkPreset preset_;
   sc_core::sc_time latency_;
   double ps_per_byte_;
   Direction down_, up_;
   std::deque<Packet> down_packets_;  // recent downstream packets, for downstream_activity()
-
-  std::uint64_t fault_window_ = 0, fault_window_end_ = 0;
-  bool truncate_ = false;
-  std::uint64_t keep_bytes_ = 0;
-  bool flip_ = false;
-  std::uint64_t flip_offset_ = 0;
-  std::uint64_t window_offset_ = 0;  // bytes written into the fault window so far
 };
 
 }  // namespace emo::cosim

@@ -1,10 +1,14 @@
 // SPDX-License-Identifier: Apache-2.0
 // What the platform carries into the processor's waveform dump: the meaning of each probe word
-// (verilated::ProbeVector, tb/sv/emo_processor_probe's probe_i[index]). waves/platform.gtkw names
-// the words by these indices; keep the two in step (tests/test_waves.cpp reads them back).
+// (verilated::ProbeVector, verilated/sv/emo_processor_probe.sv's probe_i[index]).
+// waves/platform.gtkw names the words by these indices; keep the two in step (tests/test_waves.cpp
+// reads them back).
 #pragma once
 
 #include <cstddef>
+#include <systemc>
+
+#include "verilated/processor_driver.hpp"
 
 namespace emo::cosim {
 
@@ -20,11 +24,48 @@ enum class PlatformProbe : std::size_t {
   MboxCmdCommand,   // the command mailbox's command word
   MboxRespStatus,   // the response mailbox's Status register
   MboxRespCommand,  // the response mailbox's command word
-  FwState,          // the firmware's state (firmware/emo_regs.h)
+  FwState,          // the firmware's state (core/emo_regs.h)
   FwCommand,        // the command the firmware is working on
   Count             // the number of words: verilated::ProbeWords
 };
 
 constexpr std::size_t probe_index(PlatformProbe word) { return static_cast<std::size_t>(word); }
+
+static_assert(probe_index(PlatformProbe::Count) == verilated::ProbeWords,
+              "every probe word of the processor's dump has a meaning on the platform");
+
+class Link;
+class HostCc;
+class StreamEngine;
+class ResultEngine;
+class Mailbox;
+class SysRegs;
+
+// Reads the platform's components into the probe words at a time of the processor's clock
+// (times never decreasing, as the link's activity needs).
+class PlatformProbeSampler {
+ public:
+  PlatformProbeSampler(Link& link, const HostCc& host, const StreamEngine& stream,
+                       const ResultEngine& results, const Mailbox& command_mailbox,
+                       const Mailbox& response_mailbox, const SysRegs& sys)
+      : link_(link),
+        host_(host),
+        stream_(stream),
+        results_(results),
+        command_mailbox_(command_mailbox),
+        response_mailbox_(response_mailbox),
+        sys_(sys) {}
+
+  verilated::ProbeVector operator()(const sc_core::sc_time& t) const;
+
+ private:
+  Link& link_;
+  const HostCc& host_;
+  const StreamEngine& stream_;
+  const ResultEngine& results_;
+  const Mailbox& command_mailbox_;
+  const Mailbox& response_mailbox_;
+  const SysRegs& sys_;
+};
 
 }  // namespace emo::cosim

@@ -265,18 +265,10 @@ std::vector<std::string> quoted_requirement_mismatches(
   return out;
 }
 
-std::string comparison_markdown(const ComparisonReport& report, const std::string& figure_name) {
-  std::ostringstream md;
-  md << "# Platform comparison: the 27 scenarios of Table 4 on every platform\n\n"
-     << "Made by `" << report.command << "`"
-     << (report.provenance.empty() ? "" : " (" + report.provenance + ")") << " on "
-     << report.machine << " in " << format("%.0f", report.run_time_s)
-     << " s. A platform solves a scenario when its capacity exceeds the scenario's required MOPS "
-        "strictly "
-        "(docs/design.md §8); measured capacities are contributions / t_e of the run named in the "
-        "CSV.\n\n";
-  md << "![capacity bars against each scenario's requirement](" << figure_name << ")\n\n";
+namespace {
 
+// Each column's capacity range and solved count beside what the paper says of its platform.
+void summary_section(std::ostream& md, const ComparisonReport& report) {
   md << "## Summary, next to the paper's\n\n| platform | capacity (MOPS) | solved here | the paper "
         "says |\n|---|---|---|---|\n";
   for (const auto& column : report.columns) {
@@ -307,7 +299,10 @@ std::string comparison_markdown(const ComparisonReport& report, const std::strin
        << (paper.empty() ? "-" : paper) << " |\n";
   }
   md << "\n" << paper_counts_sentence(report) << "\n\n";
+}
 
+// Every scenario's requirement and every column's capacity and verdict on it.
+void scenario_section(std::ostream& md, const ComparisonReport& report) {
   md << "## Scenario by scenario\n\nEach cell: capacity in MOPS, and whether it solves the "
         "scenario.\n\n"
      << "| scenario | Mopc | required MOPS | t_e budget (ms) |";
@@ -325,7 +320,10 @@ std::string comparison_markdown(const ComparisonReport& report, const std::strin
     }
     md << "\n";
   }
+}
 
+// Where the measurement and the paper's text part, and why.
+void disagreement_section(std::ostream& md, const ComparisonReport& report) {
   md << "\n## Where our measurement and the paper's text disagree\n\n";
   const std::vector<Disagreement> disagreements = find_disagreements(report);
   if (disagreements.empty())
@@ -348,7 +346,10 @@ std::string comparison_markdown(const ComparisonReport& report, const std::strin
      << ", and the stream adds one flag bit per slot and a queue table to the " << ContributionBytes
      << " B per contribution (docs/design.md §6).\n";
   for (const auto& d : verdict_changes(report)) md << "- " << d << "\n";
+}
 
+// The measured verdicts a small change of platform or load would turn.
+void marginal_section(std::ostream& md, const ComparisonReport& report) {
   md << "\n## Marginal verdicts\n\nMeasured capacities within 5 % of a scenario's requirement, "
         "where a small "
         "change of platform (framing, a clock) or, for this machine, of its load would turn the "
@@ -367,11 +368,35 @@ std::string comparison_markdown(const ComparisonReport& report, const std::strin
     }
   }
   if (marginal == 0) md << "- none\n";
+}
 
+// How each column was made.
+void method_section(std::ostream& md, const ComparisonReport& report) {
   md << "\n## How each column was made\n\n";
   for (const auto& column : report.columns)
     md << "- **" << column.label << "**: " << column.source << "\n";
   for (const auto& m : report.method) md << "- " << m << "\n";
+}
+
+}  // namespace
+
+std::string comparison_markdown(const ComparisonReport& report, const std::string& figure_name) {
+  std::ostringstream md;
+  md << "# Platform comparison: the 27 scenarios of Table 4 on every platform\n\n"
+     << "Made by `" << report.command << "`"
+     << (report.provenance.empty() ? "" : " (" + report.provenance + ")") << " on "
+     << report.machine << " in " << format("%.0f", report.run_time_s)
+     << " s. A platform solves a scenario when its capacity exceeds the scenario's required MOPS "
+        "strictly "
+        "(docs/design.md §8); measured capacities are contributions / t_e of the run named in the "
+        "CSV.\n\n";
+  md << "![capacity bars against each scenario's requirement](" << figure_name << ")\n\n";
+
+  summary_section(md, report);
+  scenario_section(md, report);
+  disagreement_section(md, report);
+  marginal_section(md, report);
+  method_section(md, report);
   return md.str();
 }
 

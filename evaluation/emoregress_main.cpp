@@ -24,9 +24,9 @@
 
 #include "cli/command_line.hpp"
 #include "core/atomic_file.hpp"
-#include "evaluation/job_pool.hpp"
-#include "evaluation/launcher.hpp"
-#include "evaluation/machine_info.hpp"
+#include "evaluation/jobs/job_pool.hpp"
+#include "evaluation/jobs/launcher.hpp"
+#include "evaluation/jobs/machine_info.hpp"
 
 namespace po = boost::program_options;
 namespace pt = boost::property_tree;
@@ -213,15 +213,9 @@ std::string junit(const std::vector<Run>& runs) {
   return x.str();
 }
 
-int run(int argc, char** argv) {
-  RegressOptions o;
-  if (!read_options(argc, argv, o)) return cli::ExitOk;
-  const auto start = std::chrono::steady_clock::now();
-  const std::vector<Suite> suites = read_suites(o.suites_file, o.only);
-  fs::create_directories(o.out_dir);
-
-  std::vector<Run> runs;
-  std::vector<Job> jobs;
+// One job a suite x seed, each writing its GoogleTest XML beside its log in the output folder.
+void plan_runs(const RegressOptions& o, const std::vector<Suite>& suites, std::vector<Run>& runs,
+               std::vector<Job>& jobs) {
   for (unsigned k = 0; k < o.seeds; ++k) {
     for (const auto& s : suites) {
       Run r;
@@ -238,20 +232,10 @@ int run(int argc, char** argv) {
       runs.push_back(std::move(r));
     }
   }
-  // Each suite x seed is one job (with --launcher slurm one array task), read back from its XML.
-  const auto launcher = make_launcher(o.launcher, o.jobs, o.out_dir + "/slurm", "emoregress");
-  std::printf("emoregress: %zu randomized suite(s) x %u seed(s) (%llu to %llu), %s (%s)\n",
-              suites.size(), o.seeds, static_cast<unsigned long long>(o.first_seed),
-              static_cast<unsigned long long>(o.first_seed + o.seeds - 1),
-              launcher->description().c_str(), machine_description().c_str());
-  std::fflush(stdout);
-  std::size_t done = 0;
-  const auto results = launcher->run(jobs, [&](std::size_t, const JobResult& r) {
-    std::printf("  [%zu/%zu %5.0f s] %s: %s, %.1f s\n", ++done, jobs.size(), seconds_since(start),
-                r.name.c_str(), failure_text(r).empty() ? "passed" : "FAILED", r.wall_s);
-    std::fflush(stdout);
-  });
+}
 
+// Reads each run's XML back; whether every run passed.
+bool collect(std::vector<Run>& runs, const std::vector<JobResult>& results) {
   bool all_passed = true;
   for (std::size_t i = 0; i < runs.size(); ++i) {
     Run& r = runs[i];
@@ -273,8 +257,12 @@ int run(int argc, char** argv) {
       r.error = "exit " + std::to_string(r.job.exit_status);
     all_passed = all_passed && !any_failed && r.error.empty();
   }
+  return all_passed;
+}
 
-  // suite x seed: tests passed / tests run.
+// suite x seed: tests passed / tests run.
+void print_table(const RegressOptions& o, const std::vector<Suite>& suites,
+                 const std::vector<Run>& runs) {
   std::printf("\n  %-28s", "suite");
   for (unsigned k = 0; k < o.seeds; ++k)
     std::printf(" %12s", ("seed " + std::to_string(o.first_seed + k)).c_str());
@@ -292,9 +280,10 @@ int run(int argc, char** argv) {
     }
     std::printf("\n");
   }
-  const std::string junit_path = o.out_dir + "/junit.xml";
-  write_text_file(junit_path, junit(runs));
+}
 
+// Each failure with the command that replays it; how many there were.
+std::size_t print_failures(const std::vector<Run>& runs) {
   std::size_t failures = 0;
   for (const auto& r : runs) {
     if (!r.error.empty()) {
@@ -310,6 +299,38 @@ int run(int argc, char** argv) {
                   static_cast<unsigned long long>(r.seed), replay_command(r, c.name).c_str());
     }
   }
+  return failures;
+}
+
+int run(int argc, char** argv) {
+  RegressOptions o;
+  if (!read_options(argc, argv, o)) return cli::ExitOk;
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<Suite> suites = read_suites(o.suites_file, o.only);
+  fs::create_directories(o.out_dir);
+
+  std::vector<Run> runs;
+  std::vector<Job> jobs;
+  plan_runs(o, suites, runs, jobs);
+  // Each suite x seed is one job (with --launcher slurm one array task), read back from its XML.
+  const auto launcher = make_launcher(o.launcher, o.jobs, o.out_dir + "/slurm", "emoregress");
+  std::printf("emoregress: %zu randomized suite(s) x %u seed(s) (%llu to %llu), %s (%s)\n",
+              suites.size(), o.seeds, static_cast<unsigned long long>(o.first_seed),
+              static_cast<unsigned long long>(o.first_seed + o.seeds - 1),
+              launcher->description().c_str(), machine_description().c_str());
+  std::fflush(stdout);
+  std::size_t done = 0;
+  const auto results = launcher->run(jobs, [&](std::size_t, const JobResult& r) {
+    std::printf("  [%zu/%zu %5.0f s] %s: %s, %.1f s\n", ++done, jobs.size(), seconds_since(start),
+                r.name.c_str(), failure_text(r).empty() ? "passed" : "FAILED", r.wall_s);
+    std::fflush(stdout);
+  });
+
+  const bool all_passed = collect(runs, results);
+  print_table(o, suites, runs);
+  const std::string junit_path = o.out_dir + "/junit.xml";
+  write_text_file(junit_path, junit(runs));
+  const std::size_t failures = print_failures(runs);
   std::printf("%s; wrote %s; run time %s\n",
               all_passed ? "every test passed with every seed"
                          : (std::to_string(failures) + " failure(s)").c_str(),

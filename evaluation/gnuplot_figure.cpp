@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "core/atomic_file.hpp"
-#include "evaluation/job_pool.hpp"
+#include "evaluation/jobs/job_pool.hpp"
 
 namespace emo::evaluation {
 

@@ -38,9 +38,22 @@ endfunction()
 
 # The RTL lints clean with -Wall and its waivers, every top with and without --assert; the
 # processor at 1, 8 and 16 replicas (Replicas sets only widths; `make -C build rtl_lint` lints every
-# built count). Lint only, no build: about 15 s.
+# built count). Lint only, no build.
 add_test(NAME rtl_lint COMMAND ${PROJECT_SOURCE_DIR}/hdl/lint.sh 1 8 16)
 set_tests_properties(rtl_lint PROPERTIES LABELS rtl TIMEOUT 300)
+
+# The house: every path the sources and documents name exists and every design.md citation names
+# a section that does (tests/check_docs.py); every C and C++ source is clang-formatted.
+add_test(NAME docs_paths COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_docs.py ${PROJECT_SOURCE_DIR})
+add_test(NAME format_check COMMAND ${PROJECT_SOURCE_DIR}/tests/check_format.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs_paths format_check PROPERTIES LABELS unit)
+
+# The mutation checks, run by `make regress` and left out of `make test` (-LE mutation): each
+# builds mutants in a scratch copy of the tree and fails when one survives its tests.
+add_test(NAME firmware_mutations COMMAND ${PROJECT_SOURCE_DIR}/tests/firmware_mutations.sh)
+add_test(NAME rtl_lane_lock_mutation COMMAND ${PROJECT_SOURCE_DIR}/tests/rtl_lane_lock_mutation.sh)
+set_tests_properties(firmware_mutations rtl_lane_lock_mutation PROPERTIES LABELS mutation
+  TIMEOUT 3600 RUN_SERIAL TRUE)
 
 # The command-line tools' shared helper: exit codes, error lines, --help, the replica list.
 emo_test(test_command_line unit LIBS emo_cli)
@@ -55,7 +68,7 @@ add_test(NAME exp_tables_up_to_date
 set_tests_properties(exp_tables_up_to_date PROPERTIES LABELS unit)
 emo_test(test_emotion_golden unit LIBS emo_tb)
 # The vectorised kernel on every Highway target this CPU runs: its exp against fp_exp on all 2^32
-# inputs (about 25 s on two cores), its states against the scalar model on edge cases and on every
+# inputs, its states against the scalar model on edge cases and on every
 # committed trace.
 emo_test(test_vector_kernel unit LIBS emo_golden emo_trace SLOW "VectorExp.EqualsTheScalarModelOnAllInputsForEveryTarget"
   TIMEOUT 1800 DEFS EMOCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -91,6 +104,10 @@ emo_test(test_firmware unit LIBS emo_firmware emo_core)
 
 # The link stream: packed by the CC, parsed back by the stream engine.
 emo_test(test_link_stream unit LIBS emo_cosim emo_agent)
+
+# The platform's components on their own: the fault injector, the cycle checker.
+emo_test(test_platform_components unit LIBS emo_cosim emo_workload
+  DEFS EMO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The platform end to end, the link timing, fault reports and emocosim's command line.
 emo_test(test_cosim system LIBS emo_cosim emo_workload SLOW "CosimFullSize.*" TIMEOUT 1200
@@ -137,7 +154,7 @@ emo_test(test_regress system LIBS emo_warnings
 # The Slurm launcher for real: a single-node Slurm started on this machine (tests/slurm/
 # single_node.sh; as root, slurm-wlm and munge installed by make test's deps-test), a QUICK sweep
 # and the QUICK report through it against the local launcher's figures, failing tasks, a refused
-# submission, emoregress's seeds as array tasks; about 70 s.
+# submission, emoregress's seeds as array tasks.
 # Its own cluster's daemons are stopped by pid however it ends.
 add_test(NAME slurm_launcher
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/test_slurm_launcher.sh $<TARGET_FILE:emosweep> $<TARGET_FILE:emoreport>

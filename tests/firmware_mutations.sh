@@ -12,7 +12,7 @@
 # Exit status: 0 when the unmutated firmware passes and every mutant is killed, 1 when a mutant
 # survives, 2 when the check itself cannot run (no compiler or GoogleTest, a mutation whose text
 # is no longer in the firmware, the unmutated firmware failing its tests).
-# Needs gcc, g++, perl and libgtest-dev; about a minute on one core.
+# Needs gcc, g++, perl and libgtest-dev.
 set -euo pipefail
 
 root=$(cd "$(dirname "$0")/.." && pwd)

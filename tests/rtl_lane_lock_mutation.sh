@@ -11,7 +11,7 @@
 # core, runs the backpressure tests on the unmutated RTL (they must pass), then on the mutant (they
 # must fail).
 #
-#   tests/rtl_lane_lock_mutation.sh      # several minutes: it verilates and compiles the models
+#   tests/rtl_lane_lock_mutation.sh      # it verilates and compiles the models
 #
 # Exit status: 0 when the mutant is caught, 1 when it survives, 2 when the check cannot run (the
 # build fails, the mutated line is no longer in hdl/emo_processor.sv, the unmutated RTL fails).

@@ -17,6 +17,19 @@
 namespace emo {
 namespace {
 
+const std::map<std::string, std::uint64_t> TableMopc = {
+    {"simple", 500'000}, {"normal", 1'000'000}, {"complex", 2'000'000}};
+const std::map<std::string, int> Table4 = {
+    {"simple/stressed/0.1", 3},  {"simple/stressed/1.0", 5},   {"simple/stressed/2.0", 11},
+    {"simple/normal/0.1", 4},    {"simple/normal/1.0", 8},     {"simple/normal/2.0", 17},
+    {"simple/relaxed/0.1", 13},  {"simple/relaxed/1.0", 25},   {"simple/relaxed/2.0", 51},
+    {"normal/stressed/0.1", 6},  {"normal/stressed/1.0", 11},  {"normal/stressed/2.0", 19},
+    {"normal/normal/0.1", 8},    {"normal/normal/1.0", 17},    {"normal/normal/2.0", 33},
+    {"normal/relaxed/0.1", 26},  {"normal/relaxed/1.0", 49},   {"normal/relaxed/2.0", 99},
+    {"complex/stressed/0.1", 9}, {"complex/stressed/1.0", 21}, {"complex/stressed/2.0", 39},
+    {"complex/normal/0.1", 17},  {"complex/normal/1.0", 33},   {"complex/normal/2.0", 68},
+    {"complex/relaxed/0.1", 51}, {"complex/relaxed/1.0", 99},  {"complex/relaxed/2.0", 200}};
+
 TEST(AgentScenario, AllTwentySevenByNameWithTheirBudgets) {
   const std::vector<paper::Scenario> all = paper::all_scenarios();
   ASSERT_EQ(all.size(), 27u);
@@ -25,7 +38,17 @@ TEST(AgentScenario, AllTwentySevenByNameWithTheirBudgets) {
     ++names[s.name()];
     const paper::Scenario back = paper::parse_scenario(s.name());
     EXPECT_EQ(back.name(), s.name());
-    EXPECT_DOUBLE_EQ(s.budget_s(), s.contributions_per_cycle() / (s.required_mops() * 1e6));
+    // The paper's Tables 1 and 4, written here from the paper, not read from paper/: Mopc by
+    // complexity (0.5 / 1 / 2 M), the required MOPS by problem, state and speed, the budget
+    // Mopc / MOPS.
+    const auto mopc = TableMopc.find(s.name().substr(0, s.name().find('/')));
+    const auto mops = Table4.find(s.name());
+    ASSERT_NE(mopc, TableMopc.end()) << s.name();
+    ASSERT_NE(mops, Table4.end()) << s.name();
+    EXPECT_EQ(s.contributions_per_cycle(), mopc->second) << s.name();
+    EXPECT_EQ(s.required_mops(), mops->second) << s.name();
+    EXPECT_NEAR(s.budget_s(), static_cast<double>(mopc->second) / (mops->second * 1e6), 1e-15)
+        << s.name();
     EXPECT_NEAR(s.attention_cycle_s() * s.epsilon_high(), s.budget_s(), 1e-15);
   }
   EXPECT_EQ(names.size(), 27u);

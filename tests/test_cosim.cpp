@@ -28,6 +28,7 @@
 #include "cosim/platform.hpp"
 #include "paper/platform_presets.hpp"
 #include "paper/scenario.hpp"
+#include "tests/in_child.hpp"
 #include "tests/shell_command.hpp"
 #include "verilated/processor_driver.hpp"
 #include "workload/agent/agent_simulator.hpp"
@@ -38,42 +39,6 @@ namespace emo::cosim {
 namespace {
 
 const std::string Traces = EMO_SOURCE_DIR "/workload/traces/";
-
-// Runs `body` in a child process and returns what it printed to its pipe.
-template <class Body>
-std::string in_child(Body body) {
-  int fds[2];
-  if (pipe(fds) != 0) return "pipe failed";
-  const pid_t pid = fork();
-  if (pid == 0) {
-    close(fds[0]);
-    std::string out;
-    try {
-      out = body();
-    } catch (const std::exception& e) {
-      out = std::string("exception=") + e.what() + "\n";
-    }
-    std::size_t done = 0;
-    while (done < out.size()) {
-      const ssize_t n = write(fds[1], out.data() + done, out.size() - done);
-      if (n <= 0) break;
-      done += static_cast<std::size_t>(n);
-    }
-    close(fds[1]);
-    _exit(0);
-  }
-  close(fds[1]);
-  std::string out;
-  char buf[4096];
-  for (ssize_t n; (n = read(fds[0], buf, sizeof buf)) > 0;)
-    out.append(buf, static_cast<std::size_t>(n));
-  close(fds[0]);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    out += "child_status=" + std::to_string(status) + "\n";
-  return out;
-}
 
 using Summary = std::map<std::string, std::string>;
 
@@ -121,7 +86,7 @@ std::vector<AttentionCycle> load(const std::string& name) {
 }
 
 Summary run_in_child(const PlatformConfig& config, const std::vector<AttentionCycle>& cycles) {
-  return parse(in_child([&] { return summarize(run_platform(config, cycles)); }));
+  return parse(test::in_child([&] { return summarize(run_platform(config, cycles)); }));
 }
 
 PlatformConfig config_for(const std::string& platform, int replicas) {
@@ -250,7 +215,7 @@ TEST(CosimLinkTiming, TwoMillionContributionsMatchTheArithmetic) {
   constexpr std::size_t Chunk = 64 * 1024;
   for (const char* name : {"pcie-paper", "ethernet-10g", "pcie-gen3-x8"}) {
     const paper::LinkPreset& preset = paper::find_link(name);
-    const Summary s = parse(in_child([&] {
+    const Summary s = parse(test::in_child([&] {
       LinkBench bench("bench", preset, Bytes, Chunk);
       sc_core::sc_start();
       std::ostringstream o;
@@ -603,11 +568,11 @@ TEST(CosimShortcuts, OffGiveTheSameResultsCyclesAndTe) {
                              " R=" + std::to_string(k.replicas) +
                              (k.keep_stream_bytes ? " (stream cut)" : "");
     const Summary fast =
-        parse(in_child([&] { return exact_summary(run_platform(config, cycles)); }));
+        parse(test::in_child([&] { return exact_summary(run_platform(config, cycles)); }));
     PlatformConfig no_skip = config;
     no_skip.skip_idle_rounds = false;
     const Summary every =
-        parse(in_child([&] { return exact_summary(run_platform(no_skip, cycles)); }));
+        parse(test::in_child([&] { return exact_summary(run_platform(no_skip, cycles)); }));
     ASSERT_EQ(fast.at("ok"), k.keep_stream_bytes ? "0" : "1") << what;
     ASSERT_EQ(every.at("ok"), fast.at("ok")) << what << " without the idle-round skip";
     ASSERT_EQ(every.at("cycles"), fast.at("cycles")) << what;
@@ -625,8 +590,8 @@ TEST(CosimShortcuts, OffGiveTheSameResultsCyclesAndTe) {
     if (k.replicas == ungated) {
       PlatformConfig reference_config = config;
       reference_config.stage_gating = verilated::StageGating::Ungated;
-      const Summary reference =
-          parse(in_child([&] { return exact_summary(run_platform(reference_config, cycles)); }));
+      const Summary reference = parse(
+          test::in_child([&] { return exact_summary(run_platform(reference_config, cycles)); }));
       ASSERT_EQ(reference.at("cycles"), fast.at("cycles")) << what << " ungated";
       for (std::size_t i = 0; i < ran; ++i) {
         const std::string p = "c" + std::to_string(i) + ".";

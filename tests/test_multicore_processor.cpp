@@ -306,8 +306,13 @@ TEST(MulticoreProcessor, ReleasesArePeriodic) {
   MulticoreConfig config = test_config(2);
   config.period_s = 0.02;
   const MulticoreRun run = run_periodic(config, cycles);
+  // Every cycle of the trace is released once, a period after the one before.
+  ASSERT_GE(cycles.size(), 2u);
+  ASSERT_EQ(run.cycles.size(), cycles.size());
+  ASSERT_EQ(run.states.size(), cycles.size());
   for (std::size_t k = 0; k < run.cycles.size(); ++k) {
     EXPECT_DOUBLE_EQ(run.cycles[k].release_s, 0.02 * static_cast<double>(k));
+    EXPECT_EQ(run.cycles[k].emotions, cycles[k].emotion_count());
     // A job never starts before its release (absolute sleeps on CLOCK_MONOTONIC).
     for (const auto& c : run.cycles[k].cores) EXPECT_GE(c.start_s, run.cycles[k].release_s);
   }

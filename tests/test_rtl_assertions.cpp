@@ -23,7 +23,7 @@
 #include "Vemo_fifo.h"
 #include "Vemo_fifo_unguarded.h"
 #include "tests/test_seed.hpp"
-#include "verilated/coverage.hpp"
+#include "verilated/model_instance.hpp"
 
 namespace {
 
@@ -36,31 +36,14 @@ template <class Model>
 class FifoHarness {
  public:
   explicit FifoHarness(bool fatal_on_error = true)
-      : context_(std::make_unique<VerilatedContext>()) {
-    context_->fatalOnError(fatal_on_error);
-    model_ = std::make_unique<Model>(context_.get(), "emo_fifo");
-    model_->clk_i = 0;
-    model_->en_i = 1;
-    model_->valid_i = 0;
-    model_->ready_i = 0;
-    model_->data_i = 0;
-    // A reset edge, not a reset held from the first evaluation: the registers' asynchronous
-    // reset branches run, so every flop starts from its reset value, as on the FPGA.
-    model_->rst_ni = 1;
-    model_->eval();
-    model_->rst_ni = 0;
-    model_->eval();
-    model_->rst_ni = 1;
-    model_->eval();
-  }
+      : instance_("emo_fifo", {false, fatal_on_error}, [](Model& m) {
+          m.clk_i = 0;
+          m.en_i = 1;
+          m.valid_i = 0;
+          m.ready_i = 0;
+          m.data_i = 0;
+        }) {}
 
-  // Verilator 5.006 unregisters a model's scopes from the thread's current context, which is the
-  // one used last: with two harnesses alive it must be this one's again.
-  ~FifoHarness() {
-    Verilated::threadContextp(context_.get());
-    emo::verilated::write_coverage(*context_);
-    model_.reset();
-  }
   FifoHarness(const FifoHarness&) = delete;
   FifoHarness& operator=(const FifoHarness&) = delete;
 
@@ -70,30 +53,29 @@ class FifoHarness {
   };
 
   Handshakes step(bool en, bool valid, std::uint32_t data, bool ready) {
-    Model& m = *model_;
+    Model& m = instance_.model();
     m.en_i = en;
     m.valid_i = valid;
     m.data_i = data;
     m.ready_i = ready;
     m.eval();
     Handshakes h{valid && m.ready_o, m.valid_o && ready, m.data_o};
-    context_->timeInc(1);
+    instance_.context().timeInc(1);
     m.clk_i = 1;
     m.eval();
-    context_->timeInc(1);
+    instance_.context().timeInc(1);
     m.clk_i = 0;
     m.eval();
     ++edges_;
     return h;
   }
 
-  Model& model() { return *model_; }
-  bool failed() const { return context_->gotError(); }
+  Model& model() { return instance_.model(); }
+  bool failed() const { return instance_.context().gotError(); }
   std::uint64_t edges() const { return edges_; }
 
  private:
-  std::unique_ptr<VerilatedContext> context_;
-  std::unique_ptr<Model> model_;
+  emo::verilated::ModelInstance<Model> instance_;
   std::uint64_t edges_ = 0;
 };
 

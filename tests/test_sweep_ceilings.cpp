@@ -14,8 +14,19 @@ using paper::find_device;
 using paper::find_link;
 
 TEST(SweepCeilings, ComputeIsReplicasTimesFmaxTimesUtilization) {
-  EXPECT_DOUBLE_EQ(compute_ceiling_mops(8, 230.47, 1.0), 8 * 230.47);
-  EXPECT_DOUBLE_EQ(compute_ceiling_mops(7, 209.64, 0.99986), 7 * 209.64 * 0.99986);
+  // The paper's text (§4.2.1): one operator delivers one contribution a cycle, 265 MOPS on
+  // Stratix III and 311 on Stratix IV; Tables 7/8 give the clocks those figures round.
+  EXPECT_NEAR(compute_ceiling_mops(1, paper::fmax_for(find_device("stratix3"), 1).mhz, 1.0), 265,
+              1.0);
+  EXPECT_NEAR(compute_ceiling_mops(1, paper::fmax_for(find_device("stratix4"), 1).mhz, 1.0), 311,
+              1.0);
+  // Linear in replicas and in utilization: doubling either doubles the ceiling, none gives none.
+  for (double fmax : {100.0, 230.47}) {
+    const double one = compute_ceiling_mops(1, fmax, 1.0);
+    EXPECT_DOUBLE_EQ(compute_ceiling_mops(8, fmax, 1.0), 8 * one);
+    EXPECT_DOUBLE_EQ(compute_ceiling_mops(8, fmax, 0.5), 4 * one);
+    EXPECT_EQ(compute_ceiling_mops(8, fmax, 0.0), 0.0);
+  }
   // At the paper's measured points.
   const Ceilings s4 =
       ceilings_for(paper::find_device("stratix4"), paper::find_link("pcie-paper"), 8, 0.99984);

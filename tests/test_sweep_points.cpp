@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "evaluation/cosim_json.hpp"
-#include "evaluation/job_pool.hpp"
+#include "evaluation/jobs/job_pool.hpp"
 #include "evaluation/multicore_capacity.hpp"
 #include "evaluation/sweep_results.hpp"
 #include "paper/scenario.hpp"

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <memory>
 #include <sstream>
 
 #include "core/digest.hpp"
@@ -113,15 +114,54 @@ std::vector<std::string> corpus_files() {
   return files;
 }
 
-TEST(TraceFuzzCorpus, EveryFileGoesThroughTheFuzzTargetWithoutEscapingErrors) {
+// The corpus names its verdicts: every good_* file reads to its end with the reader of its
+// extension, every bad_* file is refused by it with one TraceError line naming the file; and the
+// fuzz target, which runs both readers both ways, lets nothing else escape on any of them.
+void read_corpus_file(const std::string& path) {
+  const workload::ReadOptions options{false};
+  if (path.size() >= 4 && path.compare(path.size() - 4, 4, ".csv") == 0) {
+    workload::CsvTraceReader reader(std::make_unique<std::ifstream>(path, std::ios::binary), path,
+                                    options);
+    std::uint64_t id;
+    std::vector<Contribution> contributions;
+    while (reader.next_emotion(id, contributions)) {}
+  } else {
+    workload::BinaryTraceReader reader(std::make_unique<std::ifstream>(path, std::ios::binary),
+                                       path, options);
+    AttentionCycle cycle;
+    while (reader.read_cycle(cycle)) {}
+  }
+}
+
+TEST(TraceFuzzCorpus, GoodFilesReadBadFilesAreRefusedInOneLineAndTheFuzzTargetHoldsOnAll) {
   const auto files = corpus_files();
   ASSERT_GE(files.size(), 20u);
+  std::size_t good = 0, bad = 0;
   for (const std::string& f : files) {
-    const std::string bytes = test::read_file(Root + "/workload/trace/fuzz/corpus/" + f);
+    const std::string path = Root + "/workload/trace/fuzz/corpus/" + f;
+    const bool expect_good = f.rfind("good_", 0) == 0;
+    ASSERT_TRUE(expect_good || f.rfind("bad_", 0) == 0) << f << ": named neither good_ nor bad_";
+    std::string error;
+    try {
+      read_corpus_file(path);
+    } catch (const workload::TraceError& e) {
+      error = e.what();
+    }
+    if (expect_good) {
+      ++good;
+      EXPECT_EQ(error, "") << f;
+    } else {
+      ++bad;
+      EXPECT_EQ(error.rfind(path + ": ", 0), 0u) << f << ": " << error;
+      EXPECT_EQ(error.find('\n'), std::string::npos) << f << ": " << error;
+    }
+    const std::string bytes = test::read_file(path);
     EXPECT_NO_THROW(
         LLVMFuzzerTestOneInput(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()))
         << f;
   }
+  EXPECT_GE(good, 3u);
+  EXPECT_GE(bad, 15u);
 }
 
 // The corpus names say what its files are: good_* read, bad_* are refused with a TraceError

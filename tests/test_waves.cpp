@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -121,7 +122,8 @@ TEST(Waves, AContributionsResultLeavesItsReplica131CyclesLater) {
   EXPECT_EQ(checked, 25);
 }
 
-// The dump's signal for one of the platform's probe words (tb/sv/emo_processor_probe's probe_i).
+// The dump's signal for one of the platform's probe words (verilated/sv/emo_processor_probe.sv's
+// probe_i).
 std::string probe_word(const VcdDump& d, cosim::PlatformProbe word) {
   return find_suffix(
       d, "emo_processor_probe.probe_i[" + std::to_string(cosim::probe_index(word)) + "]");
@@ -162,6 +164,22 @@ TEST(Waves, WindowAndDepthLimitTheDump) {
           path + " --wave-from 10us --wave-to 12us --wave-depth 2"),
       0);
   const VcdDump d = VcdDump::read(path);
+  // The depth keeps exactly the full dump's signals of the upper levels: none below them, none
+  // of them lost.
+  const auto levels = [](const std::string& name) {
+    return static_cast<std::size_t>(std::count(name.begin(), name.end(), '.'));
+  };
+  std::size_t kept_levels = 0, full_levels = 0;
+  for (const auto& n : d.names()) kept_levels = std::max(kept_levels, levels(n));
+  const VcdDump& full = platform_dump();
+  std::set<std::string> upper;
+  for (const auto& n : full.names()) {
+    full_levels = std::max(full_levels, levels(n));
+    if (levels(n) <= kept_levels) upper.insert(n);
+  }
+  EXPECT_LT(kept_levels, full_levels) << "--wave-depth 2 cut nothing";
+  const std::set<std::string> kept(d.names().begin(), d.names().end());
+  EXPECT_EQ(kept, upper);
   for (const auto& n : d.names())
     EXPECT_EQ(n.find("u_operator"), std::string::npos) << n << " is below depth 2";
   const std::string clk = find_suffix(d, "clk_i");

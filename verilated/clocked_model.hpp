@@ -7,9 +7,8 @@
 #include <verilated.h>
 
 #include <cstdint>
-#include <memory>
 
-#include "verilated/coverage.hpp"
+#include "verilated/model_instance.hpp"
 #include "verilated/wave_dump.hpp"
 
 namespace emo::verilated {
@@ -21,41 +20,26 @@ class ClockedModel {
       : ClockedModel(name, WaveOptions::from_environment(name)) {}
 
   ClockedModel(const char* name, const WaveOptions& wave)
-      : context_(context_for(wave.enabled())),
-        model_(std::make_unique<Model>(context_.get(), name)) {
-    if (wave.enabled()) wave_.open(*model_, wave);
-    model_->clk_i = 0;
-    model_->en_i = 1;
-    model_->valid_i = 0;
-    // A reset edge, not a reset held from the first evaluation: the registers' asynchronous
-    // reset branches run, so every flop starts from its reset value, as on the FPGA.
-    model_->rst_ni = 1;
-    model_->eval();
-    model_->rst_ni = 0;
-    model_->eval();
-    model_->rst_ni = 1;
-    model_->eval();
-  }
-
-  // Verilator 5.006 erases a model's scopes (the names its assertions report) from the thread's
-  // current context, which is the context made last, not necessarily this model's: point it at
-  // ours first, or two models alive at once leave one erasing from a context already gone.
-  ~ClockedModel() {
-    Verilated::threadContextp(context_.get());
-    write_coverage(*context_);
+      : instance_(name, {wave.enabled()}, [](Model& m) {
+          m.clk_i = 0;
+          m.en_i = 1;
+          m.valid_i = 0;
+        }) {
+    if (wave.enabled()) wave_.open(instance_.model(), wave);
   }
   ClockedModel(const ClockedModel&) = delete;
   ClockedModel& operator=(const ClockedModel&) = delete;
 
-  Model& model() { return *model_; }
-  const Model& model() const { return *model_; }
+  Model& model() { return instance_.model(); }
+  const Model& model() const { return instance_.model(); }
 
   void tick() {
-    model_->clk_i = 1;
-    model_->eval();
+    Model& m = instance_.model();
+    m.clk_i = 1;
+    m.eval();
     wave_.sample(edges_, edges_ * NominalPeriodPs);
-    model_->clk_i = 0;
-    model_->eval();
+    m.clk_i = 0;
+    m.eval();
     wave_.sample(edges_, edges_ * NominalPeriodPs + NominalPeriodPs / 2);
     ++edges_;
   }
@@ -64,15 +48,8 @@ class ClockedModel {
 
  private:
   static constexpr std::uint64_t NominalPeriodPs = 1000;
-  // Tracing costs eval time, so the context traces only when a dump is asked for.
-  static std::unique_ptr<VerilatedContext> context_for(bool traced) {
-    auto context = std::make_unique<VerilatedContext>();
-    context->traceEverOn(traced);
-    return context;
-  }
 
-  std::unique_ptr<VerilatedContext> context_;
-  std::unique_ptr<Model> model_;
+  ModelInstance<Model> instance_;
   WaveDump wave_;
   std::uint64_t edges_ = 0;
 };

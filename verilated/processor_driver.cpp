@@ -8,7 +8,7 @@
 #include <type_traits>
 
 #include "processor_models.inc"  // generated: includes and EMO_FOR_EACH_PROCESSOR_MODEL(X)
-#include "verilated/coverage.hpp"
+#include "verilated/model_instance.hpp"
 #include "verilated/port_fields.hpp"
 
 namespace emo::verilated {
@@ -28,37 +28,20 @@ class VerilatedProcessor final : public ProcessorDriver {
   // is asked for (Verilator needs traceEverOn before the model exists).
   VerilatedProcessor(bool traced, int active) : active_(active) { build(traced); }
 
-  // See ClockedModel: a model's scopes are erased from the thread's current context, so it must be
-  // this model's own when the model goes.
-  ~VerilatedProcessor() override {
-    Verilated::threadContextp(context_.get());
-    write_coverage(*context_);
-  }
-
   void build(bool traced) {
-    if (context_) {
-      Verilated::threadContextp(context_.get());
-      write_coverage(*context_);
-    }
-    model_.reset();
-    context_ = std::make_unique<VerilatedContext>();
-    context_->traceEverOn(traced);
+    model_ = nullptr;
+    instance_.reset();
+    instance_ = std::make_unique<ModelInstance<Model>>(
+        "emo_processor", typename ModelInstance<Model>::Options{traced}, [](Model& m) {
+          m.clk_i = 0;
+          m.en_i = 1;
+          m.in_valid_i = 0;
+          m.out_ready_i = 0;
+          m.table_we_i = 0;
+        });
+    model_ = &instance_->model();
     traced_ = traced;
-    model_ = std::make_unique<Model>(context_.get(), "emo_processor");
     cycles_ = 0;
-    model_->clk_i = 0;
-    model_->en_i = 1;
-    model_->in_valid_i = 0;
-    model_->out_ready_i = 0;
-    model_->table_we_i = 0;
-    // A reset edge, not a reset held from the first evaluation: the registers' asynchronous
-    // reset branches run, so every flop starts from its reset value, as on the FPGA.
-    model_->rst_ni = 1;
-    model_->eval();
-    model_->rst_ni = 0;
-    model_->eval();
-    model_->rst_ni = 1;
-    model_->eval();
   }
 
   int replicas() const override { return active_; }
@@ -148,14 +131,14 @@ class VerilatedProcessor final : public ProcessorDriver {
 
   void set_probe(const ProbeVector& probe) override {
     static_assert(std::extent_v<std::remove_reference_t<decltype(model_->probe_i)>> == ProbeWords,
-                  "tb/sv/emo_processor_probe's ProbeWords and ProbeWords differ");
+                  "verilated/sv/emo_processor_probe.sv's ProbeWords and ProbeWords differ");
     for (std::size_t i = 0; i < ProbeWords; ++i) model_->probe_i[i] = probe[i];
   }
 
  private:
   int active_;
-  std::unique_ptr<VerilatedContext> context_;
-  std::unique_ptr<Model> model_;
+  std::unique_ptr<ModelInstance<Model>> instance_;
+  Model* model_ = nullptr;  // instance_'s
   WaveDump wave_;
   bool traced_ = false;
 };

@@ -14,7 +14,7 @@ module emo_processor_probe
   parameter int unsigned OutFifoDepth = 4,
   parameter int unsigned TableDepth   = emo_pkg::DefaultTableDepth,
   parameter int unsigned IndexW       = $clog2(TableDepth),
-  parameter int unsigned ProbeWords   = 13  // tb::ProbeWords (tb/processor_driver.hpp)
+  parameter int unsigned ProbeWords   = 13  // verilated::ProbeWords (verilated/processor_driver.hpp)
 ) (
   input  logic                           clk_i,
   input  logic                           rst_ni,

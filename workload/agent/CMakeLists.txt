@@ -11,7 +11,7 @@ add_library(emo_agent STATIC character.cpp problem_methods.cpp agent_simulator.c
 target_include_directories(emo_agent PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(emo_agent PUBLIC emo_trace emo_paper PRIVATE emo_warnings)
 
-add_executable(emotrace emotrace.cpp)
+add_executable(emotrace emotrace_main.cpp)
 target_link_libraries(emotrace PRIVATE emo_agent emo_cli emo_warnings)
 # build/emotrace, where the README and `make traces` call it.
 set_target_properties(emotrace PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

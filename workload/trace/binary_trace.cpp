@@ -352,26 +352,16 @@ void BinaryTraceReader::check_finite(const Contribution& c, const std::string& r
                        " (refused unless allow_non_finite)");
 }
 
-bool BinaryTraceReader::next_chunk(AttentionCycle& chunk) {
-  chunk.clear();
-  if (!in_cycle_) return false;
-  if (emotions_read_ == current_.emotion_count) {
-    if (contributions_read_ != current_.contribution_count)
-      fail(cycle_record(),
-           "counts disagree: the cycle header says " + std::to_string(current_.contribution_count) +
-               " contributions, its chunks hold " + std::to_string(contributions_read_));
-    in_cycle_ = false;
-    return false;
-  }
-  const std::string record = cycle_record() + ", chunk " + std::to_string(chunks_read_);
+void BinaryTraceReader::read_chunk_bytes(const std::string& record, std::uint32_t& emotions,
+                                         std::uint32_t& contributions) {
   const std::uint64_t chunk_offset = offset_;
   unsigned char head[ChunkHeaderBytes];
   read_exact(head, sizeof head, record, "the chunk header");
   if (le::get_u32(head) != ChunkMagic)
     fail(record, "bad chunk magic " + quoted_magic(head, 4) + " at byte " +
                      std::to_string(chunk_offset) + ", expected 'CHNK'");
-  const std::uint32_t emotions = le::get_u32(head + 4);
-  const std::uint32_t contributions = le::get_u32(head + 8);
+  emotions = le::get_u32(head + 4);
+  contributions = le::get_u32(head + 8);
   if (emotions == 0 || emotions > ChunkEmotions)
     fail(record, "chunk holds " + std::to_string(emotions) + " emotions (1 to " +
                      std::to_string(ChunkEmotions) + " allowed)");
@@ -396,7 +386,11 @@ bool BinaryTraceReader::next_chunk(AttentionCycle& chunk) {
     fail(record, "checksum mismatch at byte " + std::to_string(chunk_offset) + " (stored " +
                      format_hex32(stored_crc) + ", computed " + format_hex32(crc) + ")");
   }
+}
 
+void BinaryTraceReader::decode_chunk(const std::string& record, std::uint32_t emotions,
+                                     std::uint32_t contributions, AttentionCycle& chunk) {
+  const std::size_t body = emotions * RecordHeaderBytes + contributions * ContributionBytes;
   chunk.reserve(emotions, contributions);
   MemoryBoundsCursor in(chunk_bytes_.data() + ChunkHeaderBytes, body);
   Contribution buffer[MaxContributionsPerEmotion];
@@ -436,6 +430,23 @@ bool BinaryTraceReader::next_chunk(AttentionCycle& chunk) {
   if (in.left() != 0 || held != contributions)
     fail(record, "counts disagree: the chunk header says " + std::to_string(contributions) +
                      " contributions, its records hold " + std::to_string(held));
+}
+
+bool BinaryTraceReader::next_chunk(AttentionCycle& chunk) {
+  chunk.clear();
+  if (!in_cycle_) return false;
+  if (emotions_read_ == current_.emotion_count) {
+    if (contributions_read_ != current_.contribution_count)
+      fail(cycle_record(),
+           "counts disagree: the cycle header says " + std::to_string(current_.contribution_count) +
+               " contributions, its chunks hold " + std::to_string(contributions_read_));
+    in_cycle_ = false;
+    return false;
+  }
+  const std::string record = cycle_record() + ", chunk " + std::to_string(chunks_read_);
+  std::uint32_t emotions = 0, contributions = 0;
+  read_chunk_bytes(record, emotions, contributions);
+  decode_chunk(record, emotions, contributions, chunk);
   emotions_read_ += emotions;
   contributions_read_ += contributions;
   if (contributions_read_ > current_.contribution_count)

@@ -71,6 +71,14 @@ class BinaryTraceReader {
   void read_header();
   [[noreturn]] void fail(const std::string& record, const std::string& what) const;
   std::string cycle_record() const;
+  // The next chunk's header and records into chunk_bytes_, its counts and CRC-32 checked;
+  // `record` names the chunk in errors.
+  void read_chunk_bytes(const std::string& record, std::uint32_t& emotions,
+                        std::uint32_t& contributions);
+  // chunk_bytes_'s records into `chunk`, each emotion's counts and (unless allowed) finiteness
+  // checked.
+  void decode_chunk(const std::string& record, std::uint32_t emotions, std::uint32_t contributions,
+                    AttentionCycle& chunk);
   // Reads exactly `size` bytes or reports truncation of `what`.
   void read_exact(void* data, std::size_t size, const std::string& record, const char* what);
   void check_finite(const Contribution& c, const std::string& record) const;

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // The one error type of the trace readers: its message is the single line a user sees, naming
 // the file, the record and what is wrong, e.g.
-//   "workload/traces/a.bin: cycle 0, chunk 3, emotion 8195 (id 4711), byte 201733: 7 contributions
+//   "traces/a.bin: cycle 0, chunk 3, emotion 8195 (id 4711), byte 201733: 7 contributions
 //   (1 to 6 allowed)".
 #pragma once
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-#include "evaluation/job_pool.hpp"
+#include "evaluation/jobs/job_pool.hpp"
 
 #include <algorithm>
 

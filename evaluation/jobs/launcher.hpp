@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "evaluation/job_pool.hpp"
+#include "evaluation/jobs/job_pool.hpp"
 
 namespace emo::evaluation {
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-#include "evaluation/machine_info.hpp"
+#include "evaluation/jobs/machine_info.hpp"
 
 #include <sched.h>
 #include <unistd.h>

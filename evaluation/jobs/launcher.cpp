@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-#include "evaluation/launcher.hpp"
+#include "evaluation/jobs/launcher.hpp"
 
 #include <signal.h>
 #include <unistd.h>
