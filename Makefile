@@ -18,6 +18,9 @@ DEBIAN_PACKAGES := build-essential cmake pkg-config verilator libsystemc-dev lib
                    libboost-program-options-dev libgtest-dev libbenchmark-dev gtkwave \
                    libmpfr-dev libgmp-dev zlib1g-dev \
                    clang-14 libclang-rt-14-dev ccache
+# The tools write and read their JSON with nlohmann/json; the double-precision reference of the
+# emotion equations is written with Eigen's arrays (docs/design.md §2, "The golden side").
+DEBIAN_PACKAGES += nlohmann-json3-dev libeigen3-dev
 # make report and make sweep draw their figures with gnuplot.
 DEBIAN_PACKAGES += gnuplot-nox
 # make coverage writes its HTML report with lcov's genhtml (and reads gcov's counts with lcov);

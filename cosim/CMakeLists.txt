@@ -2,6 +2,7 @@
 # The SystemC TLM-2.0 platform model around the Verilated emotion processor, and emocosim.
 find_library(SYSTEMC_LIBRARY systemc REQUIRED)
 find_package(Boost REQUIRED COMPONENTS program_options)
+find_package(nlohmann_json 3 REQUIRED)
 
 add_library(emo_cosim STATIC
   stream_format.cpp link.cpp avalon_interconnect.cpp onchip_ram.cpp mailbox.cpp
@@ -9,6 +10,8 @@ add_library(emo_cosim STATIC
   host_cc.cpp latency_check.cpp platform.cpp report.cpp)
 target_link_libraries(emo_cosim PUBLIC emo_tb emo_verilated emo_host emo_trace emo_paper emo_firmware
                       ${SYSTEMC_LIBRARY} Boost::boost PRIVATE emo_warnings)
+# The report's JSON (report.cpp).
+target_link_libraries(emo_cosim PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(emocosim emocosim_main.cpp)
 target_link_libraries(emocosim PRIVATE emo_cosim emo_workload emo_cli emo_warnings)

@@ -2,7 +2,8 @@
 #include "cosim/report.hpp"
 
 #include <cstdio>
-#include <sstream>
+#include <cstdlib>
+#include <nlohmann/json.hpp>
 
 namespace emo::cosim {
 
@@ -62,27 +63,13 @@ std::string fixed(double v, int digits) {
   return buf;
 }
 
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", c);
-      out += buf;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
-
-std::string json_number(double v) {
+// The report's doubles carry 9 significant digits, as the report has always printed them (%.9g),
+// so that a figure read back is the same double whichever version wrote it; the JSON library
+// then prints the shortest text that reads back as that double.
+double report_number(double v) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
+  return std::strtod(buf, nullptr);
 }
 
 }  // namespace
@@ -194,57 +181,67 @@ void print_report(std::ostream& out, const RunContext& context, const PlatformRe
 }
 
 std::string report_json(const RunContext& context, const PlatformReport& report) {
-  std::ostringstream j;
-  j << "{\n  \"source\": " << json_string(context.source)
-    << ",\n  \"scenario\": " << json_string(context.scenario)
-    << ",\n  \"platform\": " << json_string(context.platform)
-    << ",\n  \"device\": " << json_string(report.device)
-    << ",\n  \"link\": " << json_string(report.link) << ",\n  \"replicas\": " << report.replicas
-    << ",\n  \"seed\": " << (context.seeded ? std::to_string(context.seed) : "null")
-    << ",\n  \"fmax_mhz\": " << json_number(report.fmax_mhz)
-    << ",\n  \"fmax_extrapolated\": " << (report.fmax_extrapolated ? "true" : "false")
-    << ",\n  \"link_ceiling_mops\": " << json_number(report.link_contribution_rate / 1e6)
-    << ",\n  \"stream\": " << json_string(stream_form_name(report.stream))
-    << ",\n  \"compact_link_ceiling_mops\": "
-    << json_number(report.compact_link_contribution_rate / 1e6)
-    << ",\n  \"compute_ceiling_mops\": " << json_number(report.replicas * report.fmax_mhz)
-    << ",\n  \"latencies\": [";
-  for (std::size_t i = 0; i < report.latencies.size(); ++i) {
-    const auto& l = report.latencies[i];
-    j << (i ? ", " : "") << "{\"module\": " << json_string(l.what)
-      << ", \"expected\": " << l.expected << ", \"measured\": " << l.measured << "}";
+  // ordered_json: the keys in the order written here, which is the order the report has always
+  // had (its readers look keys up by name and do not depend on it).
+  using Json = nlohmann::ordered_json;
+  Json latencies = Json::array();
+  for (const auto& l : report.latencies)
+    latencies.push_back({{"module", l.what}, {"expected", l.expected}, {"measured", l.measured}});
+  Json cycles = Json::array();
+  for (const auto& c : report.cycles) {
+    cycles.push_back({{"index", c.index},
+                      {"emotions", c.emotions},
+                      {"contributions", c.contributions},
+                      {"beats", c.beats},
+                      {"stream_bytes", c.stream_bytes},
+                      {"form", stream_form_name(c.form)},
+                      {"fallback", c.fallback},
+                      {"table_entries", c.table_entries},
+                      {"table_load_bytes", c.table_load_bytes},
+                      {"table_load_s", report_number(c.table_load_s)},
+                      {"t_e_s", report_number(c.t_e_s)},
+                      {"budget_s", report_number(c.budget_s)},
+                      {"budget_met", c.budget_met},
+                      {"required_mops", report_number(c.required_mops)},
+                      {"host_prep_wall_s", report_number(c.host_prep_wall_s)},
+                      {"host_prep_counted_s", report_number(c.host_prep_counted_s)},
+                      {"mops", report_number(c.mops)},
+                      {"processor_cycles", c.processor_cycles},
+                      {"evaluated_cycles", c.evaluated_cycles},
+                      {"stall_cycles", c.stall_cycles},
+                      {"slot_utilization", report_number(c.slot_utilization)},
+                      {"scheduler_utilization", report_number(c.scheduler_utilization)},
+                      {"link_utilization", report_number(c.link_utilization)},
+                      {"matched", c.matched},
+                      {"mismatched", c.mismatched},
+                      {"missing", c.missing},
+                      {"unexpected", c.unexpected},
+                      {"error", c.error}});
   }
-  j << "],\n  \"cycles\": [";
-  for (std::size_t i = 0; i < report.cycles.size(); ++i) {
-    const auto& c = report.cycles[i];
-    j << (i ? "," : "") << "\n    {\"index\": " << c.index << ", \"emotions\": " << c.emotions
-      << ", \"contributions\": " << c.contributions << ", \"beats\": " << c.beats
-      << ", \"stream_bytes\": " << c.stream_bytes
-      << ", \"form\": " << json_string(stream_form_name(c.form))
-      << ", \"fallback\": " << json_string(c.fallback) << ", \"table_entries\": " << c.table_entries
-      << ", \"table_load_bytes\": " << c.table_load_bytes
-      << ", \"table_load_s\": " << json_number(c.table_load_s)
-      << ", \"t_e_s\": " << json_number(c.t_e_s) << ", \"budget_s\": " << json_number(c.budget_s)
-      << ", \"budget_met\": " << (c.budget_met ? "true" : "false")
-      << ", \"required_mops\": " << json_number(c.required_mops)
-      << ", \"host_prep_wall_s\": " << json_number(c.host_prep_wall_s)
-      << ", \"host_prep_counted_s\": " << json_number(c.host_prep_counted_s)
-      << ", \"mops\": " << json_number(c.mops) << ", \"processor_cycles\": " << c.processor_cycles
-      << ", \"evaluated_cycles\": " << c.evaluated_cycles
-      << ", \"stall_cycles\": " << c.stall_cycles
-      << ", \"slot_utilization\": " << json_number(c.slot_utilization)
-      << ", \"scheduler_utilization\": " << json_number(c.scheduler_utilization)
-      << ", \"link_utilization\": " << json_number(c.link_utilization)
-      << ", \"matched\": " << c.matched << ", \"mismatched\": " << c.mismatched
-      << ", \"missing\": " << c.missing << ", \"unexpected\": " << c.unexpected
-      << ", \"error\": " << json_string(c.error) << "}";
-  }
-  j << "\n  ],\n  \"error\": " << json_string(report.firmware_error)
-    << ",\n  \"systemc_warnings\": " << report.systemc_warnings
-    << ",\n  \"systemc_errors\": " << report.systemc_errors
-    << ",\n  \"ok\": " << (report.ok() ? "true" : "false")
-    << ",\n  \"wall_s\": " << json_number(report.wall_s) << "\n}\n";
-  return j.str();
+  Json j = {
+      {"source", context.source},
+      {"scenario", context.scenario},
+      {"platform", context.platform},
+      {"device", report.device},
+      {"link", report.link},
+      {"replicas", report.replicas},
+      {"seed", context.seeded ? Json(context.seed) : Json(nullptr)},
+      {"fmax_mhz", report_number(report.fmax_mhz)},
+      {"fmax_extrapolated", report.fmax_extrapolated},
+      {"link_ceiling_mops", report_number(report.link_contribution_rate / 1e6)},
+      {"stream", stream_form_name(report.stream)},
+      {"compact_link_ceiling_mops", report_number(report.compact_link_contribution_rate / 1e6)},
+      {"compute_ceiling_mops", report_number(report.replicas * report.fmax_mhz)},
+      {"latencies", std::move(latencies)},
+      {"cycles", std::move(cycles)},
+      {"error", report.firmware_error},
+      {"systemc_warnings", report.systemc_warnings},
+      {"systemc_errors", report.systemc_errors},
+      {"ok", report.ok()},
+      {"wall_s", report_number(report.wall_s)}};
+  // A path that is not UTF-8 is written with U+FFFD in place of its stray bytes rather than
+  // failing the run after the fact.
+  return j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
 }
 
 }  // namespace emo::cosim

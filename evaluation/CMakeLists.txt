@@ -3,6 +3,7 @@
 # and the replica sweep (emosweep), both driving emocosim runs as parallel child processes.
 # emoreport and emosweep run build/emocosim; `make build` builds it beside them.
 find_package(Boost REQUIRED COMPONENTS program_options)
+find_package(nlohmann_json 3 REQUIRED)
 
 # The comparison: verdicts, the paper's claims, tables, figure, the multicore column, and the
 # child-process pool, gnuplot figure and emocosim JSON reader both tools share. No SystemC in it.
@@ -11,6 +12,8 @@ add_library(emo_comparison STATIC
   comparison_figure.cpp gnuplot_figure.cpp multicore_capacity.cpp)
 target_link_libraries(emo_comparison PUBLIC emo_workload emo_paper emo_multicore Boost::boost Boost::program_options
   PRIVATE emo_warnings)
+# emocosim's JSON report read back (cosim_json.cpp).
+target_link_libraries(emo_comparison PRIVATE nlohmann_json::nlohmann_json)
 
 # The sweep's ceilings and plan read the paper's device and link tables (emo_paper), not the platform.
 add_library(emo_sweep STATIC sweep_ceilings.cpp sweep_plan.cpp sweep_results.cpp)

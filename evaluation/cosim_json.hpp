@@ -29,7 +29,9 @@ struct CosimPoint {
   double wall_s = 0;
 };
 
-// Throws std::runtime_error naming the file when it is missing, not JSON, or has no cycle.
+// Throws std::runtime_error, one line naming the file, when it cannot be read, is not JSON, lacks
+// a key the figures need, holds a value of another type than the report writes (a count must be
+// a whole number, a figure a number, a flag true or false), or has no cycle.
 CosimPoint read_cosim_json(const std::string& path);
 
 // What a reused report must have been made with: it is refused (std::invalid_argument naming the
