@@ -56,7 +56,7 @@ template <class T>
 T required(const json& object, const char* key, const std::string& path,
            const std::string& where = "") {
   const auto at = object.find(key);
-  if (at == object.end()) refuse(path, where + "no \"" + key + "\"");
+  if (at == object.end()) refuse(path, "no \"" + where + key + "\"");
   return typed<T>(*at, path, where + key);
 }
 

@@ -1,5 +1,7 @@
 # SPDX-License-Identifier: Apache-2.0
 include(GoogleTest)
+# The tests that inspect emocosim's JSON report parse it (tests/report_json.hpp).
+find_package(nlohmann_json 3 REQUIRED)
 
 # emo_test(<name> <label> LIBS <libs...> [SLOW <gtest filter>] [TIMEOUT <s>] [SOURCES ...]
 #          [DEFS ...] [DEPENDS ...])
@@ -93,19 +95,19 @@ emo_test(test_firmware unit LIBS emo_firmware emo_core)
 emo_test(test_link_stream unit LIBS emo_cosim emo_agent)
 
 # The platform end to end, the link timing, fault reports and emocosim's command line.
-emo_test(test_cosim system LIBS emo_cosim emo_workload SLOW "CosimFullSize.*" TIMEOUT 1200
+emo_test(test_cosim system LIBS emo_cosim emo_workload nlohmann_json::nlohmann_json SLOW "CosimFullSize.*" TIMEOUT 1200
   DEFS EMO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" EMOCOSIM_BINARY="$<TARGET_FILE:emocosim>"
        EMOTRACE_BINARY="$<TARGET_FILE:emotrace>"
   DEPENDS emocosim emotrace)
 
 # The compact stream through emocosim: the same results as the paper's form and the golden model's.
-emo_test(test_compact_stream system LIBS emo_core
+emo_test(test_compact_stream system LIBS emo_core nlohmann_json::nlohmann_json
   DEFS EMO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" EMOCOSIM_BINARY="$<TARGET_FILE:emocosim>"
        EMOTRACE_BINARY="$<TARGET_FILE:emotrace>"
   DEPENDS emocosim emotrace)
 
 # The tools on bad input and failed runs: one line, exit 2 or 1, no output left behind.
-emo_test(test_bad_input system LIBS emo_trace
+emo_test(test_bad_input system LIBS emo_trace nlohmann_json::nlohmann_json
   DEFS EMO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" EMOCOSIM_BINARY="$<TARGET_FILE:emocosim>"
        EMOTRACE_BINARY="$<TARGET_FILE:emotrace>" EMOSCHED_BINARY="$<TARGET_FILE:emosched>"
        EMOSWEEP_BINARY="$<TARGET_FILE:emosweep>"
@@ -119,6 +121,8 @@ emo_test(test_waves system LIBS emo_tb TIMEOUT 600
 # The platform comparison's logic, the replica sweep's ceilings and a small sweep run, and the
 # multicore emotional processor.
 emo_test(test_report_verdicts unit LIBS emo_comparison)
+# emocosim's JSON report read back: reports of earlier versions, every kind of malformed one.
+emo_test(test_cosim_json unit LIBS emo_comparison)
 emo_test(test_sweep_ceilings unit LIBS emo_sweep)
 emo_test(test_sweep_points system LIBS emo_sweep emo_comparison TIMEOUT 600
   DEFS EMOCOSIM_BINARY="$<TARGET_FILE:emocosim>" EMOSWEEP_BINARY="$<TARGET_FILE:emosweep>"

@@ -14,6 +14,7 @@
 
 #include "workload/trace/binary_trace.hpp"
 
+#include "tests/report_json.hpp"
 #include "tests/shell_command.hpp"
 
 namespace emo {
@@ -150,6 +151,37 @@ TEST(BadInput, ReplicaListsAreCheckedBeforeTheyAreExpanded) {
   }
 }
 
+// emosweep --reuse meeting a point's report that is not what emocosim writes: one line naming
+// the file and what is wrong with it, and no point run (the first point's log would be there).
+TEST(BadInput, AMalformedReusedReportIsOneLineNamingIt) {
+  struct Case {
+    std::string what, text, says;
+  };
+  const std::vector<Case> cases = {
+      {"cut short", "{\"device\": \"stratix3\", \"link\": ", "syntax error"},
+      {"a count as text",
+       "{\"device\": \"stratix3\", \"link\": \"pcie-paper\", \"replicas\": \"1\"}",
+       "\"replicas\" is \"1\", not a whole number"},
+      {"no cycle's figures",
+       "{\"device\": \"stratix3\", \"link\": \"pcie-paper\", \"replicas\": 1, \"seed\": 1, "
+       "\"fmax_mhz\": 240.5, \"fmax_extrapolated\": false, \"link_ceiling_mops\": 208.3, "
+       "\"ok\": true, \"cycles\": [{\"emotions\": 10}]}",
+       "no \"cycles[0].contributions\""}};
+  for (const Case& c : cases) {
+    const std::string dir = fresh_dir("reuse");
+    fs::create_directories(dir + "/points");
+    const std::string point = dir + "/points/stratix3_pcie-paper_r1_n20000.json";
+    std::ofstream(point) << c.text;
+    const Outcome o = run(EMOSWEEP_BINARY,
+                          "--quick --replicas 1 --contributions 20000 --seed 1 "
+                          "--reuse --out " +
+                              dir + " --emocosim " + EMOCOSIM_BINARY);
+    expect_refused(o, 1, {"emosweep: " + point + ": not an emocosim JSON report: ", c.says},
+                   c.what);
+    EXPECT_FALSE(fs::exists(dir + "/points/stratix3_pcie-paper_r1_n20000.log")) << c.what;
+  }
+}
+
 TEST(BadInput, ConvertMeetingABadCycleLeavesNothingBehind) {
   const std::string dir = fresh_dir("convert");
   std::string bytes = read_file(SmallTrace);
@@ -192,8 +224,8 @@ TEST(BadInput, ResultsOfAFailedRunAreNotWrittenWithGaps) {
   expect_refused(o, 1, {"--results " + results + " not written: cycle 0 is missing"}, "keep:20000");
   EXPECT_NE(o.out.find("verdict   FAIL"), std::string::npos) << o.out;
   EXPECT_FALSE(fs::exists(results));
-  EXPECT_NE(read_file(json).find("\"ok\": false"), std::string::npos)
-      << "the report is written all the same";
+  // The report is written all the same.
+  EXPECT_FALSE(test::read_json_report(json).at("ok").get<bool>());
 }
 
 TEST(BadInput, SystemcReportsAreCountedAndAnErrorFailsTheRun) {
@@ -217,8 +249,9 @@ TEST(BadInput, SystemcReportsAreCountedAndAnErrorFailsTheRun) {
             "emocosim: SystemC warning (/emocosim/inject-fault): an injected warning\n");
   EXPECT_NE(warning.out.find("systemc   1 warning, 0 errors reported"), std::string::npos)
       << warning.out;
-  EXPECT_NE(read_file(json).find("\"systemc_warnings\": 1,\n  \"systemc_errors\": 0"),
-            std::string::npos);
+  const nlohmann::json report = test::read_json_report(json);
+  EXPECT_EQ(report.at("systemc_warnings").get<int>(), 1);
+  EXPECT_EQ(report.at("systemc_errors").get<int>(), 0);
 
   for (const std::string kind : {"error", "fatal"}) {
     const Outcome failed = emocosim(run_small + "--inject-fault systemc-" + kind);

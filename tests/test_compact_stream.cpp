@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/report_json.hpp"
 #include "tests/shell_command.hpp"
 
 namespace {
@@ -29,34 +30,25 @@ std::string slurp(const std::string& path) {
 
 std::string scratch(const std::string& name) { return ::testing::TempDir() + "compact_" + name; }
 
-// Every value of a "key": in emocosim's JSON, one per cycle.
-std::vector<std::string> json_values(const std::string& json, const std::string& key) {
-  std::vector<std::string> out;
-  const std::string k = "\"" + key + "\": ";
-  for (auto at = json.find(k); at != std::string::npos; at = json.find(k, at + 1)) {
-    const auto start = at + k.size();
-    out.push_back(json.substr(start, json.find_first_of(",}", start) - start));
-  }
-  return out;
-}
-
 struct Source {
   std::string name;
   std::string trace;  // a committed trace, or empty: generated below
   std::string scenario;
   bool csv = false;
+  std::size_t cycles = 0;  // what the report must list
 };
 
 void PrintTo(const Source& s, std::ostream* os) { *os << s.name; }
 
 std::vector<Source> sources() {
-  return {{"simple_stressed_trace", Traces + "agent_simple_stressed_0.1.bin", "", false},
-          {"normal_normal_trace", Traces + "agent_normal_normal_1.0.bin", "", false},
-          {"complex_relaxed_trace", Traces + "agent_complex_relaxed_2.0.bin", "", false},
-          {"handmade_edge_cases", Traces + "handmade_edge_cases.csv", "", true},
-          {"generated_simple", "", "simple/normal/1.0", false},
-          {"generated_normal", "", "normal/stressed/1.0", false},
-          {"generated_complex", "", "complex/relaxed/2.0", false}};
+  // The committed traces' cycles as `emotrace info` lists them; two generated below.
+  return {{"simple_stressed_trace", Traces + "agent_simple_stressed_0.1.bin", "", false, 3},
+          {"normal_normal_trace", Traces + "agent_normal_normal_1.0.bin", "", false, 4},
+          {"complex_relaxed_trace", Traces + "agent_complex_relaxed_2.0.bin", "", false, 2},
+          {"handmade_edge_cases", Traces + "handmade_edge_cases.csv", "", true, 1},
+          {"generated_simple", "", "simple/normal/1.0", false, 2},
+          {"generated_normal", "", "normal/stressed/1.0", false, 2},
+          {"generated_complex", "", "complex/relaxed/2.0", false, 2}};
 }
 
 class CompactStream : public ::testing::TestWithParam<Source> {
@@ -97,18 +89,21 @@ TEST_P(CompactStream, ResultsEqualThePaperFormsByteForByteAndTheGoldenModels) {
                 (compact ? "compact" : "paper") + " --results " + out + " --json " + json);
       ASSERT_EQ(r.status, 0) << tag << ": " << r.output;
       results[compact] = slurp(out);
-      const std::string report = slurp(json);
+      const nlohmann::json cycles = emo::test::report_cycles(emo::test::read_json_report(json));
+      ASSERT_EQ(cycles.size(), s.cycles) << tag;
       // Every cycle ran in the form asked for: a compact run that fell back would prove nothing.
-      for (const std::string& form : json_values(report, "form"))
-        EXPECT_EQ(form, compact ? "\"compact\"" : "\"paper\"") << tag;
+      for (const nlohmann::json& c : cycles) {
+        EXPECT_EQ(c.at("form").get<std::string>(), compact ? "compact" : "paper")
+            << tag << " cycle " << c.at("index");
+        EXPECT_EQ(c.at("fallback").get<std::string>(), "") << tag << " cycle " << c.at("index");
+      }
       if (compact) {
         // The table is loaded before the first cycle and only when it changes: the agent's
         // character is the same in every cycle of a trace.
-        const std::vector<std::string> loads = json_values(report, "table_load_bytes");
-        ASSERT_FALSE(loads.empty()) << tag;
-        EXPECT_NE(loads.front(), "0") << tag;
-        for (std::size_t c = 1; c < loads.size(); ++c)
-          EXPECT_EQ(loads[c], "0") << tag << " cycle " << c;
+        EXPECT_GT(cycles[0].at("table_load_bytes").get<std::uint64_t>(), 0u) << tag;
+        for (std::size_t c = 1; c < cycles.size(); ++c)
+          EXPECT_EQ(cycles[c].at("table_load_bytes").get<std::uint64_t>(), 0u)
+              << tag << " cycle " << c;
       }
     }
     EXPECT_EQ(results[1], results[0])
@@ -138,8 +133,14 @@ TEST(CompactStreamFallback, TooManyTuplesForTheTableRunInThePapersFormReported) 
   EXPECT_NE(r.output.find("FALLBACK from compact: more than 4 distinct parameter tuples"),
             std::string::npos)
       << r.output;
-  const std::string report = slurp(json);
-  for (const std::string& form : json_values(report, "form")) EXPECT_EQ(form, "\"paper\"");
+  const nlohmann::json cycles = emo::test::report_cycles(emo::test::read_json_report(json));
+  ASSERT_EQ(cycles.size(), 4u);
+  for (const nlohmann::json& c : cycles) {
+    EXPECT_EQ(c.at("form").get<std::string>(), "paper") << "cycle " << c.at("index");
+    EXPECT_NE(c.at("fallback").get<std::string>().find("more than 4 distinct parameter tuples"),
+              std::string::npos)
+        << "cycle " << c.at("index");
+  }
   EXPECT_EQ(slurp(out), slurp(golden));
 }
 

@@ -28,6 +28,7 @@
 #include "cosim/platform.hpp"
 #include "paper/platform_presets.hpp"
 #include "paper/scenario.hpp"
+#include "tests/report_json.hpp"
 #include "tests/shell_command.hpp"
 #include "verilated/processor_driver.hpp"
 #include "workload/agent/agent_simulator.hpp"
@@ -464,12 +465,7 @@ TEST(EmocosimCli, BadInputGetsOneLineAndExitTwo) {
 
 // A number field of the first cycle in emocosim's JSON report.
 double json_cycle_field(const std::string& path, const std::string& field) {
-  std::ifstream in(path);
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::string key = "\"" + field + "\": ";
-  const auto at = text.find(key, text.find("\"cycles\""));
-  if (at == std::string::npos) throw std::runtime_error(path + ": no " + field);
-  return std::stod(text.substr(at + key.size()));
+  return test::report_cycles(test::read_json_report(path))[0].at(field).get<double>();
 }
 
 // What t_e covers: by default the stream's first byte to the last result, the host's preparation
@@ -500,15 +496,12 @@ TEST(EmocosimCli, TheHostsPreparationIsReportedAndCountedOnlyWhenAsked) {
   EXPECT_EQ(json_cycle_field(plain, "budget_s"), 0.0);
   EXPECT_EQ(json_cycle_field(plain, "required_mops"), 200.0);
   const double mops = json_cycle_field(plain, "mops");
-  std::ifstream in(plain);
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  EXPECT_NE(text.find(mops >= 200.0 ? "\"budget_met\": true" : "\"budget_met\": false"),
-            std::string::npos);
+  EXPECT_EQ(test::report_cycles(test::read_json_report(plain))[0].at("budget_met").get<bool>(),
+            mops >= 200.0);
   // With 2.5 ms of preparation counted in, 20 000 contributions cannot reach 200 MOPS (8 M/s at
   // most).
-  std::ifstream in2(counted);
-  const std::string text2((std::istreambuf_iterator<char>(in2)), std::istreambuf_iterator<char>());
-  EXPECT_NE(text2.find("\"budget_met\": false"), std::string::npos);
+  EXPECT_FALSE(
+      test::report_cycles(test::read_json_report(counted))[0].at("budget_met").get<bool>());
 
   expect_one_line_error(base + plain + " --host-prep-ms -1", "--host-prep-ms");
 }
