@@ -73,13 +73,19 @@ void tanh_param_sweep() {
     for (float dx : {0.5f, 1.0f, 2.0f, 5.0f, 10.0f, 25.0f, 50.0f}) {
       for (float y0 : {-0.5f, 0.0f, 0.5f}) {
         for (float dy : {0.5f, 1.0f, 2.0f}) {
+          std::vector<Contribution> row;
           for (int i = 0; i <= 12288; ++i) {
             const float a = -1.0f + static_cast<float>(i) / 4096.0f;
-            const Contribution c{bits_of(a),  bits_of(x0), bits_of(dx),
-                                 bits_of(y0), bits_of(dy), bits_of(1.0f)};
+            row.push_back(
+                {bits_of(a), bits_of(x0), bits_of(dx), bits_of(y0), bits_of(dy), bits_of(1.0f)});
+          }
+          const Eigen::ArrayXd exact = emo::golden::reference_tanh_params(
+              emo::golden::reference_columns(row.data(), row.size()));
+          for (std::size_t i = 0; i < row.size(); ++i) {
+            const Contribution& c = row[i];
             const double err = std::fabs(static_cast<double>(float_of(emo::golden::tanh_param(c))) -
-                                         emo::golden::reference_tanh_param(c));
-            worst.update(err, (static_cast<double>(a) - x0) * dx, c);
+                                         exact[static_cast<Eigen::Index>(i)]);
+            worst.update(err, (static_cast<double>(float_of(c.a)) - x0) * dx, c);
             ++points;
           }
         }
