@@ -5,16 +5,21 @@
 // far a binary32 evaluation in the document's order of operations (steps A-J, each correctly
 // rounded to nearest) can lie from them.
 //
+// The formula is written with Eigen's arrays, a sweep's contributions as columns (docs/design.md
+// §2, "The golden side"): a library neither the bit-exact model nor its kernel uses.
+//
 // The bound is a running error analysis over the magnitudes of the exact values only, so it does
 // not replay the binary32 sequence it bounds. It is what the golden model is held to wherever the
 // fixed figures quoted in the documentation (3.3e-7 for th*, 1.1e-6 for an emotion) are not bounds.
 #pragma once
 
+#include <Eigen/Core>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <utility>
 
 #include "core/contribution.hpp"
 
@@ -61,30 +66,52 @@ inline double real_of(std::uint32_t bits) {
   return static_cast<double>(f);
 }
 
-// eq. 3, with e^(2u) - 1 taken as expm1(2u) so that double keeps its relative accuracy near u = 0,
-// where the plain quotient would cancel. Past |u| = 20 the quotient is 1 - 8.5e-18 or closer,
-// which is 1 in double, and expm1 would overflow first.
-inline double th(double u) {
-  if (std::fabs(u) > 20.0) return std::copysign(1.0, u);
-  const double e = std::expm1(2.0 * u);
-  return e / (e + 2.0);
-}
-
-struct ContributionMath {
-  double th_star = 0.0;
-  double c = 0.0;
+// Contributions as columns, one element each: the exact values of the binary32 operands.
+struct Columns {
+  Eigen::ArrayXd a, x0, dx, y0, dy, w;
 };
 
-inline ContributionMath formula(const Contribution& k, Formula f = Formula::Correct) {
-  const double a = real_of(k.a), x0 = real_of(k.x0), dx = real_of(k.dx), y0 = real_of(k.y0),
-               dy = real_of(k.dy), w = real_of(k.w);
-  const double d = f == Formula::NegatesAppraisal ? x0 - a : a - x0;
-  const double u = f == Formula::DividesByDx ? d / dx : d * dx;
-  const double t = f == Formula::HalvesTanhArgument ? th(u / 2.0) : th(u);
-  double th_star = (t - y0) * dy;
-  if (f == Formula::SwapsY0AndDy) th_star = (t - dy) * y0;
-  if (f == Formula::ScalesBeforeShift) th_star = t * dy - y0;
-  return {th_star, f == Formula::OmitsW ? th_star : th_star * w};
+inline Columns columns(const Contribution* ks, std::size_t count) {
+  const auto n = static_cast<Eigen::Index>(count);
+  Columns k{Eigen::ArrayXd(n), Eigen::ArrayXd(n), Eigen::ArrayXd(n),
+            Eigen::ArrayXd(n), Eigen::ArrayXd(n), Eigen::ArrayXd(n)};
+  for (Eigen::Index i = 0; i < n; ++i) {
+    k.a[i] = real_of(ks[i].a);
+    k.x0[i] = real_of(ks[i].x0);
+    k.dx[i] = real_of(ks[i].dx);
+    k.y0[i] = real_of(ks[i].y0);
+    k.dy[i] = real_of(ks[i].dy);
+    k.w[i] = real_of(ks[i].w);
+  }
+  return k;
+}
+
+// eq. 3, with e^(2u) - 1 taken as expm1(2u) so that double keeps its relative accuracy near u = 0,
+// where the plain quotient would cancel. Past |u| = 20 the quotient is 1 - 8.5e-18 or closer,
+// which is 1 in double (and expm1 overflows further out, where the quotient is not used).
+template <class U>
+typename U::PlainObject th(const Eigen::ArrayBase<U>& u) {
+  const typename U::PlainObject e = (2.0 * u).expm1();
+  return (u.abs() > 20.0).select(u.sign(), e / (e + 2.0));
+}
+
+inline double th(double u) { return th(Eigen::Array<double, 1, 1>(u))(0); }
+
+struct ContributionMath {
+  Eigen::ArrayXd th_star, c;  // one element per contribution
+};
+
+inline ContributionMath formula(const Columns& k, Formula f = Formula::Correct) {
+  const Eigen::ArrayXd d =
+      f == Formula::NegatesAppraisal ? Eigen::ArrayXd(k.x0 - k.a) : Eigen::ArrayXd(k.a - k.x0);
+  const Eigen::ArrayXd u =
+      f == Formula::DividesByDx ? Eigen::ArrayXd(d / k.dx) : Eigen::ArrayXd(d * k.dx);
+  const Eigen::ArrayXd t = f == Formula::HalvesTanhArgument ? th(u / 2.0) : th(u);
+  Eigen::ArrayXd th_star = (t - k.y0) * k.dy;
+  if (f == Formula::SwapsY0AndDy) th_star = (t - k.dy) * k.y0;
+  if (f == Formula::ScalesBeforeShift) th_star = t * k.dy - k.y0;
+  Eigen::ArrayXd c = f == Formula::OmitsW ? th_star : Eigen::ArrayXd(th_star * k.w);
+  return {std::move(th_star), std::move(c)};
 }
 
 // The largest error of rounding a real of magnitude x to binary32, to nearest: half an ulp of x's
@@ -139,23 +166,33 @@ inline ContributionBound contribution_bound(const Contribution& k) {
 // (a few ulps of double on values below 100).
 inline constexpr double ReferenceSlack = 1e-13;
 
-// eq. 2: an emotion's state, the sum of its contributions.
-inline double emotion_formula(const Contribution* cs, std::size_t count,
-                              Formula f = Formula::Correct) {
+// eq. 2: an emotion's state, the sum of its contributions c[first .. first + count), in order
+// from 0 (Eigen's sum() would add across vector lanes in another order, moving the last bits).
+inline double emotion_sum(const Eigen::ArrayXd& c, Eigen::Index first, std::size_t count) {
   double s = 0.0;
-  for (std::size_t i = 0; i < count; ++i) s += formula(cs[i], f).c;
+  for (Eigen::Index i = first; i < first + static_cast<Eigen::Index>(count); ++i) s += c[i];
   return s;
 }
 
-// Step J: from -0.0, so the first addition is exact, then each partial sum rounded.
-inline double emotion_bound(const Contribution* cs, std::size_t count) {
+inline double emotion_formula(const Contribution* cs, std::size_t count,
+                              Formula f = Formula::Correct) {
+  return emotion_sum(formula(columns(cs, count), f).c, 0, count);
+}
+
+// Step J, given the contributions' exact values c: from -0.0, so the first addition is exact,
+// then each partial sum rounded.
+inline double emotion_bound(const Contribution* cs, const double* c, std::size_t count) {
   double s = 0.0, error = 0.0;
   for (std::size_t i = 0; i < count; ++i) {
-    s += formula(cs[i]).c;
+    s += c[i];
     error += contribution_bound(cs[i]).c;
     if (i > 0) error += rounding_error(std::fabs(s) + error);
   }
   return error;
+}
+
+inline double emotion_bound(const Contribution* cs, std::size_t count) {
+  return emotion_bound(cs, formula(columns(cs, count)).c.data(), count);
 }
 
 }  // namespace emo::test

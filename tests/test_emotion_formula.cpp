@@ -11,11 +11,14 @@
 // the same check, run against the formula with the slip, must fail on a large share of the points.
 #include <gtest/gtest.h>
 
+#include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "golden/emotion_model.hpp"
@@ -85,6 +88,20 @@ Contribution contribution(float a, float x0, float dx, float y0, float dy, float
           golden::bits_of(y0), golden::bits_of(dy), golden::bits_of(w)};
 }
 
+// A row of a sweep: its contributions, and the formula over them as columns.
+struct Row {
+  std::vector<Contribution> contributions;
+  test::ContributionMath exact;
+  std::vector<test::ContributionMath> slips;  // one per test::WrongFormulas
+
+  explicit Row(std::vector<Contribution> cs) : contributions(std::move(cs)) {
+    const test::Columns k = test::columns(contributions.data(), contributions.size());
+    exact = test::formula(k);
+    for (Formula slip : test::WrongFormulas) slips.push_back(test::formula(k, slip));
+  }
+  std::size_t size() const { return contributions.size(); }
+};
+
 // Draws a, x0, dx, y0, dy, w in that order (a function's arguments have no order of evaluation,
 // so drawing them there would make the sample depend on the compiler).
 template <class A, class X0, class Dx, class Y0, class Dy, class W>
@@ -96,11 +113,14 @@ Contribution draw(std::mt19937_64& rng, A& a, X0& x0, Dx& dx, Y0& y0, Dy& dy, W&
 // The reference's tanh is eq. 3 in its expm1 form; it must be the function tanh to the precision
 // of double, or it measures nothing.
 TEST(EmotionFormula, ReferenceTanhIsTanh) {
+  Eigen::ArrayXd u(800001);
+  for (int i = -400000; i <= 400000; ++i)
+    u[i + 400000] = std::ldexp(static_cast<double>(i), -14) * (1.0 + 1e-7 * (i % 7));
+  const Eigen::ArrayXd th = test::th(u);
   double worst = 0.0;
-  for (int i = -400000; i <= 400000; ++i) {
-    const double u = std::ldexp(static_cast<double>(i), -14) * (1.0 + 1e-7 * (i % 7));
-    const double exact = std::tanh(u);
-    if (exact != 0.0) worst = std::max(worst, std::fabs(test::th(u) - exact) / std::fabs(exact));
+  for (Eigen::Index i = 0; i < u.size(); ++i) {
+    const double exact = std::tanh(u[i]);
+    if (exact != 0.0) worst = std::max(worst, std::fabs(th[i] - exact) / std::fabs(exact));
   }
   EXPECT_LT(worst, 1e-15);
   EXPECT_EQ(test::th(1e-300), 1e-300);
@@ -119,15 +139,20 @@ TEST(EmotionFormula, ThStarWithinTheDocumentedFigureOnItsGrid) {
     for (float dx : {0.5f, 1.0f, 2.0f, 5.0f, 10.0f, 25.0f, 50.0f}) {
       for (float y0 : {-0.5f, 0.0f, 0.5f}) {
         for (float dy : {0.5f, 1.0f, 2.0f}) {
-          for (int i = 0; i <= 3 * 4096; ++i) {
-            const float a = -1.0f + static_cast<float>(i) / 4096.0f;
-            const Contribution c = contribution(a, x0, dx, y0, dy, 1.0f);
+          std::vector<Contribution> cs;
+          for (int i = 0; i <= 3 * 4096; ++i)
+            cs.push_back(
+                contribution(-1.0f + static_cast<float>(i) / 4096.0f, x0, dx, y0, dy, 1.0f));
+          const Row row(std::move(cs));
+          for (std::size_t i = 0; i < row.size(); ++i) {
+            const Contribution& c = row.contributions[i];
+            const auto at = static_cast<Eigen::Index>(i);
             const auto where = [&] { return describe(c); };
             const std::uint32_t th_star = golden::tanh_param(c);
             const double bound = test::contribution_bound(c).th_star;
-            correct.add(th_star, test::formula(c).th_star, bound, where);
+            correct.add(th_star, row.exact.th_star[at], bound, where);
             for (std::size_t s = 0; s < slips.size(); ++s)
-              slips[s].add(th_star, test::formula(c, test::WrongFormulas[s]).th_star, bound, where);
+              slips[s].add(th_star, row.slips[s].th_star[at], bound, where);
           }
         }
       }
@@ -152,17 +177,20 @@ TEST(EmotionFormula, ContributionsWithinTheirBound) {
       for (float y0 : {-0.5f, -0.2f, 0.3f}) {
         for (float dy : {0.5f, 0.8f, 1.3f, 2.0f}) {
           for (float w : {-1.0f, -0.45f, 0.3f, 1.0f}) {
-            for (int i = 0; i <= 3 * 512; ++i) {
-              const float a = -1.0f + static_cast<float>(i) / 512.0f;
-              const Contribution c = contribution(a, x0, dx, y0, dy, w);
+            std::vector<Contribution> cs;
+            for (int i = 0; i <= 3 * 512; ++i)
+              cs.push_back(contribution(-1.0f + static_cast<float>(i) / 512.0f, x0, dx, y0, dy, w));
+            const Row row(std::move(cs));
+            for (std::size_t i = 0; i < row.size(); ++i) {
+              const Contribution& c = row.contributions[i];
+              const auto at = static_cast<Eigen::Index>(i);
               const auto where = [&] { return describe(c); };
               const test::ContributionBound bound = test::contribution_bound(c);
-              const test::ContributionMath exact = test::formula(c);
               const std::uint32_t value = golden::contribution_value(c);
-              th_star.add(golden::tanh_param(c), exact.th_star, bound.th_star, where);
-              c_value.add(value, exact.c, bound.c, where);
+              th_star.add(golden::tanh_param(c), row.exact.th_star[at], bound.th_star, where);
+              c_value.add(value, row.exact.c[at], bound.c, where);
               for (std::size_t s = 0; s < slips.size(); ++s)
-                slips[s].add(value, test::formula(c, test::WrongFormulas[s]).c, bound.c, where);
+                slips[s].add(value, row.slips[s].c[at], bound.c, where);
             }
           }
         }
@@ -177,14 +205,17 @@ TEST(EmotionFormula, ContributionsWithinTheirBound) {
   std::mt19937_64 rng(test::test_seed("random contributions against the formula"));
   std::uniform_real_distribution<float> a(-1.0f, 2.0f), x0(0.0f, 0.75f), dx(0.5f, 50.0f),
       y0(-0.5f, 0.5f), dy(0.5f, 2.0f), w(-1.0f, 1.0f);
+  std::vector<Contribution> drawn;
+  for (int i = 0; i < 500000; ++i) drawn.push_back(draw(rng, a, x0, dx, y0, dy, w));
+  const test::ContributionMath exact = test::formula(test::columns(drawn.data(), drawn.size()));
   Distance random_th_star, random_c;
-  for (int i = 0; i < 500000; ++i) {
-    const Contribution c = draw(rng, a, x0, dx, y0, dy, w);
+  for (std::size_t i = 0; i < drawn.size(); ++i) {
+    const Contribution& c = drawn[i];
+    const auto at = static_cast<Eigen::Index>(i);
     const test::ContributionBound bound = test::contribution_bound(c);
-    const test::ContributionMath exact = test::formula(c);
-    random_th_star.add(golden::tanh_param(c), exact.th_star, bound.th_star,
+    random_th_star.add(golden::tanh_param(c), exact.th_star[at], bound.th_star,
                        [&] { return describe(c); });
-    random_c.add(golden::contribution_value(c), exact.c, bound.c, [&] { return describe(c); });
+    random_c.add(golden::contribution_value(c), exact.c[at], bound.c, [&] { return describe(c); });
   }
   expect_within(random_th_star, "th* on random contributions");
   expect_within(random_c, "c on random contributions");
@@ -201,19 +232,34 @@ TEST(EmotionFormula, EmotionsWithinTheirBound) {
   std::uniform_int_distribution<int> size(1, static_cast<int>(MaxContributionsPerEmotion));
   Distance correct;
   std::vector<Distance> slips(std::size(test::WrongFormulas));
-  std::vector<Contribution> e;
-  for (int n = 0; n < 300000; ++n) {
-    e.resize(static_cast<std::size_t>(size(rng)));
-    for (Contribution& c : e) c = draw(rng, unit, unit, dx, y0, dy, w);
-    const std::uint32_t s = golden::emotion_value(e);
-    const double bound = test::emotion_bound(e.data(), e.size());
-    const auto where = [&] {
-      return "emotion " + std::to_string(n) + " (first contribution " + describe(e[0]) + ")";
-    };
-    correct.add(s, test::emotion_formula(e.data(), e.size()), bound, where);
-    for (std::size_t k = 0; k < slips.size(); ++k)
-      slips[k].add(s, test::emotion_formula(e.data(), e.size(), test::WrongFormulas[k]), bound,
-                   where);
+  // A few thousand emotions at a time, their contributions in one row; the draws in the same
+  // order as one emotion at a time.
+  constexpr int Emotions = 300000, Chunk = 4096;
+  for (int first = 0; first < Emotions; first += Chunk) {
+    std::vector<Contribution> cs;
+    std::vector<std::size_t> starts;
+    for (int n = first; n < std::min(Emotions, first + Chunk); ++n) {
+      starts.push_back(cs.size());
+      cs.resize(cs.size() + static_cast<std::size_t>(size(rng)));
+      for (std::size_t i = starts.back(); i < cs.size(); ++i)
+        cs[i] = draw(rng, unit, unit, dx, y0, dy, w);
+    }
+    starts.push_back(cs.size());
+    const Row row(std::move(cs));
+    for (std::size_t k = 0; k + 1 < starts.size(); ++k) {
+      const Contribution* e = row.contributions.data() + starts[k];
+      const std::size_t count = starts[k + 1] - starts[k];
+      const auto at = static_cast<Eigen::Index>(starts[k]);
+      const std::uint32_t s = golden::emotion_value(e, count);
+      const double bound = test::emotion_bound(e, row.exact.c.data() + at, count);
+      const auto where = [&] {
+        return "emotion " + std::to_string(first + static_cast<int>(k)) + " (first contribution " +
+               describe(e[0]) + ")";
+      };
+      correct.add(s, test::emotion_sum(row.exact.c, at, count), bound, where);
+      for (std::size_t j = 0; j < slips.size(); ++j)
+        slips[j].add(s, test::emotion_sum(row.slips[j].c, at, count), bound, where);
+    }
   }
   expect_within(correct, "random emotions");
   std::printf("  (docs quote 1.1e-6 for whole emotions)\n");
@@ -227,19 +273,33 @@ TEST(EmotionFormula, OneUlpFurtherIsOutsideTheBound) {
   Distance moved;
   for (float dx : {0.5f, 5.0f, 50.0f}) {
     for (float dy : {0.5f, 2.0f}) {
-      for (int i = 0; i <= 3 * 4096; ++i) {
-        const float a = -1.0f + static_cast<float>(i) / 4096.0f;
-        const Contribution c = contribution(a, 0.25f, dx, -0.5f, dy, 1.0f);
-        const double exact = test::formula(c).th_star;
+      std::vector<Contribution> cs;
+      for (int i = 0; i <= 3 * 4096; ++i)
+        cs.push_back(
+            contribution(-1.0f + static_cast<float>(i) / 4096.0f, 0.25f, dx, -0.5f, dy, 1.0f));
+      const test::ContributionMath exact = test::formula(test::columns(cs.data(), cs.size()));
+      Distance row;
+      for (std::size_t i = 0; i < cs.size(); ++i) {
+        const Contribution& c = cs[i];
+        const double e = exact.th_star[static_cast<Eigen::Index>(i)];
         const float th_star = golden::float_of(golden::tanh_param(c));
-        const float further = std::nextafter(th_star, th_star >= exact ? INFINITY : -INFINITY);
-        moved.add(golden::bits_of(further), exact, test::contribution_bound(c).th_star,
-                  [&] { return describe(c); });
+        const float further = std::nextafter(th_star, th_star >= e ? INFINITY : -INFINITY);
+        const auto where = [&] { return describe(c); };
+        const double bound = test::contribution_bound(c).th_star;
+        row.add(golden::bits_of(further), e, bound, where);
+        moved.add(golden::bits_of(further), e, bound, where);
       }
+      // Tight on every row, not on one: some point of each (dx, dy) is outside. The share below
+      // is then at least one point per row.
+      EXPECT_GT(row.outside, 0u) << "dx " << dx << ", dy " << dy
+                                 << ": the bound is more than an ulp loose everywhere on the row";
     }
   }
-  std::printf("one ulp further: outside the bound at %.3f of the points\n", moved.outside_share());
-  EXPECT_GT(moved.outside, 0u);
+  const double rows = 6.0;
+  std::printf(
+      "one ulp further: outside the bound at %.4f of the points (at least %.6f: one a row)\n",
+      moved.outside_share(), rows / static_cast<double>(moved.points));
+  EXPECT_GE(moved.outside_share(), rows / static_cast<double>(moved.points));
 }
 
 }  // namespace
