@@ -6,6 +6,9 @@
 // so what is checked here of the golden model holds for the RTL too; without it, a slip made in
 // both (the wrong order of operations, (a - x0) / dx, y0 and dy swapped) would pass everything.
 //
+// golden/emotion_reference, the project's own copy of the mathematics that build/emo_accuracy
+// measures with, is held to the same formula.
+//
 // Each sweep varies dx, y0, dy and w away from the values that hide a slip (dx = 1, y0 = dy,
 // w = 1), and each test shows that its sweep would catch the slips of emotion_formula.hpp's list:
 // the same check, run against the formula with the slip, must fail on a large share of the points.
@@ -22,6 +25,7 @@
 #include <vector>
 
 #include "golden/emotion_model.hpp"
+#include "golden/emotion_reference.hpp"
 #include "golden/fp_bits.hpp"
 #include "tests/emotion_formula.hpp"
 #include "tests/hex_text.hpp"
@@ -265,6 +269,44 @@ TEST(EmotionFormula, EmotionsWithinTheirBound) {
   std::printf("  (docs quote 1.1e-6 for whole emotions)\n");
   for (std::size_t k = 0; k < slips.size(); ++k)
     expect_caught(slips[k], test::WrongFormulas[k], 0.9, "the random emotions");
+}
+
+// golden/emotion_reference, which build/emo_accuracy measures the model against, is the formula:
+// the same double-precision values on the documented grid and on random emotions, but for the two
+// tanh forms' last bits (std::tanh there, expm1 here), where a slip of its own would be off by as
+// much as the slips above are.
+TEST(EmotionFormula, TheGoldenReferenceIsTheFormula) {
+  constexpr double Agree = 1e-14;  // a few ulps of double on values below 20
+  std::vector<Contribution> grid;
+  for (float x0 : {0.0f, 0.25f, 0.5f, 0.75f})
+    for (float dx : {0.5f, 1.0f, 2.0f, 5.0f, 10.0f, 25.0f, 50.0f})
+      for (float y0 : {-0.5f, 0.0f, 0.5f})
+        for (float dy : {0.5f, 1.3f, 2.0f})
+          for (float w : {-0.45f, 1.0f})
+            for (int i = 0; i <= 3 * 256; ++i)
+              grid.push_back(
+                  contribution(-1.0f + static_cast<float>(i) / 256.0f, x0, dx, y0, dy, w));
+  const test::ContributionMath exact = test::formula(test::columns(grid.data(), grid.size()));
+  const golden::ReferenceColumns k = golden::reference_columns(grid.data(), grid.size());
+  const Eigen::ArrayXd th_star = golden::reference_tanh_params(k);
+  const Eigen::ArrayXd c = golden::reference_contributions(k);
+  ASSERT_EQ(th_star.size(), exact.th_star.size());
+  EXPECT_LE((th_star - exact.th_star).abs().maxCoeff(), Agree);
+  EXPECT_LE((c - exact.c).abs().maxCoeff(), Agree);
+
+  std::mt19937_64 rng(test::test_seed("the golden reference against the formula"));
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f), dx(0.5f, 25.0f), y0(-1.0f, 1.0f),
+      dy(0.25f, 2.0f), w(-1.0f, 1.0f);
+  std::uniform_int_distribution<int> size(1, static_cast<int>(MaxContributionsPerEmotion));
+  double worst = 0.0;
+  std::vector<Contribution> e;
+  for (int n = 0; n < 100000; ++n) {
+    e.resize(static_cast<std::size_t>(size(rng)));
+    for (Contribution& one : e) one = draw(rng, unit, unit, dx, y0, dy, w);
+    worst = std::max(worst, std::fabs(golden::reference_emotion(e.data(), e.size()) -
+                                      test::emotion_formula(e.data(), e.size())));
+  }
+  EXPECT_LE(worst, Agree);
 }
 
 // The bound is not a tolerance that any answer near the right one passes: the model's value
