@@ -310,10 +310,14 @@ TEST(EmotionFormula, TheGoldenReferenceIsTheFormula) {
 }
 
 // The bound is not a tolerance that any answer near the right one passes: the model's value
-// moved one ulp further from the formula falls outside it on part of the documented grid.
+// moved one ulp further from the formula falls outside it somewhere on every row of the grid, not
+// only on one. Each dy is a power of two, so the model's last product is exact and its distance,
+// the bound and the ulp all scale with dy: both dy of a dx must have the same points outside.
 TEST(EmotionFormula, OneUlpFurtherIsOutsideTheBound) {
   Distance moved;
+  std::size_t rows = 0;
   for (float dx : {0.5f, 5.0f, 50.0f}) {
+    std::vector<std::size_t> outside;  // per dy
     for (float dy : {0.5f, 2.0f}) {
       std::vector<Contribution> cs;
       for (int i = 0; i <= 3 * 4096; ++i)
@@ -331,17 +335,18 @@ TEST(EmotionFormula, OneUlpFurtherIsOutsideTheBound) {
         row.add(golden::bits_of(further), e, bound, where);
         moved.add(golden::bits_of(further), e, bound, where);
       }
-      // Tight on every row, not on one: some point of each (dx, dy) is outside. The share below
-      // is then at least one point per row.
       EXPECT_GT(row.outside, 0u) << "dx " << dx << ", dy " << dy
                                  << ": the bound is more than an ulp loose everywhere on the row";
+      outside.push_back(row.outside);
+      ++rows;
     }
+    EXPECT_EQ(outside[0], outside[1]) << "dx " << dx << ": dy 0.5 and dy 2 differ";
   }
-  const double rows = 6.0;
+  const double at_least = static_cast<double>(rows) / static_cast<double>(moved.points);
   std::printf(
       "one ulp further: outside the bound at %.4f of the points (at least %.6f: one a row)\n",
-      moved.outside_share(), rows / static_cast<double>(moved.points));
-  EXPECT_GE(moved.outside_share(), rows / static_cast<double>(moved.points));
+      moved.outside_share(), at_least);
+  EXPECT_GE(moved.outside_share(), at_least);
 }
 
 }  // namespace
