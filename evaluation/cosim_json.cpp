@@ -21,8 +21,8 @@ using nlohmann::json;
 }
 
 // A value of the type the report writes, or a line saying what it is instead: a count is a
-// whole number of at least 0, a figure any number (the report writes 0 for a zero double, which
-// JSON reads as an integer).
+// whole number of at least 0, a figure any number (reports written before nlohmann/json have 0
+// or 200 for a whole-valued figure, which JSON reads as an integer, and --reuse takes them up).
 template <class T>
 T typed(const json& v, const std::string& path, const std::string& key) {
   bool fits = false;
