@@ -18,7 +18,7 @@
 #include "cosim/mailbox.hpp"
 #include "cosim/nios_cpu.hpp"
 #include "cosim/onchip_ram.hpp"
-#include "cosim/platform_probe.hpp"
+#include "cosim/platform_probe_sampler.hpp"
 #include "cosim/processor_model.hpp"
 #include "cosim/report.hpp"
 #include "cosim/result_engine.hpp"

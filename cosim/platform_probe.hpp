@@ -6,7 +6,6 @@
 #pragma once
 
 #include <cstddef>
-#include <systemc>
 
 #include "verilated/processor_driver.hpp"
 
@@ -33,39 +32,5 @@ constexpr std::size_t probe_index(PlatformProbe word) { return static_cast<std::
 
 static_assert(probe_index(PlatformProbe::Count) == verilated::ProbeWords,
               "every probe word of the processor's dump has a meaning on the platform");
-
-class Link;
-class HostCc;
-class StreamEngine;
-class ResultEngine;
-class Mailbox;
-class SysRegs;
-
-// Reads the platform's components into the probe words at a time of the processor's clock
-// (times never decreasing, as the link's activity needs).
-class PlatformProbeSampler {
- public:
-  PlatformProbeSampler(Link& link, const HostCc& host, const StreamEngine& stream,
-                       const ResultEngine& results, const Mailbox& command_mailbox,
-                       const Mailbox& response_mailbox, const SysRegs& sys)
-      : link_(link),
-        host_(host),
-        stream_(stream),
-        results_(results),
-        command_mailbox_(command_mailbox),
-        response_mailbox_(response_mailbox),
-        sys_(sys) {}
-
-  verilated::ProbeVector operator()(const sc_core::sc_time& t) const;
-
- private:
-  Link& link_;
-  const HostCc& host_;
-  const StreamEngine& stream_;
-  const ResultEngine& results_;
-  const Mailbox& command_mailbox_;
-  const Mailbox& response_mailbox_;
-  const SysRegs& sys_;
-};
 
 }  // namespace emo::cosim

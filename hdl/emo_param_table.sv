@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// The parameter table of the compact stream (docs/design.md §4): Depth entries of a contribution
+// The parameter table of the compact stream (docs/design.md §6): Depth entries of a contribution
 // type's five parameters, written one entry an edge through the platform's port and read by every
 // replica's slot at once, as block RAM is read: the address is registered with the read enable
 // and the entry is out one edge later (TableReadLatency). A read in the edge of a write to the same

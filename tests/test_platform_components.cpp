@@ -117,7 +117,7 @@ std::map<std::string, std::string> parse(const std::string& text) {
 constexpr std::uint64_t Bytes = 10000, Packet = 256;
 
 TEST(FaultInjector, ForwardsEveryByteUntouchedWithoutAFault) {
-  const auto s = parse(injector_run({}, Bytes, Packet));
+  auto s = parse(injector_run({}, Bytes, Packet));
   EXPECT_EQ(s["window"], std::to_string(Bytes));
   EXPECT_EQ(s["differ"], "");
   EXPECT_EQ(s["outside"], std::to_string(Bytes));
@@ -128,7 +128,7 @@ TEST(FaultInjector, TruncationDeliversExactlyTheFirstBytesOfTheWindowAcrossPacke
   for (std::uint64_t keep : {std::uint64_t{0}, std::uint64_t{1000}, Bytes - 1}) {
     FaultInjection f;
     f.keep_stream_bytes = keep;
-    const auto s = parse(injector_run(f, Bytes, Packet));
+    auto s = parse(injector_run(f, Bytes, Packet));
     EXPECT_EQ(s["window"], std::to_string(keep)) << keep;
     EXPECT_EQ(s["differ"], "") << keep;
     EXPECT_EQ(s["host_kept"], "1") << keep;
@@ -140,7 +140,7 @@ TEST(FaultInjector, FlipChangesBitZeroOfOneByteCountedAcrossPacketsAndNotTheHost
   for (std::uint64_t offset : {std::uint64_t{0}, Packet - 1, Packet, std::uint64_t{7777}}) {
     FaultInjection f;
     f.flip_stream_byte = offset;
-    const auto s = parse(injector_run(f, Bytes, Packet));
+    auto s = parse(injector_run(f, Bytes, Packet));
     EXPECT_EQ(s["window"], std::to_string(Bytes));
     EXPECT_EQ(s["differ"], std::to_string(offset) + ":1 ") << offset;
     EXPECT_EQ(s["host_kept"], "1");
@@ -152,7 +152,7 @@ TEST(FaultInjector, TableFaultsApplyToTheTableRegionOnly) {
   FaultInjection f;
   f.flip_table_byte = 5;
   f.keep_table_bytes = 10;
-  const auto s = parse(injector_run(f, Bytes, Packet));
+  auto s = parse(injector_run(f, Bytes, Packet));
   EXPECT_EQ(s["window"], std::to_string(Bytes)) << "the stream window is not the table's";
   EXPECT_EQ(s["differ"], "");
 }
@@ -193,7 +193,7 @@ AttentionCycle committed_cycle() {
 // order), with `corrupt` emotions' es off by one ulp and `drop` records left out at the end.
 std::vector<std::uint8_t> records_for(const AttentionCycle& cycle, const host::CyclePlan& plan,
                                       const std::vector<std::size_t>& corrupt, std::size_t drop) {
-  const std::vector<std::uint32_t> golden = golden_results(cycle);
+  const std::vector<std::uint32_t> golden = golden::golden_results(cycle);
   std::vector<std::uint8_t> bytes(ResultRecordBytes * (cycle.emotion_count() - drop));
   for (std::size_t e = 0; e + drop < cycle.emotion_count(); ++e) {
     ResultRecord r;
@@ -210,8 +210,7 @@ std::string checker_run(const std::vector<std::size_t>& corrupt, std::size_t dro
   return test::in_child([&] {
     const AttentionCycle cycle = committed_cycle();
     constexpr int Replicas = 2;
-    CycleRecord record;
-    record.plan = host::plan_cycle(cycle, Replicas, 0);
+    CycleRecord record{0, host::plan_cycle(cycle, Replicas, 0), {}, {}, {}, 0, {}, {}, 0, {}};
     MemoryBench bench("bench", records_for(cycle, record.plan, corrupt, drop));
     sc_core::sc_start();
     CycleChecker checker(bench.memory, Replicas, 0, 0);
@@ -219,7 +218,7 @@ std::string checker_run(const std::vector<std::size_t>& corrupt, std::size_t dro
     stats.slots_used = cycle.contribution_count();
     checker.close_cycle(cycle, record, stats);
     const CycleReport& r = checker.reports().at(0);
-    const std::vector<std::uint32_t> golden = golden_results(cycle);
+    const std::vector<std::uint32_t> golden = golden::golden_results(cycle);
     std::size_t results_equal = 0;
     for (std::size_t e = 0; e < golden.size(); ++e) results_equal += r.results.at(e) == golden[e];
     std::ostringstream o;
@@ -254,3 +253,6 @@ TEST(CycleChecker, CountsAWrongBitAsAMismatchAndALostRecordAsMissing) {
 
 }  // namespace
 }  // namespace emo::cosim
+
+// libsystemc wants an sc_main; the tests run under GoogleTest's main instead.
+int sc_main(int, char**) { return 0; }

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-#include "cosim/platform_probe.hpp"
+#include "cosim/platform_probe_sampler.hpp"
 
 #include "cosim/host_cc.hpp"
 #include "cosim/link.hpp"
