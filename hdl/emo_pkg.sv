@@ -38,8 +38,9 @@ package emo_pkg;
   // results are at FIFO-out's head: one register stage in each FIFO around the operator.
   localparam int unsigned ProcessorLatency /* verilator public */ = OperatorLatency + 2;
 
-  // The parameter table (docs/design.md §6, "The compact stream and the parameter table"): a contribution type's five
-  // parameters, held on the chip so that a compact beat carries only the appraisal and an index.
+  // The parameter table (docs/design.md §6, "The compact stream and the parameter table"): a
+  // contribution type's five parameters, held on the chip so that a compact beat carries only the
+  // appraisal and an index.
   typedef struct packed {
     logic [31:0] x0, dx, y0, dy, w;
   } param_entry_t;
