@@ -142,14 +142,8 @@ void BM_CompactEmotions(benchmark::State& state, const CompactCycle* shared,
 
 void BM_VerilatedProcessor(benchmark::State& state) {
   const int replicas = static_cast<int>(state.range(0));
-  std::mt19937_64 rng(2);
-  EmotionList emotions(20000);
-  std::size_t contributions = 0;
-  for (auto& e : emotions) {
-    e.resize(4);
-    for (auto& c : e) c = random_contribution(rng, {0.0, 0.0});
-    contributions += e.size();
-  }
+  const EmotionList emotions = random_emotions(20000, 4, 2);
+  const std::size_t contributions = emotions.size() * 4;
   const auto stream = build_emotion_stream(emotions, replicas, {}, 3);
   std::uint64_t cycles = 0;
   for (auto _ : state) {

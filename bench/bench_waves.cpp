@@ -40,14 +40,8 @@ double run_once(const EmotionStream& stream, std::size_t emotions, const std::st
 }  // namespace
 
 int main() {
-  std::mt19937_64 rng(5);
-  EmotionList emotions(10000);
-  std::size_t contributions = 0;
-  for (auto& e : emotions) {
-    e.resize(4);
-    for (auto& c : e) c = random_contribution(rng, {0.0, 0.0});
-    contributions += e.size();
-  }
+  const EmotionList emotions = random_emotions(10000, 4, 5);
+  const std::size_t contributions = emotions.size() * 4;
   const auto stream = build_emotion_stream(emotions, 8, {}, 6);
   const std::string dir = std::filesystem::temp_directory_path().string();
   std::uint64_t bytes = 0;

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "cosim/host_cc.hpp"
+#include "cosim/register_target.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -29,20 +30,14 @@ std::string hex32(std::uint32_t v) {
 }
 
 const char* stream_error_name(std::uint32_t code) {
-  switch (code) {
-    case EMO_STREAM_ERR_CRC:
-      return "CRC-32 mismatch (corrupted transfer)";
-    case EMO_STREAM_ERR_SEQUENCE:
-      return "sequence mismatch";
-    case EMO_STREAM_ERR_FORMAT:
-      return "malformed stream";
-    case EMO_STREAM_ERR_REPLICAS:
-      return "stream packed for more slots than the processor has";
-    case EMO_STREAM_ERR_INDEX:
-      return "a compact slot names an entry beyond the loaded parameter table";
-    default:
-      return "unknown error";
-  }
+  return code_name(
+      code,
+      {{EMO_STREAM_ERR_CRC, "CRC-32 mismatch (corrupted transfer)"},
+       {EMO_STREAM_ERR_SEQUENCE, "sequence mismatch"},
+       {EMO_STREAM_ERR_FORMAT, "malformed stream"},
+       {EMO_STREAM_ERR_REPLICAS, "stream packed for more slots than the processor has"},
+       {EMO_STREAM_ERR_INDEX, "a compact slot names an entry beyond the loaded parameter table"}},
+      "unknown error");
 }
 
 }  // namespace

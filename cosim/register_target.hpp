@@ -4,7 +4,9 @@
 
 #include <cstdint>
 #include <cstring>
+#include <initializer_list>
 #include <tlm>
+#include <utility>
 
 namespace emo::cosim {
 
@@ -30,6 +32,35 @@ inline std::uint32_t payload_word(const tlm::tlm_generic_payload& trans) {
 
 inline void set_payload_word(tlm::tlm_generic_payload& trans, std::uint32_t v) {
   std::memcpy(trans.get_data_ptr(), &v, 4);
+}
+
+// A register block's readable words, as (offset, value) pairs: the value of the one at `offset`,
+// 0 where the block has none (reads of an unmapped word return 0, as on Avalon's simple slaves).
+inline std::uint32_t register_value(
+    std::uint32_t offset, std::initializer_list<std::pair<std::uint32_t, std::uint32_t>> words) {
+  for (const auto& [at, value] : words) {
+    if (at == offset) return value;
+  }
+  return 0;
+}
+
+// A register block's plain writable words, as (offset, storage) pairs: stores `v` into the one at
+// `offset`, if there is one. A write to any other word changes nothing here.
+inline void store_register(std::uint32_t offset, std::uint32_t v,
+                           std::initializer_list<std::pair<std::uint32_t, std::uint32_t*>> words) {
+  for (const auto& [at, storage] : words) {
+    if (at == offset) *storage = v;
+  }
+}
+
+// The name of a register's code among (code, name) pairs; `unknown` where none is.
+inline const char* code_name(std::uint32_t code,
+                             std::initializer_list<std::pair<std::uint32_t, const char*>> names,
+                             const char* unknown) {
+  for (const auto& [at, name] : names) {
+    if (at == code) return name;
+  }
+  return unknown;
 }
 
 }  // namespace emo::cosim

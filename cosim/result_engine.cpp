@@ -49,34 +49,17 @@ void ResultEngine::reg_transport(tlm::tlm_generic_payload& trans, sc_time&) {
       case EMO_RESULT_HOST_HI:
         host_address_ = (host_address_ & 0xFFFFFFFFull) | std::uint64_t{v} << 32;
         break;
-      case EMO_RESULT_COUNT:
-        count_ = v;
-        break;
       default:
-        break;
+        store_register(offset, v, {{EMO_RESULT_COUNT, &count_}});
     }
     return;
   }
-  std::uint32_t v = 0;
-  switch (offset) {
-    case EMO_RESULT_STATUS:
-      v = status_;
-      break;
-    case EMO_RESULT_HOST_LO:
-      v = static_cast<std::uint32_t>(host_address_);
-      break;
-    case EMO_RESULT_HOST_HI:
-      v = static_cast<std::uint32_t>(host_address_ >> 32);
-      break;
-    case EMO_RESULT_COUNT:
-      v = count_;
-      break;
-    case EMO_RESULT_COUNT_DONE:
-      v = static_cast<std::uint32_t>(written_);
-      break;
-    default:
-      break;
-  }
+  const std::uint32_t v =
+      register_value(offset, {{EMO_RESULT_STATUS, status_},
+                              {EMO_RESULT_HOST_LO, static_cast<std::uint32_t>(host_address_)},
+                              {EMO_RESULT_HOST_HI, static_cast<std::uint32_t>(host_address_ >> 32)},
+                              {EMO_RESULT_COUNT, count_},
+                              {EMO_RESULT_COUNT_DONE, static_cast<std::uint32_t>(written_)}});
   set_payload_word(trans, v);
 }
 

@@ -58,61 +58,27 @@ void StreamEngine::reg_transport(tlm::tlm_generic_payload& trans, sc_time&) {
         if (!(status_ & EMO_STATUS_ERROR)) status_ &= ~0xFF00u;
         irq_.set(false);
         break;
-      case EMO_STREAM_REPLICAS:
-        replicas_ = v;
-        break;
-      case EMO_STREAM_BEATS:
-        beats_ = v;
-        break;
-      case EMO_STREAM_BYTES:
-        bytes_ = v;
-        break;
-      case EMO_STREAM_CRC:
-        crc_expected_ = v;
-        break;
-      case EMO_STREAM_SEQUENCE:
-        sequence_ = v;
-        break;
-      case EMO_STREAM_FORM:
-        form_ = v;
-        break;
       default:
-        break;
+        store_register(offset, v,
+                       {{EMO_STREAM_REPLICAS, &replicas_},
+                        {EMO_STREAM_BEATS, &beats_},
+                        {EMO_STREAM_BYTES, &bytes_},
+                        {EMO_STREAM_CRC, &crc_expected_},
+                        {EMO_STREAM_SEQUENCE, &sequence_},
+                        {EMO_STREAM_FORM, &form_}});
     }
     return;
   }
-  std::uint32_t v = 0;
-  switch (offset) {
-    case EMO_STREAM_STATUS:
-      v = status_;
-      break;
-    case EMO_STREAM_REPLICAS:
-      v = replicas_;
-      break;
-    case EMO_STREAM_BEATS:
-      v = beats_;
-      break;
-    case EMO_STREAM_BYTES:
-      v = bytes_;
-      break;
-    case EMO_STREAM_CRC:
-      v = crc_expected_;
-      break;
-    case EMO_STREAM_SEQUENCE:
-      v = sequence_;
-      break;
-    case EMO_STREAM_FORM:
-      v = form_;
-      break;
-    case EMO_STREAM_BEATS_DONE:
-      v = static_cast<std::uint32_t>(beats_delivered_);
-      break;
-    case EMO_STREAM_BYTES_DONE:
-      v = static_cast<std::uint32_t>(bytes_received_);
-      break;
-    default:
-      break;
-  }
+  const std::uint32_t v = register_value(
+      offset, {{EMO_STREAM_STATUS, status_},
+               {EMO_STREAM_REPLICAS, replicas_},
+               {EMO_STREAM_BEATS, beats_},
+               {EMO_STREAM_BYTES, bytes_},
+               {EMO_STREAM_CRC, crc_expected_},
+               {EMO_STREAM_SEQUENCE, sequence_},
+               {EMO_STREAM_FORM, form_},
+               {EMO_STREAM_BEATS_DONE, static_cast<std::uint32_t>(beats_delivered_)},
+               {EMO_STREAM_BYTES_DONE, static_cast<std::uint32_t>(bytes_received_)}});
   set_payload_word(trans, v);
 }
 

@@ -16,41 +16,28 @@ void SysRegs::b_transport(tlm::tlm_generic_payload& trans, sc_core::sc_time&) {
   if (!register_access(trans, 0xFF, offset)) return;
   if (trans.is_write()) {
     const std::uint32_t v = payload_word(trans);
-    if (offset == EMO_SYS_FW_STATE) fw_state_ = v;
-    if (offset == EMO_SYS_FW_COMMAND) fw_command_ = v;
+    store_register(offset, v, {{EMO_SYS_FW_STATE, &fw_state_}, {EMO_SYS_FW_COMMAND, &fw_command_}});
     changed_.notify(sc_core::SC_ZERO_TIME);
     return;
   }
-  std::uint32_t v = 0;
-  if (offset == EMO_SYS_FW_STATE) v = fw_state_;
-  if (offset == EMO_SYS_FW_COMMAND) v = fw_command_;
-  if (offset == EMO_SYS_REPLICAS) v = replicas_;
+  const std::uint32_t v = register_value(offset, {{EMO_SYS_FW_STATE, fw_state_},
+                                                  {EMO_SYS_FW_COMMAND, fw_command_},
+                                                  {EMO_SYS_REPLICAS, replicas_}});
   set_payload_word(trans, v);
 }
 
 const char* firmware_state_name(std::uint32_t state) {
-  switch (state) {
-    case EMO_FW_STATE_BOOT:
-      return "BOOT";
-    case EMO_FW_STATE_IDLE:
-      return "IDLE";
-    case EMO_FW_STATE_DECODE:
-      return "DECODE";
-    case EMO_FW_STATE_PROGRAM:
-      return "PROGRAM";
-    case EMO_FW_STATE_WAIT_STREAM:
-      return "WAIT_STREAM";
-    case EMO_FW_STATE_WAIT_RESULTS:
-      return "WAIT_RESULTS";
-    case EMO_FW_STATE_REPORT:
-      return "REPORT";
-    case EMO_FW_STATE_HALTED:
-      return "HALTED";
-    case EMO_FW_STATE_LOAD_TABLE:
-      return "LOAD_TABLE";
-    default:
-      return "UNKNOWN";
-  }
+  return code_name(state,
+                   {{EMO_FW_STATE_BOOT, "BOOT"},
+                    {EMO_FW_STATE_IDLE, "IDLE"},
+                    {EMO_FW_STATE_DECODE, "DECODE"},
+                    {EMO_FW_STATE_PROGRAM, "PROGRAM"},
+                    {EMO_FW_STATE_WAIT_STREAM, "WAIT_STREAM"},
+                    {EMO_FW_STATE_WAIT_RESULTS, "WAIT_RESULTS"},
+                    {EMO_FW_STATE_REPORT, "REPORT"},
+                    {EMO_FW_STATE_HALTED, "HALTED"},
+                    {EMO_FW_STATE_LOAD_TABLE, "LOAD_TABLE"}},
+                   "UNKNOWN");
 }
 
 }  // namespace emo::cosim

@@ -51,23 +51,11 @@ void TablePort::reg_transport(tlm::tlm_generic_payload& trans, sc_core::sc_time&
     if (offset == EMO_TABLE_DATA) take_word(v);
     return;
   }
-  std::uint32_t v = 0;
-  switch (offset) {
-    case EMO_TABLE_ENTRIES:
-      v = entries_;
-      break;
-    case EMO_TABLE_CRC:
-      v = crc_;
-      break;
-    case EMO_TABLE_DEPTH:
-      v = depth_;
-      break;
-    case EMO_TABLE_STATUS:
-      v = refused_ ? EMO_STATUS_ERROR : 0u;
-      break;
-    default:
-      break;
-  }
+  const std::uint32_t v =
+      register_value(offset, {{EMO_TABLE_ENTRIES, entries_},
+                              {EMO_TABLE_CRC, crc_},
+                              {EMO_TABLE_DEPTH, depth_},
+                              {EMO_TABLE_STATUS, refused_ ? EMO_STATUS_ERROR : 0u}});
   set_payload_word(trans, v);
 }
 

@@ -460,19 +460,19 @@ void CompactContributionValues(const std::uint32_t* a, const std::uint8_t* index
   const std::size_t lanes = hn::Lanes(df);
   const std::size_t vectors = (std::max<std::size_t>(table.size, 1) + lanes - 1) / lanes;
 #if HWY_TARGET != HWY_SCALAR
+  const auto with = [&](auto lookup) {
+    CompactValuesWith(df, a, index, count, table, lookup, out);
+  };
+  using D = decltype(df);
   switch (vectors) {
     case 1:
-      return CompactValuesWith(df, a, index, count, table, TableLookup<decltype(df), 1>(df, table),
-                               out);
+      return with(TableLookup<D, 1>(df, table));
     case 2:
-      return CompactValuesWith(df, a, index, count, table, TableLookup<decltype(df), 2>(df, table),
-                               out);
+      return with(TableLookup<D, 2>(df, table));
     case 3:
-      return CompactValuesWith(df, a, index, count, table, TableLookup<decltype(df), 3>(df, table),
-                               out);
+      return with(TableLookup<D, 3>(df, table));
     case 4:
-      return CompactValuesWith(df, a, index, count, table, TableLookup<decltype(df), 4>(df, table),
-                               out);
+      return with(TableLookup<D, 4>(df, table));
     default:
       break;
   }

@@ -4,6 +4,8 @@
 #include <deque>
 #include <random>
 
+#include "tb/contribution_classes.hpp"
+
 namespace emo::tb {
 
 EmotionStream build_emotion_stream(const EmotionList& emotions, int replicas,
@@ -59,6 +61,17 @@ EmotionStream build_emotion_stream(const EmotionList& emotions, int replicas,
     out.beats.push_back(beat);
   }
   return out;
+}
+
+EmotionList random_emotions(std::size_t emotions, std::size_t contributions_each,
+                            std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  EmotionList list(emotions);
+  for (auto& e : list) {
+    e.resize(contributions_each);
+    for (auto& c : e) c = random_contribution(rng, {0.0, 0.0});
+  }
+  return list;
 }
 
 }  // namespace emo::tb

@@ -32,6 +32,11 @@ struct EmotionStream {
 
 using EmotionList = std::vector<std::vector<Contribution>>;
 
+// `emotions` emotions of `contributions_each` typical random contributions (contribution_classes'
+// default mix), drawn from `seed`.
+EmotionList random_emotions(std::size_t emotions, std::size_t contributions_each,
+                            std::uint64_t seed);
+
 EmotionStream build_emotion_stream(const EmotionList& emotions, int replicas,
                                    const StreamShape& shape, std::uint64_t seed);
 

@@ -32,41 +32,40 @@ namespace {
 
 using emo::test::hex;
 
+// The module's latency with its enable always on and with random stalls (seeded by `what`).
+template <class Model, class Present>
+void expect_latency(Present present, int expected, const char* what) {
+  EXPECT_EQ(verilated::measure_latency<Model>(present, always_enabled), expected) << what;
+  RandomStalls stalls(test::test_seed(what), 4, 6);
+  EXPECT_EQ(verilated::measure_latency<Model>(present, stalls), expected) << what << ", stalled";
+}
+
 TEST(EmoRtlLatency, TanhIs56) {
-  auto present = [](Vemo_tanh& m) { m.u_i = 0x3F000000u; };
-  EXPECT_EQ(verilated::measure_latency<Vemo_tanh>(present, always_enabled), PaperTanhLatency);
-  RandomStalls stalls(test::test_seed("tanh latency stalls"), 4, 6);
-  EXPECT_EQ(verilated::measure_latency<Vemo_tanh>(present, stalls), PaperTanhLatency);
+  expect_latency<Vemo_tanh>([](Vemo_tanh& m) { m.u_i = 0x3F000000u; }, PaperTanhLatency,
+                            "tanh latency stalls");
 }
 
 TEST(EmoRtlLatency, TanhParamIs106) {
-  auto present = [](Vemo_tanh_param& m) { drive_contribution(m, ProbeContribution); };
-  EXPECT_EQ(verilated::measure_latency<Vemo_tanh_param>(present, always_enabled),
-            PaperTanhParamLatency);
-  RandomStalls stalls(test::test_seed("tanh_param latency stalls"), 4, 6);
-  EXPECT_EQ(verilated::measure_latency<Vemo_tanh_param>(present, stalls), PaperTanhParamLatency);
+  expect_latency<Vemo_tanh_param>(
+      [](Vemo_tanh_param& m) { drive_contribution(m, ProbeContribution); }, PaperTanhParamLatency,
+      "tanh_param latency stalls");
 }
 
 TEST(EmoRtlLatency, ContributionIs117) {
-  auto present = [](Vemo_contribution& m) { drive_contribution(m, ProbeContribution); };
-  EXPECT_EQ(verilated::measure_latency<Vemo_contribution>(present, always_enabled),
-            PaperContributionLatency);
-  RandomStalls stalls(test::test_seed("contribution latency stalls"), 4, 6);
-  EXPECT_EQ(verilated::measure_latency<Vemo_contribution>(present, stalls),
-            PaperContributionLatency);
+  expect_latency<Vemo_contribution>(
+      [](Vemo_contribution& m) { drive_contribution(m, ProbeContribution); },
+      PaperContributionLatency, "contribution latency stalls");
 }
 
 TEST(EmoRtlLatency, OperatorIs131AfterLast) {
-  auto present = [](Vemo_operator& m) {
-    drive_contribution(m, ProbeContribution);
-    m.first_i = 1;
-    m.last_i = 1;
-    m.tag_i = 0x1234;
-  };
-  EXPECT_EQ(verilated::measure_latency<Vemo_operator>(present, always_enabled),
-            PaperOperatorLatency);
-  RandomStalls stalls(test::test_seed("operator latency stalls"), 4, 6);
-  EXPECT_EQ(verilated::measure_latency<Vemo_operator>(present, stalls), PaperOperatorLatency);
+  expect_latency<Vemo_operator>(
+      [](Vemo_operator& m) {
+        drive_contribution(m, ProbeContribution);
+        m.first_i = 1;
+        m.last_i = 1;
+        m.tag_i = 0x1234;
+      },
+      PaperOperatorLatency, "operator latency stalls");
 }
 
 // An emotion of three contributions 14 cycles apart: the result leaves 131 cycles after the last.

@@ -22,9 +22,6 @@ constexpr int OperandsPerUnit = 1'000'000;
 
 using emo::test::hex;
 
-template <class Unit>
-std::vector<verilated::FpOperands> random_operands(std::size_t n, std::uint64_t seed);
-
 // Operand pairs for a binary unit; add/sub also draws the operation.
 std::vector<verilated::FpOperands> random_pairs(UnitKind kind, std::size_t n, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
@@ -36,22 +33,17 @@ std::vector<verilated::FpOperands> random_pairs(UnitKind kind, std::size_t n, st
   return ops;
 }
 
+// The binary units draw operand pairs of their own kind.
+template <class Unit>
+constexpr UnitKind BinaryKind = UnitKind::AddSub;
 template <>
-std::vector<verilated::FpOperands> random_operands<verilated::AddSubUnit>(std::size_t n,
-                                                                          std::uint64_t seed) {
-  return random_pairs(UnitKind::AddSub, n, seed);
-}
+constexpr UnitKind BinaryKind<verilated::MulUnit> = UnitKind::Mul;
+template <>
+constexpr UnitKind BinaryKind<verilated::DivUnit> = UnitKind::Div;
 
-template <>
-std::vector<verilated::FpOperands> random_operands<verilated::MulUnit>(std::size_t n,
-                                                                       std::uint64_t seed) {
-  return random_pairs(UnitKind::Mul, n, seed);
-}
-
-template <>
-std::vector<verilated::FpOperands> random_operands<verilated::DivUnit>(std::size_t n,
-                                                                       std::uint64_t seed) {
-  return random_pairs(UnitKind::Div, n, seed);
+template <class Unit>
+std::vector<verilated::FpOperands> random_operands(std::size_t n, std::uint64_t seed) {
+  return random_pairs(BinaryKind<Unit>, n, seed);
 }
 
 template <>

@@ -164,6 +164,15 @@ Damaged parse(const std::vector<std::uint8_t>& stream, int max_replicas = MaxRep
   return {parser.error(), parser.error_text()};
 }
 
+// The stream parsed with slot 0's last flag at `beat` cleared (a clean parse found it set).
+Damaged parse_without_last_flag(std::vector<std::uint8_t> s, const std::vector<ParsedBeat>& parsed,
+                                int replicas, std::uint64_t beat) {
+  const FlagAt f = flag_of(parsed, replicas, beat, 0);
+  EXPECT_TRUE(s[f.byte] >> f.bit & 1u) << "beat " << beat << " has no last flag to clear";
+  s[f.byte] = static_cast<std::uint8_t>(s[f.byte] & ~(1u << f.bit));
+  return parse(s);
+}
+
 class LinkStreamErrors : public ::testing::Test {
  protected:
   // Every emotion has 6 contributions, so merging two is always too long.
@@ -219,11 +228,7 @@ TEST_F(LinkStreamErrors, LastFlagOnAnEmptySlot) {
 
 TEST_F(LinkStreamErrors, AnEmotionOfMoreThanSixContributions) {
   const std::uint64_t beat = schedule.last_beat_of(cycle, 0);  // emotion 0: queue 0's first
-  std::vector<std::uint8_t> s = stream;
-  const FlagAt f = flag_of(parsed, replicas, beat, 0);
-  ASSERT_TRUE(s[f.byte] >> f.bit & 1u);
-  s[f.byte] = static_cast<std::uint8_t>(s[f.byte] & ~(1u << f.bit));
-  const Damaged d = parse(s);
+  const Damaged d = parse_without_last_flag(stream, parsed, replicas, beat);
   EXPECT_EQ(d.error, StreamParser::Error::Framing);
   // The sixth contribution without a last flag is already one too few: the error names it.
   EXPECT_NE(d.text.find("more than 6 contributions at slot 0 of beat " + std::to_string(beat)),
@@ -243,11 +248,7 @@ TEST(LinkStreamQueueEnd, AQueueEndingInsideAnEmotion) {
   ASSERT_TRUE(clean.feed(stream.data(), stream.size(), parsed)) << clean.error_text();
   const std::uint32_t final_emotion = schedule.queue_first_emotion(1) - 1;
   const std::uint64_t beat = schedule.last_beat_of(cycle, final_emotion);
-  std::vector<std::uint8_t> s = stream;
-  const FlagAt f = flag_of(parsed, replicas, beat, 0);
-  ASSERT_TRUE(s[f.byte] >> f.bit & 1u);
-  s[f.byte] = static_cast<std::uint8_t>(s[f.byte] & ~(1u << f.bit));
-  const Damaged d = parse(s);
+  const Damaged d = parse_without_last_flag(stream, parsed, replicas, beat);
   EXPECT_EQ(d.error, StreamParser::Error::Framing);
   EXPECT_NE(d.text.find("queue 0 ends inside an emotion at slot 0 of beat " + std::to_string(beat)),
             std::string::npos)

@@ -195,9 +195,7 @@ std::vector<Contribution> edge_case_contributions() {
                                                bits_of(1e-20f)};
   std::vector<Contribution> out = bases;
   for (const Contribution& base : bases) {
-    for (std::uint32_t Contribution::*field :
-         {&Contribution::a, &Contribution::x0, &Contribution::dx, &Contribution::y0,
-          &Contribution::dy, &Contribution::w}) {
+    for (std::uint32_t Contribution::*field : ContributionWords) {
       for (const std::uint32_t s : specials) {
         Contribution c = base;
         c.*field = s;

@@ -27,6 +27,15 @@ struct FpOperands {
 };
 
 // How each unit's ports take operands, its latency from the paper's Table 5, and its golden model.
+// The multiplier and the divider take two operands the same way.
+struct TwoOperandPorts {
+  template <class Model>
+  static void drive(Model& m, const FpOperands& op) {
+    m.a_i = op.a;
+    m.b_i = op.b;
+  }
+};
+
 struct AddSubUnit {
   using Model = Vfp_addsub;
   static constexpr const char* Name = "fp_addsub";
@@ -41,25 +50,17 @@ struct AddSubUnit {
   }
 };
 
-struct MulUnit {
+struct MulUnit : TwoOperandPorts {
   using Model = Vfp_mul;
   static constexpr const char* Name = "fp_mul";
   static constexpr int PaperLatency = paper::PaperMulLatency;
-  static void drive(Model& m, const FpOperands& op) {
-    m.a_i = op.a;
-    m.b_i = op.b;
-  }
   static std::uint32_t golden(const FpOperands& op) { return golden::fp_mul(op.a, op.b); }
 };
 
-struct DivUnit {
+struct DivUnit : TwoOperandPorts {
   using Model = Vfp_div;
   static constexpr const char* Name = "fp_div";
   static constexpr int PaperLatency = paper::PaperDivLatency;
-  static void drive(Model& m, const FpOperands& op) {
-    m.a_i = op.a;
-    m.b_i = op.b;
-  }
   static std::uint32_t golden(const FpOperands& op) { return golden::fp_div(op.a, op.b); }
 };
 

@@ -42,22 +42,15 @@ std::string quoted_magic(const unsigned char* p, std::size_t n) {
 }
 
 void put_contribution(std::vector<unsigned char>& out, const Contribution& c) {
-  le::put_u32(out, c.a);
-  le::put_u32(out, c.x0);
-  le::put_u32(out, c.dx);
-  le::put_u32(out, c.y0);
-  le::put_u32(out, c.dy);
-  le::put_u32(out, c.w);
+  for (std::uint32_t Contribution::*word : ContributionWords) le::put_u32(out, c.*word);
 }
 
 Contribution get_contribution(const unsigned char* p) {
   Contribution c;
-  c.a = le::get_u32(p);
-  c.x0 = le::get_u32(p + 4);
-  c.dx = le::get_u32(p + 8);
-  c.y0 = le::get_u32(p + 12);
-  c.dy = le::get_u32(p + 16);
-  c.w = le::get_u32(p + 20);
+  for (std::uint32_t Contribution::*word : ContributionWords) {
+    c.*word = le::get_u32(p);
+    p += sizeof(std::uint32_t);
+  }
   return c;
 }
 
