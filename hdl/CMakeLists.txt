@@ -7,6 +7,9 @@ file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/files.f RTL_SOURCES REGEX "^[ \t]*[^/ \
 list(TRANSFORM RTL_SOURCES STRIP)
 list(TRANSFORM RTL_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/files.f)
+# Simulation adds the cover points bound into emo_processor, which look inside its replicas
+# (docs/design.md §11, "Assertions in synthesis"); synthesis reads hdl/files.f alone.
+set(RTL_PROCESSOR_BIND_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/emo_processor_cover.sv)
 # Every model is verilated with -Wall and the lint waivers (before the sources, as Verilator needs
 # them), so a new warning fails the build; hdl/lint.sh lints the same tops the same way.
 set(EMO_LINT_WAIVERS ${CMAKE_CURRENT_SOURCE_DIR}/lint_waivers.vlt)
@@ -14,7 +17,9 @@ set(EMO_ASSERT_ARGS --assert ${CMAKE_CURRENT_SOURCE_DIR}/lint_waivers_assert.vlt
 # -fno-reloop: Verilator 5.006's loop rerolling drops the declaration of its loop variable in the
 # sampled-value copies that --assert adds to a processor of 6 or more replicas (the C++ does not
 # compile); without rerolling the copies are plain assignments.
-set(EMO_VERILATOR_ARGS -O3 --x-assign fast --x-initial fast -fno-reloop -Wall ${EMO_LINT_WAIVERS})
+# -I: the sources include hdl/emo_assert.svh and hdl/fp_unit_latencies.svh.
+set(EMO_VERILATOR_ARGS -O3 --x-assign fast --x-initial fast -fno-reloop -Wall
+    -I${CMAKE_CURRENT_SOURCE_DIR} ${EMO_LINT_WAIVERS})
 # The RTL's assertions (emo_fifo, emo_operator, emo_processor) are checked in every simulation;
 # a failing one prints its name and aborts the run. Measured cost: a few per cent of simulation
 # time at most (docs/design.md §10, "Lint and assertions"). --assert also checks unique/priority cases.
@@ -61,13 +66,14 @@ string(REPLACE ";" " " emo_verilator_args_text "${EMO_VERILATOR_ARGS}")
 string(REPLACE ";" " " emo_rtl_sources_text "${RTL_SOURCES}")
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/processor_model_build.sh
   "VERILATOR_ARGS='${emo_verilator_args_text} --trace-fst'\n"
-  "RTL_SOURCES='${emo_rtl_sources_text} ${PROJECT_SOURCE_DIR}/verilated/sv/emo_processor_probe.sv'\n"
+  "RTL_SOURCES='${emo_rtl_sources_text} ${RTL_PROCESSOR_BIND_SOURCES} ${PROJECT_SOURCE_DIR}/verilated/sv/emo_processor_probe.sv'\n"
   "CXX='${CMAKE_CXX_COMPILER}'\n"
   "CXXFLAGS='${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE} -ffp-contract=off -fno-fast-math -std=c++17'\n")
 
 foreach(replicas ${EMO_PROCESSOR_REPLICAS})
   verilate(emo_rtl PREFIX Vemo_processor_r${replicas} TOP_MODULE emo_processor_probe
-    SOURCES ${RTL_SOURCES} ${PROJECT_SOURCE_DIR}/verilated/sv/emo_processor_probe.sv TRACE_FST
+    SOURCES ${RTL_SOURCES} ${RTL_PROCESSOR_BIND_SOURCES}
+    ${PROJECT_SOURCE_DIR}/verilated/sv/emo_processor_probe.sv TRACE_FST
     VERILATOR_ARGS ${EMO_VERILATOR_ARGS} -GReplicas=${replicas})
 endforeach()
 # The same processor with every stage of the units computing on every enabled cycle
@@ -76,7 +82,8 @@ endforeach()
 # what the gating saves.
 set(EMO_UNGATED_REPLICAS 4 CACHE STRING "Replica count of the ungated reference processor model")
 verilate(emo_rtl PREFIX Vemo_processor_ungated_r${EMO_UNGATED_REPLICAS} TOP_MODULE emo_processor_probe
-  SOURCES ${RTL_SOURCES} ${PROJECT_SOURCE_DIR}/verilated/sv/emo_processor_probe.sv TRACE_FST
+  SOURCES ${RTL_SOURCES} ${RTL_PROCESSOR_BIND_SOURCES}
+    ${PROJECT_SOURCE_DIR}/verilated/sv/emo_processor_probe.sv TRACE_FST
   VERILATOR_ARGS ${EMO_VERILATOR_ARGS} -GReplicas=${EMO_UNGATED_REPLICAS} +define+EMO_UNGATED_STAGES)
 target_link_libraries(emo_rtl PUBLIC Threads::Threads)
 # The Verilator runtime's and the generated models' headers are not ours: included as system
@@ -116,7 +123,8 @@ add_library(emo_rtl_fifo STATIC)
 verilate(emo_rtl_fifo PREFIX Vemo_fifo TOP_MODULE emo_fifo SOURCES ${RTL_SOURCES}
   VERILATOR_ARGS ${EMO_VERILATOR_ARGS})
 verilate(emo_rtl_fifo PREFIX Vemo_fifo_unguarded TOP_MODULE emo_fifo SOURCES ${unguarded_fifo}
-  VERILATOR_ARGS -O3 --x-assign fast --x-initial fast -fno-reloop -Wall ${EMO_LINT_WAIVERS} ${EMO_ASSERT_ARGS})
+  VERILATOR_ARGS -O3 --x-assign fast --x-initial fast -fno-reloop -Wall -I${CMAKE_CURRENT_SOURCE_DIR}
+  ${EMO_LINT_WAIVERS} ${EMO_ASSERT_ARGS})
 target_link_libraries(emo_rtl_fifo PUBLIC Threads::Threads)
 get_target_property(emo_rtl_fifo_includes emo_rtl_fifo INTERFACE_INCLUDE_DIRECTORIES)
 set_property(TARGET emo_rtl_fifo PROPERTY INTERFACE_SYSTEM_INCLUDE_DIRECTORIES ${emo_rtl_fifo_includes})

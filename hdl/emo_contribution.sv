@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // c = w th*(a), steps A-I of docs/design.md §2, emo_pkg::ContributionLatency (117) stages.
-module emo_contribution
-  import emo_pkg::*;
-(
+module emo_contribution (
   input  logic        clk_i,
   input  logic        rst_ni,
   input  logic        en_i,
@@ -27,7 +25,7 @@ module emo_contribution
     .th_o   (th)
   );
 
-  fp_pipe #(.Width(32), .Depth(TanhParamLatency), .CarryValid(1'b0)) u_w_delay (
+  fp_pipe #(.Width(32), .Depth(emo_pkg::TanhParamLatency), .CarryValid(1'b0)) u_w_delay (
     .clk_i, .rst_ni, .en_i,
     .valid_i(1'b0), .data_i(w_i), .valid_o(), .data_o(w_at_i)
   );

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
+`include "emo_assert.svh"
 // A synchronous FIFO with a ready/valid interface on both sides. The head is visible on data_o
 // whenever valid_o is high; a push and a pop may happen at the same edge. en_i low holds it.
 module emo_fifo #(
@@ -33,7 +34,7 @@ module emo_fifo #(
   assign level_o = level_q;
 
   function automatic logic [PtrWidth-1:0] next_ptr(input logic [PtrWidth-1:0] ptr);
-    return (ptr == PtrWidth'(Depth - 1)) ? '0 : ptr + 1'b1;
+    next_ptr = (ptr == PtrWidth'(Depth - 1)) ? '0 : ptr + 1'b1;
   endfunction
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
@@ -56,19 +57,15 @@ module emo_fifo #(
   // The handshakes never overflow or underflow the FIFO: a push that no pop matches finds a
   // free entry, a pop finds a stored one, the level stays within Depth, and it agrees with the
   // pointers (so the head on data_o is the oldest entry).
-  PushNotFull: assert property (@(posedge clk_i) disable iff (!rst_ni)
-    push && !pop |-> level_q < LevelWidth'(Depth));
-  PopNotEmpty: assert property (@(posedge clk_i) disable iff (!rst_ni)
-    pop |-> level_q != '0);
-  LevelInRange: assert property (@(posedge clk_i) disable iff (!rst_ni)
-    level_q <= LevelWidth'(Depth));
-  LevelMatchesPointers: assert property (@(posedge clk_i) disable iff (!rst_ni)
-    (int'(wr_ptr_q) - int'(rd_ptr_q) + int'(Depth)) % int'(Depth) == int'(level_q) % int'(Depth));
+  `EMO_ASSERT(PushNotFull, push && !pop |-> level_q < LevelWidth'(Depth))
+  `EMO_ASSERT(PopNotEmpty, pop |-> level_q != '0)
+  `EMO_ASSERT(LevelInRange, level_q <= LevelWidth'(Depth))
+  `EMO_ASSERT(LevelMatchesPointers, (int'(wr_ptr_q) - int'(rd_ptr_q) + int'(Depth)) % int'(Depth) == int'(level_q) % int'(Depth))
 
   // Both ends of the range, where an off-by-one in the level or the pointers would show: full,
   // empty, and a push and a pop at one edge.
-  Full: cover property (@(posedge clk_i) en_i && level_q == LevelWidth'(Depth));
-  Empty: cover property (@(posedge clk_i) en_i && level_q == '0);
-  PushAndPopAtOneEdge: cover property (@(posedge clk_i) push && pop);
+  `EMO_COVER(Full, en_i && level_q == LevelWidth'(Depth))
+  `EMO_COVER(Empty, en_i && level_q == '0)
+  `EMO_COVER(PushAndPopAtOneEdge, push && pop)
 
 endmodule

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
+`include "emo_assert.svh"
 // The emotion operator: contributions in, emotions out (docs/design.md §3). es_o leaves with
 // valid_o (the paper's new_es) and the emotion's tag emo_pkg::OperatorLatency (131) enabled cycles
 // after the contribution marked last_i.
@@ -8,9 +9,7 @@
 // entered, to meet the next contribution of the same lane (lane = enabled cycle mod 14). A
 // contribution marked first_i is added to -0.0 instead of its lane's old sum; a cycle with no
 // contribution adds -0.0, which leaves every sum bit for bit unchanged.
-module emo_operator
-  import emo_pkg::*;
-#(
+module emo_operator #(
   parameter int unsigned TagW = 16
 ) (
   input  logic            clk_i,
@@ -40,7 +39,7 @@ module emo_operator
 
   logic        c_valid;
   logic [31:0] c;
-  marks_t      marks_at_j;
+  marks_t      marks_in, marks_at_j;
 
   emo_contribution u_contribution (
     .clk_i, .rst_ni, .en_i,
@@ -49,10 +48,20 @@ module emo_operator
     .c_o    (c)
   );
 
-  fp_pipe #(.Width($bits(marks_t)), .Depth(ContributionLatency), .CarryValid(1'b0)) u_marks_delay (
+  always_comb begin
+    marks_in.first = first_i;
+    marks_in.last  = last_i;
+    marks_in.tag   = tag_i;
+  end
+
+  fp_pipe #(
+    .Width     ($bits(marks_in)),
+    .Depth     (emo_pkg::ContributionLatency),
+    .CarryValid(1'b0)
+  ) u_marks_delay (
     .clk_i, .rst_ni, .en_i,
     .valid_i(1'b0),
-    .data_i (marks_t'{first: first_i, last: last_i, tag: tag_i}),
+    .data_i (marks_in),
     .valid_o(),
     .data_o (marks_at_j)
   );
@@ -61,8 +70,8 @@ module emo_operator
   logic [31:0] acc_a, acc_b;
 
   always_comb begin
-    acc_a = (c_valid && marks_at_j.first) ? FpNegZero : lane_sum;
-    acc_b = c_valid ? c : FpNegZero;
+    acc_a = (c_valid && marks_at_j.first) ? emo_pkg::FpNegZero : lane_sum;
+    acc_b = c_valid ? c : emo_pkg::FpNegZero;
   end
 
   fp_addsub u_accumulator (
@@ -90,17 +99,17 @@ module emo_operator
   // the latest sum of every lane. Nothing reads them, so synthesis removes them. A contribution
   // sampled at enabled edge k (lane k mod 14) has its sum on lane_sum right after edge k + 130,
   // so the counter starts OperatorLatency mod Lanes behind.
-  localparam int unsigned LaneWidth = $clog2(Lanes);
-  localparam int unsigned LaneAtReset = (Lanes - OperatorLatency % Lanes) % Lanes;
+  localparam int unsigned LaneWidth = $clog2(emo_pkg::Lanes);
+  localparam int unsigned LaneAtReset = (emo_pkg::Lanes - emo_pkg::OperatorLatency % emo_pkg::Lanes) % emo_pkg::Lanes;
 
   logic [LaneWidth-1:0] lane_q;
-  logic [31:0]          lane_sums_q [Lanes];
+  logic [31:0]          lane_sums_q [emo_pkg::Lanes];
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
       lane_q <= LaneWidth'(LaneAtReset);
     end else if (en_i) begin
-      lane_q <= (lane_q == LaneWidth'(Lanes - 1)) ? '0 : lane_q + 1'b1;
+      lane_q <= (lane_q == LaneWidth'(emo_pkg::Lanes - 1)) ? '0 : lane_q + 1'b1;
     end
   end
 
@@ -113,41 +122,41 @@ module emo_operator
   // the unfinished emotion's sum would be dropped), and any other continues the emotion open in
   // its lane (otherwise it would be added to a stale sum). in_lane_q is the input's lane, the
   // enabled-cycle count mod Lanes; lane_open_q marks the lanes with an emotion begun and not
-  // ended. Only the assertions read them, so synthesis removes them.
-  logic [LaneWidth-1:0] in_lane_q;
-  logic [Lanes-1:0]     lane_open_q;
+  // ended. Only the assertions and emo_processor's bound cover points read them: a synthesis
+  // read (SYNTHESIS) does not see them.
+`ifndef SYNTHESIS
+  logic [LaneWidth-1:0]      in_lane_q;
+  logic [emo_pkg::Lanes-1:0] lane_open_q;
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
       in_lane_q   <= '0;
       lane_open_q <= '0;
     end else if (en_i) begin
-      in_lane_q <= (in_lane_q == LaneWidth'(Lanes - 1)) ? '0 : in_lane_q + 1'b1;
+      in_lane_q <= (in_lane_q == LaneWidth'(emo_pkg::Lanes - 1)) ? '0 : in_lane_q + 1'b1;
       if (valid_i) lane_open_q[in_lane_q] <= !last_i;
     end
   end
+`endif
 
-  FirstFindsItsLaneFree: assert property (@(posedge clk_i) disable iff (!rst_ni)
-    en_i && valid_i && first_i |-> !lane_open_q[in_lane_q]);
-  ContinuesTheOpenEmotion: assert property (@(posedge clk_i) disable iff (!rst_ni)
-    en_i && valid_i && !first_i |-> lane_open_q[in_lane_q]);
+  `EMO_ASSERT(FirstFindsItsLaneFree, en_i && valid_i && first_i |-> !lane_open_q[in_lane_q])
+  `EMO_ASSERT(ContinuesTheOpenEmotion, en_i && valid_i && !first_i |-> lane_open_q[in_lane_q])
   // en_i low holds the operator: its outputs change only at enabled edges, which emo_processor
   // relies on to push each result exactly once.
-  HeldWhileDisabled: assert property (@(posedge clk_i) disable iff (!rst_ni)
-    !en_i |=> $stable({valid_o, es_o, tag_o}));
+  `EMO_ASSERT(HeldWhileDisabled, !en_i |=> $stable({valid_o, es_o, tag_o}))
 
   // Every lane takes a first and a last, an emotion of one contribution, a bubble in a lane whose
   // emotion is open (a gap between two of its contributions), and a stall while an emotion is
   // open. Verilator counts these once for all of a processor's replicas (the module is not
   // inlined), so emo_processor covers each replica's lanes itself.
-  for (genvar l = 0; l < Lanes; l++) begin : gen_lane_cover
-    FirstInLane: cover property (@(posedge clk_i) en_i && valid_i && first_i &&
-                                 in_lane_q == LaneWidth'(l));
-    LastInLane: cover property (@(posedge clk_i) en_i && valid_i && last_i &&
-                                in_lane_q == LaneWidth'(l));
+  for (genvar l = 0; l < emo_pkg::Lanes; l++) begin : gen_lane_cover
+    `EMO_COVER(FirstInLane, en_i && valid_i && first_i &&
+                            in_lane_q == LaneWidth'(l))
+    `EMO_COVER(LastInLane, en_i && valid_i && last_i &&
+                           in_lane_q == LaneWidth'(l))
   end
-  SingleContribution: cover property (@(posedge clk_i) en_i && valid_i && first_i && last_i);
-  BubbleInOpenLane: cover property (@(posedge clk_i) en_i && !valid_i && lane_open_q[in_lane_q]);
-  HeldWithEmotionOpen: cover property (@(posedge clk_i) !en_i && (lane_open_q != '0));
+  `EMO_COVER(SingleContribution, en_i && valid_i && first_i && last_i)
+  `EMO_COVER(BubbleInOpenLane, en_i && !valid_i && lane_open_q[in_lane_q])
+  `EMO_COVER(HeldWithEmotionOpen, !en_i && (lane_open_q != '0))
 
 endmodule

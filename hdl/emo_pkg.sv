@@ -5,7 +5,8 @@
 // Latencies and constants of the emotion operator (docs/design.md §2-§4), derived from the unit
 // latencies in the order the datapath composes them.
 package emo_pkg;
-  import fp_pkg::*;
+
+`include "fp_unit_latencies.svh"
 
   // Steps C-F: v = 2u, e = exp(v), n = e - 1 and m = e + 1 in parallel, t = n / m.
   localparam int unsigned TanhLatency = MulLatency + ExpLatency + AddSubLatency + DivLatency;

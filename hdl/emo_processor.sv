@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
+`include "emo_assert.svh"
 // The emotion processor (docs/design.md §4, paper Fig. 14): Replicas emotion operators side by side
 // behind FIFO-in and FIFO-out. One input beat carries up to Replicas contribution slots (slot r
 // goes to replica r); one output beat carries the results that left the replicas in the same cycle.
@@ -24,9 +25,7 @@
 // change only while no emotion is open (between streams: FormChangesBetweenEmotions), and a paper
 // beat that follows a compact one waits while the stage still holds it, so the two never meet at
 // the replicas.
-module emo_processor
-  import emo_pkg::*;
-#(
+module emo_processor #(
   parameter int unsigned Replicas     = 8,
   parameter int unsigned TagW         = 16,
   parameter int unsigned InFifoDepth  = 4,
@@ -56,7 +55,7 @@ module emo_processor
   // The parameter table's write port: one entry at each edge with table_we_i.
   input  logic                           table_we_i,
   input  logic [IndexW-1:0]              table_addr_i,
-  input  param_entry_t                   table_entry_i,
+  input  emo_pkg::param_entry_t                   table_entry_i,
   // FIFO-out: one beat of emotion results.
   output logic                           out_valid_o,
   input  logic                           out_ready_i,
@@ -67,10 +66,10 @@ module emo_processor
   output logic                           stall_o,
   output logic [$clog2(InFifoDepth+1)-1:0]  in_level_o,
   output logic [$clog2(OutFifoDepth+1)-1:0] out_level_o,
-  output logic [$clog2(Lanes)-1:0]       phase_o
+  output logic [$clog2(emo_pkg::Lanes)-1:0]       phase_o
 );
 
-  localparam int unsigned LaneWidth = $clog2(Lanes);
+  localparam int unsigned LaneWidth = $clog2(emo_pkg::Lanes);
 
   typedef struct packed {
     logic            valid;
@@ -115,30 +114,39 @@ module emo_processor
   } stage_beat_t;
 
   stage_beat_t                 stage_q, stage_d, head_compact;
-  param_entry_t [Replicas-1:0] stage_entry;
+  emo_pkg::param_entry_t [Replicas-1:0] stage_entry;
   logic [Replicas-1:0][IndexW-1:0] head_index;
   logic                        head_fits;
   logic      head_valid, take_beat, out_push, out_fifo_ready, replicas_en;
   logic [LaneWidth-1:0] phase_q, beat_lane_q;
-  logic                 form_q;  // the form of the last beat taken: 1 compact
 
   // Emotions open across the replicas: at most one per (replica, lane).
-  localparam int unsigned OpenWidth = $clog2(Replicas * Lanes + 1);
+  localparam int unsigned OpenWidth = $clog2(Replicas * emo_pkg::Lanes + 1);
   logic [OpenWidth-1:0] open_q, open_d;
   logic                 lanes_free;
 
   // A compact beat travels FIFO-in in the paper beat's layout, its index where x0 would be.
-  always_comb begin
+  // (A slot is built in a variable of its own and stored whole: Yosys reads no member of an
+  // element of a packed array, docs/design.md §11.)
+  always_comb begin : build_in_beat
+    in_slot_t slot;
     in_beat.compact = in_compact_i;
     for (int unsigned r = 0; r < Replicas; r++) begin
-      in_beat.slots[r] = '{valid: in_slot_valid_i[r], first: in_first_i[r], last: in_last_i[r],
-                           tag: in_tag_i[r], a: in_a_i[r],
-                           x0: in_compact_i ? 32'(in_index_i[r]) : in_x0_i[r], dx: in_dx_i[r],
-                           y0: in_y0_i[r], dy: in_dy_i[r], w: in_w_i[r]};
+      slot.valid       = in_slot_valid_i[r];
+      slot.first       = in_first_i[r];
+      slot.last        = in_last_i[r];
+      slot.tag         = in_tag_i[r];
+      slot.a           = in_a_i[r];
+      slot.x0          = in_compact_i ? 32'(in_index_i[r]) : in_x0_i[r];
+      slot.dx          = in_dx_i[r];
+      slot.y0          = in_y0_i[r];
+      slot.dy          = in_dy_i[r];
+      slot.w           = in_w_i[r];
+      in_beat.slots[r] = slot;
     end
   end
 
-  emo_fifo #(.Width($bits(in_beat_t)), .Depth(InFifoDepth)) u_fifo_in (
+  emo_fifo #(.Width($bits(in_beat)), .Depth(InFifoDepth)) u_fifo_in (
     .clk_i, .rst_ni, .en_i,
     .valid_i(in_valid_i),
     .ready_o(in_ready_o),
@@ -150,7 +158,7 @@ module emo_processor
   );
 
   function automatic logic [LaneWidth-1:0] next_lane(input logic [LaneWidth-1:0] lane);
-    return (lane == LaneWidth'(Lanes - 1)) ? '0 : lane + 1'b1;
+    next_lane = (lane == LaneWidth'(emo_pkg::Lanes - 1)) ? '0 : lane + 1'b1;
   endfunction
 
   // FIFO-out's ready is judged on its registered level, so the replicas' enable does not depend
@@ -165,13 +173,20 @@ module emo_processor
   assign taken       = take_beat ? head_beat.slots : '0;
   assign phase_o     = phase_q;
 
-  always_comb begin
+  always_comb begin : build_head_compact
+    in_slot_t      slot;
+    compact_slot_t compact_slot;
     head_compact.compact = 1'b1;
     for (int unsigned r = 0; r < Replicas; r++) begin
-      head_index[r] = head_beat.slots[r].x0[IndexW-1:0];
-      head_compact.slots[r] = '{valid: head_beat.slots[r].valid, first: head_beat.slots[r].first,
-                                last: head_beat.slots[r].last, tag: head_beat.slots[r].tag,
-                                a: head_beat.slots[r].a, index: head_index[r]};
+      slot                  = head_beat.slots[r];
+      head_index[r]         = slot.x0[IndexW-1:0];
+      compact_slot.valid    = slot.valid;
+      compact_slot.first    = slot.first;
+      compact_slot.last     = slot.last;
+      compact_slot.tag      = slot.tag;
+      compact_slot.a        = slot.a;
+      compact_slot.index    = head_index[r];
+      head_compact.slots[r] = compact_slot;
     end
     stage_d = (take_beat && head_beat.compact) ? head_compact : '0;
   end
@@ -187,13 +202,25 @@ module emo_processor
   );
 
   // The replicas take the table stage's beat with its entries, or else a paper beat taken now.
-  always_comb begin
+  always_comb begin : build_replica_in
+    compact_slot_t         compact_slot;
+    emo_pkg::param_entry_t entry;
+    in_slot_t              slot;
     for (int unsigned r = 0; r < Replicas; r++) begin
+      compact_slot = stage_q.slots[r];
+      entry        = stage_entry[r];
+      slot.valid   = compact_slot.valid;
+      slot.first   = compact_slot.first;
+      slot.last    = compact_slot.last;
+      slot.tag     = compact_slot.tag;
+      slot.a       = compact_slot.a;
+      slot.x0      = entry.x0;
+      slot.dx      = entry.dx;
+      slot.y0      = entry.y0;
+      slot.dy      = entry.dy;
+      slot.w       = entry.w;
       if (stage_q.compact) begin
-        replica_in[r] = '{valid: stage_q.slots[r].valid, first: stage_q.slots[r].first,
-                          last: stage_q.slots[r].last, tag: stage_q.slots[r].tag,
-                          a: stage_q.slots[r].a, x0: stage_entry[r].x0, dx: stage_entry[r].dx,
-                          y0: stage_entry[r].y0, dy: stage_entry[r].dy, w: stage_entry[r].w};
+        replica_in[r] = slot;
       end else if (!head_beat.compact) begin
         replica_in[r] = taken[r];
       end else begin
@@ -208,9 +235,7 @@ module emo_processor
       beat_lane_q <= '0;
       open_q      <= '0;
       stage_q     <= '0;
-      form_q      <= 1'b0;
     end else begin
-      if (take_beat) form_q <= head_beat.compact;
       if (replicas_en) phase_q <= next_lane(phase_q);
       if (replicas_en) stage_q <= stage_d;
       if (take_beat) beat_lane_q <= next_lane(phase_q);
@@ -218,45 +243,56 @@ module emo_processor
     end
   end
 
-  always_comb begin
+  always_comb begin : count_open
+    in_slot_t slot;
     open_d = open_q;
     for (int unsigned r = 0; r < Replicas; r++) begin
-      if (taken[r].valid && taken[r].first && !taken[r].last) open_d = open_d + 1'b1;
-      if (taken[r].valid && taken[r].last && !taken[r].first) open_d = open_d - 1'b1;
+      slot = taken[r];
+      if (slot.valid && slot.first && !slot.last) open_d = open_d + 1'b1;
+      if (slot.valid && slot.last && !slot.first) open_d = open_d - 1'b1;
     end
   end
 
   for (genvar r = 0; r < Replicas; r++) begin : gen_replica
+    in_slot_t  slot_in;
+    out_slot_t slot_out;
+    assign slot_in        = replica_in[r];
+    assign replica_out[r] = slot_out;
+
     emo_operator #(.TagW(TagW)) u_operator (
       .clk_i, .rst_ni,
       .en_i   (replicas_en),
-      .valid_i(replica_in[r].valid),
-      .first_i(replica_in[r].first),
-      .last_i (replica_in[r].last),
-      .tag_i  (replica_in[r].tag),
-      .a_i    (replica_in[r].a),
-      .x0_i   (replica_in[r].x0),
-      .dx_i   (replica_in[r].dx),
-      .y0_i   (replica_in[r].y0),
-      .dy_i   (replica_in[r].dy),
-      .w_i    (replica_in[r].w),
-      .valid_o(replica_out[r].valid),
-      .es_o   (replica_out[r].es),
-      .tag_o  (replica_out[r].tag)
+      .valid_i(slot_in.valid),
+      .first_i(slot_in.first),
+      .last_i (slot_in.last),
+      .tag_i  (slot_in.tag),
+      .a_i    (slot_in.a),
+      .x0_i   (slot_in.x0),
+      .dx_i   (slot_in.dx),
+      .y0_i   (slot_in.y0),
+      .dy_i   (slot_in.dy),
+      .w_i    (slot_in.w),
+      .valid_o(slot_out.valid),
+      .es_o   (slot_out.es),
+      .tag_o  (slot_out.tag)
     );
   end
 
   // The replicas' outputs change only at enabled edges, so each result is pushed exactly once:
   // in the enabled cycle right after it appeared.
-  always_comb begin
+  always_comb begin : any_result
+    out_slot_t slot;
     out_push = 1'b0;
-    for (int unsigned r = 0; r < Replicas; r++) out_push |= replica_out[r].valid;
+    for (int unsigned r = 0; r < Replicas; r++) begin
+      slot     = replica_out[r];
+      out_push = out_push | slot.valid;
+    end
     out_push = out_push && replicas_en;
   end
 
   out_beat_t out_beat;
 
-  emo_fifo #(.Width($bits(out_beat_t)), .Depth(OutFifoDepth)) u_fifo_out (
+  emo_fifo #(.Width($bits(replica_out)), .Depth(OutFifoDepth)) u_fifo_out (
     .clk_i, .rst_ni, .en_i,
     .valid_i(out_push),
     .ready_o(out_fifo_ready),
@@ -267,76 +303,82 @@ module emo_processor
     .level_o(out_level_o)
   );
 
-  always_comb begin
+  always_comb begin : split_out_beat
+    out_slot_t slot;
     for (int unsigned r = 0; r < Replicas; r++) begin
-      out_slot_valid_o[r] = out_beat[r].valid;
-      out_es_o[r]         = out_beat[r].es;
-      out_tag_o[r]        = out_beat[r].tag;
+      slot                = out_beat[r];
+      out_slot_valid_o[r] = slot.valid;
+      out_es_o[r]         = slot.es;
+      out_tag_o[r]        = slot.tag;
     end
   end
 
   // Elaboration: the replica counts the package, the stream format and the platform are sized for.
-  if (Replicas < 1 || Replicas > MaxReplicas) begin : gen_replicas_check
-    $fatal(1, "emo_processor: Replicas is %0d, must be 1 to %0d", Replicas, MaxReplicas);
+  if (Replicas < 1 || Replicas > emo_pkg::MaxReplicas) begin : gen_replicas_check
+    $fatal(1, "emo_processor: Replicas is %0d, must be 1 to %0d", Replicas, emo_pkg::MaxReplicas);
   end
 
   // The lane lock (see the top): a beat is taken out of its lane's phase only while no emotion
   // is open, and the count that says so stays within one open emotion per (replica, lane), so
   // lanes_free never reads true while one is open. The lanes stay within 0..Lanes-1.
-  LockedBeatTakenInPhase: assert property (@(posedge clk_i) disable iff (!rst_ni)
-    take_beat && beat_lane_q != phase_q |-> lanes_free);
-  OpenWithinLanes: assert property (@(posedge clk_i) disable iff (!rst_ni)
-    open_q <= OpenWidth'(Replicas * Lanes));
-  LanesInRange: assert property (@(posedge clk_i) disable iff (!rst_ni)
-    phase_q < LaneWidth'(Lanes) && beat_lane_q < LaneWidth'(Lanes));
+  `EMO_ASSERT(LockedBeatTakenInPhase, take_beat && beat_lane_q != phase_q |-> lanes_free)
+  `EMO_ASSERT(OpenWithinLanes, open_q <= OpenWidth'(Replicas * emo_pkg::Lanes))
+  `EMO_ASSERT(LanesInRange, phase_q < LaneWidth'(emo_pkg::Lanes) && beat_lane_q < LaneWidth'(emo_pkg::Lanes))
+`ifndef SYNTHESIS
+  // The form of the last beat taken (1 compact), for the assertion below only.
+  logic form_q;
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      form_q <= 1'b0;
+    end else if (take_beat) begin
+      form_q <= head_beat.compact;
+    end
+  end
+`endif
+
   // The form changes only with no emotion open: a compact beat enters its lane an edge later than a
   // paper beat taken in the same phase, so an emotion must not mix them.
-  FormChangesBetweenEmotions: assert property (@(posedge clk_i) disable iff (!rst_ni)
-    take_beat && head_beat.compact != form_q |-> lanes_free);
+  `EMO_ASSERT(FormChangesBetweenEmotions, take_beat && head_beat.compact != form_q |-> lanes_free)
   // The two forms never meet at the replicas, and the table is not written under a compact beat.
-  FormsApart: assert property (@(posedge clk_i) disable iff (!rst_ni)
-    stage_q.compact |-> !(take_beat && !head_beat.compact));
-  NoTableWriteUnderCompactBeat: assert property (@(posedge clk_i) disable iff (!rst_ni)
-    table_we_i |-> !stage_q.compact && !(take_beat && head_beat.compact));
+  `EMO_ASSERT(FormsApart, stage_q.compact |-> !(take_beat && !head_beat.compact))
+  `EMO_ASSERT(NoTableWriteUnderCompactBeat, table_we_i |-> !stage_q.compact && !(take_beat && head_beat.compact))
   // Backpressure: a result leaves the replicas only into a FIFO-out that takes it.
-  ResultsTaken: assert property (@(posedge clk_i) disable iff (!rst_ni)
-    out_push |-> out_fifo_ready);
+  `EMO_ASSERT(ResultsTaken, out_push |-> out_fifo_ready)
 
   // Where the processor's scheduling would go wrong: replicas held by a full FIFO-out (for one
   // cycle and for a run), held with an emotion open, a beat kept waiting for its lane's phase, a
   // beat taken out of phase on free lanes, and FIFO-in running dry inside an open emotion.
-  Stall: cover property (@(posedge clk_i) stall_o);
-  StallRun: cover property (@(posedge clk_i) stall_o && $past(stall_o));
-  StallWithEmotionOpen: cover property (@(posedge clk_i) stall_o && !lanes_free);
-  BeatWaitsForItsPhase: cover property (@(posedge clk_i) replicas_en && head_valid && !take_beat);
-  BeatTakenOutOfPhase: cover property (@(posedge clk_i) take_beat && lanes_free &&
-                                       beat_lane_q != phase_q);
-  FifoInDryWithEmotionOpen: cover property (@(posedge clk_i) replicas_en && !head_valid &&
-                                            !lanes_free);
+  `EMO_COVER(Stall, stall_o)
+  `EMO_COVER(StallRun, stall_o && $past(stall_o))
+  `EMO_COVER(StallWithEmotionOpen, stall_o && !lanes_free)
+  `EMO_COVER(BeatWaitsForItsPhase, replicas_en && head_valid && !take_beat)
+  `EMO_COVER(BeatTakenOutOfPhase, take_beat && lanes_free &&
+                                  beat_lane_q != phase_q)
+  `EMO_COVER(FifoInDryWithEmotionOpen, replicas_en && !head_valid &&
+                                       !lanes_free)
   // The compact form: a compact beat taken, one right behind another (the table stage full as the
   // next read starts), and an entry written through the table port.
-  CompactBeatTaken: cover property (@(posedge clk_i) take_beat && head_beat.compact);
-  CompactBeatsBackToBack: cover property (@(posedge clk_i) take_beat && head_beat.compact && stage_q.compact);
-  TableWritten: cover property (@(posedge clk_i) table_we_i);
+  `EMO_COVER(CompactBeatTaken, take_beat && head_beat.compact)
+  `EMO_COVER(CompactBeatsBackToBack, take_beat && head_beat.compact && stage_q.compact)
+  `EMO_COVER(TableWritten, table_we_i)
   // FIFO-in refusing the link while full, and full while a beat leaves with the link offering the
   // next. (FIFO-out never refuses a push: the replicas stall instead.)
-  FifoInRefusesWhileFull: cover property (@(posedge clk_i) en_i && in_valid_i && !in_ready_o);
-  FifoInFullPushAndPop: cover property (@(posedge clk_i) !in_ready_o && en_i && take_beat &&
-                                        in_valid_i);
+  `EMO_COVER(FifoInRefusesWhileFull, en_i && in_valid_i && !in_ready_o)
+  `EMO_COVER(FifoInFullPushAndPop, !in_ready_o && en_i && take_beat &&
+                                   in_valid_i)
 
-  // Every lane of every replica takes a first and a last, and a bubble while the replica's
-  // emotion in that lane is open (a gap between two of its contributions). Here, not in
-  // emo_operator: Verilator counts a non-inlined module's cover points once for all its
-  // instances. A replica's lane is the processor's phase (both count the replicas' enabled cycles).
+  // Every lane of every replica takes a first and a last. Here, not in emo_operator: Verilator
+  // counts a non-inlined module's cover points once for all its instances. A replica's lane is the
+  // processor's phase (both count the replicas' enabled cycles). The bubbles in a replica's open
+  // lanes are covered from hdl/emo_processor_cover.sv, bound in, which looks inside the replicas.
   for (genvar r = 0; r < Replicas; r++) begin : gen_replica_cover
-    for (genvar l = 0; l < Lanes; l++) begin : gen_lane
-      FirstInLane: cover property (@(posedge clk_i) replicas_en && replica_in[r].valid &&
-                                   replica_in[r].first && phase_q == LaneWidth'(l));
-      LastInLane: cover property (@(posedge clk_i) replicas_en && replica_in[r].valid &&
-                                  replica_in[r].last && phase_q == LaneWidth'(l));
+    for (genvar l = 0; l < emo_pkg::Lanes; l++) begin : gen_lane
+      `EMO_COVER(FirstInLane, replicas_en && replica_in[r].valid && replica_in[r].first &&
+                              phase_q == LaneWidth'(l))
+      `EMO_COVER(LastInLane, replicas_en && replica_in[r].valid && replica_in[r].last &&
+                             phase_q == LaneWidth'(l))
     end
-    BubbleInOpenLane: cover property (@(posedge clk_i) replicas_en && !replica_in[r].valid &&
-                                      gen_replica[r].u_operator.lane_open_q[phase_q]);
   end
 
 endmodule

@@ -1,9 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // th(u) = (e^(2u) - 1) / (e^(2u) + 1), steps C-F of docs/design.md §2, emo_pkg::TanhLatency (56)
 // stages.
-module emo_tanh
-  import emo_pkg::*;
-(
+module emo_tanh (
   input  logic        clk_i,
   input  logic        rst_ni,
   input  logic        en_i,
@@ -20,7 +18,7 @@ module emo_tanh
     .clk_i, .rst_ni, .en_i,
     .valid_i,
     .a_i    (u_i),
-    .b_i    (FpTwo),
+    .b_i    (emo_pkg::FpTwo),
     .valid_o(v_valid),
     .res_o  (v)
   );
@@ -28,8 +26,8 @@ module emo_tanh
   // NaN (magnitude above infinity's) passes unchanged; +-inf and large values become +-32.
   always_comb begin
     v_clamped = v;
-    if (v[30:0] > TanhClampMagnitude && v[30:0] <= fp_pkg::PosInf[30:0]) begin
-      v_clamped = {v[31], TanhClampMagnitude};
+    if (v[30:0] > emo_pkg::TanhClampMagnitude && v[30:0] <= fp_pkg::PosInf[30:0]) begin
+      v_clamped = {v[31], emo_pkg::TanhClampMagnitude};
     end
   end
 
@@ -46,7 +44,7 @@ module emo_tanh
     .valid_i(e_valid),
     .sub_i  (1'b1),
     .a_i    (e),
-    .b_i    (FpOne),
+    .b_i    (emo_pkg::FpOne),
     .valid_o(nm_valid),
     .res_o  (n)
   );
@@ -56,7 +54,7 @@ module emo_tanh
     .valid_i(e_valid),
     .sub_i  (1'b0),
     .a_i    (e),
-    .b_i    (FpOne),
+    .b_i    (emo_pkg::FpOne),
     .valid_o(),
     .res_o  (m)
   );

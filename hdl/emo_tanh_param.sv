@@ -1,9 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // th*(a) = (th((a - x0) dx) - y0) dy, steps A-H of docs/design.md §2, emo_pkg::TanhParamLatency
 // (106) stages. dx, y0 and dy travel in delay lines to meet the result of the step that uses them.
-module emo_tanh_param
-  import emo_pkg::*;
-(
+module emo_tanh_param (
   input  logic        clk_i,
   input  logic        rst_ni,
   input  logic        en_i,
@@ -30,7 +28,7 @@ module emo_tanh_param
     .res_o  (d)
   );
 
-  fp_pipe #(.Width(32), .Depth(DxDelay), .CarryValid(1'b0)) u_dx_delay (
+  fp_pipe #(.Width(32), .Depth(emo_pkg::DxDelay), .CarryValid(1'b0)) u_dx_delay (
     .clk_i, .rst_ni, .en_i,
     .valid_i(1'b0), .data_i(dx_i), .valid_o(), .data_o(dx_at_b)
   );
@@ -52,7 +50,7 @@ module emo_tanh_param
     .t_o    (t)
   );
 
-  fp_pipe #(.Width(32), .Depth(Y0Delay), .CarryValid(1'b0)) u_y0_delay (
+  fp_pipe #(.Width(32), .Depth(emo_pkg::Y0Delay), .CarryValid(1'b0)) u_y0_delay (
     .clk_i, .rst_ni, .en_i,
     .valid_i(1'b0), .data_i(y0_i), .valid_o(), .data_o(y0_at_g)
   );
@@ -67,7 +65,7 @@ module emo_tanh_param
     .res_o  (tp)
   );
 
-  fp_pipe #(.Width(32), .Depth(DyDelay), .CarryValid(1'b0)) u_dy_delay (
+  fp_pipe #(.Width(32), .Depth(emo_pkg::DyDelay), .CarryValid(1'b0)) u_dy_delay (
     .clk_i, .rst_ni, .en_i,
     .valid_i(1'b0), .data_i(dy_i), .valid_o(), .data_o(dy_at_h)
   );

@@ -7,9 +7,7 @@
 // case); the final remainder is exact, so "remainder != 0" is the sticky bit.
 // Stage 1 unpacks and normalizes, stages 2..DivLatency-1 each retire 2 or 3 quotient bits, and
 // the last stage rounds.
-module fp_div
-  import fp_pkg::*;
-(
+module fp_div (
   input  logic        clk_i,
   input  logic        rst_ni,
   input  logic        en_i,
@@ -20,9 +18,9 @@ module fp_div
   output logic [31:0] res_o
 );
 
-  localparam int unsigned SigWidth      = ManWidth + 1;
+  localparam int unsigned SigWidth      = fp_pkg::ManWidth + 1;
   localparam int unsigned QuoBits       = SigWidth + 2;
-  localparam int unsigned IterStages    = DivLatency - 2;
+  localparam int unsigned IterStages    = fp_pkg::DivLatency - 2;
   localparam int unsigned BaseIters     = QuoBits / IterStages;
   localparam int unsigned ExtraIterStgs = QuoBits % IterStages;  // these stages do one more
 
@@ -30,14 +28,14 @@ module fp_div
     logic                special;
     logic [31:0]         special_res;
     logic                sign;
-    wide_exp_t           exp;        // biased exponent of quotient bit QuoBits-1
+    fp_pkg::wide_exp_t           exp;        // biased exponent of quotient bit QuoBits-1
     logic [SigWidth-1:0] divisor;
     logic [SigWidth:0]   rem;        // partial remainder, always < 2 * divisor
     logic [QuoBits-1:0]  quo;
   } div_state_t;
 
   function automatic int unsigned iters_in_stage(int unsigned stage);
-    return BaseIters + ((stage < ExtraIterStgs) ? 1 : 0);
+    iters_in_stage = BaseIters + ((stage < ExtraIterStgs) ? 1 : 0);
   endfunction
 
   div_state_t  state_q [IterStages+1];
@@ -46,32 +44,32 @@ module fp_div
   // Each stage is a function of the stage before it, computed only where its register loads or
   // its valid is set, so an idle stage costs a simulator one test of its valid bit.
   function automatic div_state_t unpack_normalize(input logic [31:0] a_bits, input logic [31:0] b_bits);
-    fp_unpacked_t a, b;
+    fp_pkg::fp_unpacked_t a, b;
     logic [6:0]   lz_a, lz_b;
     div_state_t   st;
-    a    = fp_unpack(a_bits);
-    b    = fp_unpack(b_bits);
-    lz_a = fp_lzc64({a.sig, {(64-SigWidth){1'b0}}});
-    lz_b = fp_lzc64({b.sig, {(64-SigWidth){1'b0}}});
+    a    = fp_pkg::fp_unpack(a_bits);
+    b    = fp_pkg::fp_unpack(b_bits);
+    lz_a = fp_pkg::fp_lzc64({a.sig, {(64-SigWidth){1'b0}}});
+    lz_b = fp_pkg::fp_lzc64({b.sig, {(64-SigWidth){1'b0}}});
 
     st.sign    = a.sign ^ b.sign;
     st.special = 1'b1;
     if (a.is_nan || b.is_nan || (a.is_zero && b.is_zero) || (a.is_inf && b.is_inf)) begin
-      st.special_res = CanonicalNan;
+      st.special_res = fp_pkg::CanonicalNan;
     end else if (a.is_inf || b.is_zero) begin
-      st.special_res = {st.sign, ExpAllOnes, {ManWidth{1'b0}}};
+      st.special_res = {st.sign, fp_pkg::ExpAllOnes, {fp_pkg::ManWidth{1'b0}}};
     end else if (a.is_zero || b.is_inf) begin
       st.special_res = {st.sign, 31'b0};
     end else begin
       st.special     = 1'b0;
-      st.special_res = PosZero;
+      st.special_res = fp_pkg::PosZero;
     end
-    st.exp     = wide_exp_t'(a.exp) - wide_exp_t'(lz_a) - wide_exp_t'(b.exp) + wide_exp_t'(lz_b)
-               + wide_exp_t'(Bias);
+    st.exp     = fp_pkg::wide_exp_t'(a.exp) - fp_pkg::wide_exp_t'(lz_a) - fp_pkg::wide_exp_t'(b.exp) + fp_pkg::wide_exp_t'(lz_b)
+               + fp_pkg::wide_exp_t'(fp_pkg::Bias);
     st.divisor = b.sig << lz_b;
     st.rem     = {1'b0, a.sig << lz_a};
     st.quo     = '0;
-    return st;
+    unpack_normalize = st;
   endfunction
 
   function automatic div_state_t iterate(input div_state_t prev, input int unsigned iters);
@@ -86,23 +84,30 @@ module fp_div
       end
       st.rem = st.rem << 1;
     end
-    return st;
+    iterate = st;
   endfunction
 
   // The quotient, normalized into what fp_round_pack rounds: the final remainder is exact, so
   // "remainder != 0" is the sticky bit.
-  function automatic round_in_t div_normalize(input div_state_t last);
+  function automatic fp_pkg::round_in_t div_normalize(input div_state_t last);
     logic sticky;
+    fp_pkg::round_in_t n;
     sticky = last.rem != '0;
+    n.sign = last.sign;
     if (last.quo[QuoBits-1]) begin
-      return '{sign: last.sign, mag: '{exp: last.exp, sig: last.quo[QuoBits-1:1], sticky: last.quo[0] | sticky}};
+      n.mag.exp    = last.exp;
+      n.mag.sig    = last.quo[QuoBits-1:1];
+      n.mag.sticky = last.quo[0] | sticky;
+    end else begin
+      n.mag.exp    = last.exp - 1;
+      n.mag.sig    = last.quo[QuoBits-2:0];
+      n.mag.sticky = sticky;
     end
-    return '{sign: last.sign, mag: '{exp: last.exp - 1, sig: last.quo[QuoBits-2:0], sticky: sticky}};
+    div_normalize = n;
   endfunction
 
   function automatic logic [31:0] round_quotient(input div_state_t last);
-    if (last.special) return last.special_res;
-    return fp_round_pack(div_normalize(last));
+    round_quotient = last.special ? last.special_res : fp_pkg::fp_round_pack(div_normalize(last));
   endfunction
 
   for (genvar s = 0; s <= IterStages; s++) begin : gen_stage
@@ -116,11 +121,11 @@ module fp_div
 
     if (s == 0) begin : gen_unpack
       always_ff @(posedge clk_i) begin
-        if (en_i && stage_active(valid_i)) state_q[0] <= unpack_normalize(a_i, b_i);
+        if (en_i && fp_pkg::stage_active(valid_i)) state_q[0] <= unpack_normalize(a_i, b_i);
       end
     end else begin : gen_iterate
       always_ff @(posedge clk_i) begin
-        if (en_i && stage_active(valid_q[s-1])) state_q[s] <= iterate(state_q[s-1], iters_in_stage(s-1));
+        if (en_i && fp_pkg::stage_active(valid_q[s-1])) state_q[s] <= iterate(state_q[s-1], iters_in_stage(s-1));
       end
     end
   end
@@ -129,12 +134,12 @@ module fp_div
   // An if, not a ?: , so that a simulator evaluates the function only when the stage is valid.
   always_comb begin
     div_res = '0;
-    if (stage_active(valid_q[IterStages])) div_res = round_quotient(state_q[IterStages]);
+    if (fp_pkg::stage_active(valid_q[IterStages])) div_res = round_quotient(state_q[IterStages]);
   end
 
   fp_pipe #(
     .Width(32),
-    .Depth(DivLatency - IterStages - 1)
+    .Depth(fp_pkg::DivLatency - IterStages - 1)
   ) u_round (
     .clk_i,
     .rst_ni,
@@ -149,11 +154,11 @@ module fp_div
   // Cover points only (verilated for coverage): the operand and result classes, and
   // the rounding decision on round_quotient's own normalization. Halfway
   // quotients exist only below the normal range (a normal one would need 25 significant bits).
-  round_kind_t round_kind;
+  fp_pkg::round_kind_t round_kind;
   always_comb begin
     round_kind = '0;
     if (valid_q[IterStages] && !state_q[IterStages].special) begin
-      round_kind = fp_round_kind(div_normalize(state_q[IterStages]));
+      round_kind = fp_pkg::fp_round_kind(div_normalize(state_q[IterStages]));
     end
   end
 

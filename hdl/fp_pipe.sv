@@ -50,17 +50,13 @@ module fp_pipe #(
 
     // Payload registers need no reset: a stage's data means something only where valid is set.
     if (Depth < RingMinDepth) begin : gen_shift
-      logic [Depth-1:0][Width-1:0] data_q;
+      // Stage i in bits [i*Width +: Width]; one shift of the whole vector moves every stage.
+      logic [Depth*Width-1:0] data_q;
 
       always_ff @(posedge clk_i) begin
-        if (en_i) begin
-          data_q[0] <= data_i;
-          for (int unsigned i = 1; i < Depth; i++) begin
-            data_q[i] <= data_q[i-1];
-          end
-        end
+        if (en_i) data_q <= (data_q << Width) | (Depth * Width)'(data_i);
       end
-      assign data_o = data_q[Depth-1];
+      assign data_o = data_q[(Depth-1)*Width +: Width];
     end else begin : gen_ring
       localparam int unsigned RingSize = Depth - 1;
       localparam int unsigned PtrWidth = $clog2(RingSize);

@@ -1,15 +1,12 @@
 // SPDX-License-Identifier: Apache-2.0
 // Shared constants, types and the final rounding step of the binary32 operator library.
 //
-// Latencies are those of the paper's Table 5 (Stratix III megafunctions). Every unit places its
+// Latencies are those of the paper's Table 5 (hdl/fp_unit_latencies.svh). Every unit places its
 // logic in a few stages and balances the rest with registers (fp_pipe), as retiming would in
 // synthesis, so that the number of register stages is exactly the named latency.
 package fp_pkg;
 
-  localparam int unsigned AddSubLatency = 14;
-  localparam int unsigned MulLatency    = 11;
-  localparam int unsigned DivLatency    = 14;
-  localparam int unsigned ExpLatency    = 17;
+`include "fp_unit_latencies.svh"
 
   // A unit's stage computes and loads only while the operation in it is valid (as power-aware RTL
   // gates its registers), so that a simulator skips its logic on bubbles; what a stage holds
@@ -68,7 +65,7 @@ package fp_pkg;
     u.is_zero = (x.exponent == '0) && (x.mantissa == '0);
     u.exp     = (x.exponent == '0) ? ExpWidth'(1) : x.exponent;
     u.sig     = {x.exponent != '0, x.mantissa};
-    return u;
+    fp_unpack = u;
   endfunction
 
   // What a unit's last stage hands the rounding: the value
@@ -99,7 +96,7 @@ package fp_pkg;
       d.sig    = d.sig >> shift;
       d.exp    = 1;
     end
-    return d;
+    fp_denormalize = d;
   endfunction
 
   // Round to nearest, ties to even, and pack; a result that rounds past the largest finite is
@@ -118,9 +115,11 @@ package fp_pkg;
       e       = e + 1;
     end
     if (e >= wide_exp_t'(ExpAllOnes)) begin
-      return {r.sign, ExpAllOnes, {ManWidth{1'b0}}};
+      fp_round_pack = {r.sign, ExpAllOnes, {ManWidth{1'b0}}};
+    end else begin
+      fp_round_pack = {r.sign, rounded[ManWidth] ? e[ExpWidth-1:0] : {ExpWidth{1'b0}},
+                       rounded[ManWidth-1:0]};
     end
-    return {r.sign, rounded[ManWidth] ? e[ExpWidth-1:0] : {ExpWidth{1'b0}}, rounded[ManWidth-1:0]};
   endfunction
 
   // What fp_round_pack decides, for the units' rounding cover points (hdl/fp_round_cover.sv).
@@ -154,7 +153,7 @@ package fp_pkg;
     rounded    = {1'b0, d.sig[RoundSigWidth-1:1]} + (ManWidth+2)'(k.up);
     if (rounded[ManWidth+1]) e = e + 1;
     k.overflow = e >= wide_exp_t'(ExpAllOnes);
-    return k;
+    fp_round_kind = k;
   endfunction
 
   // Number of leading zeros of a 64-bit vector (64 for zero); narrower vectors are left-aligned
@@ -162,7 +161,6 @@ package fp_pkg;
   function automatic logic [6:0] fp_lzc64(input logic [63:0] v);
     logic [6:0]  n;
     logic [63:0] x;
-    if (v == '0) return 7'd64;
     n = '0;
     x = v;
     if (x[63:32] == '0) begin n = n + 7'd32; x = x << 32; end
@@ -171,12 +169,12 @@ package fp_pkg;
     if (x[63:60] == '0) begin n = n + 7'd4;  x = x << 4;  end
     if (x[63:62] == '0) begin n = n + 7'd2;  x = x << 2;  end
     if (!x[63]) n = n + 7'd1;
-    return n;
+    fp_lzc64 = (v == '0) ? 7'd64 : n;
   endfunction
 
   // Whether a stage whose operation is `valid` computes and loads this cycle.
   function automatic logic stage_active(logic valid);
-    return valid || !GateIdleStages;
+    stage_active = valid || !GateIdleStages;
   endfunction
 
 endpackage

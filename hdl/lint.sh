@@ -1,8 +1,9 @@
 #!/bin/sh
 # SPDX-License-Identifier: Apache-2.0
 # Lints every top that the build verilates with Verilator's -Wall and the waivers in
-# hdl/lint_waivers.vlt, twice: without --assert, and with --assert and the few waivers that only
-# the assertions need (hdl/lint_waivers_assert.vlt), as the build compiles them by default.
+# hdl/lint_waivers.vlt, three times: without --assert, with --assert and the few waivers that only
+# the assertions need (hdl/lint_waivers_assert.vlt), as the build compiles them by default, and
+# as synthesis reads the RTL (-DSYNTHESIS: no assertions, no cover bind file; docs/design.md §11).
 # Fails if any run gives a warning or an error.
 #
 #   hdl/lint.sh [REPLICA_COUNT...]
@@ -25,7 +26,7 @@ clean=0
 lint_once() {
   name=$1
   shift
-  if out=$("$verilator" --lint-only -Wall hdl/lint_waivers.vlt "$@" 2>&1) && [ -z "$out" ]; then
+  if out=$("$verilator" --lint-only -Wall -Ihdl hdl/lint_waivers.vlt "$@" 2>&1) && [ -z "$out" ]; then
     clean=$((clean + 1))
   else
     printf '%s\n' "$out"
@@ -36,11 +37,15 @@ lint_once() {
 
 # The waiver files come before the sources: Verilator applies a file's waivers only to files
 # read after it.
+# Simulation reads the cover points bound into emo_processor (hdl/emo_processor_cover.sv) beside
+# hdl/files.f; synthesis reads hdl/files.f alone.
 lint() {
-  name=$1
+  top_name=$1
   shift
-  lint_once "$name" -f hdl/files.f "$@"
-  lint_once "$name (--assert)" --assert hdl/lint_waivers_assert.vlt -f hdl/files.f "$@"
+  lint_once "$top_name" -f hdl/files.f hdl/emo_processor_cover.sv "$@"
+  lint_once "$top_name (--assert)" --assert hdl/lint_waivers_assert.vlt -f hdl/files.f \
+    hdl/emo_processor_cover.sv "$@"
+  lint_once "$top_name (-DSYNTHESIS)" -DSYNTHESIS -f hdl/files.f "$@"
 }
 
 for top in $units; do
