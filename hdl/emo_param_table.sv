@@ -3,41 +3,68 @@
 // The parameter table of the compact stream (docs/design.md §4): Depth entries of a contribution
 // type's five parameters, written one entry an edge through the platform's port and read by every
 // replica's slot at once, as block RAM is read: the address is registered with the read enable
-// and the entry is out one edge later (TableReadLatency). A read in the edge of a write to the same
-// entry returns the old entry; the platform writes the table only while no compact stream runs.
+// and the entry is out one edge later (TableReadLatency).
 //
-// On the FPGA each pair of read ports is one true dual-port copy of the RAM (docs/design.md §4
-// gives the block RAM cost per replica); the model keeps one array with ReadPorts read ports,
-// which reads the same bits.
+// Built as block RAM is: Copies = ReadPorts/2 (rounded up) true dual-port copies of the table
+// (emo_param_ram), written together through their port A, each read by two replicas' slots
+// (slot 2c on copy c's port A, slot 2c+1 on its port B). A write takes port A, so the table is
+// never read in the edge of a write: the platform writes the table only while no compact stream
+// runs (NoReadWhileWriting; emo_processor's NoTableWriteUnderCompactBeat).
 module emo_param_table #(
   parameter int unsigned Depth     = emo_pkg::DefaultTableDepth,
   parameter int unsigned ReadPorts = 8,
   parameter int unsigned IndexW    = $clog2(Depth)
 ) (
-  input  logic                              clk_i,
-  input  logic                              we_i,
-  input  logic [IndexW-1:0]                 waddr_i,
-  input  emo_pkg::param_entry_t                      wdata_i,
-  input  logic                              re_i,
-  input  logic [ReadPorts-1:0][IndexW-1:0]  raddr_i,
-  output emo_pkg::param_entry_t [ReadPorts-1:0]      rdata_o
+  input  logic                                  clk_i,
+  input  logic                                  we_i,
+  input  logic [IndexW-1:0]                     waddr_i,
+  input  emo_pkg::param_entry_t                 wdata_i,
+  input  logic                                  re_i,
+  input  logic [ReadPorts-1:0][IndexW-1:0]      raddr_i,
+  output emo_pkg::param_entry_t [ReadPorts-1:0] rdata_o
 );
 
-  emo_pkg::param_entry_t                 mem_q [Depth];
-  emo_pkg::param_entry_t [ReadPorts-1:0] rdata_q;
+  localparam int unsigned PortsPerCopy = 2;
+  localparam int unsigned Copies       = (ReadPorts + PortsPerCopy - 1) / PortsPerCopy;
+  localparam int unsigned EntryWidth   = $bits(wdata_i);
 
-  // Block RAM has no reset: neither the array nor its output registers are reset.
-  always_ff @(posedge clk_i) begin
-    if (we_i) mem_q[waddr_i] <= wdata_i;
-  end
+  for (genvar c = 0; c < Copies; c++) begin : gen_copy
+    localparam int unsigned PortA = PortsPerCopy * c;
+    localparam int unsigned PortB = PortA + 1;
 
-  always_ff @(posedge clk_i) begin
-    if (re_i) begin
-      for (int unsigned p = 0; p < ReadPorts; p++) rdata_q[p] <= mem_q[raddr_i[p]];
+    logic [EntryWidth-1:0] a_rdata, b_rdata;
+
+    if (PortB < ReadPorts) begin : gen_port_b
+      emo_param_ram #(.Width(EntryWidth), .Depth(Depth), .AddrW(IndexW)) u_ram (
+        .clk_i,
+        .a_we_i   (we_i),
+        .a_re_i   (re_i),
+        .a_addr_i (we_i ? waddr_i : raddr_i[PortA]),
+        .a_wdata_i(wdata_i),
+        .a_rdata_o(a_rdata),
+        .b_re_i   (re_i),
+        .b_addr_i (raddr_i[PortB]),
+        .b_rdata_o(b_rdata)
+      );
+      assign rdata_o[PortB] = b_rdata;
+    end else begin : gen_port_a_only
+      // An odd ReadPorts: the last copy's port B reads nothing.
+      emo_param_ram #(.Width(EntryWidth), .Depth(Depth), .AddrW(IndexW)) u_ram (
+        .clk_i,
+        .a_we_i   (we_i),
+        .a_re_i   (re_i),
+        .a_addr_i (we_i ? waddr_i : raddr_i[PortA]),
+        .a_wdata_i(wdata_i),
+        .a_rdata_o(a_rdata),
+        .b_re_i   (1'b0),
+        .b_addr_i ('0),
+        .b_rdata_o(b_rdata)
+      );
+      logic unused_b_rdata;
+      assign unused_b_rdata = ^b_rdata;
     end
+    assign rdata_o[PortA] = a_rdata;
   end
-
-  assign rdata_o = rdata_q;
 
   if (Depth < 2 || (1 << IndexW) < Depth) begin : gen_depth_check
     $fatal(1, "emo_param_table: Depth %0d needs an index of %0d bits or more, got %0d", Depth,
@@ -47,5 +74,7 @@ module emo_param_table #(
   // An index beyond the table reads nothing the platform loaded; the stream engine refuses such a
   // stream before its beats reach FIFO-in.
   `EMO_ASSERT_NO_RESET(WriteInTable, we_i |-> 32'(waddr_i) < Depth)
+  // A write takes every copy's port A: no slot is read in its edge.
+  `EMO_ASSERT_NO_RESET(NoReadWhileWriting, !(we_i && re_i))
 
 endmodule

@@ -19,5 +19,6 @@ hdl/emo_tanh_param.sv
 hdl/emo_contribution.sv
 hdl/emo_operator.sv
 hdl/emo_fifo.sv
+hdl/emo_param_ram.sv
 hdl/emo_param_table.sv
 hdl/emo_processor.sv
