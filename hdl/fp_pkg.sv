@@ -22,7 +22,7 @@ package fp_pkg;
   localparam int unsigned ExpWidth = 8;
   localparam int unsigned ManWidth = 23;
   localparam int unsigned Bias     = 127;
-  localparam logic [ExpWidth-1:0] ExpAllOnes = '1;
+  localparam logic [ExpWidth-1:0] ExpAllOnes = {ExpWidth{1'b1}};  // not '1: Yosys reads that as 1
 
   localparam logic [31:0] CanonicalNan = 32'h7FC0_0000;
   localparam logic [31:0] PosInf       = 32'h7F80_0000;

@@ -1,0 +1,59 @@
+#!/bin/sh
+# SPDX-License-Identifier: Apache-2.0
+# Synthesizes RTL modules with Yosys (synth/yosys.mjs) for the two targets of docs/design.md §11,
+# "Synthesis", and writes each mapped netlist as JSON for synth/report.py:
+#   intel  Cyclone V ALMs, M10K/MLAB and DSP blocks: synth_intel_alm up to its LUT mapping, then
+#          abc -lut 6 and the ALM cell map (its abc9 step drops logic in Yosys 0.55; design.md §11)
+#   lut6   generic 6-input LUTs; memories stay memories and multipliers stay multiplier cells
+#          (DSP blocks on any FPGA), so that the LUT levels count logic only
+#
+#   synth/synth.sh OUT_DIR MODULE[:Replicas=N] ...
+#
+# Writes OUT_DIR/<name>.<target>.json and OUT_DIR/<name>.<target>.log, name being the module with
+# _rN appended for a Replicas parameter. Run from anywhere; paths are the repository's.
+set -eu
+
+root=$(cd "$(dirname "$0")/.." && pwd)
+cd "$root"
+[ $# -ge 2 ] || { echo "usage: synth/synth.sh OUT_DIR MODULE[:Replicas=N] ..." >&2; exit 2; }
+out=$1
+shift
+mkdir -p "$out"
+node=${NODE:-node}
+
+# hdl/files.f: one path a line; blank lines and // comments are not paths.
+sources=$(grep -v '^[[:space:]]*//' hdl/files.f | grep -v '^[[:space:]]*$' | tr '\n' ' ')
+read_rtl="read_verilog -sv -DSYNTHESIS $sources"
+
+for spec in "$@"; do
+  top=${spec%%:*}
+  chparam=""
+  name=$top
+  case $spec in
+    *:Replicas=*)
+      replicas=${spec##*:Replicas=}
+      chparam="-chparam Replicas $replicas"
+      name=${top}_r$replicas
+      ;;
+  esac
+  hier="hierarchy -check -top $top $chparam"
+
+  intel="$read_rtl; $hier; synth_intel_alm -family cyclonev -top $top -noiopad -noclkbuf -run :map_luts;"
+  intel="$intel abc -lut 6; techmap -map +/intel_alm/common/alm_map.v; opt -fast; clean;"
+  intel="$intel hierarchy -check; check -assert; stat; blackbox =A:whitebox; write_json $out/$name.intel.json"
+
+  lut6="$read_rtl; $hier; proc; flatten; opt_expr; opt_clean; check -assert; opt -nodffe -nosdff; fsm; opt;"
+  lut6="$lut6 wreduce; peepopt; opt_clean; share; opt; memory -nomap; opt_clean;"
+  lut6="$lut6 techmap t:\$mul t:\$mem_v2 %u %n; opt -fast; abc -lut 6; opt_clean;"
+  lut6="$lut6 check -assert; stat; write_json $out/$name.lut6.json"
+
+  for target in intel lut6; do
+    eval "script=\$$target"
+    echo "synth: $name ($target)"
+    if ! "$node" synth/yosys.mjs --in hdl --out "$out" -- -q -l "$out/$name.$target.log" \
+         -p "$script" > /dev/null; then
+      echo "synth: $name ($target) FAILED; see $out/$name.$target.log" >&2
+      exit 1
+    fi
+  done
+done
