@@ -15,18 +15,19 @@ module emo_param_table #(
   parameter int unsigned ReadPorts = 8,
   parameter int unsigned IndexW    = $clog2(Depth)
 ) (
-  input  logic                                  clk_i,
-  input  logic                                  we_i,
-  input  logic [IndexW-1:0]                     waddr_i,
-  input  emo_pkg::param_entry_t                 wdata_i,
-  input  logic                                  re_i,
-  input  logic [ReadPorts-1:0][IndexW-1:0]      raddr_i,
-  output emo_pkg::param_entry_t [ReadPorts-1:0] rdata_o
+  input  logic                                              clk_i,
+  input  logic                                              we_i,
+  input  logic [IndexW-1:0]                                 waddr_i,
+  input  emo_pkg::param_entry_t                             wdata_i,
+  input  logic                                              re_i,
+  input  logic [ReadPorts-1:0][IndexW-1:0]                  raddr_i,
+  // Entries as plain vectors: Yosys drops the dimension of an array of a struct type.
+  output logic [ReadPorts-1:0][emo_pkg::ParamEntryWidth-1:0] rdata_o
 );
 
   localparam int unsigned PortsPerCopy = 2;
   localparam int unsigned Copies       = (ReadPorts + PortsPerCopy - 1) / PortsPerCopy;
-  localparam int unsigned EntryWidth   = $bits(wdata_i);
+  localparam int unsigned EntryWidth   = emo_pkg::ParamEntryWidth;
 
   for (genvar c = 0; c < Copies; c++) begin : gen_copy
     localparam int unsigned PortA = PortsPerCopy * c;

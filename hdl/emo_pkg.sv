@@ -44,6 +44,7 @@ package emo_pkg;
   typedef struct packed {
     logic [31:0] x0, dx, y0, dy, w;
   } param_entry_t;
+  localparam int unsigned ParamEntryWidth = 5 * 32;  // $bits(param_entry_t), for Yosys
   // Entries of the table as emo_processor is built by default (its TableDepth).
   localparam int unsigned DefaultTableDepth /* verilator public */ = 256;
   // The table is read as block RAM is: the index registered at FIFO-in's output, the entry out

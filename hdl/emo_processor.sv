@@ -19,8 +19,8 @@
 // Two beat forms, chosen per beat (in_compact_i; the CC uses one form per attention cycle): the
 // paper's, whose slots carry all six operands, and the compact one, whose slots carry the
 // appraisal and an index into the parameter table (emo_param_table), written through the table
-// port. A compact beat spends TableReadLatency cycles in the table stage (stage_q) while its
-// slots' entries are read, then enters the replicas; a paper beat enters them at once. Each form
+// port. A compact beat spends TableReadLatency cycles in the table stage (stage_compact_q) while
+// its slots' entries are read, then enters the replicas; a paper beat enters them at once. Each form
 // keeps the beat spacing, so the lane alignment holds within a stream of either form; the form may
 // change only while no emotion is open (between streams: FormChangesBetweenEmotions), and a paper
 // beat that follows a compact one waits while the stage still holds it, so the two never meet at
@@ -94,28 +94,32 @@ module emo_processor #(
     logic [31:0]     es;
   } out_slot_t;
 
-  typedef in_slot_t  [Replicas-1:0] replica_beat_t;
-  typedef out_slot_t [Replicas-1:0] out_beat_t;
+  // A beat is one slot per replica. Beats are packed arrays of plain vectors, a slot read or
+  // built through a variable of its struct type: Yosys drops the dimension of an array of a struct
+  // type and reads no member of an array element (docs/design.md §11). The widths are those of
+  // the structs (checked below).
+  localparam int unsigned InSlotWidth      = 3 + TagW + 6 * 32;
+  localparam int unsigned CompactSlotWidth = 3 + TagW + 32 + IndexW;
+  localparam int unsigned OutSlotWidth     = 1 + TagW + 32;
+  localparam int unsigned EntryWidth       = emo_pkg::ParamEntryWidth;
 
-  // FIFO-in holds either form: a compact beat's slots in the low bits of the paper's.
-  typedef struct packed {
-    logic          compact;
-    replica_beat_t slots;
-  } in_beat_t;
+  typedef logic [Replicas-1:0][InSlotWidth-1:0]      replica_beat_t;
+  typedef logic [Replicas-1:0][CompactSlotWidth-1:0] compact_beat_t;
+  typedef logic [Replicas-1:0][OutSlotWidth-1:0]     out_beat_t;
 
-  in_beat_t      in_beat, head_beat;
-  replica_beat_t taken, replica_in;
-  out_beat_t     replica_out;
+  // FIFO-in holds either form, {compact, slots}: a compact beat's slots in the low bits of the
+  // paper's.
+  logic [InSlotWidth*Replicas:0] in_beat, head_beat;
+  logic                          head_compact;
+  replica_beat_t                 head_slots, taken, replica_in, in_slots;
+  out_beat_t                     replica_out;
 
-  // The table stage: the compact beat whose entries are being read (compact: the stage is full).
-  typedef struct packed {
-    logic                         compact;
-    compact_slot_t [Replicas-1:0] slots;
-  } stage_beat_t;
-
-  stage_beat_t                 stage_q, stage_d, head_compact;
-  emo_pkg::param_entry_t [Replicas-1:0] stage_entry;
-  logic [Replicas-1:0][IndexW-1:0] head_index;
+  // The table stage: the compact beat whose entries are being read (stage_compact_q: the stage
+  // is full).
+  logic                                  stage_compact_q, stage_compact_d;
+  compact_beat_t                         stage_slots_q, stage_slots_d, head_compact_slots;
+  logic [Replicas-1:0][EntryWidth-1:0]   stage_entry;
+  logic [Replicas-1:0][IndexW-1:0]       head_index;
   logic                        head_fits;
   logic      head_valid, take_beat, out_push, out_fifo_ready, replicas_en;
   logic [LaneWidth-1:0] phase_q, beat_lane_q;
@@ -130,7 +134,6 @@ module emo_processor #(
   // element of a packed array, docs/design.md §11.)
   always_comb begin : build_in_beat
     in_slot_t slot;
-    in_beat.compact = in_compact_i;
     for (int unsigned r = 0; r < Replicas; r++) begin
       slot.valid       = in_slot_valid_i[r];
       slot.first       = in_first_i[r];
@@ -142,9 +145,10 @@ module emo_processor #(
       slot.y0          = in_y0_i[r];
       slot.dy          = in_dy_i[r];
       slot.w           = in_w_i[r];
-      in_beat.slots[r] = slot;
+      in_slots[r]      = slot;
     end
   end
+  assign in_beat = {in_compact_i, in_slots};
 
   emo_fifo #(.Width($bits(in_beat)), .Depth(InFifoDepth)) u_fifo_in (
     .clk_i, .rst_ni, .en_i,
@@ -156,6 +160,7 @@ module emo_processor #(
     .data_o (head_beat),
     .level_o(in_level_o)
   );
+  assign {head_compact, head_slots} = head_beat;
 
   function automatic logic [LaneWidth-1:0] next_lane(input logic [LaneWidth-1:0] lane);
     next_lane = (lane == LaneWidth'(emo_pkg::Lanes - 1)) ? '0 : lane + 1'b1;
@@ -167,18 +172,17 @@ module emo_processor #(
   assign stall_o     = en_i && !out_fifo_ready;
   assign lanes_free  = open_q == '0;
   // A paper beat may not enter the replicas beside the compact beat leaving the table stage.
-  assign head_fits   = head_beat.compact || !stage_q.compact;
+  assign head_fits   = head_compact || !stage_compact_q;
   assign take_beat   = replicas_en && head_valid && head_fits &&
                        (lanes_free || beat_lane_q == phase_q);
-  assign taken       = take_beat ? head_beat.slots : '0;
+  assign taken       = take_beat ? head_slots : '0;
   assign phase_o     = phase_q;
 
   always_comb begin : build_head_compact
     in_slot_t      slot;
     compact_slot_t compact_slot;
-    head_compact.compact = 1'b1;
     for (int unsigned r = 0; r < Replicas; r++) begin
-      slot                  = head_beat.slots[r];
+      slot                  = head_slots[r];
       head_index[r]         = slot.x0[IndexW-1:0];
       compact_slot.valid    = slot.valid;
       compact_slot.first    = slot.first;
@@ -186,9 +190,10 @@ module emo_processor #(
       compact_slot.tag      = slot.tag;
       compact_slot.a        = slot.a;
       compact_slot.index    = head_index[r];
-      head_compact.slots[r] = compact_slot;
+      head_compact_slots[r] = compact_slot;
     end
-    stage_d = (take_beat && head_beat.compact) ? head_compact : '0;
+    stage_compact_d = take_beat && head_compact;
+    stage_slots_d   = stage_compact_d ? head_compact_slots : '0;
   end
 
   emo_param_table #(.Depth(TableDepth), .ReadPorts(Replicas), .IndexW(IndexW)) u_table (
@@ -196,7 +201,7 @@ module emo_processor #(
     .we_i   (table_we_i),
     .waddr_i(table_addr_i),
     .wdata_i(table_entry_i),
-    .re_i   (take_beat && head_beat.compact),
+    .re_i   (take_beat && head_compact),
     .raddr_i(head_index),
     .rdata_o(stage_entry)
   );
@@ -207,7 +212,7 @@ module emo_processor #(
     emo_pkg::param_entry_t entry;
     in_slot_t              slot;
     for (int unsigned r = 0; r < Replicas; r++) begin
-      compact_slot = stage_q.slots[r];
+      compact_slot = stage_slots_q[r];
       entry        = stage_entry[r];
       slot.valid   = compact_slot.valid;
       slot.first   = compact_slot.first;
@@ -219,9 +224,9 @@ module emo_processor #(
       slot.y0      = entry.y0;
       slot.dy      = entry.dy;
       slot.w       = entry.w;
-      if (stage_q.compact) begin
+      if (stage_compact_q) begin
         replica_in[r] = slot;
-      end else if (!head_beat.compact) begin
+      end else if (!head_compact) begin
         replica_in[r] = taken[r];
       end else begin
         replica_in[r] = '0;
@@ -233,11 +238,15 @@ module emo_processor #(
     if (!rst_ni) begin
       phase_q     <= '0;
       beat_lane_q <= '0;
-      open_q      <= '0;
-      stage_q     <= '0;
+      open_q          <= '0;
+      stage_compact_q <= 1'b0;
+      stage_slots_q   <= '0;
     end else begin
       if (replicas_en) phase_q <= next_lane(phase_q);
-      if (replicas_en) stage_q <= stage_d;
+      if (replicas_en) begin
+        stage_compact_q <= stage_compact_d;
+        stage_slots_q   <= stage_slots_d;
+      end
       if (take_beat) beat_lane_q <= next_lane(phase_q);
       open_q <= open_d;
     end
@@ -313,6 +322,15 @@ module emo_processor #(
     end
   end
 
+`ifndef SYNTHESIS
+  // The slot widths above are the structs' ($bits of a type is not read by Yosys).
+  if ($bits(in_slot_t) != InSlotWidth || $bits(compact_slot_t) != CompactSlotWidth ||
+      $bits(out_slot_t) != OutSlotWidth || $bits(emo_pkg::param_entry_t) != EntryWidth)
+  begin : gen_slot_width_check
+    $fatal(1, "emo_processor: a slot width does not match its struct");
+  end
+`endif
+
   // Elaboration: the replica counts the package, the stream format and the platform are sized for.
   if (Replicas < 1 || Replicas > emo_pkg::MaxReplicas) begin : gen_replicas_check
     $fatal(1, "emo_processor: Replicas is %0d, must be 1 to %0d", Replicas, emo_pkg::MaxReplicas);
@@ -332,17 +350,17 @@ module emo_processor #(
     if (!rst_ni) begin
       form_q <= 1'b0;
     end else if (take_beat) begin
-      form_q <= head_beat.compact;
+      form_q <= head_compact;
     end
   end
 `endif
 
   // The form changes only with no emotion open: a compact beat enters its lane an edge later than a
   // paper beat taken in the same phase, so an emotion must not mix them.
-  `EMO_ASSERT(FormChangesBetweenEmotions, take_beat && head_beat.compact != form_q |-> lanes_free)
+  `EMO_ASSERT(FormChangesBetweenEmotions, take_beat && head_compact != form_q |-> lanes_free)
   // The two forms never meet at the replicas, and the table is not written under a compact beat.
-  `EMO_ASSERT(FormsApart, stage_q.compact |-> !(take_beat && !head_beat.compact))
-  `EMO_ASSERT(NoTableWriteUnderCompactBeat, table_we_i |-> !stage_q.compact && !(take_beat && head_beat.compact))
+  `EMO_ASSERT(FormsApart, stage_compact_q |-> !(take_beat && !head_compact))
+  `EMO_ASSERT(NoTableWriteUnderCompactBeat, table_we_i |-> !stage_compact_q && !(take_beat && head_compact))
   // Backpressure: a result leaves the replicas only into a FIFO-out that takes it.
   `EMO_ASSERT(ResultsTaken, out_push |-> out_fifo_ready)
 
@@ -359,8 +377,8 @@ module emo_processor #(
                                        !lanes_free)
   // The compact form: a compact beat taken, one right behind another (the table stage full as the
   // next read starts), and an entry written through the table port.
-  `EMO_COVER(CompactBeatTaken, take_beat && head_beat.compact)
-  `EMO_COVER(CompactBeatsBackToBack, take_beat && head_beat.compact && stage_q.compact)
+  `EMO_COVER(CompactBeatTaken, take_beat && head_compact)
+  `EMO_COVER(CompactBeatsBackToBack, take_beat && head_compact && stage_compact_q)
   `EMO_COVER(TableWritten, table_we_i)
   // FIFO-in refusing the link while full, and full while a beat leaves with the link offering the
   // next. (FIFO-out never refuses a push: the replicas stall instead.)
@@ -372,13 +390,15 @@ module emo_processor #(
   // counts a non-inlined module's cover points once for all its instances. A replica's lane is the
   // processor's phase (both count the replicas' enabled cycles). The bubbles in a replica's open
   // lanes are covered from hdl/emo_processor_cover.sv, bound in, which looks inside the replicas.
+`ifndef SYNTHESIS
   for (genvar r = 0; r < Replicas; r++) begin : gen_replica_cover
+    in_slot_t slot;
+    assign slot = replica_in[r];
     for (genvar l = 0; l < emo_pkg::Lanes; l++) begin : gen_lane
-      `EMO_COVER(FirstInLane, replicas_en && replica_in[r].valid && replica_in[r].first &&
-                              phase_q == LaneWidth'(l))
-      `EMO_COVER(LastInLane, replicas_en && replica_in[r].valid && replica_in[r].last &&
-                             phase_q == LaneWidth'(l))
+      `EMO_COVER(FirstInLane, replicas_en && slot.valid && slot.first && phase_q == LaneWidth'(l))
+      `EMO_COVER(LastInLane, replicas_en && slot.valid && slot.last && phase_q == LaneWidth'(l))
     end
   end
+`endif
 
 endmodule

@@ -38,7 +38,13 @@ module fp_div (
     iters_in_stage = BaseIters + ((stage < ExtraIterStgs) ? 1 : 0);
   endfunction
 
-  div_state_t  state_q [IterStages+1];
+  // One state per stage, as a packed array of plain vectors: Yosys drops the dimension of an
+  // array of a struct type (docs/design.md §11).
+  localparam int unsigned StateWidth = 1 + 32 + 1 + fp_pkg::WideExpWidth + SigWidth + (SigWidth + 1)
+                                     + QuoBits;
+  logic [IterStages:0][StateWidth-1:0] state_q;
+  div_state_t                          last_state;
+  assign last_state = state_q[IterStages];
   logic [IterStages:0] valid_q;
 
   // Each stage is a function of the stage before it, computed only where its register loads or
@@ -134,7 +140,7 @@ module fp_div (
   // An if, not a ?: , so that a simulator evaluates the function only when the stage is valid.
   always_comb begin
     div_res = '0;
-    if (fp_pkg::stage_active(valid_q[IterStages])) div_res = round_quotient(state_q[IterStages]);
+    if (fp_pkg::stage_active(valid_q[IterStages])) div_res = round_quotient(last_state);
   end
 
   fp_pipe #(
@@ -150,6 +156,12 @@ module fp_div (
     .data_o (res_o)
   );
 
+`ifndef SYNTHESIS
+  if ($bits(div_state_t) != StateWidth) begin : gen_state_width_check
+    $fatal(1, "fp_div: StateWidth %0d is not the width of div_state_t", StateWidth);
+  end
+`endif
+
 `ifdef EMO_COVER_UNITS
   // Cover points only (verilated for coverage): the operand and result classes, and
   // the rounding decision on round_quotient's own normalization. Halfway
@@ -157,8 +169,8 @@ module fp_div (
   fp_pkg::round_kind_t round_kind;
   always_comb begin
     round_kind = '0;
-    if (valid_q[IterStages] && !state_q[IterStages].special) begin
-      round_kind = fp_pkg::fp_round_kind(div_normalize(state_q[IterStages]));
+    if (valid_q[IterStages] && !last_state.special) begin
+      round_kind = fp_pkg::fp_round_kind(div_normalize(last_state));
     end
   end
 

@@ -2,8 +2,8 @@
 # SPDX-License-Identifier: Apache-2.0
 # Synthesizes RTL modules with Yosys (synth/yosys.mjs) for the two targets of docs/design.md §11,
 # "Synthesis", and writes each mapped netlist as JSON for synth/report.py:
-#   intel  Cyclone V ALMs, M10K/MLAB and DSP blocks: synth_intel_alm up to its LUT mapping, then
-#          abc -lut 6 and the ALM cell map (its abc9 step drops logic in Yosys 0.55; design.md §11)
+#   intel  Cyclone V ALMs, M10K/MLAB and DSP blocks: synth_intel_alm, the nearest Intel target
+#          Yosys maps to (Stratix III and IV, the paper's devices, have none)
 #   lut6   generic 6-input LUTs; memories stay memories and multipliers stay multiplier cells
 #          (DSP blocks on any FPGA), so that the LUT levels count logic only
 #
@@ -38,9 +38,8 @@ for spec in "$@"; do
   esac
   hier="hierarchy -check -top $top $chparam"
 
-  intel="$read_rtl; $hier; synth_intel_alm -family cyclonev -top $top -noiopad -noclkbuf -run :map_luts;"
-  intel="$intel abc -lut 6; techmap -map +/intel_alm/common/alm_map.v; opt -fast; clean;"
-  intel="$intel hierarchy -check; check -assert; stat; blackbox =A:whitebox; write_json $out/$name.intel.json"
+  intel="$read_rtl; $hier; synth_intel_alm -family cyclonev -top $top -noiopad -noclkbuf;"
+  intel="$intel check -assert; write_json $out/$name.intel.json"
 
   lut6="$read_rtl; $hier; proc; flatten; opt_expr; opt_clean; check -assert; opt -nodffe -nosdff; fsm; opt;"
   lut6="$lut6 wreduce; peepopt; opt_clean; share; opt; memory -nomap; opt_clean;"
