@@ -8,6 +8,7 @@
 #   make run     build, then run the main job on the default scenario
 #   make bench   build, then print the benchmark figures (and one processor model's build time)
 #   make coverage  RTL and C++ coverage through the RTL, firmware and platform tests, into build/coverage/
+#   make synth   synthesize the RTL with Yosys (Cyclone V and generic 6-LUT) into build/synth/resources.md
 #   make clean   remove build/
 
 BUILD_DIR ?= build
@@ -23,6 +24,14 @@ DEBIAN_PACKAGES += gnuplot-nox
 # make coverage writes its HTML report with lcov's genhtml (and reads gcov's counts with lcov);
 # its merge and summary script is Python.
 DEBIAN_PACKAGES += lcov python3
+
+# Yosys for make synth and the RTL's synthesis tests (docs/design.md §11): the WebAssembly build of
+# the npm package @yowasp/yosys, pinned, installed into $(BUILD_DIR)/tools/yosys (not globally) and
+# run by Debian's nodejs; npm installs it (npm comes with some nodejs builds, else from Debian).
+DEBIAN_PACKAGES += nodejs
+YOSYS_NPM_VERSION := 0.55.944
+YOSYS_DIR    := $(BUILD_DIR)/tools/yosys
+YOSYS_BUNDLE := $(YOSYS_DIR)/node_modules/@yowasp/yosys/gen/bundle.js
 
 # Only make test needs these: the Slurm launcher's test starts a single-node Slurm of its own.
 TEST_DEBIAN_PACKAGES := slurm-wlm munge
@@ -50,6 +59,15 @@ endef
 
 deps:
 	$(call apt_install_missing,deps,$(DEBIAN_PACKAGES))
+	@command -v npm > /dev/null || { echo "deps: installing npm"; $(SUDO) apt-get update -q && \
+	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -q --no-install-recommends npm; }
+	@if grep -qs '"version": "$(YOSYS_NPM_VERSION)"' $(YOSYS_DIR)/node_modules/@yowasp/yosys/package.json \
+	    && [ -f $(YOSYS_BUNDLE) ]; then \
+	  echo "deps: @yowasp/yosys $(YOSYS_NPM_VERSION) present"; \
+	else \
+	  echo "deps: installing @yowasp/yosys $(YOSYS_NPM_VERSION) into $(YOSYS_DIR)"; \
+	  npm install --prefix $(YOSYS_DIR) --save-exact --no-audit --no-fund @yowasp/yosys@$(YOSYS_NPM_VERSION); \
+	fi
 
 deps-test: deps
 	$(call apt_install_missing,deps-test,$(TEST_DEBIAN_PACKAGES))
@@ -143,3 +161,14 @@ COVERAGE_REPLICAS ?= 1;2;8
 .PHONY: coverage
 coverage: deps
 	JOBS=$(JOBS) EMO_PROCESSOR_REPLICAS="$(COVERAGE_REPLICAS)" tests/coverage.sh $(BUILD_DIR)/coverage-build $(BUILD_DIR)/coverage
+
+# Synthesis with Yosys (docs/design.md §11): the four units, one operator and the processor at 8
+# replicas, each for Cyclone V (synth_intel_alm) and as generic 6-input LUTs; writes the netlists,
+# the logs and resources.md (resources beside the paper's Table 6, logic depth per register stage)
+# into SYNTH_DIR and prints resources.md. Not part of make test (docs/results.md has its time).
+SYNTH_DIR ?= $(BUILD_DIR)/synth
+SYNTH_TOPS ?= fp_addsub fp_mul fp_div fp_exp emo_operator emo_processor:Replicas=8:hier
+.PHONY: synth
+synth: deps
+	EMO_YOSYS_DIR=$(abspath $(YOSYS_DIR)) synth/synth.sh $(SYNTH_DIR) $(SYNTH_TOPS)
+	synth/report.py $(SYNTH_DIR) $(subst :Replicas=,_r,$(subst :hier,,$(SYNTH_TOPS)))

@@ -96,30 +96,26 @@ module emo_processor #(
 
   // A beat is one slot per replica. Beats are packed arrays of plain vectors, a slot read or
   // built through a variable of its struct type: Yosys drops the dimension of an array of a struct
-  // type and reads no member of an array element (docs/design.md §11). The widths are those of
-  // the structs (checked below).
+  // type (or of a typedef'd packed array) and reads no member of an array element (docs/design.md
+  // §11). The widths are those of the structs (checked below).
   localparam int unsigned InSlotWidth      = 3 + TagW + 6 * 32;
   localparam int unsigned CompactSlotWidth = 3 + TagW + 32 + IndexW;
   localparam int unsigned OutSlotWidth     = 1 + TagW + 32;
   localparam int unsigned EntryWidth       = emo_pkg::ParamEntryWidth;
 
-  typedef logic [Replicas-1:0][InSlotWidth-1:0]      replica_beat_t;
-  typedef logic [Replicas-1:0][CompactSlotWidth-1:0] compact_beat_t;
-  typedef logic [Replicas-1:0][OutSlotWidth-1:0]     out_beat_t;
-
   // FIFO-in holds either form, {compact, slots}: a compact beat's slots in the low bits of the
   // paper's.
-  logic [InSlotWidth*Replicas:0] in_beat, head_beat;
-  logic                          head_compact;
-  replica_beat_t                 head_slots, taken, replica_in, in_slots;
-  out_beat_t                     replica_out;
+  logic [InSlotWidth*Replicas:0]             in_beat, head_beat;
+  logic                                      head_compact;
+  logic [Replicas-1:0][InSlotWidth-1:0]      head_slots, taken, replica_in, in_slots;
+  logic [Replicas-1:0][OutSlotWidth-1:0]     replica_out;
 
   // The table stage: the compact beat whose entries are being read (stage_compact_q: the stage
   // is full).
-  logic                                  stage_compact_q, stage_compact_d;
-  compact_beat_t                         stage_slots_q, stage_slots_d, head_compact_slots;
-  logic [Replicas-1:0][EntryWidth-1:0]   stage_entry;
-  logic [Replicas-1:0][IndexW-1:0]       head_index;
+  logic                                      stage_compact_q, stage_compact_d;
+  logic [Replicas-1:0][CompactSlotWidth-1:0] stage_slots_q, stage_slots_d, head_compact_slots;
+  logic [Replicas-1:0][EntryWidth-1:0]       stage_entry;
+  logic [Replicas-1:0][IndexW-1:0]           head_index;
   logic                        head_fits;
   logic      head_valid, take_beat, out_push, out_fifo_ready, replicas_en;
   logic [LaneWidth-1:0] phase_q, beat_lane_q;
@@ -299,7 +295,7 @@ module emo_processor #(
     out_push = out_push && replicas_en;
   end
 
-  out_beat_t out_beat;
+  logic [Replicas-1:0][OutSlotWidth-1:0] out_beat;
 
   emo_fifo #(.Width($bits(replica_out)), .Depth(OutFifoDepth)) u_fifo_out (
     .clk_i, .rst_ni, .en_i,

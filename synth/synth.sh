@@ -7,10 +7,12 @@
 #   lut6   generic 6-input LUTs; memories stay memories and multipliers stay multiplier cells
 #          (DSP blocks on any FPGA), so that the LUT levels count logic only
 #
-#   synth/synth.sh OUT_DIR MODULE[:Replicas=N] ...
+#   synth/synth.sh OUT_DIR MODULE[:Replicas=N][:hier] ...
 #
 # Writes OUT_DIR/<name>.<target>.json and OUT_DIR/<name>.<target>.log, name being the module with
-# _rN appended for a Replicas parameter. Run from anywhere; paths are the repository's.
+# _rN appended for a Replicas parameter. :hier keeps the hierarchy (each distinct module mapped
+# once, so the processor's replicas cost one operator's run; synth/report.py sums the instances).
+# Run from anywhere; paths are the repository's.
 set -eu
 
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -29,6 +31,11 @@ for spec in "$@"; do
   top=${spec%%:*}
   chparam=""
   name=$top
+  flatten=flatten
+  noflatten=""
+  case $spec in
+    *:hier*) flatten=""; noflatten=-noflatten; spec=${spec%:hier} ;;
+  esac
   case $spec in
     *:Replicas=*)
       replicas=${spec##*:Replicas=}
@@ -38,10 +45,10 @@ for spec in "$@"; do
   esac
   hier="hierarchy -check -top $top $chparam"
 
-  intel="$read_rtl; $hier; synth_intel_alm -family cyclonev -top $top -noiopad -noclkbuf;"
+  intel="$read_rtl; $hier; synth_intel_alm -family cyclonev -top $top -noiopad -noclkbuf $noflatten;"
   intel="$intel check -assert; write_json $out/$name.intel.json"
 
-  lut6="$read_rtl; $hier; proc; flatten; opt_expr; opt_clean; check -assert; opt -nodffe -nosdff; fsm; opt;"
+  lut6="$read_rtl; $hier; proc; $flatten; opt_expr; opt_clean; check -assert; opt -nodffe -nosdff; fsm; opt;"
   lut6="$lut6 wreduce; peepopt; opt_clean; share; opt; memory -nomap; opt_clean;"
   lut6="$lut6 techmap t:\$mul t:\$mem_v2 %u %n; opt -fast; abc -lut 6; opt_clean;"
   lut6="$lut6 check -assert; stat; write_json $out/$name.lut6.json"
