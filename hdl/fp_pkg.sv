@@ -2,8 +2,8 @@
 // Shared constants, types and the final rounding step of the binary32 operator library.
 //
 // Latencies are those of the paper's Table 5 (hdl/fp_unit_latencies.svh). Every unit places its
-// logic in a few stages and balances the rest with registers (fp_pipe), as retiming would in
-// synthesis, so that the number of register stages is exactly the named latency.
+// logic in a few stages and balances the rest with registers (fp_pipe), so that the number of
+// register stages is exactly the named latency; docs/design.md §11 gives each stage's logic depth.
 package fp_pkg;
 
 `include "fp_unit_latencies.svh"

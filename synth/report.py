@@ -228,12 +228,18 @@ def depth(netlist, mod):
 
 
 def check_mapped(path):
+    """A Cyclone V netlist (*.intel.json) must be device cells only, memories in M10K or MLAB; a
+    generic one (*.lut6.json) LUTs, flip-flops, multipliers and memories. No latches in either."""
     netlist, (name, mod) = load(path)
-    allowed = ("$lut", "$mul", "$mem_v2", "$scopeinfo") + SEQ_PREFIXES
+    if path.endswith(".intel.json"):
+        allowed = ("MISTRAL_FF", "MISTRAL_ALUT", "MISTRAL_NOT", "MISTRAL_MUL", "MISTRAL_M10K",
+                   "MISTRAL_MLAB", "$scopeinfo")
+    else:
+        allowed = ("$lut", "$mul", "$mem_v2", "$scopeinfo") + SEQ_PREFIXES
     bad = defaultdict(int)
     for cell in mod["cells"].values():
         t = cell["type"]
-        if t.startswith(LATCH_PREFIXES) or not (t.startswith(allowed) or t.startswith("MISTRAL_")):
+        if t.startswith(LATCH_PREFIXES) or not t.startswith(allowed):
             bad[t] += 1
     r = resources(netlist, mod)
     if bad:
@@ -242,8 +248,8 @@ def check_mapped(path):
     if r["luts"] == 0 or r["ffs"] == 0:
         print("%s: no LUTs or no flip-flops: not a mapped unit" % name)
         return 1
-    print("%s: %d LUTs, %d flip-flops, %d memories, %d multipliers, all mapped" %
-          (name, r["luts"], r["ffs"], r["memories"], r["dsp"]))
+    print("%s: %d LUTs, %d flip-flops, %d memories, %d M10K, %d MLAB cells, %d multipliers, all mapped" %
+          (name, r["luts"], r["ffs"], r["memories"], r["m10k"], r["mlab_cells"], r["dsp"]))
     return 0
 
 

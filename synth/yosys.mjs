@@ -5,8 +5,8 @@
 //   node synth/yosys.mjs [--in DIR]... [--out DIR] -- YOSYS_ARGS...
 //
 // Yosys runs in a virtual file system: every --in directory (relative to the working directory,
-// the repository root) is copied into it at the same relative path, and --out is copied in too
-// and every file under it copied back out when Yosys ends. The exit status is Yosys's.
+// the repository root) is copied into it at the same relative path, --out starts empty there, and
+// every file Yosys writes under --out is copied out when it ends. The exit status is Yosys's.
 import fs from 'node:fs';
 import path from 'node:path';
 import { pathToFileURL } from 'node:url';
@@ -75,7 +75,7 @@ const tree = {};
 for (const dir of inputs) mount(tree, dir, readTree(dir));
 if (out !== null) {
   fs.mkdirSync(out, { recursive: true });
-  mount(tree, out, readTree(out));
+  mount(tree, out, {});
 }
 
 const write = (stream) => (bytes) => { if (bytes !== null) stream.write(bytes); };

@@ -36,11 +36,27 @@ function(emo_test name label)
   endif()
 endfunction()
 
-# The RTL lints clean with -Wall and its waivers, every top with and without --assert; the
-# processor at 1, 8 and 16 replicas (Replicas sets only widths; `make -C build rtl_lint` lints every
-# built count). Lint only, no build: about 15 s.
+# The RTL lints clean with -Wall and its waivers, every top without and with --assert and as
+# synthesis reads it (-DSYNTHESIS); the processor at 1, 8 and 16 replicas (Replicas sets only
+# widths; `make -C build rtl_lint` lints every built count). Lint only, no build.
 add_test(NAME rtl_lint COMMAND ${PROJECT_SOURCE_DIR}/hdl/lint.sh 1 8 16)
 set_tests_properties(rtl_lint PROPERTIES LABELS rtl TIMEOUT 300)
+
+# Synthesis (docs/design.md §11), with the Yosys that make deps installs into the build's
+# tools/yosys: the whole RTL elaborates (read, hierarchy -check, proc; no latches, the parameter
+# table memories); the units as Yosys reads them give the correctly rounded results on their
+# cycles; and the smallest unit maps to cells on both targets (no latches, no unmapped memory).
+# The full make synth stays out of the suite.
+find_program(EMO_NODE NAMES node nodejs)
+set(emo_yosys_env "NODE=${EMO_NODE}" "EMO_YOSYS_DIR=${CMAKE_BINARY_DIR}/tools/yosys")
+add_test(NAME rtl_yosys_elaborate COMMAND ${PROJECT_SOURCE_DIR}/synth/elaborate.sh)
+add_test(NAME rtl_yosys_reads_units
+  COMMAND ${PROJECT_SOURCE_DIR}/synth/check_read.py fp_addsub fp_mul fp_div)
+set(emo_synth_unit_dir ${CMAKE_CURRENT_BINARY_DIR}/synth_unit)
+add_test(NAME rtl_yosys_synth_unit
+  COMMAND sh -c "${PROJECT_SOURCE_DIR}/synth/synth.sh ${emo_synth_unit_dir} fp_mul && ${PROJECT_SOURCE_DIR}/synth/report.py --check-mapped ${emo_synth_unit_dir}/fp_mul.intel.json && ${PROJECT_SOURCE_DIR}/synth/report.py --check-mapped ${emo_synth_unit_dir}/fp_mul.lut6.json")
+set_tests_properties(rtl_yosys_elaborate rtl_yosys_reads_units rtl_yosys_synth_unit PROPERTIES
+  LABELS rtl TIMEOUT 900 ENVIRONMENT "${emo_yosys_env}")
 
 # The command-line tools' shared helper: exit codes, error lines, --help, the replica list.
 emo_test(test_command_line unit LIBS emo_cli)
