@@ -65,7 +65,7 @@ def summary(root, out):
             h = f.get("h", "?").split(".", 1)[-1].replace("__BRA__", "[").replace("__KET__", "]")
             # Verilator gives a non-inlined module's instances one set of counters (the first
             # instance's): emo_operator's own points count in the operator alone, and the processor
-            # covers each replica's lanes itself (hdl/emo_processor.sv).
+            # covers each replica's lanes itself (hdl/emo_processor.sv, hdl/emo_processor_cover.sv).
             if ".u_operator." in h:
                 continue
             cover_counts[h] += n
