@@ -270,8 +270,14 @@ def main():
         depths[name] = (depth_hier(nl, tl), depth_hier(ni, ti))
     md = []
     md.append("# Synthesis: resources and logic depth\n")
+    version = "unknown"
+    with open(os.path.join(out_dir, names[0] + ".lut6.log")) as f:
+        for line in f:
+            if line.strip().startswith("Yosys "):
+                version = line.strip()
+                break
     md.append("Written by `make synth` (synth/synth.sh, synth/report.py; docs/design.md §11). "
-              "Yosys: %s.\n" % os.environ.get("EMO_YOSYS_VERSION", "see the logs beside this file"))
+              "%s.\n" % version)
     md.append("## Resources\n")
     md.append("Cyclone V (`synth_intel_alm`): ALUTs (LUT and carry-chain cells; Yosys does not pack "
               "ALMs), flip-flops, DSP blocks and their 18-bit equivalent (a 27x27 block is two "
