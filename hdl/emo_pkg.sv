@@ -5,7 +5,8 @@
 // Latencies and constants of the emotion operator (docs/design.md §2-§4), derived from the unit
 // latencies in the order the datapath composes them.
 package emo_pkg;
-  import fp_pkg::*;
+
+`include "fp_unit_latencies.svh"
 
   // Steps C-F: v = 2u, e = exp(v), n = e - 1 and m = e + 1 in parallel, t = n / m.
   localparam int unsigned TanhLatency = MulLatency + ExpLatency + AddSubLatency + DivLatency;
@@ -44,6 +45,7 @@ package emo_pkg;
   typedef struct packed {
     logic [31:0] x0, dx, y0, dy, w;
   } param_entry_t;
+  localparam int unsigned ParamEntryWidth = 5 * 32;  // $bits(param_entry_t), for Yosys
   // Entries of the table as emo_processor is built by default (its TableDepth).
   localparam int unsigned DefaultTableDepth /* verilator public */ = 256;
   // The table is read as block RAM is: the index registered at FIFO-in's output, the entry out
