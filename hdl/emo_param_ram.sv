@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// One copy of the parameter table (docs/design.md §4, "The compact stream"): a true dual-port RAM
-// of Depth words with a registered read on both ports, as block RAM is built. Port A writes or
+// One copy of the parameter table (docs/design.md §6, "The compact stream and the parameter
+// table"): a true dual-port RAM of Depth words, a registered read on both ports, as block RAM is. Port A writes or
 // reads, port B reads; a read loads its port's output register only when that port reads, so
 // the register holds its word otherwise. A read by one port in the edge of a write by the other
 // to the same word returns the old word. Neither the array nor the output registers are reset.
