@@ -1,9 +1,10 @@
-// The RTL of emo_processor and its units, one path a line, packages first in the order they
-// import each other (fp_pkg <- emo_pkg), then every module. Paths are relative to the
-// repository root: run a tool from there, e.g.
-//   verilator --lint-only -Wall hdl/lint_waivers.vlt -f hdl/files.f --top-module emo_processor
-// hdl/CMakeLists.txt reads this list (lines that are not // comments or blank), so the build,
-// hdl/lint.sh and any simulator see the same files. No comment may follow a path on its line.
+// The RTL of emo_processor and its units, one path a line, packages first, then every module.
+// Paths are relative to the repository root: run a tool from there, e.g.
+//   verilator --lint-only -Wall -Ihdl hdl/lint_waivers.vlt -f hdl/files.f --top-module emo_processor
+// (-Ihdl finds the include files). hdl/CMakeLists.txt reads this list (lines that are not //
+// comments or blank), so the build, hdl/lint.sh, synth/ and any simulator see the same files;
+// simulation adds the bound cover points of hdl/emo_processor_cover.sv, synthesis reads this list
+// alone with SYNTHESIS defined (docs/design.md §11). No comment may follow a path on its line.
 hdl/fp_pkg.sv
 hdl/fp_exp_tables_pkg.sv
 hdl/emo_pkg.sv
