@@ -4,7 +4,8 @@
 // (-Ihdl finds the include files). hdl/CMakeLists.txt reads this list (lines that are not //
 // comments or blank), so the build, hdl/lint.sh, synth/ and any simulator see the same files;
 // simulation adds the bound cover points of hdl/emo_processor_cover.sv, synthesis reads this list
-// alone with SYNTHESIS defined (docs/design.md, "Synthesis"). No comment may follow a path on its line.
+// alone with SYNTHESIS defined (docs/design.md, "Synthesis").
+// No comment may follow a path on its line.
 hdl/fp_pkg.sv
 hdl/fp_exp_tables_pkg.sv
 hdl/emo_pkg.sv
