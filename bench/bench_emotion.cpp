@@ -186,25 +186,21 @@ int main(int argc, char** argv) {
   const AttentionCycle cycle = tb::make_cycle(1u << 20);  // 24 MB of records, shared by the threads
   benchmark::RegisterBenchmark("BM_ScalarEmotions", tb::BM_ScalarEmotions, &cycle)
       ->Unit(benchmark::kMillisecond);
-  for (const golden::VectorKernel& k : kernels) {
-    for (int threads : {1, 2}) {
-      const std::string name = "BM_VectorEmotions/" + std::string(k.name);
-      benchmark::RegisterBenchmark(name.c_str(), tb::BM_VectorEmotions, &cycle, k)
-          ->Threads(threads)
-          ->UseRealTime()
-          ->Unit(benchmark::kMillisecond);
+  // Each vector target on one core and on two.
+  const auto per_target = [&kernels](const char* stem, auto bench, const auto* input) {
+    for (const golden::VectorKernel& k : kernels) {
+      for (int threads : {1, 2}) {
+        const std::string name = std::string(stem) + "/" + k.name;
+        benchmark::RegisterBenchmark(name.c_str(), bench, input, k)
+            ->Threads(threads)
+            ->UseRealTime()
+            ->Unit(benchmark::kMillisecond);
+      }
     }
-  }
+  };
+  per_target("BM_VectorEmotions", tb::BM_VectorEmotions, &cycle);
   const tb::CompactCycle compact = tb::make_compact_cycle(1u << 20, 19);
-  for (const golden::VectorKernel& k : kernels) {
-    for (int threads : {1, 2}) {
-      const std::string name = "BM_CompactEmotions/" + std::string(k.name);
-      benchmark::RegisterBenchmark(name.c_str(), tb::BM_CompactEmotions, &compact, k)
-          ->Threads(threads)
-          ->UseRealTime()
-          ->Unit(benchmark::kMillisecond);
-    }
-  }
+  per_target("BM_CompactEmotions", tb::BM_CompactEmotions, &compact);
   benchmark::RegisterBenchmark("BM_VerilatedProcessor", tb::BM_VerilatedProcessor)
       ->Arg(1)
       ->Arg(8)

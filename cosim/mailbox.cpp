@@ -22,15 +22,12 @@ void Mailbox::update_irq() {
 }
 
 void Mailbox::b_transport(tlm::tlm_generic_payload& trans, sc_core::sc_time&) {
-  std::uint32_t offset;
-  if (!register_access(trans, 0x1F, offset)) return;
-  if (trans.is_write()) {
-    const std::uint32_t v = payload_word(trans);
-    switch (offset) {
-      case EMO_MBOX_POINTER:
-        pointer_ = v;
-        break;
-      case EMO_MBOX_COMMAND:
+  serve_registers(
+      trans, 0x1F,
+      [this](std::uint32_t offset, std::uint32_t v) {
+        if (offset == EMO_MBOX_POINTER) pointer_ = v;
+        if (offset == EMO_MBOX_INTMASK) int_mask_ = v & (EMO_MBOX_INT_MESSAGE | EMO_MBOX_INT_SPACE);
+        if (offset != EMO_MBOX_COMMAND) return;  // Status is read-only
         if (pending_) {
           ++refused_;  // the Altera core drops a message written while full
         } else {
@@ -38,34 +35,15 @@ void Mailbox::b_transport(tlm::tlm_generic_payload& trans, sc_core::sc_time&) {
           pending_ = true;
           ++posted_;
         }
-        break;
-      case EMO_MBOX_INTMASK:
-        int_mask_ = v & (EMO_MBOX_INT_MESSAGE | EMO_MBOX_INT_SPACE);
-        break;
-      default:
-        break;  // Status is read-only
-    }
-  } else {
-    std::uint32_t v = 0;
-    switch (offset) {
-      case EMO_MBOX_POINTER:
-        v = pointer_;
-        break;
-      case EMO_MBOX_COMMAND:
-        v = command_;
-        pending_ = false;
-        break;
-      case EMO_MBOX_STATUS:
-        v = status();
-        break;
-      case EMO_MBOX_INTMASK:
-        v = int_mask_;
-        break;
-      default:
-        break;
-    }
-    set_payload_word(trans, v);
-  }
+      },
+      [this](std::uint32_t offset) {
+        const std::uint32_t v = register_value(offset, {{EMO_MBOX_POINTER, pointer_},
+                                                        {EMO_MBOX_COMMAND, command_},
+                                                        {EMO_MBOX_STATUS, status()},
+                                                        {EMO_MBOX_INTMASK, int_mask_}});
+        if (offset == EMO_MBOX_COMMAND) pending_ = false;  // reading the command frees the box
+        return v;
+      });
   update_irq();
 }
 

@@ -34,6 +34,21 @@ inline void set_payload_word(tlm::tlm_generic_payload& trans, std::uint32_t v) {
   std::memcpy(trans.get_data_ptr(), &v, 4);
 }
 
+// Serves one access to a register block at `trans`'s address within `base_mask`: a write calls
+// `write(offset, value)`, a read answers `read(offset)`; an access that is not one aligned word
+// gets an address error and reaches neither.
+template <class Write, class Read>
+void serve_registers(tlm::tlm_generic_payload& trans, std::uint64_t base_mask, Write write,
+                     Read read) {
+  std::uint32_t offset;
+  if (!register_access(trans, base_mask, offset)) return;
+  if (trans.is_write()) {
+    write(offset, payload_word(trans));
+  } else {
+    set_payload_word(trans, read(offset));
+  }
+}
+
 // A register block's readable words, as (offset, value) pairs: the value of the one at `offset`,
 // 0 where the block has none (reads of an unmapped word return 0, as on Avalon's simple slaves).
 inline std::uint32_t register_value(

@@ -18,49 +18,48 @@ ResultEngine::ResultEngine(sc_core::sc_module_name name, IrqLine& irq, std::size
 }
 
 void ResultEngine::reg_transport(tlm::tlm_generic_payload& trans, sc_time&) {
-  std::uint32_t offset;
-  if (!register_access(trans, 0xFF, offset)) return;
-  if (trans.is_write()) {
-    const std::uint32_t v = payload_word(trans);
-    switch (offset) {
-      case EMO_RESULT_CONTROL:
-        control_irq_enable_ = v & EMO_CONTROL_IRQ_ENABLE;
-        if (v & EMO_CONTROL_ABORT) {
-          started_ = false;
-          finished_ = true;
-          status_ &= ~EMO_STATUS_BUSY;
-          burst_.clear();
+  serve_registers(
+      trans, 0xFF,
+      [this](std::uint32_t offset, std::uint32_t v) {
+        switch (offset) {
+          case EMO_RESULT_CONTROL:
+            control_irq_enable_ = v & EMO_CONTROL_IRQ_ENABLE;
+            if (v & EMO_CONTROL_ABORT) {
+              started_ = false;
+              finished_ = true;
+              status_ &= ~EMO_STATUS_BUSY;
+              burst_.clear();
+            }
+            if (v & EMO_CONTROL_START) {
+              started_ = true;
+              finished_ = false;
+              status_ = EMO_STATUS_BUSY;
+              accepted_ = written_ = 0;
+              burst_.clear();
+            }
+            break;
+          case EMO_RESULT_STATUS:
+            status_ &= ~(v & (EMO_STATUS_DONE | EMO_STATUS_ERROR));
+            irq_.set(false);
+            break;
+          case EMO_RESULT_HOST_LO:
+            host_address_ = (host_address_ & ~0xFFFFFFFFull) | v;
+            break;
+          case EMO_RESULT_HOST_HI:
+            host_address_ = (host_address_ & 0xFFFFFFFFull) | std::uint64_t{v} << 32;
+            break;
+          default:
+            store_register(offset, v, {{EMO_RESULT_COUNT, &count_}});
         }
-        if (v & EMO_CONTROL_START) {
-          started_ = true;
-          finished_ = false;
-          status_ = EMO_STATUS_BUSY;
-          accepted_ = written_ = 0;
-          burst_.clear();
-        }
-        break;
-      case EMO_RESULT_STATUS:
-        status_ &= ~(v & (EMO_STATUS_DONE | EMO_STATUS_ERROR));
-        irq_.set(false);
-        break;
-      case EMO_RESULT_HOST_LO:
-        host_address_ = (host_address_ & ~0xFFFFFFFFull) | v;
-        break;
-      case EMO_RESULT_HOST_HI:
-        host_address_ = (host_address_ & 0xFFFFFFFFull) | std::uint64_t{v} << 32;
-        break;
-      default:
-        store_register(offset, v, {{EMO_RESULT_COUNT, &count_}});
-    }
-    return;
-  }
-  const std::uint32_t v =
-      register_value(offset, {{EMO_RESULT_STATUS, status_},
-                              {EMO_RESULT_HOST_LO, static_cast<std::uint32_t>(host_address_)},
-                              {EMO_RESULT_HOST_HI, static_cast<std::uint32_t>(host_address_ >> 32)},
-                              {EMO_RESULT_COUNT, count_},
-                              {EMO_RESULT_COUNT_DONE, static_cast<std::uint32_t>(written_)}});
-  set_payload_word(trans, v);
+      },
+      [this](std::uint32_t offset) {
+        return register_value(
+            offset, {{EMO_RESULT_STATUS, status_},
+                     {EMO_RESULT_HOST_LO, static_cast<std::uint32_t>(host_address_)},
+                     {EMO_RESULT_HOST_HI, static_cast<std::uint32_t>(host_address_ >> 32)},
+                     {EMO_RESULT_COUNT, count_},
+                     {EMO_RESULT_COUNT_DONE, static_cast<std::uint32_t>(written_)}});
+      });
 }
 
 void ResultEngine::accept(const ResultRecord& record, const sc_time& t) {

@@ -43,43 +43,42 @@ void StreamEngine::reset_stream() {
 }
 
 void StreamEngine::reg_transport(tlm::tlm_generic_payload& trans, sc_time&) {
-  std::uint32_t offset;
-  if (!register_access(trans, 0xFF, offset)) return;
-  if (trans.is_write()) {
-    const std::uint32_t v = payload_word(trans);
-    switch (offset) {
-      case EMO_STREAM_CONTROL:
-        control_irq_enable_ = v & EMO_CONTROL_IRQ_ENABLE;
-        if (v & EMO_CONTROL_ABORT) abort();
-        if (v & EMO_CONTROL_START) start();
-        break;
-      case EMO_STREAM_STATUS:
-        status_ &= ~(v & (EMO_STATUS_DONE | EMO_STATUS_ERROR | 0xFF00u));
-        if (!(status_ & EMO_STATUS_ERROR)) status_ &= ~0xFF00u;
-        irq_.set(false);
-        break;
-      default:
-        store_register(offset, v,
-                       {{EMO_STREAM_REPLICAS, &replicas_},
-                        {EMO_STREAM_BEATS, &beats_},
-                        {EMO_STREAM_BYTES, &bytes_},
-                        {EMO_STREAM_CRC, &crc_expected_},
-                        {EMO_STREAM_SEQUENCE, &sequence_},
-                        {EMO_STREAM_FORM, &form_}});
-    }
-    return;
-  }
-  const std::uint32_t v = register_value(
-      offset, {{EMO_STREAM_STATUS, status_},
-               {EMO_STREAM_REPLICAS, replicas_},
-               {EMO_STREAM_BEATS, beats_},
-               {EMO_STREAM_BYTES, bytes_},
-               {EMO_STREAM_CRC, crc_expected_},
-               {EMO_STREAM_SEQUENCE, sequence_},
-               {EMO_STREAM_FORM, form_},
-               {EMO_STREAM_BEATS_DONE, static_cast<std::uint32_t>(beats_delivered_)},
-               {EMO_STREAM_BYTES_DONE, static_cast<std::uint32_t>(bytes_received_)}});
-  set_payload_word(trans, v);
+  serve_registers(
+      trans, 0xFF,
+      [this](std::uint32_t offset, std::uint32_t v) {
+        switch (offset) {
+          case EMO_STREAM_CONTROL:
+            control_irq_enable_ = v & EMO_CONTROL_IRQ_ENABLE;
+            if (v & EMO_CONTROL_ABORT) abort();
+            if (v & EMO_CONTROL_START) start();
+            break;
+          case EMO_STREAM_STATUS:
+            status_ &= ~(v & (EMO_STATUS_DONE | EMO_STATUS_ERROR | 0xFF00u));
+            if (!(status_ & EMO_STATUS_ERROR)) status_ &= ~0xFF00u;
+            irq_.set(false);
+            break;
+          default:
+            store_register(offset, v,
+                           {{EMO_STREAM_REPLICAS, &replicas_},
+                            {EMO_STREAM_BEATS, &beats_},
+                            {EMO_STREAM_BYTES, &bytes_},
+                            {EMO_STREAM_CRC, &crc_expected_},
+                            {EMO_STREAM_SEQUENCE, &sequence_},
+                            {EMO_STREAM_FORM, &form_}});
+        }
+      },
+      [this](std::uint32_t offset) {
+        return register_value(
+            offset, {{EMO_STREAM_STATUS, status_},
+                     {EMO_STREAM_REPLICAS, replicas_},
+                     {EMO_STREAM_BEATS, beats_},
+                     {EMO_STREAM_BYTES, bytes_},
+                     {EMO_STREAM_CRC, crc_expected_},
+                     {EMO_STREAM_SEQUENCE, sequence_},
+                     {EMO_STREAM_FORM, form_},
+                     {EMO_STREAM_BEATS_DONE, static_cast<std::uint32_t>(beats_delivered_)},
+                     {EMO_STREAM_BYTES_DONE, static_cast<std::uint32_t>(bytes_received_)}});
+      });
 }
 
 void StreamEngine::start() {

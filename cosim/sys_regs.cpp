@@ -12,18 +12,18 @@ SysRegs::SysRegs(sc_core::sc_module_name name, int replicas)
 }
 
 void SysRegs::b_transport(tlm::tlm_generic_payload& trans, sc_core::sc_time&) {
-  std::uint32_t offset;
-  if (!register_access(trans, 0xFF, offset)) return;
-  if (trans.is_write()) {
-    const std::uint32_t v = payload_word(trans);
-    store_register(offset, v, {{EMO_SYS_FW_STATE, &fw_state_}, {EMO_SYS_FW_COMMAND, &fw_command_}});
-    changed_.notify(sc_core::SC_ZERO_TIME);
-    return;
-  }
-  const std::uint32_t v = register_value(offset, {{EMO_SYS_FW_STATE, fw_state_},
-                                                  {EMO_SYS_FW_COMMAND, fw_command_},
-                                                  {EMO_SYS_REPLICAS, replicas_}});
-  set_payload_word(trans, v);
+  serve_registers(
+      trans, 0xFF,
+      [this](std::uint32_t offset, std::uint32_t v) {
+        store_register(offset, v,
+                       {{EMO_SYS_FW_STATE, &fw_state_}, {EMO_SYS_FW_COMMAND, &fw_command_}});
+        changed_.notify(sc_core::SC_ZERO_TIME);
+      },
+      [this](std::uint32_t offset) {
+        return register_value(offset, {{EMO_SYS_FW_STATE, fw_state_},
+                                       {EMO_SYS_FW_COMMAND, fw_command_},
+                                       {EMO_SYS_REPLICAS, replicas_}});
+      });
 }
 
 const char* firmware_state_name(std::uint32_t state) {

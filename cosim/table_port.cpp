@@ -43,20 +43,18 @@ void TablePort::take_word(std::uint32_t word) {
 }
 
 void TablePort::reg_transport(tlm::tlm_generic_payload& trans, sc_core::sc_time&) {
-  std::uint32_t offset;
-  if (!register_access(trans, 0xFF, offset)) return;
-  if (trans.is_write()) {
-    const std::uint32_t v = payload_word(trans);
-    if (offset == EMO_TABLE_CONTROL && (v & EMO_TABLE_CONTROL_CLEAR)) clear();
-    if (offset == EMO_TABLE_DATA) take_word(v);
-    return;
-  }
-  const std::uint32_t v =
-      register_value(offset, {{EMO_TABLE_ENTRIES, entries_},
-                              {EMO_TABLE_CRC, crc_},
-                              {EMO_TABLE_DEPTH, depth_},
-                              {EMO_TABLE_STATUS, refused_ ? EMO_STATUS_ERROR : 0u}});
-  set_payload_word(trans, v);
+  serve_registers(
+      trans, 0xFF,
+      [this](std::uint32_t offset, std::uint32_t v) {
+        if (offset == EMO_TABLE_CONTROL && (v & EMO_TABLE_CONTROL_CLEAR)) clear();
+        if (offset == EMO_TABLE_DATA) take_word(v);
+      },
+      [this](std::uint32_t offset) {
+        return register_value(offset, {{EMO_TABLE_ENTRIES, entries_},
+                                       {EMO_TABLE_CRC, crc_},
+                                       {EMO_TABLE_DEPTH, depth_},
+                                       {EMO_TABLE_STATUS, refused_ ? EMO_STATUS_ERROR : 0u}});
+      });
 }
 
 }  // namespace emo::cosim

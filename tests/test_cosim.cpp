@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <initializer_list>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -242,22 +243,26 @@ TEST(CosimLinkTiming, TwoMillionContributionsMatchTheArithmetic) {
 
 std::vector<AttentionCycle> small_trace() { return load("agent_simple_stressed_0.1.bin"); }
 
+// Runs the small trace's first cycle with `config`'s fault: the run fails, and the cycle's error
+// holds each of `expected`; returns the summary for further checks.
+Summary expect_fault(const PlatformConfig& config, std::initializer_list<const char*> expected) {
+  const Summary s = run_in_child(config, {small_trace().front()});
+  EXPECT_EQ(s.at("ok"), "0");
+  for (const char* text : expected)
+    EXPECT_NE(s.at("c0.error").find(text), std::string::npos) << s.at("c0.error");
+  return s;
+}
+
 TEST(CosimFaults, ShortTransferEndsInAStreamTimeout) {
   auto c = config_for("stratix4-pcie", 1);
   c.faults.keep_stream_bytes = 20000;
-  const Summary s = run_in_child(c, {small_trace().front()});
-  EXPECT_EQ(s.at("ok"), "0");
-  EXPECT_NE(s.at("c0.error").find("timeout in stage WAIT_STREAM"), std::string::npos)
-      << s.at("c0.error");
-  EXPECT_NE(s.at("c0.error").find("bytes received"), std::string::npos) << s.at("c0.error");
+  expect_fault(c, {"timeout in stage WAIT_STREAM", "bytes received"});
 }
 
 TEST(CosimFaults, CorruptedTransferFailsTheChecksum) {
   auto c = config_for("stratix4-pcie", 1);
   c.faults.flip_stream_byte = 1000;
-  const Summary s = run_in_child(c, {small_trace().front()});
-  EXPECT_EQ(s.at("ok"), "0");
-  EXPECT_NE(s.at("c0.error").find("CRC-32 mismatch"), std::string::npos) << s.at("c0.error");
+  expect_fault(c, {"CRC-32 mismatch"});
 }
 
 // The compact stream's table: a load that arrives corrupted or short fails its CRC-32 at the
@@ -272,52 +277,33 @@ PlatformConfig compact_config() {
 TEST(CosimFaults, AFlippedTableBitIsAReportedTableFault) {
   auto c = compact_config();
   c.faults.flip_table_byte = 7;
-  const Summary s = run_in_child(c, {small_trace().front()});
-  EXPECT_EQ(s.at("ok"), "0");
-  EXPECT_NE(s.at("c0.error").find("parameter table load failed: CRC-32 mismatch"),
-            std::string::npos)
-      << s.at("c0.error");
+  const Summary s = expect_fault(c, {"parameter table load failed: CRC-32 mismatch"});
   EXPECT_EQ(s.at("c0.matched"), "0");  // nothing ran on the bad table
 }
 
 TEST(CosimFaults, AShortTableLoadIsAReportedTableFault) {
   auto c = compact_config();
   c.faults.keep_table_bytes = 50;  // two and a half of the entries
-  const Summary s = run_in_child(c, {small_trace().front()});
-  EXPECT_EQ(s.at("ok"), "0");
-  EXPECT_NE(s.at("c0.error").find("parameter table load failed"), std::string::npos)
-      << s.at("c0.error");
+  expect_fault(c, {"parameter table load failed"});
 }
 
 TEST(CosimFaults, AnIndexBeyondTheLoadedTableIsRefusedByTheStreamEngine) {
   auto c = compact_config();
   c.faults.skip_table_load = true;
-  const Summary s = run_in_child(c, {small_trace().front()});
-  EXPECT_EQ(s.at("ok"), "0");
-  EXPECT_NE(
-      s.at("c0.error").find("a compact slot names an entry beyond the loaded parameter table"),
-      std::string::npos)
-      << s.at("c0.error");
+  expect_fault(c, {"a compact slot names an entry beyond the loaded parameter table"});
 }
 
 TEST(CosimFaults, HungFirmwareEndsInAHostTimeout) {
   auto c = config_for("stratix4-pcie", 1);
   c.faults.nios_hang_after_commands = 2;  // answers PING, then stops at RUN1
-  const Summary s = run_in_child(c, {small_trace().front()});
-  EXPECT_EQ(s.at("ok"), "0");
-  EXPECT_NE(s.at("c0.error").find("no answer from the Nios II firmware"), std::string::npos)
-      << s.at("c0.error");
   // It stopped right after taking the command, so its state register still says so.
-  EXPECT_NE(s.at("c0.error").find("firmware state IDLE"), std::string::npos) << s.at("c0.error");
+  expect_fault(c, {"no answer from the Nios II firmware", "firmware state IDLE"});
 }
 
 TEST(CosimFaults, HungProcessorEndsInAFirmwareTimeoutNamingTheStage) {
   auto c = config_for("stratix4-pcie", 1);
   c.faults.processor_hang_after_cycles = 300;
-  const Summary s = run_in_child(c, {small_trace().front()});
-  EXPECT_EQ(s.at("ok"), "0");
-  EXPECT_NE(s.at("c0.error").find("timeout in stage WAIT_STREAM"), std::string::npos)
-      << s.at("c0.error");
+  expect_fault(c, {"timeout in stage WAIT_STREAM"});
 }
 
 TEST(CosimFaults, UnknownCommandGetsAnErrorStatus) {
