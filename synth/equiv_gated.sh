@@ -32,6 +32,14 @@ for p in $operands; do
   conns="$conns, .$p"
 done
 
+# The control state of both copies is proved equal alongside (it is in every reachable state: both
+# leave reset alike and advance on the same enables); without it the induction starts from states
+# where the two balance rings' pointers differ or lie outside the ring, which no run reaches.
+strengthen=""
+for r in valid_q u_balance.gen_regs.gen_valid.valid_q u_balance.gen_regs.gen_ring.ptr_q; do
+  strengthen="$strengthen -prove u_gated.$r u_ungated.$r"
+done
+
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 mkdir -p "$tmp/miter"
@@ -56,6 +64,6 @@ script="$(elaborate -DEMO_UNGATED_STAGES ungated) $(elaborate '' gated)
   design -copy-from gated -as ${unit}_gated ${unit}_gated;
   read_verilog -sv -formal $tmp/miter/miter.sv; hierarchy -check -top miter; proc; flatten; opt;
   memory_map; opt; async2sync; dffunmap;
-  sat -tempinduct -prove-asserts -set-init-zero -maxsteps $steps -verify"
+  sat -tempinduct -prove-asserts $strengthen -set-init-zero -maxsteps $steps -verify"
 "$node" synth/yosys.mjs --in hdl --in "$tmp/miter" -- ${EMO_EQUIV_QUIET--q} -p "$script"
 echo "yosys: $unit gated and ungated proved equivalent (temporal induction)"
