@@ -22,8 +22,9 @@ scratch=$(mktemp -d /tmp/emocosim_lane_lock_mutation.XXXXXX)
 trap 'rm -rf "$scratch"' EXIT
 fail_setup() { echo "rtl_lane_lock_mutation: $*" >&2; exit 2; }
 
-original='  assign take_beat   = replicas_en && head_valid && (lanes_free || beat_lane_q == phase_q);'
-mutant='  assign take_beat   = replicas_en && head_valid;'
+# The lane lock is the second line of take_beat's assignment; the mutant drops it.
+original='                       (lanes_free || beat_lane_q == phase_q);'
+mutant="                       1'b1;"
 filter='Replicas/EmoProcessorRtl.BackpressureChangesNothing/R1:Replicas/EmoProcessorRtl.BackpressureChangesNothing/R2'
 
 # The working tree's files as they stand, tracked and new, without what git ignores (build trees,
