@@ -47,8 +47,6 @@ class FaultInjector : public sc_core::sc_module {
   // processor that stops taking beats.
   void arm(NiosCpu& nios, ProcessorModel& processor) const;
 
-  const std::vector<WriteFault>& write_faults() const { return write_faults_; }
-
  private:
   void b_transport(tlm::tlm_generic_payload& trans, sc_core::sc_time& delay);
   unsigned int transport_dbg(tlm::tlm_generic_payload& trans);

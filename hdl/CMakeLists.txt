@@ -3,7 +3,7 @@
 # processor with R replicas), all in one library so the Verilator runtime is linked once.
 # The RTL file list is hdl/files.f (paths relative to the repository root), shared with
 # hdl/lint.sh and any other tool; a line that is blank or starts with // is not a path.
-file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/files.f RTL_SOURCES REGEX "^[ \t]*[^/ \t]")
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/files.f RTL_SOURCES ENCODING UTF-8 REGEX "^[ \t]*[^/ \t]")
 list(TRANSFORM RTL_SOURCES STRIP)
 list(TRANSFORM RTL_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/files.f)

@@ -33,38 +33,31 @@ module emo_param_table #(
     localparam int unsigned PortA = PortsPerCopy * c;
     localparam int unsigned PortB = PortA + 1;
 
+    // An odd ReadPorts leaves the last copy's port B without a slot: it never reads.
+    localparam bit HasPortB = PortB < ReadPorts;
+    localparam int unsigned PortBSlot = HasPortB ? PortB : PortA;
+
     logic [EntryWidth-1:0] a_rdata, b_rdata;
 
-    if (PortB < ReadPorts) begin : gen_port_b
-      emo_param_ram #(.Width(EntryWidth), .Depth(Depth), .AddrW(IndexW)) u_ram (
-        .clk_i,
-        .a_we_i   (we_i),
-        .a_re_i   (re_i),
-        .a_addr_i (we_i ? waddr_i : raddr_i[PortA]),
-        .a_wdata_i(wdata_i),
-        .a_rdata_o(a_rdata),
-        .b_re_i   (re_i),
-        .b_addr_i (raddr_i[PortB]),
-        .b_rdata_o(b_rdata)
-      );
+    emo_param_ram #(.Width(EntryWidth), .Depth(Depth), .AddrW(IndexW)) u_ram (
+      .clk_i,
+      .a_we_i   (we_i),
+      .a_re_i   (re_i),
+      .a_addr_i (we_i ? waddr_i : raddr_i[PortA]),
+      .a_wdata_i(wdata_i),
+      .a_rdata_o(a_rdata),
+      .b_re_i   (HasPortB && re_i),
+      .b_addr_i (raddr_i[PortBSlot]),
+      .b_rdata_o(b_rdata)
+    );
+    assign rdata_o[PortA] = a_rdata;
+
+    if (HasPortB) begin : gen_port_b
       assign rdata_o[PortB] = b_rdata;
     end else begin : gen_port_a_only
-      // An odd ReadPorts: the last copy's port B reads nothing.
-      emo_param_ram #(.Width(EntryWidth), .Depth(Depth), .AddrW(IndexW)) u_ram (
-        .clk_i,
-        .a_we_i   (we_i),
-        .a_re_i   (re_i),
-        .a_addr_i (we_i ? waddr_i : raddr_i[PortA]),
-        .a_wdata_i(wdata_i),
-        .a_rdata_o(a_rdata),
-        .b_re_i   (1'b0),
-        .b_addr_i ('0),
-        .b_rdata_o(b_rdata)
-      );
       logic unused_b_rdata;
       assign unused_b_rdata = ^b_rdata;
     end
-    assign rdata_o[PortA] = a_rdata;
   end
 
   if (Depth < 2 || (1 << IndexW) < Depth) begin : gen_depth_check

@@ -7,6 +7,8 @@
 #include <unistd.h>
 
 #include <exception>
+#include <map>
+#include <sstream>
 #include <string>
 
 namespace emo::test {
@@ -45,6 +47,19 @@ inline std::string in_child(Body body) {
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
     out += "child_status=" + std::to_string(status) + "\n";
   return out;
+}
+
+// What a child sends back: one `key=value` a line, the value to the line's end.
+using Summary = std::map<std::string, std::string>;
+
+inline Summary parse_summary(const std::string& text) {
+  Summary s;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    const auto eq = line.find('=');
+    if (eq != std::string::npos) s[line.substr(0, eq)] = line.substr(eq + 1);
+  }
+  return s;
 }
 
 }  // namespace emo::test

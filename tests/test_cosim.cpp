@@ -42,17 +42,8 @@ namespace {
 
 const std::string Traces = EMO_SOURCE_DIR "/workload/traces/";
 
-using Summary = std::map<std::string, std::string>;
-
-Summary parse(const std::string& text) {
-  Summary s;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) {
-    const auto eq = line.find('=');
-    if (eq != std::string::npos) s[line.substr(0, eq)] = line.substr(eq + 1);
-  }
-  return s;
-}
+using test::parse_summary;
+using test::Summary;
 
 std::string summarize(const PlatformReport& r) {
   std::ostringstream o;
@@ -88,7 +79,7 @@ std::vector<AttentionCycle> load(const std::string& name) {
 }
 
 Summary run_in_child(const PlatformConfig& config, const std::vector<AttentionCycle>& cycles) {
-  return parse(test::in_child([&] { return summarize(run_platform(config, cycles)); }));
+  return parse_summary(test::in_child([&] { return summarize(run_platform(config, cycles)); }));
 }
 
 PlatformConfig config_for(const std::string& platform, int replicas) {
@@ -217,7 +208,7 @@ TEST(CosimLinkTiming, TwoMillionContributionsMatchTheArithmetic) {
   constexpr std::size_t Chunk = 64 * 1024;
   for (const char* name : {"pcie-paper", "ethernet-10g", "pcie-gen3-x8"}) {
     const paper::LinkPreset& preset = paper::find_link(name);
-    const Summary s = parse(test::in_child([&] {
+    const Summary s = parse_summary(test::in_child([&] {
       LinkBench bench("bench", preset, Bytes, Chunk);
       sc_core::sc_start();
       std::ostringstream o;
@@ -547,11 +538,11 @@ TEST(CosimShortcuts, OffGiveTheSameResultsCyclesAndTe) {
                              " R=" + std::to_string(k.replicas) +
                              (k.keep_stream_bytes ? " (stream cut)" : "");
     const Summary fast =
-        parse(test::in_child([&] { return exact_summary(run_platform(config, cycles)); }));
+        parse_summary(test::in_child([&] { return exact_summary(run_platform(config, cycles)); }));
     PlatformConfig no_skip = config;
     no_skip.skip_idle_rounds = false;
     const Summary every =
-        parse(test::in_child([&] { return exact_summary(run_platform(no_skip, cycles)); }));
+        parse_summary(test::in_child([&] { return exact_summary(run_platform(no_skip, cycles)); }));
     ASSERT_EQ(fast.at("ok"), k.keep_stream_bytes ? "0" : "1") << what;
     ASSERT_EQ(every.at("ok"), fast.at("ok")) << what << " without the idle-round skip";
     ASSERT_EQ(every.at("cycles"), fast.at("cycles")) << what;
@@ -569,7 +560,7 @@ TEST(CosimShortcuts, OffGiveTheSameResultsCyclesAndTe) {
     if (k.replicas == ungated) {
       PlatformConfig reference_config = config;
       reference_config.stage_gating = verilated::StageGating::Ungated;
-      const Summary reference = parse(
+      const Summary reference = parse_summary(
           test::in_child([&] { return exact_summary(run_platform(reference_config, cycles)); }));
       ASSERT_EQ(reference.at("cycles"), fast.at("cycles")) << what << " ungated";
       for (std::size_t i = 0; i < ran; ++i) {

@@ -104,20 +104,12 @@ std::string injector_run(const FaultInjection& faults, std::uint64_t bytes, std:
   });
 }
 
-std::map<std::string, std::string> parse(const std::string& text) {
-  std::map<std::string, std::string> s;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) {
-    const auto eq = line.find('=');
-    if (eq != std::string::npos) s[line.substr(0, eq)] = line.substr(eq + 1);
-  }
-  return s;
-}
+using test::parse_summary;
 
 constexpr std::uint64_t Bytes = 10000, Packet = 256;
 
 TEST(FaultInjector, ForwardsEveryByteUntouchedWithoutAFault) {
-  auto s = parse(injector_run({}, Bytes, Packet));
+  auto s = parse_summary(injector_run({}, Bytes, Packet));
   EXPECT_EQ(s["window"], std::to_string(Bytes));
   EXPECT_EQ(s["differ"], "");
   EXPECT_EQ(s["outside"], std::to_string(Bytes));
@@ -128,7 +120,7 @@ TEST(FaultInjector, TruncationDeliversExactlyTheFirstBytesOfTheWindowAcrossPacke
   for (std::uint64_t keep : {std::uint64_t{0}, std::uint64_t{1000}, Bytes - 1}) {
     FaultInjection f;
     f.keep_stream_bytes = keep;
-    auto s = parse(injector_run(f, Bytes, Packet));
+    auto s = parse_summary(injector_run(f, Bytes, Packet));
     EXPECT_EQ(s["window"], std::to_string(keep)) << keep;
     EXPECT_EQ(s["differ"], "") << keep;
     EXPECT_EQ(s["host_kept"], "1") << keep;
@@ -140,7 +132,7 @@ TEST(FaultInjector, FlipChangesBitZeroOfOneByteCountedAcrossPacketsAndNotTheHost
   for (std::uint64_t offset : {std::uint64_t{0}, Packet - 1, Packet, std::uint64_t{7777}}) {
     FaultInjection f;
     f.flip_stream_byte = offset;
-    auto s = parse(injector_run(f, Bytes, Packet));
+    auto s = parse_summary(injector_run(f, Bytes, Packet));
     EXPECT_EQ(s["window"], std::to_string(Bytes));
     EXPECT_EQ(s["differ"], std::to_string(offset) + ":1 ") << offset;
     EXPECT_EQ(s["host_kept"], "1");
@@ -152,7 +144,7 @@ TEST(FaultInjector, TableFaultsApplyToTheTableRegionOnly) {
   FaultInjection f;
   f.flip_table_byte = 5;
   f.keep_table_bytes = 10;
-  auto s = parse(injector_run(f, Bytes, Packet));
+  auto s = parse_summary(injector_run(f, Bytes, Packet));
   EXPECT_EQ(s["window"], std::to_string(Bytes)) << "the stream window is not the table's";
   EXPECT_EQ(s["differ"], "");
 }
@@ -232,7 +224,7 @@ std::string checker_run(const std::vector<std::size_t>& corrupt, std::size_t dro
 }
 
 TEST(CycleChecker, MatchesEveryRecordOfACorrectProcessor) {
-  auto s = parse(checker_run({}, 0));
+  auto s = parse_summary(checker_run({}, 0));
   ASSERT_TRUE(s.count("emotions")) << s["exception"];
   EXPECT_EQ(s["matched"], s["emotions"]);
   EXPECT_EQ(s["mismatched"], "0");
@@ -242,7 +234,7 @@ TEST(CycleChecker, MatchesEveryRecordOfACorrectProcessor) {
 }
 
 TEST(CycleChecker, CountsAWrongBitAsAMismatchAndALostRecordAsMissing) {
-  auto s = parse(checker_run({3, 10}, 2));
+  auto s = parse_summary(checker_run({3, 10}, 2));
   ASSERT_TRUE(s.count("emotions")) << s["exception"];
   const int emotions = std::stoi(s["emotions"]);
   EXPECT_EQ(s["mismatched"], "2");

@@ -52,8 +52,6 @@ class ModelInstance {
 
   Model& model() { return *model_; }
   const Model& model() const { return *model_; }
-  Model* operator->() { return model_.get(); }
-  const Model* operator->() const { return model_.get(); }
   VerilatedContext& context() { return *context_; }
   const VerilatedContext& context() const { return *context_; }
 
