@@ -234,7 +234,9 @@ std::vector<MulticoreMeasurement> measure_multicore_columns(const ReportOptions&
       measure_multicore(plan.scenarios, plan.core_counts, plan.kernels, o.seed, o.multicore_cycles,
                         0, !o.no_realtime, print_line);
   write_text_file(plan.multicore_csv, multicore_measurements_csv(multicore));
-  return multicore;
+  // The report is made from the measurements as recorded (9 significant digits), so that a later
+  // --reuse of the file, which reads them back, gives the same report to the last digit.
+  return read_multicore_measurements_csv(plan.multicore_csv);
 }
 
 // False when a run failed; each failure has had its line on stderr, and the points that finished
