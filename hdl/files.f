@@ -12,6 +12,7 @@ hdl/emo_pkg.sv
 hdl/fp_pipe.sv
 hdl/fp_class_cover.sv
 hdl/fp_round_cover.sv
+hdl/fp_round.sv
 hdl/fp_addsub.sv
 hdl/fp_mul.sv
 hdl/fp_div.sv

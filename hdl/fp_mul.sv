@@ -1,9 +1,14 @@
 // SPDX-License-Identifier: Apache-2.0
 // Pipelined binary32 multiplier: res_o = a_i * b_i.
 //
-// Stage 1 unpacks and forms the exact 48-bit product of the significands. Stage 2 normalizes it
-// (subnormal operands may leave leading zeros) and rounds; fp_round_pack denormalizes results below
-// the normal range. The remaining stages balance the unit to fp_pkg::MulLatency.
+// Each stage holds no more logic than the depth budget (docs/design.md §11, "The depth budget"):
+//   stage 1  unpack both operands
+//   stage 2  the exact 48-bit product of the significands (a DSP block between two registers),
+//            the result the operand classes fix, the product's exponent
+//   stage 3  the product's leading zeros (subnormal operands may leave some)
+//   stage 4  the normalizing shift
+//   stage 5  the bits below the guard bit into the sticky bit: what fp_round rounds
+// then fp_round's stages, and registers that balance the unit to fp_pkg::MulLatency.
 module fp_mul (
   input  logic        clk_i,
   input  logic        rst_ni,
@@ -15,102 +20,159 @@ module fp_mul (
   output logic [31:0] res_o
 );
 
-  localparam int unsigned ProdWidth = 2 * (fp_pkg::ManWidth + 1);
+  localparam int unsigned ProdWidth   = 2 * (fp_pkg::ManWidth + 1);
+  localparam int unsigned OwnStages   = 5;
+  localparam int unsigned BalanceRegs = fp_pkg::MulLatency - OwnStages - fp_pkg::RoundLatency;
+
+  typedef struct packed {
+    fp_pkg::fp_unpacked_t a;
+    fp_pkg::fp_unpacked_t b;
+  } operands_t;
 
   typedef struct packed {
     logic                 special;
     logic [31:0]          special_res;
     logic                 sign;
-    fp_pkg::wide_exp_t            exp;        // biased exponent of product bit ProdWidth-2
+    fp_pkg::wide_exp_t    exp;        // biased exponent of product bit ProdWidth-2
     logic [ProdWidth-1:0] prod;
   } product_t;
 
-  product_t prod_q;
-  logic     valid_q;
+  typedef struct packed {
+    product_t   p;
+    logic [6:0] lz;
+  } counted_t;
+
+  typedef struct packed {
+    logic                 special;
+    logic [31:0]          special_res;
+    logic                 sign;
+    fp_pkg::wide_exp_t    exp;        // biased exponent of norm's leading bit
+    logic [ProdWidth-1:0] norm;
+  } normalized_t;
+
+  typedef struct packed {
+    logic              special;
+    logic [31:0]       special_res;
+    fp_pkg::round_in_t r;
+  } to_round_t;
+
+  operands_t   operands_q;
+  product_t    product_q;
+  counted_t    counted_q;
+  normalized_t normalized_q;
+  to_round_t   to_round_q;
+  logic [OwnStages-1:0] valid_q;
 
   // Each stage is a function of the stage before it, computed only where its register loads or
   // its valid is set, so an idle stage costs a simulator one test of its valid bit.
-  function automatic product_t multiply(input logic [31:0] a_bits, input logic [31:0] b_bits);
-    fp_pkg::fp_unpacked_t a, b;
-    product_t     p;
-    a = fp_pkg::fp_unpack(a_bits);
-    b = fp_pkg::fp_unpack(b_bits);
-    p.sign    = a.sign ^ b.sign;
+  function automatic operands_t unpack(input logic [31:0] a_bits, input logic [31:0] b_bits);
+    operands_t o;
+    o.a    = fp_pkg::fp_unpack(a_bits);
+    o.b    = fp_pkg::fp_unpack(b_bits);
+    unpack = o;
+  endfunction
+
+  function automatic product_t multiply(input operands_t o);
+    product_t p;
+    p.sign    = o.a.sign ^ o.b.sign;
     p.special = 1'b1;
-    if (a.is_nan || b.is_nan || (a.is_inf && b.is_zero) || (a.is_zero && b.is_inf)) begin
+    if (o.a.is_nan || o.b.is_nan || (o.a.is_inf && o.b.is_zero) || (o.a.is_zero && o.b.is_inf)) begin
       p.special_res = fp_pkg::CanonicalNan;
-    end else if (a.is_inf || b.is_inf) begin
+    end else if (o.a.is_inf || o.b.is_inf) begin
       p.special_res = {p.sign, fp_pkg::ExpAllOnes, {fp_pkg::ManWidth{1'b0}}};
-    end else if (a.is_zero || b.is_zero) begin
+    end else if (o.a.is_zero || o.b.is_zero) begin
       p.special_res = {p.sign, 31'b0};
     end else begin
       p.special     = 1'b0;
       p.special_res = fp_pkg::PosZero;
     end
-    p.exp  = fp_pkg::wide_exp_t'(a.exp) + fp_pkg::wide_exp_t'(b.exp) - fp_pkg::wide_exp_t'(fp_pkg::Bias);
-    p.prod = ProdWidth'(a.sig) * ProdWidth'(b.sig);
+    p.exp = fp_pkg::wide_exp_t'(o.a.exp) + fp_pkg::wide_exp_t'(o.b.exp)
+          - fp_pkg::wide_exp_t'(fp_pkg::Bias);
+    p.prod   = ProdWidth'(o.a.sig) * ProdWidth'(o.b.sig);
     multiply = p;
   endfunction
 
-  // The product, normalized into what fp_round_pack rounds.
-  function automatic fp_pkg::round_in_t mul_normalize(input product_t p);
-    logic [ProdWidth-1:0] norm;
-    logic [6:0]           lz;
-    fp_pkg::round_in_t n;
-    lz   = fp_pkg::fp_lzc64({p.prod, {(64-ProdWidth){1'b0}}});
-    norm = p.prod << lz;
-    // Bit ProdWidth-2 of the raw product has the weight 2^(exp - Bias); after the shift the
-    // leading one sits at ProdWidth-1.
-    n.sign       = p.sign;
-    n.mag.exp    = p.exp + 1 - fp_pkg::wide_exp_t'(lz);
-    n.mag.sig    = norm[ProdWidth-1 -: fp_pkg::RoundSigWidth];
-    n.mag.sticky = |norm[ProdWidth-fp_pkg::RoundSigWidth-1:0];
-    mul_normalize = n;
+  function automatic counted_t count(input product_t p);
+    counted_t c;
+    c.p   = p;
+    c.lz  = fp_pkg::fp_lzc64_tree({p.prod, {(64-ProdWidth){1'b0}}});
+    count = c;
   endfunction
 
-  function automatic logic [31:0] normalize_round(input product_t p);
-    normalize_round = p.special ? p.special_res : fp_pkg::fp_round_pack(mul_normalize(p));
+  function automatic normalized_t normalize(input counted_t c);
+    normalized_t n;
+    n.special     = c.p.special;
+    n.special_res = c.p.special_res;
+    n.sign        = c.p.sign;
+    // Bit ProdWidth-2 of the raw product has the weight 2^(exp - Bias); after the shift the
+    // leading one sits at ProdWidth-1.
+    n.exp         = c.p.exp + 1 - fp_pkg::wide_exp_t'(c.lz);
+    n.norm        = c.p.prod << c.lz;
+    normalize     = n;
+  endfunction
+
+  function automatic to_round_t to_round(input normalized_t n);
+    to_round_t t;
+    t.special      = n.special;
+    t.special_res  = n.special_res;
+    t.r.sign       = n.sign;
+    t.r.mag.exp    = n.exp;
+    t.r.mag.sig    = n.norm[ProdWidth-1 -: fp_pkg::RoundSigWidth];
+    t.r.mag.sticky = |n.norm[ProdWidth-fp_pkg::RoundSigWidth-1:0];
+    to_round       = t;
   endfunction
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
-      valid_q <= 1'b0;
+      valid_q <= '0;
     end else if (en_i) begin
-      valid_q <= valid_i;
+      valid_q <= {valid_q[OwnStages-2:0], valid_i};
     end
   end
 
   always_ff @(posedge clk_i) begin
-    if (en_i && fp_pkg::stage_active(valid_i)) prod_q <= multiply(a_i, b_i);
+    if (en_i && fp_pkg::stage_active(valid_i)) operands_q <= unpack(a_i, b_i);
+    if (en_i && fp_pkg::stage_active(valid_q[0])) product_q <= multiply(operands_q);
+    if (en_i && fp_pkg::stage_active(valid_q[1])) counted_q <= count(product_q);
+    if (en_i && fp_pkg::stage_active(valid_q[2])) normalized_q <= normalize(counted_q);
+    if (en_i && fp_pkg::stage_active(valid_q[3])) to_round_q <= to_round(normalized_q);
   end
 
-  logic [31:0] mul_res;
-  // An if, not a ?: , so that a simulator evaluates the function only when the stage is valid.
-  always_comb begin
-    mul_res = '0;
-    if (fp_pkg::stage_active(valid_q)) mul_res = normalize_round(prod_q);
-  end
+  logic        rounded_valid;
+  logic [31:0] rounded;
+
+  fp_round u_round (
+    .clk_i,
+    .rst_ni,
+    .en_i,
+    .valid_i      (valid_q[OwnStages-1]),
+    .special_i    (to_round_q.special),
+    .special_res_i(to_round_q.special_res),
+    .round_in_i   (to_round_q.r),
+    .valid_o      (rounded_valid),
+    .res_o        (rounded)
+  );
 
   fp_pipe #(
     .Width(32),
-    .Depth(fp_pkg::MulLatency - 1)
+    .Depth(BalanceRegs)
   ) u_balance (
     .clk_i,
     .rst_ni,
     .en_i,
-    .valid_i(valid_q),
-    .data_i (mul_res),
+    .valid_i(rounded_valid),
+    .data_i (rounded),
     .valid_o,
     .data_o (res_o)
   );
 
 `ifdef EMO_COVER_UNITS
   // Cover points only (verilated for coverage): the operand and result classes, and the rounding
-  // decision on normalize_round's own normalization.
+  // decision on what fp_round rounds.
   fp_pkg::round_kind_t round_kind;
   always_comb begin
     round_kind = '0;
-    if (valid_q && !prod_q.special) round_kind = fp_pkg::fp_round_kind(mul_normalize(prod_q));
+    if (valid_q[OwnStages-1] && !to_round_q.special) round_kind = fp_pkg::fp_round_kind(to_round_q.r);
   end
 
   fp_class_cover u_cover_a (.clk_i, .valid_i(en_i && valid_i), .bits_i(a_i));

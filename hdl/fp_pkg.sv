@@ -8,6 +8,10 @@ package fp_pkg;
 
 `include "fp_unit_latencies.svh"
 
+  // Register stages of the rounding step every unit ends with (hdl/fp_round.sv): the shift that
+  // denormalizes, its sticky bits, the increment, the pack.
+  localparam int unsigned RoundLatency = 4;
+
   // A unit's stage computes and loads only while the operation in it is valid (as power-aware RTL
   // gates its registers), so that a simulator skips its logic on bubbles; what a stage holds
   // while invalid is never read. Verilated with +define+EMO_UNGATED_STAGES every stage computes
@@ -170,6 +174,46 @@ package fp_pkg;
     if (x[63:62] == '0) begin n = n + 7'd2;  x = x << 2;  end
     if (!x[63]) n = n + 7'd1;
     fp_lzc64 = (v == '0) ? 7'd64 : n;
+  endfunction
+
+  // Number of leading zeros of a 64-bit vector (64 for zero), as a tree: pairs of bits, then
+  // pairs of pairs, each node a zero flag and the count of its upper half or, where that is all
+  // zero, of its lower half. Six levels of two-input nodes, where fp_lzc64's search shifts between
+  // its six tests: the tree is the shallower logic, for the stages held to the depth budget.
+  function automatic logic [6:0] fp_lzc64_tree(input logic [63:0] v);
+    logic [31:0]      z1;
+    logic [31:0][0:0] c1;
+    logic [15:0]      z2;
+    logic [15:0][1:0] c2;
+    logic [7:0]       z3;
+    logic [7:0][2:0]  c3;
+    logic [3:0]       z4;
+    logic [3:0][3:0]  c4;
+    logic [1:0]       z5;
+    logic [1:0][4:0]  c5;
+    logic [5:0]       c6;
+    for (int unsigned i = 0; i < 32; i++) begin
+      z1[i] = !v[2*i+1] && !v[2*i];
+      c1[i] = !v[2*i+1];
+    end
+    for (int unsigned i = 0; i < 16; i++) begin
+      z2[i] = z1[2*i+1] && z1[2*i];
+      c2[i] = z1[2*i+1] ? {1'b1, c1[2*i]} : {1'b0, c1[2*i+1]};
+    end
+    for (int unsigned i = 0; i < 8; i++) begin
+      z3[i] = z2[2*i+1] && z2[2*i];
+      c3[i] = z2[2*i+1] ? {1'b1, c2[2*i]} : {1'b0, c2[2*i+1]};
+    end
+    for (int unsigned i = 0; i < 4; i++) begin
+      z4[i] = z3[2*i+1] && z3[2*i];
+      c4[i] = z3[2*i+1] ? {1'b1, c3[2*i]} : {1'b0, c3[2*i+1]};
+    end
+    for (int unsigned i = 0; i < 2; i++) begin
+      z5[i] = z4[2*i+1] && z4[2*i];
+      c5[i] = z4[2*i+1] ? {1'b1, c4[2*i]} : {1'b0, c4[2*i+1]};
+    end
+    c6 = z5[1] ? {1'b1, c5[0]} : {1'b0, c5[1]};
+    fp_lzc64_tree = (z5[1] && z5[0]) ? 7'd64 : {1'b0, c6};
   endfunction
 
   // Whether a stage whose operation is `valid` computes and loads this cycle.
