@@ -167,18 +167,20 @@ module fp_addsub (
   endfunction
 
   function automatic aligned_t align(input ordered_t r);
-    aligned_t al;
+    aligned_t              al;
+    logic [AlignWidth-1:0] dropped;
     al.f        = r.f;
     al.sign_big = r.sign_big;
     al.eff_sub  = r.eff_sub;
     al.exp_big  = r.exp_big;
     al.sig_big  = r.sig_big;
     al.sig_small = r.beyond ? '0 : r.sig_small >> r.distance;
-    al.dropped   = 1'b0;
-    // Each bit below the distance is dropped: one comparison of its index a bit, then their OR.
+    // Each bit below the distance is dropped: one comparison of its index a bit, then one OR of
+    // them all (a reduction, which synthesis builds as a tree, not a chain).
     for (int unsigned i = 0; i < AlignWidth; i++) begin
-      al.dropped = al.dropped | (r.sig_small[i] & (r.beyond || DistWidth'(i) < r.distance));
+      dropped[i] = r.sig_small[i] & (r.beyond || DistWidth'(i) < r.distance);
     end
+    al.dropped = |dropped;
     align = al;
   endfunction
 

@@ -6,8 +6,9 @@
 //   stage 2  the exact 48-bit product of the significands (a DSP block between two registers),
 //            the result the operand classes fix, the product's exponent
 //   stage 3  the product's leading zeros (subnormal operands may leave some)
-//   stage 4  the normalizing shift
-//   stage 5  the bits below the guard bit into the sticky bit: what fp_round rounds
+//   stage 4  the normalizing shift's multiple of 8
+//   stage 5  the rest of it, and the bits below the guard bit into the sticky bit: what fp_round
+//            rounds
 // then fp_round's stages, and registers that balance the unit to fp_pkg::MulLatency.
 module fp_mul (
   input  logic        clk_i,
@@ -46,8 +47,9 @@ module fp_mul (
     logic                 special;
     logic [31:0]          special_res;
     logic                 sign;
-    fp_pkg::wide_exp_t    exp;        // biased exponent of norm's leading bit
-    logic [ProdWidth-1:0] norm;
+    fp_pkg::wide_exp_t    exp;        // biased exponent of norm's leading bit, once shifted
+    logic [ProdWidth-1:0] norm;       // shifted by the multiple of 8 ...
+    logic [2:0]           shift_rest; // ... and this still to shift
   } normalized_t;
 
   typedef struct packed {
@@ -107,18 +109,21 @@ module fp_mul (
     // Bit ProdWidth-2 of the raw product has the weight 2^(exp - Bias); after the shift the
     // leading one sits at ProdWidth-1.
     n.exp         = c.p.exp + 1 - fp_pkg::wide_exp_t'(c.lz);
-    n.norm        = c.p.prod << c.lz;
+    n.norm        = c.p.prod << {c.lz[5:3], 3'b000};
+    n.shift_rest  = c.lz[2:0];
     normalize     = n;
   endfunction
 
   function automatic to_round_t to_round(input normalized_t n);
-    to_round_t t;
+    to_round_t            t;
+    logic [ProdWidth-1:0] norm;
+    norm           = n.norm << n.shift_rest;
     t.special      = n.special;
     t.special_res  = n.special_res;
     t.r.sign       = n.sign;
     t.r.mag.exp    = n.exp;
-    t.r.mag.sig    = n.norm[ProdWidth-1 -: fp_pkg::RoundSigWidth];
-    t.r.mag.sticky = |n.norm[ProdWidth-fp_pkg::RoundSigWidth-1:0];
+    t.r.mag.sig    = norm[ProdWidth-1 -: fp_pkg::RoundSigWidth];
+    t.r.mag.sticky = |norm[ProdWidth-fp_pkg::RoundSigWidth-1:0];
     to_round       = t;
   endfunction
 

@@ -5,8 +5,9 @@
 // normal range denormalized first; past the largest finite +-inf).
 //
 //   stage 1  the denormalizing shift: how far (0 unless the exponent is below 1), and exp 1
-//   stage 2  the shift, and the bits it drops into the sticky bit
-//   stage 3  the rounding increment, with both exponents the carry out of it may leave
+//   stage 2  the shift's multiple of 8, the bits the whole shift drops; the exponent's two
+//            rounding outcomes
+//   stage 3  the rest of the shift, and the rounding increment
 //   stage 4  the carry's renormalization, overflow to infinity, the pack, the unit's special result
 //
 // A unit hands in its result magnitude (round_in_i) or, for a result the operand classes fix
@@ -42,20 +43,26 @@ module fp_round (
     logic [ShiftWidth-1:0]   shift;  // right shift that denormalizes, at most SigWidth
   } shift_amount_t;
 
+  // The exponent field of the result, with and without a carry out of the rounding increment.
+  typedef struct packed {
+    logic [fp_pkg::ExpWidth-1:0] exp;
+    logic [fp_pkg::ExpWidth-1:0] exp_carry;
+    logic                        overflow;        // past the finite range without the carry ...
+    logic                        overflow_carry;  // ... and with it
+  } exp_outcomes_t;
+
   typedef struct packed {
     carry_t             c;
-    fp_pkg::wide_exp_t  exp;
-    fp_pkg::round_sig_t sig;         // denormalized: sig[0] the guard bit
-    logic               sticky;
-  } shifted_t;
+    exp_outcomes_t      e;
+    fp_pkg::round_sig_t sig;          // shifted by the multiple of 8
+    logic               sticky;       // with every bit the whole shift drops
+    logic [2:0]         shift_rest;   // the shift still to make
+  } coarse_t;
 
   typedef struct packed {
     carry_t                      c;
+    exp_outcomes_t               e;
     logic [fp_pkg::ManWidth+1:0] rounded;     // {carry, integer bit, fraction}
-    logic [fp_pkg::ExpWidth-1:0] exp;         // the exponent field without a carry ...
-    logic [fp_pkg::ExpWidth-1:0] exp_carry;   // ... and with one
-    logic                        overflow;    // the exponent is past the finite range ...
-    logic                        overflow_carry;  // ... once the carry is added
   } rounded_t;
 
   function automatic shift_amount_t shift_amount(input logic special, input logic [31:0] special_res,
@@ -76,32 +83,39 @@ module fp_round (
     shift_amount = s;
   endfunction
 
-  function automatic shifted_t denormalize(input shift_amount_t s);
-    shifted_t d;
-    logic     dropped;
-    dropped = 1'b0;
-    // Each bit below the shift is dropped: one comparison of its index a bit, then their OR.
-    for (int unsigned i = 0; i < SigWidth; i++) begin
-      dropped = dropped | (s.sig[i] & (ShiftWidth'(i) < s.shift));
-    end
-    d.c      = s.c;
-    d.exp    = s.exp;
-    d.sig    = s.sig >> s.shift;
-    d.sticky = s.sticky | dropped;
-    denormalize = d;
+  // The bits of `sig` below `shift` (a shift right drops them): one comparison of its index a
+  // bit, then one OR of them all (a reduction, which synthesis builds as a tree, not a chain).
+  function automatic logic dropped_bits(input fp_pkg::round_sig_t sig, input logic [ShiftWidth-1:0] shift);
+    logic [SigWidth-1:0] dropped;
+    for (int unsigned i = 0; i < SigWidth; i++) dropped[i] = sig[i] & (ShiftWidth'(i) < shift);
+    dropped_bits = |dropped;
   endfunction
 
-  function automatic rounded_t round_up(input shifted_t d);
-    rounded_t r;
-    logic     up;
-    up               = d.sig[0] & (d.sticky | d.sig[1]);
-    r.c              = d.c;
-    r.rounded        = {1'b0, d.sig[SigWidth-1:1]} + (fp_pkg::ManWidth+2)'(up);
-    r.exp            = d.exp[fp_pkg::ExpWidth-1:0];
-    r.exp_carry      = d.exp[fp_pkg::ExpWidth-1:0] + 1'b1;
-    r.overflow       = d.exp >= fp_pkg::wide_exp_t'(fp_pkg::ExpAllOnes);
-    r.overflow_carry = d.exp >= fp_pkg::wide_exp_t'(fp_pkg::ExpAllOnes) - 1;
-    round_up = r;
+  function automatic coarse_t shift_coarse(input shift_amount_t s);
+    coarse_t                 d;
+    logic [ShiftWidth-1:0]   coarse;
+    coarse             = {s.shift[ShiftWidth-1:3], 3'b000};
+    d.c                = s.c;
+    d.sig              = s.sig >> coarse;
+    d.sticky           = s.sticky | dropped_bits(s.sig, s.shift);
+    d.shift_rest       = s.shift[2:0];
+    d.e.exp            = s.exp[fp_pkg::ExpWidth-1:0];
+    d.e.exp_carry      = s.exp[fp_pkg::ExpWidth-1:0] + 1'b1;
+    d.e.overflow       = s.exp >= fp_pkg::wide_exp_t'(fp_pkg::ExpAllOnes);
+    d.e.overflow_carry = s.exp >= fp_pkg::wide_exp_t'(fp_pkg::ExpAllOnes) - 1;
+    shift_coarse       = d;
+  endfunction
+
+  function automatic rounded_t round_up(input coarse_t d);
+    rounded_t           r;
+    fp_pkg::round_sig_t sig;
+    logic               up;
+    sig       = d.sig >> d.shift_rest;
+    up        = sig[0] & (d.sticky | sig[1]);
+    r.c       = d.c;
+    r.e       = d.e;
+    r.rounded = {1'b0, sig[SigWidth-1:1]} + (fp_pkg::ManWidth+2)'(up);
+    round_up  = r;
   endfunction
 
   function automatic logic [31:0] pack(input rounded_t r);
@@ -112,8 +126,8 @@ module fp_round (
     carry       = r.rounded[fp_pkg::ManWidth+1];
     integer_bit = carry | r.rounded[fp_pkg::ManWidth];
     fraction    = carry ? '0 : r.rounded[fp_pkg::ManWidth-1:0];
-    exp         = carry ? r.exp_carry : r.exp;
-    overflow    = carry ? r.overflow_carry : r.overflow;
+    exp         = carry ? r.e.exp_carry : r.e.exp;
+    overflow    = carry ? r.e.overflow_carry : r.e.overflow;
     if (r.c.special) begin
       pack = r.c.special_res;
     end else if (overflow) begin
@@ -124,7 +138,7 @@ module fp_round (
   endfunction
 
   shift_amount_t shift_q;
-  shifted_t      shifted_q;
+  coarse_t       coarse_q;
   rounded_t      rounded_q;
   logic [31:0]   res_q;
   // One valid bit a stage: fp_pkg::RoundLatency names the four stages above.
@@ -142,8 +156,8 @@ module fp_round (
     if (en_i && fp_pkg::stage_active(valid_i)) begin
       shift_q <= shift_amount(special_i, special_res_i, round_in_i);
     end
-    if (en_i && fp_pkg::stage_active(valid_q[0])) shifted_q <= denormalize(shift_q);
-    if (en_i && fp_pkg::stage_active(valid_q[1])) rounded_q <= round_up(shifted_q);
+    if (en_i && fp_pkg::stage_active(valid_q[0])) coarse_q <= shift_coarse(shift_q);
+    if (en_i && fp_pkg::stage_active(valid_q[1])) rounded_q <= round_up(coarse_q);
     if (en_i && fp_pkg::stage_active(valid_q[2])) res_q <= pack(rounded_q);
   end
 
