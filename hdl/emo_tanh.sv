@@ -11,10 +11,17 @@ module emo_tanh (
   output logic [31:0] t_o
 );
 
-  logic        v_valid, e_valid, nm_valid;
-  logic [31:0] v, v_clamped, e, n, m;
+  // The clamp before the exponential has a register stage of its own, taken from the doubling's
+  // balance stages: the doubling and the clamp together take fp_pkg::MulLatency, and the clamp's
+  // logic does not join the exponential's first stage (docs/design.md §11, "The depth budget").
+  localparam int unsigned ClampStages = 1;
 
-  fp_mul u_double (
+  logic        v_valid, c_valid, e_valid, nm_valid;
+  logic [31:0] v, v_clamped, v_clamped_q, e, n, m;
+
+  fp_mul #(
+    .Latency(fp_pkg::MulLatency - ClampStages)
+  ) u_double (
     .clk_i, .rst_ni, .en_i,
     .valid_i,
     .a_i    (u_i),
@@ -31,10 +38,22 @@ module emo_tanh (
     end
   end
 
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      c_valid <= 1'b0;
+    end else if (en_i) begin
+      c_valid <= v_valid;
+    end
+  end
+
+  always_ff @(posedge clk_i) begin
+    if (en_i && fp_pkg::stage_active(v_valid)) v_clamped_q <= v_clamped;
+  end
+
   fp_exp u_exp (
     .clk_i, .rst_ni, .en_i,
-    .valid_i(v_valid),
-    .a_i    (v_clamped),
+    .valid_i(c_valid),
+    .a_i    (v_clamped_q),
     .valid_o(e_valid),
     .res_o  (e)
   );

@@ -131,36 +131,36 @@ module fp_addsub (
   endfunction
 
   function automatic compared_t compare(input operands_t o);
-    compared_t c;
-    c.o             = o;
-    c.f.special     = 1'b0;
-    c.f.special_res = fp_pkg::PosZero;
+    compared_t cmp;
+    cmp.o             = o;
+    cmp.f.special     = 1'b0;
+    cmp.f.special_res = fp_pkg::PosZero;
     if (o.a.is_nan || o.b.is_nan || (o.a.is_inf && o.b.is_inf && (o.a.sign != o.b.sign))) begin
-      c.f.special     = 1'b1;
-      c.f.special_res = fp_pkg::CanonicalNan;
+      cmp.f.special     = 1'b1;
+      cmp.f.special_res = fp_pkg::CanonicalNan;
     end else if (o.a.is_inf) begin
-      c.f.special     = 1'b1;
-      c.f.special_res = {o.a.sign, fp_pkg::ExpAllOnes, {fp_pkg::ManWidth{1'b0}}};
+      cmp.f.special     = 1'b1;
+      cmp.f.special_res = {o.a.sign, fp_pkg::ExpAllOnes, {fp_pkg::ManWidth{1'b0}}};
     end else if (o.b.is_inf) begin
-      c.f.special     = 1'b1;
-      c.f.special_res = {o.b.sign, fp_pkg::ExpAllOnes, {fp_pkg::ManWidth{1'b0}}};
+      cmp.f.special     = 1'b1;
+      cmp.f.special_res = {o.b.sign, fp_pkg::ExpAllOnes, {fp_pkg::ManWidth{1'b0}}};
     end
-    c.a_larger = {o.a.exp, o.a.sig} >= {o.b.exp, o.b.sig};
-    c.dist_ab  = o.a.exp - o.b.exp;
-    c.dist_ba  = o.b.exp - o.a.exp;
-    compare    = c;
+    cmp.a_larger = {o.a.exp, o.a.sig} >= {o.b.exp, o.b.sig};
+    cmp.dist_ab  = o.a.exp - o.b.exp;
+    cmp.dist_ba  = o.b.exp - o.a.exp;
+    compare    = cmp;
   endfunction
 
-  function automatic ordered_t order(input compared_t c);
+  function automatic ordered_t order(input compared_t cmp);
     ordered_t                    r;
     logic [fp_pkg::ExpWidth-1:0] distance;
-    distance    = c.a_larger ? c.dist_ab : c.dist_ba;
-    r.f         = c.f;
-    r.sign_big  = c.a_larger ? c.o.a.sign : c.o.b.sign;
-    r.eff_sub   = c.o.a.sign != c.o.b.sign;
-    r.exp_big   = c.a_larger ? c.o.a.exp : c.o.b.exp;
-    r.sig_big   = {c.a_larger ? c.o.a.sig : c.o.b.sig, {ExtraBits{1'b0}}};
-    r.sig_small = {c.a_larger ? c.o.b.sig : c.o.a.sig, {ExtraBits{1'b0}}};
+    distance    = cmp.a_larger ? cmp.dist_ab : cmp.dist_ba;
+    r.f         = cmp.f;
+    r.sign_big  = cmp.a_larger ? cmp.o.a.sign : cmp.o.b.sign;
+    r.eff_sub   = cmp.o.a.sign != cmp.o.b.sign;
+    r.exp_big   = cmp.a_larger ? cmp.o.a.exp : cmp.o.b.exp;
+    r.sig_big   = {cmp.a_larger ? cmp.o.a.sig : cmp.o.b.sig, {ExtraBits{1'b0}}};
+    r.sig_small = {cmp.a_larger ? cmp.o.b.sig : cmp.o.a.sig, {ExtraBits{1'b0}}};
     r.beyond    = distance >= fp_pkg::ExpWidth'(AlignWidth);
     r.distance  = distance[DistWidth-1:0];
     order       = r;
@@ -201,24 +201,24 @@ module fp_addsub (
   endfunction
 
   function automatic counted_t count(input summed_t s);
-    counted_t c;
-    c.s    = s;
-    c.lz   = fp_pkg::fp_lzc64_tree({s.sum[AlignWidth-1:0], {(64-AlignWidth){1'b0}}});
-    c.zero = s.sum == '0;
-    count  = c;
+    counted_t cnt;
+    cnt.s    = s;
+    cnt.lz   = fp_pkg::fp_lzc64_tree({s.sum[AlignWidth-1:0], {(64-AlignWidth){1'b0}}});
+    cnt.zero = s.sum == '0;
+    count  = cnt;
   endfunction
 
-  function automatic planned_t plan(input counted_t c);
+  function automatic planned_t plan(input counted_t cnt);
     planned_t                    p;
     logic [fp_pkg::ExpWidth-1:0] room;   // how beyond the exponent may fall: to the subnormal one
-    room    = c.s.exp_big - 1'b1;
-    p.s     = c.s;
-    p.zero  = c.zero;
+    room    = cnt.s.exp_big - 1'b1;
+    p.s     = cnt.s;
+    p.zero  = cnt.zero;
     // Normalize no further than the subnormal exponent: such a sum is exact. The leading-zero
     // count is at most AlignWidth, so the shift fits DistWidth bits.
-    p.shift = (fp_pkg::ExpWidth'(c.lz) < room) ? DistWidth'(c.lz) : DistWidth'(room);
-    p.exp   = c.s.sum[AlignWidth] ? fp_pkg::wide_exp_t'(c.s.exp_big) + 1
-                                  : fp_pkg::wide_exp_t'(c.s.exp_big) - fp_pkg::wide_exp_t'(p.shift);
+    p.shift = (fp_pkg::ExpWidth'(cnt.lz) < room) ? DistWidth'(cnt.lz) : DistWidth'(room);
+    p.exp   = cnt.s.sum[AlignWidth] ? fp_pkg::wide_exp_t'(cnt.s.exp_big) + 1
+                                  : fp_pkg::wide_exp_t'(cnt.s.exp_big) - fp_pkg::wide_exp_t'(p.shift);
     plan    = p;
   endfunction
 

@@ -93,41 +93,41 @@ module fp_div (
   endfunction
 
   function automatic counted_t count(input operands_t o);
-    counted_t   c;
+    counted_t   cnt;
     logic [6:0] lz_a, lz_b;
-    c.sign    = o.a.sign ^ o.b.sign;
-    c.special = 1'b1;
+    cnt.sign    = o.a.sign ^ o.b.sign;
+    cnt.special = 1'b1;
     if (o.a.is_nan || o.b.is_nan || (o.a.is_zero && o.b.is_zero) || (o.a.is_inf && o.b.is_inf)) begin
-      c.special_res = fp_pkg::CanonicalNan;
+      cnt.special_res = fp_pkg::CanonicalNan;
     end else if (o.a.is_inf || o.b.is_zero) begin
-      c.special_res = {c.sign, fp_pkg::ExpAllOnes, {fp_pkg::ManWidth{1'b0}}};
+      cnt.special_res = {cnt.sign, fp_pkg::ExpAllOnes, {fp_pkg::ManWidth{1'b0}}};
     end else if (o.a.is_zero || o.b.is_inf) begin
-      c.special_res = {c.sign, 31'b0};
+      cnt.special_res = {cnt.sign, 31'b0};
     end else begin
-      c.special     = 1'b0;
-      c.special_res = fp_pkg::PosZero;
+      cnt.special     = 1'b0;
+      cnt.special_res = fp_pkg::PosZero;
     end
     // A nonzero significand has fewer than SigWidth leading zeros; a zero one is special.
     lz_a    = fp_pkg::fp_lzc64_tree({o.a.sig, {(64-SigWidth){1'b0}}});
     lz_b    = fp_pkg::fp_lzc64_tree({o.b.sig, {(64-SigWidth){1'b0}}});
-    c.lz_a  = lz_a[LzWidth-1:0];
-    c.lz_b  = lz_b[LzWidth-1:0];
-    c.exp   = fp_pkg::wide_exp_t'(o.a.exp) - fp_pkg::wide_exp_t'(o.b.exp)
+    cnt.lz_a  = lz_a[LzWidth-1:0];
+    cnt.lz_b  = lz_b[LzWidth-1:0];
+    cnt.exp   = fp_pkg::wide_exp_t'(o.a.exp) - fp_pkg::wide_exp_t'(o.b.exp)
             + fp_pkg::wide_exp_t'(fp_pkg::Bias);
-    c.sig_a = o.a.sig;
-    c.sig_b = o.b.sig;
-    count   = c;
+    cnt.sig_a = o.a.sig;
+    cnt.sig_b = o.b.sig;
+    count     = cnt;
   endfunction
 
-  function automatic div_state_t normalize(input counted_t c);
+  function automatic div_state_t normalize(input counted_t cnt);
     div_state_t          st;
     logic [SigWidth-1:0] sig_a, sig_b;
-    sig_a          = c.sig_a << c.lz_a;
-    sig_b          = c.sig_b << c.lz_b;
-    st.special     = c.special;
-    st.special_res = c.special_res;
-    st.sign        = c.sign;
-    st.exp         = c.exp - fp_pkg::wide_exp_t'(c.lz_a) + fp_pkg::wide_exp_t'(c.lz_b);
+    sig_a          = cnt.sig_a << cnt.lz_a;
+    sig_b          = cnt.sig_b << cnt.lz_b;
+    st.special     = cnt.special;
+    st.special_res = cnt.special_res;
+    st.sign        = cnt.sign;
+    st.exp         = cnt.exp - fp_pkg::wide_exp_t'(cnt.lz_a) + fp_pkg::wide_exp_t'(cnt.lz_b);
     st.divisor     = sig_b;
     st.n           = RemWidth'(sig_a) - RemWidth'(sig_b);
     st.quo         = '0;

@@ -9,8 +9,11 @@
 //   stage 4  the normalizing shift's multiple of 8
 //   stage 5  the rest of it, and the bits below the guard bit into the sticky bit: what fp_round
 //            rounds
-// then fp_round's stages, and registers that balance the unit to fp_pkg::MulLatency.
-module fp_mul (
+// then fp_round's stages, and registers that balance the unit to Latency (fp_pkg::MulLatency
+// unless an instance takes some of the balance stages for logic of its own).
+module fp_mul #(
+  parameter int unsigned Latency = fp_pkg::MulLatency
+) (
   input  logic        clk_i,
   input  logic        rst_ni,
   input  logic        en_i,
@@ -23,7 +26,7 @@ module fp_mul (
 
   localparam int unsigned ProdWidth   = 2 * (fp_pkg::ManWidth + 1);
   localparam int unsigned OwnStages   = 5;
-  localparam int unsigned BalanceRegs = fp_pkg::MulLatency - OwnStages - fp_pkg::RoundLatency;
+  localparam int unsigned BalanceRegs = Latency - OwnStages - fp_pkg::RoundLatency;
 
   typedef struct packed {
     fp_pkg::fp_unpacked_t a;
@@ -95,22 +98,22 @@ module fp_mul (
   endfunction
 
   function automatic counted_t count(input product_t p);
-    counted_t c;
-    c.p   = p;
-    c.lz  = fp_pkg::fp_lzc64_tree({p.prod, {(64-ProdWidth){1'b0}}});
-    count = c;
+    counted_t cnt;
+    cnt.p   = p;
+    cnt.lz  = fp_pkg::fp_lzc64_tree({p.prod, {(64-ProdWidth){1'b0}}});
+    count = cnt;
   endfunction
 
-  function automatic normalized_t normalize(input counted_t c);
+  function automatic normalized_t normalize(input counted_t cnt);
     normalized_t n;
-    n.special     = c.p.special;
-    n.special_res = c.p.special_res;
-    n.sign        = c.p.sign;
+    n.special     = cnt.p.special;
+    n.special_res = cnt.p.special_res;
+    n.sign        = cnt.p.sign;
     // Bit ProdWidth-2 of the raw product has the weight 2^(exp - Bias); after the shift the
     // leading one sits at ProdWidth-1.
-    n.exp         = c.p.exp + 1 - fp_pkg::wide_exp_t'(c.lz);
-    n.norm        = c.p.prod << {c.lz[5:3], 3'b000};
-    n.shift_rest  = c.lz[2:0];
+    n.exp         = cnt.p.exp + 1 - fp_pkg::wide_exp_t'(cnt.lz);
+    n.norm        = cnt.p.prod << {cnt.lz[5:3], 3'b000};
+    n.shift_rest  = cnt.lz[2:0];
     normalize     = n;
   endfunction
 
@@ -170,6 +173,12 @@ module fp_mul (
     .valid_o,
     .data_o (res_o)
   );
+
+`ifndef SYNTHESIS
+  if (Latency < OwnStages + fp_pkg::RoundLatency) begin : gen_latency_check
+    $fatal(1, "fp_mul: Latency %0d is shorter than its logic stages", Latency);
+  end
+`endif
 
 `ifdef EMO_COVER_UNITS
   // Cover points only (verilated for coverage): the operand and result classes, and the rounding

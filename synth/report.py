@@ -35,6 +35,8 @@ LEVEL_NS = LUT_NS + ROUTING_NS
 BUDGET = int((PERIOD_NS - REGISTER_OVERHEAD_NS) / LEVEL_NS)
 
 SEQ_PREFIXES = ("$_DFF", "$_SDFF", "$_DLATCH", "$_ALDFF", "$_DFFSR", "$_SR_", "MISTRAL_FF")
+# An ALM in arithmetic mode puts two 4-input LUTs before each adder bit (Cyclone V handbook).
+PRE_ADDER_INPUTS = 4
 LATCH_PREFIXES = ("$_DLATCH", "$dlatch", "$_SR_", "$sr")
 
 
@@ -57,7 +59,7 @@ def is_seq(t):
 
 
 def is_lut(t):
-    return t == "$lut" or (t.startswith("MISTRAL_ALUT") and t != "MISTRAL_ALUT_ARITH") or t == "MISTRAL_NOT"
+    return t == "$lut" or t == "$alu" or (t.startswith("MISTRAL_ALUT") and t != "MISTRAL_ALUT_ARITH") or t == "MISTRAL_NOT"
 
 
 def is_mem(t):
@@ -99,7 +101,9 @@ def resources(netlist, mod):
             for k, v in resources(netlist, sub).items():
                 r[k] += v
             continue
-        if is_lut(t) or t == "MISTRAL_ALUT_ARITH":
+        if t == "$alu":
+            r["luts"] += int(cell["parameters"]["Y_WIDTH"], 2)
+        elif is_lut(t) or t == "MISTRAL_ALUT_ARITH":
             r["luts"] += 1
         elif is_seq(t):
             r["ffs"] += 1
@@ -130,17 +134,38 @@ def used_modules(netlist, name, seen=None):
 
 
 def depth_hier(netlist, name):
-    """depth() of every module the top uses (a submodule's ports end and start paths)."""
+    """depth() of every module the top uses, a path into a submodule continuing inside it: an
+    instance's stage is the logic before its input port plus the submodule's logic from that port
+    to its first registers (port_depth), so a module's ports cut no path."""
     stages = {}
+    memo = {}
     for m in used_modules(netlist, name):
         prefix = "" if m == name else m.split("\\")[-1] + ": "
-        for k, v in depth(netlist, netlist["modules"][m]).items():
+        for k, v in depth(netlist, netlist["modules"][m], memo=memo).items():
             stages[prefix + k] = max(stages.get(prefix + k, 0), v)
     return stages
 
 
-def depth(netlist, mod):
-    """Per register (named by its output net), the LUT levels of the logic before it."""
+# A path from a module's input port is found by starting that port this many levels up.
+PORT_OFFSET = 1 << 20
+
+
+def port_depth(netlist, mod_name, port, memo):
+    """The LUT levels from the module's input `port` to the registers (or deeper submodules'
+    registers) it reaches; 0 where it reaches none through logic."""
+    key = (mod_name, port)
+    if key not in memo:
+        memo[key] = 0  # a recursive instance cannot occur; guards the memo while computing
+        mod = netlist["modules"][mod_name]
+        levels = depth(netlist, mod, source_port=port, memo=memo).values()
+        memo[key] = max([v - PORT_OFFSET for v in levels if v >= PORT_OFFSET] or [0])
+    return memo[key]
+
+
+def depth(netlist, mod, source_port=None, memo=None):
+    """Per register (named by its output net), the LUT levels of the logic before it. With
+    source_port, that input port starts at PORT_OFFSET (paths from it can be told apart)."""
+    memo = {} if memo is None else memo
     cells = mod["cells"]
     driver = {}
     for name, cell in cells.items():
@@ -150,6 +175,20 @@ def depth(netlist, mod):
                 for b in bits:
                     if isinstance(b, int):
                         driver[b] = (name, port)
+    start = {}
+    if source_port is not None:
+        for b in mod["ports"][source_port]["bits"]:
+            if isinstance(b, int):
+                start[b] = PORT_OFFSET
+
+    def pre_adder(name):
+        """A $lut of at most PRE_ADDER_INPUTS inputs, as an adder's operand or carry-in: on an ALM
+        in arithmetic mode such logic is the LUT in front of the adder bit (duplicated there where
+        other logic reads it too), so the adder's level counts from the LUT's inputs."""
+        cell = cells[name]
+        return cell["type"] == "$lut" and \
+            len([b for b in cell["connections"]["A"] if isinstance(b, int)]) <= PRE_ADDER_INPUTS
+
     level = {}
 
     def cell_level(name, port):
@@ -174,14 +213,15 @@ def depth(netlist, mod):
                 weight = 0 if (c["type"] == "MISTRAL_ALUT_ARITH" and ip == "CI") else 1
                 for b in bits:
                     if not isinstance(b, int) or b not in driver:
-                        best = max(best, weight)
+                        best = max(best, start.get(b, 0) + weight)
                         continue
                     dn, dp = driver[b]
                     dt = cells[dn]["type"]
+                    w = 0 if (c["type"] == "$alu" and ip in ("A", "B", "CI") and pre_adder(dn)) else weight
                     if not (is_lut(dt) or dt == "MISTRAL_ALUT_ARITH"):
-                        best = max(best, weight)
+                        best = max(best, w)
                     elif (dn, dp) in level:
-                        best = max(best, level[(dn, dp)] + weight)
+                        best = max(best, level[(dn, dp)] + w)
                     else:
                         pending.append((dn, dp))
             if pending:
@@ -192,8 +232,10 @@ def depth(netlist, mod):
         return level[key]
 
     def bit_level(b):
-        if not isinstance(b, int) or b not in driver:
+        if not isinstance(b, int):
             return 0
+        if b not in driver:
+            return start.get(b, 0)
         return cell_level(*driver[b])
 
     names = {}
@@ -207,16 +249,26 @@ def depth(netlist, mod):
     for name, cell in cells.items():
         t = cell["type"]
         dirs = cell.get("port_directions", {})
-        inst = submodule(netlist, t) is not None
-        if not (is_seq(t) or is_mem(t) or is_dsp(t) or inst):
+        sub = submodule(netlist, t)
+        if not (is_seq(t) or is_mem(t) or is_dsp(t) or sub is not None):
+            continue
+        if sub is not None:
+            # The logic before each input port, continued inside the submodule.
+            d = 0
+            for p, bits in cell["connections"].items():
+                if dirs.get(p) == "input" or (dirs.get(p) is None and p in sub["ports"] and
+                                              sub["ports"][p]["direction"] == "input"):
+                    glue = max([bit_level(b) for b in bits] or [0])
+                    inner = port_depth(netlist, t, p, memo)
+                    if inner > 0 or glue > 0:
+                        d = max(d, glue + inner)
+            stages["instance " + name] = max(stages["instance " + name], d)
             continue
         d = max([bit_level(b) for p, bits in cell["connections"].items()
                  if dirs.get(p) == "input" for b in bits] or [0])
         outs = [b for p, bits in cell["connections"].items() if dirs.get(p) == "output" for b in bits]
         label = next((names[b] for b in outs if isinstance(b, int) and b in names), name)
-        if inst:
-            label = "instance " + name
-        elif is_mem(t):
+        if is_mem(t):
             label = "memory " + label
         elif is_dsp(t):
             label = "DSP " + label
@@ -235,7 +287,7 @@ def check_mapped(path):
         allowed = ("MISTRAL_FF", "MISTRAL_ALUT", "MISTRAL_NOT", "MISTRAL_MUL", "MISTRAL_M10K",
                    "MISTRAL_MLAB", "$scopeinfo")
     else:
-        allowed = ("$lut", "$mul", "$mem_v2", "$scopeinfo") + SEQ_PREFIXES
+        allowed = ("$lut", "$alu", "$mul", "$mem_v2", "$scopeinfo") + SEQ_PREFIXES
     bad = defaultdict(int)
     for cell in mod["cells"].values():
         t = cell["type"]

@@ -4,14 +4,17 @@
 # "Synthesis", and writes each mapped netlist as JSON for synth/report.py:
 #   intel  Cyclone V ALMs, M10K/MLAB and DSP blocks: synth_intel_alm, the nearest Intel target
 #          Yosys maps to (Stratix III and IV, the paper's devices, have none)
-#   lut6   generic 6-input LUTs; memories stay memories and multipliers stay multiplier cells
-#          (DSP blocks on any FPGA), so that the LUT levels count logic only
+#   lut6   generic 6-input LUTs with carry chains: adders and comparisons stay adder cells
+#          ($alu, a carry chain on any FPGA), memories stay memories and multipliers stay
+#          multiplier cells (DSP blocks), the rest is mapped by ABC for the fewest LUT levels;
+#          the depth budget is judged on this netlist
 #
 #   synth/synth.sh OUT_DIR MODULE[:Replicas=N][:hier] ...
 #
 # Writes OUT_DIR/<name>.<target>.json and OUT_DIR/<name>.<target>.log, name being the module with
-# _rN appended for a Replicas parameter. :hier keeps the hierarchy (each distinct module mapped
-# once, so the processor's replicas cost one operator's run; synth/report.py sums the instances).
+# _rN appended for a Replicas parameter and _hier for :hier. :hier keeps the hierarchy (each
+# distinct module mapped once, so the processor's replicas cost one operator's run;
+# synth/report.py sums the instances and follows paths through the ports).
 # Run from anywhere; paths are the repository's.
 set -eu
 
@@ -34,7 +37,8 @@ for spec in "$@"; do
   flatten=flatten
   noflatten=""
   case $spec in
-    *:hier*) flatten=""; noflatten=-noflatten; spec=${spec%:hier} ;;
+    *:hier*) flatten=""; noflatten=-noflatten; spec=${spec%:hier}; suffix=_hier ;;
+    *) suffix="" ;;
   esac
   case $spec in
     *:Replicas=*)
@@ -43,14 +47,15 @@ for spec in "$@"; do
       name=${top}_r$replicas
       ;;
   esac
+  name=$name$suffix
   hier="hierarchy -check -top $top $chparam"
 
   intel="$read_rtl; $hier; synth_intel_alm -family cyclonev -top $top -noiopad -noclkbuf $noflatten;"
   intel="$intel check -assert; write_json $out/$name.intel.json"
 
   lut6="$read_rtl; $hier; proc; $flatten; opt_expr; opt_clean; check -assert; opt -nodffe -nosdff; fsm; opt;"
-  lut6="$lut6 wreduce; peepopt; opt_clean; share; opt; memory -nomap; opt_clean;"
-  lut6="$lut6 techmap t:\$mul t:\$mem_v2 %u %n; opt -fast; abc -lut 6; opt_clean;"
+  lut6="$lut6 wreduce; peepopt; opt_clean; share; opt; alumacc t:\$mul %n; opt; memory -nomap; opt_clean;"
+  lut6="$lut6 techmap t:\$mul t:\$mem_v2 %u t:\$alu %u %n; opt -fast; abc -lut 6; opt_clean;"
   lut6="$lut6 check -assert; stat; write_json $out/$name.lut6.json"
 
   for target in intel lut6; do
