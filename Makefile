@@ -174,8 +174,10 @@ coverage: deps
 # the logs and resources.md (resources beside the paper's Table 6, logic depth per register stage)
 # into SYNTH_DIR and prints resources.md. Not part of make test (docs/results.md has its time).
 SYNTH_DIR ?= $(BUILD_DIR)/synth
-SYNTH_TOPS ?= fp_addsub fp_mul fp_div fp_exp emo_operator emo_processor:Replicas=8:hier
+# The operator twice: flattened for its resources, with its hierarchy kept for its depth
+# (docs/design.md §11, "Targets and what is counted").
+SYNTH_TOPS ?= fp_addsub fp_mul fp_div fp_exp emo_operator emo_operator:hier emo_processor:Replicas=8:hier
 .PHONY: synth
 synth: deps
 	EMO_YOSYS_DIR=$(abspath $(YOSYS_DIR)) synth/synth.sh $(SYNTH_DIR) $(SYNTH_TOPS)
-	synth/report.py $(SYNTH_DIR) $(subst :Replicas=,_r,$(subst :hier,,$(SYNTH_TOPS)))
+	synth/report.py $(SYNTH_DIR) $(subst :Replicas=,_r,$(subst :hier,_hier,$(SYNTH_TOPS)))

@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
 // Shared constants, types and the final rounding step of the binary32 operator library.
 //
-// Latencies are those of the paper's Table 5 (hdl/fp_unit_latencies.svh). Every unit places its
-// logic in a few stages and balances the rest with registers (fp_pipe), so that the number of
-// register stages is exactly the named latency; docs/design.md §11 gives each stage's logic depth.
+// Latencies are those of the paper's Table 5 (hdl/fp_unit_latencies.svh). Every unit spreads its
+// logic over its stages within the depth budget (docs/design.md §11, "The depth budget"), ends
+// with the rounding step of hdl/fp_round.sv and balances what is left with registers (fp_pipe),
+// so that the number of register stages is exactly the named latency.
 package fp_pkg;
 
 `include "fp_unit_latencies.svh"

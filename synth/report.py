@@ -7,10 +7,13 @@
 #
 #   synth/report.py SYNTH_DIR NAME...        writes SYNTH_DIR/resources.md and prints it
 #   synth/report.py --check-mapped JSON      exits 1 unless the netlist is all mapped cells
+#   synth/report.py --check-depth JSON       exits 1 unless every stage is within the budget
 #
-# LUT levels: a LUT is one level; a register (flip-flop), a memory port, a DSP block (a
-# multiplier) and a module port end a path and start the next. On the Intel target a carry-chain
-# cell is one level from its data inputs and none along the chain.
+# LUT levels (docs/design.md §11, "The depth budget"): a LUT is one level; a register
+# (flip-flop), a memory port and a DSP block (a multiplier) end a path and start the next; a path
+# into a submodule's input port continues inside it. A carry chain (an $alu of the generic netlist,
+# a carry-chain cell on the Intel target) is one level from its data inputs and none along the
+# chain; a LUT of up to 4 inputs before an $alu is in the adder's level.
 import json
 import os
 import sys
@@ -305,6 +308,19 @@ def check_mapped(path):
     return 0
 
 
+def check_depth(path):
+    """Exits 1 unless every stage of the netlist is within the depth budget."""
+    netlist, (name, _) = load(path)
+    stages = depth_hier(netlist, name)
+    over = sorted(((v, k) for k, v in stages.items() if v > BUDGET), reverse=True)
+    for v, k in over:
+        print("%s: %s holds %d LUT levels, over the budget of %d" % (name, k, v, BUDGET))
+    if not over:
+        print("%s: %d stages, the deepest %d LUT levels, within the budget of %d" % (
+            name, len(stages), max(stages.values() or [0]), BUDGET))
+    return 1 if over else 0
+
+
 def fmt(x):
     return "%d" % x if float(x).is_integer() else "%.1f" % x
 
@@ -312,18 +328,31 @@ def fmt(x):
 def main():
     if sys.argv[1:2] == ["--check-mapped"]:
         sys.exit(check_mapped(sys.argv[2]))
-    out_dir, names = sys.argv[1], sys.argv[2:]
+    if sys.argv[1:2] == ["--check-depth"]:
+        sys.exit(check_depth(sys.argv[2]))
+    out_dir, runs = sys.argv[1], sys.argv[2:]
+    # A module synthesized both flattened and with its hierarchy kept (NAME and NAME_hier) takes
+    # its resources from the flattened run and its depth from the hierarchical one.
+    names = []
+    for run in runs:
+        base = run[:-len("_hier")] if run.endswith("_hier") else run
+        if base not in names:
+            names.append(base)
     rows, depths = [], {}
     for name in names:
-        ni, (ti, intel) = load(os.path.join(out_dir, name + ".intel.json"))
-        nl, (tl, lut6) = load(os.path.join(out_dir, name + ".lut6.json"))
-        ri, rl = resources(ni, intel), resources(nl, lut6)
-        rows.append((name, ri, rl))
+        res_run = name if name in runs else name + "_hier"
+        depth_run = name + "_hier" if name + "_hier" in runs else name
+        ni, (ti, intel) = load(os.path.join(out_dir, res_run + ".intel.json"))
+        nl, (tl, lut6) = load(os.path.join(out_dir, res_run + ".lut6.json"))
+        rows.append((name, resources(ni, intel), resources(nl, lut6)))
+        if depth_run != res_run:
+            ni, (ti, intel) = load(os.path.join(out_dir, depth_run + ".intel.json"))
+            nl, (tl, lut6) = load(os.path.join(out_dir, depth_run + ".lut6.json"))
         depths[name] = (depth_hier(nl, tl), depth_hier(ni, ti))
     md = []
     md.append("# Synthesis: resources and logic depth\n")
     version = "unknown"
-    with open(os.path.join(out_dir, names[0] + ".lut6.log")) as f:
+    with open(os.path.join(out_dir, runs[0] + ".lut6.log")) as f:
         for line in f:
             if line.strip().startswith("Yosys "):
                 version = line.strip()
@@ -367,19 +396,20 @@ def main():
             md.append("| %s | %d | %d | %d | %d |" % (dev, elems, paper, elems // PAPER["dsp18"], ours))
         md.append("")
     md.append("## Logic depth per register stage\n")
-    md.append("LUT levels between registers (memory ports, DSP blocks and module ports also end a "
-              "path). Budget: %d levels (%.2f ns at 230.47 MHz, less %.1f ns for the register, "
-              "over %.2f ns per LUT level: %.2f ns LUT, %.2f ns routing; docs/design.md §11).\n" % (
-                  BUDGET, PERIOD_NS, REGISTER_OVERHEAD_NS, LEVEL_NS, LUT_NS, ROUTING_NS))
-    md.append("| module | worst, generic 6-LUT | worst, Cyclone V | within budget | deepest stages (6-LUT) |")
+    md.append("LUT levels between registers (memory ports and DSP blocks also end a path; a path "
+              "into a submodule continues inside it; an adder is one level, with the LUTs of up to "
+              "4 inputs before it). Budget: %d levels (%.2f ns at 230.47 MHz, less %.1f ns for the "
+              "register, over %.2f ns per LUT level: %.2f ns LUT, %.2f ns routing; docs/design.md "
+              "§11), judged on the generic 6-LUT netlist with carry chains; Cyclone V for "
+              "information.\n" % (BUDGET, PERIOD_NS, REGISTER_OVERHEAD_NS, LEVEL_NS, LUT_NS,
+                                   ROUTING_NS))
+    md.append("| module | worst, generic 6-LUT | within budget | worst, Cyclone V | deepest stages (6-LUT) |")
     md.append("|---|---|---|---|---|")
-    worst_all = 0
     for name in names:
         dl, di = depths[name]
         wl, wi = max(dl.values() or [0]), max(di.values() or [0])
-        worst_all = max(worst_all, wl, wi)
         top = sorted(dl.items(), key=lambda kv: -kv[1])[:3]
-        md.append("| %s | %d | %d | %s | %s |" % (name, wl, wi, "yes" if max(wl, wi) <= BUDGET else "**no**",
+        md.append("| %s | %d | %s | %d | %s |" % (name, wl, "yes" if wl <= BUDGET else "**no**", wi,
                                                  ", ".join("`%s` %d" % kv for kv in top)))
     md.append("")
     for name in names:

@@ -47,7 +47,8 @@ set_tests_properties(rtl_lint PROPERTIES LABELS rtl TIMEOUT 300)
 # Synthesis (docs/design.md §11), with the Yosys that make deps installs into the build's
 # tools/yosys: the whole RTL elaborates (read, hierarchy -check, proc; no latches, the parameter
 # table memories); the units as Yosys reads them give the correctly rounded results on their
-# cycles; and the smallest unit maps to cells on both targets (no latches, no unmapped memory).
+# cycles; and the smallest unit maps to cells on both targets (no latches, no unmapped memory)
+# with every stage within the depth budget.
 # The full make synth stays out of the suite.
 find_program(EMO_NODE NAMES node nodejs)
 set(emo_yosys_env "NODE=${EMO_NODE}" "EMO_YOSYS_DIR=${CMAKE_BINARY_DIR}/tools/yosys")
@@ -56,7 +57,7 @@ add_test(NAME rtl_yosys_reads_units
   COMMAND ${PROJECT_SOURCE_DIR}/synth/check_read.py fp_addsub fp_mul fp_div)
 set(emo_synth_unit_dir ${CMAKE_CURRENT_BINARY_DIR}/synth_unit)
 add_test(NAME rtl_yosys_synth_unit
-  COMMAND sh -c "${PROJECT_SOURCE_DIR}/synth/synth.sh ${emo_synth_unit_dir} fp_mul && ${PROJECT_SOURCE_DIR}/synth/report.py --check-mapped ${emo_synth_unit_dir}/fp_mul.intel.json && ${PROJECT_SOURCE_DIR}/synth/report.py --check-mapped ${emo_synth_unit_dir}/fp_mul.lut6.json")
+  COMMAND sh -c "${PROJECT_SOURCE_DIR}/synth/synth.sh ${emo_synth_unit_dir} fp_mul && ${PROJECT_SOURCE_DIR}/synth/report.py --check-mapped ${emo_synth_unit_dir}/fp_mul.intel.json && ${PROJECT_SOURCE_DIR}/synth/report.py --check-mapped ${emo_synth_unit_dir}/fp_mul.lut6.json && ${PROJECT_SOURCE_DIR}/synth/report.py --check-depth ${emo_synth_unit_dir}/fp_mul.lut6.json")
 set_tests_properties(rtl_yosys_elaborate rtl_yosys_reads_units rtl_yosys_synth_unit PROPERTIES
   LABELS rtl TIMEOUT 900 ENVIRONMENT "${emo_yosys_env}")
 
