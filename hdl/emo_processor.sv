@@ -171,7 +171,22 @@ module emo_processor #(
   assign head_fits   = head_compact || !stage_compact_q;
   assign take_beat   = replicas_en && head_valid && head_fits &&
                        (lanes_free || beat_lane_q == phase_q);
-  assign taken       = take_beat ? head_slots : '0;
+  // A slot's valid bit and marks are gated by take_beat; its operands are not (what a stage
+  // holds while invalid is never read), which keeps take_beat out of the operands' path into the
+  // replicas (docs/design.md §11, "The depth budget").
+  always_comb begin : take_slots
+    in_slot_t slot;
+    for (int unsigned r = 0; r < Replicas; r++) begin
+      slot = head_slots[r];
+      if (!take_beat) begin
+        slot.valid = 1'b0;
+        slot.first = 1'b0;
+        slot.last  = 1'b0;
+        slot.tag   = '0;
+      end
+      taken[r] = slot;
+    end
+  end
   assign phase_o     = phase_q;
 
   always_comb begin : build_head_compact
@@ -248,14 +263,20 @@ module emo_processor #(
     end
   end
 
+  // The head beat's emotions opened less those closed, counted whether or not it is taken and
+  // added once where it is: one adder after the counts, not one a slot in a chain (the depth
+  // budget of docs/design.md §11).
   always_comb begin : count_open
-    in_slot_t slot;
-    open_d = open_q;
+    in_slot_t             slot;
+    logic [OpenWidth-1:0] opened, closed;
+    opened = '0;
+    closed = '0;
     for (int unsigned r = 0; r < Replicas; r++) begin
-      slot = taken[r];
-      if (slot.valid && slot.first && !slot.last) open_d = open_d + 1'b1;
-      if (slot.valid && slot.last && !slot.first) open_d = open_d - 1'b1;
+      slot   = head_slots[r];
+      opened = opened + OpenWidth'(slot.valid && slot.first && !slot.last);
+      closed = closed + OpenWidth'(slot.valid && slot.last && !slot.first);
     end
+    open_d = open_q + (take_beat ? opened - closed : '0);
   end
 
   for (genvar r = 0; r < Replicas; r++) begin : gen_replica

@@ -32,11 +32,15 @@ for p in $operands; do
   conns="$conns, .$p"
 done
 
-# The control state of both copies is proved equal alongside (it is in every reachable state: both
-# leave reset alike and advance on the same enables); without it the induction starts from states
-# where the two balance rings' pointers differ or lie outside the ring, which no run reaches.
+# The control state of both copies (the stages' valid bits) is proved equal alongside (it is in
+# every reachable state: both leave reset alike and advance on the same enables); without it the
+# induction starts from states where the two copies' valid bits differ, which no run reaches.
+case $unit in
+  fp_mul | fp_addsub) control="valid_q u_round.valid_q u_balance.gen_regs.gen_valid.valid_q" ;;
+  *) control="valid_q u_round.valid_q" ;;
+esac
 strengthen=""
-for r in valid_q u_balance.gen_regs.gen_valid.valid_q u_balance.gen_regs.gen_ring.ptr_q; do
+for r in $control; do
   strengthen="$strengthen -prove u_gated.$r u_ungated.$r"
 done
 

@@ -11,6 +11,7 @@
 #
 #   synth/synth.sh OUT_DIR MODULE[:Replicas=N][:hier] ...
 #
+# EMO_SYNTH_TARGETS chooses the targets (default "intel lut6").
 # Writes OUT_DIR/<name>.<target>.json and OUT_DIR/<name>.<target>.log, name being the module with
 # _rN appended for a Replicas parameter and _hier for :hier. :hier keeps the hierarchy (each
 # distinct module mapped once, so the processor's replicas cost one operator's run;
@@ -58,7 +59,7 @@ for spec in "$@"; do
   lut6="$lut6 techmap t:\$mul t:\$mem_v2 %u t:\$alu %u %n; opt -fast; abc -lut 6; opt_clean;"
   lut6="$lut6 check -assert; stat; write_json $out/$name.lut6.json"
 
-  for target in intel lut6; do
+  for target in ${EMO_SYNTH_TARGETS:-intel lut6}; do
     eval "script=\$$target"
     echo "synth: $name ($target)"
     if ! "$node" synth/yosys.mjs --in hdl --out "$out" -- -q -l "$out/$name.$target.log" \
