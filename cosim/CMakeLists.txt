@@ -8,7 +8,7 @@ add_library(emo_cosim STATIC
   stream_format.cpp link.cpp avalon_interconnect.cpp onchip_ram.cpp mailbox.cpp
   stream_engine.cpp result_engine.cpp sys_regs.cpp table_port.cpp processor_model.cpp nios_cpu.cpp host_memory.cpp
   fault_injector.cpp cycle_checker.cpp platform_probe_sampler.cpp
-  host_cc.cpp latency_check.cpp platform.cpp report.cpp)
+  host_cc.cpp latency_check.cpp platform.cpp report.cpp mismatch_triage.cpp)
 target_link_libraries(emo_cosim PUBLIC emo_tb emo_verilated emo_host emo_trace emo_paper emo_firmware
                       ${SYSTEMC_LIBRARY} Boost::boost PRIVATE emo_warnings)
 # The report's JSON (report.cpp).

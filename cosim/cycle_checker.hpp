@@ -18,7 +18,9 @@ namespace emo::cosim {
 
 class CycleChecker {
  public:
-  CycleChecker(const HostMemory& memory, int replicas, double budget_s, double required_mops);
+  // `diagnose_count`: how many of a cycle's wrong results to gather the facts of for a diagnosis.
+  CycleChecker(const HostMemory& memory, int replicas, double budget_s, double required_mops,
+               sc_core::sc_time clock_period, std::size_t diagnose_count);
 
   // `record.plan.results` is consumed; `processor` is what the processor did in this cycle.
   void close_cycle(const AttentionCycle& cycle, CycleRecord& record,
@@ -33,6 +35,8 @@ class CycleChecker {
   const HostMemory& memory_;
   int replicas_;
   double budget_s_, required_mops_;
+  sc_core::sc_time clock_period_;
+  std::size_t diagnose_count_;
   std::vector<CycleReport> reports_;
   std::uint64_t slots_closed_ = 0;
 };

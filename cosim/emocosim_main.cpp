@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: Apache-2.0
 // emocosim: the co-simulation's command line. `emocosim --help` for the commands.
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdlib>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -15,14 +17,18 @@
 
 #include "cli/command_line.hpp"
 #include "core/atomic_file.hpp"
+#include "cosim/mismatch_triage.hpp"
 #include "cosim/platform.hpp"
 #include "cosim/report.hpp"
 #include "cosim/stream_format.hpp"
+#include "golden/emotion_model.hpp"
 #include "paper/platform_presets.hpp"
 #include "paper/scenario.hpp"
+#include "tb/emotion_replay.hpp"
 #include "verilated/processor_driver.hpp"
 #include "verilated/wave_dump.hpp"
 #include "workload/trace/csv_trace.hpp"
+#include "workload/trace/trace_error.hpp"
 #include "workload/workload_source.hpp"
 
 namespace po = boost::program_options;
@@ -36,14 +42,16 @@ around the Verilated RTL, checked against the golden model).
 
 Commands:
   emocosim run [options]       run attention cycles through the platform and report
+  emocosim replay [options]    run one emotion alone on a one-replica processor and diagnose it
   emocosim list [what]         list platforms, devices, links and scenarios
 
 Examples:
   emocosim run --scenario complex/relaxed/2.0 --platform stratix4-pcie --replicas 8
   emocosim run --trace workload/traces/agent_simple_stressed_0.1.bin --platform stratix3-ethernet --replicas 1 --results out.csv
+  emocosim replay --trace workload/traces/agent_simple_stressed_0.1.bin --emotion 17 --lane 3
   emocosim list platforms
 
-`emocosim run --help` lists its options; build/emotrace records traces (emotrace generate).
+`emocosim run --help` and `emocosim replay --help` lists its options; build/emotrace records traces (emotrace generate).
 )";
 
 class ProgressBar {
@@ -214,6 +222,8 @@ struct RunOptions {
   std::size_t table_depth = MaxTableDepth;
   double host_prep_ms = 0;
   int wave_depth = 0;
+  std::size_t diagnose = 3;
+  std::string wave_on_mismatch;
 };
 
 void add_run_options(po::options_description& opts, RunOptions& o) {
@@ -253,6 +263,13 @@ void add_run_options(po::options_description& opts, RunOptions& o) {
       ("wave", po::value(&o.wave),
        "dump the processor and the platform's activity: FILE.fst (or FILE.vcd); open it with the "
        "views in waves/ (make waves)")  //
+      ("wave-on-mismatch", po::value(&o.wave_on_mismatch),
+       "when a result is wrong, dump the window around the first wrong emotion (its first "
+       "contribution entering to its result leaving, and a margin) to FILE.fst, by running the "
+       "platform a second time; nothing is written when every result matches")  //
+      ("diagnose", po::value(&o.diagnose)->default_value(3),
+       "diagnose the first N wrong results of each cycle (each replayed alone and compared with "
+       "the golden model stage by stage); every wrong result is counted whatever N is")  //
       ("wave-from", po::value(&o.wave_from),
        "start the dump at a cycle (5000) or a time (20us, 1.5ms)")             //
       ("wave-to", po::value(&o.wave_to), "end the dump at a cycle or a time")  //
@@ -312,7 +329,42 @@ PlatformConfig platform_config(const RunOptions& o) {
   } else if (!o.wave_from.empty() || !o.wave_to.empty() || !o.wave_scope.empty()) {
     throw po::error("--wave-from, --wave-to and --wave-scope need --wave FILE");
   }
+  if (!o.wave_on_mismatch.empty() && !o.wave.empty())
+    throw po::error("--wave-on-mismatch and --wave: one dump at a time");
+  config.diagnose_count = o.diagnose;
   return config;
+}
+
+// A word of a command line, quoted for a POSIX shell when it needs to be.
+std::string shell_word(const std::string& word) {
+  if (!word.empty() && word.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                              "0123456789_-+=./:,@%") == std::string::npos) {
+    return word;
+  }
+  std::string quoted = "'";
+  for (char c : word) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
+}
+
+// The emocosim replay command of one wrong result of this run (docs/design.md §6, "When a result
+// is wrong"): the same workload, the emotion, its cycle and lane, the run's results file if one was
+// written.
+std::string replay_command(const char* program, const RunOptions& o, const tb::EmotionMismatch& m) {
+  const workload::WorkloadRequest& r = o.request;
+  std::string command = shell_word(program) + " replay";
+  if (!r.trace.empty()) {
+    command += " --trace " + shell_word(r.trace);
+  } else {
+    command += " --scenario " + shell_word(r.scenario) + " --seed " + std::to_string(r.seed) +
+               " --cycles " + std::to_string(r.cycles);
+    if (r.contributions != 0) command += " --contributions " + std::to_string(r.contributions);
+  }
+  if (r.allow_non_finite) command += " --allow-non-finite";
+  command += " --cycle " + std::to_string(m.cycle) + " --emotion " + std::to_string(m.emotion_id) +
+             " --lane " + std::to_string(std::max(m.lane, 0));
+  if (!o.results_path.empty()) command += " --results " + shell_word(o.results_path);
+  if (o.ungated_stages) command += " --ungated-stages";
+  return command;
 }
 
 // The report on stdout, then the JSON and results files asked for; the exit status.
@@ -337,7 +389,82 @@ int write_outputs(const RunOptions& o, const RunContext& context, const Platform
   return report.ok() ? cli::ExitOk : cli::ExitFail;
 }
 
-int cmd_run(int argc, char** argv) {
+// Cycles of margin either side of the dumped window: two rounds of the lanes.
+constexpr std::uint64_t WaveMarginCycles = 2 * Lanes;
+
+// The first wrong result that knows where it ran, or none.
+const tb::EmotionMismatch* first_placed_mismatch(const PlatformReport& report) {
+  for (const CycleReport& c : report.cycles) {
+    for (const tb::EmotionMismatch& m : c.mismatch_facts) {
+      if (m.result_cycle && m.first_beat_cycle) return &m;
+    }
+  }
+  return nullptr;
+}
+
+// --wave-on-mismatch: the run again, as a child process of this same program, with the window
+// from the first wrong emotion's first contribution to its result (and a margin) dumped. A
+// rerun rather than a rolling window kept in memory: a clean run pays nothing, and a failed one
+// pays one more run (docs/results.md). Returns the note to print, or throws on failure.
+std::string dump_first_mismatch(const char* program, int argc, char** argv, const RunOptions& o,
+                                const PlatformReport& report) {
+  const tb::EmotionMismatch* m = first_placed_mismatch(report);
+  if (m == nullptr)
+    return "--wave-on-mismatch " + o.wave_on_mismatch +
+           " not written: no result "
+           "mismatched" +
+           (report.ok() ? "" : " (the run failed otherwise)");
+  const std::uint64_t from =
+      *m->first_beat_cycle > WaveMarginCycles ? *m->first_beat_cycle - WaveMarginCycles : 0;
+  const std::uint64_t to = *m->result_cycle + WaveMarginCycles;
+  // The run's own options, less the outputs this run has written and those the rerun replaces.
+  const std::vector<std::string> dropped = {"--wave-on-mismatch", "--results", "--json",
+                                            "--diagnose"};
+  std::vector<std::string> args = {program, "run"};
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    bool drop = false;
+    for (const std::string& d : dropped) {
+      if (a == d) {
+        drop = true;
+        ++i;  // and its value
+      } else if (a.rfind(d + "=", 0) == 0) {
+        drop = true;
+      }
+    }
+    if (!drop && a != "--no-progress") args.push_back(a);
+  }
+  for (const std::string& a :
+       {std::string("--no-progress"), std::string("--diagnose"), std::string("0"),
+        std::string("--wave"), o.wave_on_mismatch, std::string("--wave-from"), std::to_string(from),
+        std::string("--wave-to"), std::to_string(to)}) {
+    args.push_back(a);
+  }
+  std::vector<char*> child_argv;
+  for (std::string& a : args) child_argv.push_back(a.data());
+  child_argv.push_back(nullptr);
+  std::fflush(nullptr);
+  const pid_t child = fork();
+  if (child < 0) throw std::runtime_error("--wave-on-mismatch: cannot start the rerun");
+  if (child == 0) {
+    // The rerun's report is this run's again: only its dump is wanted.
+    if (std::freopen("/dev/null", "w", stdout) == nullptr) _exit(cli::ExitFail);
+    execv("/proc/self/exe", child_argv.data());
+    _exit(cli::ExitFail);
+  }
+  int status = 0;
+  if (waitpid(child, &status, 0) < 0 || !WIFEXITED(status) ||
+      WEXITSTATUS(status) == cli::ExitUsage || access(o.wave_on_mismatch.c_str(), F_OK) != 0) {
+    throw std::runtime_error("--wave-on-mismatch: the rerun did not write " + o.wave_on_mismatch);
+  }
+  return "waves of the first wrong emotion (" + std::to_string(m->emotion_id) + ", cycle " +
+         std::to_string(m->cycle) + ", replica " + std::to_string(m->replica) + ", lane " +
+         std::to_string(m->lane) + ", tag " + std::to_string(m->tag) + ", clock cycles " +
+         std::to_string(from) + " to " + std::to_string(to) + ") in " + o.wave_on_mismatch +
+         ": gtkwave " + o.wave_on_mismatch + " waves/processor.gtkw";
+}
+
+int cmd_run(int argc, char** argv, const char* program) {
   po::options_description opts("emocosim run options");
   cli::add_help(opts);
   RunOptions o;
@@ -350,6 +477,7 @@ int cmd_run(int argc, char** argv) {
   if (!o.results_path.empty()) cli::check_output_path("--results", o.results_path);
   if (!o.json_path.empty()) cli::check_output_path("--json", o.json_path);
   if (!o.wave.empty()) cli::check_output_path("--wave", o.wave);
+  if (!o.wave_on_mismatch.empty()) cli::check_output_path("--wave-on-mismatch", o.wave_on_mismatch);
 
   RunContext context;
   context.platform =
@@ -383,7 +511,136 @@ int cmd_run(int argc, char** argv) {
     throw std::runtime_error(line);
   }
   bar.finish();
-  return write_outputs(o, context, report, work.cycles);
+  // Only a run with wrong results replays any (docs/design.md §6, "When a result is wrong").
+  diagnose_mismatches(
+      report, [&](const tb::EmotionMismatch& m) { return replay_command(program, o, m); },
+      config.stage_gating);
+  const int status = write_outputs(o, context, report, work.cycles);
+  if (!o.wave_on_mismatch.empty())
+    std::cerr << "emocosim: " << dump_first_mismatch(program, argc, argv, o, report) << "\n";
+  return status;
+}
+
+// What `emocosim replay` was told.
+struct ReplayOptions {
+  workload::WorkloadRequest request;
+  std::uint64_t emotion = 0;
+  std::size_t cycle = 0;
+  int lane = 0;
+  std::string results_path;
+  bool ungated_stages = false;
+};
+
+// The hardware's result for emotion `e` of cycle `k` in a run's results file, after checking that
+// the file is that of `cycles`: one row per emotion, cycle after cycle, each naming the trace's
+// emotion. Throws TraceError naming the file and the first row that disagrees.
+std::uint32_t recorded_result(const std::string& path, const std::vector<AttentionCycle>& cycles,
+                              std::size_t k, std::size_t e) {
+  const std::vector<workload::EmotionResult> rows = workload::read_results_csv(path);
+  std::size_t total = 0, row = 0;
+  for (const AttentionCycle& c : cycles) total += c.emotion_count();
+  std::uint32_t es = 0;
+  for (std::size_t cycle = 0; cycle < cycles.size(); ++cycle) {
+    for (std::size_t i = 0; i < cycles[cycle].emotion_count(); ++i, ++row) {
+      const std::string record = "record " + std::to_string(row + 1);
+      if (row >= rows.size()) {
+        throw workload::TraceError(path, record,
+                                   "missing: the trace has " + std::to_string(total) +
+                                       " emotions, the file " + std::to_string(rows.size()) +
+                                       " (not this trace's results)");
+      }
+      if (rows[row].emotion != cycles[cycle].emotion_id(i)) {
+        throw workload::TraceError(
+            path, record,
+            "emotion " + std::to_string(rows[row].emotion) + " where the trace has " +
+                std::to_string(cycles[cycle].emotion_id(i)) + " (not this trace's results)");
+      }
+      if (cycle == k && i == e) es = rows[row].es;
+    }
+  }
+  if (rows.size() != total) {
+    throw workload::TraceError(path, "record " + std::to_string(total + 1),
+                               "one more than the trace's " + std::to_string(total) +
+                                   " emotions (not this trace's results)");
+  }
+  return es;
+}
+
+int cmd_replay(int argc, char** argv) {
+  po::options_description opts("emocosim replay options");
+  cli::add_help(opts);
+  ReplayOptions o;
+  cli::add_workload_options(opts, o.request, 1);
+  opts.add_options()                                                                        //
+      ("emotion", po::value(&o.emotion)->required(), "the emotion's id (as in the trace)")  //
+      ("cycle", po::value(&o.cycle)->default_value(0), "the attention cycle it is in")      //
+      ("lane", po::value(&o.lane)->default_value(0),
+       "the accumulator lane to run it in, 0 to 13 (a diagnosis names the run's)")  //
+      ("results", po::value(&o.results_path),
+       "the failed run's results file (emocosim run --results): checked to be this trace's, and "
+       "its result for the emotion set beside the replay's")  //
+      ("allow-non-finite", po::bool_switch(&o.request.allow_non_finite),
+       "accept NaN/inf parameters in the trace")  //
+      ("ungated-stages", po::bool_switch(&o.ungated_stages),
+       "replay on the ungated reference model (as emocosim run --ungated-stages)");
+  if (!cli::parse(opts, argc, argv)) return cli::ExitOk;
+  workload::check_request(o.request);
+  if (o.lane < 0 || o.lane >= static_cast<int>(Lanes))
+    throw po::error("--lane must be 0 to 13, got " + std::to_string(o.lane));
+  const workload::Workload work = workload::load_workload(o.request);
+  if (o.cycle >= work.cycles.size()) {
+    throw std::invalid_argument("--cycle " + std::to_string(o.cycle) + ": " + work.source +
+                                " has " + std::to_string(work.cycles.size()) + " cycle(s)");
+  }
+  const AttentionCycle& cycle = work.cycles[o.cycle];
+  const auto& ids = cycle.emotion_ids();
+  const auto found = std::find(ids.begin(), ids.end(), o.emotion);
+  if (found == ids.end()) {
+    throw std::invalid_argument("--emotion " + std::to_string(o.emotion) +
+                                ": no such emotion in "
+                                "cycle " +
+                                std::to_string(o.cycle) + " of " + work.source + " (" +
+                                std::to_string(ids.size()) + " emotions)");
+  }
+  const std::size_t e = static_cast<std::size_t>(found - ids.begin());
+  std::optional<std::uint32_t> recorded;
+  if (!o.results_path.empty()) recorded = recorded_result(o.results_path, work.cycles, o.cycle, e);
+
+  const verilated::StageGating gating =
+      o.ungated_stages ? verilated::StageGating::Ungated : verilated::StageGating::Gated;
+  tb::EmotionMismatch m;
+  m.cycle = o.cycle;
+  m.emotion = e;
+  m.emotion_id = o.emotion;
+  m.lane = o.lane;
+  m.contributions.assign(cycle.contributions_of(e),
+                         cycle.contributions_of(e) + cycle.contribution_count(e));
+  m.expected = golden::emotion_value(m.contributions);
+  const tb::EmotionReplay replay = tb::replay_emotion(m.contributions, o.lane, 0, gating);
+  if (!replay.result_seen) throw std::runtime_error("the emotion gave no result alone");
+  m.received = replay.es;
+  m.result_cycle = replay.result_cycle;
+  if (replay.es == m.expected) {
+    std::cout << "emotion " << o.emotion << " (cycle " << o.cycle << ", lane " << replay.lane
+              << "): alone it gives " << tb::hex_and_decimal(replay.es) << ", the golden result";
+    if (recorded && *recorded != replay.es) {
+      std::cout << "; the run's was " << tb::hex_and_decimal(*recorded)
+                << ": the failure needs what ran beside it (emocosim run --wave-on-mismatch)\n";
+      return cli::ExitFail;
+    }
+    std::cout << "\n";
+    return cli::ExitOk;
+  }
+  tb::MismatchDiagnosis d;
+  d.mismatch = m;
+  d.replayed = true;
+  d.replay_es = replay.es;
+  d.replay_lane = replay.lane;
+  d.divergence = tb::first_divergence(replay.taps, tb::golden_stage_values(m.contributions));
+  for (const std::string& line : tb::diagnosis_lines(d)) std::cout << line << "\n";
+  if (recorded && *recorded != replay.es)
+    std::cout << "  the run's result was " << tb::hex_and_decimal(*recorded) << "\n";
+  return cli::ExitFail;
 }
 
 }  // namespace
@@ -396,9 +653,10 @@ int sc_main(int argc, char** argv) {
       return argc < 2 ? cli::ExitUsage : cli::ExitOk;
     }
     const std::string command = argv[1];
-    if (command == "run") return cmd_run(argc - 1, argv + 1);
+    if (command == "run") return cmd_run(argc - 1, argv + 1, argv[0]);
+    if (command == "replay") return cmd_replay(argc - 1, argv + 1);
     if (command == "list") return cmd_list(std::vector<std::string>(argv + 2, argv + argc));
-    std::cerr << "emocosim: unknown command '" << command << "' (run, list; --help)\n";
+    std::cerr << "emocosim: unknown command '" << command << "' (run, replay, list; --help)\n";
     return cli::ExitUsage;
   });
 }

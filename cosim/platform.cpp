@@ -73,7 +73,8 @@ class Platform : public sc_core::sc_module {
         nios("nios", nios_period_, {&command_irq_, &stream_irq_, &result_irq_}),
         memory("host_memory", HostResultBase),
         host("cc", config, cycles, link, memory, response_irq_, stream, sys),
-        checker(memory, config.replicas, config.budget_s, config.required_mops) {
+        checker(memory, config.replicas, config.budget_s, config.required_mops,
+                clock_period(config), config.diagnose_count) {
     host.link_port.bind(link.from_host);
     link.to_fpga.bind(faults.from_link);
     faults.to_fpga.bind(bus.masters);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/link_stream_layout.hpp"
+#include "tb/mismatch_diagnosis.hpp"
 #include "verilated/processor_driver.hpp"
 #include "verilated/wave_dump.hpp"
 
@@ -50,6 +51,9 @@ struct PlatformConfig {
   StreamForm stream = StreamForm::Paper;
   std::size_t table_depth = MaxTableDepth;
   FaultInjection faults;
+  // Wrong results of a cycle whose facts are gathered for a diagnosis (docs/design.md §6, "When a
+  // result is wrong"); every one is counted whatever this is.
+  std::size_t diagnose_count = 3;
   verilated::WaveOptions wave;  // dump the processor and the platform's activity
   // The simulation's shortcuts, each with a switch that turns it off; the suite requires the same
   // results, cycle counts and t_e both ways (docs/design.md §6).
@@ -81,7 +85,11 @@ struct CycleReport {
   double scheduler_utilization = 0;  // the same for the schedule as planned
   double link_utilization = 0;       // downstream wire busy / t_e
   std::uint64_t matched = 0, mismatched = 0, missing = 0, unexpected = 0;
-  std::vector<std::string> problems;   // scoreboard lines
+  std::vector<std::string> problems;  // scoreboard lines
+  // The first wrong results as the run saw them, and their diagnoses (cosim/mismatch_triage);
+  // both empty while every result matches.
+  std::vector<tb::EmotionMismatch> mismatch_facts;
+  std::vector<tb::MismatchDiagnosis> diagnoses;
   std::string error;                   // a platform fault; empty when the cycle completed
   std::vector<std::uint32_t> results;  // es per emotion in input order (hardware's)
 };

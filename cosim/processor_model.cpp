@@ -49,15 +49,26 @@ void ProcessorModel::cycle(const sc_time& t) {
       results_.accept({out_.slots[r].tag, static_cast<std::uint8_t>(r), out_.slots[r].es}, t);
       ++stats_.results;
       stats_.last_result = t;
+      stats_.result_times_ps.push_back(static_cast<std::uint64_t>(t.value()));
     }
   }
-  if (dut_->observe().stall) ++stats_.stall_cycles;
+  const verilated::ProcessorObservation before = dut_->observe();
+  if (before.stall) ++stats_.stall_cycles;
   if (probe_ && dut_->wave_open()) dut_->set_probe(probe_(t));
   dut_->tick_at(static_cast<std::uint64_t>(t.value()));  // SystemC's default resolution is 1 ps
   next_rise_ = t + period_;
+  const unsigned in_level = dut_->observe().in_level;
+  // A beat that left FIFO-in at this edge entered the replicas' lanes in the phase before it (a
+  // compact beat an edge later, after its table read: docs/design.md §6).
+  if (taken) compact_beats_ = beat->compact;
+  if (before.in_level + (taken ? 1u : 0u) > in_level) {
+    stats_.beat_lanes.push_back(
+        static_cast<std::uint8_t>((before.phase + (compact_beats_ ? 1u : 0u)) % Lanes));
+    stats_.beat_times_ps.push_back(static_cast<std::uint64_t>(t.value()));
+  }
   // A beat waits in FIFO-in for its lane's phase before the replicas take it: nothing is known
   // to be drained until FIFO-in has been empty for a whole pipeline's latency.
-  if (dut_->observe().in_level != 0) quiet_cycles_ = 0;
+  if (in_level != 0) quiet_cycles_ = 0;
   ++stats_.cycles;
   ++stats_.evaluated_cycles;
   ++quiet_cycles_;

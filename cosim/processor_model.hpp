@@ -18,6 +18,7 @@
 #include <functional>
 #include <memory>
 #include <systemc>
+#include <vector>
 
 #include "cosim/result_engine.hpp"
 #include "cosim/stream_engine.hpp"
@@ -34,6 +35,13 @@ struct ProcessorStats {
   std::uint64_t slots_used = 0;  // contributions taken into the replicas
   std::uint64_t results = 0;
   sc_core::sc_time first_beat = sc_core::SC_ZERO_TIME, last_result = sc_core::SC_ZERO_TIME;
+  // For the diagnosis of a wrong result (docs/design.md §6, "When a result is wrong"): the
+  // accumulator lane of each beat and when it left FIFO-in, in stream order, and when each result
+  // left FIFO-out, in the order the result records reach host memory (picoseconds of simulated
+  // time). A push_back a beat and a result: within the noise of a run (docs/results.md).
+  std::vector<std::uint8_t> beat_lanes;
+  std::vector<std::uint64_t> beat_times_ps;
+  std::vector<std::uint64_t> result_times_ps;
 };
 
 class ProcessorModel : public sc_core::sc_module {
@@ -86,6 +94,7 @@ class ProcessorModel : public sc_core::sc_module {
   std::uint64_t progress_every_ = 0;
   std::function<verilated::ProbeVector(const sc_core::sc_time&)> probe_;
   verilated::ResultBeat out_;
+  bool compact_beats_ = false;  // the form of the beats in FIFO-in (one form per attention cycle)
 };
 
 }  // namespace emo::cosim

@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <nlohmann/json.hpp>
 
+#include "golden/fp_bits.hpp"
+
 namespace emo::cosim {
 
 CycleReport account_cycle(const AttentionCycle& cycle, const CycleRecord& record,
@@ -70,6 +72,72 @@ double report_number(double v) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.9g", v);
   return std::strtod(buf, nullptr);
+}
+
+// The diagnoses of a cycle's first wrong results (docs/design.md §6, "When a result is wrong");
+// nothing for a cycle whose results all match.
+void print_diagnoses(std::ostream& out, const CycleReport& c) {
+  for (std::size_t i = 0; i < c.diagnoses.size(); ++i) {
+    const std::vector<std::string> lines = tb::diagnosis_lines(c.diagnoses[i]);
+    out << "    diagnosis " << (i + 1) << ": " << lines.front() << "\n";
+    for (std::size_t k = 1; k < lines.size(); ++k) out << "    " << lines[k] << "\n";
+  }
+  if (!c.diagnoses.empty() && c.mismatched > c.diagnoses.size()) {
+    out << "    diagnosed the first " << c.diagnoses.size() << " of " << c.mismatched
+        << " wrong results (--diagnose N for more)\n";
+  }
+}
+
+std::string hex_text(std::uint32_t bits) {
+  char text[16];
+  std::snprintf(text, sizeof text, "0x%08X", bits);
+  return text;
+}
+
+nlohmann::ordered_json diagnosis_json(const tb::MismatchDiagnosis& d) {
+  using Json = nlohmann::ordered_json;
+  const tb::EmotionMismatch& m = d.mismatch;
+  Json contributions = Json::array();
+  for (const Contribution& c : m.contributions) {
+    Json one = Json::object();
+    const char* names[] = {"a", "x0", "dx", "y0", "dy", "w"};
+    for (std::size_t i = 0; i < 6; ++i) {
+      const std::uint32_t bits = c.*ContributionWords[i];
+      one[names[i]] = {{"bits", hex_text(bits)}, {"value", report_number(golden::float_of(bits))}};
+    }
+    contributions.push_back(std::move(one));
+  }
+  const std::optional<std::uint64_t> ulps = tb::ulp_distance(m.received, m.expected);
+  Json j = {
+      {"emotion_id", m.emotion_id},
+      {"emotion_index", m.emotion},
+      {"replica", m.replica},
+      {"lane", m.lane},
+      {"tag", m.tag},
+      {"es", hex_text(m.received)},
+      {"golden", hex_text(m.expected)},
+      {"ulps", ulps ? Json(*ulps) : Json(nullptr)},
+      {"result_cycle", m.result_cycle ? Json(*m.result_cycle) : Json(nullptr)},
+      {"result_time_s", m.result_time_s ? Json(report_number(*m.result_time_s)) : Json(nullptr)},
+      {"contributions", std::move(contributions)},
+      {"replayed", d.replayed}};
+  if (!d.replayed) j["why_not_replayed"] = d.why_not_replayed;
+  if (d.replayed) {
+    j["replay_es"] = hex_text(d.replay_es);
+    j["replay_lane"] = d.replay_lane;
+  }
+  if (d.divergence) {
+    j["first_difference"] = {{"contribution", d.divergence->contribution + 1},
+                             {"tap", tb::stage_tap_name(d.divergence->stage)},
+                             {"unit", tb::stage_unit(d.divergence->stage, d.replay_lane)},
+                             {"rtl", hex_text(d.divergence->rtl)},
+                             {"golden", hex_text(d.divergence->golden)}};
+  } else {
+    j["first_difference"] = nullptr;
+  }
+  j["replay_command"] = d.replay_command;
+  j["lines"] = tb::diagnosis_lines(d);
+  return j;
 }
 
 }  // namespace
@@ -167,6 +235,7 @@ void print_report(std::ostream& out, const RunContext& context, const PlatformRe
     if (!c.fallback.empty()) out << " (FALLBACK from compact: " << c.fallback << ")";
     out << "\n";
     for (const auto& p : c.problems) out << "    mismatch: " << p << "\n";
+    print_diagnoses(out, c);
     if (!c.error.empty()) out << "    ERROR: " << c.error << "\n";
   }
   if (!report.wave_path.empty()) out << "  waves     " << report.wave_path << "\n";
@@ -217,6 +286,12 @@ std::string report_json(const RunContext& context, const PlatformReport& report)
                       {"missing", c.missing},
                       {"unexpected", c.unexpected},
                       {"error", c.error}});
+    // Only a cycle with wrong results has the key, so a clean run's report is as it was.
+    if (!c.diagnoses.empty()) {
+      Json diagnoses = Json::array();
+      for (const auto& d : c.diagnoses) diagnoses.push_back(diagnosis_json(d));
+      cycles.back()["diagnoses"] = std::move(diagnoses);
+    }
   }
   Json j = {
       {"source", context.source},

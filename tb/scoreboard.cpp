@@ -46,6 +46,7 @@ void EmotionScoreboard::note(std::string problem) {
 
 bool EmotionScoreboard::check(int replica, std::uint16_t tag, std::uint32_t es) {
   char line[160];
+  const std::size_t arrival = checked_++;
   const std::optional<std::size_t> attributed = attribute_(replica, tag);
   if (!attributed) {
     ++unexpected_;
@@ -60,7 +61,13 @@ bool EmotionScoreboard::check(int replica, std::uint16_t tag, std::uint32_t es) 
     ++mismatched_;
     std::snprintf(line, sizeof line, "emotion %zu (replica %d tag %u): es 0x%08X, golden 0x%08X", e,
                   replica, static_cast<unsigned>(tag), es, expected_[e]);
-    note(line);
+    if (mismatch_records_.size() < MaxProblems)
+      mismatch_records_.push_back({e, replica, tag, es, expected_[e], arrival});
+    std::string problem = line;
+    if (explain_ && mismatched_ <= explain_count_) {
+      for (const std::string& l : explain_(e, replica, tag, es, expected_[e])) problem += "\n" + l;
+    }
+    note(std::move(problem));
     return false;
   }
   ++matched_;

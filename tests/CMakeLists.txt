@@ -97,6 +97,9 @@ emo_test(test_emotion_formula unit LIBS emo_golden)
 # The Verilated units and emotion modules: latencies cycle by cycle, bit-exact results, stalls.
 emo_test(test_fp_units_rtl rtl LIBS emo_tb)
 emo_test(test_emo_rtl rtl LIBS emo_tb TIMEOUT 1200)
+# The diagnosis of a wrong result: the replay's stage taps equal the golden model's, an injected
+# wrong tap is named by its unit, the scoreboard explains its first wrong results.
+emo_test(test_mismatch_diagnosis rtl LIBS emo_tb)
 # The RTL's assertions fire on an overflowing and an underflowing FIFO and stay quiet on legal
 # traffic; links only the two FIFO models, not the processors.
 emo_test(test_rtl_assertions rtl LIBS emo_rtl_fifo)

@@ -205,7 +205,7 @@ std::string checker_run(const std::vector<std::size_t>& corrupt, std::size_t dro
     CycleRecord record{0, host::plan_cycle(cycle, Replicas, 0), {}, {}, {}, 0, {}, {}, 0, {}};
     MemoryBench bench("bench", records_for(cycle, record.plan, corrupt, drop));
     sc_core::sc_start();
-    CycleChecker checker(bench.memory, Replicas, 0, 0);
+    CycleChecker checker(bench.memory, Replicas, 0, 0, sc_core::sc_time(1, sc_core::SC_NS), 3);
     ProcessorStats stats;
     stats.slots_used = cycle.contribution_count();
     checker.close_cycle(cycle, record, stats);
