@@ -113,7 +113,7 @@ FaultInjection parse_fault(const std::string& text) {
   const std::size_t colon = text.find(':');
   const std::string kind = text.substr(0, colon);
   const bool counted = kind == "keep" || kind == "flip" || kind == "table-keep" ||
-                       kind == "table-flip" || kind == "processor-hang";
+                       kind == "table-flip" || kind == "processor-hang" || kind == "result-flip";
   if (counted != (colon != std::string::npos)) {
     throw po::error("--inject-fault '" + text + "': " +
                     (counted ? kind + " takes a count, " + kind + ":N" : kind + " takes no count"));
@@ -131,6 +131,7 @@ FaultInjection parse_fault(const std::string& text) {
   else if (kind == "processor-hang")
     faults.processor_hang_after_cycles = std::max<std::uint64_t>(n, 1);
   else if (kind == "unknown-command") faults.send_unknown_command = true;
+  else if (kind == "result-flip") faults.flip_result_record = n;
   else if (kind == "systemc-info") faults.systemc_report = Report::Info;
   else if (kind == "systemc-warning") faults.systemc_report = Report::Warning;
   else if (kind == "systemc-error") faults.systemc_report = Report::Error;
@@ -281,6 +282,7 @@ void add_run_options(po::options_description& opts, RunOptions& o) {
        "for testing the platform: keep:N (the link loses stream bytes after N), flip:N (a bit of "
        "stream byte N), table-keep:N, table-flip:N (the same for a parameter table load), "
        "table-skip (the CC skips its table load), nios-hang, processor-hang:N (after N cycles), "
+       "result-flip:N (the result engine flips a bit of the run's N-th result, from 0), "
        "unknown-command, systemc-info, systemc-warning, systemc-error, systemc-fatal (a SystemC "
        "report mid-run)");
 }

@@ -5,6 +5,7 @@
 
 #include "cosim/nios_cpu.hpp"
 #include "cosim/processor_model.hpp"
+#include "cosim/result_engine.hpp"
 
 namespace emo::cosim {
 
@@ -26,7 +27,8 @@ FaultInjector::FaultInjector(sc_core::sc_module_name name, const FaultInjection&
     SC_THREAD(issue_injected_report);
 }
 
-void FaultInjector::arm(NiosCpu& nios, ProcessorModel& processor) const {
+void FaultInjector::arm(NiosCpu& nios, ProcessorModel& processor, ResultEngine& results) const {
+  if (faults_.flip_result_record) results.inject_es_flip(*faults_.flip_result_record);
   if (faults_.nios_hang_after_commands != 0)
     nios.inject_hang_after_commands(faults_.nios_hang_after_commands);
   if (faults_.processor_hang_after_cycles != 0)

@@ -20,6 +20,7 @@ namespace emo::cosim {
 
 class NiosCpu;
 class ProcessorModel;
+class ResultEngine;
 
 // An address window [base, base + size) and what to do to the host's writes into it, counting
 // bytes across writes: lose every byte after the first `keep_bytes`, and/or flip bit 0 of the
@@ -45,7 +46,7 @@ class FaultInjector : public sc_core::sc_module {
 
   // The faults that the components keep themselves: a Nios II that stops answering, a
   // processor that stops taking beats.
-  void arm(NiosCpu& nios, ProcessorModel& processor) const;
+  void arm(NiosCpu& nios, ProcessorModel& processor, ResultEngine& results) const;
 
  private:
   void b_transport(tlm::tlm_generic_payload& trans, sc_core::sc_time& delay);

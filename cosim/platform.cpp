@@ -89,7 +89,7 @@ class Platform : public sc_core::sc_module {
     bus.map("rx_window", RxWindowBase, RxWindowSize, stream.rx_window);
     results.to_host.bind(link.from_fpga);
     link.to_host.bind(memory.port);
-    faults.arm(nios, processor);
+    faults.arm(nios, processor, results);
 
     processor.skip_idle_rounds(config.skip_idle_rounds);
     if (config.progress) {

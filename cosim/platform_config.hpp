@@ -22,9 +22,10 @@ struct FaultInjection {
   std::optional<std::uint64_t> keep_table_bytes;   // the same for a parameter table load's bytes
   std::optional<std::uint64_t> flip_table_byte;
   bool skip_table_load = false;  // the CC takes its table for loaded without loading it
-  std::uint32_t nios_hang_after_commands = 0;     // the Nios II stops after reading n commands
-  std::uint64_t processor_hang_after_cycles = 0;  // the processor's clock stops
-  bool send_unknown_command = false;              // the CC sends a command the firmware lacks
+  std::uint32_t nios_hang_after_commands = 0;       // the Nios II stops after reading n commands
+  std::uint64_t processor_hang_after_cycles = 0;    // the processor's clock stops
+  bool send_unknown_command = false;                // the CC sends a command the firmware lacks
+  std::optional<std::uint64_t> flip_result_record;  // the result engine flips a bit of result n
   // SystemC's report handler gets one report of this kind at the first nanosecond of the run.
   enum class SystemcReport { None, Info, Warning, Error, Fatal };
   SystemcReport systemc_report = SystemcReport::None;

@@ -66,7 +66,10 @@ void ResultEngine::accept(const ResultRecord& record, const sc_time& t) {
   if (!started_) return;  // results after an abort are dropped, as the hardware would
   const std::size_t at = burst_.size();
   burst_.resize(at + ResultRecordBytes);
-  pack_result(record, burst_.data() + at);
+  ResultRecord sent = record;
+  if (flip_record_ && *flip_record_ == results_seen_) sent.es ^= 1u;
+  ++results_seen_;
+  pack_result(sent, burst_.data() + at);
   ++accepted_;
   if (burst_.size() >= burst_records_ * ResultRecordBytes || accepted_ == count_) flush(t);
 }

@@ -7,6 +7,7 @@
 #include <tlm_utils/simple_initiator_socket.h>
 #include <tlm_utils/simple_target_socket.h>
 #include <cstdint>
+#include <optional>
 #include <systemc>
 #include <tlm>
 #include <vector>
@@ -28,6 +29,9 @@ class ResultEngine : public sc_core::sc_module {
   // One result that left FIFO-out at time t (t at or after the current simulation time).
   void accept(const ResultRecord& record, const sc_core::sc_time& t);
   std::uint64_t results_written() const { return written_; }
+  // Fault injection: the run's `record`-th result (from 0, over every cycle) leaves with the low
+  // bit of its es flipped: a wrong result the RTL did not make, for the diagnosis's tests.
+  void inject_es_flip(std::uint64_t record) { flip_record_ = record; }
   std::uint32_t status() const { return status_; }
 
  private:
@@ -41,6 +45,8 @@ class ResultEngine : public sc_core::sc_module {
   std::uint64_t host_address_ = 0;
   std::uint32_t count_ = 0;
   std::uint64_t accepted_ = 0, written_ = 0;
+  std::optional<std::uint64_t> flip_record_;
+  std::uint64_t results_seen_ = 0;  // over the whole run
   bool started_ = false, finished_ = false;
   std::vector<std::uint8_t> burst_;
   sc_core::sc_event done_event_;

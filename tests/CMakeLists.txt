@@ -70,7 +70,9 @@ set_tests_properties(docs_paths format_check PROPERTIES LABELS unit)
 # builds mutants in a scratch copy of the tree and fails when one survives its tests.
 add_test(NAME firmware_mutations COMMAND ${PROJECT_SOURCE_DIR}/tests/firmware_mutations.sh)
 add_test(NAME rtl_lane_lock_mutation COMMAND ${PROJECT_SOURCE_DIR}/tests/rtl_lane_lock_mutation.sh)
-set_tests_properties(firmware_mutations rtl_lane_lock_mutation PROPERTIES LABELS mutation
+# Four RTL mutants, each wrong result's diagnosis required to name the mutated unit (or lane).
+add_test(NAME rtl_diagnosis_mutation COMMAND ${PROJECT_SOURCE_DIR}/tests/rtl_diagnosis_mutation.sh)
+set_tests_properties(firmware_mutations rtl_lane_lock_mutation rtl_diagnosis_mutation PROPERTIES LABELS mutation
   TIMEOUT 3600 RUN_SERIAL TRUE)
 
 # The command-line tools' shared helper: exit codes, error lines, --help, the replica list.
@@ -150,6 +152,11 @@ emo_test(test_bad_input system LIBS emo_trace nlohmann_json::nlohmann_json
   DEPENDS emocosim emotrace emosched emosweep)
 
 # Waveform dumps read back: the shipped views, the 131-cycle latency, windows.
+# A wrong result through the platform: diagnosed in the report and the JSON, its window dumped for
+# the views, its replay command run.
+emo_test(test_triage system LIBS emo_tb nlohmann_json::nlohmann_json
+  DEFS EMO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" EMOCOSIM_BINARY="$<TARGET_FILE:emocosim>"
+  DEPENDS emocosim)
 emo_test(test_waves system LIBS emo_tb TIMEOUT 600
   DEFS EMO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" EMOCOSIM_BINARY="$<TARGET_FILE:emocosim>"
   DEPENDS emocosim)

@@ -21,6 +21,9 @@ scratch=$(mktemp -d /tmp/emocosim_diagnosis_mutation.XXXXXX)
 trap 'rm -rf "$scratch"' EXIT
 fail_setup() { echo "rtl_diagnosis_mutation: $*" >&2; exit 2; }
 jobs=${EMO_MUTATION_JOBS:-2}
+# ccache (the build's compiler launcher when present) then sees paths relative to the scratch
+# copy, the same from one run to the next, and the unchanged sources hit its cache.
+export CCACHE_BASEDIR=$scratch
 started=$SECONDS
 
 trace=workload/traces/agent_simple_stressed_0.1.bin  # 3 cycles of about 1500 contributions

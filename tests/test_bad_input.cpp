@@ -274,5 +274,56 @@ TEST(BadInput, SystemcReportsAreCountedAndAnErrorFailsTheRun) {
       << info_verbose.err;
 }
 
+// emocosim replay (docs/design.md §6, "When a result is wrong") on input it cannot use: an emotion
+// the trace does not have, a results file that is another trace's, a lane that does not exist;
+// and --wave-on-mismatch on a run where nothing mismatched writes nothing and says so.
+TEST(BadInput, AReplayOfWhatIsNotThereIsOneLineNamingIt) {
+  const auto replay = [](const std::string& args) {
+    return run(EMOCOSIM_BINARY, "replay --trace " + quoted(SmallTrace) + " " + args);
+  };
+  expect_refused(
+      replay("--emotion 99999999"), 2,
+      {"--emotion 99999999: no such emotion in cycle 0", "agent_simple_stressed_0.1.bin"},
+      "an emotion not in the trace");
+  expect_refused(replay("--emotion 1 --cycle 7"), 2, {"--cycle 7", "3 cycle(s)"},
+                 "a cycle not in the trace");
+  expect_refused(replay("--emotion 1 --lane 14"), 2, {"--lane must be 0 to 13"}, "lane 14");
+  expect_refused(replay(""), 2, {"--emotion"}, "no emotion");
+
+  // The results of another trace, and of this trace with a row missing.
+  const std::string dir = fresh_dir("replay_results");
+  const std::string other = Traces + "handmade_edge_cases.results.csv";
+  expect_refused(replay("--emotion 1 --results " + quoted(other)), 2,
+                 {"handmade_edge_cases.results.csv: record ", "not this trace's results"},
+                 "another trace's results");
+  const std::string own = dir + "/own.csv";
+  ASSERT_EQ(emocosim("--trace " + quoted(SmallTrace) + " --results " + quoted(own)).status, 0);
+  std::string text = read_file(own);
+  text.erase(text.rfind('\n', text.size() - 2) + 1);  // the last row
+  const std::string short_file = dir + "/short.csv";
+  std::ofstream(short_file) << text;
+  expect_refused(replay("--emotion 1 --results " + quoted(short_file)), 2,
+                 {"short.csv: record ", "missing"}, "a results file a row short");
+  // The trace's own results: the replay runs and agrees.
+  const Outcome agreed = replay("--emotion 1 --lane 3 --results " + quoted(own));
+  EXPECT_EQ(agreed.status, 0) << agreed.err;
+  EXPECT_NE(agreed.out.find("emotion 1 (cycle 0, lane 3): alone it gives"), std::string::npos)
+      << agreed.out;
+}
+
+TEST(BadInput, WaveOnMismatchWritesNothingWhenNothingMismatches) {
+  const std::string dir = fresh_dir("wave_on_mismatch");
+  const Outcome o =
+      emocosim("--trace " + quoted(SmallTrace) + " --wave-on-mismatch " + quoted(dir + "/w.fst"));
+  EXPECT_EQ(o.status, 0) << o.err;
+  EXPECT_EQ(lines(o.err), 1u) << o.err;
+  EXPECT_NE(o.err.find("w.fst not written: no result mismatched"), std::string::npos) << o.err;
+  EXPECT_TRUE(files_in(dir).empty());
+  expect_refused(emocosim("--trace " + quoted(SmallTrace) + " --wave-on-mismatch " +
+                          quoted(dir + "/w.fst") + " --wave " + quoted(dir + "/v.fst")),
+                 2, {"--wave-on-mismatch and --wave"}, "both dumps");
+  EXPECT_TRUE(files_in(dir).empty());
+}
+
 }  // namespace
 }  // namespace emo
