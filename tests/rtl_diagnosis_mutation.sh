@@ -136,8 +136,8 @@ mutate fp_mul.sv 's/(\.mag\.sticky\s*=\s*)\|[^;]+;/${1}1'"'"'b0;/'
 build "the fp_mul mutant"
 check fp_mul "fp_mul "
 
-echo "mutant: a wrong sticky bit in fp_div (the remainder's low bit instead of remainder != 0)"
-mutate fp_div.sv "s/sticky = last\\.rem != '0;/sticky = last.rem[0];/"
+echo "mutant: a wrong sticky bit in fp_div (set when the final remainder is zero, not when it is not)"
+mutate fp_div.sv "s/(\\bsticky\\s*=\\s*[^;]*?)!=(\\s*'0;)/\${1}==\${2}/"
 build "the fp_div mutant"
 check fp_div "fp_div u_quotient in emo_tanh"
 

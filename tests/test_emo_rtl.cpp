@@ -16,6 +16,7 @@
 #include "core/parameter_table.hpp"
 #include "golden/emotion_model.hpp"
 #include "tb/contribution_classes.hpp"
+#include "tb/emotion_replay.hpp"
 #include "tb/emotion_stream.hpp"
 #include "tb/latency_probe.hpp"
 #include "tb/scoreboard.hpp"
@@ -174,7 +175,13 @@ EmotionScoreboard scoreboard_for(const EmotionSet& set, const EmotionStream& str
     replica.push_back(p.replica);
     tag.push_back(p.tag);
   }
-  return EmotionScoreboard(set.golden, replica, tag);
+  std::vector<int> lanes;
+  for (const auto& p : stream.placement) lanes.push_back(p.lane);
+  EmotionScoreboard board(set.golden, replica, tag);
+  // A wrong result comes with its diagnosis: the emotion replayed alone, its first stage that
+  // parts from the golden model named (docs/design.md §6, "When a result is wrong").
+  board.explain_mismatches(replay_explainer(set.emotions, std::move(lanes)));
+  return board;
 }
 
 void expect_all_matched(const EmotionScoreboard& board, const std::string& what) {
