@@ -269,8 +269,9 @@ void add_run_options(po::options_description& opts, RunOptions& o) {
        "contribution entering to its result leaving, and a margin) to FILE.fst, by running the "
        "platform a second time; nothing is written when every result matches")  //
       ("diagnose", po::value(&o.diagnose)->default_value(3),
-       "diagnose the first N wrong results of each cycle (each replayed alone and compared with "
-       "the golden model stage by stage); every wrong result is counted whatever N is")  //
+       "diagnose the first N (0 to 10) wrong results of each cycle, each replayed alone and "
+       "compared with the golden model stage by stage; every wrong result is counted whatever N "
+       "is")  //
       ("wave-from", po::value(&o.wave_from),
        "start the dump at a cycle (5000) or a time (20us, 1.5ms)")             //
       ("wave-to", po::value(&o.wave_to), "end the dump at a cycle or a time")  //
@@ -333,6 +334,11 @@ PlatformConfig platform_config(const RunOptions& o) {
   }
   if (!o.wave_on_mismatch.empty() && !o.wave.empty())
     throw po::error("--wave-on-mismatch and --wave: one dump at a time");
+  if (o.diagnose > tb::EmotionScoreboard::KeptProblems) {
+    throw po::error("--diagnose must be 0 to " +
+                    std::to_string(tb::EmotionScoreboard::KeptProblems) + ", got " +
+                    std::to_string(o.diagnose));
+  }
   config.diagnose_count = o.diagnose;
   return config;
 }

@@ -9,9 +9,6 @@
 
 namespace emo::tb {
 
-namespace {
-constexpr std::size_t MaxProblems = 10;
-}
 
 EmotionScoreboard::EmotionScoreboard(std::vector<std::uint32_t> expected,
                                      const std::vector<int>& replica,
@@ -41,7 +38,7 @@ EmotionScoreboard::EmotionScoreboard(std::vector<std::uint32_t> expected,
 }
 
 void EmotionScoreboard::note(std::string problem) {
-  if (problems_.size() < MaxProblems) problems_.push_back(std::move(problem));
+  if (problems_.size() < KeptProblems) problems_.push_back(std::move(problem));
 }
 
 bool EmotionScoreboard::check(int replica, std::uint16_t tag, std::uint32_t es) {
@@ -61,7 +58,7 @@ bool EmotionScoreboard::check(int replica, std::uint16_t tag, std::uint32_t es) 
     ++mismatched_;
     std::snprintf(line, sizeof line, "emotion %zu (replica %d tag %u): es 0x%08X, golden 0x%08X", e,
                   replica, static_cast<unsigned>(tag), es, expected_[e]);
-    if (mismatch_records_.size() < MaxProblems)
+    if (mismatch_records_.size() < KeptProblems)
       mismatch_records_.push_back({e, replica, tag, es, expected_[e], arrival});
     std::string problem = line;
     if (explain_ && mismatched_ <= explain_count_) {

@@ -30,6 +30,9 @@ struct MismatchRecord {
 
 class EmotionScoreboard {
  public:
+  // How many problems (and wrong results) it keeps; every one is counted.
+  static constexpr std::size_t KeptProblems = 10;
+
   // `expected[e]` is emotion e's golden result; `replica[e]` and `tag[e]` where it was sent.
   // Emotions sharing (replica, tag) (tags wrap at 2^16) are expected in the order they complete:
   // `completion_order` lists every emotion index in that order (in one replica, the order of

@@ -132,7 +132,8 @@ EOF
 }
 
 echo "mutant: a rounding error in fp_mul (its sticky bit dropped: products just above a halfway point round down)"
-mutate fp_mul.sv 's/(\.mag\.sticky\s*=\s*)\|[^;]+;/${1}1'"'"'b0;/'
+# (The dropped bits stay in the expression, ANDed away: -Wall would refuse them unused.)
+mutate fp_mul.sv 's/(\.mag\.sticky\s*=\s*)(\|[^;]+);/${1}1'"'"'b0 \& ($2);/'
 build "the fp_mul mutant"
 check fp_mul "fp_mul "
 

@@ -322,6 +322,8 @@ TEST(BadInput, WaveOnMismatchWritesNothingWhenNothingMismatches) {
   expect_refused(emocosim("--trace " + quoted(SmallTrace) + " --wave-on-mismatch " +
                           quoted(dir + "/w.fst") + " --wave " + quoted(dir + "/v.fst")),
                  2, {"--wave-on-mismatch and --wave"}, "both dumps");
+  expect_refused(emocosim("--trace " + quoted(SmallTrace) + " --diagnose 11"), 2,
+                 {"--diagnose must be 0 to 10"}, "--diagnose 11");
   EXPECT_TRUE(files_in(dir).empty());
 }
 
