@@ -99,9 +99,10 @@ std::string stage_unit(Stage stage, int lane) {
     case Stage::Weight:
       return "fp_mul u_weight in emo_contribution (step I, c = th* w)";
     case Stage::LaneSum:
+      // No colon in a unit's name: the diagnosis's first line puts one after it.
       return "the accumulator's " + lane_text +
-             " in emo_operator (step J's running sum: a lane mix-up, the contribution added to "
-             "another sum than its lane's)";
+             " in emo_operator (a lane mix-up in step J, the contribution added to another sum "
+             "than its lane's)";
     case Stage::Accumulator:
       return "fp_addsub u_accumulator in emo_operator, " + lane_text + " (step J, s = s + c)";
   }

@@ -4,7 +4,7 @@
 # built from patched copies of the RTL, a short trace run on each, and the diagnosis's first line
 # required to name the mutated unit (the lane, for the lane mix-up). On each mutant it also
 # requires --wave-on-mismatch's dump to show the wrong result leaving its replica, and the replay
-# command the diagnosis prints to give the same first line.
+# command the diagnosis prints to name the same unit at the same contribution.
 #
 # In a scratch copy of the working tree (the tree and its build/ are only read) this configures a
 # build with processor models for 1 and 2 replicas, builds emocosim, runs the trace on the
@@ -81,7 +81,7 @@ check() {
   local first
   first=$(grep -m 1 -E '^    diagnosis 1: ' "$out" | sed 's/^    diagnosis 1: //' || true)
   local mismatched
-  mismatched=$(grep -E '^    results ' "$out" | awk '{s += $6} END {print s + 0}')
+  mismatched=$(grep -E '^    results ' "$out" | awk '{s += $7} END {print s + 0}')
   echo "  exit $status, $mismatched wrong results; diagnosis 1: ${first:0:240}"
   if [[ $status != 1 || -z $first ]]; then
     echo "  SURVIVED: no diagnosis"; survivors=$((survivors + 1)); return
@@ -121,11 +121,14 @@ EOF
   then
     echo "  THE DUMP does not show replica $replica's wrong result (tag $tag)"; survivors=$((survivors + 1)); return
   fi
-  # The replay command it printed gives the same first line.
-  local command replay_first
+  # The replay command it printed names the same unit at the same contribution. (Its values may
+  # differ where the bug reads a neighbour: alone, the lane mix-up adds lane 4's idle sum.)
+  local command replay_first named replay_named
   command=$(grep -m 1 -E '^      replay: ' "$out" | sed 's/^      replay: //')
   replay_first=$(eval "$command" 2>&1 | head -1 || true)
-  if [[ $replay_first != "$first" ]]; then
+  named=$(grep -o 'first difference in [^:]*' <<<"$first" || true)
+  replay_named=$(grep -o 'first difference in [^:]*' <<<"$replay_first" || true)
+  if [[ -z $named || $replay_named != "$named" ]]; then
     echo "  THE REPLAY differs: $replay_first"; survivors=$((survivors + 1)); return
   fi
   echo "  named: $expected; the dump shows it; the replay agrees"
