@@ -9,7 +9,6 @@
 
 namespace emo::tb {
 
-
 EmotionScoreboard::EmotionScoreboard(std::vector<std::uint32_t> expected,
                                      const std::vector<int>& replica,
                                      const std::vector<std::uint16_t>& tag,
