@@ -339,7 +339,8 @@ PlatformConfig platform_config(const RunOptions& o) {
                     std::to_string(tb::EmotionScoreboard::KeptProblems) + ", got " +
                     std::to_string(o.diagnose));
   }
-  config.diagnose_count = o.diagnose;
+  // --wave-on-mismatch needs the first wrong result's place even when none is to be diagnosed.
+  config.diagnose_count = std::max<std::size_t>(o.diagnose, o.wave_on_mismatch.empty() ? 0 : 1);
   return config;
 }
 
@@ -417,11 +418,14 @@ const tb::EmotionMismatch* first_placed_mismatch(const PlatformReport& report) {
 std::string dump_first_mismatch(const char* program, int argc, char** argv, const RunOptions& o,
                                 const PlatformReport& report) {
   const tb::EmotionMismatch* m = first_placed_mismatch(report);
-  if (m == nullptr)
-    return "--wave-on-mismatch " + o.wave_on_mismatch +
-           " not written: no result "
-           "mismatched" +
-           (report.ok() ? "" : " (the run failed otherwise)");
+  if (m == nullptr) {
+    bool mismatched = false;
+    for (const CycleReport& c : report.cycles) mismatched = mismatched || c.mismatched != 0;
+    return "--wave-on-mismatch " + o.wave_on_mismatch + " not written: " +
+           (mismatched ? std::string("the first wrong result's place in the run is not known")
+                       : std::string("no result mismatched") +
+                             (report.ok() ? "" : " (the run failed otherwise)"));
+  }
   const std::uint64_t from =
       *m->first_beat_cycle > WaveMarginCycles ? *m->first_beat_cycle - WaveMarginCycles : 0;
   const std::uint64_t to = *m->result_cycle + WaveMarginCycles;
@@ -455,8 +459,11 @@ std::string dump_first_mismatch(const char* program, int argc, char** argv, cons
   const pid_t child = fork();
   if (child < 0) throw std::runtime_error("--wave-on-mismatch: cannot start the rerun");
   if (child == 0) {
-    // The rerun's report is this run's again: only its dump is wanted.
-    if (std::freopen("/dev/null", "w", stdout) == nullptr) _exit(cli::ExitFail);
+    // The rerun's report and notes are this run's again: only its dump is wanted.
+    if (std::freopen("/dev/null", "w", stdout) == nullptr ||
+        std::freopen("/dev/null", "w", stderr) == nullptr) {
+      _exit(cli::ExitFail);
+    }
     execv("/proc/self/exe", child_argv.data());
     _exit(cli::ExitFail);
   }
@@ -522,10 +529,12 @@ int cmd_run(int argc, char** argv, const char* program) {
   // Only a run with wrong results replays any (docs/design.md §6, "When a result is wrong").
   diagnose_mismatches(
       report, [&](const tb::EmotionMismatch& m) { return replay_command(program, o, m); },
-      config.stage_gating);
+      config.stage_gating, o.diagnose);
   const int status = write_outputs(o, context, report, work.cycles);
-  if (!o.wave_on_mismatch.empty())
-    std::cerr << "emocosim: " << dump_first_mismatch(program, argc, argv, o, report) << "\n";
+  if (!o.wave_on_mismatch.empty()) {
+    const std::string note = dump_first_mismatch(program, argc, argv, o, report);
+    std::cerr << "emocosim: " << note << "\n";
+  }
   return status;
 }
 

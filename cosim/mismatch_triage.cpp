@@ -41,9 +41,10 @@ std::vector<tb::EmotionMismatch> mismatch_facts(
 void diagnose_mismatches(
     PlatformReport& report,
     const std::function<std::string(const tb::EmotionMismatch&)>& replay_command,
-    verilated::StageGating gating) {
+    verilated::StageGating gating, std::size_t count) {
   for (CycleReport& c : report.cycles) {
-    for (const tb::EmotionMismatch& m : c.mismatch_facts) {
+    for (std::size_t i = 0; i < c.mismatch_facts.size() && i < count; ++i) {
+      const tb::EmotionMismatch& m = c.mismatch_facts[i];
       c.diagnoses.push_back(
           tb::diagnose_mismatch(m, replay_command ? replay_command(m) : std::string(), gating));
     }

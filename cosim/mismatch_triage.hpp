@@ -28,11 +28,11 @@ std::vector<tb::EmotionMismatch> mismatch_facts(
     const tb::EmotionScoreboard& board, const ProcessorStats& processor,
     const sc_core::sc_time& clock_period, std::size_t count);
 
-// Replays and diagnoses every cycle's mismatch_facts into its diagnoses; `replay_command` says
-// how to replay one from the command line ("" for none).
+// Replays and diagnoses the first `count` of every cycle's mismatch_facts into its diagnoses;
+// `replay_command` says how to replay one from the command line ("" for none).
 void diagnose_mismatches(
     PlatformReport& report,
     const std::function<std::string(const tb::EmotionMismatch&)>& replay_command,
-    verilated::StageGating gating);
+    verilated::StageGating gating, std::size_t count);
 
 }  // namespace emo::cosim

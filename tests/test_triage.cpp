@@ -8,6 +8,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -74,7 +75,8 @@ TEST(Triage, AWrongResultIsDiagnosedDumpedAndReplayed) {
 
   // The dump: every signal the views name, and the emotion's (right) result leaving its replica.
   const std::string err = read_file(dir + "err.txt");
-  EXPECT_NE(err.find("waves of the first wrong emotion"), std::string::npos) << err;
+  EXPECT_EQ(err.rfind("emocosim: waves of the first wrong emotion", 0), 0u) << err;
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;  // the rerun's own lines: none
   ASSERT_TRUE(std::filesystem::exists(wave)) << err;
   ASSERT_EQ(test::run_shell("fst2vcd -f " + wave + " -o " + dir + "w.vcd >/dev/null 2>&1").status,
             0);
@@ -106,6 +108,23 @@ TEST(Triage, AWrongResultIsDiagnosedDumpedAndReplayed) {
   EXPECT_EQ(replay.status, 1) << replay.output;
   EXPECT_NE(replay.output.find("the failure needs what ran beside it"), std::string::npos)
       << replay.output;
+  std::filesystem::remove_all(dir);
+}
+
+// --diagnose 0 replays nothing, but --wave-on-mismatch still finds the first wrong result's window.
+TEST(Triage, NoDiagnosisStillDumpsTheFirstWrongResult) {
+  const std::string dir =
+      ::testing::TempDir() + "emocosim_triage_quiet." + std::to_string(getpid()) + "/";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const test::ShellResult run = test::run_shell(
+      std::string(EMOCOSIM_BINARY) + " run --no-progress --trace " + Trace +
+      " --replicas 2 --inject-fault result-flip:7 --diagnose 0 --wave-on-mismatch " + dir +
+      "w.fst 2>/dev/null");
+  EXPECT_EQ(run.status, 1);
+  EXPECT_NE(run.output.find(" 1 mismatch,"), std::string::npos) << run.output;
+  EXPECT_EQ(run.output.find("diagnosis"), std::string::npos) << run.output;
+  EXPECT_TRUE(std::filesystem::exists(dir + "w.fst"));
   std::filesystem::remove_all(dir);
 }
 
