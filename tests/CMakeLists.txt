@@ -172,14 +172,16 @@ emo_test(test_regress system LIBS emo_warnings
   DEPENDS emoregress)
 
 # The Slurm launcher for real: a single-node Slurm started on this machine (tests/slurm/
-# single_node.sh; as root, slurm-wlm and munge installed by make test's deps-test), a QUICK sweep
-# and the QUICK report through it against the local launcher's figures, failing tasks, a refused
-# submission, emoregress's seeds as array tasks.
-# Its own cluster's daemons are stopped by pid however it ends.
+# single_node.sh, slurm-wlm and munge installed by make test's deps-test; as root, or as any other
+# user with every daemon running as that user), a QUICK sweep and the QUICK report through it
+# against the local launcher's figures, failing tasks, a refused submission, emoregress's seeds as
+# array tasks. Its own cluster's daemons are stopped by pid however it ends. Where the machine
+# cannot host a cluster (no munge or Slurm, no free port, slurmd stopped for want of cgroups) it
+# exits 77 with the reason in one line, and CTest reports it skipped.
 add_test(NAME slurm_launcher
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/test_slurm_launcher.sh $<TARGET_FILE:emosweep> $<TARGET_FILE:emoreport>
           $<TARGET_FILE:emoregress> $<TARGET_FILE:emocosim>)
-set_tests_properties(slurm_launcher PROPERTIES LABELS system-slurm TIMEOUT 300)
+set_tests_properties(slurm_launcher PROPERTIES LABELS system-slurm TIMEOUT 300 SKIP_RETURN_CODE 77)
 
 # The include graph runs with the data flow: no folder reaches up for a contract.
 add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.cmake)

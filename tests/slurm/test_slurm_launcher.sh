@@ -4,7 +4,8 @@
 # sweep (small) and the QUICK report through it against the local launcher's runs, failing and
 # cancelled tasks, a refused submission, no sbatch, emoregress's seeds as array tasks, and the
 # launcher options' bad values. Every daemon started here is stopped by pid when the script ends,
-# however it ends.
+# however it ends. Runs as root or as any other user (single_node.sh); where the machine cannot
+# host a cluster at all it says why in one line and exits 77, CTest's SKIP_RETURN_CODE for it.
 #
 #   test_slurm_launcher.sh EMOSWEEP EMOREPORT EMOREGRESS EMOCOSIM
 set -u
@@ -15,7 +16,7 @@ emoregress=$3
 emocosim=$4
 here=$(cd "$(dirname "$0")" && pwd)
 work=$(mktemp -d /tmp/emo_slurm_test.XXXXXX)
-# munged runs as the munge user and must reach its folder below this one.
+# munged (as root: the munge user) must reach its socket's folder below this one.
 chmod 0755 "$work"
 cluster=$work/cluster
 begin=$(date +%s)
@@ -25,7 +26,7 @@ exec 3>&1 4>&2
 cleanup() {
   local status=$? name pid
   exec 1>&3 2>&4
-  if [ $status -ne 0 ] && [ -f "$cluster/slurm.conf" ]; then
+  if [ $status -ne 0 ] && [ $status -ne 77 ] && [ -f "$cluster/slurm.conf" ]; then
     echo "== the cluster as the test failed: squeue, sinfo -R, the daemons' logs" >&2
     SLURM_CONF=$cluster/slurm.conf timeout 10 squeue >&2
     SLURM_CONF=$cluster/slurm.conf timeout 10 sinfo -R >&2
@@ -38,8 +39,11 @@ cleanup() {
       status=1
     fi
   done < <(cat "$cluster/daemons" 2>/dev/null)
-  if [ $status -eq 0 ]; then rm -rf "$work"; else echo "kept $work for its logs" >&2; fi
-  echo "test_slurm_launcher: $([ $status -eq 0 ] && echo passed || echo FAILED) in $(( $(date +%s) - begin )) s"
+  local verdict=FAILED
+  [ $status -eq 0 ] && verdict=passed
+  [ $status -eq 77 ] && verdict=skipped
+  if [ $status -eq 0 ] || [ $status -eq 77 ]; then rm -rf "$work"; else echo "kept $work for its logs" >&2; fi
+  echo "test_slurm_launcher: $verdict in $(( $(date +%s) - begin )) s"
   exit $status
 }
 trap cleanup EXIT
@@ -93,7 +97,10 @@ same_figures() {
 sweep=(--quick --replicas 1,2 --contributions 20000 --streams paper)
 slurm=(--launcher slurm --slurm-partition emo --slurm-max-tasks 2)
 
-"$here/single_node.sh" start "$cluster" || fail "the single-node Slurm did not start (its logs are above)"
+"$here/single_node.sh" start "$cluster"
+rc=$?
+[ $rc -ne 77 ] || exit 77
+[ $rc -eq 0 ] || fail "the single-node Slurm did not start (its logs are above)"
 [ "$(wc -l < "$cluster/daemons")" -eq 3 ] || fail "single_node.sh start recorded $(wc -l < "$cluster/daemons") daemons, not 3"
 export SLURM_CONF=$cluster/slurm.conf
 
