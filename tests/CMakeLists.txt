@@ -3,6 +3,12 @@ include(GoogleTest)
 # The tests that inspect emocosim's JSON report parse it (tests/report_json.hpp).
 find_package(nlohmann_json 3 REQUIRED)
 
+# The suites' scratch files (::testing::TempDir(), which reads TEST_TMPDIR) go into this build's
+# own folder, not /tmp: there the same names, left by another user's or another build's run, would
+# be another owner's files or a race.
+set(EMO_TEST_TMPDIR ${CMAKE_CURRENT_BINARY_DIR}/tmp)
+file(MAKE_DIRECTORY ${EMO_TEST_TMPDIR})
+
 # emo_test(<name> <label> LIBS <libs...> [SLOW <gtest filter>] [TIMEOUT <s>] [SOURCES ...]
 #          [DEFS ...] [DEPENDS ...])
 # One GoogleTest executable tests/<name>.cpp, each test a CTest test labelled <label> (unit, rtl or
@@ -28,13 +34,14 @@ function(emo_test name label)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 300)
   endif()
+  set(env ENVIRONMENT TEST_TMPDIR=${EMO_TEST_TMPDIR})
   if(T_SLOW)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${T_SLOW}"
-      PROPERTIES TIMEOUT ${T_TIMEOUT} LABELS ${label})
+      PROPERTIES TIMEOUT ${T_TIMEOUT} LABELS ${label} ${env})
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "${T_SLOW}"
-      PROPERTIES TIMEOUT ${T_TIMEOUT} LABELS ${label}-slow)
+      PROPERTIES TIMEOUT ${T_TIMEOUT} LABELS ${label}-slow ${env})
   else()
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${T_TIMEOUT} LABELS ${label})
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${T_TIMEOUT} LABELS ${label} ${env})
   endif()
 endfunction()
 

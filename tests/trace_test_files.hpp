@@ -13,13 +13,16 @@
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 #include "golden/emotion_model.hpp"
 #include "workload/trace/binary_trace.hpp"
 
 namespace emo::test {
 
+// In the build's scratch folder (TEST_TMPDIR, tests/CMakeLists.txt), not /tmp.
 inline std::string scratch_path(const std::string& name) {
-  return "/tmp/emocosim_trace_test_" + std::to_string(::getpid()) + "_" + name;
+  return ::testing::TempDir() + "emocosim_trace_test_" + std::to_string(::getpid()) + "_" + name;
 }
 
 inline void write_file(const std::string& path, const std::string& bytes) {
