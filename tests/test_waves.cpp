@@ -46,7 +46,10 @@ const VcdDump& platform_dump() {
             path + " --wave-to 40us");
     if (status != 0)
       throw std::runtime_error("emocosim --wave failed with status " + std::to_string(status));
-    return VcdDump::read(path);
+    // Read whole into memory: the 70 MB file is not needed after, and each process makes one.
+    VcdDump read = VcdDump::read(path);
+    std::filesystem::remove(path);
+    return read;
   }();
   return dump;
 }
