@@ -83,9 +83,11 @@ $(BUILD_DIR)/CMakeCache.txt: | deps
 build: deps $(BUILD_DIR)/CMakeCache.txt
 	cmake --build $(BUILD_DIR) -j $(JOBS)
 
-# The mutation checks (label mutation) are make regress's. Also writes $(BUILD_DIR)/junit.xml (CTest's JUnit report, one testcase per test) for CI dashboards.
+# The mutation checks (label mutation) and the all-inputs exp check on the SIMD targets other than
+# the one dispatched to (label unit-slow-regress) are make regress's. Also writes
+# $(BUILD_DIR)/junit.xml (CTest's JUnit report, one testcase per test) for CI dashboards.
 test: deps-test build
-	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS) -LE mutation --output-junit junit.xml
+	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS) -LE 'mutation|regress' --output-junit junit.xml
 
 # The default scenario: one attention cycle of complex/relaxed/2.0 (2 M contributions, a 10 ms
 # t_e budget) on the paper's Stratix IV over PCIe with 8 replicas.
@@ -108,10 +110,11 @@ waves: build
 # parallel: a suite x seed table, build/regress/junit.xml with each testcase's seed, and the
 # command that replays each failure.
 SEEDS ?= 4
-# Then the mutation checks (ctest -L mutation): each fails when a mutant survives its tests.
+# Then what make test leaves out (ctest -L 'regress|mutation'): the all-inputs exp check on the
+# other SIMD targets, and the mutation checks, each failing when a mutant survives its tests.
 regress: build
 	$(BUILD_DIR)/emoregress --seeds $(SEEDS) --build $(BUILD_DIR) $(REGRESS_ARGS)
-	cd $(BUILD_DIR) && ctest --output-on-failure -L mutation
+	cd $(BUILD_DIR) && ctest --output-on-failure -L 'regress|mutation'
 
 bench: build
 	@for b in $(BUILD_DIR)/bench/bench_*; do echo "== $$b"; $$b || exit 1; done

@@ -9,19 +9,21 @@ find_package(nlohmann_json 3 REQUIRED)
 set(EMO_TEST_TMPDIR ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 file(MAKE_DIRECTORY ${EMO_TEST_TMPDIR})
 
-# emo_test(<name> <label> LIBS <libs...> [SLOW <gtest filter>] [TIMEOUT <s>] [SOURCES ...]
-#          [DEFS ...] [DEPENDS ...])
+# emo_test(<name> <label> LIBS <libs...> [SLOW <gtest filter>] [REGRESS <gtest filter>]
+#          [TIMEOUT <s>] [SOURCES ...] [DEFS ...] [DEPENDS ...])
 # One GoogleTest executable tests/<name>.cpp, each test a CTest test labelled <label> (unit, rtl or
 # system); the tests that SLOW's filter matches are labelled <label>-slow instead, which
 # `ctest -L <label>` and `ctest -L slow` both select (-L takes a regular expression) and
-# `ctest -LE slow` leaves out. (One label: gtest_discover_tests cannot pass a list of labels.)
+# `ctest -LE slow` leaves out; those REGRESS's filter matches (long ones too) <label>-slow-regress,
+# which make regress runs and make test leaves out (-LE 'mutation|regress'). (One label:
+# gtest_discover_tests cannot pass a list of labels.)
 function(emo_test name label)
-  cmake_parse_arguments(T "" "SLOW;TIMEOUT" "LIBS;SOURCES;DEFS;DEPENDS" ${ARGN})
+  cmake_parse_arguments(T "" "SLOW;REGRESS;TIMEOUT" "LIBS;SOURCES;DEFS;DEPENDS" ${ARGN})
   add_executable(${name} ${name}.cpp ${T_SOURCES})
   # A suite whose streams take EMOCOSIM_SEED (tests/test_seed.hpp) is one `make regress` runs
   # over many seeds; its slow tests stay out of it.
   file(READ ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp source)
-  if(source MATCHES "#include \"tests/test_seed.hpp\"" AND NOT T_SLOW)
+  if(source MATCHES "#include \"tests/test_seed.hpp\"" AND NOT T_SLOW AND NOT T_REGRESS)
     set_property(GLOBAL APPEND PROPERTY EMO_RANDOMIZED_SUITES "${name} $<TARGET_FILE:${name}>")
   endif()
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main emo_warnings)
@@ -35,13 +37,26 @@ function(emo_test name label)
     set(T_TIMEOUT 300)
   endif()
   set(env ENVIRONMENT TEST_TMPDIR=${EMO_TEST_TMPDIR})
-  if(T_SLOW)
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${T_SLOW}"
-      PROPERTIES TIMEOUT ${T_TIMEOUT} LABELS ${label} ${env})
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "${T_SLOW}"
-      PROPERTIES TIMEOUT ${T_TIMEOUT} LABELS ${label}-slow ${env})
-  else()
+  # The gtest filters: POSITIVE[-NEGATIVE], patterns separated by ':'.
+  set(special ${T_SLOW} ${T_REGRESS})
+  list(JOIN special ":" plain)
+  if(NOT plain)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${T_TIMEOUT} LABELS ${label} ${env})
+    return()
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${plain}"
+    PROPERTIES TIMEOUT ${T_TIMEOUT} LABELS ${label} ${env})
+  if(T_SLOW)
+    set(slow_filter "${T_SLOW}")
+    if(T_REGRESS)
+      string(APPEND slow_filter "-${T_REGRESS}")
+    endif()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "${slow_filter}"
+      PROPERTIES TIMEOUT ${T_TIMEOUT} LABELS ${label}-slow ${env})
+  endif()
+  if(T_REGRESS)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "${T_REGRESS}"
+      PROPERTIES TIMEOUT ${T_TIMEOUT} LABELS ${label}-slow-regress ${env})
   endif()
 endfunction()
 
@@ -93,9 +108,12 @@ add_test(NAME exp_tables_up_to_date
 set_tests_properties(exp_tables_up_to_date PROPERTIES LABELS unit)
 emo_test(test_emotion_golden unit LIBS emo_tb)
 # The vectorised kernel on every Highway target this CPU runs: its exp against fp_exp on all 2^32
-# inputs, its states against the scalar model on edge cases and on every
-# committed trace.
-emo_test(test_vector_kernel unit LIBS emo_golden emo_trace SLOW "VectorExp.EqualsTheScalarModelOnAllInputsForEveryTarget"
+# inputs, its states against the scalar model on edge cases and on every committed trace. The
+# all-inputs exp check on the target dispatched to here is make test's (unit-slow); on the other
+# targets, make regress's (unit-slow-regress).
+emo_test(test_vector_kernel unit LIBS emo_golden emo_trace
+  SLOW "VectorExp.EqualsTheScalarModelOnAllInputsOnTheDispatchedTarget"
+  REGRESS "VectorExp.EqualsTheScalarModelOnAllInputsOnEveryOtherTarget"
   TIMEOUT 1800 DEFS EMOCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The golden emotion model against eqs. 2-4 in double precision, written in the test from
 # docs/design.md, within a rounding-error bound, on sweeps that tell the formula from its slips.

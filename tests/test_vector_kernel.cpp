@@ -74,10 +74,12 @@ struct TargetExpCheck {
 
 constexpr std::size_t ReportedMismatches = 8;
 
-// Inputs [begin, end) of every target against fp_exp, computed once per chunk.
-std::vector<TargetExpCheck> check_exp_slice(std::uint64_t begin, std::uint64_t end,
+// Inputs [begin, end) of the given targets (indices into kernels()) against fp_exp, computed once
+// per chunk.
+std::vector<TargetExpCheck> check_exp_slice(const std::vector<std::size_t>& targets,
+                                            std::uint64_t begin, std::uint64_t end,
                                             std::uint64_t stride, std::uint64_t chunk) {
-  std::vector<TargetExpCheck> checks(kernels().size());
+  std::vector<TargetExpCheck> checks(targets.size());
   std::vector<std::uint32_t> in(chunk), scalar(chunk), vector(chunk);
   for (std::uint64_t lo = begin; lo < end; lo += stride) {
     const std::size_t n = static_cast<std::size_t>(std::min(chunk, end - lo));
@@ -85,8 +87,8 @@ std::vector<TargetExpCheck> check_exp_slice(std::uint64_t begin, std::uint64_t e
       in[i] = static_cast<std::uint32_t>(lo + i);
       scalar[i] = golden::fp_exp(in[i]);
     }
-    for (std::size_t t = 0; t < kernels().size(); ++t) {
-      kernels()[t].exp(in.data(), vector.data(), n);
+    for (std::size_t t = 0; t < targets.size(); ++t) {
+      kernels()[targets[t]].exp(in.data(), vector.data(), n);
       for (std::size_t i = 0; i < n; ++i) {
         if (vector[i] == scalar[i]) continue;
         if (checks[t].first.size() < ReportedMismatches)
@@ -98,7 +100,8 @@ std::vector<TargetExpCheck> check_exp_slice(std::uint64_t begin, std::uint64_t e
   return checks;
 }
 
-TEST(VectorExp, EqualsTheScalarModelOnAllInputsForEveryTarget) {
+// The given targets' exp against fp_exp on all 2^32 inputs, on every core.
+void expect_exp_equals_the_scalar_model_on_all_inputs(const std::vector<std::size_t>& targets) {
   const unsigned threads = std::max(2u, std::thread::hardware_concurrency());
   constexpr std::uint64_t Chunk = 1u << 16;
   constexpr std::uint64_t All = std::uint64_t{1} << 32;
@@ -107,22 +110,39 @@ TEST(VectorExp, EqualsTheScalarModelOnAllInputsForEveryTarget) {
   // Interleaved chunks, so that every thread gets its share of the costly exponents.
   for (unsigned w = 0; w < threads; ++w) {
     workers.emplace_back(
-        [&, w] { partial[w] = check_exp_slice(w * Chunk, All, threads * Chunk, Chunk); });
+        [&, w] { partial[w] = check_exp_slice(targets, w * Chunk, All, threads * Chunk, Chunk); });
   }
   for (auto& w : workers) w.join();
-  for (std::size_t t = 0; t < kernels().size(); ++t) {
+  for (std::size_t t = 0; t < targets.size(); ++t) {
+    const char* name = kernels()[targets[t]].name;
     std::uint64_t mismatches = 0;
     for (const auto& p : partial) {
       mismatches += p[t].mismatches;
       for (const ExpMismatch& m : p[t].first) {
-        ADD_FAILURE() << kernels()[t].name << ": exp(" << hex(m.input) << ") = " << hex(m.vector)
+        ADD_FAILURE() << name << ": exp(" << hex(m.input) << ") = " << hex(m.vector)
                       << ", the scalar model gives " << hex(m.scalar);
       }
     }
-    std::printf("%s: 2^32 inputs, %llu mismatches\n", kernels()[t].name,
+    std::printf("%s: 2^32 inputs, %llu mismatches\n", name,
                 static_cast<unsigned long long>(mismatches));
-    EXPECT_EQ(mismatches, 0u) << kernels()[t].name;
+    EXPECT_EQ(mismatches, 0u) << name;
   }
+}
+
+// The target the kernel dispatches to on this CPU (kernels().front(), checked above): the one
+// every run uses, so make test checks it (label unit-slow).
+TEST(VectorExp, EqualsTheScalarModelOnAllInputsOnTheDispatchedTarget) {
+  ASSERT_FALSE(kernels().empty());
+  expect_exp_equals_the_scalar_model_on_all_inputs({0});
+}
+
+// Every other runnable target, SCALAR included, which no run on this CPU dispatches to (benchmarks
+// and tests force them): make regress's (label unit-slow-regress), not make test's.
+TEST(VectorExp, EqualsTheScalarModelOnAllInputsOnEveryOtherTarget) {
+  std::vector<std::size_t> others(kernels().size() > 1 ? kernels().size() - 1 : 0);
+  std::iota(others.begin(), others.end(), std::size_t{1});
+  if (others.empty()) GTEST_SKIP() << "the dispatched target is the only runnable one";
+  expect_exp_equals_the_scalar_model_on_all_inputs(others);
 }
 
 // The inputs where the classes change, each beside its neighbours, in every lane position.
