@@ -94,6 +94,8 @@ start() {
     command -v $tool >/dev/null || cannot_host "$tool not found (apt-get install slurm-wlm munge)"
   done
   [ ! -s "$dir/daemons" ] || { echo "single_node.sh: $dir has a cluster already (stop it first)" >&2; exit 1; }
+  local port
+  port=$(free_ports) || cannot_host "no free port pair in 16817..16998 for slurmctld and slurmd"
   mkdir -p "$dir"/munge "$dir"/state "$dir"/spool || { echo "single_node.sh: cannot create $dir" >&2; exit 1; }
   # munged refuses folders others can write to and wants its socket's folder searchable by all.
   chmod 0755 "$dir" "$dir"/munge
@@ -118,11 +120,10 @@ start() {
   munge --socket="$dir/munge/munge.socket" -n | unmunge --socket="$dir/munge/munge.socket" >/dev/null \
     || fail "munge cannot encode and decode a credential"
 
-  local host cpus mem port
+  local host cpus mem
   host=$(hostname -s)
   cpus=$(slurmd -C | sed -n 's/.* CPUs=\([0-9]*\).*/\1/p')
   mem=$(slurmd -C | sed -n 's/.* RealMemory=\([0-9]*\).*/\1/p')
-  port=$(free_ports) || cannot_host "no free port pair in 16817..16998 for slurmctld and slurmd"
   # slurmd refuses a node whose RealMemory is above what it measures at registration.
   cat > "$dir/slurm.conf" <<CONF
 ClusterName=emocosim
