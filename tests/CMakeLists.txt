@@ -3,19 +3,27 @@ include(GoogleTest)
 # The tests that inspect emocosim's JSON report parse it (tests/report_json.hpp).
 find_package(nlohmann_json 3 REQUIRED)
 
-# emo_test(<name> <label> LIBS <libs...> [SLOW <gtest filter>] [TIMEOUT <s>] [SOURCES ...]
-#          [DEFS ...] [DEPENDS ...])
+# The suites' scratch files (::testing::TempDir(), which reads TEST_TMPDIR) go into this build's
+# own folder, not /tmp: there the same names, left by another user's or another build's run, would
+# be another owner's files or a race.
+set(EMO_TEST_TMPDIR ${CMAKE_CURRENT_BINARY_DIR}/tmp)
+file(MAKE_DIRECTORY ${EMO_TEST_TMPDIR})
+
+# emo_test(<name> <label> LIBS <libs...> [SLOW <gtest filter>] [REGRESS <gtest filter>]
+#          [TIMEOUT <s>] [SOURCES ...] [DEFS ...] [DEPENDS ...])
 # One GoogleTest executable tests/<name>.cpp, each test a CTest test labelled <label> (unit, rtl or
 # system); the tests that SLOW's filter matches are labelled <label>-slow instead, which
 # `ctest -L <label>` and `ctest -L slow` both select (-L takes a regular expression) and
-# `ctest -LE slow` leaves out. (One label: gtest_discover_tests cannot pass a list of labels.)
+# `ctest -LE slow` leaves out; those REGRESS's filter matches (long ones too) <label>-slow-regress,
+# which make regress runs and make test leaves out (-LE 'mutation|regress'). (One label:
+# gtest_discover_tests cannot pass a list of labels.)
 function(emo_test name label)
-  cmake_parse_arguments(T "" "SLOW;TIMEOUT" "LIBS;SOURCES;DEFS;DEPENDS" ${ARGN})
+  cmake_parse_arguments(T "" "SLOW;REGRESS;TIMEOUT" "LIBS;SOURCES;DEFS;DEPENDS" ${ARGN})
   add_executable(${name} ${name}.cpp ${T_SOURCES})
   # A suite whose streams take EMOCOSIM_SEED (tests/test_seed.hpp) is one `make regress` runs
   # over many seeds; its slow tests stay out of it.
   file(READ ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp source)
-  if(source MATCHES "#include \"tests/test_seed.hpp\"" AND NOT T_SLOW)
+  if(source MATCHES "#include \"tests/test_seed.hpp\"" AND NOT T_SLOW AND NOT T_REGRESS)
     set_property(GLOBAL APPEND PROPERTY EMO_RANDOMIZED_SUITES "${name} $<TARGET_FILE:${name}>")
   endif()
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main emo_warnings)
@@ -28,13 +36,27 @@ function(emo_test name label)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 300)
   endif()
+  set(env ENVIRONMENT TEST_TMPDIR=${EMO_TEST_TMPDIR})
+  # The gtest filters: POSITIVE[-NEGATIVE], patterns separated by ':'.
+  set(special ${T_SLOW} ${T_REGRESS})
+  list(JOIN special ":" plain)
+  if(NOT plain)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${T_TIMEOUT} LABELS ${label} ${env})
+    return()
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${plain}"
+    PROPERTIES TIMEOUT ${T_TIMEOUT} LABELS ${label} ${env})
   if(T_SLOW)
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${T_SLOW}"
-      PROPERTIES TIMEOUT ${T_TIMEOUT} LABELS ${label})
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "${T_SLOW}"
-      PROPERTIES TIMEOUT ${T_TIMEOUT} LABELS ${label}-slow)
-  else()
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${T_TIMEOUT} LABELS ${label})
+    set(slow_filter "${T_SLOW}")
+    if(T_REGRESS)
+      string(APPEND slow_filter "-${T_REGRESS}")
+    endif()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "${slow_filter}"
+      PROPERTIES TIMEOUT ${T_TIMEOUT} LABELS ${label}-slow ${env})
+  endif()
+  if(T_REGRESS)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "${T_REGRESS}"
+      PROPERTIES TIMEOUT ${T_TIMEOUT} LABELS ${label}-slow-regress ${env})
   endif()
 endfunction()
 
@@ -89,9 +111,12 @@ add_test(NAME exp_tables_up_to_date
 set_tests_properties(exp_tables_up_to_date PROPERTIES LABELS unit)
 emo_test(test_emotion_golden unit LIBS emo_tb)
 # The vectorised kernel on every Highway target this CPU runs: its exp against fp_exp on all 2^32
-# inputs, its states against the scalar model on edge cases and on every
-# committed trace.
-emo_test(test_vector_kernel unit LIBS emo_golden emo_trace SLOW "VectorExp.EqualsTheScalarModelOnAllInputsForEveryTarget"
+# inputs, its states against the scalar model on edge cases and on every committed trace. The
+# all-inputs exp check on the target dispatched to here is make test's (unit-slow); on the other
+# targets, make regress's (unit-slow-regress).
+emo_test(test_vector_kernel unit LIBS emo_golden emo_trace
+  SLOW "VectorExp.EqualsTheScalarModelOnAllInputsOnTheDispatchedTarget"
+  REGRESS "VectorExp.EqualsTheScalarModelOnAllInputsOnEveryOtherTarget"
   TIMEOUT 1800 DEFS EMOCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The golden emotion model against eqs. 2-4 in double precision, written in the test from
 # docs/design.md, within a rounding-error bound, on sweeps that tell the formula from its slips.
@@ -183,14 +208,16 @@ emo_test(test_regress system LIBS emo_warnings
   DEPENDS emoregress)
 
 # The Slurm launcher for real: a single-node Slurm started on this machine (tests/slurm/
-# single_node.sh; as root, slurm-wlm and munge installed by make test's deps-test), a QUICK sweep
-# and the QUICK report through it against the local launcher's figures, failing tasks, a refused
-# submission, emoregress's seeds as array tasks.
-# Its own cluster's daemons are stopped by pid however it ends.
+# single_node.sh, slurm-wlm and munge installed by make test's deps-test; as root, or as any other
+# user with every daemon running as that user), a QUICK sweep and the QUICK report through it
+# against the local launcher's figures, failing tasks, a refused submission, emoregress's seeds as
+# array tasks. Its own cluster's daemons are stopped by pid however it ends. Where the machine
+# cannot host a cluster (no munge or Slurm, no free port, slurmd stopped for want of cgroups) it
+# exits 77 with the reason in one line, and CTest reports it skipped.
 add_test(NAME slurm_launcher
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/test_slurm_launcher.sh $<TARGET_FILE:emosweep> $<TARGET_FILE:emoreport>
           $<TARGET_FILE:emoregress> $<TARGET_FILE:emocosim>)
-set_tests_properties(slurm_launcher PROPERTIES LABELS system-slurm TIMEOUT 300)
+set_tests_properties(slurm_launcher PROPERTIES LABELS system-slurm TIMEOUT 300 SKIP_RETURN_CODE 77)
 
 # The include graph runs with the data flow: no folder reaches up for a contract.
 add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.cmake)
