@@ -362,9 +362,9 @@ def main():
     md.append("## Resources\n")
     md.append("Cyclone V (`synth_intel_alm`): ALUTs (LUT and carry-chain cells; Yosys does not pack "
               "ALMs), flip-flops, DSP blocks and their 18-bit equivalent (a 27x27 block is two "
-              "18x18), M10K blocks and MLAB bits. Generic 6-LUT: LUTs, flip-flops, multipliers "
-              "kept as DSP cells (18-bit equivalent: 18x18 tiles), memory bits of the inferred "
-              "memories.\n")
+              "18x18), M10K blocks and MLAB bits. Generic 6-LUT with carry chains: LUTs (an "
+              "adder a LUT a bit), flip-flops, multipliers kept as DSP cells (18-bit equivalent: "
+              "18x18 tiles), memory bits of the inferred memories.\n")
     md.append("| module | C5 ALUTs | C5 FFs | C5 DSP blocks | C5 DSP 18-bit | C5 M10K | C5 MLAB bits "
               "| LUT6 | LUT6 FFs | LUT6 multipliers | LUT6 18-bit | memories | memory bits |")
     md.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
