@@ -75,10 +75,12 @@ module fp_round (
     s.sticky        = r.mag.sticky;
     s.exp           = r.mag.exp;
     s.shift         = '0;
+    // In int arithmetic: Yosys 0.55 reads the comparison of the signed member with a negative
+    // constant as unsigned (docs/design.md §11, "The subset both tools read").
     if (r.mag.exp < 1) begin
       s.exp   = 1;
-      s.shift = (r.mag.exp < fp_pkg::wide_exp_t'(1 - int'(SigWidth)))
-                ? ShiftWidth'(SigWidth) : ShiftWidth'(fp_pkg::wide_exp_t'(1) - r.mag.exp);
+      s.shift = (1 - int'(r.mag.exp) > int'(SigWidth)) ? ShiftWidth'(SigWidth)
+                                                        : ShiftWidth'(1 - int'(r.mag.exp));
     end
     shift_amount = s;
   endfunction
