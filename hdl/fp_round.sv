@@ -67,7 +67,9 @@ module fp_round (
 
   function automatic shift_amount_t shift_amount(input logic special, input logic [31:0] special_res,
                                                  input fp_pkg::round_in_t r);
-    shift_amount_t s;
+    shift_amount_t                  s;
+    logic                           below_one;
+    logic [fp_pkg::WideExpWidth-1:0] below_clamp;  // exp + SigWidth - 1: negative below the clamp
     s.c.special     = special;
     s.c.special_res = special_res;
     s.c.sign        = r.sign;
@@ -75,12 +77,15 @@ module fp_round (
     s.sticky        = r.mag.sticky;
     s.exp           = r.mag.exp;
     s.shift         = '0;
-    // In int arithmetic: Yosys 0.55 reads the comparison of the signed member with a negative
-    // constant as unsigned (docs/design.md §11, "The subset both tools read").
-    if (r.mag.exp < 1) begin
+    // Below 1 and below 1 - SigWidth told by sign bits, not by signed comparisons: Yosys 0.55
+    // compares this signed member with a negative constant unsigned (docs/design.md §11, "The
+    // subset both tools read"). The exponent is above about -300 (fp_pkg), so this sum cannot wrap.
+    below_one   = r.mag.exp[fp_pkg::WideExpWidth-1] || r.mag.exp == '0;
+    below_clamp = fp_pkg::WideExpWidth'(r.mag.exp + fp_pkg::wide_exp_t'(SigWidth - 1));
+    if (below_one) begin
       s.exp   = 1;
-      s.shift = (1 - int'(r.mag.exp) > int'(SigWidth)) ? ShiftWidth'(SigWidth)
-                                                        : ShiftWidth'(1 - int'(r.mag.exp));
+      s.shift = below_clamp[fp_pkg::WideExpWidth-1]
+                ? ShiftWidth'(SigWidth) : ShiftWidth'(fp_pkg::wide_exp_t'(1) - r.mag.exp);
     end
     shift_amount = s;
   endfunction
