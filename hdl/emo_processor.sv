@@ -103,9 +103,14 @@ module emo_processor #(
   localparam int unsigned OutSlotWidth     = 1 + TagW + 32;
   localparam int unsigned EntryWidth       = emo_pkg::ParamEntryWidth;
 
-  // FIFO-in holds either form, {compact, slots}: a compact beat's slots in the low bits of the
-  // paper's.
-  logic [InSlotWidth*Replicas:0]             in_beat, head_beat;
+  // Emotions open across the replicas: at most one per (replica, lane).
+  localparam int unsigned OpenWidth = $clog2(Replicas * emo_pkg::Lanes + 1);
+
+  // FIFO-in holds either form, {open_delta, compact, slots}: a compact beat's slots in the low
+  // bits of the paper's, and the emotions the beat opens less those it closes (two's complement),
+  // counted as it enters so that taking it costs one adder (docs/design.md §11).
+  logic [OpenWidth+InSlotWidth*Replicas:0]   in_beat, head_beat;
+  logic [OpenWidth-1:0]                      in_open_delta, head_open_delta;
   logic                                      head_compact;
   logic [Replicas-1:0][InSlotWidth-1:0]      head_slots, taken, replica_in, in_slots;
   logic [Replicas-1:0][OutSlotWidth-1:0]     replica_out;
@@ -120,8 +125,6 @@ module emo_processor #(
   logic      head_valid, take_beat, out_push, out_fifo_ready, replicas_en;
   logic [LaneWidth-1:0] phase_q, beat_lane_q;
 
-  // Emotions open across the replicas: at most one per (replica, lane).
-  localparam int unsigned OpenWidth = $clog2(Replicas * emo_pkg::Lanes + 1);
   logic [OpenWidth-1:0] open_q, open_d;
   logic                 lanes_free;
 
@@ -144,7 +147,18 @@ module emo_processor #(
       in_slots[r]      = slot;
     end
   end
-  assign in_beat = {in_compact_i, in_slots};
+  // The beat's opened less closed emotions, for the count of open ones (count_open).
+  always_comb begin : count_in_beat
+    logic [OpenWidth-1:0] opened, closed;
+    opened = '0;
+    closed = '0;
+    for (int unsigned r = 0; r < Replicas; r++) begin
+      opened = opened + OpenWidth'(in_slot_valid_i[r] && in_first_i[r] && !in_last_i[r]);
+      closed = closed + OpenWidth'(in_slot_valid_i[r] && in_last_i[r] && !in_first_i[r]);
+    end
+    in_open_delta = opened - closed;
+  end
+  assign in_beat = {in_open_delta, in_compact_i, in_slots};
 
   emo_fifo #(.Width($bits(in_beat)), .Depth(InFifoDepth)) u_fifo_in (
     .clk_i, .rst_ni, .en_i,
@@ -156,7 +170,7 @@ module emo_processor #(
     .data_o (head_beat),
     .level_o(in_level_o)
   );
-  assign {head_compact, head_slots} = head_beat;
+  assign {head_open_delta, head_compact, head_slots} = head_beat;
 
   function automatic logic [LaneWidth-1:0] next_lane(input logic [LaneWidth-1:0] lane);
     next_lane = (lane == LaneWidth'(emo_pkg::Lanes - 1)) ? '0 : lane + 1'b1;
@@ -263,20 +277,11 @@ module emo_processor #(
     end
   end
 
-  // The head beat's emotions opened less those closed, counted whether or not it is taken and
-  // added once where it is: one adder after the counts, not one a slot in a chain (the depth
-  // budget of docs/design.md §11).
+  // The head beat's opened less closed emotions (counted as it entered FIFO-in), added where it
+  // is taken: one adder after take_beat, not one a slot in a chain (the depth budget of
+  // docs/design.md §11).
   always_comb begin : count_open
-    in_slot_t             slot;
-    logic [OpenWidth-1:0] opened, closed;
-    opened = '0;
-    closed = '0;
-    for (int unsigned r = 0; r < Replicas; r++) begin
-      slot   = head_slots[r];
-      opened = opened + OpenWidth'(slot.valid && slot.first && !slot.last);
-      closed = closed + OpenWidth'(slot.valid && slot.last && !slot.first);
-    end
-    open_d = open_q + (take_beat ? opened - closed : '0);
+    open_d = open_q + (take_beat ? head_open_delta : '0);
   end
 
   for (genvar r = 0; r < Replicas; r++) begin : gen_replica
