@@ -57,6 +57,12 @@ def load(path):
     return netlist, top_module(netlist)
 
 
+def load_targets(out_dir, run):
+    """The run's Cyclone V and generic 6-LUT netlists, each as load() gives it."""
+    return (load(os.path.join(out_dir, run + ".intel.json")),
+            load(os.path.join(out_dir, run + ".lut6.json")))
+
+
 def is_seq(t):
     return t.startswith(SEQ_PREFIXES)
 
@@ -342,12 +348,10 @@ def main():
     for name in names:
         res_run = name if name in runs else name + "_hier"
         depth_run = name + "_hier" if name + "_hier" in runs else name
-        ni, (ti, intel) = load(os.path.join(out_dir, res_run + ".intel.json"))
-        nl, (tl, lut6) = load(os.path.join(out_dir, res_run + ".lut6.json"))
+        (ni, (ti, intel)), (nl, (tl, lut6)) = load_targets(out_dir, res_run)
         rows.append((name, resources(ni, intel), resources(nl, lut6)))
         if depth_run != res_run:
-            ni, (ti, intel) = load(os.path.join(out_dir, depth_run + ".intel.json"))
-            nl, (tl, lut6) = load(os.path.join(out_dir, depth_run + ".lut6.json"))
+            (ni, (ti, intel)), (nl, (tl, lut6)) = load_targets(out_dir, depth_run)
         depths[name] = (depth_hier(nl, tl), depth_hier(ni, ti))
     md = []
     md.append("# Synthesis: resources and logic depth\n")

@@ -56,8 +56,10 @@ for spec in "$@"; do
 
   lut6="$read_rtl; $hier; proc; $flatten; opt_expr; opt_clean; check -assert; opt -nodffe -nosdff; fsm; opt;"
   lut6="$lut6 wreduce; peepopt; opt_clean; share; opt; alumacc t:\$mul %n; opt; memory -nomap; opt_clean;"
-  # Twice: the first maps multi-operand adders to full adders and $alu, the second the full adders.
-  lut6="$lut6 techmap t:\$mul t:\$mem_v2 %u t:\$alu %u %n; techmap t:\$mul t:\$mem_v2 %u t:\$alu %u %n;"
+  # Everything but multipliers, memories and adders to gates; twice: the first pass maps
+  # multi-operand adders to full adders and $alu, the second the full adders.
+  to_gates="techmap t:\$mul t:\$mem_v2 %u t:\$alu %u %n"
+  lut6="$lut6 $to_gates; $to_gates;"
   lut6="$lut6 opt -fast; abc -lut 6; opt_clean;"
   lut6="$lut6 check -assert; stat; write_json $out/$name.lut6.json"
 
