@@ -14,7 +14,7 @@ namespace emo::tb {
 
 namespace {
 
-constexpr std::uint64_t PeriodPs = 1000;
+constexpr std::uint64_t PeriodPs = verilated::NominalPeriodPs;
 constexpr std::uint64_t ReplayCycleLimit = 1000;
 // Cycles the dump runs on after the result, so that the last lane sum is in it.
 constexpr std::uint64_t TrailingCycles = 4;
@@ -190,17 +190,21 @@ MismatchDiagnosis diagnose_mismatch(const EmotionMismatch& mismatch,
 MismatchExplainer replay_explainer(std::vector<std::vector<Contribution>> emotions,
                                    std::vector<int> lanes) {
   return
-      [emotions = std::move(emotions), lanes = std::move(lanes)](
-          std::size_t e, int replica, std::uint16_t tag, std::uint32_t es, std::uint32_t expected) {
+      [emotions = std::move(emotions), lanes = std::move(lanes)](const MismatchRecord& wrong) {
         EmotionMismatch m;
-        m.emotion = e;
-        m.emotion_id = e;
-        m.replica = replica;
-        m.lane = e < lanes.size() ? lanes[e] : -1;
-        m.tag = tag;
-        m.received = es;
-        m.expected = expected;
-        m.contributions = emotions.at(e);
+        m.emotion = wrong.emotion;
+        m.emotion_id = wrong.emotion;
+        m.replica = wrong.replica;
+        m.lane = wrong.emotion < lanes.size() ? lanes[wrong.emotion] : -1;
+        m.tag = wrong.tag;
+        m.received = wrong.es;
+        m.expected = wrong.expected;
+        if (wrong.cycle) {
+          // The RTL tests' dumps (EMOCOSIM_WAVE) run on the nominal clock.
+          m.result_cycle = *wrong.cycle;
+          m.result_time_s = static_cast<double>(*wrong.cycle * verilated::NominalPeriodPs) * 1e-12;
+        }
+        m.contributions = emotions.at(wrong.emotion);
         std::vector<std::string> lines = diagnosis_lines(diagnose_mismatch(m));
         lines.front() = "diagnosis: " + lines.front();
         return lines;

@@ -40,6 +40,8 @@ MismatchDiagnosis diagnose_mismatch(const EmotionMismatch& mismatch,
 
 // For EmotionScoreboard::explain_mismatches in the RTL tests: emotion e of `emotions`, which ran in
 // accumulator lane `lanes[e]`, replayed and diagnosed (no replay command: a test replays itself).
+// A result's cycle, when the scoreboard was told it, is also given as the time of the tests' dumps
+// (verilated::NominalPeriodPs a cycle).
 MismatchExplainer replay_explainer(std::vector<std::vector<Contribution>> emotions,
                                    std::vector<int> lanes);
 

@@ -40,7 +40,8 @@ void EmotionScoreboard::note(std::string problem) {
   if (problems_.size() < KeptProblems) problems_.push_back(std::move(problem));
 }
 
-bool EmotionScoreboard::check(int replica, std::uint16_t tag, std::uint32_t es) {
+bool EmotionScoreboard::check(int replica, std::uint16_t tag, std::uint32_t es,
+                              std::optional<std::uint64_t> cycle) {
   char line[160];
   const std::size_t arrival = checked_++;
   const std::optional<std::size_t> attributed = attribute_(replica, tag);
@@ -57,11 +58,11 @@ bool EmotionScoreboard::check(int replica, std::uint16_t tag, std::uint32_t es) 
     ++mismatched_;
     std::snprintf(line, sizeof line, "emotion %zu (replica %d tag %u): es 0x%08X, golden 0x%08X", e,
                   replica, static_cast<unsigned>(tag), es, expected_[e]);
-    if (mismatch_records_.size() < KeptProblems)
-      mismatch_records_.push_back({e, replica, tag, es, expected_[e], arrival});
+    const MismatchRecord wrong{e, replica, tag, es, expected_[e], arrival, cycle};
+    if (mismatch_records_.size() < KeptProblems) mismatch_records_.push_back(wrong);
     std::string problem = line;
     if (explain_ && mismatched_ <= explain_count_) {
-      for (const std::string& l : explain_(e, replica, tag, es, expected_[e])) problem += "\n" + l;
+      for (const std::string& l : explain_(wrong)) problem += "\n" + l;
     }
     note(std::move(problem));
     return false;

@@ -14,11 +14,6 @@ namespace emo::tb {
 // The emotion a result from (replica, tag) stands for, or none if no outstanding emotion was sent
 // there; each emotion is handed out at most once.
 using ResultAttribution = std::function<std::optional<std::size_t>(int replica, std::uint16_t tag)>;
-// A wrong result explained in a few lines (tb/emotion_replay's replay_explainer: the diagnosis of
-// docs/design.md §6, "When a result is wrong").
-using MismatchExplainer = std::function<std::vector<std::string>(
-    std::size_t emotion, int replica, std::uint16_t tag, std::uint32_t es, std::uint32_t expected)>;
-
 // A wrong result as the scoreboard saw it.
 struct MismatchRecord {
   std::size_t emotion = 0;  // the emotion it was attributed to
@@ -26,7 +21,14 @@ struct MismatchRecord {
   std::uint16_t tag = 0;
   std::uint32_t es = 0, expected = 0;
   std::size_t arrival = 0;  // its place among the results checked, from 0
+  // The clock cycle at which it left the hardware, counted from 0 as a waveform dump counts its
+  // rising edges; none when the caller did not say.
+  std::optional<std::uint64_t> cycle;
 };
+
+// A wrong result explained in a few lines (tb/emotion_replay's replay_explainer: the diagnosis of
+// docs/design.md §6, "When a result is wrong").
+using MismatchExplainer = std::function<std::vector<std::string>(const MismatchRecord& wrong)>;
 
 class EmotionScoreboard {
  public:
@@ -50,8 +52,10 @@ class EmotionScoreboard {
     explain_count_ = count;
   }
 
-  // One result from the hardware. Returns false (and records why) if it is unexpected or wrong.
-  bool check(int replica, std::uint16_t tag, std::uint32_t es);
+  // One result from the hardware, which left it at clock cycle `cycle` (from 0, as MismatchRecord
+  // counts) when the caller knows. Returns false (and records why) if it is unexpected or wrong.
+  bool check(int replica, std::uint16_t tag, std::uint32_t es,
+             std::optional<std::uint64_t> cycle = std::nullopt);
 
   std::size_t matched() const { return matched_; }
   std::size_t mismatched() const { return mismatched_; }

@@ -184,6 +184,11 @@ EmotionScoreboard scoreboard_for(const EmotionSet& set, const EmotionStream& str
   return board;
 }
 
+// ProcessorResult counts edges from 1; the scoreboard, as a dump does, from 0.
+void check_result(EmotionScoreboard& board, const verilated::ProcessorResult& r) {
+  board.check(r.replica, r.tag, r.es, r.cycle - 1);
+}
+
 void expect_all_matched(const EmotionScoreboard& board, const std::string& what) {
   EXPECT_TRUE(board.all_matched())
       << what << ": " << board.matched() << " matched, " << board.mismatched() << " mismatched, "
@@ -227,7 +232,7 @@ std::size_t run_operator(const EmotionSet& set, const StreamShape& shape, std::u
     h.tick();
     if (!en) continue;
     ++next;
-    if (m.valid_o) board.check(0, m.tag_o, m.es_o);
+    if (m.valid_o) board.check(0, m.tag_o, m.es_o, h.edges() - 1);
   }
   expect_all_matched(board, what);
   return longest_same_lane_run(stream);
@@ -342,7 +347,7 @@ TEST_P(EmoProcessorRtl, HundredThousandEmotionsBitExact) {
   EXPECT_EQ(stats.cycles,
             edge_of_last_emotion_end(stream.beats) + verilated::processor_latency_cycles());
   EmotionScoreboard board = scoreboard_for(set, stream);
-  for (const auto& r : results) board.check(r.replica, r.tag, r.es);
+  for (const auto& r : results) check_result(board, r);
   expect_all_matched(board, std::to_string(replicas) + " replicas");
 }
 
@@ -364,7 +369,7 @@ TEST_P(EmoProcessorRtl, BackpressureChangesNothing) {
   EXPECT_EQ(rough_stats.beats_taken, stream.beats.size()) << "every beat was taken once";
   ASSERT_TRUE(same_results(rough, smooth, false));
   EmotionScoreboard board = scoreboard_for(set, stream);
-  for (const auto& r : rough) board.check(r.replica, r.tag, r.es);
+  for (const auto& r : rough) check_result(board, r);
   expect_all_matched(board, std::to_string(replicas) + " replicas under backpressure");
 }
 
@@ -421,7 +426,7 @@ TEST_P(EmoProcessorRtl, CompactBeatsReadTheTableBitExactAtFullRate) {
                                             : verilated::processor_latency_cycles()))
         << "stream " << form;
     EmotionScoreboard board = scoreboard_for(set, *stream);
-    for (const auto& r : results) board.check(r.replica, r.tag, r.es);
+    for (const auto& r : results) check_result(board, r);
     expect_all_matched(board, std::to_string(replicas) + " replicas, stream " +
                                   std::to_string(form++) +
                                   (is_compact ? " (compact)" : " (paper)"));
@@ -451,7 +456,7 @@ TEST(EmoProcessorStageGating, GatedAndUngatedGiveTheSameResultsOnTheSameCycles) 
     }
     ASSERT_TRUE(same_results(gated, ungated, true)) << what;
     EmotionScoreboard board = scoreboard_for(set, stream);
-    for (const auto& r : gated) board.check(r.replica, r.tag, r.es);
+    for (const auto& r : gated) check_result(board, r);
     expect_all_matched(board, what);
   }
 }

@@ -111,7 +111,8 @@ TEST(MismatchDiagnosis, TheScoreboardExplainsTheFirstWrongResults) {
   }
   EmotionScoreboard board(expected, {0, 0, 0, 0, 0}, {0, 1, 2, 3, 4});
   board.explain_mismatches(replay_explainer(emotions, {0, 1, 2, 3, 4}), 2);
-  for (std::uint16_t t = 0; t < 5; ++t) board.check(0, t, expected[t] ^ 4u);
+  // Result t left at cycle 1000 + 14 t: the diagnosis says so, and at the tests' dump time.
+  for (std::uint16_t t = 0; t < 5; ++t) board.check(0, t, expected[t] ^ 4u, 1000u + 14u * t);
   EXPECT_EQ(board.mismatched(), 5u);
   ASSERT_EQ(board.problems().size(), 5u);
   for (std::size_t i = 0; i < 5; ++i) {
@@ -123,6 +124,12 @@ TEST(MismatchDiagnosis, TheScoreboardExplainsTheFirstWrongResults) {
       EXPECT_NE(p.find("4 ulps apart"), std::string::npos) << p;
       EXPECT_NE(p.find("it gives the golden result"), std::string::npos) << p;
       EXPECT_NE(p.find("contribution 2: a 0x"), std::string::npos) << p;
+      const std::string cycle = std::to_string(1000 + 14 * i);
+      const std::string us = std::to_string((1000 + 14 * i) / 1000.0);  // 1 ns a cycle
+      EXPECT_NE(p.find("left the processor at clock cycle " + cycle + ", t = " + us + " us"),
+                std::string::npos)
+          << p;
+      EXPECT_EQ(board.mismatches()[i].cycle, 1000u + 14u * i);
     }
   }
 }

@@ -47,8 +47,6 @@ class ClockedModel {
   std::uint64_t edges() const { return edges_; }
 
  private:
-  static constexpr std::uint64_t NominalPeriodPs = 1000;
-
   ModelInstance<Model> instance_;
   WaveDump wave_;
   std::uint64_t edges_ = 0;

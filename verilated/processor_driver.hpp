@@ -73,7 +73,7 @@ class ProcessorDriver {
 
  protected:
   std::uint64_t cycles_ = 0;
-  std::uint64_t period_ps_ = 1000;
+  std::uint64_t period_ps_ = NominalPeriodPs;
 };
 
 // The replica counts this build has models for (CMake's EMO_PROCESSOR_REPLICAS).

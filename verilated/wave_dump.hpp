@@ -19,6 +19,10 @@ class VerilatedFstC;
 
 namespace emo::verilated {
 
+// The time axis of a testbench's dump where no platform clock applies: one nominal nanosecond a
+// cycle, so that a cycle number and a dump time are read off each other.
+inline constexpr std::uint64_t NominalPeriodPs = 1000;
+
 // A window bound: a cycle count ("5000") or a simulated time ("20us", "1.5ms", "800ns", "3ps").
 struct WaveBound {
   bool set = false;
