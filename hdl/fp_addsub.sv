@@ -175,11 +175,9 @@ module fp_addsub (
     al.exp_big  = r.exp_big;
     al.sig_big  = r.sig_big;
     al.sig_small = r.beyond ? '0 : r.sig_small >> r.distance;
-    // Each bit below the distance is dropped: one comparison of its index a bit, then one OR of
-    // them all (a reduction, which synthesis builds as a tree, not a chain).
-    for (int unsigned i = 0; i < AlignWidth; i++) begin
-      dropped[i] = r.sig_small[i] & (r.beyond || DistWidth'(i) < r.distance);
-    end
+    // Each bit below the distance is dropped: a mask of ones below it (as in fp_round's
+    // dropped_bits), then one OR of them all (a reduction, which synthesis builds as a tree).
+    dropped = r.sig_small & (r.beyond ? '1 : ~({AlignWidth{1'b1}} << r.distance));
     al.dropped = |dropped;
     align = al;
   endfunction

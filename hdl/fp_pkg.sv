@@ -179,42 +179,43 @@ package fp_pkg;
 
   // Number of leading zeros of a 64-bit vector (64 for zero), as a tree: pairs of bits, then
   // pairs of pairs, each node a zero flag and the count of its upper half or, where that is all
-  // zero, of its lower half. Six levels of two-input nodes, where fp_lzc64's search shifts between
-  // its six tests: the tree is the shallower logic, for the stages held to the depth budget.
+  // zero, of its lower half; six levels of two-input nodes (shallow logic, for the stages held
+  // to the depth budget). Each level is computed for all its nodes at once: node i of a level of
+  // blocks of B bits keeps its zero flag at bit B*i of `z` and its count in the bits from B*i up
+  // of `c`, so a level is a few whole-vector operations (a simulator's few instructions, where a
+  // node at a time is hundreds), while the gates are those of the tree node by node: the masks
+  // and constant shifts are wiring.
   function automatic logic [6:0] fp_lzc64_tree(input logic [63:0] v);
-    logic [31:0]      z1;
-    logic [31:0][0:0] c1;
-    logic [15:0]      z2;
-    logic [15:0][1:0] c2;
-    logic [7:0]       z3;
-    logic [7:0][2:0]  c3;
-    logic [3:0]       z4;
-    logic [3:0][3:0]  c4;
-    logic [1:0]       z5;
-    logic [1:0][4:0]  c5;
-    logic [5:0]       c6;
-    for (int unsigned i = 0; i < 32; i++) begin
-      z1[i] = !v[2*i+1] && !v[2*i];
-      c1[i] = !v[2*i+1];
-    end
-    for (int unsigned i = 0; i < 16; i++) begin
-      z2[i] = z1[2*i+1] && z1[2*i];
-      c2[i] = z1[2*i+1] ? {1'b1, c1[2*i]} : {1'b0, c1[2*i+1]};
-    end
-    for (int unsigned i = 0; i < 8; i++) begin
-      z3[i] = z2[2*i+1] && z2[2*i];
-      c3[i] = z2[2*i+1] ? {1'b1, c2[2*i]} : {1'b0, c2[2*i+1]};
-    end
-    for (int unsigned i = 0; i < 4; i++) begin
-      z4[i] = z3[2*i+1] && z3[2*i];
-      c4[i] = z3[2*i+1] ? {1'b1, c3[2*i]} : {1'b0, c3[2*i+1]};
-    end
-    for (int unsigned i = 0; i < 2; i++) begin
-      z5[i] = z4[2*i+1] && z4[2*i];
-      c5[i] = z4[2*i+1] ? {1'b1, c4[2*i]} : {1'b0, c4[2*i+1]};
-    end
-    c6 = z5[1] ? {1'b1, c5[0]} : {1'b0, c5[1]};
-    fp_lzc64_tree = (z5[1] && z5[0]) ? 7'd64 : {1'b0, c6};
+    logic [63:0] z, c, zu, s;
+    // Pairs: both bits zero; one leading zero where the upper bit is zero.
+    z  = ~v & (~v >> 1) & 64'h5555_5555_5555_5555;
+    c  = (~v >> 1) & 64'h5555_5555_5555_5555;
+    // Blocks of 4: the upper pair's flag and count (2 bits up) against the lower pair's.
+    zu = (z >> 2) & 64'h1111_1111_1111_1111;
+    s  = zu | (zu << 1);
+    c  = ((zu << 1) | (c & 64'h1111_1111_1111_1111)) & s | ((c >> 2) & 64'h1111_1111_1111_1111) & ~s;
+    z  = zu & z;
+    // Blocks of 8.
+    zu = (z >> 4) & 64'h0101_0101_0101_0101;
+    s  = zu | (zu << 1) | (zu << 2);
+    c  = ((zu << 2) | (c & 64'h0303_0303_0303_0303)) & s | ((c >> 4) & 64'h0303_0303_0303_0303) & ~s;
+    z  = zu & z;
+    // Blocks of 16.
+    zu = (z >> 8) & 64'h0001_0001_0001_0001;
+    s  = zu | (zu << 1) | (zu << 2) | (zu << 3);
+    c  = ((zu << 3) | (c & 64'h0007_0007_0007_0007)) & s | ((c >> 8) & 64'h0007_0007_0007_0007) & ~s;
+    z  = zu & z;
+    // Blocks of 32.
+    zu = (z >> 16) & 64'h0000_0001_0000_0001;
+    s  = zu | (zu << 1) | (zu << 2) | (zu << 3) | (zu << 4);
+    c  = ((zu << 4) | (c & 64'h0000_000F_0000_000F)) & s | ((c >> 16) & 64'h0000_000F_0000_000F) & ~s;
+    z  = zu & z;
+    // The whole vector.
+    zu = (z >> 32) & 64'h1;
+    s  = zu | (zu << 1) | (zu << 2) | (zu << 3) | (zu << 4) | (zu << 5);
+    c  = ((zu << 5) | (c & 64'h1F)) & s | ((c >> 32) & 64'h1F) & ~s;
+    z  = zu & z;
+    fp_lzc64_tree = z[0] ? 7'd64 : {1'b0, c[5:0]};
   endfunction
 
   // Whether a stage whose operation is `valid` computes and loads this cycle.

@@ -90,12 +90,12 @@ module fp_round (
     shift_amount = s;
   endfunction
 
-  // The bits of `sig` below `shift` (a shift right drops them): one comparison of its index a
-  // bit, then one OR of them all (a reduction, which synthesis builds as a tree, not a chain).
+  // The bits of `sig` below `shift` (a shift right drops them): a mask of ones below the shift
+  // (each of its bits a function of the shift alone, the same gates as comparing the bit's index
+  // with it), then one OR of them all (a reduction, which synthesis builds as a tree, not a
+  // chain). A mask, not a loop over the bits: Verilator makes one operation of it, not one a bit.
   function automatic logic dropped_bits(input fp_pkg::round_sig_t sig, input logic [ShiftWidth-1:0] shift);
-    logic [SigWidth-1:0] dropped;
-    for (int unsigned i = 0; i < SigWidth; i++) dropped[i] = sig[i] & (ShiftWidth'(i) < shift);
-    dropped_bits = |dropped;
+    dropped_bits = |(sig & ~({SigWidth{1'b1}} << shift));
   endfunction
 
   function automatic coarse_t shift_coarse(input shift_amount_t s);

@@ -189,26 +189,25 @@ MismatchDiagnosis diagnose_mismatch(const EmotionMismatch& mismatch,
 
 MismatchExplainer replay_explainer(std::vector<std::vector<Contribution>> emotions,
                                    std::vector<int> lanes) {
-  return
-      [emotions = std::move(emotions), lanes = std::move(lanes)](const MismatchRecord& wrong) {
-        EmotionMismatch m;
-        m.emotion = wrong.emotion;
-        m.emotion_id = wrong.emotion;
-        m.replica = wrong.replica;
-        m.lane = wrong.emotion < lanes.size() ? lanes[wrong.emotion] : -1;
-        m.tag = wrong.tag;
-        m.received = wrong.es;
-        m.expected = wrong.expected;
-        if (wrong.cycle) {
-          // The RTL tests' dumps (EMOCOSIM_WAVE) run on the nominal clock.
-          m.result_cycle = *wrong.cycle;
-          m.result_time_s = static_cast<double>(*wrong.cycle * verilated::NominalPeriodPs) * 1e-12;
-        }
-        m.contributions = emotions.at(wrong.emotion);
-        std::vector<std::string> lines = diagnosis_lines(diagnose_mismatch(m));
-        lines.front() = "diagnosis: " + lines.front();
-        return lines;
-      };
+  return [emotions = std::move(emotions), lanes = std::move(lanes)](const MismatchRecord& wrong) {
+    EmotionMismatch m;
+    m.emotion = wrong.emotion;
+    m.emotion_id = wrong.emotion;
+    m.replica = wrong.replica;
+    m.lane = wrong.emotion < lanes.size() ? lanes[wrong.emotion] : -1;
+    m.tag = wrong.tag;
+    m.received = wrong.es;
+    m.expected = wrong.expected;
+    if (wrong.cycle) {
+      // The RTL tests' dumps (EMOCOSIM_WAVE) run on the nominal clock.
+      m.result_cycle = *wrong.cycle;
+      m.result_time_s = static_cast<double>(*wrong.cycle * verilated::NominalPeriodPs) * 1e-12;
+    }
+    m.contributions = emotions.at(wrong.emotion);
+    std::vector<std::string> lines = diagnosis_lines(diagnose_mismatch(m));
+    lines.front() = "diagnosis: " + lines.front();
+    return lines;
+  };
 }
 
 }  // namespace emo::tb
