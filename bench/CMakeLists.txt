@@ -9,7 +9,7 @@ add_executable(bench_scheduler bench_scheduler.cpp)
 target_link_libraries(bench_scheduler PRIVATE emo_agent emo_host benchmark::benchmark emo_warnings)
 
 add_executable(bench_platform bench_platform.cpp)
-target_link_libraries(bench_platform PRIVATE emo_cosim emo_agent emo_warnings)
+target_link_libraries(bench_platform PRIVATE emo_cosim emo_workload emo_warnings)
 
 add_executable(bench_waves bench_waves.cpp)
 target_link_libraries(bench_waves PRIVATE emo_tb emo_warnings)

@@ -38,6 +38,10 @@ constexpr std::uint64_t MailboxSize = 0x20;
 constexpr double AvalonCyclesPerAccess = 2;  // address and data phase of a simple slave
 constexpr std::uint64_t ProgressEveryCycles = 1u << 16;
 
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 sc_time clock_period(const PlatformConfig& config) {
   return sc_time(1e6 / paper::fmax_for(paper::find_device(config.device), config.replicas).mhz,
                  SC_PS);
@@ -105,10 +109,14 @@ class Platform : public sc_core::sc_module {
     }
     processor.probe_platform(
         PlatformProbeSampler(link, host, stream, results, command_mailbox, response_mailbox, sys));
-    host.on_cycle_done([this](const AttentionCycle& cycle, CycleRecord& record) {
-      checker.close_cycle(cycle, record, processor.stats());
-      processor.reset_stats();
-    });
+    processor.time_evaluation(config.time_parts);
+    host.on_cycle_done(
+        [this, timed = config.time_parts](const AttentionCycle& cycle, CycleRecord& record) {
+          const auto start = std::chrono::steady_clock::now();
+          checker.close_cycle(cycle, record, processor.stats());
+          if (timed) check_wall += std::chrono::steady_clock::now() - start;
+          processor.reset_stats();
+        });
   }
 
  private:
@@ -130,6 +138,7 @@ class Platform : public sc_core::sc_module {
   HostMemory memory;
   HostCc host;
   CycleChecker checker;
+  std::chrono::steady_clock::duration check_wall{};  // in checker.close_cycle, when timed
 };
 
 }  // namespace
@@ -161,7 +170,9 @@ PlatformReport run_platform(const PlatformConfig& config,
   report.stream = config.stream;
   report.compact_link_contribution_rate = paper::link_contribution_rate(
       paper::find_link(config.link), link_bytes_per_contribution(StreamForm::Compact));
+  const auto latency_start = std::chrono::steady_clock::now();
   report.latencies = measure_latencies(config.replicas);
+  const double latency_s = seconds_since(latency_start);
 
   sc_core::sc_report_handler::set_actions("/IEEE_Std_1666/deprecated", sc_core::SC_DO_NOTHING);
   sc_core::sc_report_handler::set_actions(sc_core::SC_INFO,
@@ -196,8 +207,12 @@ PlatformReport run_platform(const PlatformConfig& config,
       report.firmware_error += (report.firmware_error.empty() ? "" : "; ") + std::string(e.what());
     }
   }
-  report.wall_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  report.wall_s = seconds_since(wall_start);
+  if (config.time_parts) {
+    report.parts.latency_s = latency_s;
+    report.parts.rtl_s = platform->processor.rtl_wall_s();
+    report.parts.check_s = std::chrono::duration<double>(platform->check_wall).count();
+  }
   return report;
 }
 

@@ -61,6 +61,9 @@ struct PlatformConfig {
   bool skip_idle_rounds = true;  // clock no whole 14-cycle round in which nothing is in flight
   verilated::StageGating stage_gating =
       verilated::StageGating::Gated;  // Ungated: the reference model
+  // Time the run's parts into PlatformReport::parts (bench/bench_platform): the processor model's
+  // every settle and clock edge is timed, two clock reads each; off, nothing is.
+  bool time_parts = false;
   std::function<void(std::uint64_t done, std::uint64_t total)> progress;  // contributions
 };
 
@@ -101,6 +104,15 @@ struct LatencyCheck {
   bool ok() const { return expected == measured; }
 };
 
+// Where a run's wall time went, this machine's seconds (PlatformConfig::time_parts; zero when
+// not timed). The CC's preparation is in each cycle's host_prep_wall_s; the rest of wall_s is the
+// platform itself: the SystemC kernel, the link, the firmware and the engines.
+struct RunParts {
+  double latency_s = 0;  // measuring the latencies, on models of their own, before the run
+  double rtl_s = 0;      // the Verilated processor: its settles and clock edges
+  double check_s = 0;    // the golden model and the scoreboard, at each cycle's end
+};
+
 struct PlatformReport {
   std::string device, link;
   int replicas = 0;
@@ -116,6 +128,7 @@ struct PlatformReport {
   // What SystemC's report handler counted during the run; an error fails it.
   int systemc_warnings = 0, systemc_errors = 0;
   double wall_s = 0;
+  RunParts parts;
 
   bool ok() const;
 };

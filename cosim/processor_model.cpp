@@ -36,11 +36,36 @@ bool ProcessorModel::pipeline_idle() const {
   return quiet_cycles_ > idle_cycles_ && o.in_level == 0 && o.out_level == 0;
 }
 
+namespace {
+
+// Runs `step`, adding its wall time to `sum` when `timed`.
+template <class Step>
+void run_timed(bool timed, std::chrono::steady_clock::duration& sum, Step&& step) {
+  if (!timed) {
+    step();
+    return;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  step();
+  sum += std::chrono::steady_clock::now() - start;
+}
+
+}  // namespace
+
+void ProcessorModel::settle() {
+  run_timed(time_evaluation_, rtl_wall_, [this] { dut_->settle(); });
+}
+
+void ProcessorModel::tick_at(const sc_time& t) {
+  const auto rise_ps = static_cast<std::uint64_t>(t.value());  // SystemC's default resolution: 1 ps
+  run_timed(time_evaluation_, rtl_wall_, [this, rise_ps] { dut_->tick_at(rise_ps); });
+}
+
 void ProcessorModel::cycle(const sc_time& t) {
   const Beat* beat = stream_.head(t);
   dut_->present(beat);
   dut_->set_out_ready(true);
-  dut_->settle();
+  settle();
   const bool taken = beat != nullptr && dut_->in_ready();
   if (dut_->out_valid()) {
     dut_->read_results(out_);
@@ -55,7 +80,7 @@ void ProcessorModel::cycle(const sc_time& t) {
   const verilated::ProcessorObservation before = dut_->observe();
   if (before.stall) ++stats_.stall_cycles;
   if (probe_ && dut_->wave_open()) dut_->set_probe(probe_(t));
-  dut_->tick_at(static_cast<std::uint64_t>(t.value()));  // SystemC's default resolution is 1 ps
+  tick_at(t);
   next_rise_ = t + period_;
   const unsigned in_level = dut_->observe().in_level;
   // A beat that left FIFO-in at this edge entered the replicas' lanes in the phase before it (a
@@ -94,8 +119,8 @@ void ProcessorModel::write_pending_table_entries() {
     const TableWrite w = table_.pop_write();
     dut_->present(nullptr);
     dut_->write_table(w.index, w.entry);
-    dut_->settle();
-    dut_->tick_at(static_cast<std::uint64_t>(t.value()));
+    settle();
+    tick_at(t);
     t += period_;
   }
   next_rise_ = t;

@@ -14,6 +14,7 @@
 // clocked them (an idle cycle adds -0.0 to each lane sum and changes no bit).
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -61,6 +62,9 @@ class ProcessorModel : public sc_core::sc_module {
   // Off: every cycle is evaluated, idle ones too (the idle-round skip's switch).
   void skip_idle_rounds(bool skip) { skip_idle_rounds_ = skip; }
   verilated::ProcessorDriver& driver() { return *dut_; }
+  // On: the wall time spent evaluating the model (its settles and edges) is summed, rtl_wall_s().
+  void time_evaluation(bool on) { time_evaluation_ = on; }
+  double rtl_wall_s() const { return std::chrono::duration<double>(rtl_wall_).count(); }
   // While a waveform dump is open, the platform's activity at each cycle's time goes into it, as
   // the probe words that `source` fills (their meaning: platform_probe.hpp).
   void probe_platform(std::function<verilated::ProbeVector(const sc_core::sc_time&)> source) {
@@ -71,6 +75,9 @@ class ProcessorModel : public sc_core::sc_module {
   void run();
   bool pipeline_idle() const;
   void cycle(const sc_core::sc_time& t);
+  // The model's settle() and tick_at(), timed when asked to be.
+  void settle();
+  void tick_at(const sc_core::sc_time& t);
   // Clocks the table port's pending entries into the RTL, one an edge, while no stream runs (the
   // firmware loads the table between runs; the RTL asserts no write meets a compact beat).
   void write_pending_table_entries();
@@ -94,7 +101,10 @@ class ProcessorModel : public sc_core::sc_module {
   std::uint64_t progress_every_ = 0;
   std::function<verilated::ProbeVector(const sc_core::sc_time&)> probe_;
   verilated::ResultBeat out_;
-  bool compact_beats_ = false;  // the form of the beats in FIFO-in (one form per attention cycle)
+  bool compact_beats_ = false;
+  bool time_evaluation_ = false;
+  std::chrono::steady_clock::duration
+      rtl_wall_{};  // the form of the beats in FIFO-in (one form per attention cycle)
 };
 
 }  // namespace emo::cosim
