@@ -576,6 +576,37 @@ TEST(CosimShortcuts, OffGiveTheSameResultsCyclesAndTe) {
       << "the skip did skip idle rounds somewhere (it would otherwise be untested)";
 }
 
+// Timing the run's parts (bench_platform's split) changes no result, cycle count or t_e, and
+// times each part it names: the processor's evaluation within the run's wall time, the checker's
+// cycle ends; untimed, the parts stay zero.
+TEST(CosimShortcuts, TimingThePartsChangesNothing) {
+  const auto cycles = load("agent_simple_stressed_0.1.bin");
+  const auto run = [&](bool time_parts) {
+    PlatformConfig config = config_for("stratix4-pcie", 2);
+    config.time_parts = time_parts;
+    return parse_summary(test::in_child([&] {
+      const PlatformReport report = run_platform(config, cycles);
+      std::ostringstream o;
+      o << exact_summary(report) << "rtl_s=" << report.parts.rtl_s << "\n"
+        << "check_s=" << report.parts.check_s << "\n"
+        << "wall_s=" << report.wall_s << "\n";
+      return o.str();
+    }));
+  };
+  Summary timed = run(true), untimed = run(false);
+  ASSERT_EQ(timed.at("ok"), "1");
+  EXPECT_GT(std::stod(timed.at("rtl_s")), 0.0);
+  EXPECT_LT(std::stod(timed.at("rtl_s")), std::stod(timed.at("wall_s")));
+  EXPECT_GT(std::stod(timed.at("check_s")), 0.0);
+  EXPECT_EQ(std::stod(untimed.at("rtl_s")), 0.0);
+  EXPECT_EQ(std::stod(untimed.at("check_s")), 0.0);
+  for (const char* key : {"rtl_s", "check_s", "wall_s"}) {
+    timed.erase(key);
+    untimed.erase(key);
+  }
+  EXPECT_EQ(timed, untimed);
+}
+
 }  // namespace
 }  // namespace emo::cosim
 
