@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// binary32 bit patterns and the rounding step shared with the RTL (fp_pkg::fp_round_pack).
+// binary32 bit patterns and the rounding step shared with the RTL (hdl/fp_round.sv).
 #pragma once
 
 #include <cstdint>
@@ -34,7 +34,7 @@ inline std::uint32_t canonical(float f) {
   return is_nan_bits(u) ? CanonicalNan : u;
 }
 
-// Round to nearest even and pack, exactly as fp_pkg::fp_round_pack: the value is
+// Round to nearest even and pack, exactly as hdl/fp_round.sv: the value is
 // (-1)^sign * 2^(exp - Bias) * (sig / 2^24 + sticky epsilon), sig = {integer bit, 23 fraction
 // bits, guard bit}.
 inline std::uint32_t round_pack(bool sign, int exp, std::uint32_t sig, bool sticky) {

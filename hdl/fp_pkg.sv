@@ -77,8 +77,8 @@ package fp_pkg;
   //   (-1)^sign * 2^(exp - Bias) * (sig / 2^(RoundSigWidth-2) + sticky epsilon)
   // i.e. sig[RoundSigWidth-1] has weight 2^(exp - Bias), sig[0] is the guard bit and `sticky`
   // tells whether anything nonzero lies below it. Units hand in a normalized sig (integer bit
-  // set) or exp == 1 for a subnormal. fp_round_pack rounds it; fp_round_kind classifies the same
-  // bits for the rounding cover points, so both see one normalization.
+  // set) or exp == 1 for a subnormal. hdl/fp_round.sv rounds it; fp_round_kind classifies the
+  // same bits for the rounding cover points, so both see one normalization.
   typedef struct packed {
     wide_exp_t  exp;
     round_sig_t sig;
@@ -104,30 +104,7 @@ package fp_pkg;
     fp_denormalize = d;
   endfunction
 
-  // Round to nearest, ties to even, and pack; a result that rounds past the largest finite is
-  // +-inf.
-  function automatic logic [31:0] fp_round_pack(input round_in_t r);
-    round_mag_t          d;
-    wide_exp_t           e;
-    logic                round_up;
-    logic [ManWidth+1:0] rounded;  // {carry, integer bit, fraction}
-    d        = fp_denormalize(r.mag);
-    e        = d.exp;
-    round_up = d.sig[0] & (d.sticky | d.sig[1]);
-    rounded  = {1'b0, d.sig[RoundSigWidth-1:1]} + (ManWidth+2)'(round_up);
-    if (rounded[ManWidth+1]) begin
-      rounded = rounded >> 1;
-      e       = e + 1;
-    end
-    if (e >= wide_exp_t'(ExpAllOnes)) begin
-      fp_round_pack = {r.sign, ExpAllOnes, {ManWidth{1'b0}}};
-    end else begin
-      fp_round_pack = {r.sign, rounded[ManWidth] ? e[ExpWidth-1:0] : {ExpWidth{1'b0}},
-                       rounded[ManWidth-1:0]};
-    end
-  endfunction
-
-  // What fp_round_pack decides, for the units' rounding cover points (hdl/fp_round_cover.sv).
+  // What fp_round decides, for the units' rounding cover points (hdl/fp_round_cover.sv).
   typedef struct packed {
     logic valid;     // the rounding step ran (the result was not fixed by the operand classes)
     logic inexact;   // something nonzero lay below the kept bits
@@ -137,7 +114,7 @@ package fp_pkg;
     logic tiny;      // below the normal range before rounding: a subnormal or zero result
   } round_kind_t;
 
-  // What fp_round_pack decides for `in`, as the cover points see it. The sign does not enter the
+  // What fp_round decides for `in`, as the cover points see it. The sign does not enter the
   // decision: only the magnitude is read.
   function automatic round_kind_t fp_round_kind(input round_in_t in);
     round_mag_t          r;
@@ -159,22 +136,6 @@ package fp_pkg;
     if (rounded[ManWidth+1]) e = e + 1;
     k.overflow = e >= wide_exp_t'(ExpAllOnes);
     fp_round_kind = k;
-  endfunction
-
-  // Number of leading zeros of a 64-bit vector (64 for zero); narrower vectors are left-aligned
-  // by the caller. A six-level binary search, as a synthesized priority encoder would be built.
-  function automatic logic [6:0] fp_lzc64(input logic [63:0] v);
-    logic [6:0]  n;
-    logic [63:0] x;
-    n = '0;
-    x = v;
-    if (x[63:32] == '0) begin n = n + 7'd32; x = x << 32; end
-    if (x[63:48] == '0) begin n = n + 7'd16; x = x << 16; end
-    if (x[63:56] == '0) begin n = n + 7'd8;  x = x << 8;  end
-    if (x[63:60] == '0) begin n = n + 7'd4;  x = x << 4;  end
-    if (x[63:62] == '0) begin n = n + 7'd2;  x = x << 2;  end
-    if (!x[63]) n = n + 7'd1;
-    fp_lzc64 = (v == '0) ? 7'd64 : n;
   endfunction
 
   // Number of leading zeros of a 64-bit vector (64 for zero), as a tree: pairs of bits, then

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
-// The rounding step of the binary32 units, fp_pkg::fp_round_pack spread over RoundLatency register
-// stages so that no stage holds more logic than the depth budget (docs/design.md §11, "The depth
-// budget"); the bits are fp_round_pack's (round to nearest, ties to even; a result below the
-// normal range denormalized first; past the largest finite +-inf).
+// The rounding step of the binary32 units, over RoundLatency register stages so that no stage
+// holds more logic than the depth budget (docs/design.md §11, "The depth budget"): round to
+// nearest, ties to even; a result below the normal range denormalized first; past the largest
+// finite +-inf (golden/fp_bits.hpp's round_pack is the same step in C++).
 //
 //   stage 1  the denormalizing shift: how far (0 unless the exponent is below 1), and exp 1
 //   stage 2  the shift's multiple of 8, the bits the whole shift drops; the exponent's two
