@@ -101,10 +101,9 @@ class ProcessorModel : public sc_core::sc_module {
   std::uint64_t progress_every_ = 0;
   std::function<verilated::ProbeVector(const sc_core::sc_time&)> probe_;
   verilated::ResultBeat out_;
-  bool compact_beats_ = false;
+  bool compact_beats_ = false;  // the form of the beats in FIFO-in (one form per attention cycle)
   bool time_evaluation_ = false;
-  std::chrono::steady_clock::duration
-      rtl_wall_{};  // the form of the beats in FIFO-in (one form per attention cycle)
+  std::chrono::steady_clock::duration rtl_wall_{};  // in the model's settles and edges, when timed
 };
 
 }  // namespace emo::cosim
