@@ -235,7 +235,7 @@ module emo_processor #(
   always_comb begin : build_replica_in
     compact_slot_t         compact_slot;
     emo_pkg::param_entry_t entry;
-    in_slot_t              slot;
+    in_slot_t              slot, chosen;
     for (int unsigned r = 0; r < Replicas; r++) begin
       compact_slot = stage_slots_q[r];
       entry        = stage_entry[r];
@@ -249,13 +249,17 @@ module emo_processor #(
       slot.y0      = entry.y0;
       slot.dy      = entry.dy;
       slot.w       = entry.w;
-      if (stage_compact_q) begin
-        replica_in[r] = slot;
-      end else if (!head_compact) begin
-        replica_in[r] = taken[r];
-      end else begin
-        replica_in[r] = '0;
+      // The operands choose between the two beats on stage_compact_q alone: while neither is
+      // taken their slot is invalid and its operands are never read, and one select less keeps
+      // the replicas' first stage within the depth budget (docs/design.md §11).
+      chosen = stage_compact_q ? slot : in_slot_t'(taken[r]);
+      if (!stage_compact_q && head_compact) begin
+        chosen.valid = 1'b0;
+        chosen.first = 1'b0;
+        chosen.last  = 1'b0;
+        chosen.tag   = '0;
       end
+      replica_in[r] = chosen;
     end
   end
 
