@@ -185,14 +185,15 @@ module emo_processor #(
   assign head_fits   = head_compact || !stage_compact_q;
   assign take_beat   = replicas_en && head_valid && head_fits &&
                        (lanes_free || beat_lane_q == phase_q);
-  // A slot's valid bit and marks are gated by take_beat; its operands are not (what a stage
-  // holds while invalid is never read), which keeps take_beat out of the operands' path into the
-  // replicas (docs/design.md §11, "The depth budget").
+  // The head's slots as the replicas take them now: valid only for a paper beat taken (a compact
+  // one goes to the table stage first). Only a slot's valid bit and marks are gated; its operands
+  // are not (what a stage holds while invalid is never read), which keeps take_beat out of the
+  // operands' path into the replicas (docs/design.md §11, "The depth budget").
   always_comb begin : take_slots
     in_slot_t slot;
     for (int unsigned r = 0; r < Replicas; r++) begin
       slot = head_slots[r];
-      if (!take_beat) begin
+      if (!take_beat || head_compact) begin
         slot.valid = 1'b0;
         slot.first = 1'b0;
         slot.last  = 1'b0;
@@ -235,7 +236,7 @@ module emo_processor #(
   always_comb begin : build_replica_in
     compact_slot_t         compact_slot;
     emo_pkg::param_entry_t entry;
-    in_slot_t              slot, chosen;
+    in_slot_t              slot;
     for (int unsigned r = 0; r < Replicas; r++) begin
       compact_slot = stage_slots_q[r];
       entry        = stage_entry[r];
@@ -249,17 +250,9 @@ module emo_processor #(
       slot.y0      = entry.y0;
       slot.dy      = entry.dy;
       slot.w       = entry.w;
-      // The operands choose between the two beats on stage_compact_q alone: while neither is
-      // taken their slot is invalid and its operands are never read, and one select less keeps
-      // the replicas' first stage within the depth budget (docs/design.md §11).
-      chosen = stage_compact_q ? slot : in_slot_t'(taken[r]);
-      if (!stage_compact_q && head_compact) begin
-        chosen.valid = 1'b0;
-        chosen.first = 1'b0;
-        chosen.last  = 1'b0;
-        chosen.tag   = '0;
-      end
-      replica_in[r] = chosen;
+      // One select, on stage_compact_q alone: the replicas' first stage stays within the depth
+      // budget (docs/design.md §11).
+      replica_in[r] = stage_compact_q ? slot : taken[r];
     end
   end
 
