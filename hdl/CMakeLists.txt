@@ -56,36 +56,127 @@ foreach(top fp_addsub fp_mul fp_div fp_exp emo_tanh emo_tanh_param emo_contribut
     set(cover_args ${EMO_UNIT_COVER_ARGS})
   endif()
   verilate(emo_rtl PREFIX V${top} TOP_MODULE ${top} SOURCES ${RTL_SOURCES} TRACE_FST
-    VERILATOR_ARGS ${EMO_VERILATOR_ARGS} ${cover_args})
+    VERILATOR_ARGS ${EMO_VERILATOR_ARGS} ${cover_args} OPT_SLOW -O0)
 endforeach()
 # The processor is simulated inside verilated/sv/emo_processor_probe, which adds the platform's activity
 # to the dump and leaves emo_processor itself untouched.
-# What a processor model is verilated and compiled with, for bench/model_build_time.sh (make bench),
-# which times one model's build outside the project's.
-string(REPLACE ";" " " emo_verilator_args_text "${EMO_VERILATOR_ARGS}")
-string(REPLACE ";" " " emo_rtl_sources_text "${RTL_SOURCES}")
+set(EMO_PROCESSOR_PROBE ${PROJECT_SOURCE_DIR}/verilated/sv/emo_processor_probe.sv)
+
+# The operator as one hierarchy block (docs/design.md §4, "The operator verilated once"): Verilator
+# makes one model of emo_operator (--lib-create, as its hierarchical verilation does) and every
+# processor model instantiates it through the block's SystemVerilog wrapper, so the operator's
+# C++ is generated and compiled once for all replica counts, not once per replica. The coverage
+# build keeps the processor flat: its cover points look inside the replicas (the bind file
+# below), which a block boundary does not allow.
+if(EMO_COVERAGE)
+  set(EMO_OPERATOR_BLOCK OFF)
+else()
+  option(EMO_OPERATOR_BLOCK "Verilate emo_operator once, as a hierarchy block every processor model shares" ON)
+endif()
+set(EMO_OPERATOR_BLOCK_SCOPE "")
+if(EMO_OPERATOR_BLOCK)
+  set(block_config ${CMAKE_CURRENT_SOURCE_DIR}/operator_block.vlt)
+  set(plan_dir ${CMAKE_CURRENT_BINARY_DIR}/operator_block_plan)
+  # Verilator's own plan for the block (--hierarchical --make cmake writes only the plan): the
+  # name it gives the block and the options that build the block and the models around it.
+  file(REMOVE_RECURSE ${plan_dir})
+  execute_process(COMMAND ${VERILATOR_BIN} --cc --make cmake --hierarchical --prefix Vplan
+      --Mdir ${plan_dir} --top-module emo_processor_probe ${EMO_VERILATOR_ARGS} --trace-fst
+      ${block_config} ${RTL_SOURCES} ${EMO_PROCESSOR_PROBE}
+    RESULT_VARIABLE plan_rc OUTPUT_VARIABLE plan_out ERROR_VARIABLE plan_out)
+  file(GLOB block_args_files ${plan_dir}/*_hierCMakeArgs.f)
+  list(REMOVE_ITEM block_args_files ${plan_dir}/Vplan_hierCMakeArgs.f)
+  list(LENGTH block_args_files block_count)
+  if(plan_rc OR NOT block_count EQUAL 1)
+    message(FATAL_ERROR "Verilator's hierarchical plan for emo_operator failed:\n${plan_out}")
+  endif()
+  # An options file's own lines (before the line of our quoted options) are the hierarchical ones.
+  function(emo_hier_options file out)
+    file(STRINGS ${file} lines)
+    set(options "")
+    foreach(line ${lines})
+      if(line MATCHES "^\"")
+        break()
+      endif()
+      separate_arguments(words UNIX_COMMAND "${line}")
+      list(APPEND options ${words})
+    endforeach()
+    set(${out} ${options} PARENT_SCOPE)
+  endfunction()
+  emo_hier_options(${block_args_files} block_options)
+  emo_hier_options(${plan_dir}/Vplan_hierCMakeArgs.f model_block_options)
+  list(FIND block_options --top-module at)
+  math(EXPR at "${at} + 1")
+  list(GET block_options ${at} block_module)
+  set(block_dir ${CMAKE_CURRENT_BINARY_DIR}/operator_block)
+  verilate(emo_rtl PREFIX V${block_module} TOP_MODULE ${block_module} DIRECTORY ${block_dir}
+    SOURCES ${RTL_SOURCES} TRACE_FST
+    VERILATOR_ARGS ${EMO_VERILATOR_ARGS} ${block_config} ${block_options} OPT_SLOW -O0)
+  # In a dump, the block's own top is a scope of its own inside each replica's u_operator.
+  set(EMO_OPERATOR_BLOCK_SCOPE ".${block_module}")
+  set(EMO_OPERATOR_BLOCK_SCOPE ${EMO_OPERATOR_BLOCK_SCOPE} PARENT_SCOPE)
+  set(EMO_OPERATOR_BLOCK_MODULE ${block_module} PARENT_SCOPE)
+  set(processor_sources ${block_dir}/${block_module}.sv ${RTL_SOURCES} ${EMO_PROCESSOR_PROBE})
+  set(processor_args ${EMO_VERILATOR_ARGS} ${block_config} ${model_block_options})
+else()
+  set(processor_sources ${RTL_SOURCES} ${RTL_PROCESSOR_BIND_SOURCES} ${EMO_PROCESSOR_PROBE})
+  set(processor_args ${EMO_VERILATOR_ARGS})
+endif()
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/operator_block.vlt)
+
+# What a processor model (and the operator's block) is verilated and compiled with, for
+# bench/model_build_time.sh (make bench), which times a build outside the project's.
+set(model_sources ${processor_sources})
+set(block_text "BLOCK_MODULE=''\n")
+if(EMO_OPERATOR_BLOCK)
+  list(REMOVE_ITEM model_sources ${block_dir}/${block_module}.sv)
+  string(REPLACE ";" " " text "${EMO_VERILATOR_ARGS};${block_config};${block_options}")
+  string(REPLACE ";" " " sources_text "${RTL_SOURCES}")
+  set(block_text "BLOCK_MODULE='${block_module}'\nBLOCK_ARGS='${text} --trace-fst'\nBLOCK_SOURCES='${sources_text}'\n")
+endif()
+string(REPLACE ";" " " args_text "${processor_args}")
+string(REPLACE ";" " " sources_text "${model_sources}")
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/processor_model_build.sh
-  "VERILATOR_ARGS='${emo_verilator_args_text} --trace-fst'\n"
-  "RTL_SOURCES='${emo_rtl_sources_text} ${RTL_PROCESSOR_BIND_SOURCES} ${PROJECT_SOURCE_DIR}/verilated/sv/emo_processor_probe.sv'\n"
+  "VERILATOR_ARGS='${args_text} --trace-fst'\n"
+  "RTL_SOURCES='${sources_text}'\n"
+  "${block_text}"
+  "OPT_SLOW='-O0'\nOPT_TRACE='-O1'\n"
   "CXX='${CMAKE_CXX_COMPILER}'\n"
   "CXXFLAGS='${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE} -ffp-contract=off -fno-fast-math -std=c++17'\n")
 
 foreach(replicas ${EMO_PROCESSOR_REPLICAS})
   verilate(emo_rtl PREFIX Vemo_processor_r${replicas} TOP_MODULE emo_processor_probe
-    SOURCES ${RTL_SOURCES} ${RTL_PROCESSOR_BIND_SOURCES}
-    ${PROJECT_SOURCE_DIR}/verilated/sv/emo_processor_probe.sv TRACE_FST
-    VERILATOR_ARGS ${EMO_VERILATOR_ARGS} -GReplicas=${replicas})
+    SOURCES ${processor_sources} TRACE_FST
+    VERILATOR_ARGS ${processor_args} -GReplicas=${replicas} OPT_SLOW -O0)
+  if(EMO_OPERATOR_BLOCK)
+    # The block's wrapper is written when the block is verilated: a model is verilated after it.
+    add_custom_command(
+      OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/emo_rtl.dir/Vemo_processor_r${replicas}.dir/Vemo_processor_r${replicas}.cmake
+      APPEND DEPENDS ${block_dir}/V${block_module}.cmake)
+  endif()
 endforeach()
 # The same processor with every stage of the units computing on every enabled cycle
 # (+define+EMO_UNGATED_STAGES, hdl/fp_pkg.sv): the suite runs it beside the gated model of the same
 # replica count and requires the same results on the same cycles, and bench_processor measures
-# what the gating saves.
+# what the gating saves. Flat: its operator differs from the block's and would need a block of
+# its own under the same name.
 set(EMO_UNGATED_REPLICAS 4 CACHE STRING "Replica count of the ungated reference processor model")
 verilate(emo_rtl PREFIX Vemo_processor_ungated_r${EMO_UNGATED_REPLICAS} TOP_MODULE emo_processor_probe
-  SOURCES ${RTL_SOURCES} ${RTL_PROCESSOR_BIND_SOURCES}
-    ${PROJECT_SOURCE_DIR}/verilated/sv/emo_processor_probe.sv TRACE_FST
-  VERILATOR_ARGS ${EMO_VERILATOR_ARGS} -GReplicas=${EMO_UNGATED_REPLICAS} +define+EMO_UNGATED_STAGES)
+  SOURCES ${RTL_SOURCES} ${RTL_PROCESSOR_BIND_SOURCES} ${EMO_PROCESSOR_PROBE} TRACE_FST
+  VERILATOR_ARGS ${EMO_VERILATOR_ARGS} -GReplicas=${EMO_UNGATED_REPLICAS} +define+EMO_UNGATED_STAGES
+  OPT_SLOW -O0)
 target_link_libraries(emo_rtl PUBLIC Threads::Threads)
+# Verilator sorts a model's C++ into the code that runs every cycle and the code that runs once
+# (construction, reset values, the dump's declarations: its __Slow files). The once-only code is
+# compiled without optimisation (OPT_SLOW above), and the code that writes a dump's changes at -O1;
+# neither changes a run's speed measurably, and both shorten a fresh build (docs/results.md,
+# "The build").
+get_target_property(emo_rtl_sources emo_rtl SOURCES)
+foreach(source ${emo_rtl_sources})
+  if(source MATCHES "__Trace__[0-9]+\\.cpp$")
+    set_property(SOURCE ${source} APPEND_STRING PROPERTY COMPILE_FLAGS " -O1")
+  endif()
+endforeach()
 # The Verilator runtime's and the generated models' headers are not ours: included as system
 # headers, so that our targets' warnings (emo_warnings) speak only of our code.
 get_target_property(emo_rtl_includes emo_rtl INTERFACE_INCLUDE_DIRECTORIES)

@@ -20,8 +20,7 @@ constexpr std::uint64_t ReplayCycleLimit = 1000;
 constexpr std::uint64_t TrailingCycles = 4;
 
 // The operator's hierarchy in a one-replica processor's dump (waves/processor.gtkw names the same).
-const std::string Operator =
-    "emo_processor.emo_processor_probe.u_processor.gen_replica[0].u_operator";
+const std::string Operator = verilated::operator_units_scope(0);
 const std::string TanhParam = Operator + ".u_contribution.u_tanh_param";
 const std::string Tanh = TanhParam + ".u_tanh";
 
@@ -80,8 +79,9 @@ LaneRun run_alone(const std::vector<Contribution>& contributions, unsigned phase
   }
   ScratchDirectory scratch;
   verilated::WaveOptions wave;
+  // The whole one-replica model: a scope filter would leave out the operator's units where the
+  // operator is a hierarchy block (docs/design.md §4, "The operator verilated once").
   wave.path = scratch.file("replay.vcd");
-  wave.scope = "emo_processor.emo_processor_probe.u_processor";
   auto dut = verilated::make_processor(1, gating, 0);
   if (dut->wave_open()) dut->close_wave();  // an EMOCOSIM_WAVE dump is not this one
   dut->open_wave(wave, PeriodPs);

@@ -17,6 +17,7 @@
 #include "tb/vcd_reader.hpp"
 #include "tests/report_json.hpp"
 #include "tests/shell_command.hpp"
+#include "verilated/wave_dump.hpp"
 
 namespace emo {
 namespace {
@@ -85,8 +86,7 @@ TEST(Triage, AWrongResultIsDiagnosedDumpedAndReplayed) {
     for (const std::string& s : tb::gtkw_signals(Source + "/waves/" + view))
       EXPECT_TRUE(dump.has(s)) << view << " names " << s << ", which the dump lacks";
   }
-  const std::string op = "emo_processor.emo_processor_probe.u_processor.gen_replica[" +
-                         std::to_string(replica) + "].u_operator.";
+  const std::string op = verilated::operator_ports_scope(replica) + ".";
   bool shown = false;
   for (const tb::VcdChange& c : dump.changes(op + "valid_o")) {
     shown = shown ||

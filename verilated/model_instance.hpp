@@ -42,9 +42,12 @@ class ModelInstance {
   // Verilator 5.006 erases a model's scopes (the names its assertions report) from the thread's
   // current context, which is the context made last, not necessarily this model's: point it at
   // ours first, or two models alive at once leave one erasing from a context already gone.
+  // final() runs the final blocks: those of the operator's hierarchy-block wrappers free the
+  // operator models inside (docs/design.md §4, "The operator verilated once").
   ~ModelInstance() {
     Verilated::threadContextp(context_.get());
     write_coverage(*context_);
+    model_->final();
     model_.reset();
   }
   ModelInstance(const ModelInstance&) = delete;

@@ -3,6 +3,7 @@
 
 #include <verilated.h>
 
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -124,7 +125,17 @@ class VerilatedProcessor final : public ProcessorDriver {
       build(true);
     }
     period_ps_ = period_ps;
-    wave_.open(*model_, options);
+    if (EMO_OPERATOR_BLOCK_BUILD && (options.depth > 0 || !options.scope.empty())) {
+      std::fprintf(stderr,
+                   "emocosim: note: a wave scope or depth keeps each operator's ports but not its "
+                   "units (the operator is a hierarchy block; docs/design.md §4)\n");
+    }
+    wave_.open(
+        [this](VerilatedFstC* fst, int levels) {
+          model_->trace(fst, levels);
+          trace_operator_blocks(*model_, fst, levels);
+        },
+        options, model_->name());
   }
   bool wave_open() const override { return wave_.is_open(); }
   void close_wave() override { wave_.close(); }
