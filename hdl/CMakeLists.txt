@@ -41,9 +41,9 @@ endif()
 # Replica counts built as processor models: the devices' own (Stratix III 7, Stratix IV 8), the
 # size classes 1, 2, 4 and 16, so that every count from 1 to 16 runs: a count without a model of
 # its own runs on the smallest larger one with the replicas beyond it idle, which the suite proves
-# gives the same results on the same cycles (verilated/processor_driver.hpp). A model's C++ grows
-# with its replica count, so fewer, well-chosen models are most of what a fresh build saves; add
-# counts here if you want a model of their own.
+# gives the same results on the same cycles (verilated/processor_driver.hpp). A model's own C++
+# (the processor around the shared operator block below) grows a little with its replica count;
+# add counts here if you want a model of their own.
 set(EMO_PROCESSOR_REPLICAS 1 2 4 7 8 16 CACHE STRING
     "Replica counts to build emo_processor models for (any count up to the largest runs)")
 list(SORT EMO_PROCESSOR_REPLICAS COMPARE NATURAL)
@@ -212,10 +212,10 @@ endif()
 
 add_library(emo_rtl_fifo STATIC)
 verilate(emo_rtl_fifo PREFIX Vemo_fifo TOP_MODULE emo_fifo SOURCES ${RTL_SOURCES}
-  VERILATOR_ARGS ${EMO_VERILATOR_ARGS})
+  VERILATOR_ARGS ${EMO_VERILATOR_ARGS} OPT_SLOW -O0)
 verilate(emo_rtl_fifo PREFIX Vemo_fifo_unguarded TOP_MODULE emo_fifo SOURCES ${unguarded_fifo}
   VERILATOR_ARGS -O3 --x-assign fast --x-initial fast -fno-reloop -Wall -I${CMAKE_CURRENT_SOURCE_DIR}
-  ${EMO_LINT_WAIVERS} ${EMO_ASSERT_ARGS})
+  ${EMO_LINT_WAIVERS} ${EMO_ASSERT_ARGS} OPT_SLOW -O0)
 target_link_libraries(emo_rtl_fifo PUBLIC Threads::Threads)
 get_target_property(emo_rtl_fifo_includes emo_rtl_fifo INTERFACE_INCLUDE_DIRECTORIES)
 set_property(TARGET emo_rtl_fifo PROPERTY INTERFACE_SYSTEM_INCLUDE_DIRECTORIES ${emo_rtl_fifo_includes})
