@@ -30,13 +30,18 @@ class ModelInstance {
     model_ = std::make_unique<Model>(context_.get(), name);
     set_idle(*model_);
     // A reset edge, not a reset held from the first evaluation: the registers' asynchronous
-    // reset branches run, so every flop starts from its reset value, as on the FPGA.
+    // reset branches run, so every flop starts from its reset value, as on the FPGA. Two pulses:
+    // an operator hierarchy block (docs/design.md §4, "The operator verilated once") takes
+    // rst_ni through its wrapper's edge process, which passes it on only from the first edge
+    // after the block exists, so the first pulse only raises the block's rst_ni.
     model_->rst_ni = 1;
     model_->eval();
-    model_->rst_ni = 0;
-    model_->eval();
-    model_->rst_ni = 1;
-    model_->eval();
+    for (int pulse = 0; pulse < 2; ++pulse) {
+      model_->rst_ni = 0;
+      model_->eval();
+      model_->rst_ni = 1;
+      model_->eval();
+    }
   }
 
   // Verilator 5.006 erases a model's scopes (the names its assertions report) from the thread's
