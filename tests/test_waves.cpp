@@ -17,9 +17,12 @@
 #include <vector>
 
 #include "Vfp_mul.h"
+#include "core/beat.hpp"
 #include "cosim/platform_probe.hpp"
+#include "paper/latencies.hpp"
 #include "tb/vcd_reader.hpp"
 #include "verilated/clocked_model.hpp"
+#include "verilated/wave_dump.hpp"
 
 namespace emo::tb {
 namespace {
@@ -88,6 +91,29 @@ TEST(Waves, AViewNamingAMissingSignalIsCaught) {
   const auto missing = missing_signals(platform_dump(), bogus);
   ASSERT_EQ(missing.size(), 1u);
   EXPECT_EQ(missing[0], "TOP.no_such_module.no_such_signal");
+}
+
+// The operator's registers start from their reset values, not from a zeroed model: its lane
+// counter for the dump, reset to the lane whose sum leaves the adder first ((Lanes - 131 mod
+// Lanes) mod Lanes), keeps that distance from the processor's phase, which counts the same
+// enabled cycles from 0. (A hierarchy block takes its reset only from a second pulse:
+// docs/design.md §4, "The operator verilated once".)
+TEST(Waves, TheOperatorsRegistersStartFromTheirResetValues) {
+  const VcdDump& d = platform_dump();
+  const std::string lane = verilated::operator_units_scope(0) + ".lane_q";
+  const std::string phase = find_suffix(d, "emo_processor_probe.phase_o");
+  ASSERT_TRUE(d.has(lane)) << lane;
+  ASSERT_FALSE(phase.empty());
+  const std::uint64_t lanes = Lanes;
+  const std::uint64_t at_reset = (lanes - paper::PaperOperatorLatency % lanes) % lanes;
+  std::size_t checked = 0;
+  for (const VcdChange& c : d.changes(lane)) {
+    if (c.value.find_first_of("xz") != std::string::npos) continue;
+    ASSERT_EQ(d.value_at(lane, c.time), (d.value_at(phase, c.time) + at_reset) % lanes)
+        << "at " << c.time << " ps";
+    ++checked;
+  }
+  EXPECT_GT(checked, 100u);
 }
 
 TEST(Waves, AContributionsResultLeavesItsReplica131CyclesLater) {
