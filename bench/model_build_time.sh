@@ -19,10 +19,9 @@ trap 'rm -rf "$scratch"' EXIT
 echo "model_build_time: one core, $CXX $CXXFLAGS (__Slow files $OPT_SLOW, the dump's $OPT_TRACE)"
 printf "  %-22s %10s %10s %12s\n" model verilate_s compile_s generated_MB
 
-# compile DIR PREFIX: every generated C++ file, with the optimisation the build gives it.
+# compile DIR: every C++ file Verilator wrote there, with the optimisation the build gives it.
 compile() {
-  for f in "$1"/"$2"*.cpp "$1"/"${BLOCK_MODULE:-none}".cpp; do
-    [ -f "$f" ] || continue
+  for f in "$1"/*.cpp; do
     case $f in
       *__Slow.cpp) opt=$OPT_SLOW ;;
       *__Trace__[0-9]*.cpp) opt=$OPT_TRACE ;;
@@ -50,7 +49,7 @@ if [ -n "$BLOCK_MODULE" ]; then
   verilator --cc $BLOCK_ARGS $BLOCK_SOURCES --top-module "$BLOCK_MODULE" --prefix "$prefix" \
     -Mdir "$dir" > "$dir.log" 2>&1 || { cat "$dir.log" >&2; exit 1; }
   mid=$(date +%s.%N)
-  compile "$dir" "$prefix"
+  compile "$dir"
   report "$prefix" "$start" "$mid" "$(date +%s.%N)" "$dir"
   wrapper="$dir/$BLOCK_MODULE.sv"
 fi
@@ -62,6 +61,6 @@ for r in $counts; do
   verilator --cc $VERILATOR_ARGS -GReplicas="$r" $wrapper $RTL_SOURCES --top-module emo_processor_probe \
     --prefix "$prefix" -Mdir "$dir" > "$dir.log" 2>&1 || { cat "$dir.log" >&2; exit 1; }
   mid=$(date +%s.%N)
-  BLOCK_MODULE="" compile "$dir" "$prefix"
+  compile "$dir"
   report "$prefix" "$start" "$mid" "$(date +%s.%N)" "$dir"
 done

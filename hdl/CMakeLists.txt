@@ -73,7 +73,7 @@ if(EMO_COVERAGE)
 else()
   option(EMO_OPERATOR_BLOCK "Verilate emo_operator once, as a hierarchy block every processor model shares" ON)
 endif()
-set(EMO_OPERATOR_BLOCK_SCOPE "")
+set(EMO_OPERATOR_BLOCK_MODULE "")
 if(EMO_OPERATOR_BLOCK)
   set(block_config ${CMAKE_CURRENT_SOURCE_DIR}/operator_block.vlt)
   set(plan_dir ${CMAKE_CURRENT_BINARY_DIR}/operator_block_plan)
@@ -109,33 +109,34 @@ if(EMO_OPERATOR_BLOCK)
   math(EXPR at "${at} + 1")
   list(GET block_options ${at} block_module)
   set(block_dir ${CMAKE_CURRENT_BINARY_DIR}/operator_block)
+  set(block_args ${EMO_VERILATOR_ARGS} ${block_config} ${block_options})
   verilate(emo_rtl PREFIX V${block_module} TOP_MODULE ${block_module} DIRECTORY ${block_dir}
-    SOURCES ${RTL_SOURCES} TRACE_FST
-    VERILATOR_ARGS ${EMO_VERILATOR_ARGS} ${block_config} ${block_options} OPT_SLOW -O0)
-  # In a dump, the block's own top is a scope of its own inside each replica's u_operator.
-  set(EMO_OPERATOR_BLOCK_SCOPE ".${block_module}")
-  set(EMO_OPERATOR_BLOCK_SCOPE ${EMO_OPERATOR_BLOCK_SCOPE} PARENT_SCOPE)
-  set(EMO_OPERATOR_BLOCK_MODULE ${block_module} PARENT_SCOPE)
-  set(processor_sources ${block_dir}/${block_module}.sv ${RTL_SOURCES} ${EMO_PROCESSOR_PROBE})
+    SOURCES ${RTL_SOURCES} TRACE_FST VERILATOR_ARGS ${block_args} OPT_SLOW -O0)
+  # verilated/ names the block's scope in a dump and its trace entry point after it.
+  set(EMO_OPERATOR_BLOCK_MODULE ${block_module})
+  # The models read the block's wrapper beside the RTL (cover points, which look inside the
+  # replicas, only count in the coverage build: its bind file stays out).
+  set(processor_rtl ${RTL_SOURCES} ${EMO_PROCESSOR_PROBE})
+  set(processor_sources ${block_dir}/${block_module}.sv ${processor_rtl})
   set(processor_args ${EMO_VERILATOR_ARGS} ${block_config} ${model_block_options})
 else()
-  set(processor_sources ${RTL_SOURCES} ${RTL_PROCESSOR_BIND_SOURCES} ${EMO_PROCESSOR_PROBE})
+  set(processor_rtl ${RTL_SOURCES} ${RTL_PROCESSOR_BIND_SOURCES} ${EMO_PROCESSOR_PROBE})
+  set(processor_sources ${processor_rtl})
   set(processor_args ${EMO_VERILATOR_ARGS})
 endif()
+set(EMO_OPERATOR_BLOCK_MODULE ${EMO_OPERATOR_BLOCK_MODULE} PARENT_SCOPE)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/operator_block.vlt)
 
 # What a processor model (and the operator's block) is verilated and compiled with, for
 # bench/model_build_time.sh (make bench), which times a build outside the project's.
-set(model_sources ${processor_sources})
 set(block_text "BLOCK_MODULE=''\n")
 if(EMO_OPERATOR_BLOCK)
-  list(REMOVE_ITEM model_sources ${block_dir}/${block_module}.sv)
-  string(REPLACE ";" " " text "${EMO_VERILATOR_ARGS};${block_config};${block_options}")
+  string(REPLACE ";" " " text "${block_args}")
   string(REPLACE ";" " " sources_text "${RTL_SOURCES}")
   set(block_text "BLOCK_MODULE='${block_module}'\nBLOCK_ARGS='${text} --trace-fst'\nBLOCK_SOURCES='${sources_text}'\n")
 endif()
 string(REPLACE ";" " " args_text "${processor_args}")
-string(REPLACE ";" " " sources_text "${model_sources}")
+string(REPLACE ";" " " sources_text "${processor_rtl}")
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/processor_model_build.sh
   "VERILATOR_ARGS='${args_text} --trace-fst'\n"
   "RTL_SOURCES='${sources_text}'\n"

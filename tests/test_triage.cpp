@@ -17,7 +17,7 @@
 #include "tb/vcd_reader.hpp"
 #include "tests/report_json.hpp"
 #include "tests/shell_command.hpp"
-#include "verilated/wave_dump.hpp"
+#include "verilated/processor_driver.hpp"
 
 namespace emo {
 namespace {

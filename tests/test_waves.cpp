@@ -22,7 +22,7 @@
 #include "paper/latencies.hpp"
 #include "tb/vcd_reader.hpp"
 #include "verilated/clocked_model.hpp"
-#include "verilated/wave_dump.hpp"
+#include "verilated/processor_driver.hpp"
 
 namespace emo::tb {
 namespace {

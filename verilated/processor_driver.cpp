@@ -4,6 +4,7 @@
 #include <verilated.h>
 
 #include <cstdio>
+#include <initializer_list>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -21,6 +22,35 @@ constexpr unsigned WordWidth = 32;
 constexpr unsigned IndexWidth = 8;  // emo_processor's IndexW at MaxTableDepth entries
 static_assert(MaxTableDepth == 1u << IndexWidth,
               "the index port is log2 of the table's depth wide");
+
+// The operator is a hierarchy block when the build names one (docs/design.md §4, "The operator
+// verilated once").
+constexpr bool OperatorIsBlock = sizeof(EMO_OPERATOR_BLOCK_MODULE) > 1;
+
+// Verilator 5.006 hands a dump to a hierarchy block's first instance only (a model's trace()
+// calls the block's trace task for replica 0 alone); the driver hands it to the other replicas'
+// operator models, as that task would: one level fewer. A flat model needs nothing.
+template <class Model>
+void trace_operator_blocks(Model&, VerilatedFstC*, int) {}
+#ifdef EMO_OPERATOR_BLOCK_TRACE
+extern "C" void EMO_OPERATOR_BLOCK_TRACE(void* handle, void* tfp, int levels, int options);
+#define EMO_OPERATOR_BLOCK_HANDLE(root, r) \
+  (root)                                   \
+      .emo_processor_probe__DOT__u_processor__DOT__gen_replica__BRA__##r##__KET____DOT__u_operator__DOT__handle___05FV
+void trace_other_operator_blocks(VerilatedFstC* fst, int levels,
+                                 std::initializer_list<QData> handles) {
+  if (levels <= 0) return;
+  for (QData handle : handles)
+    EMO_OPERATOR_BLOCK_TRACE(reinterpret_cast<void*>(handle), fst, levels - 1, 0);
+}
+#define EMO_TRACE_OPERATOR_BLOCKS(R)                                                         \
+  [[maybe_unused]] void trace_operator_blocks([[maybe_unused]] Vemo_processor_r##R& model,   \
+                                              VerilatedFstC* fst, int levels) {              \
+    trace_other_operator_blocks(fst, levels, {EMO_OTHER_OPERATOR_BLOCKS_##R(*model.rootp)}); \
+  }
+EMO_FOR_EACH_PROCESSOR_MODEL(EMO_TRACE_OPERATOR_BLOCKS)
+#undef EMO_TRACE_OPERATOR_BLOCKS
+#endif
 
 template <class Model, int Replicas>
 class VerilatedProcessor final : public ProcessorDriver {
@@ -125,7 +155,7 @@ class VerilatedProcessor final : public ProcessorDriver {
       build(true);
     }
     period_ps_ = period_ps;
-    if (EMO_OPERATOR_BLOCK_BUILD && (options.depth > 0 || !options.scope.empty())) {
+    if (OperatorIsBlock && (options.depth > 0 || !options.scope.empty())) {
       std::fprintf(stderr,
                    "emocosim: note: a wave scope or depth keeps each operator's ports but not its "
                    "units (the operator is a hierarchy block; docs/design.md §4)\n");
@@ -155,6 +185,16 @@ class VerilatedProcessor final : public ProcessorDriver {
 };
 
 }  // namespace
+
+std::string operator_ports_scope(int replica) {
+  return "emo_processor.emo_processor_probe.u_processor.gen_replica[" + std::to_string(replica) +
+         "].u_operator";
+}
+
+std::string operator_units_scope(int replica) {
+  return OperatorIsBlock ? operator_ports_scope(replica) + "." + EMO_OPERATOR_BLOCK_MODULE
+                         : operator_ports_scope(replica);
+}
 
 const std::vector<int>& built_replica_counts() {
   static const std::vector<int> counts = {

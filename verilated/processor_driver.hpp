@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "core/beat.hpp"
@@ -78,6 +79,13 @@ class ProcessorDriver {
 
 // The replica counts this build has models for (CMake's EMO_PROCESSOR_REPLICAS).
 const std::vector<int>& built_replica_counts();
+
+// Where a processor's dump holds replica `replica`'s operator: the scope of its ports, and the
+// scope its units and registers sit in. The two differ when the operator is verilated as one
+// hierarchy block (docs/design.md §4, "The operator verilated once"), whose own top is a scope
+// under u_operator; they are the same in a flat model (the coverage build).
+std::string operator_ports_scope(int replica);
+std::string operator_units_scope(int replica);
 // Every count a processor can be made with: 1 to the largest built. One without a model of its own
 // runs on the smallest larger model, the replicas beyond it idle, which gives the same results on
 // the same cycles as a model of its own (tests/test_emo_rtl.cpp, EmoProcessorSizeClass).

@@ -105,15 +105,6 @@ WaveBound WaveBound::parse(const std::string& text, const std::string& what) {
   return b;
 }
 
-std::string operator_ports_scope(int replica) {
-  return "emo_processor.emo_processor_probe.u_processor.gen_replica[" + std::to_string(replica) +
-         "].u_operator";
-}
-
-std::string operator_units_scope(int replica) {
-  return operator_ports_scope(replica) + EMO_OPERATOR_BLOCK_SCOPE;
-}
-
 bool WaveOptions::in_window(std::uint64_t cycle, std::uint64_t time_ps) const {
   auto after = [&](const WaveBound& b) {
     return b.is_time ? time_ps >= b.time_ps : cycle >= b.cycles;

@@ -23,13 +23,6 @@ namespace emo::verilated {
 // cycle, so that a cycle number and a dump time are read off each other.
 inline constexpr std::uint64_t NominalPeriodPs = 1000;
 
-// Where a processor's dump holds replica `replica`'s operator: the scope of its ports, and the
-// scope its units and registers sit in. The two differ when the operator is verilated as one
-// hierarchy block (docs/design.md §4, "The operator verilated once"), whose own top is a scope
-// under u_operator; they are the same in a flat model (the coverage build).
-std::string operator_ports_scope(int replica);
-std::string operator_units_scope(int replica);
-
 // A window bound: a cycle count ("5000") or a simulated time ("20us", "1.5ms", "800ns", "3ps").
 struct WaveBound {
   bool set = false;
