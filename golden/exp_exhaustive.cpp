@@ -15,31 +15,52 @@ namespace {
 
 constexpr double AmbiguityMargin = 0x1p-49;
 
+// The correctly rounded binary32 e^x: the host's double exp rounded to binary32 when that rounding
+// is unambiguous, else MPFR's.
+std::uint32_t reference_exp(std::uint32_t x, Binary32Reference& mpfr, std::uint64_t& mpfr_calls) {
+  if (is_nan_bits(x)) return CanonicalNan;
+  const double d = std::exp(static_cast<double>(float_of(x)));
+  const float low = static_cast<float>(d * (1.0 - AmbiguityMargin));
+  const float high = static_cast<float>(d * (1.0 + AmbiguityMargin));
+  if (bits_of(low) == bits_of(high)) return bits_of(low);
+  ++mpfr_calls;
+  return mpfr.exp(x);
+}
+
+// An aligned block of this many patterns shares its sign and exponent field, so its inputs are
+// one monotone run of binary32 values (or NaNs and an infinity, when the field is all ones).
+constexpr std::uint64_t RunLength = 64;
+
+void compare(std::uint32_t x, std::uint32_t expected, ExpExhaustiveResult& out) {
+  const std::uint32_t got = fp_exp(x);
+  if (got == expected) return;
+  if (out.first_mismatches.size() < MaxReportedMismatches) {
+    out.first_mismatches.push_back({x, got, expected});
+  }
+  ++out.mismatches;
+}
+
 ExpExhaustiveResult check_slice(std::uint64_t begin, std::uint64_t end) {
   Binary32Reference mpfr;
   ExpExhaustiveResult out;
-  for (std::uint64_t i = begin; i < end; ++i) {
-    const auto x = static_cast<std::uint32_t>(i);
-    std::uint32_t expected;
-    if (is_nan_bits(x)) {
-      expected = CanonicalNan;
+  std::uint64_t i = begin;
+  while (i < end) {
+    const std::uint64_t run_end = std::min(end, (i | (RunLength - 1)) + 1);
+    const auto first = static_cast<std::uint32_t>(i);
+    const auto last = static_cast<std::uint32_t>(run_end - 1);
+    // e^x is increasing and rounding is monotone, so the correctly rounded result is monotone
+    // in x: where a run's two ends round to the same pattern, so does every input between them
+    // (the saturated, underflowed and near-one inputs, most of the 2^32). The model still
+    // computes every input.
+    const bool finite_run = ((first >> 23) & 0xFFu) != 0xFFu;
+    const std::uint32_t at_first = reference_exp(first, mpfr, out.mpfr_calls);
+    if (finite_run && at_first == reference_exp(last, mpfr, out.mpfr_calls)) {
+      for (; i < run_end; ++i) compare(static_cast<std::uint32_t>(i), at_first, out);
     } else {
-      const double d = std::exp(static_cast<double>(float_of(x)));
-      const float low = static_cast<float>(d * (1.0 - AmbiguityMargin));
-      const float high = static_cast<float>(d * (1.0 + AmbiguityMargin));
-      if (bits_of(low) == bits_of(high)) {
-        expected = bits_of(low);
-      } else {
-        expected = mpfr.exp(x);
-        ++out.mpfr_calls;
+      for (; i < run_end; ++i) {
+        const auto x = static_cast<std::uint32_t>(i);
+        compare(x, reference_exp(x, mpfr, out.mpfr_calls), out);
       }
-    }
-    const std::uint32_t got = fp_exp(x);
-    if (got != expected) {
-      if (out.first_mismatches.size() < MaxReportedMismatches) {
-        out.first_mismatches.push_back({x, got, expected});
-      }
-      ++out.mismatches;
     }
   }
   out.inputs = end - begin;

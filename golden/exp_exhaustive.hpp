@@ -6,6 +6,9 @@
 // relative) rounded to binary32. That rounding is right whenever the double lies further than
 // 2^-49 relative from a binary32 rounding boundary; only the few inputs closer than that go to
 // MPFR. Rounding double to binary32 honours subnormals and overflow, so every class is covered.
+// The correctly rounded e^x is monotone in x, so a run of consecutive inputs whose two ends round
+// to one pattern all do: the reference is asked only at the ends of such runs (most of the 2^32
+// saturate, underflow or round to one), while the model is run on every input.
 #pragma once
 
 #include <cstdint>
