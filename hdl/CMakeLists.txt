@@ -172,12 +172,62 @@ target_link_libraries(emo_rtl PUBLIC Threads::Threads)
 # compiled without optimisation (OPT_SLOW above), and the code that writes a dump's changes at -O1;
 # neither changes a run's speed measurably, and both shorten a fresh build (docs/results.md,
 # "The build").
-get_target_property(emo_rtl_sources emo_rtl SOURCES)
-foreach(source ${emo_rtl_sources})
-  if(source MATCHES "__Trace__[0-9]+\\.cpp$")
-    set_property(SOURCE ${source} APPEND_STRING PROPERTY COMPILE_FLAGS " -O1")
-  endif()
-endforeach()
+#
+# emo_compile_models_together(<target>): most of a model's files are small, and compiling one is
+# mostly reading the Verilator runtime's headers, so each model's files are compiled as one
+# translation unit per kind (every-cycle, dump writer, once-only), as Verilator's own makefile does
+# when it builds without parallel jobs (its __ALL.cpp); a file large enough to be worth a compiler
+# of its own stays apart. The generated files stay the target's sources (so they are generated
+# first) but are compiled only through the group's file, which includes them.
+set(EMO_MODEL_FILE_APART_BYTES 524288)
+function(emo_compile_models_together target)
+  get_target_property(sources ${target} SOURCES)
+  set(groups "")
+  foreach(source ${sources})
+    string(FIND "${source}" "${CMAKE_CURRENT_BINARY_DIR}/" at)
+    if(NOT source MATCHES "\\.cpp$" OR NOT at EQUAL 0)
+      continue()  # the Verilator runtime's own files
+    endif()
+    get_filename_component(model_dir ${source} DIRECTORY)
+    get_filename_component(model ${model_dir} NAME)
+    get_source_file_property(flags ${source} COMPILE_FLAGS)
+    if(flags MATCHES "-O0")
+      set(kind once)
+    elseif(source MATCHES "__Trace__[0-9]+\\.cpp$")
+      set(kind dump)
+    else()
+      set(kind every_cycle)
+    endif()
+    if(EXISTS ${source})
+      file(SIZE ${source} bytes)
+      if(bytes GREATER_EQUAL EMO_MODEL_FILE_APART_BYTES)
+        if(kind STREQUAL "dump")
+          set_property(SOURCE ${source} APPEND_STRING PROPERTY COMPILE_FLAGS " -O1")
+        endif()
+        continue()
+      endif()
+    endif()
+    string(MAKE_C_IDENTIFIER "${model}_${kind}" group)
+    list(APPEND groups ${group})
+    set(group_flags_${group} "${flags}")
+    if(kind STREQUAL "dump")
+      set(group_flags_${group} "-O1")
+    endif()
+    string(APPEND group_text_${group} "#include \"${source}\"\n")
+    set_property(SOURCE ${source} PROPERTY HEADER_FILE_ONLY ON)
+  endforeach()
+  list(REMOVE_DUPLICATES groups)
+  foreach(group ${groups})
+    set(file ${CMAKE_CURRENT_BINARY_DIR}/models_together/${group}.cpp)
+    # Rewritten only when its list changes, so a configure does not recompile the models.
+    file(CONFIGURE OUTPUT ${file} CONTENT "${group_text_${group}}" @ONLY)
+    target_sources(${target} PRIVATE ${file})
+    if(group_flags_${group} AND NOT group_flags_${group} STREQUAL "NOTFOUND")
+      set_property(SOURCE ${file} PROPERTY COMPILE_FLAGS "${group_flags_${group}}")
+    endif()
+  endforeach()
+endfunction()
+emo_compile_models_together(emo_rtl)
 # The Verilator runtime's and the generated models' headers are not ours: included as system
 # headers, so that our targets' warnings (emo_warnings) speak only of our code.
 get_target_property(emo_rtl_includes emo_rtl INTERFACE_INCLUDE_DIRECTORIES)
@@ -217,6 +267,7 @@ verilate(emo_rtl_fifo PREFIX Vemo_fifo TOP_MODULE emo_fifo SOURCES ${RTL_SOURCES
 verilate(emo_rtl_fifo PREFIX Vemo_fifo_unguarded TOP_MODULE emo_fifo SOURCES ${unguarded_fifo}
   VERILATOR_ARGS -O3 --x-assign fast --x-initial fast -fno-reloop -Wall -I${CMAKE_CURRENT_SOURCE_DIR}
   ${EMO_LINT_WAIVERS} ${EMO_ASSERT_ARGS} OPT_SLOW -O0)
+emo_compile_models_together(emo_rtl_fifo)
 target_link_libraries(emo_rtl_fifo PUBLIC Threads::Threads)
 get_target_property(emo_rtl_fifo_includes emo_rtl_fifo INTERFACE_INCLUDE_DIRECTORIES)
 set_property(TARGET emo_rtl_fifo PROPERTY INTERFACE_SYSTEM_INCLUDE_DIRECTORIES ${emo_rtl_fifo_includes})

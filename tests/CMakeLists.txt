@@ -10,15 +10,16 @@ set(EMO_TEST_TMPDIR ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 file(MAKE_DIRECTORY ${EMO_TEST_TMPDIR})
 
 # emo_test(<name> <label> LIBS <libs...> [SLOW <gtest filter>] [REGRESS <gtest filter>]
-#          [TIMEOUT <s>] [SOURCES ...] [DEFS ...] [DEPENDS ...])
+#          [SLOW_COST <n>] [TIMEOUT <s>] [SOURCES ...] [DEFS ...] [DEPENDS ...])
 # One GoogleTest executable tests/<name>.cpp, each test a CTest test labelled <label> (unit, rtl or
 # system); the tests that SLOW's filter matches are labelled <label>-slow instead, which
 # `ctest -L <label>` and `ctest -L slow` both select (-L takes a regular expression) and
 # `ctest -LE slow` leaves out; those REGRESS's filter matches (long ones too) <label>-slow-regress,
 # which make regress runs and make test leaves out (-LE 'mutation|regress'). (One label:
-# gtest_discover_tests cannot pass a list of labels.)
+# gtest_discover_tests cannot pass a list of labels.) SLOW_COST: the slow tests' CTest COST, so that
+# `ctest -j` starts them first (see "The suite's order" below).
 function(emo_test name label)
-  cmake_parse_arguments(T "" "SLOW;REGRESS;TIMEOUT" "LIBS;SOURCES;DEFS;DEPENDS" ${ARGN})
+  cmake_parse_arguments(T "" "SLOW;REGRESS;TIMEOUT;SLOW_COST" "LIBS;SOURCES;DEFS;DEPENDS" ${ARGN})
   add_executable(${name} ${name}.cpp ${T_SOURCES})
   # A suite whose streams take EMOCOSIM_SEED (tests/test_seed.hpp) is one `make regress` runs
   # over many seeds; its slow tests stay out of it.
@@ -55,8 +56,11 @@ function(emo_test name label)
     if(T_REGRESS)
       string(APPEND slow_filter "-${T_REGRESS}")
     endif()
+    if(NOT T_SLOW_COST)
+      set(T_SLOW_COST 0)
+    endif()
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "${slow_filter}"
-      PROPERTIES TIMEOUT ${T_TIMEOUT} LABELS ${label}-slow ${env})
+      PROPERTIES TIMEOUT ${T_TIMEOUT} LABELS ${label}-slow COST ${T_SLOW_COST} ${env})
   endif()
   if(T_REGRESS)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "${T_REGRESS}"
@@ -107,7 +111,7 @@ emo_test(test_command_line unit LIBS emo_cli)
 
 # The bit-exact unit models against MPFR, and the exhaustive exp check (all 2^32 inputs).
 emo_test(test_fp_golden unit LIBS emo_reference emo_tb)
-emo_test(test_exp_exhaustive unit LIBS emo_reference SLOW "*" TIMEOUT 1800)
+emo_test(test_exp_exhaustive unit LIBS emo_reference SLOW "*" SLOW_COST 15 TIMEOUT 1800)
 # The committed exp tables (RTL package and C++ include) are what the generator makes now.
 add_test(NAME exp_tables_up_to_date
   COMMAND sh -c "$<TARGET_FILE:gen_exp_tables> fp_exp_tables_pkg.sv fp_exp_tables.inc && cmp fp_exp_tables_pkg.sv ${PROJECT_SOURCE_DIR}/hdl/fp_exp_tables_pkg.sv && cmp fp_exp_tables.inc ${PROJECT_SOURCE_DIR}/golden/fp_exp_tables.inc"
@@ -121,7 +125,7 @@ emo_test(test_emotion_golden unit LIBS emo_tb)
 emo_test(test_vector_kernel unit LIBS emo_golden emo_trace
   SLOW "VectorExp.EqualsTheScalarModelOnAllInputsOnTheDispatchedTarget"
   REGRESS "VectorExp.EqualsTheScalarModelOnAllInputsOnEveryOtherTarget"
-  TIMEOUT 1800 DEFS EMOCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  SLOW_COST 25 TIMEOUT 1800 DEFS EMOCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The golden emotion model against eqs. 2-4 in double precision, written in the test from
 # docs/design.md, within a rounding-error bound, on sweeps that tell the formula from its slips.
 emo_test(test_emotion_formula unit LIBS emo_golden)
@@ -163,7 +167,7 @@ emo_test(test_platform_components unit LIBS emo_cosim emo_workload
   DEFS EMO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The platform end to end, the link timing, fault reports and emocosim's command line.
-emo_test(test_cosim system LIBS emo_cosim emo_workload nlohmann_json::nlohmann_json SLOW "CosimFullSize.*" TIMEOUT 1200
+emo_test(test_cosim system LIBS emo_cosim emo_workload nlohmann_json::nlohmann_json SLOW "CosimFullSize.*" SLOW_COST 50 TIMEOUT 1200
   DEFS EMO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" EMOCOSIM_BINARY="$<TARGET_FILE:emocosim>"
        EMOTRACE_BINARY="$<TARGET_FILE:emotrace>"
   DEPENDS emocosim emotrace)
@@ -231,3 +235,11 @@ set_tests_properties(layering PROPERTIES LABELS unit)
 get_property(randomized GLOBAL PROPERTY EMO_RANDOMIZED_SUITES)
 list(JOIN randomized "\n" randomized_text)
 file(GENERATE OUTPUT ${PROJECT_BINARY_DIR}/randomized_suites.txt CONTENT "${randomized_text}\n")
+
+# The suite's order: `ctest -j` starts tests in descending COST (a relative weight), and a fresh
+# build has no record of earlier runs (CTestCostData.txt), so the long tests are weighted here:
+# started first, they run beside the hundreds of short ones instead of after them.
+set_tests_properties(slurm_launcher rtl_yosys_reads_units PROPERTIES COST 90)
+set_tests_properties(rtl_lint PROPERTIES COST 40)
+set_tests_properties(rtl_yosys_synth_unit format_check PROPERTIES COST 15)
+set_tests_properties(rtl_yosys_elaborate PROPERTIES COST 8)
