@@ -29,9 +29,9 @@ function(emo_test name label)
   endif()
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main emo_warnings)
   # A test's own code is mostly assertions and set-up (the work it drives lives in the libraries,
-  # built at the build type's level): in a Release build, -O2 compiles it sooner than -O3 and the
-  # suite runs as fast (docs/results.md, "The build").
-  target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:-O2>)
+  # built at the build type's level): in a Release build, -Og compiles it sooner than -O2 or -O3
+  # and the suite runs as fast (docs/results.md, "The build").
+  target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:-Og>)
   if(T_DEFS)
     target_compile_definitions(${name} PRIVATE ${T_DEFS})
   endif()
