@@ -65,6 +65,23 @@ add_subdirectory(evaluation)
 add_subdirectory(tests)
 add_subdirectory(bench)
 
+# Our libraries of several files are compiled a few files to a translation unit (CMake's unity
+# build): most of each file's compile is reading SystemC, TLM and the standard library, so fewer
+# translation units build sooner (docs/results.md, "The build"). Not in a coverage build (gcov counts
+# by object file); never the vectorised kernel, which Highway compiles once per target by
+# including itself, nor the stream format, which the link-stream test links without SystemC, nor
+# the latency check, which drives Verilated models directly (the Verilator runtime's headers read
+# after SystemC's expect SystemC's names in the global namespace).
+if(NOT EMO_COVERAGE)
+  set_target_properties(emo_cosim emo_comparison emo_sweep emo_jobs emo_golden emo_reference
+    emo_paper emo_verilated emo_tb emo_multicore emo_trace emo_agent emo_host emo_core
+    PROPERTIES UNITY_BUILD ON)
+  set_source_files_properties(golden/vector_kernel.cpp TARGET_DIRECTORY emo_golden
+    PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+  set_source_files_properties(cosim/stream_format.cpp cosim/latency_check.cpp TARGET_DIRECTORY emo_cosim
+    PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+endif()
+
 if(EMO_COVERAGE)
   foreach(target emo_firmware emo_cosim emocosim)
     target_compile_options(${target} PRIVATE --coverage)
