@@ -82,6 +82,15 @@ if(NOT EMO_COVERAGE)
     PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 endif()
 
+# The tools' command lines, reports, tables, figures and job launchers run once a run, and their
+# speed is not a run's: in a Release build they are compiled at -Og, which compiles them sooner
+# than -O3. The work they drive (the golden model, the platform, the models, the scheduler, the
+# agent simulator) stays at the build type's level (docs/results.md, "The build").
+foreach(target emocosim emoreport emosweep emoregress emotrace emosched emomulticore emo_accuracy
+               emo_cli emo_comparison emo_sweep emo_jobs)
+  target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-Og>)
+endforeach()
+
 if(EMO_COVERAGE)
   foreach(target emo_firmware emo_cosim emocosim)
     target_compile_options(${target} PRIVATE --coverage)

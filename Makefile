@@ -83,8 +83,9 @@ $(BUILD_DIR)/CMakeCache.txt: | deps
 build: deps $(BUILD_DIR)/CMakeCache.txt
 	cmake --build $(BUILD_DIR) -j $(JOBS)
 
-# The mutation checks (label mutation) and the all-inputs exp check on the SIMD targets other than
-# the one dispatched to (label unit-slow-regress) are make regress's. Also writes
+# The mutation checks (label mutation), the all-inputs exp check on the SIMD targets other than
+# the one dispatched to and the full-size Stratix III / Ethernet cycle (label *-slow-regress) are
+# make regress's. Also writes
 # $(BUILD_DIR)/junit.xml (CTest's JUnit report, one testcase per test) for CI dashboards.
 test: deps-test build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS) -LE 'mutation|regress' --output-junit junit.xml
@@ -111,7 +112,8 @@ waves: build
 # command that replays each failure.
 SEEDS ?= 4
 # Then what make test leaves out (ctest -L 'regress|mutation'): the all-inputs exp check on the
-# other SIMD targets, and the mutation checks, each failing when a mutant survives its tests.
+# other SIMD targets, the full-size Stratix III / Ethernet cycle, and the mutation checks, each
+# failing when a mutant survives its tests.
 regress: build
 	$(BUILD_DIR)/emoregress --seeds $(SEEDS) --build $(BUILD_DIR) $(REGRESS_ARGS)
 	cd $(BUILD_DIR) && ctest --output-on-failure -L 'regress|mutation'

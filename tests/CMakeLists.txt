@@ -166,8 +166,11 @@ emo_test(test_link_stream unit LIBS emo_cosim emo_agent)
 emo_test(test_platform_components unit LIBS emo_cosim emo_workload
   DEFS EMO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# The platform end to end, the link timing, fault reports and emocosim's command line.
-emo_test(test_cosim system LIBS emo_cosim emo_workload nlohmann_json::nlohmann_json SLOW "CosimFullSize.*" SLOW_COST 50 TIMEOUT 1200
+# The platform end to end, the link timing, fault reports and emocosim's command line. The
+# full-size Stratix III / Ethernet cycle is make regress's; make test holds its ceiling on a
+# quarter of the cycle.
+emo_test(test_cosim system LIBS emo_cosim emo_workload nlohmann_json::nlohmann_json SLOW "CosimFullSize.*:CosimQuarterSize.*"
+  REGRESS "CosimFullSize.ComplexRelaxedOnStratix3EthernetIsLinkBoundAt40" SLOW_COST 50 TIMEOUT 1200
   DEFS EMO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" EMOCOSIM_BINARY="$<TARGET_FILE:emocosim>"
        EMOTRACE_BINARY="$<TARGET_FILE:emotrace>"
   DEPENDS emocosim emotrace)

@@ -307,15 +307,18 @@ TEST(CosimFaults, UnknownCommandGetsAnErrorStatus) {
   EXPECT_EQ(s.at("c0.matched"), s.at("c0.emotions"));
 }
 
-std::vector<AttentionCycle> full_complex_cycle() {
+// complex/relaxed/2.0's cycle at its full size (2 M contributions), or about `contributions`.
+std::vector<AttentionCycle> full_complex_cycle(std::uint64_t contributions = 0) {
   workload::AgentSimulator agent(paper::parse_scenario("complex/relaxed/2.0"),
-                                 workload::default_character(), 1);
+                                 workload::default_character(), 1, contributions);
   return {agent.cycle()};
 }
 
-void expect_link_bound(const std::string& platform, int replicas, double paper_mops) {
-  const auto cycles = full_complex_cycle();
-  ASSERT_NEAR(static_cast<double>(cycles.front().contribution_count()), 2e6, 0.02 * 2e6);
+void expect_link_bound(const std::string& platform, int replicas, double paper_mops,
+                       std::uint64_t contributions = 0) {
+  const auto cycles = full_complex_cycle(contributions);
+  const double size = contributions == 0 ? 2e6 : static_cast<double>(contributions);
+  ASSERT_NEAR(static_cast<double>(cycles.front().contribution_count()), size, 0.02 * size);
   const PlatformConfig config = config_for(platform, replicas);
   const Summary s = run_in_child(config, cycles);
   expect_all_matched(s, 1, platform);
@@ -347,8 +350,16 @@ TEST(CosimFullSize, ComplexRelaxedOnStratix4PcieCompactReachesFourAndAHalfTimesT
   EXPECT_NEAR(mops, ceiling, 0.02 * ceiling);
 }
 
+// make regress's (a full-size cycle over the slower link is the suite's longest simulation);
+// make test holds the same ceiling on a quarter of the cycle, below.
 TEST(CosimFullSize, ComplexRelaxedOnStratix3EthernetIsLinkBoundAt40) {
   expect_link_bound("stratix3-ethernet", 7, 40.0);
+}
+
+// The link's ceiling does not depend on the cycle's size: a quarter of the cycle is link-bound at
+// the paper's 40 MOPS too, its t_e its stream's wire time.
+TEST(CosimQuarterSize, ComplexRelaxedOnStratix3EthernetIsLinkBoundAt40) {
+  expect_link_bound("stratix3-ethernet", 7, 40.0, 500000);
 }
 
 // emocosim on bad input: one line naming what is wrong, and exit status 2.
