@@ -1,11 +1,12 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: Apache-2.0
 # Checks that Yosys reads the binary32 units as Verilator does (docs/design.md §11, "The subset
-# both tools read"): each unit, as Yosys elaborates it (read, proc, flatten), is run through its
-# pipeline by Yosys's SAT solver on a few dozen operands, one issued per cycle, and every result
-# must be the correctly rounded one on the cycle the unit's latency names. The simulation suite
-# checks the same units under Verilator against the golden model bit for bit; this test catches a
-# construct that Yosys reads differently (it found a typed localparam's '1 read as 1).
+# both tools read"): each unit, as Yosys elaborates it (read, proc, flatten) and optimises it, is
+# run through its pipeline by Yosys's SAT solver on a few dozen operands, one issued per cycle, and
+# every result must be the correctly rounded one on the cycle the unit's latency names. The
+# simulation suite checks the same units under Verilator against the golden model bit for bit;
+# this test catches a construct that Yosys reads differently (it found a typed localparam's '1
+# read as 1).
 #
 # Expected results come from Python's binary64 arithmetic rounded once to binary32, which is the
 # correctly rounded binary32 result for +, -, * and / (binary64 carries more than 2p + 2 bits);
@@ -151,8 +152,11 @@ def run(unit, node, count):
                 sets.append("-set-at %d %s 0" % (step, name))
     with open(os.path.join(ROOT, "hdl", "files.f")) as f:
         sources = [l.strip() for l in f if l.strip() and not l.strip().startswith("//")]
+    # After the reading, the word-level optimisations synthesis runs too (opt -full, wreduce,
+    # peepopt): they keep the logic's meaning and make the SAT problem about half as large.
     script = ("read_verilog -sv -DSYNTHESIS %s; hierarchy -check -top %s; proc; flatten; opt; "
-              "memory_map; opt; async2sync; dffunmap; sat -seq %d -set-init-zero %s "
+              "memory_map; opt; async2sync; dffunmap; opt -full; wreduce; peepopt; opt -full; "
+              "wreduce; opt_clean -purge; sat -seq %d -set-init-zero %s "
               "-show valid_o,res_o" % (" ".join(sources), unit, steps, " ".join(sets)))
     out = subprocess.run([node, os.path.join(ROOT, "synth", "yosys.mjs"), "--in", "hdl", "--",
                           "-p", script], cwd=ROOT, capture_output=True, text=True)
