@@ -227,16 +227,11 @@ function(emo_compile_models_together target)
     endif()
   endforeach()
 endfunction()
-emo_compile_models_together(emo_rtl)
-# The Verilator runtime's and the generated models' headers are not ours: included as system
-# headers, so that our targets' warnings (emo_warnings) speak only of our code.
-get_target_property(emo_rtl_includes emo_rtl INTERFACE_INCLUDE_DIRECTORIES)
-set_property(TARGET emo_rtl PROPERTY INTERFACE_SYSTEM_INCLUDE_DIRECTORIES ${emo_rtl_includes})
 
 # The assertion tests (tests/test_rtl_assertions.cpp) drive emo_fifo alone, and a copy of it
 # whose ready_o and valid_o ignore the level: the overflow and underflow its assertions are there
-# to catch. They live in a library of their own, so that the test builds without the processor
-# models; the copy is always verilated with --assert (it exists to make the assertions fire).
+# to catch (the test links only these two of the library's models); the copy is always verilated
+# with --assert (it exists to make the assertions fire).
 set(fifo_source ${CMAKE_CURRENT_SOURCE_DIR}/emo_fifo.sv)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${fifo_source})
 file(READ ${fifo_source} fifo_text)
@@ -261,16 +256,17 @@ if(NOT old_text STREQUAL unguarded_text)
   file(WRITE ${unguarded_fifo} "${unguarded_text}")
 endif()
 
-add_library(emo_rtl_fifo STATIC)
-verilate(emo_rtl_fifo PREFIX Vemo_fifo TOP_MODULE emo_fifo SOURCES ${RTL_SOURCES}
+verilate(emo_rtl PREFIX Vemo_fifo TOP_MODULE emo_fifo SOURCES ${RTL_SOURCES}
   VERILATOR_ARGS ${EMO_VERILATOR_ARGS} OPT_SLOW -O0)
-verilate(emo_rtl_fifo PREFIX Vemo_fifo_unguarded TOP_MODULE emo_fifo SOURCES ${unguarded_fifo}
+verilate(emo_rtl PREFIX Vemo_fifo_unguarded TOP_MODULE emo_fifo SOURCES ${unguarded_fifo}
   VERILATOR_ARGS -O3 --x-assign fast --x-initial fast -fno-reloop -Wall -I${CMAKE_CURRENT_SOURCE_DIR}
   ${EMO_LINT_WAIVERS} ${EMO_ASSERT_ARGS} OPT_SLOW -O0)
-emo_compile_models_together(emo_rtl_fifo)
-target_link_libraries(emo_rtl_fifo PUBLIC Threads::Threads)
-get_target_property(emo_rtl_fifo_includes emo_rtl_fifo INTERFACE_INCLUDE_DIRECTORIES)
-set_property(TARGET emo_rtl_fifo PROPERTY INTERFACE_SYSTEM_INCLUDE_DIRECTORIES ${emo_rtl_fifo_includes})
+
+emo_compile_models_together(emo_rtl)
+# The Verilator runtime's and the generated models' headers are not ours: included as system
+# headers, so that our targets' warnings (emo_warnings) speak only of our code.
+get_target_property(emo_rtl_includes emo_rtl INTERFACE_INCLUDE_DIRECTORIES)
+set_property(TARGET emo_rtl PROPERTY INTERFACE_SYSTEM_INCLUDE_DIRECTORIES ${emo_rtl_includes})
 
 # `cmake --build <dir> --target rtl_lint` lints every built top (CTest runs it as rtl_lint too).
 add_custom_target(rtl_lint COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lint.sh ${EMO_PROCESSOR_REPLICAS}

@@ -138,7 +138,7 @@ emo_test(test_emo_rtl rtl LIBS emo_tb TIMEOUT 1200)
 emo_test(test_mismatch_diagnosis rtl LIBS emo_tb)
 # The RTL's assertions fire on an overflowing and an underflowing FIFO and stay quiet on legal
 # traffic; links only the two FIFO models, not the processors.
-emo_test(test_rtl_assertions rtl LIBS emo_rtl_fifo)
+emo_test(test_rtl_assertions rtl LIBS emo_rtl)
 
 # Traces, the stream scheduler and the agent simulator. The replay tests read the committed
 # workload/traces/ and workload/trace/fuzz/corpus/ and run build/emotrace and build/emosched.
