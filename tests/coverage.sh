@@ -43,15 +43,16 @@ find "$build" -name '*.gcda' -delete
 EMO_COVERAGE_DIR="$out/dat"
 export EMO_COVERAGE_DIR
 failed=""
-# The RTL tests as `ctest -L rtl` runs them, less the lint (no model runs there).
+# The RTL tests as `ctest -L rtl` runs them, less the lint and Yosys's tests (no model runs
+# there; and make deps installs Yosys into the main build, not this one).
 echo "coverage: running the RTL tests, then the firmware, link-stream and platform tests"
-(cd "$build" && ctest -L rtl -E '^rtl_lint$' -j "$jobs" --output-on-failure >"$out/ctest_rtl.log" 2>&1) \
+(cd "$build" && ctest -L rtl -E '^rtl_(lint|yosys_.*)$' -j "$jobs" --output-on-failure >"$out/ctest_rtl.log" 2>&1) \
   || failed="$failed ctest-L-rtl"
 tail -3 "$out/ctest_rtl.log"
 # The firmware and the platform through their tests, as `ctest` runs them less the slow
-# full-size cycles (CosimFullSize, label system-slow).
+# full-size and quarter-size cycles (CosimFullSize, CosimQuarterSize: label system-slow).
 for t in $cpp_tests; do
-  "$build/tests/$t" --gtest_filter=-CosimFullSize.* >"$out/$t.log" 2>&1 || failed="$failed $t"
+  "$build/tests/$t" "--gtest_filter=-CosimFullSize.*:CosimQuarterSize.*" >"$out/$t.log" 2>&1 || failed="$failed $t"
   tail -1 "$out/$t.log"
 done
 tested=$(date +%s)
