@@ -53,14 +53,16 @@ ExpExhaustiveResult check_slice(std::uint64_t begin, std::uint64_t end) {
     // (the saturated, underflowed and near-one inputs, most of the 2^32). The model still
     // computes every input.
     const bool finite_run = ((first >> 23) & 0xFFu) != 0xFFu;
-    const std::uint32_t at_first = reference_exp(first, mpfr, out.mpfr_calls);
-    if (finite_run && at_first == reference_exp(last, mpfr, out.mpfr_calls)) {
-      for (; i < run_end; ++i) compare(static_cast<std::uint32_t>(i), at_first, out);
-    } else {
-      for (; i < run_end; ++i) {
-        const auto x = static_cast<std::uint32_t>(i);
-        compare(x, reference_exp(x, mpfr, out.mpfr_calls), out);
+    if (finite_run) {
+      const std::uint32_t at_first = reference_exp(first, mpfr, out.mpfr_calls);
+      if (at_first == reference_exp(last, mpfr, out.mpfr_calls)) {
+        for (; i < run_end; ++i) compare(static_cast<std::uint32_t>(i), at_first, out);
+        continue;
       }
+    }
+    for (; i < run_end; ++i) {
+      const auto x = static_cast<std::uint32_t>(i);
+      compare(x, reference_exp(x, mpfr, out.mpfr_calls), out);
     }
   }
   out.inputs = end - begin;
